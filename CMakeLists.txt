@@ -1,0 +1,66 @@
+cmake_minimum_required(VERSION 3.25)
+project(toorad VERSION 0.1.0 LANGUAGES CXX
+  DESCRIPTION "Header-only planner for robot-assisted dressing (TOORAD)")
+
+# GNUInstallDirs must come before the first use of CMAKE_INSTALL_INCLUDEDIR (see README, Packaging).
+include(GNUInstallDirs)
+
+option(TOORAD_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(TOORAD_BUILD_EXAMPLES "Build the example programs" ${PROJECT_IS_TOP_LEVEL})
+option(TOORAD_BUILD_BENCHMARKS "Build the Google Benchmark programs (needs libbenchmark-dev)" ${PROJECT_IS_TOP_LEVEL})
+option(TOORAD_INSTALL "Generate install rules" ${PROJECT_IS_TOP_LEVEL})
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fcl 0.7 REQUIRED)      # Debian 12 exports the plain target `fcl`
+find_package(ccd REQUIRED)          # no version: Debian's 2.1 config reports 2.0
+include(cmake/tooradFclShim.cmake)  # provides fcl::fcl
+
+add_library(toorad INTERFACE)
+add_library(toorad::toorad ALIAS toorad)
+target_compile_features(toorad INTERFACE cxx_std_17)
+target_include_directories(toorad INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(toorad INTERFACE Eigen3::Eigen fcl::fcl ccd)
+# Never put -march=native (or any ISA flag) on the interface: Eigen types must have the same
+# alignment in every library that shares them.
+
+if(TOORAD_INSTALL)
+  include(CMakePackageConfigHelpers)
+  set(TOORAD_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/toorad)
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(TARGETS toorad EXPORT tooradTargets)
+  install(EXPORT tooradTargets NAMESPACE toorad:: DESTINATION ${TOORAD_CMAKE_DIR})
+  configure_package_config_file(cmake/tooradConfig.cmake.in
+    ${PROJECT_BINARY_DIR}/tooradConfig.cmake INSTALL_DESTINATION ${TOORAD_CMAKE_DIR})
+  # 0.x: a minor version bump may break the API.
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/tooradConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+  install(FILES ${PROJECT_BINARY_DIR}/tooradConfig.cmake
+    ${PROJECT_BINARY_DIR}/tooradConfigVersion.cmake cmake/tooradFclShim.cmake
+    DESTINATION ${TOORAD_CMAKE_DIR})
+  configure_file(cmake/toorad.pc.in ${PROJECT_BINARY_DIR}/toorad.pc @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/toorad.pc DESTINATION ${CMAKE_INSTALL_DATADIR}/pkgconfig)
+endif()
+
+if(TOORAD_BUILD_TESTS OR TOORAD_BUILD_EXAMPLES OR TOORAD_BUILD_BENCHMARKS)
+  include(cmake/tooradWarnings.cmake)
+endif()
+if(TOORAD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TOORAD_BUILD_EXAMPLES)
+  if(NOT TOORAD_BUILD_TESTS)
+    enable_testing()
+  endif()
+  add_subdirectory(examples)
+endif()
+if(TOORAD_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  else()
+    message(STATUS "toorad: Google Benchmark not found, benchmarks are not built")
+  endif()
+endif()

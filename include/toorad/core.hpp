@@ -1,0 +1,11 @@
+#pragma once
+/// @file
+/// Module umbrella: checks, Eigen type aliases, seeded random numbers, the thread pool and
+/// progress reporting.
+
+#include "toorad/core/check.hpp"
+#include "toorad/core/parallel.hpp"
+#include "toorad/core/progress.hpp"
+#include "toorad/core/random.hpp"
+#include "toorad/core/types.hpp"
+#include "toorad/core/version.hpp"

@@ -1,0 +1,67 @@
+#pragma once
+/// @file
+/// Two tiers of checks (after Drake):
+/// - `TOORAD_CHECK(cond, parts...)` is always on and throws toorad::InvalidArgument whose message
+///   is the concatenation of `parts` (name the field and the bad value). Use it only where user input
+///   is validated: constructors, factories, parsers. Never in a noexcept hot path.
+/// - `TOORAD_ASSERT(cond)` checks a developer precondition in hot paths. It is active when NDEBUG is
+///   not defined (or TOORAD_ENABLE_ASSERTS is), like assert(); otherwise the condition is type-checked
+///   but never evaluated.
+
+#include <cassert>
+#include <charconv>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+#if defined(__GNUC__) || defined(__clang__)
+#define TOORAD_COLD_NOINLINE __attribute__((noinline, cold))
+#else
+#define TOORAD_COLD_NOINLINE
+#endif
+
+namespace toorad {
+
+/// The one exception type toorad throws for bad input. Its message names the offending field and
+/// value, e.g. "CmaesOptions.sigma0 = -1: must be finite and > 0".
+class InvalidArgument : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+namespace detail {
+
+/// Writes a value for an error message; floating-point values in their shortest exact form.
+template <class T>
+void append_message_part(std::ostringstream& os, const T& value) {
+  if constexpr (std::is_floating_point_v<T>) {
+    char buffer[64];
+    const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+    os.write(buffer, result.ptr - buffer);
+  } else {
+    os << value;
+  }
+}
+
+/// Cold, out-of-line throw so that inline code that checks stays small.
+template <class... Parts>
+[[noreturn]] TOORAD_COLD_NOINLINE void raise_invalid_argument(const Parts&... parts) {
+  std::ostringstream os;
+  (append_message_part(os, parts), ...);
+  throw InvalidArgument(os.str());
+}
+
+}  // namespace detail
+}  // namespace toorad
+
+#define TOORAD_CHECK(cond, ...)                                          \
+  do {                                                                   \
+    if (!(cond)) ::toorad::detail::raise_invalid_argument(__VA_ARGS__); \
+  } while (false)
+
+#if !defined(NDEBUG) || defined(TOORAD_ENABLE_ASSERTS)
+#define TOORAD_ASSERT(cond) assert(cond)
+#else
+#define TOORAD_ASSERT(cond) static_cast<void>(sizeof(!(cond)))
+#endif

@@ -1,0 +1,9 @@
+#pragma once
+/// @file
+/// toorad umbrella header: includes every module.
+///
+/// toorad plans robot-assisted dressing after TOORAD (Kapusta et al., "Personalized collaborative
+/// plans for robot-assisted dressing via optimization and simulation", Autonomous Robots 2019).
+
+#include "toorad/core.hpp"
+#include "toorad/optim.hpp"

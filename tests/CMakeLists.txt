@@ -1,0 +1,55 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# Shared by every test executable: the Catch2 main (FP traps in debug) and the allocation guard.
+# An OBJECT library, so that the replacement operator new/malloc are always linked in.
+add_library(toorad_test_support OBJECT support/test_main.cpp support/alloc_guard.cpp)
+target_link_libraries(toorad_test_support PUBLIC toorad::toorad Catch2::Catch2)
+target_include_directories(toorad_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+# One executable per module: tests/<module>/test_*.cpp mirrors include/toorad/<module>/.
+function(toorad_add_test_module module)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/test_*.cpp)
+  add_executable(test_${module} ${sources})
+  target_link_libraries(test_${module} PRIVATE toorad_test_support toorad_warnings)
+  catch_discover_tests(test_${module} EXTRA_ARGS --rng-seed 20261213)
+endfunction()
+
+toorad_add_test_module(core)
+target_compile_definitions(test_core PRIVATE TOORAD_CMAKE_PROJECT_VERSION="${PROJECT_VERSION}")
+toorad_add_test_module(optim)
+
+# Every public header compiles on its own (and twice in one TU: include guards work).
+file(GLOB_RECURSE public_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
+  ${PROJECT_SOURCE_DIR}/include/toorad/*.hpp)
+set(header_check_sources)
+foreach(header IN LISTS public_headers)
+  string(MAKE_C_IDENTIFIER ${header} id)
+  set(source ${CMAKE_CURRENT_BINARY_DIR}/header_check/${id}.cpp)
+  file(CONFIGURE OUTPUT ${source} CONTENT "#include <${header}>\n#include <${header}>\n")
+  list(APPEND header_check_sources ${source})
+endforeach()
+add_library(toorad_header_check OBJECT ${header_check_sources})
+target_link_libraries(toorad_header_check PRIVATE toorad::toorad toorad_warnings)
+
+# The installed package works for a separate project: install into the build tree, then configure,
+# build and run tests/consumer against it with find_package(toorad CONFIG REQUIRED).
+if(TOORAD_INSTALL)
+  set(install_prefix ${CMAKE_CURRENT_BINARY_DIR}/package-install)
+  add_test(NAME "package: clean the install prefix"
+    COMMAND ${CMAKE_COMMAND} -E rm -rf ${install_prefix} ${CMAKE_CURRENT_BINARY_DIR}/package-consumer)
+  add_test(NAME "package: install tree"
+    COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${install_prefix})
+  add_test(NAME "package: find_package consumer builds and runs"
+    COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test
+      ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${CMAKE_CURRENT_BINARY_DIR}/package-consumer
+      --build-generator ${CMAKE_GENERATOR}
+      --build-options -DCMAKE_PREFIX_PATH=${install_prefix} -DCMAKE_BUILD_TYPE=Release
+        -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER} -DTOORAD_EXPECTED_VERSION=${PROJECT_VERSION}
+        -DTOORAD_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+      --test-command toorad_consumer)
+  set_tests_properties("package: clean the install prefix" PROPERTIES FIXTURES_SETUP toorad_clean)
+  set_tests_properties("package: install tree" PROPERTIES FIXTURES_REQUIRED toorad_clean FIXTURES_SETUP toorad_installed)
+  set_tests_properties("package: find_package consumer builds and runs" PROPERTIES
+    FIXTURES_REQUIRED toorad_installed RUN_SERIAL TRUE)
+endif()
