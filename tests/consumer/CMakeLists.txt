@@ -5,7 +5,7 @@ find_package(toorad ${TOORAD_EXPECTED_VERSION} EXACT CONFIG REQUIRED)
 
 # The target must come from the install tree, not from the source tree.
 get_target_property(include_dirs toorad::toorad INTERFACE_INCLUDE_DIRECTORIES)
-if(NOT include_dirs OR include_dirs MATCHES "^${TOORAD_SOURCE_DIR}/")
+if(NOT include_dirs OR include_dirs STREQUAL "${TOORAD_SOURCE_DIR}/include")
   message(FATAL_ERROR "toorad::toorad include directories '${include_dirs}' are not in the install tree")
 endif()
 

@@ -543,6 +543,9 @@ class Cmaes {
       }
       C_.noalias() += (p.c_mu * w) * (y * y.transpose());
     }
+    // Eigen's outer products scale one factor first, so (s·a_i)·a_j and (s·a_j)·a_i may differ in
+    // the last bit: restore exact symmetry.
+    C_.template triangularView<Eigen::StrictlyUpper>() = C_.transpose();
 
     // Cumulative step-size adaptation; ln σ changes by at most ±1 per iteration (as pycma).
     const Scalar log_change = (cs / p.d_sigma) * (p_sigma_.norm() / p.chi_n - 1);
@@ -634,6 +637,13 @@ class Cmaes {
       tol_x = sigma_ * std::sqrt(diag[i]) < tol_x_ && sigma_ * std::abs(p_c_[i]) < tol_x_;
     if (tol_x) return CmaesStatus::TolX;
 
+    // Flat fitness first: a flat population satisfies tolfun trivially, and this name says more.
+    if (tol_flat_fitness_ >= 0) {
+      const int k = std::min(valid - 1, static_cast<int>(0.1 + params_.lambda / 4.0));
+      flat_iterations_ = (best_now == sorted_f_[static_cast<std::size_t>(k)]) ? flat_iterations_ + 1 : 0;
+      if (flat_iterations_ > tol_flat_fitness_) return CmaesStatus::FlatFitness;
+    }
+
     const Scalar worst_now = sorted_f_[static_cast<std::size_t>(valid - 1)];
     const Scalar range_now = std::isfinite(best_now) && std::isfinite(worst_now) ? worst_now - best_now
                                                                                  : std::numeric_limits<Scalar>::infinity();
@@ -641,12 +651,6 @@ class Cmaes {
       return CmaesStatus::TolFun;
     if (tol_hist_fun_ > 0 && hist_count_ >= hist_len_ && history_range() < tol_hist_fun_)
       return CmaesStatus::TolHistFun;
-
-    if (tol_flat_fitness_ >= 0) {
-      const int k = std::min(valid - 1, static_cast<int>(0.1 + params_.lambda / 4.0));
-      flat_iterations_ = (best_now == sorted_f_[static_cast<std::size_t>(k)]) ? flat_iterations_ + 1 : 0;
-      if (flat_iterations_ > tol_flat_fitness_) return CmaesStatus::FlatFitness;
-    }
     if (stagnated()) return CmaesStatus::Stagnation;
 
     const Scalar max_eig = D_.maxCoeff() * D_.maxCoeff();
@@ -707,7 +711,7 @@ template <class Scalar, int N, class F>
 void cmaes_run(Cmaes<Scalar, N>& es, F& f, ThreadPool* pool, const ProgressCallback& progress,
                std::vector<Vec<Scalar, N>>& candidates) {
   const auto lambda = static_cast<std::size_t>(es.lambda());
-  candidates.resize(lambda, Vec<Scalar, N>(es.dimension()));
+  candidates.resize(lambda, Vec<Scalar, N>::Zero(es.dimension()));
   while (es.status() == CmaesStatus::Running) {
     const auto& X = es.ask();
     auto& fit = es.fitness();
@@ -785,7 +789,7 @@ CmaesResult<Scalar, N> cmaes_minimize(F&& f, const Vec<Scalar, N>& x0, const Cma
       const double u = restart_rng.uniform();
       const double ratio = 0.5 * large_lambda / lambda0;
       run.lambda = std::max(2, static_cast<int>(std::floor(lambda0 * std::pow(ratio, u * u))));
-      run.sigma0 = static_cast<Scalar>(options.sigma0 * std::pow(10.0, -2.0 * restart_rng.uniform()));
+      run.sigma0 = static_cast<Scalar>(static_cast<double>(options.sigma0) * std::pow(10.0, -2.0 * restart_rng.uniform()));
       run.max_evaluations = std::max<std::int64_t>(1, std::min(remaining, last_large_evaluations / 2));
     } else {
       large_lambda *= options.popsize_factor;
@@ -794,7 +798,8 @@ CmaesResult<Scalar, N> cmaes_minimize(F&& f, const Vec<Scalar, N>& x0, const Cma
     }
     if (options.restart_from_random_x0) {
       for (Eigen::Index i = 0; i < start.size(); ++i)
-        start[i] = static_cast<Scalar>(restart_rng.uniform(options.lower[i], options.upper[i]));
+        start[i] = static_cast<Scalar>(
+            restart_rng.uniform(static_cast<double>(options.lower[i]), static_cast<double>(options.upper[i])));
     }
     Cmaes<Scalar, N> es(start, options, run);
     detail::cmaes_run(es, f, pool, options.progress, candidates);
