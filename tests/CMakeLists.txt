@@ -8,8 +8,20 @@ target_link_libraries(toorad_test_support PUBLIC toorad::toorad Catch2::Catch2)
 target_include_directories(toorad_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # One executable per module: tests/<module>/test_*.cpp mirrors include/toorad/<module>/.
+# Catch2 reads ',' and '[' in a test name as spec syntax (OR, tag), so catch_discover_tests would
+# register a wrong ctest entry: refuse such names.
+function(toorad_check_test_names sources)
+  foreach(source IN LISTS sources)
+    file(STRINGS ${source} lines REGEX "TEST_CASE\\(\"[^\"]*[,[][^\"]*\"")
+    if(lines)
+      message(FATAL_ERROR "${source}: test names must not contain ',' or '[': ${lines}")
+    endif()
+  endforeach()
+endfunction()
+
 function(toorad_add_test_module module)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/test_*.cpp)
+  toorad_check_test_names("${sources}")
   add_executable(test_${module} ${sources})
   target_link_libraries(test_${module} PRIVATE toorad_test_support toorad_warnings)
   catch_discover_tests(test_${module} EXTRA_ARGS --rng-seed 20261213)
@@ -53,3 +65,8 @@ if(TOORAD_INSTALL)
   set_tests_properties("package: find_package consumer builds and runs" PROPERTIES
     FIXTURES_REQUIRED toorad_installed RUN_SERIAL TRUE)
 endif()
+
+# The README's test command is what CI runs (.ci/run), verbatim.
+add_test(NAME "docs: .ci/run runs the README test command verbatim"
+  COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md -DCI_RUN=${PROJECT_SOURCE_DIR}/.ci/run
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_ci_command.cmake)

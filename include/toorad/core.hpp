@@ -1,11 +1,13 @@
 #pragma once
 /// @file
 /// Module umbrella: checks, Eigen type aliases, seeded random numbers, the thread pool and
-/// progress reporting.
+/// progress reporting, symmetric eigensolvers.
 
 #include "toorad/core/check.hpp"
+#include "toorad/core/jacobi_eigen.hpp"
 #include "toorad/core/parallel.hpp"
 #include "toorad/core/progress.hpp"
 #include "toorad/core/random.hpp"
+#include "toorad/core/symmetric_eigen_solver.hpp"
 #include "toorad/core/types.hpp"
 #include "toorad/core/version.hpp"

@@ -7,6 +7,7 @@
 #include <Eigen/QR>
 
 #include <toorad/core/jacobi_eigen.hpp>
+#include <toorad/core/symmetric_eigen_solver.hpp>
 #include <toorad/core/random.hpp>
 
 #include "support/alloc_guard.hpp"
@@ -66,7 +67,7 @@ TEST_CASE("core: Jacobi eigensolver handles degenerate matrices", "[core]") {
   REQUIRE(one.eigenvalues()[0] == 5.0);
 }
 
-TEST_CASE("core: Jacobi eigensolver allocates nothing, fixed or dynamic", "[core][alloc]") {
+TEST_CASE("core: Jacobi eigensolver allocates nothing for fixed or dynamic sizes", "[core][alloc]") {
   toorad::Rng rng(4);
   const Eigen::Matrix4d A = random_symmetric<4>(rng, 4, 3.0);
   const Eigen::MatrixXd B = random_symmetric<Eigen::Dynamic>(rng, 12, 3.0);
@@ -81,4 +82,24 @@ TEST_CASE("core: Jacobi eigensolver allocates nothing, fixed or dynamic", "[core
   }
   REQUIRE(ok);
   REQUIRE(count == 0);
+}
+
+TEST_CASE("core: SymmetricEigenSolver picks Jacobi or QL by size and both decompose correctly", "[core]") {
+  toorad::Rng rng(12);
+  toorad::SymmetricEigenSolver<double, 3> small;
+  toorad::SymmetricEigenSolver<double, 7> large;
+  toorad::SymmetricEigenSolver<double, Eigen::Dynamic> dyn_small(4), dyn_large(9);
+  auto check = [](const auto& A, auto& solver) {
+    REQUIRE(solver.compute(A));
+    const auto& V = solver.eigenvectors();
+    const auto& L = solver.eigenvalues();
+    REQUIRE((V * L.asDiagonal() * V.transpose() - A).cwiseAbs().maxCoeff() < 1e-12 * A.cwiseAbs().maxCoeff());
+    REQUIRE((V.transpose() * V).isIdentity(1e-13));
+  };
+  for (int trial = 0; trial < 20; ++trial) {
+    check(random_symmetric<3>(rng, 3, 4.0), small);
+    check(random_symmetric<7>(rng, 7, 4.0), large);
+    check(random_symmetric<Eigen::Dynamic>(rng, 4, 4.0), dyn_small);
+    check(random_symmetric<Eigen::Dynamic>(rng, 9, 4.0), dyn_large);
+  }
 }

@@ -48,7 +48,7 @@ TEST_CASE("core: streams of neighbouring seeds and indices are unrelated", "[cor
   REQUIRE(equal_bits / 64000.0 == Approx(0.5).margin(0.01));
 }
 
-TEST_CASE("core: uniform draws lie in [0, 1) with the right moments", "[core]") {
+TEST_CASE("core: uniform draws lie in the unit interval with the right moments", "[core]") {
   Rng rng(11);
   double sum = 0, sum_sq = 0, lo = 1, hi = 0;
   const int n = 1000000;

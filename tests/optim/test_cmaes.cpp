@@ -621,19 +621,25 @@ TEST_CASE("optim: a fixed-size CMA-ES run allocates nothing after construction",
   SUCCEED();
 }
 
-TEST_CASE("optim: a dynamic-size CMA-ES run allocates nothing after construction", "[optim][cmaes][alloc]") {
-  const Eigen::VectorXd x0 = Eigen::VectorXd::Constant(10, 1.0);
-  Cmaes<double, Eigen::Dynamic> es(x0, target_options(0.5, 1e-8, 5));
-  long count = 0;
-  {
-    AllocScope scope;
-    while (es.status() == CmaesStatus::Running) {
-      const auto& X = es.ask();
-      for (int k = 0; k < es.lambda(); ++k) es.fitness()[k] = X.col(k).squaredNorm();
-      es.tell(es.fitness());
+TEST_CASE("optim: dynamic-size CMA-ES allocations after construction are as documented", "[optim][cmaes][alloc]") {
+  // n ≤ 4 (Jacobi): none. n > 4: Eigen's QL takes one malloc'ed workspace per decomposition.
+  for (int n : {4, 10}) {
+    CAPTURE(n);
+    const Eigen::VectorXd x0 = Eigen::VectorXd::Constant(n, 1.0);
+    Cmaes<double, Eigen::Dynamic> es(x0, target_options(0.5, 1e-8, 5));
+    REQUIRE(es.parameters().eigen_gap == 1);
+    long count = 0;
+    {
+      AllocScope scope;
+      while (es.status() == CmaesStatus::Running) {
+        const auto& X = es.ask();
+        for (int k = 0; k < es.lambda(); ++k) es.fitness()[k] = X.col(k).squaredNorm();
+        es.tell(es.fitness());
+      }
+      count = scope.count();
     }
-    count = scope.count();
+    REQUIRE(es.status() == CmaesStatus::FTarget);
+    const long expected = (n > 4 && malloc_counted()) ? long(es.iteration()) : 0;
+    REQUIRE(count == expected);
   }
-  REQUIRE(count == 0);
-  REQUIRE(es.status() == CmaesStatus::FTarget);
 }

@@ -68,7 +68,7 @@ TEST_CASE("optim: zero decay: c1 + c_mu * sum(w) = 0 unless a cap binds", "[opti
   REQUIRE(1 - big.c1 - big.c_mu * big.sum_weights <= 1 + 1e-15);
 }
 
-TEST_CASE("optim: expected norm of N(0, I) is exact", "[optim][cmaes]") {
+TEST_CASE("optim: expected norm of a standard normal vector is exact", "[optim][cmaes]") {
   REQUIRE(cmaes_parameters<double>(1).chi_n == Approx(std::sqrt(2.0 / M_PI)).epsilon(1e-14));
   REQUIRE(cmaes_parameters<double>(2).chi_n == Approx(std::sqrt(M_PI / 2.0)).epsilon(1e-14));
   REQUIRE(cmaes_parameters<double>(3).chi_n == Approx(2.0 * std::sqrt(2.0 / M_PI)).epsilon(1e-14));
@@ -79,7 +79,7 @@ TEST_CASE("optim: expected norm of N(0, I) is exact", "[optim][cmaes]") {
   REQUIRE(cmaes_parameters<double>(400).chi_n == Approx(exact(400)).epsilon(1e-8));
 }
 
-TEST_CASE("optim: custom lambda and mu, and the non-active variant", "[optim][cmaes]") {
+TEST_CASE("optim: custom lambda and mu and the non-active variant", "[optim][cmaes]") {
   const auto p = cmaes_parameters<double>(4, 20, 5);
   REQUIRE(p.lambda == 20);
   REQUIRE(p.mu == 5);

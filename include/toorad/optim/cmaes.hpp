@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "toorad/core/check.hpp"
-#include "toorad/core/jacobi_eigen.hpp"
+#include "toorad/core/symmetric_eigen_solver.hpp"
 #include "toorad/core/parallel.hpp"
 #include "toorad/core/progress.hpp"
 #include "toorad/core/random.hpp"
@@ -162,8 +162,8 @@ struct CmaesRunSetup {
 /// space (inside the bounds); fitness values are given in the same order.
 ///
 /// Allocation: only in the constructor (population, weights, histories). For fixed N, ask(),
-/// tell() and reset() allocate nothing. For N = Dynamic the same holds except inside Eigen's
-/// eigensolver, which may use a temporary.
+/// tell() and reset() allocate nothing. For N = Eigen::Dynamic the same holds up to n = 4; above,
+/// Eigen's QL eigensolver allocates one workspace vector per decomposition (once per iteration).
 /// Thread-safety: an instance is not shared between threads; distinct instances are independent.
 template <class Scalar, int N>
 class Cmaes {
@@ -181,7 +181,8 @@ class Cmaes {
   /// As above with run-specific settings (used by restart strategies).
   Cmaes(const VecN& x0, const CmaesOptions<Scalar>& options, const detail::CmaesRunSetup<Scalar>& run)
       : n_(validated_dimension(x0)),
-        params_(cmaes_parameters<Scalar>(n_, run.lambda, options.mu, options.active)) {
+        params_(cmaes_parameters<Scalar>(n_, run.lambda, options.mu, options.active)),
+        eigen_solver_(n_) {
     validate(x0, options, run);
     const int lambda = params_.lambda;
     const auto nn = static_cast<Eigen::Index>(n_);
@@ -241,7 +242,6 @@ class Cmaes {
     for (VecN* v : {&mean_, &p_sigma_, &p_c_, &D_, &y_w_, &work_, &work2_, &scaled_normal_, &best_x_}) v->resize(nn);
     C_.resize(nn, nn);
     B_.resize(nn, nn);
-    eigen_solver_ = JacobiEigenSolver<Scalar, N>(nn);
     reset(x0);
   }
 
@@ -677,6 +677,7 @@ class Cmaes {
 
   int n_;
   CmaesParameters<Scalar> params_;
+  SymmetricEigenSolver<Scalar, N> eigen_solver_;
   // options copied once (no Options object is kept: copying it would allocate)
   Scalar sigma0_ = 1, c_mean_ = 1, f_target_ = 0, tol_fun_ = 0, tol_hist_fun_ = 0, tol_x_ = 0;
   Scalar tol_condition_ = 0, tol_up_sigma_ = 0, tol_fac_up_x_ = 0, max_std_ = 0, max_eig0_ = 1;
@@ -691,7 +692,6 @@ class Cmaes {
   Rng rng_;
   VecN mean_, p_sigma_, p_c_, D_, y_w_, work_, work2_, scaled_normal_, best_x_;
   MatN C_, B_;
-  JacobiEigenSolver<Scalar, N> eigen_solver_;
   Scalar sigma_ = 1, best_f_ = 0;
   Population population_, steps_;
   VecX<Scalar> fitness_;
