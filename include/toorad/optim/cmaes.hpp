@@ -458,6 +458,9 @@ class Cmaes {
     const Scalar ub = upper_[i];
     const Scalar al = margin_lower_[i];
     const Scalar au = margin_upper_[i];
+    // Quadratic arcs that meet the identity at lb + al (ub − au) and have slope 0 at lb − al (ub + au).
+    auto lower_arc = [&](Scalar y) { return lb + (y - (lb - al)) * (y - (lb - al)) / (4 * al); };
+    auto upper_arc = [&](Scalar y) { return ub - (y - (ub + au)) * (y - (ub + au)) / (4 * au); };
     switch (static_cast<Kind>(kind_[i])) {
       case kFree: return x;
       case kPeriodic: {
@@ -470,10 +473,10 @@ class Cmaes {
       }
       case kLowerOnly:
         if (x < lb - al) x = 2 * (lb - al) - x;
-        return x < lb + al ? lb + (x - (lb - al)) * (x - (lb - al)) / (4 * al) : x;
+        return x < lb + al ? lower_arc(x) : x;
       case kUpperOnly:
         if (x > ub + au) x = 2 * (ub + au) - x;
-        return x > ub - au ? ub - (x - (ub + au)) * (x - (ub + au)) / (4 * au) : x;
+        return x > ub - au ? upper_arc(x) : x;
       case kBoth: {
         const Scalar start = lb - al;
         const Scalar width = ub - lb + al + au;
@@ -481,8 +484,8 @@ class Cmaes {
         t -= 2 * width * std::floor(t / (2 * width));
         if (t > width) t = 2 * width - t;
         const Scalar y = std::min(std::max(start + t, start), ub + au);
-        if (y < lb + al) return lb + (y - start) * (y - start) / (4 * al);
-        if (y > ub - au) return ub - (y - (ub + au)) * (y - (ub + au)) / (4 * au);
+        if (y < lb + al) return lower_arc(y);
+        if (y > ub - au) return upper_arc(y);
         return y;
       }
     }
