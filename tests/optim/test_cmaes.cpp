@@ -352,8 +352,8 @@ TEST_CASE("optim: termination criteria stop runs and report their names", "[opti
   }
   SECTION("every status has a distinct name") {
     std::set<std::string> names;
-    for (int s = 0; s <= int(CmaesStatus::NanFitness); ++s) names.insert(to_string(CmaesStatus(s)));
-    REQUIRE(names.size() == std::size_t(CmaesStatus::NanFitness) + 1);
+    for (int s = 0; s <= int(CmaesStatus::InvalidTell); ++s) names.insert(to_string(CmaesStatus(s)));
+    REQUIRE(names.size() == std::size_t(CmaesStatus::InvalidTell) + 1);
     REQUIRE(names.count("unknown") == 0);
   }
 }
@@ -642,4 +642,39 @@ TEST_CASE("optim: dynamic-size CMA-ES allocations after construction are as docu
     const long expected = (n > 4 && malloc_counted()) ? long(es.iteration()) : 0;
     REQUIRE(count == expected);
   }
+}
+
+#ifdef NDEBUG  // debug builds assert on these caller errors instead
+TEST_CASE("optim: misuse of tell ends the loop with invalidtell instead of reading out of bounds", "[optim][cmaes]") {
+  Cmaes<double, 3> es(Vec<double, 3>::Zero(), CmaesOptions<double>{});
+  REQUIRE(es.tell(es.fitness()) == CmaesStatus::InvalidTell);  // no ask()
+  es.ask();
+  const Eigen::VectorXd too_short = Eigen::VectorXd::Zero(es.lambda() - 1);
+  REQUIRE(es.tell(too_short) == CmaesStatus::InvalidTell);
+  REQUIRE(es.evaluations() == 0);
+  REQUIRE(es.user_mean() == Vec<double, 3>::Zero());
+  // A correct tell continues the run.
+  es.fitness().setLinSpaced(es.lambda(), 0.0, 1.0);
+  REQUIRE(es.tell(es.fitness()) == CmaesStatus::Running);
+  REQUIRE(es.evaluations() == es.lambda());
+}
+#endif
+
+TEST_CASE("optim: reset restarts the run exactly", "[optim][cmaes]") {
+  const auto options = target_options(0.5, 1e-8, 8);
+  Cmaes<double, 4> es(Vec<double, 4>::Constant(3.0), options);
+  auto run = [&] {
+    while (es.status() == CmaesStatus::Running) {
+      const auto& X = es.ask();
+      for (int k = 0; k < es.lambda(); ++k) es.fitness()[k] = Ellipsoid{}(X.col(k));
+      es.tell(es.fitness());
+    }
+    return std::make_pair(es.best_x(), es.evaluations());
+  };
+  const auto first = run();
+  es.reset(Vec<double, 4>::Constant(3.0));
+  REQUIRE(es.status() == CmaesStatus::Running);
+  REQUIRE(es.iteration() == 0);
+  const auto second = run();
+  REQUIRE(first == second);
 }

@@ -50,6 +50,7 @@ enum class CmaesStatus {
   NoEffectCoord,   ///< adding 0.2σ√C_ii to a coordinate does not change the mean
   FlatFitness,     ///< best f equals the f ranked ⌊0.1 + λ/4⌋ (0-based) for > tol_flat_fitness iterations
   NanFitness,      ///< every objective value of a population was NaN
+  InvalidTell,     ///< tell() without a preceding ask(), or with a fitness vector whose size is not λ
 };
 
 /// The criterion's name as pycma spells it ("ftarget", "tolfun", …; "running" for Running).
@@ -70,6 +71,7 @@ constexpr const char* to_string(CmaesStatus status) noexcept {
     case CmaesStatus::NoEffectCoord: return "noeffectcoord";
     case CmaesStatus::FlatFitness: return "tolflatfitness";
     case CmaesStatus::NanFitness: return "nanfitness";
+    case CmaesStatus::InvalidTell: return "invalidtell";
   }
   return "unknown";
 }
@@ -203,13 +205,16 @@ class Cmaes {
     seed_ = options.seed;
     stream_ = run.stream;
     max_evaluations_ = run.max_evaluations;
+    constexpr double kIntMax = std::numeric_limits<int>::max();
     max_iterations_ = options.max_iterations != 0
                           ? options.max_iterations
-                          : static_cast<int>(100.0 + 150.0 * (n_ + 3.0) * (n_ + 3.0) / std::sqrt(double(lambda)));
+                          : static_cast<int>(std::min(kIntMax, 100.0 + 150.0 * (n_ + 3.0) * (n_ + 3.0) / std::sqrt(double(lambda))));
     const int stagnation = options.tol_stagnation != 0
                                ? options.tol_stagnation
-                               : static_cast<int>(100.0 + 100.0 * std::pow(double(n_), 1.5) / lambda);
-    stagnation_window_ = stagnation < 0 ? 0 : std::max(stagnation, 2 * kStagnationMedianCount);
+                               : static_cast<int>(std::min(kIntMax, 100.0 + 100.0 * std::pow(double(n_), 1.5) / lambda));
+    // A window longer than the run could never fill: it is capped at max_iterations.
+    stagnation_window_ =
+        stagnation < 0 ? 0 : std::max(std::min(stagnation, max_iterations_), 2 * kStagnationMedianCount);
 
     kind_.setConstant(nn, kFree);
     lower_.setConstant(nn, -std::numeric_limits<Scalar>::infinity());
@@ -268,6 +273,7 @@ class Cmaes {
     hist_count_ = 0;
     stag_count_ = 0;
     asked_ = false;
+    eigen_failed_ = false;
     status_ = CmaesStatus::Running;
     best_f_ = std::numeric_limits<Scalar>::quiet_NaN();
     for (int i = 0; i < n_; ++i) best_x_[i] = to_user(i, mean_[i]);
@@ -296,8 +302,9 @@ class Cmaes {
   /// Updates the distribution from the fitness of the population returned by the last ask()
   /// (lower is better; NaN is ranked worst) and evaluates the termination criteria.
   /// @param fitness size λ, in candidate order (any Eigen vector expression, e.g. fitness()).
-  /// @pre ask() was called since the last tell() (otherwise nothing happens, and debug builds
-  ///      assert); fitness.size() == λ.
+  /// @pre ask() was called since the last tell(), and fitness.size() == λ. Otherwise the
+  ///      distribution is left unchanged and the status becomes InvalidTell (a terminal status, so
+  ///      a `while (status() == Running)` loop ends); debug builds assert.
   /// @return status() after the update.
   /// Allocation: none. Complexity: O(λ n² + λ log λ), plus O(n³) for an eigendecomposition every
   /// params().eigen_gap iterations.
@@ -305,7 +312,10 @@ class Cmaes {
   CmaesStatus tell(const Eigen::DenseBase<Derived>& fitness) noexcept {
     TOORAD_ASSERT(asked_ && "Cmaes::tell without a preceding ask");
     TOORAD_ASSERT(fitness.size() == params_.lambda);
-    if (!asked_) return status_;
+    if (!asked_ || fitness.size() != params_.lambda) {
+      status_ = CmaesStatus::InvalidTell;
+      return status_;
+    }
     asked_ = false;
     const int lambda = params_.lambda;
     int nan_count = 0;
