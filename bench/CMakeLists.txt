@@ -7,3 +7,5 @@ function(toorad_add_benchmark name)
 endfunction()
 
 toorad_add_benchmark(bench_cmaes)
+toorad_add_benchmark(bench_geometry)
+toorad_add_benchmark(bench_body)

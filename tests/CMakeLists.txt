@@ -30,6 +30,8 @@ endfunction()
 toorad_add_test_module(core)
 target_compile_definitions(test_core PRIVATE TOORAD_CMAKE_PROJECT_VERSION="${PROJECT_VERSION}")
 toorad_add_test_module(optim)
+toorad_add_test_module(geometry)
+toorad_add_test_module(body)
 
 # Every public header compiles on its own (and twice in one TU: include guards work).
 file(GLOB_RECURSE public_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include

@@ -5,5 +5,7 @@
 /// toorad plans robot-assisted dressing after TOORAD (Kapusta et al., "Personalized collaborative
 /// plans for robot-assisted dressing via optimization and simulation", Autonomous Robots 2019).
 
+#include "toorad/body.hpp"
 #include "toorad/core.hpp"
+#include "toorad/geometry.hpp"
 #include "toorad/optim.hpp"

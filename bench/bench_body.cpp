@@ -1,0 +1,64 @@
+// The per-configuration cost of the person model, as the 2.5° grid search pays it: arm forward
+// kinematics + self-collision + range of motion (with predicates) + torque cost.
+//
+//   build/release/bench/bench_body --benchmark_min_time=0.5
+//
+// (The wheelchair check joins this path with the wheelchair model.)
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include <toorad/body.hpp>
+#include <toorad/core/random.hpp>
+
+namespace {
+
+using A = toorad::ArmConfig<double>;
+
+std::vector<A> grid_sample() {
+  const toorad::RangeOfMotion<double> rom;
+  toorad::Rng rng(3);
+  std::vector<A> configs(1024);
+  for (A& a : configs)
+    for (int i = 0; i < 4; ++i) a[i] = rng.uniform(rom.lower[i], rom.upper[i]);
+  return configs;
+}
+
+void BM_ArmForwardKinematics(benchmark::State& state) {
+  const toorad::HumanModel<double> model;
+  const auto configs = grid_sample();
+  toorad::ArmPose<double> pose;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    toorad::arm_forward_kinematics(model, toorad::Side::Left, configs[i], pose);
+    benchmark::DoNotOptimize(pose.fist);
+    i = (i + 1) % configs.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_ConfigurationHotPath(benchmark::State& state) {
+  const toorad::HumanModel<double> model;
+  toorad::RangeOfMotion<double> rom;
+  rom.forearm_elevation_tolerance_rad = 30 * M_PI / 180;
+  const auto configs = grid_sample();
+  toorad::ArmPose<double> pose;
+  std::size_t i = 0, feasible = 0;
+  for (auto _ : state) {
+    const A& a = configs[i];
+    toorad::arm_forward_kinematics(model, toorad::Side::Left, a, pose);
+    const auto collision = toorad::check_self_collision(model, pose);
+    const auto range = toorad::check_range_of_motion(rom, a, pose);
+    const double cost = toorad::torque_cost(model, pose);
+    feasible += !collision.colliding && range.feasible;
+    benchmark::DoNotOptimize(cost);
+    i = (i + 1) % configs.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["feasible_fraction"] = double(feasible) / double(state.iterations());
+}
+
+}  // namespace
+
+BENCHMARK(BM_ArmForwardKinematics)->Name("arm_forward_kinematics");
+BENCHMARK(BM_ConfigurationHotPath)->Name("configuration_hot_path/fk+self_collision+rom+torque");

@@ -1,0 +1,11 @@
+#pragma once
+/// @file
+/// Module umbrella: the personalized capsule body model, arm kinematics, range of motion,
+/// self-collision and the shoulder-torque cost.
+
+#include "toorad/body/arm_kinematics.hpp"
+#include "toorad/body/gravity_torque.hpp"
+#include "toorad/body/human_model.hpp"
+#include "toorad/body/measurements.hpp"
+#include "toorad/body/range_of_motion.hpp"
+#include "toorad/body/self_collision.hpp"

@@ -1,0 +1,6 @@
+#pragma once
+/// @file
+/// Module umbrella: segment and tapered-capsule geometry.
+
+#include "toorad/geometry/capsule.hpp"
+#include "toorad/geometry/segment_distance.hpp"
