@@ -1,9 +1,8 @@
 // The per-configuration cost of the person model, as the 2.5° grid search pays it: arm forward
-// kinematics + self-collision + range of motion (with predicates) + torque cost.
+// kinematics + self-collision + wheelchair collision + range of motion (with predicates) + torque.
 //
 //   build/release/bench/bench_body --benchmark_min_time=0.5
 //
-// (The wheelchair check joins this path with the wheelchair model.)
 #include <benchmark/benchmark.h>
 
 #include <vector>
@@ -39,6 +38,7 @@ void BM_ArmForwardKinematics(benchmark::State& state) {
 
 void BM_ConfigurationHotPath(benchmark::State& state) {
   const toorad::HumanModel<double> model;
+  const toorad::Wheelchair<double> chair;
   toorad::RangeOfMotion<double> rom;
   rom.forearm_elevation_tolerance_rad = 30 * M_PI / 180;
   const auto configs = grid_sample();
@@ -48,9 +48,10 @@ void BM_ConfigurationHotPath(benchmark::State& state) {
     const A& a = configs[i];
     toorad::arm_forward_kinematics(model, toorad::Side::Left, a, pose);
     const auto collision = toorad::check_self_collision(model, pose);
+    const auto seat = toorad::check_wheelchair_collision(chair, pose);
     const auto range = toorad::check_range_of_motion(rom, a, pose);
     const double cost = toorad::torque_cost(model, pose);
-    feasible += !collision.colliding && range.feasible;
+    feasible += !collision.colliding && !seat.colliding && range.feasible;
     benchmark::DoNotOptimize(cost);
     i = (i + 1) % configs.size();
   }
@@ -61,4 +62,35 @@ void BM_ConfigurationHotPath(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_ArmForwardKinematics)->Name("arm_forward_kinematics");
-BENCHMARK(BM_ConfigurationHotPath)->Name("configuration_hot_path/fk+self_collision+rom+torque");
+void BM_WheelchairCheck(benchmark::State& state) {
+  const toorad::HumanModel<double> model;
+  const toorad::Wheelchair<double> chair;
+  const auto configs = grid_sample();
+  std::vector<toorad::ArmPose<double>> poses(configs.size());
+  for (std::size_t k = 0; k < configs.size(); ++k)
+    toorad::arm_forward_kinematics(model, toorad::Side::Left, configs[k], poses[k]);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(toorad::check_wheelchair_collision(chair, poses[i]).colliding);
+    i = (i + 1) % poses.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_SelfCollision(benchmark::State& state) {
+  const toorad::HumanModel<double> model;
+  const auto configs = grid_sample();
+  std::vector<toorad::ArmPose<double>> poses(configs.size());
+  for (std::size_t k = 0; k < configs.size(); ++k)
+    toorad::arm_forward_kinematics(model, toorad::Side::Left, configs[k], poses[k]);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(toorad::check_self_collision(model, poses[i]).colliding);
+    i = (i + 1) % poses.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+BENCHMARK(BM_SelfCollision)->Name("self_collision");
+BENCHMARK(BM_WheelchairCheck)->Name("wheelchair_collision");
+BENCHMARK(BM_ConfigurationHotPath)->Name("configuration_hot_path/fk+self+wheelchair+rom+torque");

@@ -9,3 +9,4 @@
 #include "toorad/body/measurements.hpp"
 #include "toorad/body/range_of_motion.hpp"
 #include "toorad/body/self_collision.hpp"
+#include "toorad/body/wheelchair.hpp"

@@ -1,6 +1,10 @@
 #pragma once
 /// @file
-/// Module umbrella: segment and tapered-capsule geometry.
+/// Module umbrella: segments, tapered capsules, boxes, cylinders and their distances.
 
+#include "toorad/geometry/box.hpp"
 #include "toorad/geometry/capsule.hpp"
+#include "toorad/geometry/capsule_convex_distance.hpp"
+#include "toorad/geometry/convex_line_search.hpp"
+#include "toorad/geometry/cylinder.hpp"
 #include "toorad/geometry/segment_distance.hpp"

@@ -32,15 +32,9 @@ class SymmetricEigenSolver {
 
   /// @param n the matrix size (must equal N when N is fixed).
   explicit SymmetricEigenSolver(Eigen::Index n = (N == Eigen::Dynamic ? 0 : N))
-      : use_jacobi_(n <= kJacobiMaxSize) {
-    if constexpr (N == Eigen::Dynamic) {  // fixed sizes are sized by their default constructors
-      if (use_jacobi_) {
-        jacobi_ = JacobiEigenSolver<Scalar, N>(n);
-      } else {
-        ql_ = Eigen::SelfAdjointEigenSolver<MatN>(n);
-      }
-    }
-  }
+      : use_jacobi_(n <= kJacobiMaxSize),
+        jacobi_(make<JacobiStorage>(use_jacobi_ ? n : 0)),
+        ql_(make<QlStorage>(use_jacobi_ ? 0 : n)) {}
 
   /// Decomposes the symmetric matrix A (Jacobi reads both triangles, QL the lower one).
   /// @return false if the method did not converge (the result is then unreliable).
@@ -91,9 +85,24 @@ class SymmetricEigenSolver {
   static constexpr bool kFixedLarge = N != Eigen::Dynamic && N > kJacobiMaxSize;
   struct Unused {};
 
+  using JacobiStorage = std::conditional_t<kFixedLarge, Unused, JacobiEigenSolver<Scalar, N>>;
+  using QlStorage = std::conditional_t<kFixedSmall, Unused, Eigen::SelfAdjointEigenSolver<MatN>>;
+
+  // Built in place (guaranteed copy elision): assigning a size-constructed Eigen solver would copy
+  // its not-yet-initialized status field.
+  template <class T>
+  static T make(Eigen::Index n) {
+    if constexpr (std::is_same_v<T, Unused>) {
+      static_cast<void>(n);
+      return T{};
+    } else {
+      return T(n);
+    }
+  }
+
   bool use_jacobi_;
-  std::conditional_t<kFixedLarge, Unused, JacobiEigenSolver<Scalar, N>> jacobi_{};
-  std::conditional_t<kFixedSmall, Unused, Eigen::SelfAdjointEigenSolver<MatN>> ql_{};
+  JacobiStorage jacobi_;
+  QlStorage ql_;
 };
 
 }  // namespace toorad

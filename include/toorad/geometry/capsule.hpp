@@ -16,6 +16,7 @@
 
 #include "toorad/core/check.hpp"
 #include "toorad/core/types.hpp"
+#include "toorad/geometry/convex_line_search.hpp"
 #include "toorad/geometry/segment_distance.hpp"
 
 namespace toorad {
@@ -137,8 +138,8 @@ struct CapsulePair {
 /// For separated capsules this is the exact Euclidean distance; for overlapping ones it is negative
 /// (the deepest overlap of two of their balls, like FCL's capsule–capsule closed form), and 0 when
 /// they touch. Equal-radius capsules use the closed-form segment–segment distance. Tapered ones use
-/// the closed-form best t for a given s and a safeguarded secant search for the s where
-/// dg/ds = 0 (g is convex), stopped when s is known to 1e-13: the returned distance is then within
+/// the closed-form best t for a given s and minimize_convex_on_unit_interval for the s where
+/// dφ/ds = 0 (φ(s) = min_t g is convex), stopped when s is known to 1e-13: the returned distance is then within
 /// 1e-12 m of the true minimum for capsules shorter than 10 m (tested against dense sampling).
 /// @param pair optional output: parameters and witness points.
 /// Allocation: none. Complexity: O(1) (equal radii), ≤ 100 steps of O(1) otherwise.
@@ -154,47 +155,15 @@ Scalar capsule_capsule_distance(const TaperedCapsule<Scalar>& a, const TaperedCa
     const Vec<Scalar, 3> ea = a.p1 - a.p0;
     const Scalar delta_a = a.r1 - a.r0;
     // φ(s) = min_t g(s, t) is convex; by the envelope theorem φ'(s) = ∂g/∂s at the best t.
-    auto slope = [&](Scalar si, Scalar& ti) {
+    auto slope = [&](Scalar si) {
       const Vec<Scalar, 3> pa = a.center(si);
-      ti = detail::best_capsule_parameter(b, pa);
-      const Vec<Scalar, 3> diff = pa - b.center(ti);
+      const Vec<Scalar, 3> diff = pa - b.center(detail::best_capsule_parameter(b, pa));
       const Scalar norm = diff.norm();
       return (norm > 0 ? diff.dot(ea) / norm : Scalar(0)) - delta_a;
     };
-    Scalar t_lo = 0, t_hi = 0;
-    Scalar lo = 0, hi = 1;
-    Scalar f_lo = slope(lo, t_lo);
-    Scalar f_hi = slope(hi, t_hi);
-    if (f_lo >= 0) {
-      s = 0;
-      t = t_lo;
-    } else if (f_hi <= 0) {
-      s = 1;
-      t = t_hi;
-    } else {
-      // Illinois (modified regula falsi) on the monotone φ': superlinear, never leaves the bracket.
-      const Scalar slope_tolerance = 16 * std::numeric_limits<Scalar>::epsilon() * (ea.norm() + std::abs(delta_a));
-      int side = 0;
-      s = Scalar(0.5);
-      t = t_lo;
-      for (int iteration = 0; iteration < 100 && hi - lo > Scalar(1e-13); ++iteration) {
-        s = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
-        if (!(s > lo && s < hi)) s = Scalar(0.5) * (lo + hi);
-        const Scalar f = slope(s, t);
-        if (std::abs(f) <= slope_tolerance) break;
-        if (f < 0) {
-          lo = s;
-          f_lo = f;
-          if (side == -1) f_hi /= 2;
-          side = -1;
-        } else {
-          hi = s;
-          f_hi = f;
-          if (side == 1) f_lo /= 2;
-          side = 1;
-        }
-      }
-    }
+    const Scalar tolerance = 16 * std::numeric_limits<Scalar>::epsilon() * (ea.norm() + std::abs(delta_a));
+    s = minimize_convex_on_unit_interval(slope, tolerance);
+    t = detail::best_capsule_parameter(b, a.center(s));
   }
   const Vec<Scalar, 3> ca = a.center(s);
   const Vec<Scalar, 3> cb = b.center(t);

@@ -1,0 +1,42 @@
+#pragma once
+/// @file
+/// Distance between a tapered capsule and any convex shape given by its signed distance function.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "toorad/core/types.hpp"
+#include "toorad/geometry/capsule.hpp"
+#include "toorad/geometry/convex_line_search.hpp"
+
+namespace toorad {
+
+/// min over s ∈ [0, 1] of sdf(c(s)) − r(s) for the tapered capsule `capsule` (balls c(s), r(s)) and
+/// a convex shape's signed distance function `sdf(p, gradient*)`.
+///
+/// The signed distance of a convex set is convex, so the objective is convex in s and its
+/// derivative (sdf's gradient along the axis minus the radius slope) is monotone:
+/// minimize_convex_on_unit_interval finds the minimum. For separated shapes the result is the exact distance
+/// between the capsule (the union of its balls) and the shape; for overlapping ones it is negative
+/// (the deepest ball). Stops when s is known to 1e-13.
+/// @param sdf callable `Scalar(const Vec<Scalar,3>& p, Vec<Scalar,3>* gradient)` (e.g. a lambda
+///            around box_signed_distance or cylinder_signed_distance).
+/// @param s_out optional: the minimizing s.
+/// Allocation: none. Complexity: ≤ 100 sdf evaluations, typically under 10.
+template <class Scalar, class Sdf>
+Scalar capsule_convex_distance(const TaperedCapsule<Scalar>& capsule, const Sdf& sdf, Scalar* s_out = nullptr) noexcept {
+  const Vec<Scalar, 3> axis = capsule.p1 - capsule.p0;
+  const Scalar delta = capsule.r1 - capsule.r0;
+  auto slope = [&](Scalar s) {
+    Vec<Scalar, 3> g;
+    static_cast<void>(sdf(capsule.center(s), &g));
+    return g.dot(axis) - delta;
+  };
+  const Scalar tolerance = 16 * std::numeric_limits<Scalar>::epsilon() * (axis.norm() + std::abs(delta));
+  const Scalar s = minimize_convex_on_unit_interval(slope, tolerance);
+  if (s_out) *s_out = s;
+  return sdf(capsule.center(s), static_cast<Vec<Scalar, 3>*>(nullptr)) - capsule.radius(s);
+}
+
+}  // namespace toorad
