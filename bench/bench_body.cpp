@@ -23,6 +23,14 @@ std::vector<A> grid_sample() {
   return configs;
 }
 
+std::vector<toorad::ArmPose<double>> grid_poses(const toorad::HumanModel<double>& model) {
+  const auto configs = grid_sample();
+  std::vector<toorad::ArmPose<double>> poses(configs.size());
+  for (std::size_t k = 0; k < configs.size(); ++k)
+    toorad::arm_forward_kinematics(model, toorad::Side::Left, configs[k], poses[k]);
+  return poses;
+}
+
 void BM_ArmForwardKinematics(benchmark::State& state) {
   const toorad::HumanModel<double> model;
   const auto configs = grid_sample();
@@ -65,10 +73,7 @@ BENCHMARK(BM_ArmForwardKinematics)->Name("arm_forward_kinematics");
 void BM_WheelchairCheck(benchmark::State& state) {
   const toorad::HumanModel<double> model;
   const toorad::Wheelchair<double> chair;
-  const auto configs = grid_sample();
-  std::vector<toorad::ArmPose<double>> poses(configs.size());
-  for (std::size_t k = 0; k < configs.size(); ++k)
-    toorad::arm_forward_kinematics(model, toorad::Side::Left, configs[k], poses[k]);
+  const auto poses = grid_poses(model);
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(toorad::check_wheelchair_collision(chair, poses[i]).colliding);
@@ -79,10 +84,7 @@ void BM_WheelchairCheck(benchmark::State& state) {
 
 void BM_SelfCollision(benchmark::State& state) {
   const toorad::HumanModel<double> model;
-  const auto configs = grid_sample();
-  std::vector<toorad::ArmPose<double>> poses(configs.size());
-  for (std::size_t k = 0; k < configs.size(); ++k)
-    toorad::arm_forward_kinematics(model, toorad::Side::Left, configs[k], poses[k]);
+  const auto poses = grid_poses(model);
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(toorad::check_self_collision(model, poses[i]).colliding);

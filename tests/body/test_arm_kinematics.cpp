@@ -5,12 +5,14 @@
 #include <toorad/body/arm_kinematics.hpp>
 #include <toorad/core/random.hpp>
 
+#include "body/body_test_support.hpp"
+
 using namespace toorad;
+using toorad::test::deg;
 using V3 = Vec<double, 3>;
 using A = ArmConfig<double>;
 
 namespace {
-double deg(double d) { return d * M_PI / 180.0; }
 void require_near(const V3& a, const V3& b, double tol = 1e-12) {
   CAPTURE(a.transpose(), b.transpose());
   REQUIRE((a - b).norm() < tol);

@@ -10,15 +10,15 @@
 #include <toorad/body/self_collision.hpp>
 #include <toorad/core/random.hpp>
 
+#include "body/body_test_support.hpp"
+
 using namespace toorad;
+using toorad::test::deg;
 using A = ArmConfig<double>;
 
 namespace {
-double deg(double d) { return d * M_PI / 180.0; }
 ArmPose<double> pose_of(const HumanModel<double>& model, Side side, const A& a) {
-  ArmPose<double> pose;
-  arm_forward_kinematics(model, side, a, pose);
-  return pose;
+  return toorad::test::pose_of(side, a, model);
 }
 }  // namespace
 

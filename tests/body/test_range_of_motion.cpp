@@ -6,18 +6,16 @@
 #include <toorad/body/range_of_motion.hpp>
 #include <toorad/body/self_collision.hpp>
 
+#include "body/body_test_support.hpp"
 #include "support/alloc_guard.hpp"
 
 using namespace toorad;
+using toorad::test::deg;
 using A = ArmConfig<double>;
 
 namespace {
-double deg(double d) { return d * M_PI / 180.0; }
 RomCheck<double> check(const RangeOfMotion<double>& rom, Side side, const A& a) {
-  static const HumanModel<double> model;
-  ArmPose<double> pose;
-  arm_forward_kinematics(model, side, a, pose);
-  return check_range_of_motion(rom, a, pose);
+  return check_range_of_motion(rom, a, toorad::test::pose_of(side, a));
 }
 }  // namespace
 

@@ -4,20 +4,13 @@
 
 #include <toorad/body/wheelchair.hpp>
 
+#include "body/body_test_support.hpp"
 #include "support/alloc_guard.hpp"
 
 using namespace toorad;
+using toorad::test::deg;
+using toorad::test::pose_of;
 using A = ArmConfig<double>;
-
-namespace {
-double deg(double d) { return d * M_PI / 180.0; }
-ArmPose<double> pose_of(Side side, const A& a) {
-  static const HumanModel<double> model;
-  ArmPose<double> pose;
-  arm_forward_kinematics(model, side, a, pose);
-  return pose;
-}
-}  // namespace
 
 TEST_CASE("body: arm and wheelchair collisions built by hand", "[body]") {
   const Wheelchair<double> chair;
