@@ -54,9 +54,9 @@ void BM_ConfigurationHotPath(benchmark::State& state) {
   std::size_t i = 0, feasible = 0;
   for (auto _ : state) {
     const A& a = configs[i];
-    toorad::arm_forward_kinematics(model, toorad::Side::Left, a, pose);
-    const auto collision = toorad::check_self_collision(model, pose);
-    const auto seat = toorad::check_wheelchair_collision(chair, pose);
+    toorad::arm_forward_kinematics(model, toorad::Side::Left, a, pose, toorad::ArmPoseContent::Collision);
+    const auto collision = toorad::check_self_collision(model, pose, 0.0, toorad::ContactDetail::FirstContact);
+    const auto seat = toorad::check_wheelchair_collision(chair, pose, 0.0, toorad::ContactDetail::FirstContact);
     const auto range = toorad::check_range_of_motion(rom, a, pose);
     const double cost = toorad::torque_cost(model, pose);
     feasible += !collision.colliding && !seat.colliding && range.feasible;
@@ -93,6 +93,19 @@ void BM_SelfCollision(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
-BENCHMARK(BM_SelfCollision)->Name("self_collision");
+void BM_SelfCollisionFirstContact(benchmark::State& state) {
+  const toorad::HumanModel<double> model;
+  const auto poses = grid_poses(model);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        toorad::check_self_collision(model, poses[i], 0.0, toorad::ContactDetail::FirstContact).colliding);
+    i = (i + 1) % poses.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+BENCHMARK(BM_SelfCollision)->Name("self_collision/deepest_overlap");
+BENCHMARK(BM_SelfCollisionFirstContact)->Name("self_collision/first_contact");
 BENCHMARK(BM_WheelchairCheck)->Name("wheelchair_collision");
 BENCHMARK(BM_ConfigurationHotPath)->Name("configuration_hot_path/fk+self+wheelchair+rom+torque");

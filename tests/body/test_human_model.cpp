@@ -99,6 +99,7 @@ TEST_CASE("body: self-collision agrees with brute force over all pairs", "[body]
     const auto check = check_self_collision(model, pose);
     REQUIRE(check.colliding == any);
     REQUIRE(check.penetration == Approx(deepest).margin(1e-12));
+    REQUIRE(check_self_collision(model, pose, 0.0, ContactDetail::FirstContact).colliding == any);
     colliding += any;
   }
   REQUIRE(colliding > 200);

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <toorad/body/wheelchair.hpp>
+#include <toorad/core/random.hpp>
 
 #include "body/body_test_support.hpp"
 #include "support/alloc_guard.hpp"
@@ -53,4 +54,19 @@ TEST_CASE("body: the wheelchair check allocates nothing", "[body][alloc]") {
   }
   REQUIRE(count == 0);
   REQUIRE((hits == 0 || hits == 100));
+}
+
+TEST_CASE("body: first-contact wheelchair check agrees with the full check", "[body][property]") {
+  const Wheelchair<double> chair;
+  Rng rng(21);
+  int colliding = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const A a(rng.uniform(-0.1, 1.75), rng.uniform(-0.2, 1.75), rng.uniform(-0.2, 1.75), rng.uniform(0, 2.36));
+    const auto pose = pose_of(trial % 2 ? Side::Left : Side::Right, a);
+    const bool full = check_wheelchair_collision(chair, pose).colliding;
+    REQUIRE(check_wheelchair_collision(chair, pose, 0.0, ContactDetail::FirstContact).colliding == full);
+    colliding += full;
+  }
+  REQUIRE(colliding > 100);
+  REQUIRE(colliding < 2900);
 }

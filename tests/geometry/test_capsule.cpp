@@ -248,3 +248,16 @@ TEST_CASE("geometry: capsule queries allocate nothing", "[geometry][alloc]") {
   REQUIRE(count == 0);
   REQUIRE(std::isfinite(sink));
 }
+
+TEST_CASE("geometry: capsule distance bounds enclose the distance", "[geometry][property]") {
+  toorad::Rng rng(15);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const bool tapered = trial % 2 == 0;
+    const Capsule a = random_capsule(rng, tapered), b = random_capsule(rng, tapered);
+    const auto bounds = toorad::capsule_distance_bounds(a, b);
+    const double d = toorad::capsule_capsule_distance(a, b);
+    REQUIRE(bounds.lower <= d + 1e-12);
+    REQUIRE(bounds.upper >= d - 1e-12);
+    if (!tapered) REQUIRE(bounds.lower == Approx(d).margin(1e-12));
+  }
+}

@@ -68,11 +68,19 @@ Mat<Scalar, 3, 3> upper_arm_rotation(Side side, const ArmConfig<Scalar>& a) noex
       .toRotationMatrix();
 }
 
+/// Which parts of an ArmPose arm_forward_kinematics fills.
+enum class ArmPoseContent {
+  Full,       ///< joints, directions, capsules and limb frames
+  Collision,  ///< joints, directions and capsules only (X_WU, X_WF, X_WH are left untouched)
+};
+
 /// Poses one arm of `model` at configuration a.
+/// @param content ArmPoseContent::Collision skips the limb frames (what collision, range-of-motion
+///        and torque checks need).
 /// Allocation: none. Complexity: O(1).
 template <class Scalar>
 void arm_forward_kinematics(const HumanModel<Scalar>& model, Side side, const ArmConfig<Scalar>& a,
-                            ArmPose<Scalar>& pose) noexcept {
+                            ArmPose<Scalar>& pose, ArmPoseContent content = ArmPoseContent::Full) noexcept {
   const ArmMeasurements<Scalar>& m = model.arm(side);
   const Mat<Scalar, 3, 3> R = upper_arm_rotation(side, a);
   const Vec<Scalar, 3> down = -Vec<Scalar, 3>::UnitZ();
@@ -84,9 +92,11 @@ void arm_forward_kinematics(const HumanModel<Scalar>& model, Side side, const Ar
   pose.elbow = pose.shoulder + m.upper_arm_length_m * pose.upper_arm_direction;
   pose.wrist = pose.elbow + m.forearm_length_m * pose.forearm_direction;
   pose.fist = pose.wrist + m.hand_length_m * pose.forearm_direction;
-  pose.X_WU = limb_frame(pose.shoulder, pose.upper_arm_direction);
-  pose.X_WF = limb_frame(pose.elbow, pose.forearm_direction);
-  pose.X_WH = limb_frame(pose.fist, pose.forearm_direction);
+  if (content == ArmPoseContent::Full) {
+    pose.X_WU = limb_frame(pose.shoulder, pose.upper_arm_direction);
+    pose.X_WF = limb_frame(pose.elbow, pose.forearm_direction);
+    pose.X_WH = limb_frame(pose.fist, pose.forearm_direction);
+  }
   pose.upper_arm = {pose.shoulder, pose.elbow, m.upper_arm_proximal_radius_m, m.upper_arm_distal_radius_m};
   pose.forearm = {pose.elbow, pose.wrist, m.forearm_proximal_radius_m, m.forearm_distal_radius_m};
   pose.hand = {pose.wrist, pose.fist, m.hand_proximal_radius_m, m.fist_radius_m};

@@ -101,6 +101,7 @@ class HumanModel {
       set(side == Side::Left ? BodyPart::LeftShin : BodyPart::RightShin, knee, ankle, m.thigh_distal_radius_m,
           m.shin_distal_radius_m);
     }
+    for (int i = 0; i < kBodyPartCount; ++i) bounds_[static_cast<std::size_t>(i)] = bounding_sphere(capsules_[static_cast<std::size_t>(i)]);
     for (Side side : {Side::Left, Side::Right}) {
       const ArmMeasurements<Scalar>& a = arm(side);
       const Scalar ua = a.upper_arm_length_m, fa = a.forearm_length_m, h = a.hand_length_m;
@@ -125,6 +126,8 @@ class HumanModel {
   const Vec3& shoulder(Side side) const noexcept { return shoulder_[index(side)]; }
   /// A body part in the rest pose (arms hanging), in W.
   const Capsule& rest_capsule(BodyPart part) const noexcept { return capsules_[static_cast<std::size_t>(part)]; }
+  /// Bounding sphere (centre, radius) of a rest-pose body part.
+  const BoundingSphere<Scalar>& rest_bound(BodyPart part) const noexcept { return bounds_[static_cast<std::size_t>(part)]; }
   /// |τ| at the shoulder for the straight horizontal arm of a side [N·m], the normalizer of C_t.
   Scalar straight_arm_torque(Side side) const noexcept { return straight_torque_[index(side)]; }
 
@@ -202,6 +205,7 @@ class HumanModel {
   BodyMeasurements<Scalar> m_;
   std::array<Vec3, 2> shoulder_{};
   std::array<Capsule, kBodyPartCount> capsules_{};
+  std::array<BoundingSphere<Scalar>, kBodyPartCount> bounds_{};
   std::array<Scalar, 2> straight_torque_{};
 };
 

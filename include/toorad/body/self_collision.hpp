@@ -34,33 +34,42 @@ constexpr std::array<BodyPart, 12> self_collision_obstacles(Side side) noexcept 
           BodyPart::LeftThigh, BodyPart::LeftShin,     BodyPart::RightThigh,  BodyPart::RightShin};
 }
 
+/// How much a collision check reports.
+enum class ContactDetail {
+  DeepestOverlap,  ///< every pair is examined; penetration, arm_part and obstacle of the deepest
+  FirstContact,    ///< stops at the first colliding pair (penetration then stays 0): feasibility only
+};
+
 /// Checks the posed arm (upper arm, forearm, hand with fist) against self_collision_obstacles().
 /// A pair collides when its capsule distance is below `margin` (0: overlap). Bounding spheres
 /// reject far pairs before the capsule test.
 /// Allocation: none. Complexity: 36 bounding-sphere tests plus a capsule test per near pair.
 template <class Scalar>
 SelfCollision<Scalar> check_self_collision(const HumanModel<Scalar>& model, const ArmPose<Scalar>& pose,
-                                           Scalar margin = 0) noexcept {
+                                           Scalar margin = 0,
+                                           ContactDetail detail = ContactDetail::DeepestOverlap) noexcept {
   SelfCollision<Scalar> out;
   const std::array<const TaperedCapsule<Scalar>*, 3> arm = {&pose.upper_arm, &pose.forearm, &pose.hand};
+  const std::array<BoundingSphere<Scalar>, 3> arm_bounds = {bounding_sphere(pose.upper_arm),
+                                                            bounding_sphere(pose.forearm), bounding_sphere(pose.hand)};
   const auto arm_ids = arm_parts(pose.side);
-  auto bound = [](const TaperedCapsule<Scalar>& c, Vec<Scalar, 3>& centre) {
-    centre = (c.p0 + c.p1) / 2;
-    return (c.p1 - c.p0).norm() / 2 + std::max(c.r0, c.r1);
-  };
   for (BodyPart obstacle_id : self_collision_obstacles(pose.side)) {
     const TaperedCapsule<Scalar>& obstacle = model.rest_capsule(obstacle_id);
-    Vec<Scalar, 3> oc;
-    const Scalar orad = bound(obstacle, oc);
+    const BoundingSphere<Scalar>& obstacle_bound = model.rest_bound(obstacle_id);
     for (std::size_t k = 0; k < arm.size(); ++k) {
-      Vec<Scalar, 3> ac;
-      const Scalar arad = bound(*arm[k], ac);
-      const Scalar reach = orad + arad + margin;
-      if ((oc - ac).squaredNorm() >= reach * reach) continue;
-      if (!capsules_within(*arm[k], obstacle, margin)) continue;
+      if (spheres_apart(arm_bounds[k], obstacle_bound, margin)) continue;
+      if (detail == ContactDetail::FirstContact) {
+        if (!capsules_within(*arm[k], obstacle, margin)) continue;
+        out.colliding = true;
+        out.arm_part = arm_ids[k];
+        out.obstacle = obstacle_id;
+        return out;
+      }
+      if (capsule_distance_bounds(*arm[k], obstacle).lower >= margin) continue;
       const Scalar depth = margin - capsule_capsule_distance(*arm[k], obstacle);
+      if (!(depth > 0)) continue;
       if (!out.colliding || depth > out.penetration) {
-        out.penetration = depth > 0 ? depth : Scalar(0);
+        out.penetration = depth;
         out.arm_part = arm_ids[k];
         out.obstacle = obstacle_id;
       }

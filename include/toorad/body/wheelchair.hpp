@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "toorad/body/arm_kinematics.hpp"
+#include "toorad/body/self_collision.hpp"
 #include "toorad/core/types.hpp"
 #include "toorad/geometry/box.hpp"
 #include "toorad/geometry/capsule_convex_distance.hpp"
@@ -90,11 +91,13 @@ struct WheelchairCollision {
 };
 
 /// Checks the posed arm's forearm and hand (with the fist) against every wheelchair part; a pair
-/// collides when closer than `margin`.
-/// Allocation: none. Complexity: 16 capsule–convex searches, each a few SDF evaluations.
+/// collides when closer than `margin`. With ContactDetail::FirstContact it returns at the first
+/// colliding pair (penetration 0), testing the capsule's end balls before any search.
+/// Allocation: none. Complexity: 16 SDF evaluations, plus a capsule–convex search per near part.
 template <class Scalar>
 WheelchairCollision<Scalar> check_wheelchair_collision(const Wheelchair<Scalar>& chair, const ArmPose<Scalar>& pose,
-                                                       Scalar margin = 0) noexcept {
+                                                       Scalar margin = 0,
+                                                       ContactDetail detail = ContactDetail::DeepestOverlap) noexcept {
   WheelchairCollision<Scalar> out;
   const auto ids = arm_parts(pose.side);
   const std::array<std::pair<const TaperedCapsule<Scalar>*, BodyPart>, 2> arm = {
@@ -109,20 +112,35 @@ WheelchairCollision<Scalar> check_wheelchair_collision(const Wheelchair<Scalar>&
     }
     out.colliding = true;
   };
-  for (const auto& [capsule, arm_part] : arm) {
-    for (int i = 0; i < Wheelchair<Scalar>::kBoxCount; ++i) {
-      const OrientedBox<Scalar>& box = chair.box(i);
-      consider(capsule_convex_distance(*capsule, [&](const Vec<Scalar, 3>& p, Vec<Scalar, 3>* g) {
-                 return box_signed_distance(box, p, g);
-               }),
-               arm_part, static_cast<WheelchairPart>(i));
+  // The capsule lies inside its bounding sphere, so sdf(centre) − radius ≥ margin proves a part
+  // clear with one SDF evaluation; only the others run the search.
+  auto test = [&](const TaperedCapsule<Scalar>& capsule, const BoundingSphere<Scalar>& bound, BodyPart arm_part,
+                  WheelchairPart part, const auto& sdf) {
+    if (sdf(bound.center, static_cast<Vec<Scalar, 3>*>(nullptr)) - bound.radius >= margin) return;
+    if (detail == ContactDetail::FirstContact) {
+      const bool end_touches = sdf(capsule.p0, static_cast<Vec<Scalar, 3>*>(nullptr)) - capsule.r0 < margin ||
+                               sdf(capsule.p1, static_cast<Vec<Scalar, 3>*>(nullptr)) - capsule.r1 < margin;
+      if (end_touches || capsule_convex_distance(capsule, sdf) < margin) {
+        out.colliding = true;
+        out.arm_part = arm_part;
+        out.chair_part = part;
+      }
+      return;
     }
-    for (int i = 0; i < 2; ++i) {
+    consider(capsule_convex_distance(capsule, sdf), arm_part, part);
+  };
+  for (const auto& [capsule, arm_part] : arm) {
+    if (out.colliding && detail == ContactDetail::FirstContact) break;
+    const BoundingSphere<Scalar> bound = bounding_sphere(*capsule);
+    for (int i = 0; i < Wheelchair<Scalar>::kBoxCount && !(out.colliding && detail == ContactDetail::FirstContact); ++i) {
+      const OrientedBox<Scalar>& box = chair.box(i);
+      test(*capsule, bound, arm_part, static_cast<WheelchairPart>(i),
+           [&](const Vec<Scalar, 3>& p, Vec<Scalar, 3>* g) { return box_signed_distance(box, p, g); });
+    }
+    for (int i = 0; i < 2 && !(out.colliding && detail == ContactDetail::FirstContact); ++i) {
       const Cylinder<Scalar>& wheel = chair.wheel(i);
-      consider(capsule_convex_distance(*capsule, [&](const Vec<Scalar, 3>& p, Vec<Scalar, 3>* g) {
-                 return cylinder_signed_distance(wheel, p, g);
-               }),
-               arm_part, static_cast<WheelchairPart>(static_cast<int>(WheelchairPart::LeftWheel) + i));
+      test(*capsule, bound, arm_part, static_cast<WheelchairPart>(static_cast<int>(WheelchairPart::LeftWheel) + i),
+           [&](const Vec<Scalar, 3>& p, Vec<Scalar, 3>* g) { return cylinder_signed_distance(wheel, p, g); });
     }
   }
   return out;

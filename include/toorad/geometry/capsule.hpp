@@ -36,6 +36,27 @@ struct TaperedCapsule {
   Scalar radius(Scalar s) const noexcept { return r0 + s * (r1 - r0); }
 };
 
+/// A sphere that contains a shape: for broad-phase rejection.
+template <class Scalar>
+struct BoundingSphere {
+  Vec<Scalar, 3> center = Vec<Scalar, 3>::Zero();
+  Scalar radius = 0;
+};
+
+/// The sphere around a capsule's midpoint that contains it (radius = half length + largest radius).
+/// Allocation: none. Complexity: O(1).
+template <class Scalar>
+BoundingSphere<Scalar> bounding_sphere(const TaperedCapsule<Scalar>& c) noexcept {
+  return {(c.p0 + c.p1) / 2, (c.p1 - c.p0).norm() / 2 + std::max(c.r0, c.r1)};
+}
+
+/// True when two bounding spheres are at least `margin` apart (so their contents are too).
+template <class Scalar>
+bool spheres_apart(const BoundingSphere<Scalar>& a, const BoundingSphere<Scalar>& b, Scalar margin) noexcept {
+  const Scalar reach = a.radius + b.radius + margin;
+  return (a.center - b.center).squaredNorm() >= reach * reach;
+}
+
 /// A validated tapered capsule.
 /// @throws InvalidArgument (naming `what`) if a coordinate is not finite or a radius is negative or
 ///         not finite.
@@ -183,18 +204,34 @@ Scalar capsule_capsule_distance(const TaperedCapsule<Scalar>& a, const TaperedCa
   return distance;
 }
 
+/// Cheap bounds on capsule_capsule_distance from the axes' closest points (s*, t*): no ball is
+/// larger than the capsule's largest radius (lower), and g(s*, t*) is one candidate (upper).
+template <class Scalar>
+struct CapsuleDistanceBounds {
+  Scalar lower = 0;
+  Scalar upper = 0;
+};
+
+/// Bounds on the distance of two tapered capsules (exact, lower = upper, for equal radii).
+/// Allocation: none. Complexity: O(1).
+template <class Scalar>
+CapsuleDistanceBounds<Scalar> capsule_distance_bounds(const TaperedCapsule<Scalar>& a,
+                                                      const TaperedCapsule<Scalar>& b) noexcept {
+  const SegmentClosestPoints<Scalar> seg = closest_points_segment_segment(a.p0, a.p1, b.p0, b.p1);
+  const Scalar axis_distance = std::sqrt(seg.distance_sq);
+  return {axis_distance - std::max(a.r0, a.r1) - std::max(b.r0, b.r1),
+          axis_distance - a.radius(seg.s) - b.radius(seg.t)};
+}
+
 /// True when the capsules are closer than `margin` (overlap for margin = 0). Cheaper than
-/// capsule_capsule_distance on clear cases: the axes' closest points give an upper and a lower
-/// bound on the distance; only an undecided pair runs the full search.
+/// capsule_capsule_distance on clear cases: capsule_distance_bounds decides most pairs; only an
+/// undecided one runs the full search.
 /// Allocation: none. Complexity: O(1) on clear cases.
 template <class Scalar>
 bool capsules_within(const TaperedCapsule<Scalar>& a, const TaperedCapsule<Scalar>& b, Scalar margin) noexcept {
-  const SegmentClosestPoints<Scalar> seg = closest_points_segment_segment(a.p0, a.p1, b.p0, b.p1);
-  const Scalar axis_distance = std::sqrt(seg.distance_sq);
-  // lower bound: every ball is at most max(r0, r1)
-  if (axis_distance - std::max(a.r0, a.r1) - std::max(b.r0, b.r1) >= margin) return false;
-  // upper bound: g at the axes' closest points
-  if (axis_distance - a.radius(seg.s) - b.radius(seg.t) < margin) return true;
+  const CapsuleDistanceBounds<Scalar> bounds = capsule_distance_bounds(a, b);
+  if (bounds.lower >= margin) return false;
+  if (bounds.upper < margin) return true;
   return capsule_capsule_distance(a, b) < margin;
 }
 
