@@ -13,6 +13,7 @@ option(TOORAD_INSTALL "Generate install rules" ${PROJECT_IS_TOP_LEVEL})
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fcl 0.7 REQUIRED)      # Debian 12 exports the plain target `fcl`
 find_package(ccd REQUIRED)          # no version: Debian's 2.1 config reports 2.0
+find_package(nlohmann_json 3.10 REQUIRED)  # profiles and plans (io/)
 include(cmake/tooradFclShim.cmake)  # provides fcl::fcl
 
 add_library(toorad INTERFACE)
@@ -21,7 +22,7 @@ target_compile_features(toorad INTERFACE cxx_std_17)
 target_include_directories(toorad INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(toorad INTERFACE Eigen3::Eigen fcl::fcl ccd)
+target_link_libraries(toorad INTERFACE Eigen3::Eigen fcl::fcl ccd nlohmann_json::nlohmann_json)
 # Never put -march=native (or any ISA flag) on the interface: Eigen types must have the same
 # alignment in every library that shares them.
 

@@ -32,6 +32,8 @@ target_compile_definitions(test_core PRIVATE TOORAD_CMAKE_PROJECT_VERSION="${PRO
 toorad_add_test_module(optim)
 toorad_add_test_module(geometry)
 toorad_add_test_module(body)
+toorad_add_test_module(io)
+target_compile_definitions(test_io PRIVATE TOORAD_EXAMPLES_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
 
 # Every public header compiles on its own (and twice in one TU: include guards work).
 file(GLOB_RECURSE public_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
@@ -72,3 +74,29 @@ endif()
 add_test(NAME "docs: .ci/run runs the README test command verbatim"
   COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md -DCI_RUN=${PROJECT_SOURCE_DIR}/.ci/run
     -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_ci_command.cmake)
+
+# libFuzzer on the profile parser, when clang++ is available (libFuzzer is clang's): built with
+# clang directly, whatever compiler builds the rest, and run for a fixed number of inputs from a
+# fixed seed, so the test is bounded and repeatable. New inputs go to the build tree; the committed
+# seed corpus (tests/fuzz/corpus) is only read.
+find_program(TOORAD_CLANGXX NAMES clang++ clang++-14)
+option(TOORAD_BUILD_FUZZERS "Build and run the libFuzzer targets (needs clang++)" ON)
+if(TOORAD_BUILD_FUZZERS AND TOORAD_CLANGXX)
+  set(fuzz_binary ${CMAKE_CURRENT_BINARY_DIR}/fuzz/fuzz_profile)
+  file(GLOB_RECURSE toorad_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/toorad/*.hpp)
+  add_custom_command(OUTPUT ${fuzz_binary}
+    COMMAND ${TOORAD_CLANGXX} -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined
+      -I${PROJECT_SOURCE_DIR}/include
+      "-isystem$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,;-isystem>"
+      ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_profile.cpp -o ${fuzz_binary}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_profile.cpp ${toorad_headers}
+    COMMAND_EXPAND_LISTS
+    COMMENT "Building the libFuzzer target fuzz_profile with ${TOORAD_CLANGXX}")
+  add_custom_target(toorad_fuzz_profile ALL DEPENDS ${fuzz_binary})
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz ${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus)
+  add_test(NAME "io: profile parser survives 20000 fuzzed inputs"
+    COMMAND ${fuzz_binary} -seed=1 -runs=20000 -max_len=4096 -timeout=10
+      ${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+else()
+  message(STATUS "toorad: clang++ not found (or TOORAD_BUILD_FUZZERS=OFF): the profile fuzzer is not built")
+endif()

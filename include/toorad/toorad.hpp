@@ -8,4 +8,5 @@
 #include "toorad/body.hpp"
 #include "toorad/core.hpp"
 #include "toorad/geometry.hpp"
+#include "toorad/io.hpp"
 #include "toorad/optim.hpp"
