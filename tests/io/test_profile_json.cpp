@@ -172,3 +172,12 @@ TEST_CASE("io: text-level failures such as invalid JSON or oversize text or a mi
   REQUIRE_THROWS_WITH(parse_profile(std::string((1u << 20) + 1, ' ')), Catch::Contains("larger than the 1 MiB allowed"));
   REQUIRE_THROWS_WITH(load_profile("/nonexistent/profile.json"), Catch::Contains("cannot open '/nonexistent/profile.json'"));
 }
+
+TEST_CASE("io: extreme but valid numbers survive the canonical round trip", "[io]") {
+  // A subnormal angle once made the canonical writer throw (std::stod rejects subnormals).
+  const Profile p = parse_profile(R"({"toorad_profile": 1, "name": "x",
+    "arms": {"left": {"rom": {"min_elbow_flexion_deg": 1e-320, "a1_deg": {"min": -1e-300, "max": 359.999999999}}}}})");
+  const auto canonical = write_profile(p);
+  REQUIRE(write_profile(parse_profile(canonical.dump())) == canonical);
+  REQUIRE(*p.left_rom.min_elbow_flexion_rad >= 0);
+}

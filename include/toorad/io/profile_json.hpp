@@ -23,8 +23,10 @@
 /// ```
 
 #include <algorithm>
+#include <cfenv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <initializer_list>
 #include <optional>
@@ -149,9 +151,26 @@ class ProfileReader {
 
 inline constexpr double kDegToRad = M_PI / 180.0;
 
+/// Runs a scope in non-stop floating-point mode and restores the caller's environment (trap mask
+/// and flags) afterwards: nlohmann parses numbers with strtod, which raises FE_OVERFLOW on inputs
+/// like 1e999, and a caller that traps overflow must get an InvalidArgument, not SIGFPE.
+class NonStopFloatingPoint {
+ public:
+  NonStopFloatingPoint() noexcept { std::feholdexcept(&saved_); }
+  ~NonStopFloatingPoint() { std::fesetenv(&saved_); }
+  NonStopFloatingPoint(const NonStopFloatingPoint&) = delete;
+  NonStopFloatingPoint& operator=(const NonStopFloatingPoint&) = delete;
+
+ private:
+  std::fenv_t saved_;
+};
+
 /// Degrees for writing, rounded to 12 significant digits so that degrees → radians → degrees is
-/// exact for any value written with at most 12 digits.
-inline double canonical_degrees(double radians) { return std::stod(ProfileReader::format(radians / kDegToRad)); }
+/// exact for any value written with at most 12 digits. (strtod, not std::stod: stod throws on
+/// subnormal values such as 1e-320, which are valid angles here.)
+inline double canonical_degrees(double radians) {
+  return std::strtod(ProfileReader::format(radians / kDegToRad).c_str(), nullptr);
+}
 
 inline void read_rom(const ProfileReader& r, RangeOfMotion<double>& rom) {
   r.expect_object({"a0_deg", "a1_deg", "a2_deg", "a3_deg", "max_upper_arm_elevation_deg",
@@ -401,6 +420,7 @@ inline Profile parse_profile(std::string_view text) {
   TOORAD_CHECK(text.size() <= (1u << 20), "profile: ", text.size(), " bytes is larger than the 1 MiB allowed");
   nlohmann::json document;
   try {
+    const detail::NonStopFloatingPoint quiet;
     document = nlohmann::json::parse(text.begin(), text.end());
   } catch (const nlohmann::json::exception& e) {  // parse errors, number overflow (1e999), …
     throw InvalidArgument(std::string("profile: not valid JSON: ") + e.what());
