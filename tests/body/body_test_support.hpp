@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <toorad/body/arm_kinematics.hpp>
+#include <toorad/core/random.hpp>
 
 namespace toorad::test {
 
@@ -15,6 +16,12 @@ inline ArmPose<double> pose_of(Side side, const ArmConfig<double>& a,
   ArmPose<double> pose;
   arm_forward_kinematics(model, side, a, pose);
   return pose;
+}
+
+/// A configuration drawn uniformly from slightly more than the default range-of-motion box.
+inline ArmConfig<double> random_arm_config(Rng& rng) {
+  return ArmConfig<double>(rng.uniform(-0.1, 1.75), rng.uniform(-0.2, 1.75), rng.uniform(-0.2, 1.75),
+                           rng.uniform(0, 2.36));
 }
 
 }  // namespace toorad::test

@@ -86,7 +86,7 @@ TEST_CASE("body: self-collision agrees with brute force over all pairs", "[body]
   Rng rng(9);
   int colliding = 0;
   for (int trial = 0; trial < 3000; ++trial) {
-    const A a(rng.uniform(-0.1, 1.75), rng.uniform(-0.2, 1.75), rng.uniform(-0.2, 1.75), rng.uniform(0, 2.36));
+    const A a = toorad::test::random_arm_config(rng);
     const Side side = trial % 2 ? Side::Left : Side::Right;
     const ArmPose<double> pose = pose_of(model, side, a);
     double deepest = 0;

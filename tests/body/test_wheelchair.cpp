@@ -61,7 +61,7 @@ TEST_CASE("body: first-contact wheelchair check agrees with the full check", "[b
   Rng rng(21);
   int colliding = 0;
   for (int trial = 0; trial < 3000; ++trial) {
-    const A a(rng.uniform(-0.1, 1.75), rng.uniform(-0.2, 1.75), rng.uniform(-0.2, 1.75), rng.uniform(0, 2.36));
+    const A a = toorad::test::random_arm_config(rng);
     const auto pose = pose_of(trial % 2 ? Side::Left : Side::Right, a);
     const bool full = check_wheelchair_collision(chair, pose).colliding;
     REQUIRE(check_wheelchair_collision(chair, pose, 0.0, ContactDetail::FirstContact).colliding == full);

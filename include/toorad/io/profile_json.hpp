@@ -184,9 +184,10 @@ inline void read_rom(const ProfileReader& r, RangeOfMotion<double>& rom) {
     double lo = rom.lower[i] / kDegToRad, hi = rom.upper[i] / kDegToRad;
     range.optional_number("min", lo, -360, 360);
     range.optional_number("max", hi, -360, 360);
-    if (hi < lo) range.at(range.has("max") ? "max" : "min").fail(ProfileReader::format(range.has("max") ? hi : lo) +
-                                                                    (range.has("max") ? " is below min " : " is above max ") +
-                                                                    ProfileReader::format(range.has("max") ? lo : hi));
+    if (hi < lo) {  // blame the key the profile gave (max if both)
+      if (range.has("max")) range.at("max").fail(ProfileReader::format(hi) + " is below min " + ProfileReader::format(lo));
+      range.at("min").fail(ProfileReader::format(lo) + " is above max " + ProfileReader::format(hi));
+    }
     rom.lower[i] = lo * kDegToRad;
     rom.upper[i] = hi * kDegToRad;
   }
