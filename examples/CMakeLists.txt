@@ -9,3 +9,20 @@ add_test(NAME "examples: cmaes_rosenbrock --quick" COMMAND cmaes_rosenbrock --qu
 set_tests_properties("examples: cmaes_rosenbrock --quick" PROPERTIES PASS_REGULAR_EXPRESSION "status: ftarget")
 add_test(NAME "examples: cmaes_rosenbrock rejects a bad argument" COMMAND cmaes_rosenbrock --dimension=0)
 set_tests_properties("examples: cmaes_rosenbrock rejects a bad argument" PROPERTIES WILL_FAIL TRUE)
+
+toorad_add_example(show_profile)
+file(GLOB _toorad_profiles CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/profiles/*.json)
+foreach(_profile IN LISTS _toorad_profiles)
+  get_filename_component(_name ${_profile} NAME_WE)
+  add_test(NAME "examples: show_profile draws ${_name}"
+           COMMAND show_profile --profile ${_profile} --pose 60,20,30,90 --out ${CMAKE_CURRENT_BINARY_DIR}/${_name}.svg)
+  set_tests_properties("examples: show_profile draws ${_name}" PROPERTIES PASS_REGULAR_EXPRESSION "wrote ")
+endforeach()
+add_test(NAME "examples: show_profile exits 2 on a bad profile"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:show_profile>
+                 "-DARGS=--profile;${PROJECT_SOURCE_DIR}/tests/data/bad-rom-profile.json;--out;${CMAKE_CURRENT_BINARY_DIR}/bad.svg"
+                 -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=arms.left.rom.a3_deg.max: -5 is below min 0"
+                 -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
+add_test(NAME "examples: show_profile exits 2 on a bad pose"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:show_profile> "-DARGS=--pose;10,20,x,4"
+                 -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=--pose '10,20,x,4'" -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)

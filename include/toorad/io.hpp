@@ -1,5 +1,7 @@
 #pragma once
 /// @file
-/// Module umbrella: file formats (profiles).
+/// Module umbrella: file formats (profiles) and SVG pictures.
 
 #include "toorad/io/profile_json.hpp"
+#include "toorad/io/svg.hpp"
+#include "toorad/io/svg_person.hpp"
