@@ -33,6 +33,9 @@ toorad_add_test_module(optim)
 toorad_add_test_module(geometry)
 toorad_add_test_module(body)
 toorad_add_test_module(io)
+toorad_add_test_module(robot)
+toorad_add_test_module(dexterity)
+toorad_add_test_module(ik_graph)
 target_compile_definitions(test_io PRIVATE TOORAD_EXAMPLES_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
 
 # Every public header compiles on its own (and twice in one TU: include guards work).

@@ -7,6 +7,9 @@
 
 #include "toorad/body.hpp"
 #include "toorad/core.hpp"
+#include "toorad/dexterity.hpp"
 #include "toorad/geometry.hpp"
+#include "toorad/ik_graph.hpp"
 #include "toorad/io.hpp"
 #include "toorad/optim.hpp"
+#include "toorad/robot.hpp"

@@ -1,0 +1,5 @@
+#pragma once
+/// @file
+/// Module umbrella: dexterity measures (kinematic isotropy, JLWKI).
+
+#include "toorad/dexterity/isotropy.hpp"

@@ -1,0 +1,7 @@
+#pragma once
+/// @file
+/// Module umbrella: serial chains and the PR2 (model, tool pose, Jacobian, closed-form IK, placement).
+
+#include "toorad/robot/pr2_ik.hpp"
+#include "toorad/robot/pr2_model.hpp"
+#include "toorad/robot/serial_chain.hpp"

@@ -1,0 +1,191 @@
+#pragma once
+/// @file
+/// The stock PR2 (base_footprint → torso lift → right arm → r_gripper_tool_frame) from its URDF
+/// numbers: the 8-joint chain, hard and soft joint limits, the geometry the closed-form IK uses,
+/// and coarse collision primitives per link; plus its tool pose and Jacobian.
+///
+/// q = (torso, shoulder pan, shoulder lift, upper-arm roll, elbow flex, forearm roll, wrist flex,
+/// wrist roll) [m, rad]. Every joint origin on the chain has rpy = 0, so all link frames are
+/// parallel at q = 0, where the tool frame is at (0.951, −0.188, 0.790675) in base_footprint with
+/// identity orientation; its x axis points out of the palm between the fingers.
+
+#include <array>
+#include <cmath>
+
+#include "toorad/core/check.hpp"
+#include "toorad/core/types.hpp"
+#include "toorad/robot/serial_chain.hpp"
+
+namespace toorad {
+
+/// Which joint limits a Pr2Model enforces.
+enum class Pr2LimitSet {
+  Hard,    ///< the URDF's <limit> values (the model's default)
+  Soft,    ///< the URDF's <safety_controller> values, which the real robot and TOORAD's IK enforced
+  Custom,  ///< limits given to the constructor
+};
+
+/// A coarse collision primitive attached to a link: a capsule (a sphere when p0 = p1) or a box, in
+/// that link's frame.
+template <class Scalar>
+struct Pr2CollisionPrimitive {
+  enum class Kind { Capsule, Box };
+  /// −1: base_footprint (the mobile base); 0…7: the link moved by joint 0…7 (0 = torso_lift_link,
+  /// 1 = shoulder pan, 2 = shoulder lift, 3 = upper arm, 4 = elbow flex, 5 = forearm, 6 = wrist
+  /// flex, 7 = wrist roll / gripper palm).
+  int link = -1;
+  Kind kind = Kind::Capsule;
+  Vec<Scalar, 3> p0 = Vec<Scalar, 3>::Zero();  ///< capsule: segment ends; box: min corner
+  Vec<Scalar, 3> p1 = Vec<Scalar, 3>::Zero();  ///< capsule: segment ends; box: max corner
+  Scalar radius = 0;                           ///< capsule radius [m]
+  const char* name = "";
+};
+
+/// The PR2 model. Default = stock PR2 with the URDF's hard limits.
+template <class Scalar>
+class Pr2Model {
+ public:
+  static constexpr int kJoints = 8;
+  static constexpr int kPrimitives = 15;
+  using Chain = SerialChain<Scalar, kJoints>;
+  using Config = Vec<Scalar, kJoints>;
+
+  /// Geometry of the arm (pr2_kinematics.md §1) [m].
+  static constexpr Scalar kShoulderOffset = Scalar(0.1);  ///< a: pan axis → lift/roll point
+  static constexpr Scalar kUpperArm = Scalar(0.4);        ///< L1: lift/roll point → elbow
+  static constexpr Scalar kForearm = Scalar(0.321);       ///< L2: elbow → wrist centre
+  static constexpr Scalar kToolOffset = Scalar(0.18);     ///< d: wrist centre → tool frame (along tool x)
+  /// Shoulder-pan joint in base_footprint with the torso at 0 (base_link 0.051 + torso 0.739675).
+  static Vec<Scalar, 3> pan_origin(Scalar torso) noexcept { return {Scalar(-0.05), Scalar(-0.188), Scalar(0.790675) + torso}; }
+
+  explicit Pr2Model(Pr2LimitSet limits = Pr2LimitSet::Hard) : chain_(make_chain()), limit_set_(limits) {
+    // torso, pan, lift, upper-arm roll, elbow, forearm roll (continuous), wrist flex, wrist roll (continuous)
+    const Scalar pi = Scalar(M_PI);
+    hard_lower_ << Scalar(0.0), Scalar(-2.2853981634), Scalar(-0.5236), Scalar(-3.9), Scalar(-2.3213), -pi, Scalar(-2.18), -pi;
+    hard_upper_ << Scalar(0.33), Scalar(0.714601836603), Scalar(1.3963), Scalar(0.8), Scalar(0.0), pi, Scalar(0.0), pi;
+    soft_lower_ << Scalar(0.0115), Scalar(-2.1353981634), Scalar(-0.3536), Scalar(-3.75), Scalar(-2.1213), -pi, Scalar(-2.0), -pi;
+    soft_upper_ << Scalar(0.325), Scalar(0.564601836603), Scalar(1.2963), Scalar(0.65), Scalar(-0.15), pi, Scalar(-0.1), pi;
+    continuous_ = {false, false, false, false, false, true, false, true};
+    primitives_ = make_primitives();
+    custom_lower_ = hard_lower_;
+    custom_upper_ = hard_upper_;
+  }
+
+  /// The stock PR2 with custom limits (e.g. a conservative workspace) for the 6 non-continuous
+  /// joints; the entries of the continuous joints (5 and 7) are ignored.
+  /// @throws InvalidArgument naming the joint unless lower < upper and both are finite, and the
+  ///         revolute ranges are at most 2π wide.
+  Pr2Model(const Config& lower, const Config& upper) : Pr2Model(Pr2LimitSet::Hard) {
+    limit_set_ = Pr2LimitSet::Custom;
+    for (int i = 0; i < kJoints; ++i) {
+      if (continuous_[static_cast<std::size_t>(i)]) continue;
+      TOORAD_CHECK(std::isfinite(lower[i]) && std::isfinite(upper[i]) && lower[i] < upper[i] &&
+                       (i == 0 || upper[i] - lower[i] <= Scalar(2 * M_PI)),
+                   "Pr2Model limits of joint ", i, " (", chain_.joint(i).name, "): [", lower[i], ", ", upper[i],
+                   "] must be finite with lower < upper", i == 0 ? "" : " and at most 2*pi wide");
+      custom_lower_[i] = lower[i];
+      custom_upper_[i] = upper[i];
+    }
+  }
+
+  const Chain& chain() const noexcept { return chain_; }
+  Pr2LimitSet limit_set() const noexcept { return limit_set_; }
+  /// Lower / upper limits of the selected set [m, rad]; ±π for the continuous joints (for sampling;
+  /// they are never enforced on those).
+  const Config& lower() const noexcept { return lower(limit_set_); }
+  const Config& upper() const noexcept { return upper(limit_set_); }
+  /// Limits of a given set.
+  const Config& lower(Pr2LimitSet set) const noexcept {
+    return set == Pr2LimitSet::Hard ? hard_lower_ : set == Pr2LimitSet::Soft ? soft_lower_ : custom_lower_;
+  }
+  const Config& upper(Pr2LimitSet set) const noexcept {
+    return set == Pr2LimitSet::Hard ? hard_upper_ : set == Pr2LimitSet::Soft ? soft_upper_ : custom_upper_;
+  }
+  /// Forearm roll (5) and wrist roll (7) are continuous.
+  const std::array<bool, kJoints>& continuous() const noexcept { return continuous_; }
+  /// True when every non-continuous joint of q is within the selected limits (± tolerance).
+  bool within_limits(const Config& q, Scalar tolerance = 0) const noexcept {
+    for (int i = 0; i < kJoints; ++i)
+      if (!continuous_[static_cast<std::size_t>(i)] && !(q[i] >= lower()[i] - tolerance && q[i] <= upper()[i] + tolerance))
+        return false;
+    return true;
+  }
+  /// Coarse collision primitives (pr2_kinematics.md §3, conservative against the URDF meshes): the
+  /// base (4 boxes + bellows), the torso (2 boxes), and per arm link capsules, spheres and the
+  /// closed-gripper box.
+  const std::array<Pr2CollisionPrimitive<Scalar>, kPrimitives>& primitives() const noexcept { return primitives_; }
+
+ private:
+  static Chain make_chain() {
+    using J = ChainJoint<Scalar>;
+    auto at = [](Scalar x, Scalar y, Scalar z) {
+      Iso3<Scalar> X = Iso3<Scalar>::Identity();
+      X.translation() = Vec<Scalar, 3>(x, y, z);
+      return X;
+    };
+    const Vec<Scalar, 3> ex = Vec<Scalar, 3>::UnitX(), ey = Vec<Scalar, 3>::UnitY(), ez = Vec<Scalar, 3>::UnitZ();
+    typename Chain::Joints joints = {
+        J{JointType::Prismatic, at(Scalar(-0.05), 0, Scalar(0.790675)), ez, "torso_lift_joint"},
+        J{JointType::Revolute, at(0, Scalar(-0.188), 0), ez, "r_shoulder_pan_joint"},
+        J{JointType::Revolute, at(Scalar(0.1), 0, 0), ey, "r_shoulder_lift_joint"},
+        J{JointType::Revolute, at(0, 0, 0), ex, "r_upper_arm_roll_joint"},
+        J{JointType::Revolute, at(Scalar(0.4), 0, 0), ey, "r_elbow_flex_joint"},
+        J{JointType::Revolute, at(0, 0, 0), ex, "r_forearm_roll_joint"},
+        J{JointType::Revolute, at(Scalar(0.321), 0, 0), ey, "r_wrist_flex_joint"},
+        J{JointType::Revolute, at(0, 0, 0), ex, "r_wrist_roll_joint"}};
+    return Chain(joints, at(Scalar(0.18), 0, 0));
+  }
+
+  static std::array<Pr2CollisionPrimitive<Scalar>, kPrimitives> make_primitives() {
+    using P = Pr2CollisionPrimitive<Scalar>;
+    using V = Vec<Scalar, 3>;
+    const auto box = P::Kind::Box;
+    const auto cap = P::Kind::Capsule;
+    auto v = [](double x, double y, double z) { return V(Scalar(x), Scalar(y), Scalar(z)); };
+    // base_link boxes are given in base_footprint (base_link z + 0.051).
+    return {P{-1, box, v(-0.335, -0.335, 0.0), v(0.335, 0.335, 0.282), 0, "base_plinth"},
+            P{-1, box, v(-0.335, -0.300, 0.282), v(-0.190, 0.300, 0.315), 0, "base_skirt"},
+            P{-1, box, v(-0.335, -0.241, 0.315), v(-0.219, 0.241, 0.708), 0, "base_column"},
+            P{-1, box, v(0.158, -0.047, 0.282), v(0.303, 0.047, 0.346), 0, "base_laser"},
+            P{-1, box, v(-0.315, -0.185, 0.701), v(-0.265, 0.185, 1.001), 0, "base_bellows"},
+            P{0, box, v(-0.289, -0.264, -0.045), v(0.112, 0.264, 0.315), 0, "torso_shoulder_block"},
+            P{0, box, v(-0.289, -0.209, -0.507), v(-0.016, 0.209, -0.045), 0, "torso_column"},
+            P{1, cap, v(0, 0, -0.471), v(0, 0, -0.160), Scalar(0.129), "shoulder_counterbalance"},
+            P{1, box, v(-0.128, -0.128, -0.160), v(0.227, 0.128, 0.143), 0, "shoulder_housing"},
+            P{2, cap, v(0, 0, 0), v(0, 0, 0), Scalar(0.160), "shoulder_lift"},
+            P{3, cap, v(0.042, 0, 0), v(0.400, 0, 0), Scalar(0.098), "upper_arm"},
+            P{4, cap, v(0, 0, 0), v(0, 0, 0), Scalar(0.117), "elbow"},
+            P{5, cap, v(0.048, 0, 0), v(0.301, 0, 0), Scalar(0.074), "forearm"},
+            P{6, cap, v(0, 0, 0), v(0, 0, 0), Scalar(0.049), "wrist"},
+            P{7, box, v(0.024, -0.056, -0.028), v(0.200, 0.056, 0.028), 0, "gripper"}};
+  }
+
+  Chain chain_;
+  Pr2LimitSet limit_set_;
+  Config hard_lower_, hard_upper_, soft_lower_, soft_upper_, custom_lower_, custom_upper_;
+  std::array<bool, kJoints> continuous_{};
+  std::array<Pr2CollisionPrimitive<Scalar>, kPrimitives> primitives_{};
+};
+
+/// Pose of r_gripper_tool_frame in base_footprint at configuration q (no limit check).
+/// Allocation: none. Complexity: 7 sin/cos pairs and ~100 flops.
+template <class Scalar>
+Iso3<Scalar> pr2_tool_pose(const Pr2Model<Scalar>& model, const Vec<Scalar, 8>& q) noexcept {
+  SerialChainData<Scalar, 8> data;
+  forward_kinematics(model.chain(), q, data);
+  return data.X_BT();
+}
+
+/// Geometric Jacobian of the tool frame at q: rows 0–2 the linear velocity of the tool-frame
+/// origin, rows 3–5 the angular velocity, both in base_footprint; column 0 is the torso (prismatic).
+/// Allocation: none. Complexity: one forward kinematics plus O(8).
+template <class Scalar>
+Mat<Scalar, 6, 8> pr2_jacobian(const Pr2Model<Scalar>& model, const Vec<Scalar, 8>& q) noexcept {
+  SerialChainData<Scalar, 8> data;
+  forward_kinematics(model.chain(), q, data);
+  Mat<Scalar, 6, 8> J;
+  geometric_jacobian(model.chain(), data, J);
+  return J;
+}
+
+}  // namespace toorad

@@ -1,0 +1,207 @@
+#pragma once
+/// @file
+/// A fixed-size serial chain of N joints (revolute, prismatic or fixed): forward kinematics of
+/// every link frame and the geometric Jacobian of the tip.
+///
+/// Convention (URDF-like): the frame of link i (child of joint i) is
+///   X_B,i = X_B,i−1 · origin_i · Motion_i(q_i),
+/// with X_B,−1 = identity (the chain's base frame B), Motion a rotation by q_i about `axis` for a
+/// revolute joint, a translation by q_i along it for a prismatic one, identity for a fixed one. The
+/// tip (tool) frame is X_BT = X_B,N−1 · tip.
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+#include "toorad/core/check.hpp"
+#include "toorad/core/types.hpp"
+
+namespace toorad {
+
+/// Kind of a chain joint.
+enum class JointType : std::uint8_t { Revolute, Prismatic, Fixed };
+
+/// One joint of a chain: its origin in the parent link frame (at q = 0) and its axis (unit, in the
+/// joint frame; ignored for a fixed joint).
+template <class Scalar>
+struct ChainJoint {
+  JointType type = JointType::Revolute;
+  Iso3<Scalar> origin = Iso3<Scalar>::Identity();
+  Vec<Scalar, 3> axis = Vec<Scalar, 3>::UnitZ();
+  const char* name = "";
+};
+
+/// Immutable chain model, validated at construction. Joint limits live with the robot models
+/// (a chain may be used with several limit sets).
+template <class Scalar, int N>
+class SerialChain {
+  static_assert(N >= 1, "a chain has at least one joint");
+
+ public:
+  using Joints = std::array<ChainJoint<Scalar>, static_cast<std::size_t>(N)>;
+  static constexpr int kJoints = N;
+
+  /// @throws InvalidArgument naming the joint when an origin is not a finite rigid transform or a
+  ///         movable joint's axis is not finite and non-zero (axes are normalized).
+  SerialChain(const Joints& joints, const Iso3<Scalar>& tip) : joints_(joints), tip_(tip) {
+    for (int i = 0; i < N; ++i) {
+      ChainJoint<Scalar>& j = joints_[static_cast<std::size_t>(i)];
+      check_transform(j.origin, "joint ", i, j.name);
+      if (j.type != JointType::Fixed) {
+        TOORAD_CHECK(j.axis.allFinite() && j.axis.norm() > Scalar(1e-9), "SerialChain joint ", i, " (", j.name,
+                     ").axis = (", j.axis.x(), ", ", j.axis.y(), ", ", j.axis.z(), "): must be finite and non-zero");
+        j.axis.normalize();
+      }
+      Info& info = info_[static_cast<std::size_t>(i)];
+      info.origin_rotated = !j.origin.linear().isIdentity(0);
+      info.axis_index = -1;
+      for (int k = 0; k < 3; ++k)
+        if (j.axis == Vec<Scalar, 3>::Unit(k)) info.axis_index = k;
+    }
+    check_transform(tip_, "tip", -1, "");
+  }
+
+  const Joints& joints() const noexcept { return joints_; }
+  const ChainJoint<Scalar>& joint(int i) const noexcept { return joints_[static_cast<std::size_t>(i)]; }
+  /// Tip (tool) frame in the last link's frame.
+  const Iso3<Scalar>& tip() const noexcept { return tip_; }
+
+  /// Per-joint facts used by the fast paths (origin rotation not identity; axis = a unit vector e_k).
+  struct Info {
+    bool origin_rotated = false;
+    int axis_index = -1;  ///< k if the axis is exactly e_k, else −1
+  };
+  const Info& info(int i) const noexcept { return info_[static_cast<std::size_t>(i)]; }
+
+ private:
+  static void check_transform(const Iso3<Scalar>& X, const char* what, int i, const char* name) {
+    const bool finite = X.matrix().allFinite();
+    const bool rigid = finite && (X.linear().transpose() * X.linear()).isIdentity(Scalar(1e-9)) &&
+                       X.linear().determinant() > 0;
+    if (i >= 0) {
+      TOORAD_CHECK(rigid, "SerialChain ", what, i, " (", name, ").origin: must be a finite rigid transform");
+    } else {
+      TOORAD_CHECK(rigid, "SerialChain ", what, ": must be a finite rigid transform");
+    }
+  }
+
+  Joints joints_;
+  Iso3<Scalar> tip_;
+  std::array<Info, static_cast<std::size_t>(N)> info_{};
+};
+
+/// Workspace of a chain's kinematics: every link frame and the tip, in the base frame B.
+template <class Scalar, int N>
+struct SerialChainData {
+  std::array<Mat<Scalar, 3, 3>, static_cast<std::size_t>(N)> R_BL{};  ///< link i orientation
+  std::array<Vec<Scalar, 3>, static_cast<std::size_t>(N)> p_BL{};     ///< link i origin [m]
+  Mat<Scalar, 3, 3> R_BT = Mat<Scalar, 3, 3>::Identity();            ///< tip orientation
+  Vec<Scalar, 3> p_BT = Vec<Scalar, 3>::Zero();                       ///< tip origin [m]
+
+  /// Pose of link i in B.
+  Iso3<Scalar> X_BL(int i) const noexcept {
+    Iso3<Scalar> X = Iso3<Scalar>::Identity();
+    X.linear() = R_BL[static_cast<std::size_t>(i)];
+    X.translation() = p_BL[static_cast<std::size_t>(i)];
+    return X;
+  }
+  /// Pose of the tip in B.
+  Iso3<Scalar> X_BT() const noexcept {
+    Iso3<Scalar> X = Iso3<Scalar>::Identity();
+    X.linear() = R_BT;
+    X.translation() = p_BT;
+    return X;
+  }
+};
+
+namespace detail {
+/// R ← R · Rot(e_k, angle), touching only the two affected columns.
+template <class Scalar>
+void rotate_columns(Mat<Scalar, 3, 3>& R, int k, Scalar c, Scalar s) noexcept {
+  const int a = (k + 1) % 3, b = (k + 2) % 3;
+  const Vec<Scalar, 3> ca = R.col(a), cb = R.col(b);
+  R.col(a) = c * ca + s * cb;
+  R.col(b) = c * cb - s * ca;
+}
+}  // namespace detail
+
+/// Forward kinematics from precomputed cos q_i and sin q_i of the revolute joints (entries of
+/// other joints are ignored; prismatic joints use q_i): for callers that already have them, such
+/// as closed-form IK verifying its solutions.
+/// Allocation: none. Complexity: O(N), no trigonometry.
+template <class Scalar, int N>
+void forward_kinematics(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N>& q, const Vec<Scalar, N>& cos_q,
+                        const Vec<Scalar, N>& sin_q, SerialChainData<Scalar, N>& data) noexcept {
+  Mat<Scalar, 3, 3> R = Mat<Scalar, 3, 3>::Identity();
+  Vec<Scalar, 3> p = Vec<Scalar, 3>::Zero();
+  for (int i = 0; i < N; ++i) {
+    const ChainJoint<Scalar>& j = chain.joint(i);
+    const auto& info = chain.info(i);
+    p += R * j.origin.translation();
+    if (info.origin_rotated) R = R * j.origin.linear();
+    switch (j.type) {
+      case JointType::Revolute:
+        if (info.axis_index >= 0) {
+          detail::rotate_columns(R, info.axis_index, cos_q[i], sin_q[i]);
+        } else {
+          // Rodrigues' formula with the given cosine and sine.
+          const Vec<Scalar, 3>& k = j.axis;
+          Mat<Scalar, 3, 3> K;
+          K << 0, -k.z(), k.y(), k.z(), 0, -k.x(), -k.y(), k.x(), 0;
+          R = R * (Mat<Scalar, 3, 3>::Identity() + sin_q[i] * K + (1 - cos_q[i]) * K * K);
+        }
+        break;
+      case JointType::Prismatic: p += (q[i] * R) * j.axis; break;
+      case JointType::Fixed: break;
+    }
+    data.R_BL[static_cast<std::size_t>(i)] = R;
+    data.p_BL[static_cast<std::size_t>(i)] = p;
+  }
+  data.p_BT = p + R * chain.tip().translation();
+  data.R_BT = R * chain.tip().linear();
+}
+
+/// Forward kinematics: every link frame and the tip for joint values q (q_i ignored for fixed
+/// joints; metres for prismatic, radians for revolute).
+/// Allocation: none. Complexity: O(N), one sin/cos per revolute joint.
+template <class Scalar, int N>
+void forward_kinematics(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N>& q,
+                        SerialChainData<Scalar, N>& data) noexcept {
+  Vec<Scalar, N> c, s;
+  for (int i = 0; i < N; ++i) {
+    if (chain.joint(i).type == JointType::Revolute) {
+      c[i] = std::cos(q[i]);
+      s[i] = std::sin(q[i]);
+    } else {
+      c[i] = 1;
+      s[i] = 0;
+    }
+  }
+  forward_kinematics(chain, q, c, s, data);
+}
+
+/// Geometric Jacobian of the tip after forward_kinematics(chain, q, data): rows 0–2 the linear
+/// velocity of the tip origin, rows 3–5 the angular velocity, both in B (KDL's convention);
+/// column i is zero for a fixed joint.
+/// Allocation: none. Complexity: O(N).
+template <class Scalar, int N>
+void geometric_jacobian(const SerialChain<Scalar, N>& chain, const SerialChainData<Scalar, N>& data,
+                        Mat<Scalar, 6, N>& J) noexcept {
+  for (int i = 0; i < N; ++i) {
+    const ChainJoint<Scalar>& j = chain.joint(i);
+    const Vec<Scalar, 3> axis = data.R_BL[static_cast<std::size_t>(i)] * j.axis;
+    switch (j.type) {
+      case JointType::Revolute:
+        J.template block<3, 1>(0, i) = axis.cross(data.p_BT - data.p_BL[static_cast<std::size_t>(i)]);
+        J.template block<3, 1>(3, i) = axis;
+        break;
+      case JointType::Prismatic:
+        J.template block<3, 1>(0, i) = axis;
+        J.template block<3, 1>(3, i).setZero();
+        break;
+      case JointType::Fixed: J.col(i).setZero(); break;
+    }
+  }
+}
+
+}  // namespace toorad

@@ -1,0 +1,53 @@
+#pragma once
+// Shared helpers of the robot tests: random configurations and an independent reference FK.
+#include <array>
+#include <cmath>
+
+#include <Eigen/Geometry>
+
+#include <toorad/core/random.hpp>
+#include <toorad/robot/pr2_model.hpp>
+
+namespace toorad::test {
+
+/// A configuration uniform within the model's limits (continuous joints in [−π, π]).
+inline Vec<double, 8> random_pr2_config(const Pr2Model<double>& model, Rng& rng) {
+  Vec<double, 8> q;
+  for (int i = 0; i < 8; ++i) q[i] = rng.uniform(model.lower()[i], model.upper()[i]);
+  return q;
+}
+
+/// Tool pose by a naive product of 4×4 homogeneous matrices, one per URDF joint on the chain
+/// (fixed ones included), typed in from the URDF's joint table: independent of SerialChain.
+inline Eigen::Matrix4d naive_pr2_tool_pose(const Vec<double, 8>& q) {
+  struct Row { double x, y, z; char type; int axis; int index; };  // type: f fixed, p prismatic, r revolute
+  const std::array<Row, 13> urdf = {{{0, 0, 0.051, 'f', 0, -1},       {-0.05, 0, 0.739675, 'p', 2, 0},
+                                     {0, -0.188, 0, 'r', 2, 1},       {0.1, 0, 0, 'r', 1, 2},
+                                     {0, 0, 0, 'r', 0, 3},            {0, 0, 0, 'f', 0, -1},
+                                     {0.4, 0, 0, 'r', 1, 4},          {0, 0, 0, 'r', 0, 5},
+                                     {0, 0, 0, 'f', 0, -1},           {0.321, 0, 0, 'r', 1, 6},
+                                     {0, 0, 0, 'r', 0, 7},            {0, 0, 0, 'f', 0, -1},
+                                     {0.18, 0, 0, 'f', 0, -1}}};
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  for (const Row& r : urdf) {
+    Eigen::Matrix4d origin = Eigen::Matrix4d::Identity();
+    origin(0, 3) = r.x;
+    origin(1, 3) = r.y;
+    origin(2, 3) = r.z;
+    Eigen::Matrix4d motion = Eigen::Matrix4d::Identity();
+    if (r.type == 'r') {
+      motion.block<3, 3>(0, 0) = Eigen::AngleAxisd(q[r.index], Eigen::Vector3d::Unit(r.axis)).toRotationMatrix();
+    } else if (r.type == 'p') {
+      motion(r.axis, 3) = q[r.index];
+    }
+    T = T * origin * motion;
+  }
+  return T;
+}
+
+/// Rotation angle of Ra·Rbᵀ [rad].
+inline double rotation_distance(const Mat<double, 3, 3>& Ra, const Mat<double, 3, 3>& Rb) {
+  return Eigen::AngleAxisd(Ra * Rb.transpose()).angle();
+}
+
+}  // namespace toorad::test
