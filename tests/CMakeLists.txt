@@ -36,6 +36,7 @@ toorad_add_test_module(io)
 toorad_add_test_module(robot)
 toorad_add_test_module(dexterity)
 toorad_add_test_module(ik_graph)
+toorad_add_test_module(dressing)
 target_compile_definitions(test_io PRIVATE TOORAD_EXAMPLES_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
 
 # Every public header compiles on its own (and twice in one TU: include guards work).

@@ -5,6 +5,7 @@
 #include "toorad/geometry/box.hpp"
 #include "toorad/geometry/capsule.hpp"
 #include "toorad/geometry/capsule_convex_distance.hpp"
+#include "toorad/geometry/collision_world.hpp"
 #include "toorad/geometry/convex_distance.hpp"
 #include "toorad/geometry/convex_line_search.hpp"
 #include "toorad/geometry/cylinder.hpp"

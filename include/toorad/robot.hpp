@@ -2,6 +2,8 @@
 /// @file
 /// Module umbrella: serial chains and the PR2 (model, tool pose, Jacobian, closed-form IK, placement).
 
+#include "toorad/robot/pr2_collision.hpp"
 #include "toorad/robot/pr2_ik.hpp"
 #include "toorad/robot/pr2_model.hpp"
+#include "toorad/robot/robot_placement.hpp"
 #include "toorad/robot/serial_chain.hpp"

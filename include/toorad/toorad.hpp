@@ -8,6 +8,7 @@
 #include "toorad/body.hpp"
 #include "toorad/core.hpp"
 #include "toorad/dexterity.hpp"
+#include "toorad/dressing.hpp"
 #include "toorad/geometry.hpp"
 #include "toorad/ik_graph.hpp"
 #include "toorad/io.hpp"

@@ -1,0 +1,295 @@
+#pragma once
+/// @file
+/// TOORAD's robot score for one robot configuration c_r = (x, y, θ, z): along the gripper's goal
+/// poses, can the PR2's right arm reach every goal without collision, moving smoothly between
+/// goals, and how dexterous is it there?
+///
+/// Per goal (in order): the goal is brought into base_footprint; a goal beyond the arm's reach
+/// sphere around the shoulder-pan joint (a + L1 + L2 + d = 1.001 m) skips IK; the IK sweep gives
+/// every solution within limits; a goal whose gown proxy box (hanging from the tool, see
+/// RobotReachOptions) hits `gown_obstacles` loses all its solutions; each remaining solution is
+/// kept when none of the arm's primitives comes within `margin` of an obstacle, of the gown box
+/// (except the gripper, which holds the gown) or of the robot's own base and torso, and gets its
+/// JLWKI as value. A goal left without solutions ends the evaluation (no path can pass it). The
+/// layered graph of the kept solutions (edge iff every non-continuous joint moves less than
+/// max_joint_step) gives the best path: R_reach = N_p / N_total, R_manip = Σ JLWKI / N_total.
+/// Before all that, the base and torso are tested against the obstacles once.
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "toorad/core/types.hpp"
+#include "toorad/dexterity/isotropy.hpp"
+#include "toorad/geometry/collision_world.hpp"
+#include "toorad/ik_graph/layered_graph.hpp"
+#include "toorad/robot/pr2_collision.hpp"
+#include "toorad/robot/pr2_ik.hpp"
+#include "toorad/robot/pr2_model.hpp"
+#include "toorad/robot/robot_placement.hpp"
+
+namespace toorad {
+
+/// One goal pose of the gripper's tool frame in W.
+template <class Scalar>
+struct RobotGoal {
+  Iso3<Scalar> X_WG = Iso3<Scalar>::Identity();
+  /// Test the gown proxy box hanging from the tool against RobotEnvironment::gown_obstacles (the
+  /// authors did so for the first three goals of forearm and whole-arm subtasks).
+  bool check_gown_box = false;
+};
+
+/// What became of a goal in a robot score.
+enum class GoalOutcome : std::uint8_t {
+  OnPath,        ///< a node of the best path
+  OutOfReach,    ///< beyond the arm's reach sphere: IK skipped
+  NoIkSolution,  ///< IK found no solution within the joint limits
+  InCollision,   ///< every IK solution (or the gown box) collides
+  NoEdge,        ///< collision-free solutions exist, but none is one joint step from the path so far
+  NotReached,    ///< collision-free solutions exist, but the path stopped at an earlier goal
+  NotEvaluated,  ///< after a goal without solutions: skipped
+};
+
+/// Snake-case name of a goal outcome.
+constexpr const char* to_string(GoalOutcome o) noexcept {
+  constexpr const char* kNames[] = {"on_path", "out_of_reach", "no_ik_solution", "in_collision",
+                                    "no_edge", "not_reached",  "not_evaluated"};
+  const int i = static_cast<int>(o);
+  return i >= 0 && i < 7 ? kNames[i] : "unknown";
+}
+
+/// Settings of the robot score (defaults: TOORAD's).
+template <class Scalar>
+struct RobotReachOptions {
+  Scalar free_step = Scalar(0.1);                   ///< IK upper-arm-roll step [rad]
+  Scalar max_joint_step = Scalar(40.0 * M_PI / 180);  ///< edge threshold [rad]
+  Scalar margin = 0;                                ///< collision margin [m]
+  Vec<Scalar, 3> gown_box_size = Vec<Scalar, 3>(Scalar(0.08), Scalar(0.12), Scalar(0.30));  ///< full size [m]
+  Scalar gown_box_drop = Scalar(0.15);  ///< its centre below the tool point [m]; z up, x = horizontal tool x
+  Scalar phi = Scalar(0.5);             ///< JLWKI φ
+  Scalar lambda = Scalar(0.05);         ///< JLWKI λ
+};
+
+/// Obstacles the robot is tested against (any may be null = none).
+template <class Scalar>
+struct RobotEnvironment {
+  const CollisionWorld<Scalar>* obstacles = nullptr;       ///< person, wheelchair, …: every robot part
+  const CollisionWorld<Scalar>* gown_obstacles = nullptr;  ///< tested against the gown proxy box
+};
+
+/// Outcome of a robot score.
+enum class RobotReachStatus : std::uint8_t {
+  Ok,
+  BaseInCollision,  ///< the base or torso hits an obstacle: no goal evaluated, score 0
+  InvalidInput,     ///< non-finite configuration, spine outside the torso limits, too many goals or bad options
+};
+
+/// The score and what decided it.
+template <class Scalar>
+struct RobotReachScore {
+  RobotReachStatus status = RobotReachStatus::Ok;
+  Scalar reach = 0;           ///< R_reach ∈ [0, 1]
+  Scalar manipulability = 0;  ///< R_manip ∈ [0, 1]
+  bool complete = false;      ///< the path visits every goal
+  int depth = 0;              ///< goals on the path (a prefix of the goals)
+  int base_obstacle = -1;     ///< for BaseInCollision: index of the obstacle hit
+};
+
+/// Buffers of robot_reach_score for up to `max_goals` goals, allocated once (≈ 60 KB per goal);
+/// holds the per-goal outcomes, solution sets and the best path of the last call.
+template <class Scalar>
+class RobotReachWorkspace {
+ public:
+  using ArmConfig = Vec<Scalar, 7>;
+  explicit RobotReachWorkspace(int max_goals = 20) : max_goals_(max_goals > 0 ? max_goals : 1) {
+    const auto n = static_cast<std::size_t>(max_goals_);
+    ik_.resize(n);
+    valid_.resize(n * Pr2IkSolutions<Scalar>::kCapacity);
+    value_.resize(n * Pr2IkSolutions<Scalar>::kCapacity);
+    valid_count_.resize(n);
+    outcome_.resize(n);
+    graph_.reserve(n, n * Pr2IkSolutions<Scalar>::kCapacity);
+  }
+  int max_goals() const noexcept { return max_goals_; }
+  /// Outcome of goal g of the last call.
+  GoalOutcome outcome(int g) const noexcept { return outcome_[static_cast<std::size_t>(g)]; }
+  /// IK solutions of goal g (before collision filtering).
+  const Pr2IkSolutions<Scalar>& ik_solutions(int g) const noexcept { return ik_[static_cast<std::size_t>(g)]; }
+  /// Collision-free solutions of goal g.
+  int valid_solutions(int g) const noexcept { return valid_count_[static_cast<std::size_t>(g)]; }
+  /// Arm configuration (7 joints) of the path at goal g < depth.
+  const ArmConfig& path_config(int g) const noexcept {
+    const std::size_t node = static_cast<std::size_t>(graph_.path()[static_cast<std::size_t>(g)]);
+    return ik_[static_cast<std::size_t>(g)][valid_[slot(g) + node]];
+  }
+  /// JLWKI of the path node at goal g < depth.
+  Scalar path_value(int g) const noexcept {
+    return value_[slot(g) + static_cast<std::size_t>(graph_.path()[static_cast<std::size_t>(g)])];
+  }
+
+ private:
+  template <class S>
+  friend RobotReachScore<S> robot_reach_score(const Pr2Model<S>&, const std::vector<RobotGoal<S>>&, const RobotConfig<S>&,
+                                              const RobotEnvironment<S>&, RobotReachWorkspace<S>&,
+                                              const RobotReachOptions<S>&);
+  std::size_t slot(int g) const noexcept { return static_cast<std::size_t>(g) * Pr2IkSolutions<Scalar>::kCapacity; }
+
+  int max_goals_;
+  std::vector<Pr2IkSolutions<Scalar>> ik_;
+  std::vector<int> valid_;     ///< per goal, indices into ik_[g] of the collision-free solutions
+  std::vector<Scalar> value_;  ///< their JLWKI
+  std::vector<int> valid_count_;
+  std::vector<GoalOutcome> outcome_;
+  LayeredGraphWorkspace<Scalar> graph_;
+};
+
+namespace detail {
+/// The gown proxy box for a tool pose: centre `drop` below the tool point, z up, x along the
+/// horizontal projection of the tool x axis (W's x when the tool points straight up or down).
+template <class Scalar>
+OrientedBox<Scalar> gown_proxy_box(const Iso3<Scalar>& X_WG, const RobotReachOptions<Scalar>& o) noexcept {
+  Vec<Scalar, 3> x = X_WG.linear().col(0);
+  x.z() = 0;
+  x = x.norm() > Scalar(1e-9) ? Vec<Scalar, 3>(x.normalized()) : Vec<Scalar, 3>::UnitX();
+  OrientedBox<Scalar> box;
+  box.X_WB.linear().col(0) = x;
+  box.X_WB.linear().col(1) = Vec<Scalar, 3>::UnitZ().cross(x);
+  box.X_WB.linear().col(2) = Vec<Scalar, 3>::UnitZ();
+  box.X_WB.translation() = X_WG.translation() - o.gown_box_drop * Vec<Scalar, 3>::UnitZ();
+  box.half_size = o.gown_box_size / 2;
+  return box;
+}
+}  // namespace detail
+
+/// Scores robot configuration `c` for `goals` (see the file comment).
+/// @param ws sized for at least goals.size() goals (else status InvalidInput).
+/// Allocation: none. Complexity: per goal one IK sweep (~47 closed-form solves) plus, per IK
+/// solution, forward kinematics, ~8 × |obstacles| bounding-sphere tests and one JLWKI; then the
+/// layered-graph DP over the kept solutions.
+template <class Scalar>
+RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const std::vector<RobotGoal<Scalar>>& goals,
+                                          const RobotConfig<Scalar>& c, const RobotEnvironment<Scalar>& env,
+                                          RobotReachWorkspace<Scalar>& ws,
+                                          const RobotReachOptions<Scalar>& options = RobotReachOptions<Scalar>{}) {
+  using Model = Pr2Model<Scalar>;
+  RobotReachScore<Scalar> score;
+  const int n = static_cast<int>(goals.size());
+  for (int g = 0; g < std::min(n, ws.max_goals_); ++g) {
+    ws.outcome_[static_cast<std::size_t>(g)] = GoalOutcome::NotEvaluated;
+    ws.valid_count_[static_cast<std::size_t>(g)] = 0;
+    ws.ik_[static_cast<std::size_t>(g)].clear();
+  }
+  const Scalar z = c[3];
+  const RobotReachOptions<Scalar>& o = options;
+  const bool options_ok = std::isfinite(o.free_step) && o.free_step >= Scalar(1e-4) && o.max_joint_step > 0 &&
+                          std::isfinite(o.margin) && o.margin >= 0 && o.gown_box_size.allFinite() &&
+                          (o.gown_box_size.array() >= 0).all() && std::isfinite(o.gown_box_drop) && o.phi > 0 &&
+                          o.phi < 1 && std::isfinite(o.lambda) && o.lambda > 0;
+  if (!options_ok || n > ws.max_goals_ || !c.allFinite() || z < model.lower()[0] || z > model.upper()[0]) {
+    score.status = RobotReachStatus::InvalidInput;
+    return score;
+  }
+  if (n == 0) return score;
+  const Iso3<Scalar> X_WB = robot_base_pose(c);
+  const Iso3<Scalar> X_BW = X_WB.inverse();
+
+  // Base and torso: once per configuration.
+  Pr2Shapes<Scalar> posed;
+  SerialChainData<Scalar, 8> data;
+  Vec<Scalar, 8> q = Vec<Scalar, 8>::Zero();
+  q[0] = z;
+  forward_kinematics(model.chain(), q, data);
+  int first_arm = 0;
+  while (first_arm < Model::kPrimitives && model.primitives()[static_cast<std::size_t>(first_arm)].link <= 0) ++first_arm;
+  pose_pr2_primitives(model, X_WB, data, posed, 0, first_arm);
+  if (env.obstacles) {
+    for (int i = 0; i < first_arm; ++i) {
+      const int hit = first_collision(*env.obstacles, posed.shapes[static_cast<std::size_t>(i)], options.margin);
+      if (hit >= 0) {
+        score.status = RobotReachStatus::BaseInCollision;
+        score.base_obstacle = hit;
+        return score;
+      }
+    }
+  }
+
+  constexpr Scalar kReach = Model::kShoulderOffset + Model::kUpperArm + Model::kForearm + Model::kToolOffset;
+  const Vec<Scalar, 3> pan = Model::pan_origin(z);
+  const Vec<Scalar, 7> lower = model.lower().template tail<7>(), upper = model.upper().template tail<7>();
+  std::array<bool, 7> continuous{};
+  for (int i = 0; i < 7; ++i) continuous[static_cast<std::size_t>(i)] = model.continuous()[static_cast<std::size_t>(i) + 1];
+  int layers = 0;
+  for (int g = 0; g < n; ++g) {
+    const auto gi = static_cast<std::size_t>(g);
+    GoalOutcome& outcome = ws.outcome_[gi];
+    const RobotGoal<Scalar>& goal = goals[gi];
+    const Iso3<Scalar> X_BG = X_BW * goal.X_WG;
+    if ((X_BG.translation() - pan).norm() > kReach + Scalar(1e-9)) {
+      outcome = GoalOutcome::OutOfReach;
+      break;
+    }
+    Pr2IkSolutions<Scalar>& ik = ws.ik_[gi];
+    if (pr2_arm_ik(model, X_BG, z, options.free_step, ik) == 0) {
+      outcome = GoalOutcome::NoIkSolution;
+      break;
+    }
+    bool gown_box = false;
+    CollisionShape<Scalar> gown;
+    if (goal.check_gown_box) {
+      gown = CollisionShape<Scalar>::of(detail::gown_proxy_box(goal.X_WG, options));
+      gown_box = true;
+      if (env.gown_obstacles && first_collision(*env.gown_obstacles, gown, options.margin) >= 0) {
+        outcome = GoalOutcome::InCollision;
+        break;
+      }
+    }
+    int& kept = ws.valid_count_[gi];
+    for (int k = 0; k < ik.size(); ++k) {
+      q << z, ik[k];
+      forward_kinematics(model.chain(), q, data);
+      pose_pr2_primitives(model, X_WB, data, posed, first_arm, Model::kPrimitives);
+      bool free = !pr2_self_collision(model, posed, options.margin);
+      for (int i = first_arm; free && i < Model::kPrimitives; ++i) {
+        const CollisionShape<Scalar>& part = posed.shapes[static_cast<std::size_t>(i)];
+        if (env.obstacles && first_collision(*env.obstacles, part, options.margin) >= 0) free = false;
+        if (free && gown_box && model.primitives()[static_cast<std::size_t>(i)].link < 7 &&
+            shapes_within(part, gown, options.margin))
+          free = false;
+      }
+      if (!free) continue;
+      Mat<Scalar, 6, 8> J;
+      geometric_jacobian(model.chain(), data, J);
+      const Mat<Scalar, 6, 7> J_arm = J.template rightCols<7>();
+      ws.valid_[ws.slot(g) + static_cast<std::size_t>(kept)] = k;
+      ws.value_[ws.slot(g) + static_cast<std::size_t>(kept)] =
+          jlwki(J_arm, Vec<Scalar, 7>(ik[k]), lower, upper, continuous, options.phi, options.lambda);
+      ++kept;
+    }
+    if (kept == 0) {
+      outcome = GoalOutcome::InCollision;
+      break;
+    }
+    outcome = GoalOutcome::NotReached;
+    layers = g + 1;
+  }
+
+  const LayeredPathSummary path = best_layered_path(
+      layers, [&](int l) { return ws.valid_count_[static_cast<std::size_t>(l)]; },
+      [&](int l, int i) { return ws.value_[ws.slot(l) + static_cast<std::size_t>(i)]; },
+      [&](int l, int i, int j) {
+        const auto& a = ws.ik_[static_cast<std::size_t>(l)][ws.valid_[ws.slot(l) + static_cast<std::size_t>(i)]];
+        const auto& b = ws.ik_[static_cast<std::size_t>(l) + 1][ws.valid_[ws.slot(l + 1) + static_cast<std::size_t>(j)]];
+        return joint_step_within(a, b, continuous, static_cast<double>(options.max_joint_step));
+      },
+      ws.graph_);
+  for (int g = 0; g < path.depth; ++g) ws.outcome_[static_cast<std::size_t>(g)] = GoalOutcome::OnPath;
+  if (path.depth < layers) ws.outcome_[static_cast<std::size_t>(path.depth)] = GoalOutcome::NoEdge;
+  score.depth = path.depth;
+  score.complete = path.depth == n;
+  score.reach = static_cast<Scalar>(path.depth) / static_cast<Scalar>(n);
+  score.manipulability = static_cast<Scalar>(path.total) / static_cast<Scalar>(n);
+  return score;
+}
+
+}  // namespace toorad

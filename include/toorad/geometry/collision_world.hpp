@@ -1,0 +1,126 @@
+#pragma once
+/// @file
+/// Convex collision shapes (tapered capsules, boxes, cylinders) with bounding spheres, their
+/// pairwise proximity test, and a world of named obstacles to test shapes against.
+///
+/// Pair tests use the exact method each pair has: capsule–capsule in closed form or by convex
+/// search (capsules_within), capsule–box and capsule–cylinder by a convex line search on the
+/// shape's signed distance, box–box and box–cylinder by GJK (convex_distance). Every test first
+/// rejects on bounding spheres.
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "toorad/core/types.hpp"
+#include "toorad/geometry/box.hpp"
+#include "toorad/geometry/capsule.hpp"
+#include "toorad/geometry/capsule_convex_distance.hpp"
+#include "toorad/geometry/convex_distance.hpp"
+#include "toorad/geometry/cylinder.hpp"
+
+namespace toorad {
+
+/// One convex shape (in W unless said otherwise) and its bounding sphere.
+template <class Scalar>
+struct CollisionShape {
+  enum class Kind : std::uint8_t { Capsule, Box, Cylinder };
+  Kind kind = Kind::Capsule;
+  TaperedCapsule<Scalar> capsule;  ///< when kind == Capsule
+  OrientedBox<Scalar> box;         ///< when kind == Box
+  Cylinder<Scalar> cylinder;       ///< when kind == Cylinder
+  BoundingSphere<Scalar> bound;
+
+  static CollisionShape of(const TaperedCapsule<Scalar>& c) noexcept {
+    CollisionShape s;
+    s.kind = Kind::Capsule;
+    s.capsule = c;
+    s.bound = bounding_sphere(c);
+    return s;
+  }
+  static CollisionShape of(const OrientedBox<Scalar>& b) noexcept {
+    CollisionShape s;
+    s.kind = Kind::Box;
+    s.box = b;
+    s.bound = {b.X_WB.translation(), b.half_size.norm()};
+    return s;
+  }
+  static CollisionShape of(const Cylinder<Scalar>& c) noexcept {
+    CollisionShape s;
+    s.kind = Kind::Cylinder;
+    s.cylinder = c;
+    s.bound = {c.center, std::hypot(c.radius, c.length / 2)};
+    return s;
+  }
+};
+
+namespace detail {
+template <class Scalar>
+Scalar capsule_to(const TaperedCapsule<Scalar>& c, const OrientedBox<Scalar>& b) noexcept {
+  return capsule_convex_distance(c, [&](const Vec<Scalar, 3>& p, Vec<Scalar, 3>* g) { return box_signed_distance(b, p, g); });
+}
+template <class Scalar>
+Scalar capsule_to(const TaperedCapsule<Scalar>& c, const Cylinder<Scalar>& y) noexcept {
+  return capsule_convex_distance(c, [&](const Vec<Scalar, 3>& p, Vec<Scalar, 3>* g) { return cylinder_signed_distance(y, p, g); });
+}
+}  // namespace detail
+
+/// True when shapes a and b are closer than `margin` (overlap for margin = 0).
+/// Allocation: none. Complexity: O(1) (a GJK run for box–box, box–cylinder and cylinder–cylinder).
+template <class Scalar>
+bool shapes_within(const CollisionShape<Scalar>& a, const CollisionShape<Scalar>& b, Scalar margin) noexcept {
+  using Kind = typename CollisionShape<Scalar>::Kind;
+  if (spheres_apart(a.bound, b.bound, margin)) return false;
+  if (a.kind == Kind::Capsule || b.kind == Kind::Capsule) {
+    const CollisionShape<Scalar>& cap = a.kind == Kind::Capsule ? a : b;
+    const CollisionShape<Scalar>& other = a.kind == Kind::Capsule ? b : a;
+    switch (other.kind) {
+      case Kind::Capsule: return capsules_within(cap.capsule, other.capsule, margin);
+      case Kind::Box: return detail::capsule_to(cap.capsule, other.box) < margin;
+      case Kind::Cylinder: return detail::capsule_to(cap.capsule, other.cylinder) < margin;
+    }
+  }
+  // GJK reports an overlap as distance 0 (not negative): test the flag too.
+  auto within = [margin](const ConvexDistance<Scalar>& d) { return d.overlapping || d.distance < margin; };
+  if (a.kind == Kind::Box && b.kind == Kind::Box) return within(convex_distance(a.box, b.box));
+  if (a.kind == Kind::Cylinder && b.kind == Kind::Cylinder) return within(convex_distance(a.cylinder, b.cylinder));
+  const CollisionShape<Scalar>& box = a.kind == Kind::Box ? a : b;
+  const CollisionShape<Scalar>& cyl = a.kind == Kind::Box ? b : a;
+  return within(convex_distance(box.box, cyl.cylinder));
+}
+
+/// A set of named obstacle shapes, built once (adding allocates), queried without allocation.
+template <class Scalar>
+class CollisionWorld {
+ public:
+  /// Adds an obstacle; returns its index.
+  int add(const CollisionShape<Scalar>& shape, std::string name) {
+    shapes_.push_back(shape);
+    names_.push_back(std::move(name));
+    return static_cast<int>(shapes_.size()) - 1;
+  }
+  int size() const noexcept { return static_cast<int>(shapes_.size()); }
+  const CollisionShape<Scalar>& shape(int i) const noexcept { return shapes_[static_cast<std::size_t>(i)]; }
+  const std::string& name(int i) const noexcept { return names_[static_cast<std::size_t>(i)]; }
+  void clear() noexcept {
+    shapes_.clear();
+    names_.clear();
+  }
+
+ private:
+  std::vector<CollisionShape<Scalar>> shapes_;
+  std::vector<std::string> names_;
+};
+
+/// Index of the first obstacle of `world` closer than `margin` to `shape`, or −1.
+/// Allocation: none. Complexity: O(obstacles), most rejected by bounding spheres.
+template <class Scalar>
+int first_collision(const CollisionWorld<Scalar>& world, const CollisionShape<Scalar>& shape, Scalar margin = 0) noexcept {
+  for (int i = 0; i < world.size(); ++i)
+    if (shapes_within(world.shape(i), shape, margin)) return i;
+  return -1;
+}
+
+}  // namespace toorad

@@ -1,0 +1,180 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include <toorad/toorad.hpp>
+
+#include "support/alloc_guard.hpp"
+
+using namespace toorad;
+using V3 = Vec<double, 3>;
+
+namespace {
+
+// A robot configuration and goals made by forward kinematics of a smooth arm motion, so that a
+// complete path exists (the arm configurations themselves, 0.05 rad apart).
+struct Scene {
+  Pr2Model<double> model;
+  RobotConfig<double> c = RobotConfig<double>(0.9, -0.4, 2.6, 0.2);
+  std::vector<RobotGoal<double>> goals;
+  std::vector<Vec<double, 7>> arm;
+  explicit Scene(int count) {
+    Vec<double, 7> q;
+    q << -0.6, 0.3, -1.2, -1.1, 0.4, -0.9, 0.2;
+    const Iso3<double> X_WB = robot_base_pose(c);
+    for (int g = 0; g < count; ++g) {
+      Vec<double, 7> qg = q;
+      qg[0] += 0.05 * g;
+      qg[3] += 0.03 * g;
+      arm.push_back(qg);
+      RobotGoal<double> goal;
+      goal.X_WG = X_WB * pr2_tool_pose(model, pr2_full_config(c[3], qg));
+      goals.push_back(goal);
+    }
+  }
+};
+
+double arm_step(const Vec<double, 7>& a, const Vec<double, 7>& b) {
+  double m = 0;
+  for (int i : {0, 1, 2, 3, 5}) m = std::max(m, std::abs(a[i] - b[i]));
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("dressing: a reachable motion without obstacles scores a complete path", "[dressing]") {
+  const Scene scene(8);
+  RobotReachWorkspace<double> ws(8);
+  const RobotReachScore<double> s = robot_reach_score(scene.model, scene.goals, scene.c, {}, ws);
+  REQUIRE(s.status == RobotReachStatus::Ok);
+  CHECK(s.complete);
+  CHECK(s.depth == 8);
+  CHECK(s.reach == 1);
+  CHECK(s.manipulability > 0);
+  CHECK(s.manipulability <= 1);
+  double total = 0;
+  for (int g = 0; g < 8; ++g) {
+    INFO("goal " << g);
+    CHECK(ws.outcome(g) == GoalOutcome::OnPath);
+    const Vec<double, 7>& q = ws.path_config(g);
+    const Iso3<double> X_WT = robot_base_pose(scene.c) * pr2_tool_pose(scene.model, pr2_full_config(scene.c[3], q));
+    CHECK((X_WT.translation() - scene.goals[static_cast<std::size_t>(g)].X_WG.translation()).norm() < 1e-9);
+    if (g > 0) CHECK(arm_step(ws.path_config(g - 1), q) < 40 * M_PI / 180);
+    // The value is the JLWKI of the arm columns, recomputed here.
+    const Mat<double, 6, 7> J = pr2_jacobian(scene.model, pr2_full_config(scene.c[3], q)).rightCols<7>();
+    const std::array<bool, 7> continuous = {false, false, false, false, true, false, true};
+    const double v = jlwki(J, q, Vec<double, 7>(scene.model.lower().tail<7>()), Vec<double, 7>(scene.model.upper().tail<7>()),
+                           continuous);
+    CHECK(ws.path_value(g) == Approx(v).epsilon(1e-12));
+    total += v;
+    CHECK(ws.valid_solutions(g) >= 1);
+  }
+  CHECK(s.manipulability == Approx(total / 8).epsilon(1e-12));
+  // Deterministic: the same call gives the same numbers.
+  const RobotReachScore<double> again = robot_reach_score(scene.model, scene.goals, scene.c, {}, ws);
+  CHECK(again.manipulability == s.manipulability);
+}
+
+TEST_CASE("dressing: goals out of reach or blocked end the path there", "[dressing]") {
+  Scene scene(8);
+  RobotReachWorkspace<double> ws(8);
+  SECTION("a goal beyond the reach sphere skips IK") {
+    scene.goals[5].X_WG.translation() += V3(3, 0, 0);
+    const RobotReachScore<double> s = robot_reach_score(scene.model, scene.goals, scene.c, {}, ws);
+    CHECK(s.depth == 5);
+    CHECK_FALSE(s.complete);
+    CHECK(s.reach == Approx(5.0 / 8));
+    CHECK(ws.outcome(4) == GoalOutcome::OnPath);
+    CHECK(ws.outcome(5) == GoalOutcome::OutOfReach);
+    CHECK(ws.outcome(6) == GoalOutcome::NotEvaluated);
+    CHECK(ws.ik_solutions(5).size() == 0);
+  }
+  SECTION("an obstacle on the last goal's gripper position") {
+    CollisionWorld<double> world;
+    const V3 p = scene.goals[7].X_WG.translation();
+    world.add(CollisionShape<double>::of(TaperedCapsule<double>{p, p, 0.01, 0.01}), "ball");
+    RobotEnvironment<double> env;
+    env.obstacles = &world;
+    const RobotReachScore<double> s = robot_reach_score(scene.model, scene.goals, scene.c, env, ws);
+    REQUIRE(s.depth < 8);  // the gripper (20 cm long) meets the ball at some goal before or at the last
+    for (int g = 0; g < s.depth; ++g) CHECK(ws.outcome(g) == GoalOutcome::OnPath);
+    CHECK(ws.outcome(s.depth) == GoalOutcome::InCollision);
+    CHECK(ws.ik_solutions(s.depth).size() > 0);
+    CHECK(ws.valid_solutions(s.depth) == 0);
+    CHECK(s.reach == Approx(s.depth / 8.0));
+  }
+  SECTION("joint steps too small for the motion: no edge after the first goal") {
+    RobotReachOptions<double> options;
+    options.max_joint_step = 1e-3;
+    const RobotReachScore<double> s = robot_reach_score(scene.model, scene.goals, scene.c, {}, ws, options);
+    CHECK(s.depth == 1);
+    CHECK(ws.outcome(0) == GoalOutcome::OnPath);
+    CHECK(ws.outcome(1) == GoalOutcome::NoEdge);
+    CHECK(ws.outcome(2) == GoalOutcome::NotReached);
+    CHECK(s.reach == Approx(1.0 / 8));
+  }
+  SECTION("the gown box hanging from the tool hits an obstacle below it") {
+    CollisionWorld<double> chair;
+    const V3 below = scene.goals[2].X_WG.translation() - V3(0, 0, 0.25);
+    chair.add(CollisionShape<double>::of(make_axis_aligned_box(below, V3(0.2, 0.2, 0.05))), "seat");
+    RobotEnvironment<double> env;
+    env.gown_obstacles = &chair;
+    scene.goals[2].check_gown_box = true;
+    const RobotReachScore<double> s = robot_reach_score(scene.model, scene.goals, scene.c, env, ws);
+    CHECK(s.depth == 2);
+    CHECK(ws.outcome(2) == GoalOutcome::InCollision);
+    scene.goals[2].check_gown_box = false;
+    CHECK(robot_reach_score(scene.model, scene.goals, scene.c, env, ws).complete);
+  }
+}
+
+TEST_CASE("dressing: the base in collision and bad input", "[dressing]") {
+  const Scene scene(4);
+  RobotReachWorkspace<double> ws(4);
+  CollisionWorld<double> world;
+  world.add(CollisionShape<double>::of(TaperedCapsule<double>{V3(5, 5, 0), V3(5, 5, 1), 0.1, 0.1}), "far");
+  world.add(CollisionShape<double>::of(TaperedCapsule<double>{V3(scene.c[0], scene.c[1], 0.1), V3(scene.c[0], scene.c[1], 0.5), 0.1, 0.1}),
+            "post under the robot");
+  RobotEnvironment<double> env;
+  env.obstacles = &world;
+  const RobotReachScore<double> s = robot_reach_score(scene.model, scene.goals, scene.c, env, ws);
+  CHECK(s.status == RobotReachStatus::BaseInCollision);
+  CHECK(s.base_obstacle == 1);
+  CHECK(s.reach == 0);
+  CHECK(ws.outcome(0) == GoalOutcome::NotEvaluated);
+  RobotConfig<double> bad = scene.c;
+  bad[3] = 0.5;  // spine above its limit
+  CHECK(robot_reach_score(scene.model, scene.goals, bad, {}, ws).status == RobotReachStatus::InvalidInput);
+  bad = scene.c;
+  bad[0] = std::nan("");
+  CHECK(robot_reach_score(scene.model, scene.goals, bad, {}, ws).status == RobotReachStatus::InvalidInput);
+  RobotReachWorkspace<double> small(2);
+  CHECK(robot_reach_score(scene.model, scene.goals, scene.c, {}, small).status == RobotReachStatus::InvalidInput);
+  RobotReachOptions<double> options;
+  options.phi = 1.5;
+  CHECK(robot_reach_score(scene.model, scene.goals, scene.c, {}, ws, options).status == RobotReachStatus::InvalidInput);
+  CHECK(robot_reach_score(scene.model, std::vector<RobotGoal<double>>{}, scene.c, {}, ws).reach == 0);
+  CHECK(std::string(to_string(GoalOutcome::NoEdge)) == "no_edge");
+}
+
+TEST_CASE("dressing: the robot score allocates nothing once its workspace exists", "[dressing][alloc]") {
+  const Scene scene(8);
+  const HumanModel<double> person;
+  CollisionWorld<double> world;
+  for (int i = 0; i < kBodyPartCount; ++i)
+    world.add(CollisionShape<double>::of(person.rest_capsule(static_cast<BodyPart>(i))), to_string(static_cast<BodyPart>(i)));
+  RobotEnvironment<double> env;
+  env.obstacles = &world;
+  auto ws = std::make_unique<RobotReachWorkspace<double>>(8);
+  double sink = 0;
+  long count = 0;
+  {
+    test::AllocScope scope;
+    for (int i = 0; i < 3; ++i) sink += robot_reach_score(scene.model, scene.goals, scene.c, env, *ws).manipulability;
+    count = scope.count();
+  }
+  REQUIRE(count == 0);
+  CHECK(sink > 0);
+}

@@ -1,0 +1,76 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include <toorad/toorad.hpp>
+
+#include "robot/robot_test_support.hpp"
+#include "support/alloc_guard.hpp"
+
+using namespace toorad;
+using toorad::test::random_pr2_config;
+using V3 = Vec<double, 3>;
+
+TEST_CASE("robot: the base pose places base_footprint in W", "[robot]") {
+  const RobotConfig<double> c(0.4, -0.7, M_PI / 2, 0.2);
+  const Iso3<double> X_WB = robot_base_pose(c);
+  CHECK((X_WB * V3(1, 0, 0) - V3(0.4, 0.3, 0)).norm() < 1e-15);
+  CHECK((X_WB.linear().col(2) - V3::UnitZ()).norm() == 0);
+}
+
+TEST_CASE("robot: PR2 primitives are posed with their links", "[robot]") {
+  const Pr2Model<double> model;
+  const RobotConfig<double> c(1.0, 2.0, M_PI, 0.1);
+  const Iso3<double> X_WB = robot_base_pose(c);
+  Vec<double, 8> q = Vec<double, 8>::Zero();
+  q[0] = c[3];
+  SerialChainData<double, 8> data;
+  forward_kinematics(model.chain(), q, data);
+  Pr2Shapes<double> posed;
+  pose_pr2_primitives(model, X_WB, data, posed);
+  // At q = 0 the upper arm runs along base x from the lift joint (0.1 in front of the pan axis).
+  int upper_arm = -1, plinth = -1, gripper = -1;
+  for (int i = 0; i < Pr2Model<double>::kPrimitives; ++i) {
+    const std::string name = model.primitives()[static_cast<std::size_t>(i)].name;
+    if (name == "upper_arm") upper_arm = i;
+    if (name == "base_plinth") plinth = i;
+    if (name == "gripper") gripper = i;
+  }
+  REQUIRE(upper_arm >= 0);
+  const auto& ua = posed.shapes[static_cast<std::size_t>(upper_arm)];
+  REQUIRE(ua.kind == CollisionShape<double>::Kind::Capsule);
+  CHECK((ua.capsule.p0 - X_WB * V3(-0.05 + 0.1 + 0.042, -0.188, 0.790675 + 0.1)).norm() < 1e-12);
+  CHECK((ua.capsule.p1 - X_WB * V3(-0.05 + 0.1 + 0.4, -0.188, 0.790675 + 0.1)).norm() < 1e-12);
+  CHECK(ua.capsule.r0 == 0.098);
+  const auto& base = posed.shapes[static_cast<std::size_t>(plinth)];
+  REQUIRE(base.kind == CollisionShape<double>::Kind::Box);
+  CHECK((base.box.X_WB.translation() - V3(1.0, 2.0, 0.141)).norm() < 1e-12);
+  CHECK((base.box.half_size - V3(0.335, 0.335, 0.141)).norm() < 1e-12);
+  // The gripper box spans the tool point (x 0.024 … 0.200 in the palm frame; the tool is at 0.18).
+  const Iso3<double> X_WT = X_WB * pr2_tool_pose(model, q);
+  CHECK(box_signed_distance(posed.shapes[static_cast<std::size_t>(gripper)].box, V3(X_WT.translation())) < 0);
+}
+
+TEST_CASE("robot: PR2 self-collision flags arms folded into the body and not the stretched arm", "[robot]") {
+  const Pr2Model<double> model;
+  SerialChainData<double, 8> data;
+  Pr2Shapes<double> posed;
+  Vec<double, 8> q = Vec<double, 8>::Zero();
+  forward_kinematics(model.chain(), q, data);
+  pose_pr2_primitives(model, Iso3<double>::Identity(), data, posed);
+  CHECK_FALSE(pr2_self_collision(model, posed));
+  // Forearm folded back with the upper arm pointing down: the elbow and forearm sweep the torso column.
+  q << 0.0, -0.3, 1.39, 0.0, -2.3, 0.0, -1.0, 0.0;
+  forward_kinematics(model.chain(), q, data);
+  pose_pr2_primitives(model, Iso3<double>::Identity(), data, posed);
+  CHECK(pr2_self_collision(model, posed));
+  Rng rng(61);
+  int colliding = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    forward_kinematics(model.chain(), random_pr2_config(model, rng), data);
+    pose_pr2_primitives(model, Iso3<double>::Identity(), data, posed);
+    colliding += pr2_self_collision(model, posed);
+  }
+  CHECK(colliding > 20);
+  CHECK(colliding < 1980);
+}
