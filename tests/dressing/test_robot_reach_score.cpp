@@ -130,6 +130,60 @@ TEST_CASE("dressing: goals out of reach or blocked end the path there", "[dressi
   }
 }
 
+TEST_CASE("dressing: collision filtering equals a brute-force check of every solution next to a person", "[dressing]") {
+  const Pr2Model<double> model;
+  const HumanModel<double> person;
+  const Wheelchair<double> chair;
+  CollisionWorld<double> world;
+  for (int i = 0; i < kBodyPartCount; ++i)
+    world.add(CollisionShape<double>::of(person.rest_capsule(static_cast<BodyPart>(i))), to_string(static_cast<BodyPart>(i)));
+  for (int i = 0; i < Wheelchair<double>::kBoxCount; ++i) world.add(CollisionShape<double>::of(chair.box(i)), "chair box");
+  for (int i = 0; i < 2; ++i) world.add(CollisionShape<double>::of(chair.wheel(i)), "wheel");
+  RobotEnvironment<double> env;
+  env.obstacles = &world;
+  RobotReachWorkspace<double> ws(6);
+  Rng rng(71);
+  int partial = 0, goals_checked = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    // The robot 0.6–1.1 m from the person, facing them; goals around the person's left arm.
+    const double angle = rng.uniform(-1.2, 1.2), dist = rng.uniform(0.6, 1.1);
+    const RobotConfig<double> c(dist * std::cos(angle), dist * std::sin(angle), angle + M_PI + rng.uniform(-0.5, 0.5),
+                                rng.uniform(0, 0.3));
+    std::vector<RobotGoal<double>> goals(6);
+    for (int g = 0; g < 6; ++g) {
+      goals[static_cast<std::size_t>(g)].X_WG.linear() =
+          Eigen::AngleAxisd(rng.uniform(-M_PI, M_PI), V3(rng.normal(), rng.normal(), rng.normal()).normalized()).toRotationMatrix();
+      goals[static_cast<std::size_t>(g)].X_WG.translation() = V3(rng.uniform(0.1, 0.5), rng.uniform(0.0, 0.5), rng.uniform(0.6, 1.1));
+    }
+    const RobotReachScore<double> s = robot_reach_score(model, goals, c, env, ws);
+    if (s.status != RobotReachStatus::Ok) continue;
+    const Iso3<double> X_WB = robot_base_pose(c);
+    for (int g = 0; g < 6; ++g) {
+      const GoalOutcome o = ws.outcome(g);
+      if (o == GoalOutcome::NotEvaluated || o == GoalOutcome::OutOfReach || o == GoalOutcome::NoIkSolution) continue;
+      const auto& ik = ws.ik_solutions(g);
+      int brute = 0;
+      for (int k = 0; k < ik.size(); ++k) {
+        SerialChainData<double, 8> data;
+        forward_kinematics(model.chain(), pr2_full_config(c[3], ik[k]), data);
+        Pr2Shapes<double> posed;
+        pose_pr2_primitives(model, X_WB, data, posed);
+        bool free = !pr2_self_collision(model, posed);
+        for (int i = 0; i < Pr2Model<double>::kPrimitives; ++i)
+          if (model.primitives()[static_cast<std::size_t>(i)].link >= 1 && first_collision(world, posed.shapes[static_cast<std::size_t>(i)]) >= 0)
+            free = false;
+        brute += free;
+      }
+      INFO("trial " << trial << " goal " << g);
+      CHECK(ws.valid_solutions(g) == brute);
+      ++goals_checked;
+      partial += brute > 0 && brute < ik.size();
+    }
+  }
+  CHECK(goals_checked > 100);
+  CHECK(partial > 10);  // goals where the person blocks some solutions but not all
+}
+
 TEST_CASE("dressing: the base in collision and bad input", "[dressing]") {
   const Scene scene(4);
   RobotReachWorkspace<double> ws(4);
@@ -168,7 +222,9 @@ TEST_CASE("dressing: the robot score allocates nothing once its workspace exists
   RobotEnvironment<double> env;
   env.obstacles = &world;
   auto ws = std::make_unique<RobotReachWorkspace<double>>(8);
-  double sink = 0;
+  double sink = robot_reach_score(scene.model, scene.goals, scene.c, env, *ws).manipulability;  // sizes the obstacle index
+  world.add(CollisionShape<double>::of(TaperedCapsule<double>{V3(9, 9, 9), V3(9, 9, 9), 0.1, 0.1}), "grown");
+  sink += robot_reach_score(scene.model, scene.goals, scene.c, env, *ws).manipulability;  // the world grew: resize once
   long count = 0;
   {
     test::AllocScope scope;

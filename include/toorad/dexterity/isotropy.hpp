@@ -15,15 +15,15 @@
 /// defaults φ = 0.5, λ = 0.05), t = 1 for continuous joints. Outside the limits δ < 0 and t < 1 − φ;
 /// t is clamped at 0 (reached at δ = −λ), so a joint far outside its limits removes its column.
 ///
-/// Numerics: det(A) comes from a Cholesky factorization. A pivot below 1e3·M·ε·tr(A) is treated
-/// as exactly rank-deficient and the result is 0: in double precision Δ cannot be resolved below
-/// about (1e3·M·ε)^(1/M) ≈ 0.02 for M = 6 anyway. The result is never NaN: non-finite input gives 0.
+/// Numerics: det(A) comes from a Cholesky factorization of A / (tr(A)/M). A squared pivot below
+/// 1e3·M·ε there is treated as exactly rank-deficient and the result is 0: in double precision Δ
+/// cannot be resolved below about (1e3·M·ε)^(1/M) ≈ 0.01 for M = 6 anyway. The result is never
+/// NaN: non-finite input gives 0.
 
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <limits>
-
-#include <Eigen/Cholesky>
 
 #include "toorad/core/check.hpp"
 #include "toorad/core/types.hpp"
@@ -36,16 +36,36 @@ template <class Scalar, int M>
 Scalar isotropy_of_gram(const Mat<Scalar, M, M>& A) noexcept {
   const Scalar trace = A.trace();
   if (!(trace > 0) || !std::isfinite(trace)) return 0;
-  const Eigen::LLT<Mat<Scalar, M, M>> llt(A);
-  if (llt.info() != Eigen::Success) return 0;
-  const Scalar tolerance = Scalar(1e3) * Scalar(M) * std::numeric_limits<Scalar>::epsilon() * trace;
-  Scalar log_det = 0;
-  for (int i = 0; i < M; ++i) {
-    const Scalar pivot = llt.matrixLLT()(i, i);
-    if (!(pivot * pivot > tolerance)) return 0;
-    log_det += 2 * std::log(pivot);
+  // Cholesky pivots (A = L·Lᵀ, det A = Π L_ii²), on A/mean so that the product neither over- nor
+  // underflows; plain loops over the compile-time size.
+  const Scalar mean = trace / Scalar(M);
+  const Scalar tolerance = Scalar(1e3) * Scalar(M) * std::numeric_limits<Scalar>::epsilon();  // relative to mean
+  constexpr std::size_t kM = static_cast<std::size_t>(M);
+  Scalar L[kM][kM] = {};
+  Scalar det_ratio = 1;
+  for (std::size_t j = 0; j < kM; ++j) {
+    Scalar d = A(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(j)) / mean;
+    for (std::size_t k = 0; k < j; ++k) d -= L[j][k] * L[j][k];
+    if (!(d > tolerance)) return 0;  // (numerically) rank-deficient, or not positive semi-definite
+    det_ratio *= d;
+    const Scalar root = std::sqrt(d);
+    L[j][j] = root;
+    for (std::size_t i = j + 1; i < kM; ++i) {
+      Scalar v = A(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) / mean;
+      for (std::size_t k = 0; k < j; ++k) v -= L[i][k] * L[j][k];
+      L[i][j] = v / root;
+    }
   }
-  return std::exp(log_det / Scalar(M)) / (trace / Scalar(M));
+  return std::pow(det_ratio, Scalar(1) / Scalar(M));
+}
+/// The JLWKI weight with log φ given: t = 1 − exp(κ·log φ), clamped at 0.
+template <class Scalar>
+Scalar jlwki_weight(Scalar q, Scalar lower, Scalar upper, bool continuous, Scalar log_phi, Scalar lambda) noexcept {
+  if (continuous) return 1;
+  const Scalar half_range = (upper - lower) / 2;
+  const Scalar delta = (half_range - std::abs(half_range - (q - lower))) / half_range;
+  const Scalar t = 1 - std::exp((delta / lambda + 1) * log_phi);
+  return t > 0 ? t : Scalar(0);
 }
 }  // namespace detail
 
@@ -63,11 +83,7 @@ Scalar kinematic_isotropy(const Mat<Scalar, M, N>& J) noexcept {
 template <class Scalar>
 Scalar jlwki_joint_weight(Scalar q, Scalar lower, Scalar upper, bool continuous, Scalar phi = Scalar(0.5),
                           Scalar lambda = Scalar(0.05)) noexcept {
-  if (continuous) return 1;
-  const Scalar half_range = (upper - lower) / 2;
-  const Scalar delta = (half_range - std::abs(half_range - (q - lower))) / half_range;
-  const Scalar t = 1 - std::pow(phi, delta / lambda + 1);
-  return t > 0 ? t : Scalar(0);
+  return detail::jlwki_weight(q, lower, upper, continuous, std::log(phi), lambda);
 }
 
 /// JLWKI = det(J·T·Jᵀ)^(1/M) / (tr(J·T·Jᵀ)/M), T = diag(jlwki_joint_weight(q_i, …)).
@@ -88,8 +104,9 @@ Scalar jlwki(const Mat<Scalar, M, N>& J, const Vec<Scalar, N>& q, const Vec<Scal
   }
   if (!J.allFinite() || !q.allFinite()) return 0;
   Vec<Scalar, N> t;
+  const Scalar log_phi = std::log(phi);
   for (int i = 0; i < N; ++i)
-    t[i] = jlwki_joint_weight(q[i], lower[i], upper[i], continuous[static_cast<std::size_t>(i)], phi, lambda);
+    t[i] = detail::jlwki_weight(q[i], lower[i], upper[i], continuous[static_cast<std::size_t>(i)], log_phi, lambda);
   const Mat<Scalar, M, M> A = J * t.asDiagonal() * J.transpose();
   return detail::isotropy_of_gram<Scalar, M>(A);
 }

@@ -14,6 +14,11 @@
 /// layered graph of the kept solutions (edge iff every non-continuous joint moves less than
 /// max_joint_step) gives the best path: R_reach = N_p / N_total, R_manip = Σ JLWKI / N_total.
 /// Before all that, the base and torso are tested against the obstacles once.
+///
+/// Two shortcuts keep this exact and cheap: the parts rigid with the tool (gripper, wrist; see
+/// Pr2CollisionPrimitive::tool_rigid) are the same for every solution of a goal and are tested
+/// once per goal; the other arm parts are tested only against the obstacles whose bounding spheres
+/// meet the goal's two arm bounds (Pr2Model::shoulder_bound_radius, chain_bound_radius).
 
 #include <array>
 #include <cmath>
@@ -96,8 +101,9 @@ struct RobotReachScore {
   int base_obstacle = -1;     ///< for BaseInCollision: index of the obstacle hit
 };
 
-/// Buffers of robot_reach_score for up to `max_goals` goals, allocated once (≈ 60 KB per goal);
-/// holds the per-goal outcomes, solution sets and the best path of the last call.
+/// Buffers of robot_reach_score for up to `max_goals` goals, allocated once (≈ 60 KB per goal; plus
+/// one index per obstacle, on the first call with a world that large); holds the per-goal
+/// outcomes, solution sets and the best path of the last call.
 template <class Scalar>
 class RobotReachWorkspace {
  public:
@@ -141,6 +147,7 @@ class RobotReachWorkspace {
   std::vector<Scalar> value_;  ///< their JLWKI
   std::vector<int> valid_count_;
   std::vector<GoalOutcome> outcome_;
+  std::vector<int> near_;  ///< obstacles near the arm for the current goal (sized to the world)
   LayeredGraphWorkspace<Scalar> graph_;
 };
 
@@ -164,7 +171,7 @@ OrientedBox<Scalar> gown_proxy_box(const Iso3<Scalar>& X_WG, const RobotReachOpt
 
 /// Scores robot configuration `c` for `goals` (see the file comment).
 /// @param ws sized for at least goals.size() goals (else status InvalidInput).
-/// Allocation: none. Complexity: per goal one IK sweep (~47 closed-form solves) plus, per IK
+/// Allocation: none once ws has seen an obstacle world of this size. Complexity: per goal one IK sweep (~47 closed-form solves) plus, per IK
 /// solution, forward kinematics, ~8 × |obstacles| bounding-sphere tests and one JLWKI; then the
 /// layered-graph DP over the kept solutions.
 template <class Scalar>
@@ -191,6 +198,8 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
     return score;
   }
   if (n == 0) return score;
+  if (env.obstacles && ws.near_.size() < static_cast<std::size_t>(env.obstacles->size()))
+    ws.near_.resize(static_cast<std::size_t>(env.obstacles->size()));  // only when the world grew
   const Iso3<Scalar> X_WB = robot_base_pose(c);
   const Iso3<Scalar> X_BW = X_WB.inverse();
 
@@ -244,18 +253,55 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
         break;
       }
     }
+    // Obstacles that the non-rigid arm parts can reach for this goal: near the pan joint (pan
+    // link) or near the lift → elbow → wrist chain, whose points x satisfy
+    // |x − pan| + |x − wrist| ≤ a + L1 + L2, so lie in the sphere of that half-length around the
+    // midpoint.
+    int near_count = 0;
+    if (env.obstacles) {
+      const Vec<Scalar, 3> pan_W = X_WB * pan;
+      const Vec<Scalar, 3> wrist_W = X_WB * Vec<Scalar, 3>(X_BG.translation() - Model::kToolOffset * X_BG.linear().col(0));
+      const BoundingSphere<Scalar> shoulder{pan_W, model.shoulder_bound_radius()};
+      const BoundingSphere<Scalar> chain{(pan_W + wrist_W) / 2,
+                                         (kReach - Model::kToolOffset) / 2 + model.chain_bound_radius()};
+      near_count = obstacles_near(*env.obstacles, shoulder, chain, options.margin, ws.near_.data());
+    }
+    // One arm primitive against everything it must clear: obstacles, the robot's own base and
+    // torso, and the gown box (not the gripper, which holds the gown).
+    auto primitive_collides = [&](int i) {
+      const CollisionShape<Scalar>& part = posed.shapes[static_cast<std::size_t>(i)];
+      if (env.obstacles) {
+        const bool rigid = model.primitives()[static_cast<std::size_t>(i)].tool_rigid;
+        const int hit = rigid ? first_collision(*env.obstacles, part, options.margin)
+                              : first_collision(*env.obstacles, part, options.margin, ws.near_.data(), near_count);
+        if (hit >= 0) return true;
+      }
+      if (pr2_primitive_hits_body(model, posed, i, options.margin)) return true;
+      return gown_box && model.primitives()[static_cast<std::size_t>(i)].link < Model::kJoints - 1 &&
+             shapes_within(part, gown, options.margin);
+    };
+    // Parts rigid with the tool (gripper, wrist) are the same for every solution: test them once.
+    q << z, ik[0];
+    forward_kinematics(model.chain(), q, data);
+    pose_pr2_primitives(model, X_WB, data, posed, first_arm, Model::kPrimitives);
+    bool rigid_parts_clear = true;
+    for (int i = first_arm; rigid_parts_clear && i < Model::kPrimitives; ++i)
+      if (model.primitives()[static_cast<std::size_t>(i)].tool_rigid && primitive_collides(i)) rigid_parts_clear = false;
+    if (!rigid_parts_clear) {
+      outcome = GoalOutcome::InCollision;
+      break;
+    }
     int& kept = ws.valid_count_[gi];
     for (int k = 0; k < ik.size(); ++k) {
-      q << z, ik[k];
-      forward_kinematics(model.chain(), q, data);
-      pose_pr2_primitives(model, X_WB, data, posed, first_arm, Model::kPrimitives);
-      bool free = !pr2_self_collision(model, posed, options.margin);
+      if (k > 0) {
+        q << z, ik[k];
+        forward_kinematics(model.chain(), q, data);
+      }
+      bool free = true;
       for (int i = first_arm; free && i < Model::kPrimitives; ++i) {
-        const CollisionShape<Scalar>& part = posed.shapes[static_cast<std::size_t>(i)];
-        if (env.obstacles && first_collision(*env.obstacles, part, options.margin) >= 0) free = false;
-        if (free && gown_box && model.primitives()[static_cast<std::size_t>(i)].link < 7 &&
-            shapes_within(part, gown, options.margin))
-          free = false;
+        if (model.primitives()[static_cast<std::size_t>(i)].tool_rigid) continue;
+        posed.shapes[static_cast<std::size_t>(i)] = pose_pr2_primitive(model, i, X_WB, data);
+        free = !primitive_collides(i);
       }
       if (!free) continue;
       Mat<Scalar, 6, 8> J;

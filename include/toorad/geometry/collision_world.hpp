@@ -73,6 +73,14 @@ template <class Scalar>
 bool shapes_within(const CollisionShape<Scalar>& a, const CollisionShape<Scalar>& b, Scalar margin) noexcept {
   using Kind = typename CollisionShape<Scalar>::Kind;
   if (spheres_apart(a.bound, b.bound, margin)) return false;
+  // Second cheap rejection: a box or cylinder against the other shape's bounding sphere (one SDF
+  // evaluation; the sphere's contents are at least SDF(centre) − radius away).
+  auto solid_clear_of_sphere = [margin](const CollisionShape<Scalar>& solid, const BoundingSphere<Scalar>& sphere) {
+    if (solid.kind == Kind::Box) return box_signed_distance(solid.box, sphere.center) - sphere.radius >= margin;
+    if (solid.kind == Kind::Cylinder) return cylinder_signed_distance(solid.cylinder, sphere.center) - sphere.radius >= margin;
+    return false;
+  };
+  if (solid_clear_of_sphere(a, b.bound) || solid_clear_of_sphere(b, a.bound)) return false;
   if (a.kind == Kind::Capsule || b.kind == Kind::Capsule) {
     const CollisionShape<Scalar>& cap = a.kind == Kind::Capsule ? a : b;
     const CollisionShape<Scalar>& other = a.kind == Kind::Capsule ? b : a;
@@ -99,28 +107,70 @@ class CollisionWorld {
   int add(const CollisionShape<Scalar>& shape, std::string name) {
     shapes_.push_back(shape);
     names_.push_back(std::move(name));
+    centers_.push_back(shape.bound.center);
+    radii_.push_back(shape.bound.radius);
     return static_cast<int>(shapes_.size()) - 1;
   }
+  /// Bounding-sphere centre and radius of obstacle i (kept contiguous for the broad phase).
+  const Vec<Scalar, 3>& bound_center(int i) const noexcept { return centers_[static_cast<std::size_t>(i)]; }
+  Scalar bound_radius(int i) const noexcept { return radii_[static_cast<std::size_t>(i)]; }
   int size() const noexcept { return static_cast<int>(shapes_.size()); }
   const CollisionShape<Scalar>& shape(int i) const noexcept { return shapes_[static_cast<std::size_t>(i)]; }
   const std::string& name(int i) const noexcept { return names_[static_cast<std::size_t>(i)]; }
   void clear() noexcept {
     shapes_.clear();
     names_.clear();
+    centers_.clear();
+    radii_.clear();
   }
 
  private:
   std::vector<CollisionShape<Scalar>> shapes_;
   std::vector<std::string> names_;
+  std::vector<Vec<Scalar, 3>> centers_;
+  std::vector<Scalar> radii_;
 };
+
+namespace detail {
+template <class Scalar>
+bool world_hit(const CollisionWorld<Scalar>& world, int i, const CollisionShape<Scalar>& shape, Scalar margin) noexcept {
+  const Scalar reach = world.bound_radius(i) + shape.bound.radius + margin;
+  if ((world.bound_center(i) - shape.bound.center).squaredNorm() >= reach * reach) return false;  // broad phase, inline
+  return shapes_within(world.shape(i), shape, margin);
+}
+}  // namespace detail
 
 /// Index of the first obstacle of `world` closer than `margin` to `shape`, or −1.
 /// Allocation: none. Complexity: O(obstacles), most rejected by bounding spheres.
 template <class Scalar>
 int first_collision(const CollisionWorld<Scalar>& world, const CollisionShape<Scalar>& shape, Scalar margin = 0) noexcept {
   for (int i = 0; i < world.size(); ++i)
-    if (shapes_within(world.shape(i), shape, margin)) return i;
+    if (detail::world_hit(world, i, shape, margin)) return i;
   return -1;
+}
+
+/// The same over a subset of the obstacles: indices[0 … count) (e.g. those near a robot's arm).
+/// Allocation: none. Complexity: O(count).
+template <class Scalar>
+int first_collision(const CollisionWorld<Scalar>& world, const CollisionShape<Scalar>& shape, Scalar margin,
+                    const int* indices, int count) noexcept {
+  for (int k = 0; k < count; ++k)
+    if (detail::world_hit(world, indices[k], shape, margin)) return indices[k];
+  return -1;
+}
+
+/// Writes to `out` (size ≥ world.size()) the indices of the obstacles whose bounding spheres come
+/// within `margin` of sphere `s`, or of sphere `t`; returns their count.
+/// Allocation: none. Complexity: O(obstacles).
+template <class Scalar>
+int obstacles_near(const CollisionWorld<Scalar>& world, const BoundingSphere<Scalar>& s, const BoundingSphere<Scalar>& t,
+                   Scalar margin, int* out) noexcept {
+  int n = 0;
+  for (int i = 0; i < world.size(); ++i) {
+    const BoundingSphere<Scalar> b{world.bound_center(i), world.bound_radius(i)};
+    if (!spheres_apart(b, s, margin) || !spheres_apart(b, t, margin)) out[n++] = i;
+  }
+  return n;
 }
 
 }  // namespace toorad

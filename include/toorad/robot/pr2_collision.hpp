@@ -25,13 +25,17 @@ template <class Scalar>
 CollisionShape<Scalar> pose_pr2_primitive(const Pr2Model<Scalar>& model, int i, const Iso3<Scalar>& X_WB,
                                           const SerialChainData<Scalar, 8>& data) noexcept {
   const Pr2CollisionPrimitive<Scalar>& p = model.primitives()[static_cast<std::size_t>(i)];
-  Iso3<Scalar> X_WL = X_WB;
-  if (p.link >= 0) X_WL = X_WB * data.X_BL(p.link);
+  Mat<Scalar, 3, 3> R_WL = X_WB.linear();
+  Vec<Scalar, 3> p_WL = X_WB.translation();
+  if (p.link >= 0) {
+    p_WL.noalias() += X_WB.linear() * data.p_BL[static_cast<std::size_t>(p.link)];
+    R_WL = X_WB.linear() * data.R_BL[static_cast<std::size_t>(p.link)];
+  }
   if (p.kind == Pr2CollisionPrimitive<Scalar>::Kind::Capsule)
-    return CollisionShape<Scalar>::of(TaperedCapsule<Scalar>{X_WL * p.p0, X_WL * p.p1, p.radius, p.radius});
+    return CollisionShape<Scalar>::of(TaperedCapsule<Scalar>{R_WL * p.p0 + p_WL, R_WL * p.p1 + p_WL, p.radius, p.radius});
   OrientedBox<Scalar> box;
-  box.X_WB = X_WL;
-  box.X_WB.translation() = X_WL * ((p.p0 + p.p1) / 2);
+  box.X_WB.linear() = R_WL;
+  box.X_WB.translation() = R_WL * ((p.p0 + p.p1) / 2) + p_WL;
   box.half_size = (p.p1 - p.p0) / 2;
   return CollisionShape<Scalar>::of(box);
 }
@@ -44,20 +48,28 @@ void pose_pr2_primitives(const Pr2Model<Scalar>& model, const Iso3<Scalar>& X_WB
   for (int i = first; i < last; ++i) out.shapes[static_cast<std::size_t>(i)] = pose_pr2_primitive(model, i, X_WB, data);
 }
 
-/// True when one of the arm's distal primitives (elbow, forearm, wrist, gripper: links ≥ 4) is
-/// closer than `margin` to the base or the torso (links −1 and 0). Neighbouring links are not
-/// tested: their conservative primitives overlap at the joints by construction.
+/// True when primitive i is one of the arm's distal primitives (elbow, forearm, wrist, gripper:
+/// links ≥ 4) and comes closer than `margin` to the base or the torso (links −1 and 0).
+/// Neighbouring links are never tested: their conservative primitives overlap at the joints.
+/// Allocation: none. Complexity: 7 pair tests, mostly rejected by bounding spheres.
+template <class Scalar>
+bool pr2_primitive_hits_body(const Pr2Model<Scalar>& model, const Pr2Shapes<Scalar>& posed, int i,
+                             Scalar margin = 0) noexcept {
+  const auto& prims = model.primitives();
+  if (prims[static_cast<std::size_t>(i)].link < 4) return false;
+  for (int j = 0; j < Pr2Model<Scalar>::kPrimitives; ++j) {
+    if (prims[static_cast<std::size_t>(j)].link > 0) continue;
+    if (shapes_within(posed.shapes[static_cast<std::size_t>(i)], posed.shapes[static_cast<std::size_t>(j)], margin)) return true;
+  }
+  return false;
+}
+
+/// Robot self-collision: pr2_primitive_hits_body for every primitive.
 /// Allocation: none. Complexity: 4 × 7 pair tests, mostly rejected by bounding spheres.
 template <class Scalar>
 bool pr2_self_collision(const Pr2Model<Scalar>& model, const Pr2Shapes<Scalar>& posed, Scalar margin = 0) noexcept {
-  const auto& prims = model.primitives();
-  for (int i = 0; i < Pr2Model<Scalar>::kPrimitives; ++i) {
-    if (prims[static_cast<std::size_t>(i)].link < 4) continue;
-    for (int j = 0; j < Pr2Model<Scalar>::kPrimitives; ++j) {
-      if (prims[static_cast<std::size_t>(j)].link > 0) continue;
-      if (shapes_within(posed.shapes[static_cast<std::size_t>(i)], posed.shapes[static_cast<std::size_t>(j)], margin)) return true;
-    }
-  }
+  for (int i = 0; i < Pr2Model<Scalar>::kPrimitives; ++i)
+    if (pr2_primitive_hits_body(model, posed, i, margin)) return true;
   return false;
 }
 

@@ -9,8 +9,10 @@
 /// parallel at q = 0, where the tool frame is at (0.951, −0.188, 0.790675) in base_footprint with
 /// identity orientation; its x axis points out of the palm between the fingers.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "toorad/core/check.hpp"
 #include "toorad/core/types.hpp"
@@ -39,6 +41,10 @@ struct Pr2CollisionPrimitive {
   Vec<Scalar, 3> p1 = Vec<Scalar, 3>::Zero();  ///< capsule: segment ends; box: max corner
   Scalar radius = 0;                           ///< capsule radius [m]
   const char* name = "";
+  /// Rigid with the tool frame: the same in W for every arm configuration that puts the tool at a
+  /// given pose (on the last link, or a sphere at a link origin that no later joint moves). Set by
+  /// Pr2Model.
+  bool tool_rigid = false;
 };
 
 /// The PR2 model. Default = stock PR2 with the URDF's hard limits.
@@ -67,6 +73,34 @@ class Pr2Model {
     soft_upper_ << Scalar(0.325), Scalar(0.564601836603), Scalar(1.2963), Scalar(0.65), Scalar(-0.15), pi, Scalar(-0.1), pi;
     continuous_ = {false, false, false, false, false, true, false, true};
     primitives_ = make_primitives();
+    for (auto& p : primitives_) {
+      bool rigid = p.link == kJoints - 1;
+      if (!rigid && p.link >= 0 && p.kind == Pr2CollisionPrimitive<Scalar>::Kind::Capsule && p.p0.isZero(0) &&
+          p.p1.isZero(0)) {
+        rigid = true;  // a sphere at the link origin: rigid if no later joint translates it
+        for (int j = p.link + 1; j < kJoints; ++j) rigid = rigid && !chain_.info(j).origin_translated;
+      }
+      p.tool_rigid = rigid;
+    }
+    // Bounds for culling obstacles per goal: link-1 primitives around the pan joint, and the
+    // primitives of links 2 … 6 around the lift → elbow → wrist chain (when they lie on it).
+    shoulder_bound_radius_ = 0;
+    chain_bound_radius_ = 0;
+    const Scalar link_length[kJoints] = {0, 0, 0, kUpperArm, 0, kForearm, 0, 0};
+    for (const auto& p : primitives_) {
+      if (p.link == 1) {
+        for (int corner = 0; corner < 8; ++corner) {
+          const Vec<Scalar, 3> v((corner & 1) ? p.p1.x() : p.p0.x(), (corner & 2) ? p.p1.y() : p.p0.y(),
+                                 (corner & 4) ? p.p1.z() : p.p0.z());
+          shoulder_bound_radius_ = std::max(shoulder_bound_radius_, v.norm() + p.radius);
+        }
+      } else if (p.link >= 2 && p.link <= 6) {
+        const bool on_chain = p.kind == Pr2CollisionPrimitive<Scalar>::Kind::Capsule && p.p0.tail(2).isZero(0) &&
+                              p.p1.tail(2).isZero(0) && p.p0.x() >= 0 && p.p1.x() >= 0 &&
+                              p.p0.x() <= link_length[p.link] && p.p1.x() <= link_length[p.link];
+        chain_bound_radius_ = on_chain ? std::max(chain_bound_radius_, p.radius) : std::numeric_limits<Scalar>::infinity();
+      }
+    }
     custom_lower_ = hard_lower_;
     custom_upper_ = hard_upper_;
   }
@@ -114,6 +148,11 @@ class Pr2Model {
   /// base (4 boxes + bellows), the torso (2 boxes), and per arm link capsules, spheres and the
   /// closed-gripper box.
   const std::array<Pr2CollisionPrimitive<Scalar>, kPrimitives>& primitives() const noexcept { return primitives_; }
+  /// Radius around the shoulder-pan joint that holds the primitives of the pan link (1) [m].
+  Scalar shoulder_bound_radius() const noexcept { return shoulder_bound_radius_; }
+  /// Largest distance of a link 2 … 6 primitive from the lift → elbow → wrist polyline [m]
+  /// (infinite if one does not lie along it).
+  Scalar chain_bound_radius() const noexcept { return chain_bound_radius_; }
 
  private:
   static Chain make_chain() {
@@ -165,15 +204,15 @@ class Pr2Model {
   Config hard_lower_, hard_upper_, soft_lower_, soft_upper_, custom_lower_, custom_upper_;
   std::array<bool, kJoints> continuous_{};
   std::array<Pr2CollisionPrimitive<Scalar>, kPrimitives> primitives_{};
+  Scalar shoulder_bound_radius_ = 0;
+  Scalar chain_bound_radius_ = 0;
 };
 
 /// Pose of r_gripper_tool_frame in base_footprint at configuration q (no limit check).
-/// Allocation: none. Complexity: 7 sin/cos pairs and ~100 flops.
+/// Allocation: none. Complexity: 7 sincos and ~150 flops.
 template <class Scalar>
 Iso3<Scalar> pr2_tool_pose(const Pr2Model<Scalar>& model, const Vec<Scalar, 8>& q) noexcept {
-  SerialChainData<Scalar, 8> data;
-  forward_kinematics(model.chain(), q, data);
-  return data.X_BT();
+  return tip_pose(model.chain(), q);
 }
 
 /// Geometric Jacobian of the tool frame at q: rows 0–2 the linear velocity of the tool-frame

@@ -14,6 +14,7 @@
 #include <cstdint>
 
 #include "toorad/core/check.hpp"
+#include "toorad/core/sincos.hpp"
 #include "toorad/core/types.hpp"
 
 namespace toorad {
@@ -54,6 +55,7 @@ class SerialChain {
       }
       Info& info = info_[static_cast<std::size_t>(i)];
       info.origin_rotated = !j.origin.linear().isIdentity(0);
+      info.origin_translated = !j.origin.translation().isZero(0);
       info.axis_index = -1;
       for (int k = 0; k < 3; ++k)
         if (j.axis == Vec<Scalar, 3>::Unit(k)) info.axis_index = k;
@@ -66,9 +68,10 @@ class SerialChain {
   /// Tip (tool) frame in the last link's frame.
   const Iso3<Scalar>& tip() const noexcept { return tip_; }
 
-  /// Per-joint facts used by the fast paths (origin rotation not identity; axis = a unit vector e_k).
+  /// Per-joint facts used by the fast paths (origin rotated, origin translated, axis = e_k).
   struct Info {
     bool origin_rotated = false;
+    bool origin_translated = false;
     int axis_index = -1;  ///< k if the axis is exactly e_k, else −1
   };
   const Info& info(int i) const noexcept { return info_[static_cast<std::size_t>(i)]; }
@@ -115,34 +118,42 @@ struct SerialChainData {
 };
 
 namespace detail {
-/// R ← R · Rot(e_k, angle), touching only the two affected columns.
+/// R ← R · Rot(e_k, angle) for a compile-time axis k: only columns A = k + 1 and B = k + 2 (mod 3) change.
+template <int A, int B, class Scalar>
+void rotate_columns(Mat<Scalar, 3, 3>& R, Scalar c, Scalar s) noexcept {
+  const Vec<Scalar, 3> ca = R.col(A), cb = R.col(B);
+  R.col(A) = c * ca + s * cb;
+  R.col(B) = c * cb - s * ca;
+}
+
+/// R ← R · Rot(e_k, angle), dispatching to the compile-time form (keeps R in registers).
 template <class Scalar>
 void rotate_columns(Mat<Scalar, 3, 3>& R, int k, Scalar c, Scalar s) noexcept {
-  const int a = (k + 1) % 3, b = (k + 2) % 3;
-  const Vec<Scalar, 3> ca = R.col(a), cb = R.col(b);
-  R.col(a) = c * ca + s * cb;
-  R.col(b) = c * cb - s * ca;
+  switch (k) {
+    case 0: rotate_columns<1, 2>(R, c, s); break;
+    case 1: rotate_columns<2, 0>(R, c, s); break;
+    default: rotate_columns<0, 1>(R, c, s); break;
+  }
 }
 }  // namespace detail
 
-/// Forward kinematics from precomputed cos q_i and sin q_i of the revolute joints (entries of
-/// other joints are ignored; prismatic joints use q_i): for callers that already have them, such
-/// as closed-form IK verifying its solutions.
-/// Allocation: none. Complexity: O(N), no trigonometry.
+namespace detail {
+/// The product of joint transforms; link frames are stored only when `links` is not null.
 template <class Scalar, int N>
-void forward_kinematics(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N>& q, const Vec<Scalar, N>& cos_q,
-                        const Vec<Scalar, N>& sin_q, SerialChainData<Scalar, N>& data) noexcept {
+void chain_product(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N>& q, const Vec<Scalar, N>& cos_q,
+                   const Vec<Scalar, N>& sin_q, SerialChainData<Scalar, N>* links, Mat<Scalar, 3, 3>& R_BT,
+                   Vec<Scalar, 3>& p_BT) noexcept {
   Mat<Scalar, 3, 3> R = Mat<Scalar, 3, 3>::Identity();
   Vec<Scalar, 3> p = Vec<Scalar, 3>::Zero();
   for (int i = 0; i < N; ++i) {
     const ChainJoint<Scalar>& j = chain.joint(i);
     const auto& info = chain.info(i);
-    p += R * j.origin.translation();
+    if (info.origin_translated) p.noalias() += R * j.origin.translation();
     if (info.origin_rotated) R = R * j.origin.linear();
     switch (j.type) {
       case JointType::Revolute:
         if (info.axis_index >= 0) {
-          detail::rotate_columns(R, info.axis_index, cos_q[i], sin_q[i]);
+          rotate_columns(R, info.axis_index, cos_q[i], sin_q[i]);
         } else {
           // Rodrigues' formula with the given cosine and sine.
           const Vec<Scalar, 3>& k = j.axis;
@@ -154,30 +165,62 @@ void forward_kinematics(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N
       case JointType::Prismatic: p += (q[i] * R) * j.axis; break;
       case JointType::Fixed: break;
     }
-    data.R_BL[static_cast<std::size_t>(i)] = R;
-    data.p_BL[static_cast<std::size_t>(i)] = p;
+    if (links) {
+      links->R_BL[static_cast<std::size_t>(i)] = R;
+      links->p_BL[static_cast<std::size_t>(i)] = p;
+    }
   }
-  data.p_BT = p + R * chain.tip().translation();
-  data.R_BT = R * chain.tip().linear();
+  p_BT = p + R * chain.tip().translation();
+  R_BT = R * chain.tip().linear();
 }
 
-/// Forward kinematics: every link frame and the tip for joint values q (q_i ignored for fixed
-/// joints; metres for prismatic, radians for revolute).
-/// Allocation: none. Complexity: O(N), one sin/cos per revolute joint.
 template <class Scalar, int N>
-void forward_kinematics(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N>& q,
-                        SerialChainData<Scalar, N>& data) noexcept {
-  Vec<Scalar, N> c, s;
+void chain_sincos(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N>& q, Vec<Scalar, N>& c, Vec<Scalar, N>& s) noexcept {
   for (int i = 0; i < N; ++i) {
     if (chain.joint(i).type == JointType::Revolute) {
-      c[i] = std::cos(q[i]);
-      s[i] = std::sin(q[i]);
+      sincos(q[i], s[i], c[i]);
     } else {
       c[i] = 1;
       s[i] = 0;
     }
   }
-  forward_kinematics(chain, q, c, s, data);
+}
+}  // namespace detail
+
+/// Forward kinematics from precomputed cos q_i and sin q_i of the revolute joints (entries of
+/// other joints are not used; prismatic joints use q_i): for callers that already have them, such
+/// as closed-form IK verifying its solutions.
+/// Allocation: none. Complexity: O(N), no trigonometry.
+template <class Scalar, int N>
+void forward_kinematics(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N>& q, const Vec<Scalar, N>& cos_q,
+                        const Vec<Scalar, N>& sin_q, SerialChainData<Scalar, N>& data) noexcept {
+  detail::chain_product(chain, q, cos_q, sin_q, &data, data.R_BT, data.p_BT);
+}
+
+/// Forward kinematics: every link frame and the tip for joint values q (q_i ignored for fixed
+/// joints; metres for prismatic, radians for revolute).
+/// Allocation: none. Complexity: O(N), one sincos per revolute joint.
+template <class Scalar, int N>
+void forward_kinematics(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N>& q,
+                        SerialChainData<Scalar, N>& data) noexcept {
+  Vec<Scalar, N> c, s;
+  detail::chain_sincos(chain, q, c, s);
+  detail::chain_product(chain, q, c, s, &data, data.R_BT, data.p_BT);
+}
+
+/// The tip pose X_BT only (no link frames stored: the cheapest forward kinematics).
+/// Allocation: none. Complexity: O(N), one sincos per revolute joint.
+template <class Scalar, int N>
+Iso3<Scalar> tip_pose(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N>& q) noexcept {
+  Vec<Scalar, N> c, s;
+  detail::chain_sincos(chain, q, c, s);
+  Mat<Scalar, 3, 3> R;
+  Vec<Scalar, 3> p;
+  detail::chain_product(chain, q, c, s, static_cast<SerialChainData<Scalar, N>*>(nullptr), R, p);
+  Iso3<Scalar> X = Iso3<Scalar>::Identity();
+  X.linear() = R;
+  X.translation() = p;
+  return X;
 }
 
 /// Geometric Jacobian of the tip after forward_kinematics(chain, q, data): rows 0–2 the linear
