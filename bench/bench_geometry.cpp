@@ -9,11 +9,13 @@
 
 #include <vector>
 
+#include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/narrowphase/distance.h>
 
 #include <toorad/core/random.hpp>
 #include <toorad/geometry/capsule.hpp>
+#include <toorad/geometry/convex_distance.hpp>
 
 namespace {
 
@@ -89,6 +91,45 @@ void BM_ToorradPointSignedDistance(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
+std::vector<toorad::OrientedBox<double>> make_boxes() {
+  toorad::Rng rng(43);
+  std::vector<toorad::OrientedBox<double>> boxes(2 * kPairs);
+  for (auto& b : boxes) {
+    b.X_WB.linear() = Eigen::AngleAxisd(rng.uniform(0, M_PI), V3(rng.normal(), rng.normal(), rng.normal()).normalized())
+                          .toRotationMatrix();
+    b.X_WB.translation() = V3(rng.uniform(-0.6, 0.6), rng.uniform(-0.6, 0.6), rng.uniform(-0.6, 0.6));
+    b.half_size = V3(rng.uniform(0.02, 0.2), rng.uniform(0.02, 0.2), rng.uniform(0.02, 0.2));
+  }
+  return boxes;
+}
+
+void BM_ToorradBoxBoxGjk(benchmark::State& state) {
+  const auto boxes = make_boxes();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(toorad::convex_distance(boxes[2 * i], boxes[2 * i + 1]).distance);
+    i = (i + 1) % kPairs;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_FclBoxBox(benchmark::State& state) {
+  const auto boxes = make_boxes();
+  std::vector<fcl::Boxd> shapes;
+  for (const auto& b : boxes) shapes.emplace_back(2 * b.half_size);
+  fcl::DistanceRequestd request;
+  request.distance_tolerance = 1e-9;
+  fcl::DistanceResultd result;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    result.clear();
+    benchmark::DoNotOptimize(fcl::distance(&shapes[2 * i], fcl::Transform3d(boxes[2 * i].X_WB), &shapes[2 * i + 1],
+                                           fcl::Transform3d(boxes[2 * i + 1].X_WB), request, result));
+    i = (i + 1) % kPairs;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
 }  // namespace
 
 BENCHMARK(BM_ToorradCapsuleDistance)->Arg(0)->Name("capsule_distance/toorad/equal_radii");
@@ -96,3 +137,5 @@ BENCHMARK(BM_FclCapsuleDistance)->Name("capsule_distance/fcl/equal_radii");
 BENCHMARK(BM_ToorradCapsuleDistance)->Arg(1)->Name("capsule_distance/toorad/tapered");
 BENCHMARK(BM_ToorradCapsulesWithin)->Name("capsules_within/toorad/tapered");
 BENCHMARK(BM_ToorradPointSignedDistance)->Name("point_signed_distance/toorad/tapered");
+BENCHMARK(BM_ToorradBoxBoxGjk)->Name("box_box_distance/toorad/gjk");
+BENCHMARK(BM_FclBoxBox)->Name("box_box_distance/fcl/libccd_tol_1e-9");

@@ -17,7 +17,7 @@ namespace toorad {
 /// Allocation: none. Complexity: ~25 flops.
 template <class Scalar>
 inline void sincos(Scalar x, Scalar& s, Scalar& c) noexcept {
-  if (!(std::abs(x) <= Scalar(1e5))) {
+  if (!std::islessequal(std::abs(x), Scalar(1e5))) {  // quiet for NaN (no FE_INVALID)
     s = std::sin(x);
     c = std::cos(x);
     return;

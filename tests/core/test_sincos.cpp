@@ -1,0 +1,51 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include <toorad/core/random.hpp>
+#include <toorad/core/sincos.hpp>
+
+namespace {
+// Error of `got` against the correctly rounded-ish libm value, in units of the latter's ulp.
+double ulps(double got, double want) {
+  const double ulp = std::abs(std::nextafter(want, std::numeric_limits<double>::infinity()) - want);
+  return std::abs(got - want) / (ulp > 0 ? ulp : std::numeric_limits<double>::denorm_min());
+}
+}  // namespace
+
+TEST_CASE("core: sincos is within 2 ulp of libm over the kinematic range and beyond", "[core]") {
+  toorad::Rng rng(5);
+  double worst = 0;
+  for (int k = 0; k < 400000; ++k) {
+    const double x = k % 4 == 0 ? rng.uniform(-1e5, 1e5) : rng.uniform(-8, 8);
+    double s = 0, c = 0;
+    toorad::sincos(x, s, c);
+    // Away from zeros of sin/cos an ulp bound is meaningful; near them compare absolutely.
+    const double es = std::abs(std::sin(x)) > 1e-3 ? ulps(s, std::sin(x)) : std::abs(s - std::sin(x)) / 2.3e-16;
+    const double ec = std::abs(std::cos(x)) > 1e-3 ? ulps(c, std::cos(x)) : std::abs(c - std::cos(x)) / 2.3e-16;
+    worst = std::max({worst, es, ec});
+  }
+  CHECK(worst <= 2.0);
+}
+
+TEST_CASE("core: sincos at special values", "[core]") {
+  double s = 1, c = 0;
+  toorad::sincos(0.0, s, c);
+  CHECK(s == 0);
+  CHECK(c == 1);
+  for (double x : {M_PI / 4, M_PI / 2, M_PI, -M_PI, 3 * M_PI / 2, 2 * M_PI, 1e5, -1e5}) {
+    toorad::sincos(x, s, c);
+    CHECK(s == Approx(std::sin(x)).margin(1e-15));
+    CHECK(c == Approx(std::cos(x)).margin(1e-15));
+  }
+  toorad::sincos(1e9, s, c);  // beyond the reduction range: libm
+  CHECK(s == std::sin(1e9));
+  CHECK(c == std::cos(1e9));
+  toorad::sincos(std::numeric_limits<double>::quiet_NaN(), s, c);
+  CHECK(std::isnan(s));
+  CHECK(std::isnan(c));
+  float fs = 0, fc = 0;
+  toorad::sincos(0.5f, fs, fc);
+  CHECK(fs == Approx(std::sin(0.5f)));
+}
