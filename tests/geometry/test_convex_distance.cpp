@@ -12,23 +12,16 @@
 #include <toorad/geometry/capsule_convex_distance.hpp>
 #include <toorad/geometry/convex_distance.hpp>
 
+#include "geometry/geometry_test_support.hpp"
 #include "support/alloc_guard.hpp"
 
 using namespace toorad;
 using V3 = Vec<double, 3>;
+using toorad::test::fcl_pose;
+using toorad::test::random_box;
+using toorad::test::random_point;
 
 namespace {
-V3 random_point(Rng& rng, double scale) {
-  return V3(rng.uniform(-scale, scale), rng.uniform(-scale, scale), rng.uniform(-scale, scale));
-}
-OrientedBox<double> random_box(Rng& rng, double spread) {
-  OrientedBox<double> box;
-  box.X_WB.linear() = Eigen::AngleAxisd(rng.uniform(0, M_PI), V3(rng.normal(), rng.normal(), rng.normal()).normalized())
-                          .toRotationMatrix();
-  box.X_WB.translation() = random_point(rng, spread);
-  box.half_size = V3(rng.uniform(0.01, 0.3), rng.uniform(0.01, 0.3), rng.uniform(0.01, 0.3));
-  return box;
-}
 std::array<V3, 8> corners(const OrientedBox<double>& b) {
   std::array<V3, 8> c;
   for (int i = 0; i < 8; ++i)
@@ -119,12 +112,9 @@ TEST_CASE("geometry: GJK box–cylinder distance agrees with FCL", "[geometry][g
                                                rng.uniform(0.01, 0.4));
     const fcl::Boxd fbox(2 * box.half_size);
     const fcl::Cylinderd fcyl(cyl.radius, cyl.length);
-    fcl::Transform3d Xcyl = fcl::Transform3d::Identity();
-    Xcyl.translation() = cyl.center;
-    Xcyl.linear() = Eigen::Quaterniond::FromTwoVectors(V3::UnitZ(), cyl.axis).toRotationMatrix();
     fcl::DistanceResultd result;
     result.clear();
-    const double reference = fcl::distance(&fbox, fcl::Transform3d(box.X_WB), &fcyl, Xcyl, request, result);
+    const double reference = fcl::distance(&fbox, fcl::Transform3d(box.X_WB), &fcyl, fcl_pose(cyl), request, result);
     const ConvexDistance<double> d = convex_distance(box, cyl);
     INFO("trial " << trial << " fcl " << reference << " gjk " << d.distance);
     if (reference > 1e-4) {

@@ -12,23 +12,15 @@
 #include <toorad/geometry/capsule_convex_distance.hpp>
 #include <toorad/geometry/cylinder.hpp>
 
+#include "geometry/geometry_test_support.hpp"
 #include "support/alloc_guard.hpp"
 
 using namespace toorad;
 using V3 = Vec<double, 3>;
+using toorad::test::fcl_pose;
+using toorad::test::random_point;
 
 namespace {
-V3 random_point(Rng& rng, double scale) {
-  return V3(rng.uniform(-scale, scale), rng.uniform(-scale, scale), rng.uniform(-scale, scale));
-}
-OrientedBox<double> random_box(Rng& rng) {
-  OrientedBox<double> box;
-  box.X_WB.linear() = Eigen::AngleAxisd(rng.uniform(0, M_PI), V3(rng.normal(), rng.normal(), rng.normal()).normalized())
-                          .toRotationMatrix();
-  box.X_WB.translation() = random_point(rng, 0.3);
-  box.half_size = V3(rng.uniform(0.02, 0.3), rng.uniform(0.02, 0.3), rng.uniform(0.02, 0.3));
-  return box;
-}
 // Independent formulas: the closest point of a box is the clamped point (outside); inside, the
 // depth is the smallest distance to a face. Likewise for the cylinder in (ρ, z).
 double box_reference(const OrientedBox<double>& b, const V3& p) {
@@ -53,18 +45,12 @@ V3 finite_difference(const F& f, const V3& p) {
   }
   return g;
 }
-fcl::Transform3d capsule_pose(const TaperedCapsule<double>& c) {
-  fcl::Transform3d X = fcl::Transform3d::Identity();
-  X.translation() = 0.5 * (c.p0 + c.p1);
-  X.linear() = Eigen::Quaterniond::FromTwoVectors(V3::UnitZ(), c.p1 - c.p0).toRotationMatrix();
-  return X;
-}
 }  // namespace
 
 TEST_CASE("geometry: box and cylinder signed distances match reference formulas and gradients", "[geometry][property]") {
   Rng rng(11);
   for (int trial = 0; trial < 2000; ++trial) {
-    const OrientedBox<double> box = random_box(rng);
+    const OrientedBox<double> box = toorad::test::random_box(rng, 0.3, 0.02);
     const Cylinder<double> cyl = make_cylinder(random_point(rng, 0.3), random_point(rng, 1.0), rng.uniform(0.02, 0.3),
                                                rng.uniform(0.02, 0.5));
     const V3 p = random_point(rng, 0.6);
@@ -85,7 +71,7 @@ TEST_CASE("geometry: capsule-convex distance equals the best ball over dense sam
   Rng rng(12);
   for (int trial = 0; trial < 300; ++trial) {
     TaperedCapsule<double> cap{random_point(rng, 0.6), random_point(rng, 0.6), rng.uniform(0.01, 0.1), rng.uniform(0.01, 0.1)};
-    const OrientedBox<double> box = random_box(rng);
+    const OrientedBox<double> box = toorad::test::random_box(rng, 0.3, 0.02);
     auto sdf = [&](const V3& p, V3* g) { return box_signed_distance(box, p, g); };
     const double ours = capsule_convex_distance(cap, sdf);
     double sampled = INFINITY;
@@ -107,7 +93,7 @@ TEST_CASE("geometry: capsule-box and capsule-cylinder distances agree with FCL",
   for (int trial = 0; trial < 500; ++trial) {
     const V3 p0 = random_point(rng, 0.7);
     const TaperedCapsule<double> cap{p0, V3(p0 + random_point(rng, 0.3)), 0.05, 0.05};
-    const OrientedBox<double> box = random_box(rng);
+    const OrientedBox<double> box = toorad::test::random_box(rng, 0.3, 0.02);
     const Cylinder<double> cyl = make_cylinder(random_point(rng, 0.3), random_point(rng, 1.0), rng.uniform(0.05, 0.3),
                                                rng.uniform(0.05, 0.4));
     const double ours_box = capsule_convex_distance(cap, [&](const V3& p, V3* g) { return box_signed_distance(box, p, g); });
@@ -115,14 +101,11 @@ TEST_CASE("geometry: capsule-box and capsule-cylinder distances agree with FCL",
     const fcl::Capsuled fcap(0.05, (cap.p1 - cap.p0).norm());
     const fcl::Boxd fbox(2 * box.half_size);
     const fcl::Cylinderd fcyl(cyl.radius, cyl.length);
-    fcl::Transform3d Xcyl = fcl::Transform3d::Identity();
-    Xcyl.translation() = cyl.center;
-    Xcyl.linear() = Eigen::Quaterniond::FromTwoVectors(V3::UnitZ(), cyl.axis).toRotationMatrix();
     fcl::DistanceResultd result;
     result.clear();
-    const double fcl_box = fcl::distance(&fcap, capsule_pose(cap), &fbox, fcl::Transform3d(box.X_WB), request, result);
+    const double fcl_box = fcl::distance(&fcap, fcl_pose(cap), &fbox, fcl::Transform3d(box.X_WB), request, result);
     result.clear();
-    const double fcl_cyl = fcl::distance(&fcap, capsule_pose(cap), &fcyl, Xcyl, request, result);
+    const double fcl_cyl = fcl::distance(&fcap, fcl_pose(cap), &fcyl, fcl_pose(cyl), request, result);
     if (ours_box > 1e-3) {
       ++separated;
       REQUIRE(ours_box == Approx(fcl_box).margin(1e-5));
@@ -144,7 +127,7 @@ TEST_CASE("geometry: box and cylinder constructors validate", "[geometry]") {
 
 TEST_CASE("geometry: convex-shape queries allocate nothing", "[geometry][alloc]") {
   Rng rng(14);
-  const OrientedBox<double> box = random_box(rng);
+  const OrientedBox<double> box = toorad::test::random_box(rng, 0.3, 0.02);
   const Cylinder<double> cyl = make_cylinder(V3::Zero().eval(), V3::UnitY().eval(), 0.3, 0.06);
   const TaperedCapsule<double> cap{V3(0.5, 0, 0), V3(0.5, 0.3, 0.2), 0.03, 0.02};
   double sink = 0;
