@@ -13,6 +13,7 @@
 #include <toorad/core/random.hpp>
 #include <toorad/io/svg.hpp>
 #include <toorad/io/svg_person.hpp>
+#include <toorad/io/svg_robot.hpp>
 
 #include "io/xml_check.hpp"
 
@@ -214,4 +215,19 @@ TEST_CASE("io: bad SVG input names the field and the value", "[io][svg]") {
   arm_forward_kinematics(HumanModel<double>(), Side::Right, ArmConfig<double>::Zero().eval(), right);
   CHECK_THROWS_WITH(add_person(scene, HumanModel<double>(), right, left), Catch::Contains("`left` pose is a right"));
   CHECK(xml_well_formedness_error(render_svg(SvgScene())).empty());  // an empty scene still renders
+}
+
+TEST_CASE("io: the PR2 is drawn with every collision primitive in every view", "[io][svg]") {
+  const Pr2Model<double> pr2;
+  SvgScene scene("robot");
+  Vec<double, 7> arm;
+  arm << -0.3, 0.2, -1.4, -1.2, 0.3, -0.8, 0.1;
+  add_pr2(scene, pr2, RobotConfig<double>(0.55, 0.85, -1.9, 0.25), arm);
+  const std::string svg = render_svg(scene);
+  REQUIRE(xml_well_formedness_error(svg).empty());
+  for (SvgView view : {SvgView::Front, SvgView::Side, SvgView::Top})
+    for (const auto& p : pr2.primitives())
+      CHECK(count(view_text(svg, view), std::string("data-part=\"pr2_") + p.name + "\"") == 1);
+  CHECK(count(svg, ">PR2 gripper</text>") == 1);
+  CHECK_THROWS_WITH(add_pr2(scene, pr2, RobotConfig<double>(std::nan(""), 0, 0, 0), arm), Catch::Contains("add_pr2"));
 }
