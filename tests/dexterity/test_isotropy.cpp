@@ -151,3 +151,15 @@ TEST_CASE("dexterity: isotropy and JLWKI allocate nothing", "[dexterity][alloc]"
   REQUIRE(count == 0);
   REQUIRE(sink > 0);
 }
+
+TEST_CASE("dexterity: isotropy of a run-time-sized Jacobian equals the fixed-size one", "[dexterity]") {
+  Rng rng(6);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Mat<double, 6, 7> J = random_jacobian(rng);
+    const Eigen::MatrixXd Jd = J;
+    CHECK(kinematic_isotropy(Jd) == Approx(kinematic_isotropy(J)).epsilon(1e-12));
+  }
+  Eigen::MatrixXd singular = Eigen::MatrixXd::Zero(3, 4);
+  singular(0, 0) = 1;
+  CHECK(kinematic_isotropy(singular) == 0);
+}

@@ -25,6 +25,8 @@
 #include <cstddef>
 #include <limits>
 
+#include <Eigen/Cholesky>
+
 #include "toorad/core/check.hpp"
 #include "toorad/core/types.hpp"
 
@@ -36,11 +38,24 @@ template <class Scalar, int M>
 Scalar isotropy_of_gram(const Mat<Scalar, M, M>& A) noexcept {
   const Scalar trace = A.trace();
   if (!(trace > 0) || !std::isfinite(trace)) return 0;
+  const Eigen::Index m = A.rows();
+  const Scalar mean = trace / Scalar(m);
+  const Scalar tolerance = Scalar(1e3) * Scalar(m) * std::numeric_limits<Scalar>::epsilon();  // relative to mean
+  if constexpr (M == Eigen::Dynamic) {
+    // Run-time size (allocates): Eigen's Cholesky, same pivot rule.
+    const Eigen::LLT<Mat<Scalar, M, M>> llt(A / mean);
+    if (llt.info() != Eigen::Success) return 0;
+    Scalar det_ratio = 1;
+    for (Eigen::Index i = 0; i < m; ++i) {
+      const Scalar d = llt.matrixLLT()(i, i) * llt.matrixLLT()(i, i);
+      if (!(d > tolerance)) return 0;
+      det_ratio *= d;
+    }
+    return std::pow(det_ratio, Scalar(1) / Scalar(m));
+  }
   // Cholesky pivots (A = L·Lᵀ, det A = Π L_ii²), on A/mean so that the product neither over- nor
   // underflows; plain loops over the compile-time size.
-  const Scalar mean = trace / Scalar(M);
-  const Scalar tolerance = Scalar(1e3) * Scalar(M) * std::numeric_limits<Scalar>::epsilon();  // relative to mean
-  constexpr std::size_t kM = static_cast<std::size_t>(M);
+  constexpr std::size_t kM = M == Eigen::Dynamic ? 1 : static_cast<std::size_t>(M);
   Scalar L[kM][kM] = {};
   Scalar det_ratio = 1;
   for (std::size_t j = 0; j < kM; ++j) {
@@ -56,7 +71,7 @@ Scalar isotropy_of_gram(const Mat<Scalar, M, M>& A) noexcept {
       L[i][j] = v / root;
     }
   }
-  return std::pow(det_ratio, Scalar(1) / Scalar(M));
+  return std::pow(det_ratio, Scalar(1) / Scalar(m));
 }
 /// The JLWKI weight with log φ given: t = 1 − exp(κ·log φ), clamped at 0.
 template <class Scalar>
@@ -70,7 +85,7 @@ Scalar jlwki_weight(Scalar q, Scalar lower, Scalar upper, bool continuous, Scala
 }  // namespace detail
 
 /// Kinematic isotropy Δ = det(J·Jᵀ)^(1/M) / (tr(J·Jᵀ)/M) ∈ [0, 1].
-/// Allocation: none. Complexity: O(M²·N + M³).
+/// Allocation: none for fixed sizes (a run-time-sized J allocates). Complexity: O(M²·N + M³).
 template <class Scalar, int M, int N>
 Scalar kinematic_isotropy(const Mat<Scalar, M, N>& J) noexcept {
   if (!J.allFinite()) return 0;
