@@ -107,7 +107,7 @@ struct RobotReachScore {
 template <class Scalar>
 class RobotReachWorkspace {
  public:
-  using ArmConfig = Vec<Scalar, 7>;
+  using ArmJoints = Vec<Scalar, 7>;
   explicit RobotReachWorkspace(int max_goals = 20) : max_goals_(max_goals > 0 ? max_goals : 1) {
     const auto n = static_cast<std::size_t>(max_goals_);
     ik_.resize(n);
@@ -125,7 +125,7 @@ class RobotReachWorkspace {
   /// Collision-free solutions of goal g.
   int valid_solutions(int g) const noexcept { return valid_count_[static_cast<std::size_t>(g)]; }
   /// Arm configuration (7 joints) of the path at goal g < depth.
-  const ArmConfig& path_config(int g) const noexcept {
+  const ArmJoints& path_config(int g) const noexcept {
     const std::size_t node = static_cast<std::size_t>(graph_.path()[static_cast<std::size_t>(g)]);
     return ik_[static_cast<std::size_t>(g)][valid_[slot(g) + node]];
   }

@@ -54,18 +54,18 @@ enum class Pr2FreeJoint { UpperArmRoll, ShoulderPan };
 template <class Scalar>
 struct Pr2IkSolutions {
   static constexpr int kCapacity = 1024;
-  using ArmConfig = Vec<Scalar, 7>;
+  using ArmJoints = Vec<Scalar, 7>;
 
   int size() const noexcept { return count; }
   bool empty() const noexcept { return count == 0; }
-  const ArmConfig& operator[](int i) const noexcept { return q[static_cast<std::size_t>(i)]; }
+  const ArmJoints& operator[](int i) const noexcept { return q[static_cast<std::size_t>(i)]; }
   void clear() noexcept {
     count = 0;
     rejected = 0;
     status = Pr2IkStatus::Ok;
   }
 
-  std::array<ArmConfig, kCapacity> q{};
+  std::array<ArmJoints, kCapacity> q{};
   int count = 0;
   int rejected = 0;  ///< candidates dropped by the forward-kinematics verification
   Pr2IkStatus status = Pr2IkStatus::Ok;

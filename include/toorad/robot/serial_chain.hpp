@@ -135,9 +135,7 @@ void rotate_columns(Mat<Scalar, 3, 3>& R, int k, Scalar c, Scalar s) noexcept {
     default: rotate_columns<0, 1>(R, c, s); break;
   }
 }
-}  // namespace detail
 
-namespace detail {
 /// The product of joint transforms; link frames are stored only when `links` is not null.
 template <class Scalar, int N>
 void chain_product(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N>& q, const Vec<Scalar, N>& cos_q,
