@@ -303,7 +303,7 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
       bool free = true;
       for (int i = first_arm; free && i < Model::kPrimitives; ++i) {
         if (model.primitives()[static_cast<std::size_t>(i)].tool_rigid) continue;
-        posed.shapes[static_cast<std::size_t>(i)] = pose_pr2_primitive(model, i, X_WB, data);
+        pose_pr2_primitive(model, i, X_WB, data, posed.shapes[static_cast<std::size_t>(i)]);
         free = !primitive_collides(i);
       }
       if (!free) continue;

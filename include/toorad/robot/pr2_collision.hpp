@@ -18,12 +18,13 @@ struct Pr2Shapes {
   std::array<CollisionShape<Scalar>, Pr2Model<Scalar>::kPrimitives> shapes{};
 };
 
-/// Poses primitive i of `model` given the link frames in `data` (forward_kinematics of the chain at
-/// the configuration) and the base pose X_WB.
+/// Poses primitive i of `model` into `out`, given the link frames in `data` (forward_kinematics of
+/// the chain at the configuration) and the base pose X_WB. Only the members of out's kind (and its
+/// bound) are written.
 /// Allocation: none. Complexity: O(1).
 template <class Scalar>
-CollisionShape<Scalar> pose_pr2_primitive(const Pr2Model<Scalar>& model, int i, const Iso3<Scalar>& X_WB,
-                                          const SerialChainData<Scalar, 8>& data) noexcept {
+void pose_pr2_primitive(const Pr2Model<Scalar>& model, int i, const Iso3<Scalar>& X_WB,
+                        const SerialChainData<Scalar, 8>& data, CollisionShape<Scalar>& out) noexcept {
   const Pr2CollisionPrimitive<Scalar>& p = model.primitives()[static_cast<std::size_t>(i)];
   Mat<Scalar, 3, 3> R_WL = X_WB.linear();
   Vec<Scalar, 3> p_WL = X_WB.translation();
@@ -31,13 +32,17 @@ CollisionShape<Scalar> pose_pr2_primitive(const Pr2Model<Scalar>& model, int i, 
     p_WL.noalias() += X_WB.linear() * data.p_BL[static_cast<std::size_t>(p.link)];
     R_WL = X_WB.linear() * data.R_BL[static_cast<std::size_t>(p.link)];
   }
-  if (p.kind == Pr2CollisionPrimitive<Scalar>::Kind::Capsule)
-    return CollisionShape<Scalar>::of(TaperedCapsule<Scalar>{R_WL * p.p0 + p_WL, R_WL * p.p1 + p_WL, p.radius, p.radius});
-  OrientedBox<Scalar> box;
-  box.X_WB.linear() = R_WL;
-  box.X_WB.translation() = R_WL * ((p.p0 + p.p1) / 2) + p_WL;
-  box.half_size = (p.p1 - p.p0) / 2;
-  return CollisionShape<Scalar>::of(box);
+  if (p.kind == Pr2CollisionPrimitive<Scalar>::Kind::Capsule) {
+    out.kind = CollisionShape<Scalar>::Kind::Capsule;
+    out.capsule = {R_WL * p.p0 + p_WL, R_WL * p.p1 + p_WL, p.radius, p.radius};
+    out.bound = bounding_sphere(out.capsule);
+    return;
+  }
+  out.kind = CollisionShape<Scalar>::Kind::Box;
+  out.box.X_WB.linear() = R_WL;
+  out.box.X_WB.translation() = R_WL * ((p.p0 + p.p1) / 2) + p_WL;
+  out.box.half_size = (p.p1 - p.p0) / 2;
+  out.bound = {out.box.X_WB.translation(), out.box.half_size.norm()};
 }
 
 /// Poses primitives [first, last) into `out.shapes`.
@@ -45,7 +50,7 @@ CollisionShape<Scalar> pose_pr2_primitive(const Pr2Model<Scalar>& model, int i, 
 template <class Scalar>
 void pose_pr2_primitives(const Pr2Model<Scalar>& model, const Iso3<Scalar>& X_WB, const SerialChainData<Scalar, 8>& data,
                          Pr2Shapes<Scalar>& out, int first = 0, int last = Pr2Model<Scalar>::kPrimitives) noexcept {
-  for (int i = first; i < last; ++i) out.shapes[static_cast<std::size_t>(i)] = pose_pr2_primitive(model, i, X_WB, data);
+  for (int i = first; i < last; ++i) pose_pr2_primitive(model, i, X_WB, data, out.shapes[static_cast<std::size_t>(i)]);
 }
 
 /// True when primitive i is one of the arm's distal primitives (elbow, forearm, wrist, gripper:
