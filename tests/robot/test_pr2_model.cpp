@@ -90,6 +90,7 @@ TEST_CASE("robot: PR2 limit sets and continuous joints", "[robot]") {
   CHECK(custom.lower()[2] == -0.2);
   lo[3] = 1;
   CHECK_THROWS_WITH(Pr2Model<double>(lo, hi), Catch::Contains("joint 3 (r_upper_arm_roll_joint)"));
+  CHECK_THROWS_WITH(Pr2Model<double>(Pr2LimitSet::Custom), Catch::Contains("Pr2Model(lower, upper)"));
 }
 
 TEST_CASE("robot: PR2 collision primitives are well formed", "[robot]") {

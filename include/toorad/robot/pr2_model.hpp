@@ -64,7 +64,10 @@ class Pr2Model {
   /// Shoulder-pan joint in base_footprint with the torso at 0 (base_link 0.051 + torso 0.739675).
   static Vec<Scalar, 3> pan_origin(Scalar torso) noexcept { return {Scalar(-0.05), Scalar(-0.188), Scalar(0.790675) + torso}; }
 
+  /// @throws InvalidArgument for Pr2LimitSet::Custom (use the constructor that takes the limits).
   explicit Pr2Model(Pr2LimitSet limits = Pr2LimitSet::Hard) : chain_(make_chain()), limit_set_(limits) {
+    TOORAD_CHECK(limits != Pr2LimitSet::Custom,
+                 "Pr2Model(Pr2LimitSet::Custom): pass the limits, Pr2Model(lower, upper)");
     // torso, pan, lift, upper-arm roll, elbow, forearm roll (continuous), wrist flex, wrist roll (continuous)
     const Scalar pi = Scalar(M_PI);
     hard_lower_ << Scalar(0.0), Scalar(-2.2853981634), Scalar(-0.5236), Scalar(-3.9), Scalar(-2.3213), -pi, Scalar(-2.18), -pi;
