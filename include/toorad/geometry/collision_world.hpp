@@ -65,14 +65,11 @@ template <class Scalar>
 Scalar capsule_to(const TaperedCapsule<Scalar>& c, const Cylinder<Scalar>& y) noexcept {
   return capsule_convex_distance(c, [&](const Vec<Scalar, 3>& p, Vec<Scalar, 3>* g) { return cylinder_signed_distance(y, p, g); });
 }
-}  // namespace detail
 
-/// True when shapes a and b are closer than `margin` (overlap for margin = 0).
-/// Allocation: none. Complexity: O(1) (a GJK run for box–box, box–cylinder and cylinder–cylinder).
+/// shapes_within for a pair whose bounding spheres are known to meet.
 template <class Scalar>
-bool shapes_within(const CollisionShape<Scalar>& a, const CollisionShape<Scalar>& b, Scalar margin) noexcept {
+bool shapes_within_narrow(const CollisionShape<Scalar>& a, const CollisionShape<Scalar>& b, Scalar margin) noexcept {
   using Kind = typename CollisionShape<Scalar>::Kind;
-  if (spheres_apart(a.bound, b.bound, margin)) return false;
   // Second cheap rejection: a box or cylinder against the other shape's bounding sphere (one SDF
   // evaluation; the sphere's contents are at least SDF(centre) − radius away).
   auto solid_clear_of_sphere = [margin](const CollisionShape<Scalar>& solid, const BoundingSphere<Scalar>& sphere) {
@@ -97,6 +94,14 @@ bool shapes_within(const CollisionShape<Scalar>& a, const CollisionShape<Scalar>
   const CollisionShape<Scalar>& box = a.kind == Kind::Box ? a : b;
   const CollisionShape<Scalar>& cyl = a.kind == Kind::Box ? b : a;
   return within(convex_distance(box.box, cyl.cylinder));
+}
+}  // namespace detail
+
+/// True when shapes a and b are closer than `margin` (overlap for margin = 0).
+/// Allocation: none. Complexity: O(1) (a GJK run for box–box, box–cylinder and cylinder–cylinder).
+template <class Scalar>
+bool shapes_within(const CollisionShape<Scalar>& a, const CollisionShape<Scalar>& b, Scalar margin) noexcept {
+  return !spheres_apart(a.bound, b.bound, margin) && detail::shapes_within_narrow(a, b, margin);
 }
 
 /// A set of named obstacle shapes, built once (adding allocates), queried without allocation.
@@ -134,9 +139,8 @@ class CollisionWorld {
 namespace detail {
 template <class Scalar>
 bool world_hit(const CollisionWorld<Scalar>& world, int i, const CollisionShape<Scalar>& shape, Scalar margin) noexcept {
-  const Scalar reach = world.bound_radius(i) + shape.bound.radius + margin;
-  if ((world.bound_center(i) - shape.bound.center).squaredNorm() >= reach * reach) return false;  // broad phase, inline
-  return shapes_within(world.shape(i), shape, margin);
+  const BoundingSphere<Scalar> bound{world.bound_center(i), world.bound_radius(i)};  // contiguous copy: broad phase
+  return !spheres_apart(bound, shape.bound, margin) && shapes_within_narrow(world.shape(i), shape, margin);
 }
 }  // namespace detail
 

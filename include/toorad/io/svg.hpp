@@ -87,7 +87,7 @@ class SvgScene {
     SvgShape s = make(SvgShape::Kind::Capsule, std::move(name), std::move(label), std::move(style));
     s.points = {c.p0, c.p1};
     s.radii = {c.r0, c.r1};
-    push(std::move(s));
+    shapes_.push_back(std::move(s));
   }
 
   /// Adds an oriented box.
@@ -101,7 +101,7 @@ class SvgScene {
       const Vec<double, 3> sign((corner & 1) ? 1.0 : -1.0, (corner & 2) ? 1.0 : -1.0, (corner & 4) ? 1.0 : -1.0);
       s.points.push_back(box.X_WB * Vec<double, 3>(sign.cwiseProduct(box.half_size)));
     }
-    push(std::move(s));
+    shapes_.push_back(std::move(s));
   }
 
   /// Adds a cylinder.
@@ -118,7 +118,7 @@ class SvgScene {
         s.points.push_back(v.center + end * v.length * v.axis + v.radius * (std::cos(t) * u + std::sin(t) * w));
       }
     }
-    push(std::move(s));
+    shapes_.push_back(std::move(s));
   }
 
   /// Adds an open polyline (a trajectory): stroked (style.fill is ignored), with a dot at every vertex.
@@ -129,7 +129,7 @@ class SvgScene {
     check_points(name, points);
     SvgShape s = make(SvgShape::Kind::Polyline, std::move(name), std::move(label), std::move(style));
     s.points = points;
-    push(std::move(s));
+    shapes_.push_back(std::move(s));
   }
 
   /// Adds a caption line (written under the views).
@@ -158,7 +158,6 @@ class SvgScene {
       TOORAD_CHECK(p.allFinite(), "SvgScene shape '", name, "': point (", p.x(), ", ", p.y(), ", ", p.z(),
                    ") must be finite");
   }
-  void push(SvgShape s) { shapes_.push_back(std::move(s)); }
 
   std::string title_;
   std::vector<std::string> notes_;
@@ -230,6 +229,24 @@ inline std::vector<Vec<double, 2>> convex_hull_2d(std::vector<Vec<double, 2>> p)
   }
   h.resize(k - 1);
   return h;
+}
+
+/// The double-precision copies of shapes that SvgScene stores (the picture layer works in double).
+template <class Scalar>
+TaperedCapsule<double> svg_double(const TaperedCapsule<Scalar>& c) {
+  return {c.p0.template cast<double>(), c.p1.template cast<double>(), static_cast<double>(c.r0), static_cast<double>(c.r1)};
+}
+template <class Scalar>
+OrientedBox<double> svg_double(const OrientedBox<Scalar>& b) {
+  OrientedBox<double> out;
+  out.X_WB = b.X_WB.template cast<double>();
+  out.half_size = b.half_size.template cast<double>();
+  return out;
+}
+template <class Scalar>
+Cylinder<double> svg_double(const Cylinder<Scalar>& c) {
+  return {c.center.template cast<double>(), c.axis.template cast<double>(), static_cast<double>(c.radius),
+          static_cast<double>(c.length)};
 }
 
 /// Appends a number with two decimals, independent of the C/C++ locale.

@@ -38,10 +38,6 @@ void add_person(SvgScene& scene, const HumanModel<Scalar>& model, const ArmPose<
                 const ArmPose<Scalar>& right, const SvgPersonStyle& style = {}) {
   TOORAD_CHECK(left.side == Side::Left, "add_person: the `left` pose is a ", to_string(left.side), " arm pose");
   TOORAD_CHECK(right.side == Side::Right, "add_person: the `right` pose is a ", to_string(right.side), " arm pose");
-  auto to_double = [](const TaperedCapsule<Scalar>& c) {
-    return TaperedCapsule<double>{c.p0.template cast<double>(), c.p1.template cast<double>(), static_cast<double>(c.r0),
-                                  static_cast<double>(c.r1)};
-  };
   for (int i = 0; i < kBodyPartCount; ++i) {
     const auto part = static_cast<BodyPart>(i);
     const char* name = to_string(part);
@@ -56,7 +52,7 @@ void add_person(SvgScene& scene, const HumanModel<Scalar>& model, const ArmPose<
           arm = true;
         }
     }
-    scene.add_capsule(to_double(*capsule), name, detail::svg_label(name), arm ? style.arm : style.body);
+    scene.add_capsule(detail::svg_double(*capsule), name, detail::svg_label(name), arm ? style.arm : style.body);
   }
 }
 
@@ -82,16 +78,9 @@ void add_wheelchair(SvgScene& scene, const Wheelchair<Scalar>& chair, const SvgP
                           part == WheelchairPart::LeftWheel;
     const std::string label = labelled ? detail::svg_label(name.c_str()) : std::string();
     if (i < Wheelchair<Scalar>::kBoxCount) {
-      const OrientedBox<Scalar>& b = chair.box(i);
-      OrientedBox<double> box;
-      box.X_WB = b.X_WB.template cast<double>();
-      box.half_size = b.half_size.template cast<double>();
-      scene.add_box(box, name, label, style.wheelchair);
+      scene.add_box(detail::svg_double(chair.box(i)), name, label, style.wheelchair);
     } else {
-      const Cylinder<Scalar>& c = chair.wheel(i - Wheelchair<Scalar>::kBoxCount);
-      scene.add_cylinder({c.center.template cast<double>(), c.axis.template cast<double>(),
-                          static_cast<double>(c.radius), static_cast<double>(c.length)},
-                         name, label, style.wheelchair);
+      scene.add_cylinder(detail::svg_double(chair.wheel(i - Wheelchair<Scalar>::kBoxCount)), name, label, style.wheelchair);
     }
   }
 }

@@ -32,14 +32,9 @@ void add_pr2(SvgScene& scene, const Pr2Model<Scalar>& model, const RobotConfig<S
     const std::string label = name == "base_plinth" ? "PR2 base" : name == "gripper" ? "PR2 gripper" : "";
     const CollisionShape<Scalar>& s = posed.shapes[static_cast<std::size_t>(i)];
     if (s.kind == CollisionShape<Scalar>::Kind::Box) {
-      OrientedBox<double> box;
-      box.X_WB = s.box.X_WB.template cast<double>();
-      box.half_size = s.box.half_size.template cast<double>();
-      scene.add_box(box, "pr2_" + name, label, style);
+      scene.add_box(detail::svg_double(s.box), "pr2_" + name, label, style);
     } else {
-      scene.add_capsule({s.capsule.p0.template cast<double>(), s.capsule.p1.template cast<double>(),
-                         static_cast<double>(s.capsule.r0), static_cast<double>(s.capsule.r1)},
-                        "pr2_" + name, label, style);
+      scene.add_capsule(detail::svg_double(s.capsule), "pr2_" + name, label, style);
     }
   }
 }

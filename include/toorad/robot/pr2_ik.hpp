@@ -114,7 +114,6 @@ template <class Scalar>
 struct Pr2IkProblem {
   const Pr2Model<Scalar>* model = nullptr;
   Mat<Scalar, 3, 3> R;  ///< target orientation (pan frame ∥ base_footprint)
-  Vec<Scalar, 3> p;     ///< target position relative to the pan joint
   Vec<Scalar, 3> w;     ///< wrist centre relative to the pan joint
   Scalar torso = 0;
   Iso3<Scalar> X_BT;    ///< the target, for verification
@@ -311,8 +310,7 @@ bool pr2_ik_setup(const Pr2Model<Scalar>& model, const Iso3<Scalar>& X_BT, Scala
   }
   pb.model = &model;
   pb.R = X_BT.linear();
-  pb.p = X_BT.translation() - Pr2Model<Scalar>::pan_origin(torso);
-  pb.w = pb.p - Pr2Model<Scalar>::kToolOffset * pb.R.col(0);
+  pb.w = X_BT.translation() - Pr2Model<Scalar>::pan_origin(torso) - Pr2Model<Scalar>::kToolOffset * pb.R.col(0);
   pb.torso = torso;
   pb.X_BT = X_BT;
   pb.lo = model.lower();
