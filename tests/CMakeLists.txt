@@ -37,6 +37,7 @@ toorad_add_test_module(robot)
 toorad_add_test_module(dexterity)
 toorad_add_test_module(ik_graph)
 toorad_add_test_module(dressing)
+toorad_add_test_module(neighbors)
 target_compile_definitions(test_io PRIVATE TOORAD_EXAMPLES_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
 
 # Every public header compiles on its own (and twice in one TU: include guards work).

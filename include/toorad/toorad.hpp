@@ -12,5 +12,6 @@
 #include "toorad/geometry.hpp"
 #include "toorad/ik_graph.hpp"
 #include "toorad/io.hpp"
+#include "toorad/neighbors.hpp"
 #include "toorad/optim.hpp"
 #include "toorad/robot.hpp"
