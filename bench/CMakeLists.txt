@@ -10,3 +10,13 @@ toorad_add_benchmark(bench_cmaes)
 toorad_add_benchmark(bench_geometry)
 toorad_add_benchmark(bench_body)
 toorad_add_benchmark(bench_robot)
+toorad_add_benchmark(bench_neighbors)
+
+# nanoflann (Debian: libnanoflann-dev, header-only) is an optional peer in bench_neighbors only.
+find_path(TOORAD_NANOFLANN_INCLUDE_DIR nanoflann.hpp)
+if(TOORAD_NANOFLANN_INCLUDE_DIR)
+  target_include_directories(bench_neighbors SYSTEM PRIVATE ${TOORAD_NANOFLANN_INCLUDE_DIR})
+  target_compile_definitions(bench_neighbors PRIVATE TOORAD_HAVE_NANOFLANN)
+else()
+  message(STATUS "toorad: nanoflann not found, bench_neighbors runs without it")
+endif()

@@ -19,13 +19,14 @@
 /// TOORAD's rule (passes_veto): a query passes iff no neighbor carries a label other than the
 /// success label; an empty ball passes or fails as the caller says (the authors let it pass).
 ///
-/// Index: cells of side h ≥ r (h = r unless the data's bounding box would need more than
-/// max(8n, 65536) cells, then h grows until it fits), points sorted by cell in row-major cell order,
-/// stable in the training order. A query visits the at most 3 cells per axis that its ball overlaps
-/// (3^D cells, 3^(D−1) contiguous runs of sorted points, since cells adjacent along the last axis
-/// are adjacent in memory). The cell range is widened by a few ulps of |q| so that rounding can
-/// never drop a neighbor; tests/neighbors checks every index set against brute force. Grids suit
-/// small D; the cost grows as 3^D, so D is capped at 16.
+/// Index: a uniform grid of cells of side h ≥ r (h = r unless the data's bounding box would need
+/// more than max(8n, 65536) cells; then h grows until it fits), the last axis binned 4 times finer,
+/// points sorted by cell in row-major order (stable in the training order). A query reads the at
+/// most 3 cells per axis its ball overlaps, as 3^(D−1) contiguous runs of sorted points: cells
+/// adjacent along the last axis are adjacent in memory, which is also why the finer bins there cost
+/// nothing and trim each run to within h/4 of q_last ± r. The cell range is widened by a few ulps
+/// of |q| so that rounding can never drop a neighbor; tests/neighbors checks every index set
+/// against brute force. The cost grows as 3^D, so grids suit small D; D is capped at 16.
 ///
 /// Queries are const, thread-safe and never allocate (radius_neighbors grows its output vector
 /// only beyond its capacity).
@@ -175,10 +176,8 @@ class RadiusNeighborsClassifier {
   void radius_neighbors(const Point& q, std::vector<int>& out) const {
     check_query(q, "radius_neighbors");
     out.clear();
-    visit_runs(q, [&](int begin, int end) {
-      for (int j = begin; j < end; ++j) {
-        if (distance_squared(j, q) <= radius_sq_) out.push_back(sorted_index_[static_cast<std::size_t>(j)]);
-      }
+    for_each_neighbor(q, [&](int j) {
+      out.push_back(sorted_index_[static_cast<std::size_t>(j)]);
       return true;
     });
     std::sort(out.begin(), out.end());
@@ -221,16 +220,10 @@ class RadiusNeighborsClassifier {
     const int success = class_index(success_label);
     bool any = false;
     bool vetoed = false;
-    visit_runs(q, [&](int begin, int end) {
-      for (int j = begin; j < end; ++j) {
-        if (distance_squared(j, q) > radius_sq_) continue;
-        any = true;
-        if (sorted_class_[static_cast<std::size_t>(j)] != success) {
-          vetoed = true;
-          return false;
-        }
-      }
-      return true;
+    for_each_neighbor(q, [&](int j) {
+      any = true;
+      vetoed = sorted_class_[static_cast<std::size_t>(j)] != success;
+      return !vetoed;
     });
     if (vetoed) return false;
     return any || empty_ball == EmptyBall::Pass;
@@ -241,8 +234,8 @@ class RadiusNeighborsClassifier {
   int count_neighbors(const Point& q) const noexcept {
     if (!query_ok(q)) return 0;
     int count = 0;
-    visit_runs(q, [&](int begin, int end) {
-      for (int j = begin; j < end; ++j) count += distance_squared(j, q) <= radius_sq_ ? 1 : 0;
+    for_each_neighbor(q, [&](int) {
+      ++count;
       return true;
     });
     return count;
@@ -250,6 +243,10 @@ class RadiusNeighborsClassifier {
 
  private:
   static constexpr auto kArrayDim = static_cast<std::size_t>(D == Eigen::Dynamic ? kMaxDimension : D);
+  // The last axis is binned this many times finer than h: its cells are contiguous in memory, so
+  // a query still reads one run per cell of the other axes, and the run starts and ends within
+  // h/kLastAxisBins of q_last ± r instead of up to h beyond.
+  static constexpr int kLastAxisBins = 4;
 
   // The largest t with fl(sqrt(t)) ≤ r, so that `d² ≤ t` is exactly `sqrt(d²) ≤ r`.
   static Scalar largest_square_within(Scalar r) {
@@ -265,9 +262,11 @@ class RadiusNeighborsClassifier {
     return it != classes_.end() && *it == label ? static_cast<int>(it - classes_.begin()) : -1;
   }
 
-  // Cells of side h over the bounding box of the points; h grows from r until the cell count fits.
+  // Cells of side h over the bounding box of the points, the last axis binned kLastAxisBins times
+  // finer; h grows from r until the cell count fits the budget.
   void build_grid(const Points& points) {
     const double budget = std::max(8.0 * static_cast<double>(points.cols()), 65536.0);
+    const int last = dim_ - 1;
     double extent[kArrayDim] = {};
     for (int i = 0; i < dim_; ++i) {
       origin_[i] = points.row(i).minCoeff();
@@ -276,16 +275,16 @@ class RadiusNeighborsClassifier {
     double h = static_cast<double>(radius_);
     for (;;) {
       double cells = 1;
-      for (int i = 0; i < dim_; ++i) cells *= std::floor(extent[i] / h) + 1;
+      for (int i = 0; i < dim_; ++i) cells *= std::floor(extent[i] / (i == last ? h / kLastAxisBins : h)) + 1;
       if (cells <= budget) break;
       h *= 1.01 * std::pow(cells / budget, 1.0 / dim_);
     }
     cell_size_ = std::max(static_cast<Scalar>(h), radius_);
-    inverse_cell_size_ = Scalar(1) / cell_size_;
     // Cell counts from the same rounding as the cell coordinates of the points themselves.
     num_cells_ = 1;
-    for (int i = dim_ - 1; i >= 0; --i) {
-      const Scalar t = (points.row(i).maxCoeff() - origin_[i]) * inverse_cell_size_;
+    for (int i = last; i >= 0; --i) {
+      inverse_cell_size_[i] = (i == last ? Scalar(kLastAxisBins) : Scalar(1)) / cell_size_;
+      const Scalar t = (points.row(i).maxCoeff() - origin_[i]) * inverse_cell_size_[i];
       cells_[i] = static_cast<int>(t) + 1;
       stride_[i] = num_cells_;
       num_cells_ *= static_cast<std::size_t>(cells_[i]);
@@ -294,7 +293,7 @@ class RadiusNeighborsClassifier {
 
   // Cell coordinate of x along axis i, clamped to [−1, cells]: monotone non-decreasing in x.
   int cell_coordinate(int i, Scalar x) const noexcept {
-    const Scalar t = (x - origin_[i]) * inverse_cell_size_;
+    const Scalar t = (x - origin_[i]) * inverse_cell_size_[i];
     if (!(t >= 0)) return -1;
     if (t >= static_cast<Scalar>(cells_[i])) return cells_[i];
     return static_cast<int>(t);
@@ -346,6 +345,18 @@ class RadiusNeighborsClassifier {
     }
   }
 
+  // Calls f(j) for each sorted point j within the radius of q, in sorted order, until f returns
+  // false.
+  template <class F>
+  void for_each_neighbor(const Point& q, F&& f) const noexcept {
+    visit_runs(q, [&](int begin, int end) {
+      for (int j = begin; j < end; ++j) {
+        if (distance_squared(j, q) <= radius_sq_ && !f(j)) return false;
+      }
+      return true;
+    });
+  }
+
   bool query_ok(const Point& q) const noexcept {
     if (!fitted() || q.size() != dim_) return false;
     for (Eigen::Index i = 0; i < q.size(); ++i) {
@@ -376,21 +387,20 @@ class RadiusNeighborsClassifier {
     std::fill(proba, proba + k, Scalar(0));
     int neighbors = 0;
     bool at_zero = false;  // some neighbor at distance 0: only those vote
-    visit_runs(q, [&](int begin, int end) {
-      for (int j = begin; j < end; ++j) {
-        const Scalar d2 = distance_squared(j, q);
-        if (d2 > radius_sq_) continue;
-        ++neighbors;
-        const auto c = static_cast<std::size_t>(sorted_class_[static_cast<std::size_t>(j)]);
-        if (weights_ == Weights::Uniform) {
-          proba[c] += 1;
-        } else if (d2 == 0) {
-          if (!at_zero) std::fill(proba, proba + k, Scalar(0));
-          at_zero = true;
-          proba[c] += 1;
-        } else if (!at_zero) {
-          proba[c] += 1 / std::sqrt(d2);
-        }
+    for_each_neighbor(q, [&](int j) {
+      ++neighbors;
+      const auto c = static_cast<std::size_t>(sorted_class_[static_cast<std::size_t>(j)]);
+      if (weights_ == Weights::Uniform) {
+        proba[c] += 1;
+        return true;
+      }
+      const Scalar d2 = distance_squared(j, q);
+      if (d2 == 0) {
+        if (!at_zero) std::fill(proba, proba + k, Scalar(0));
+        at_zero = true;
+        proba[c] += 1;
+      } else if (!at_zero) {
+        proba[c] += 1 / std::sqrt(d2);
       }
       return true;
     });
@@ -414,7 +424,7 @@ class RadiusNeighborsClassifier {
   int outlier_class_ = -1;
   // Index.
   Scalar cell_size_ = 0;
-  Scalar inverse_cell_size_ = 0;
+  Scalar inverse_cell_size_[kArrayDim] = {};  // per axis: 1/h, kLastAxisBins/h for the last
   Scalar origin_[kArrayDim] = {};
   int cells_[kArrayDim] = {};
   std::size_t stride_[kArrayDim] = {};
