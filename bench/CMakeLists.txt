@@ -10,6 +10,7 @@ toorad_add_benchmark(bench_cmaes)
 toorad_add_benchmark(bench_geometry)
 toorad_add_benchmark(bench_body)
 toorad_add_benchmark(bench_robot)
+toorad_add_benchmark(bench_kmeans)
 toorad_add_benchmark(bench_neighbors)
 
 # nanoflann (Debian: libnanoflann-dev, header-only) is an optional peer in bench_neighbors only.
