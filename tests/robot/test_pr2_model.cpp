@@ -33,6 +33,29 @@ TEST_CASE("robot: PR2 tool pose agrees with a naive product of the URDF transfor
   }
 }
 
+TEST_CASE("robot: the PR2's written-out kinematics equal the generic chain's link by link", "[robot]") {
+  const Pr2Model<double> model;
+  Rng rng(4);
+  for (int trial = 0; trial < 2000; ++trial) {
+    Vec<double, 8> q = random_pr2_config(model, rng);
+    if (trial % 3 == 0) q.tail<7>() *= 3;
+    SerialChainData<double, 8> fast, generic;
+    pr2_forward_kinematics(model, q, fast);
+    forward_kinematics(model.chain(), q, generic);
+    INFO("trial " << trial);
+    for (int i = 0; i < 8; ++i) {
+      CHECK((fast.R_BL[static_cast<std::size_t>(i)] - generic.R_BL[static_cast<std::size_t>(i)]).cwiseAbs().maxCoeff() < 1e-15);
+      CHECK((fast.p_BL[static_cast<std::size_t>(i)] - generic.p_BL[static_cast<std::size_t>(i)]).cwiseAbs().maxCoeff() < 1e-15);
+    }
+    CHECK((fast.R_BT - generic.R_BT).cwiseAbs().maxCoeff() < 1e-15);
+    CHECK((fast.p_BT - generic.p_BT).cwiseAbs().maxCoeff() < 1e-15);
+    const Iso3<double> X = pr2_tool_pose(model, q);
+    CHECK(X.linear() == fast.R_BT);
+    CHECK(X.translation() == fast.p_BT);
+    CHECK(X.matrix().row(3) == Eigen::RowVector4d(0, 0, 0, 1));
+  }
+}
+
 TEST_CASE("robot: PR2 Jacobian matches finite differences of the tool pose", "[robot]") {
   const Pr2Model<double> model;
   Rng rng(5);

@@ -6,7 +6,7 @@
 /// Method: x = n·π/2 + r with n = round(2x/π) and r ∈ [−π/4, π/4] computed with π/2 split in three
 /// parts (Cody & Waite; the split constants are fdlibm's), then the Taylor polynomials of sin r (to
 /// r¹⁷) and cos r (to r¹⁸), whose truncation error on [−π/4, π/4] is below 1e-19, and the quadrant
-/// swap. Accuracy: within 2 ulp of the true values for |x| ≤ 1e5 (tested against std::sin/cos);
+/// swap (n rounded by the 1.5·2^52 trick: no libm call). Accuracy: within 2 ulp of the true values for |x| ≤ 1e5 (tested against std::sin/cos);
 /// larger |x| and non-finite x fall back to std::sin and std::cos.
 
 #include <cmath>
@@ -23,7 +23,10 @@ inline void sincos(Scalar x, Scalar& s, Scalar& c) noexcept {
     return;
   }
   const double xd = static_cast<double>(x);
-  const double n = std::nearbyint(xd * 0.63661977236758134308);  // 2/π
+  // round(2x/π) to nearest, ties to even: adding and subtracting 1.5·2^52 leaves no fraction bits
+  // (|2x/π| < 2^51 here). Without SSE4.1, std::nearbyint is an out-of-line libm call.
+  constexpr double kRound = 0x1.8p52;
+  const double n = (xd * 0.63661977236758134308 + kRound) - kRound;  // 2/π
   constexpr double kPio2Part1 = 1.57079632673412561417e+00;
   constexpr double kPio2Part2 = 6.07710050630396597660e-11;
   constexpr double kPio2Part3 = 2.02226624871116645580e-21;

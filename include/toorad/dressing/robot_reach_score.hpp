@@ -211,7 +211,7 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
   SerialChainData<Scalar, 8> data;
   Vec<Scalar, 8> q = Vec<Scalar, 8>::Zero();
   q[0] = z;
-  forward_kinematics(model.chain(), q, data);
+  pr2_forward_kinematics(model, q, data);
   int first_arm = 0;
   while (first_arm < Model::kPrimitives && model.primitives()[static_cast<std::size_t>(first_arm)].link <= 0) ++first_arm;
   pose_pr2_primitives(model, X_WB, data, posed, 0, first_arm);
@@ -285,7 +285,7 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
     };
     // Parts rigid with the tool (gripper, wrist) are the same for every solution: test them once.
     q << z, ik[0];
-    forward_kinematics(model.chain(), q, data);
+    pr2_forward_kinematics(model, q, data);
     pose_pr2_primitives(model, X_WB, data, posed, first_arm, Model::kPrimitives);
     bool rigid_parts_clear = true;
     for (int i = first_arm; rigid_parts_clear && i < Model::kPrimitives; ++i)
@@ -298,7 +298,7 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
     for (int k = 0; k < ik.size(); ++k) {
       if (k > 0) {
         q << z, ik[k];
-        forward_kinematics(model.chain(), q, data);
+        pr2_forward_kinematics(model, q, data);
       }
       bool free = true;
       for (int i = first_arm; free && i < Model::kPrimitives; ++i) {

@@ -15,6 +15,7 @@
 #include <limits>
 
 #include "toorad/core/check.hpp"
+#include "toorad/core/sincos.hpp"
 #include "toorad/core/types.hpp"
 #include "toorad/robot/serial_chain.hpp"
 
@@ -211,11 +212,109 @@ class Pr2Model {
   Scalar chain_bound_radius_ = 0;
 };
 
-/// Pose of r_gripper_tool_frame in base_footprint at configuration q (no limit check).
-/// Allocation: none. Complexity: 7 sincos and ~150 flops.
+namespace detail {
+
+/// The PR2 chain's product of joint transforms written out for its structure (every origin has
+/// rpy = 0 and lies on one axis; joint axes z, z, y, x, y, x, y, x; the tool 0.18 m along x), from
+/// q (the torso) and cos/sin of the arm joints (entries 1 … 7 of c and s). The same frames as
+/// forward_kinematics(model.chain(), …) to rounding (tests/robot compares them), in about a third
+/// of the flops: x-rolls leave the x column that the next offset follows unchanged, and
+/// products with zeros are not formed. Link frames are stored only when `links` is not null.
 template <class Scalar>
-Iso3<Scalar> pr2_tool_pose(const Pr2Model<Scalar>& model, const Vec<Scalar, 8>& q) noexcept {
-  return tip_pose(model.chain(), q);
+void pr2_chain_product(const Vec<Scalar, 8>& q, const Vec<Scalar, 8>& c, const Vec<Scalar, 8>& s,
+                       SerialChainData<Scalar, 8>* links, Mat<Scalar, 3, 3>& R_BT, Vec<Scalar, 3>& p_BT) noexcept {
+  using M = Pr2Model<Scalar>;
+  using V3 = Vec<Scalar, 3>;
+  using M3 = Mat<Scalar, 3, 3>;
+  const V3 p_torso(Scalar(-0.05), 0, Scalar(0.790675) + q[0]);
+  const V3 p_pan = M::pan_origin(q[0]);
+  // Pan (z) then lift (y): R = Rz(q1)·Ry(q2) in closed form.
+  M3 R;
+  R << c[1] * c[2], -s[1], c[1] * s[2],  //
+      s[1] * c[2], c[1], s[1] * s[2],    //
+      -s[2], 0, c[2];
+  const V3 p_lift = p_pan + M::kShoulderOffset * V3(c[1], s[1], 0);
+  if (links) {
+    links->R_BL[0].setIdentity();
+    links->p_BL[0] = p_torso;
+    links->R_BL[1] << c[1], -s[1], 0, s[1], c[1], 0, 0, 0, 1;
+    links->p_BL[1] = p_pan;
+    links->R_BL[2] = R;
+    links->p_BL[2] = p_lift;
+  }
+  rotate_columns<1, 2>(R, c[3], s[3]);  // upper-arm roll (x)
+  const V3 p_elbow = p_lift + M::kUpperArm * R.col(0);
+  if (links) {
+    links->R_BL[3] = R;
+    links->p_BL[3] = p_lift;
+  }
+  rotate_columns<2, 0>(R, c[4], s[4]);  // elbow flex (y)
+  if (links) {
+    links->R_BL[4] = R;
+    links->p_BL[4] = p_elbow;
+  }
+  rotate_columns<1, 2>(R, c[5], s[5]);  // forearm roll (x)
+  const V3 p_wrist = p_elbow + M::kForearm * R.col(0);
+  if (links) {
+    links->R_BL[5] = R;
+    links->p_BL[5] = p_elbow;
+  }
+  rotate_columns<2, 0>(R, c[6], s[6]);  // wrist flex (y)
+  if (links) {
+    links->R_BL[6] = R;
+    links->p_BL[6] = p_wrist;
+  }
+  rotate_columns<1, 2>(R, c[7], s[7]);  // wrist roll (x)
+  if (links) {
+    links->R_BL[7] = R;
+    links->p_BL[7] = p_wrist;
+  }
+  p_BT = p_wrist + M::kToolOffset * R.col(0);
+  R_BT = R;
+}
+
+template <class Scalar>
+void pr2_sincos(const Vec<Scalar, 8>& q, Vec<Scalar, 8>& c, Vec<Scalar, 8>& s) noexcept {
+  c[0] = 1;
+  s[0] = 0;
+  for (int i = 1; i < 8; ++i) sincos(q[i], s[i], c[i]);
+}
+
+}  // namespace detail
+
+/// Forward kinematics of the PR2 chain: every link frame and the tool frame in base_footprint, the
+/// same as forward_kinematics(model.chain(), q, data) in fewer flops (the PR2's structure written
+/// out). Allocation: none. Complexity: 7 sincos and ~200 flops.
+template <class Scalar>
+void pr2_forward_kinematics(const Pr2Model<Scalar>&, const Vec<Scalar, 8>& q, SerialChainData<Scalar, 8>& data) noexcept {
+  Vec<Scalar, 8> c, s;
+  detail::pr2_sincos(q, c, s);
+  detail::pr2_chain_product(q, c, s, &data, data.R_BT, data.p_BT);
+}
+
+/// The same from given cos q_i and sin q_i of the arm joints (entries 0 unused): for callers that
+/// have them, such as the closed-form IK verifying its solutions. Allocation: none.
+/// Complexity: ~200 flops, no trigonometry.
+template <class Scalar>
+void pr2_forward_kinematics(const Pr2Model<Scalar>&, const Vec<Scalar, 8>& q, const Vec<Scalar, 8>& cos_q,
+                            const Vec<Scalar, 8>& sin_q, SerialChainData<Scalar, 8>& data) noexcept {
+  detail::pr2_chain_product(q, cos_q, sin_q, &data, data.R_BT, data.p_BT);
+}
+
+/// Pose of r_gripper_tool_frame in base_footprint at configuration q (no limit check).
+/// Allocation: none. Complexity: 7 sincos and ~120 flops.
+template <class Scalar>
+Iso3<Scalar> pr2_tool_pose(const Pr2Model<Scalar>&, const Vec<Scalar, 8>& q) noexcept {
+  Vec<Scalar, 8> c, s;
+  detail::pr2_sincos(q, c, s);
+  Iso3<Scalar> X;
+  Mat<Scalar, 3, 3> R;
+  Vec<Scalar, 3> p;
+  detail::pr2_chain_product(q, c, s, static_cast<SerialChainData<Scalar, 8>*>(nullptr), R, p);
+  X.linear() = R;
+  X.translation() = p;
+  X.makeAffine();
+  return X;
 }
 
 /// Geometric Jacobian of the tool frame at q: rows 0–2 the linear velocity of the tool-frame
@@ -224,7 +323,7 @@ Iso3<Scalar> pr2_tool_pose(const Pr2Model<Scalar>& model, const Vec<Scalar, 8>& 
 template <class Scalar>
 Mat<Scalar, 6, 8> pr2_jacobian(const Pr2Model<Scalar>& model, const Vec<Scalar, 8>& q) noexcept {
   SerialChainData<Scalar, 8> data;
-  forward_kinematics(model.chain(), q, data);
+  pr2_forward_kinematics(model, q, data);
   Mat<Scalar, 6, 8> J;
   geometric_jacobian(model.chain(), data, J);
   return J;
