@@ -241,27 +241,20 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
       outcome = GoalOutcome::OutOfReach;
       break;
     }
-    Pr2IkSolutions<Scalar>& ik = ws.ik_[gi];
-    if (pr2_arm_ik(model, X_BG, z, options.free_step, ik) == 0) {
-      outcome = GoalOutcome::NoIkSolution;
-      break;
-    }
     bool gown_box = false;
+    bool gown_blocked = false;  // the gown box itself hits an obstacle: every solution fails
     CollisionShape<Scalar> gown;
     if (goal.check_gown_box) {
       gown = CollisionShape<Scalar>::of(detail::gown_proxy_box(goal.X_WG, options));
       gown_box = true;
-      if (env.gown_obstacles && first_collision(*env.gown_obstacles, gown, options.margin) >= 0) {
-        outcome = GoalOutcome::InCollision;
-        break;
-      }
+      gown_blocked = env.gown_obstacles && first_collision(*env.gown_obstacles, gown, options.margin) >= 0;
     }
     // Obstacles that the non-rigid arm parts can reach for this goal: near the pan joint (pan
     // link) or near the lift → elbow → wrist chain, whose points x satisfy
     // |x − pan| + |x − wrist| ≤ a + L1 + L2, so lie in the sphere of that half-length around the
     // midpoint.
     int near_count = 0;
-    if (env.obstacles) {
+    if (env.obstacles && !gown_blocked) {
       const Vec<Scalar, 3> pan_W = X_WB * pan;
       const Vec<Scalar, 3> wrist_W = X_WB * Vec<Scalar, 3>(X_BG.translation() - Model::kToolOffset * X_BG.linear().col(0));
       const BoundingSphere<Scalar> shoulder{pan_W, model.shoulder_bound_radius()};
@@ -283,37 +276,35 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
       return gown_box && model.primitives()[static_cast<std::size_t>(i)].link < Model::kJoints - 1 &&
              shapes_within(part, gown, options.margin);
     };
-    // Parts rigid with the tool (gripper, wrist) are the same for every solution: test them once.
-    q << z, ik[0];
-    pr2_forward_kinematics(model, q, data);
-    pose_pr2_primitives(model, X_WB, data, posed, first_arm, Model::kPrimitives);
-    bool rigid_parts_clear = true;
-    for (int i = first_arm; rigid_parts_clear && i < Model::kPrimitives; ++i)
-      if (model.primitives()[static_cast<std::size_t>(i)].tool_rigid && primitive_collides(i)) rigid_parts_clear = false;
-    if (!rigid_parts_clear) {
-      outcome = GoalOutcome::InCollision;
-      break;
-    }
+    // Each IK solution is tested as the IK stores it, on the link frames that verified it. Parts
+    // rigid with the tool (gripper, wrist) are the same for every solution: tested on the first.
+    Pr2IkSolutions<Scalar>& ik = ws.ik_[gi];
     int& kept = ws.valid_count_[gi];
-    for (int k = 0; k < ik.size(); ++k) {
-      if (k > 0) {
-        q << z, ik[k];
-        pr2_forward_kinematics(model, q, data);
+    bool rigid_parts_clear = true;
+    auto test_solution = [&](int k, const SerialChainData<Scalar, 8>& frames) noexcept {
+      if (gown_blocked) return;
+      if (k == 0) {
+        pose_pr2_primitives(model, X_WB, frames, posed, first_arm, Model::kPrimitives);
+        for (int i = first_arm; rigid_parts_clear && i < Model::kPrimitives; ++i)
+          if (model.primitives()[static_cast<std::size_t>(i)].tool_rigid && primitive_collides(i)) rigid_parts_clear = false;
       }
-      bool free = true;
-      for (int i = first_arm; free && i < Model::kPrimitives; ++i) {
+      if (!rigid_parts_clear) return;
+      for (int i = first_arm; i < Model::kPrimitives; ++i) {
         if (model.primitives()[static_cast<std::size_t>(i)].tool_rigid) continue;
-        pose_pr2_primitive(model, i, X_WB, data, posed.shapes[static_cast<std::size_t>(i)]);
-        free = !primitive_collides(i);
+        pose_pr2_primitive(model, i, X_WB, frames, posed.shapes[static_cast<std::size_t>(i)]);
+        if (primitive_collides(i)) return;
       }
-      if (!free) continue;
       Mat<Scalar, 6, 8> J;
-      geometric_jacobian(model.chain(), data, J);
+      geometric_jacobian(model.chain(), frames, J);
       const Mat<Scalar, 6, 7> J_arm = J.template rightCols<7>();
       ws.valid_[ws.slot(g) + static_cast<std::size_t>(kept)] = k;
       ws.value_[ws.slot(g) + static_cast<std::size_t>(kept)] =
           jlwki(J_arm, Vec<Scalar, 7>(ik[k]), lower, upper, continuous, options.phi, options.lambda);
       ++kept;
+    };
+    if (pr2_arm_ik(model, X_BG, z, options.free_step, ik, test_solution) == 0) {
+      outcome = GoalOutcome::NoIkSolution;
+      break;
     }
     if (kept == 0) {
       outcome = GoalOutcome::InCollision;

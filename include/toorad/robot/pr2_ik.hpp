@@ -22,6 +22,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
+#include <type_traits>
 
 #include "toorad/core/types.hpp"
 #include "toorad/robot/pr2_model.hpp"
@@ -118,6 +120,9 @@ struct Pr2IkProblem {
   Scalar torso = 0;
   Iso3<Scalar> X_BT;    ///< the target, for verification
   Vec<Scalar, 8> lo, hi;
+  /// Called with each stored solution's index and verified link frames, if set.
+  void (*visit)(void*, int, const SerialChainData<Scalar, 8>&) noexcept = nullptr;
+  void* visit_context = nullptr;
 };
 
 /// Verifies one full solution by forward kinematics (from the cosines and sines the solver used,
@@ -141,6 +146,7 @@ void pr2_push(const Pr2IkProblem<Scalar>& pb, const Vec<Scalar, 7>& arm, const V
     return;
   }
   out.q[static_cast<std::size_t>(out.count++)] = arm;
+  if (pb.visit) pb.visit(pb.visit_context, out.count - 1, data);
 }
 
 /// Given q1…q4, splits the wrist and stores every solution within limits.
@@ -318,6 +324,29 @@ bool pr2_ik_setup(const Pr2Model<Scalar>& model, const Iso3<Scalar>& X_BT, Scala
   return true;
 }
 
+/// The free-joint sweep of pr2_arm_ik on problem `pb` (its visitor, if any, already set).
+template <class Scalar>
+int pr2_arm_ik_sweep(const Pr2Model<Scalar>& model, const Iso3<Scalar>& X_BT, Scalar torso, Scalar free_step,
+                     Pr2IkProblem<Scalar>& pb, Pr2IkSolutions<Scalar>& out, Pr2FreeJoint free) noexcept {
+  if (!pr2_ik_setup(model, X_BT, torso, pb, out)) return 0;
+  if (!(std::isfinite(free_step) && free_step >= Scalar(1e-4))) {
+    out.status = Pr2IkStatus::InvalidInput;
+    return 0;
+  }
+  const int joint = free == Pr2FreeJoint::UpperArmRoll ? 3 : 1;
+  const Scalar lo = model.lower()[joint], hi = model.upper()[joint];
+  const int steps = static_cast<int>(std::floor((hi - lo) / free_step + Scalar(1e-9)));
+  for (int k = 0; k <= steps; ++k) {
+    const Scalar value = std::min(lo + static_cast<Scalar>(k) * free_step, hi);  // rounding may overshoot hi
+    if (free == Pr2FreeJoint::UpperArmRoll) {
+      pr2_ik_at_roll(pb, value, out);
+    } else {
+      pr2_ik_at_pan(pb, value, out);
+    }
+  }
+  return out.count;
+}
+
 }  // namespace detail
 
 /// Every solution of the 7 arm joints within the model's limits that puts the tool frame at X_BT
@@ -332,23 +361,25 @@ template <class Scalar>
 int pr2_arm_ik(const Pr2Model<Scalar>& model, const Iso3<Scalar>& X_BT, Scalar torso, Scalar free_step,
                Pr2IkSolutions<Scalar>& out, Pr2FreeJoint free = Pr2FreeJoint::UpperArmRoll) noexcept {
   detail::Pr2IkProblem<Scalar> pb;
-  if (!detail::pr2_ik_setup(model, X_BT, torso, pb, out)) return 0;
-  if (!(std::isfinite(free_step) && free_step >= Scalar(1e-4))) {
-    out.status = Pr2IkStatus::InvalidInput;
-    return 0;
-  }
-  const int joint = free == Pr2FreeJoint::UpperArmRoll ? 3 : 1;
-  const Scalar lo = model.lower()[joint], hi = model.upper()[joint];
-  const int steps = static_cast<int>(std::floor((hi - lo) / free_step + Scalar(1e-9)));
-  for (int k = 0; k <= steps; ++k) {
-    const Scalar value = std::min(lo + static_cast<Scalar>(k) * free_step, hi);  // rounding may overshoot hi
-    if (free == Pr2FreeJoint::UpperArmRoll) {
-      detail::pr2_ik_at_roll(pb, value, out);
-    } else {
-      detail::pr2_ik_at_pan(pb, value, out);
-    }
-  }
-  return out.count;
+  return detail::pr2_arm_ik_sweep(model, X_BT, torso, free_step, pb, out, free);
+}
+
+/// The same sweep, calling on_solution(i, frames) as solution i is stored, with `frames` the link
+/// frames (SerialChainData, base_footprint) of the forward kinematics that verified it: callers
+/// that need them (collision tests, Jacobians) need not recompute them. on_solution must not throw.
+/// Allocation: none (beyond what on_solution does). Complexity: as pr2_arm_ik.
+template <class Scalar, class OnSolution,
+          class = std::enable_if_t<std::is_invocable_v<OnSolution&, int, const SerialChainData<Scalar, 8>&>>>
+int pr2_arm_ik(const Pr2Model<Scalar>& model, const Iso3<Scalar>& X_BT, Scalar torso, Scalar free_step,
+               Pr2IkSolutions<Scalar>& out, OnSolution&& on_solution,
+               Pr2FreeJoint free = Pr2FreeJoint::UpperArmRoll) noexcept {
+  using Fn = std::remove_reference_t<OnSolution>;
+  detail::Pr2IkProblem<Scalar> pb;
+  pb.visit = [](void* context, int i, const SerialChainData<Scalar, 8>& frames) noexcept {
+    (*static_cast<Fn*>(context))(i, frames);
+  };
+  pb.visit_context = const_cast<void*>(static_cast<const void*>(std::addressof(on_solution)));
+  return detail::pr2_arm_ik_sweep(model, X_BT, torso, free_step, pb, out, free);
 }
 
 /// Every solution within limits with the free joint held at `free_value` [rad] (it must lie within
