@@ -4,10 +4,12 @@
 /// progress reporting, symmetric eigensolvers.
 
 #include "toorad/core/check.hpp"
+#include "toorad/core/fast_atan2.hpp"
 #include "toorad/core/jacobi_eigen.hpp"
 #include "toorad/core/parallel.hpp"
 #include "toorad/core/progress.hpp"
 #include "toorad/core/random.hpp"
+#include "toorad/core/sincos.hpp"
 #include "toorad/core/symmetric_eigen_solver.hpp"
 #include "toorad/core/types.hpp"
 #include "toorad/core/version.hpp"

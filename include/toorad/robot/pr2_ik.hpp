@@ -25,6 +25,7 @@
 #include <memory>
 #include <type_traits>
 
+#include "toorad/core/fast_atan2.hpp"
 #include "toorad/core/types.hpp"
 #include "toorad/robot/pr2_model.hpp"
 #include "toorad/robot/serial_chain.hpp"
@@ -170,7 +171,7 @@ void pr2_solve_wrist(const Pr2IkProblem<Scalar>& pb, const Vec<Scalar, 4>& q, co
     if (!pr2_fit_limit(q6, pb.lo[6], pb.hi[6])) return;
     arm[4] = 0;  // forearm roll
     arm[5] = q6;
-    arm[6] = pr2_wrap(M(0, 0) > 0 ? std::atan2(M(2, 1), M(1, 1)) : std::atan2(-M(2, 1), M(1, 1)));
+    arm[6] = pr2_wrap(M(0, 0) > 0 ? fast_atan2(M(2, 1), M(1, 1)) : fast_atan2(-M(2, 1), M(1, 1)));
     for (int i = 5; i < 7; ++i) {
       ca[i] = std::cos(arm[i]);
       sa[i] = std::sin(arm[i]);
@@ -179,12 +180,12 @@ void pr2_solve_wrist(const Pr2IkProblem<Scalar>& pb, const Vec<Scalar, 4>& q, co
     return;
   }
   for (Scalar sigma : {Scalar(1), Scalar(-1)}) {
-    Scalar q6 = std::atan2(sigma * s6_abs, M(0, 0));
+    Scalar q6 = fast_atan2(sigma * s6_abs, M(0, 0));
     if (!pr2_fit_limit(q6, pb.lo[6], pb.hi[6])) continue;
     const Scalar n5 = std::hypot(M(1, 0), M(2, 0));
-    arm[4] = std::atan2(sigma * M(1, 0), -sigma * M(2, 0));
+    arm[4] = fast_atan2(sigma * M(1, 0), -sigma * M(2, 0));
     arm[5] = q6;
-    arm[6] = std::atan2(sigma * M(0, 1), sigma * M(0, 2));
+    arm[6] = fast_atan2(sigma * M(0, 1), sigma * M(0, 2));
     ca[4] = -sigma * M(2, 0) / n5;
     sa[4] = sigma * M(1, 0) / n5;
     ca[5] = M(0, 0);
@@ -205,7 +206,7 @@ void pr2_solve_lift_pan(const Pr2IkProblem<Scalar>& pb, Scalar q3, Scalar c3, Sc
   const Scalar vx = (pb.w.squaredNorm() - a * a - u.squaredNorm()) / (2 * a);
   // (c2, s2) ∝ (u_x·v_x + u_z·w_z, u_z·v_x − u_x·w_z), with the positive factor 1/(u_x² + u_z²).
   const Scalar x2 = u.x() * vx + u.z() * pb.w.z(), y2 = u.z() * vx - u.x() * pb.w.z();
-  Scalar q2 = std::atan2(y2, x2);
+  Scalar q2 = fast_atan2(y2, x2);
   if (!pr2_fit_limit(q2, pb.lo[2], pb.hi[2])) return;
   const Scalar n2 = std::hypot(x2, y2);
   const Scalar hx = a + vx, hy = u.y();
@@ -218,7 +219,7 @@ void pr2_solve_lift_pan(const Pr2IkProblem<Scalar>& pb, Scalar q3, Scalar c3, Sc
   } else {
     // q1 = atan2(w_y, w_x) − atan2(h_y, h_x), as one atan2 of the angle difference's sine and cosine.
     const Scalar x1 = pb.w.x() * hx + pb.w.y() * hy, y1 = pb.w.y() * hx - pb.w.x() * hy;
-    q1 = std::atan2(y1, x1);
+    q1 = fast_atan2(y1, x1);
     if (!pr2_fit_limit(q1, pb.lo[1], pb.hi[1])) return;
     c1 = x1 / (nw * nh);
     s1 = y1 / (nw * nh);
@@ -293,7 +294,7 @@ void pr2_ik_at_pan(const Pr2IkProblem<Scalar>& pb, Scalar q1, Pr2IkSolutions<Sca
       const Scalar c3 = std::cos(q3), s3 = std::sin(q3);
       const Vec<Scalar, 3> u(L1 + L2 * cc4, L2 * s3 * s4, -L2 * c3 * s4);
       const Scalar x2 = u.x() * r.x() + u.z() * r.z(), y2 = u.z() * r.x() - u.x() * r.z();
-      Scalar q2 = std::atan2(y2, x2);
+      Scalar q2 = fast_atan2(y2, x2);
       if (!pr2_fit_limit(q2, pb.lo[2], pb.hi[2])) continue;
       const Scalar n2 = std::hypot(x2, y2);
       pr2_solve_wrist(pb, Vec<Scalar, 4>(q1, q2, q3, q4), Vec<Scalar, 4>(c1, x2 / n2, c3, cc4),
