@@ -53,8 +53,8 @@ Scalar isotropy_of_gram(const Mat<Scalar, M, M>& A) noexcept {
     }
     return std::pow(det_ratio, Scalar(1) / Scalar(m));
   }
-  // Cholesky pivots (A = L·Lᵀ, det A = Π L_ii²), on A/mean so that the product neither over- nor
-  // underflows; plain loops over the compile-time size.
+  // Cholesky pivots (A = L·Lᵀ, det A = Π L_ii²) of A/mean, so that the product neither over- nor
+  // underflows; only the lower triangle of A is read. Plain loops over the compile-time size.
   constexpr std::size_t kM = M == Eigen::Dynamic ? 1 : static_cast<std::size_t>(M);
   Scalar L[kM][kM] = {};
   Scalar det_ratio = 1;
@@ -73,6 +73,7 @@ Scalar isotropy_of_gram(const Mat<Scalar, M, M>& A) noexcept {
   }
   return std::pow(det_ratio, Scalar(1) / Scalar(m));
 }
+
 /// The JLWKI weight with log φ given: t = 1 − exp(κ·log φ), clamped at 0.
 template <class Scalar>
 Scalar jlwki_weight(Scalar q, Scalar lower, Scalar upper, bool continuous, Scalar log_phi, Scalar lambda) noexcept {
@@ -81,6 +82,20 @@ Scalar jlwki_weight(Scalar q, Scalar lower, Scalar upper, bool continuous, Scala
   const Scalar delta = (half_range - std::abs(half_range - (q - lower))) / half_range;
   const Scalar t = 1 - std::exp((delta / lambda + 1) * log_phi);
   return t > 0 ? t : Scalar(0);
+}
+
+/// jlwki() without the checks of phi, lambda and the limits, which the caller has made
+/// (log_phi = ln φ): for hot loops that validated them once.
+template <class Scalar, int M, int N>
+Scalar jlwki_validated(const Mat<Scalar, M, N>& J, const Vec<Scalar, N>& q, const Vec<Scalar, N>& lower,
+                       const Vec<Scalar, N>& upper, const std::array<bool, static_cast<std::size_t>(N)>& continuous,
+                       Scalar log_phi, Scalar lambda) noexcept {
+  if (!J.allFinite() || !q.allFinite()) return 0;
+  Vec<Scalar, N> t;
+  for (int i = 0; i < N; ++i)
+    t[i] = jlwki_weight(q[i], lower[i], upper[i], continuous[static_cast<std::size_t>(i)], log_phi, lambda);
+  const Mat<Scalar, M, M> A = J * t.asDiagonal() * J.transpose();
+  return isotropy_of_gram<Scalar, M>(A);
 }
 }  // namespace detail
 
@@ -117,13 +132,7 @@ Scalar jlwki(const Mat<Scalar, M, N>& J, const Vec<Scalar, N>& q, const Vec<Scal
     TOORAD_CHECK(std::isfinite(lower[i]) && std::isfinite(upper[i]) && lower[i] < upper[i], "jlwki: joint ", i,
                  " limits [", lower[i], ", ", upper[i], "]: must be finite with lower < upper");
   }
-  if (!J.allFinite() || !q.allFinite()) return 0;
-  Vec<Scalar, N> t;
-  const Scalar log_phi = std::log(phi);
-  for (int i = 0; i < N; ++i)
-    t[i] = detail::jlwki_weight(q[i], lower[i], upper[i], continuous[static_cast<std::size_t>(i)], log_phi, lambda);
-  const Mat<Scalar, M, M> A = J * t.asDiagonal() * J.transpose();
-  return detail::isotropy_of_gram<Scalar, M>(A);
+  return detail::jlwki_validated(J, q, lower, upper, continuous, std::log(phi), lambda);
 }
 
 }  // namespace toorad

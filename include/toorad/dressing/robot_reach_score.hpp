@@ -231,6 +231,7 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
   const Vec<Scalar, 7> lower = model.lower().template tail<7>(), upper = model.upper().template tail<7>();
   std::array<bool, 7> continuous{};
   for (int i = 0; i < 7; ++i) continuous[static_cast<std::size_t>(i)] = model.continuous()[static_cast<std::size_t>(i) + 1];
+  const Scalar log_phi = std::log(options.phi);  // options and the model's limits are validated
   int layers = 0;
   for (int g = 0; g < n; ++g) {
     const auto gi = static_cast<std::size_t>(g);
@@ -299,7 +300,7 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
       const Mat<Scalar, 6, 7> J_arm = J.template rightCols<7>();
       ws.valid_[ws.slot(g) + static_cast<std::size_t>(kept)] = k;
       ws.value_[ws.slot(g) + static_cast<std::size_t>(kept)] =
-          jlwki(J_arm, Vec<Scalar, 7>(ik[k]), lower, upper, continuous, options.phi, options.lambda);
+          detail::jlwki_validated(J_arm, Vec<Scalar, 7>(ik[k]), lower, upper, continuous, log_phi, options.lambda);
       ++kept;
     };
     if (pr2_arm_ik(model, X_BG, z, options.free_step, ik, test_solution) == 0) {

@@ -112,6 +112,14 @@ Scalar pr2_default_in(Scalar lo, Scalar hi) noexcept {
   return std::clamp(Scalar(0), lo, hi);
 }
 
+/// √(x² + y²) without std::hypot's scaling (an out-of-line call): the IK's arguments are rotation
+/// entries and lengths of order 1 m, whose squares cannot overflow. Norms that underflow to 0 are
+/// either tested against 1e-12 by the caller or give NaN cosines that the verification rejects.
+template <class Scalar>
+Scalar pr2_norm(Scalar x, Scalar y) noexcept {
+  return std::sqrt(x * x + y * y);
+}
+
 /// Context of one IK call: the target in the shoulder-pan frame and the limits.
 template <class Scalar>
 struct Pr2IkProblem {
@@ -161,7 +169,7 @@ void pr2_solve_wrist(const Pr2IkProblem<Scalar>& pb, const Vec<Scalar, 4>& q, co
   rotate_columns(R04, 0, c[2], s[2]);
   rotate_columns(R04, 1, c[3], s[3]);
   const Mat<Scalar, 3, 3> M = R04.transpose() * pb.R;
-  const Scalar s6_abs = std::hypot(M(0, 1), M(0, 2));
+  const Scalar s6_abs = pr2_norm(M(0, 1), M(0, 2));
   Vec<Scalar, 7> arm, ca, sa;
   arm << q[0], q[1], q[2], q[3], 0, 0, 0;
   ca << c[0], c[1], c[2], c[3], 1, 1, 1;
@@ -182,7 +190,7 @@ void pr2_solve_wrist(const Pr2IkProblem<Scalar>& pb, const Vec<Scalar, 4>& q, co
   for (Scalar sigma : {Scalar(1), Scalar(-1)}) {
     Scalar q6 = fast_atan2(sigma * s6_abs, M(0, 0));
     if (!pr2_fit_limit(q6, pb.lo[6], pb.hi[6])) continue;
-    const Scalar n5 = std::hypot(M(1, 0), M(2, 0));
+    const Scalar n5 = pr2_norm(M(1, 0), M(2, 0));
     arm[4] = fast_atan2(sigma * M(1, 0), -sigma * M(2, 0));
     arm[5] = q6;
     arm[6] = fast_atan2(sigma * M(0, 1), sigma * M(0, 2));
@@ -208,9 +216,9 @@ void pr2_solve_lift_pan(const Pr2IkProblem<Scalar>& pb, Scalar q3, Scalar c3, Sc
   const Scalar x2 = u.x() * vx + u.z() * pb.w.z(), y2 = u.z() * vx - u.x() * pb.w.z();
   Scalar q2 = fast_atan2(y2, x2);
   if (!pr2_fit_limit(q2, pb.lo[2], pb.hi[2])) return;
-  const Scalar n2 = std::hypot(x2, y2);
+  const Scalar n2 = pr2_norm(x2, y2);
   const Scalar hx = a + vx, hy = u.y();
-  const Scalar nw = std::hypot(pb.w.x(), pb.w.y()), nh = std::hypot(hx, hy);
+  const Scalar nw = pr2_norm(pb.w.x(), pb.w.y()), nh = pr2_norm(hx, hy);
   Scalar q1, c1, s1;
   if (nw < Scalar(1e-12) && nh < Scalar(1e-12)) {
     q1 = pr2_default_in(pb.lo[1], pb.hi[1]);  // wrist centre on the pan axis: the pan is free
@@ -296,7 +304,7 @@ void pr2_ik_at_pan(const Pr2IkProblem<Scalar>& pb, Scalar q1, Pr2IkSolutions<Sca
       const Scalar x2 = u.x() * r.x() + u.z() * r.z(), y2 = u.z() * r.x() - u.x() * r.z();
       Scalar q2 = fast_atan2(y2, x2);
       if (!pr2_fit_limit(q2, pb.lo[2], pb.hi[2])) continue;
-      const Scalar n2 = std::hypot(x2, y2);
+      const Scalar n2 = pr2_norm(x2, y2);
       pr2_solve_wrist(pb, Vec<Scalar, 4>(q1, q2, q3, q4), Vec<Scalar, 4>(c1, x2 / n2, c3, cc4),
                       Vec<Scalar, 4>(s1, y2 / n2, s3, s4), out);
     }
