@@ -64,6 +64,7 @@ class LayeredGraphWorkspace {
     offsets_.reserve(layers + 1);
     best_.reserve(nodes);
     parent_.reserve(nodes);
+    order_.reserve(nodes);
     path_.reserve(layers);
   }
   /// Nodes of the last path found, one per layer 0 … depth−1.
@@ -76,6 +77,7 @@ class LayeredGraphWorkspace {
   std::vector<std::size_t> offsets_;
   std::vector<Scalar> best_;
   std::vector<int> parent_;
+  std::vector<int> order_;  // reached nodes of the current layer, best first
   std::vector<int> path_;
 };
 
@@ -83,8 +85,10 @@ class LayeredGraphWorkspace {
 /// solution sets. `layer_size(l)` → number of nodes of layer l, `value(l, i)` → value of node i of
 /// layer l, `edge(l, i, j)` → whether node i of layer l links to node j of layer l + 1.
 /// The path's nodes are left in ws.path().
-/// Allocation: none once ws is reserved for the graph's size. Complexity: O(Σ_l n_l·n_{l+1}) edge
-/// tests (only from nodes that a path reaches).
+/// Allocation: none once ws is reserved for the graph's size. Complexity: O(Σ_l n_l log n_l) to
+/// order each layer's reached nodes, then per node of the next layer edge tests in that order until
+/// the first edge: O(Σ_l n_l·n_{l+1}) in the worst case (a sparse graph), ~n_{l+1} when most pairs
+/// link.
 template <class Scalar, class SizeFn, class ValueFn, class EdgeFn>
 LayeredPathSummary best_layered_path(int layer_count, SizeFn&& layer_size, ValueFn&& value, EdgeFn&& edge,
                                      LayeredGraphWorkspace<Scalar>& ws) {
@@ -115,19 +119,25 @@ LayeredPathSummary best_layered_path(int layer_count, SizeFn&& layer_size, Value
     }
   }
   for (int l = 0; depth == l + 1 && l + 1 < layer_count; ++l) {
+    // Predecessors by best total, highest first (lowest index first among equals): the first one
+    // with an edge to j is j's best parent, and the same one a full scan in index order keeps.
+    ws.order_.clear();
+    for (int i = 0; i < count(l); ++i)
+      if (ws.best_[at(l, i)] != kUnreached) ws.order_.push_back(i);
+    std::sort(ws.order_.begin(), ws.order_.end(), [&](int a, int b) {
+      const Scalar ba = ws.best_[at(l, a)], bb = ws.best_[at(l, b)];
+      return ba > bb || (ba == bb && a < b);
+    });
     for (int j = 0; j < count(l + 1); ++j) {
       const Scalar v = static_cast<Scalar>(value(l + 1, j));
       if (!(v == v)) continue;
-      Scalar& best = ws.best_[at(l + 1, j)];
-      int& parent = ws.parent_[at(l + 1, j)];
-      for (int i = 0; i < count(l); ++i) {
-        const Scalar from = ws.best_[at(l, i)];
-        if (from == kUnreached || !(from + v > best)) continue;
+      for (int i : ws.order_) {
         if (!edge(l, i, j)) continue;
-        best = from + v;
-        parent = i;
+        ws.best_[at(l + 1, j)] = ws.best_[at(l, i)] + v;
+        ws.parent_[at(l + 1, j)] = i;
+        depth = l + 2;
+        break;
       }
-      if (best != kUnreached) depth = l + 2;
     }
   }
   if (depth == 0) return out;
