@@ -117,6 +117,41 @@ TEST_CASE("robot: the 0.1 rad sweep finds the true configuration when it passes 
   }
 }
 
+TEST_CASE("robot: the IK visitor sees every solution once with its verified link frames", "[robot][ik]") {
+  const Pr2Model<double> model;
+  auto out = std::make_unique<Solutions>();
+  auto plain = std::make_unique<Solutions>();
+  Rng rng(19);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vec<double, 8> q = random_pr2_config(model, rng);
+    const Iso3<double> X = pr2_tool_pose(model, q);
+    const Pr2FreeJoint free = trial % 2 == 0 ? Pr2FreeJoint::UpperArmRoll : Pr2FreeJoint::ShoulderPan;
+    int visits = 0;
+    bool in_order = true;
+    double worst = 0;
+    const int n = pr2_arm_ik(
+        model, X, q[0], 0.1, *out,
+        [&](int i, const SerialChainData<double, 8>& frames) {
+          in_order = in_order && i == visits++;
+          // The frames are those of solution i (stored before the call).
+          SerialChainData<double, 8> fk;
+          pr2_forward_kinematics(model, pr2_full_config(q[0], (*out)[i]), fk);
+          for (std::size_t l = 0; l < 8; ++l) {
+            worst = std::max(worst, (frames.R_BL[l] - fk.R_BL[l]).cwiseAbs().maxCoeff());
+            worst = std::max(worst, (frames.p_BL[l] - fk.p_BL[l]).cwiseAbs().maxCoeff());
+          }
+        },
+        free);
+    INFO("trial " << trial);
+    CHECK(visits == n);
+    CHECK(in_order);
+    CHECK(worst < 1e-12);
+    // Same solutions as without a visitor.
+    REQUIRE(pr2_arm_ik(model, X, q[0], 0.1, *plain, free) == n);
+    for (int i = 0; i < n; ++i) CHECK((*plain)[i] == (*out)[i]);
+  }
+}
+
 TEST_CASE("robot: IK at singular poses", "[robot][ik]") {
   const Pr2Model<double> model;
   auto out = std::make_unique<Solutions>();

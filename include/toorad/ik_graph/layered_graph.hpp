@@ -11,8 +11,9 @@
 /// that stopped when the end node was first popped) returned suboptimal paths in most random
 /// graphs; this one is checked against brute-force enumeration.
 ///
-/// Ties are broken deterministically: the lowest node index wins, both for the last node and for
-/// every predecessor. A node whose value is NaN is treated as absent.
+/// Ties are broken deterministically: among equal totals the lowest node index wins, both for the
+/// last node and for every predecessor (the predecessor of highest total wins even where adding the
+/// node's value rounds two totals to the same sum). A node whose value is NaN is treated as absent.
 
 #include <algorithm>
 #include <cmath>
