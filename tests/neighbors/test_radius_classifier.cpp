@@ -11,6 +11,7 @@
 #include <toorad/toorad.hpp>
 
 #include "support/alloc_guard.hpp"
+#include "support/invalid_argument.hpp"
 
 using namespace toorad;
 
@@ -298,14 +299,9 @@ TEST_CASE("neighbors: empty balls follow the outlier label and the veto's explic
 
   RadiusNeighborsClassifier<double, 2> none(0.1);
   none.fit(x, y);
-  try {
-    (void)none.predict(far);
-    FAIL("expected InvalidArgument");
-  } catch (const InvalidArgument& e) {
-    const std::string what = e.what();
-    REQUIRE(what.find("no training point within radius 0.1") != std::string::npos);
-    REQUIRE(what.find("outlier_label") != std::string::npos);
-  }
+  const std::string what = test::invalid_argument_message([&] { (void)none.predict(far); });
+  REQUIRE(what.find("no training point within radius 0.1") != std::string::npos);
+  REQUIRE(what.find("outlier_label") != std::string::npos);
   REQUIRE_THROWS_AS(none.predict_proba(far, p), InvalidArgument);
   REQUIRE(none.count_neighbors(far) == 0);
 
@@ -330,50 +326,43 @@ TEST_CASE("neighbors: empty balls follow the outlier label and the veto's explic
 }
 
 TEST_CASE("neighbors: bad input is an InvalidArgument naming the field", "[neighbors]") {
-  auto message = [](auto&& f) {
-    try {
-      f();
-    } catch (const InvalidArgument& e) {
-      return std::string(e.what());
-    }
-    return std::string("no exception");
-  };
-  REQUIRE(message([] { RadiusNeighborsClassifier<double, 4> c(0.0); }).find("radius = 0") != std::string::npos);
-  REQUIRE(message([] { RadiusNeighborsClassifier<double, 4> c(-1.0); }).find("radius = -1") != std::string::npos);
-  REQUIRE(message([] { RadiusNeighborsClassifier<double, 4> c(std::nan("")); }).find("radius = nan") !=
+  using test::invalid_argument_message;
+  REQUIRE(invalid_argument_message([] { RadiusNeighborsClassifier<double, 4> c(0.0); }).find("radius = 0") != std::string::npos);
+  REQUIRE(invalid_argument_message([] { RadiusNeighborsClassifier<double, 4> c(-1.0); }).find("radius = -1") != std::string::npos);
+  REQUIRE(invalid_argument_message([] { RadiusNeighborsClassifier<double, 4> c(std::nan("")); }).find("radius = nan") !=
           std::string::npos);
-  REQUIRE(message([] { RadiusNeighborsClassifier<double, 4> c(0.1, static_cast<Weights>(7)); })
+  REQUIRE(invalid_argument_message([] { RadiusNeighborsClassifier<double, 4> c(0.1, static_cast<Weights>(7)); })
               .find("weights = 7") != std::string::npos);
 
   RadiusNeighborsClassifier<double, 4> clf(0.1);
   Eigen::Matrix<double, 4, Eigen::Dynamic> pts = Eigen::Matrix<double, 4, Eigen::Dynamic>::Zero(4, 3);
-  REQUIRE(message([&] { clf.fit(pts, {1, 2}); }).find("labels.size() = 2 but points has 3 columns") !=
+  REQUIRE(invalid_argument_message([&] { clf.fit(pts, {1, 2}); }).find("labels.size() = 2 but points has 3 columns") !=
           std::string::npos);
-  REQUIRE(message([&] { clf.fit(Eigen::Matrix<double, 4, Eigen::Dynamic>(4, 0), {}); }).find("0 columns") !=
+  REQUIRE(invalid_argument_message([&] { clf.fit(Eigen::Matrix<double, 4, Eigen::Dynamic>(4, 0), {}); }).find("0 columns") !=
           std::string::npos);
   pts(2, 1) = std::numeric_limits<double>::infinity();
-  REQUIRE(message([&] { clf.fit(pts, {1, 2, 3}); }).find("points(2, 1) = inf") != std::string::npos);
+  REQUIRE(invalid_argument_message([&] { clf.fit(pts, {1, 2, 3}); }).find("points(2, 1) = inf") != std::string::npos);
   REQUIRE_FALSE(clf.fitted());
   const Vec<double, 4> q = Vec<double, 4>::Zero();
-  REQUIRE(message([&] { (void)clf.predict(q); }).find("call fit() first") != std::string::npos);
+  REQUIRE(invalid_argument_message([&] { (void)clf.predict(q); }).find("call fit() first") != std::string::npos);
   REQUIRE_FALSE(clf.passes_veto(q, 1, EmptyBall::Pass));
 
   pts(2, 1) = 0;
   clf.fit(pts, {1, 2, 3});
   Vec<double, 4> bad = q;
   bad[3] = std::nan("");
-  REQUIRE(message([&] { (void)clf.predict(bad); }).find("q[3] = nan") != std::string::npos);
+  REQUIRE(invalid_argument_message([&] { (void)clf.predict(bad); }).find("q[3] = nan") != std::string::npos);
   REQUIRE_FALSE(clf.passes_veto(bad, 1, EmptyBall::Pass));
   Eigen::VectorXd p2(2);
-  REQUIRE(message([&] { clf.predict_proba(q, p2); }).find("out.size() = 2 but there are 3 classes") !=
+  REQUIRE(invalid_argument_message([&] { clf.predict_proba(q, p2); }).find("out.size() = 2 but there are 3 classes") !=
           std::string::npos);
 
   RadiusNeighborsClassifier<double, Eigen::Dynamic> dyn(0.1);
   dyn.fit(Eigen::MatrixXd::Zero(3, 5), {0, 0, 1, 1, 1});
-  REQUIRE(message([&] { (void)dyn.predict(Eigen::VectorXd::Zero(4)); })
+  REQUIRE(invalid_argument_message([&] { (void)dyn.predict(Eigen::VectorXd::Zero(4)); })
               .find("q has size 4 but the training points have dimension 3") != std::string::npos);
   REQUIRE_FALSE(dyn.passes_veto(Eigen::VectorXd::Zero(2), 0, EmptyBall::Pass));
-  REQUIRE(message([&] { dyn.fit(Eigen::MatrixXd::Zero(17, 5), {0, 0, 1, 1, 1}); }).find("17 rows") !=
+  REQUIRE(invalid_argument_message([&] { dyn.fit(Eigen::MatrixXd::Zero(17, 5), {0, 0, 1, 1, 1}); }).find("17 rows") !=
           std::string::npos);
   REQUIRE(dyn.dimension() == 3);  // a failed fit keeps the previous one
 }

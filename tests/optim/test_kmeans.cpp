@@ -8,6 +8,8 @@
 
 #include <toorad/toorad.hpp>
 
+#include "support/invalid_argument.hpp"
+
 using namespace toorad;
 
 namespace {
@@ -178,28 +180,21 @@ TEST_CASE("kmeans: float and dynamic-size points", "[kmeans]") {
 }
 
 TEST_CASE("kmeans: bad input is an InvalidArgument naming the field", "[kmeans]") {
-  auto message = [](auto&& f) {
-    try {
-      f();
-    } catch (const InvalidArgument& e) {
-      return std::string(e.what());
-    }
-    return std::string("no exception");
-  };
+  using test::invalid_argument_message;
   Eigen::Matrix<double, 2, Eigen::Dynamic> x = Eigen::Matrix<double, 2, Eigen::Dynamic>::Random(2, 4);
-  REQUIRE(message([&] { kmeans(x, 5, KmeansOptions{}); }).find("k = 5: must be in [1, 4]") != std::string::npos);
-  REQUIRE(message([&] { kmeans(x, 0, KmeansOptions{}); }).find("k = 0") != std::string::npos);
-  REQUIRE(message([&] { kmeans(Eigen::Matrix<double, 2, Eigen::Dynamic>(2, 0), 1, KmeansOptions{}); })
+  REQUIRE(invalid_argument_message([&] { kmeans(x, 5, KmeansOptions{}); }).find("k = 5: must be in [1, 4]") != std::string::npos);
+  REQUIRE(invalid_argument_message([&] { kmeans(x, 0, KmeansOptions{}); }).find("k = 0") != std::string::npos);
+  REQUIRE(invalid_argument_message([&] { kmeans(Eigen::Matrix<double, 2, Eigen::Dynamic>(2, 0), 1, KmeansOptions{}); })
               .find("0 columns") != std::string::npos);
   KmeansOptions bad;
   bad.n_init = 0;
-  REQUIRE(message([&] { kmeans(x, 2, bad); }).find("KmeansOptions.n_init = 0") != std::string::npos);
+  REQUIRE(invalid_argument_message([&] { kmeans(x, 2, bad); }).find("KmeansOptions.n_init = 0") != std::string::npos);
   bad = KmeansOptions{};
   bad.max_iterations = -3;
-  REQUIRE(message([&] { kmeans(x, 2, bad); }).find("KmeansOptions.max_iterations = -3") != std::string::npos);
+  REQUIRE(invalid_argument_message([&] { kmeans(x, 2, bad); }).find("KmeansOptions.max_iterations = -3") != std::string::npos);
   bad = KmeansOptions{};
   bad.tolerance = -1e-3;
-  REQUIRE(message([&] { kmeans(x, 2, bad); }).find("KmeansOptions.tolerance = -0.001") != std::string::npos);
+  REQUIRE(invalid_argument_message([&] { kmeans(x, 2, bad); }).find("KmeansOptions.tolerance = -0.001") != std::string::npos);
   x(1, 2) = std::numeric_limits<double>::quiet_NaN();
-  REQUIRE(message([&] { kmeans(x, 2, KmeansOptions{}); }).find("points(1, 2) = nan") != std::string::npos);
+  REQUIRE(invalid_argument_message([&] { kmeans(x, 2, KmeansOptions{}); }).find("points(1, 2) = nan") != std::string::npos);
 }
