@@ -175,8 +175,9 @@ OrientedBox<Scalar> gown_proxy_box(const Iso3<Scalar>& X_WG, const RobotReachOpt
 ///        ws.ik_solutions(g).status then says Truncated.
 /// Allocation: none once ws has seen an obstacle world of this size.
 /// Complexity: per goal one IK sweep (~47 closed-form solves) and one test of the tool-rigid parts
-/// against every obstacle; per IK solution forward kinematics, ~6 × |obstacles near the arm|
-/// bounding-sphere tests and one JLWKI; then the layered-graph DP over the kept solutions.
+/// against every obstacle; per IK solution (on the link frames the IK verified it with) ~6 ×
+/// |obstacles near the arm| bounding-sphere tests, one Jacobian and one JLWKI; then the
+/// layered-graph DP over the kept solutions.
 template <class Scalar>
 RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const std::vector<RobotGoal<Scalar>>& goals,
                                           const RobotConfig<Scalar>& c, const RobotEnvironment<Scalar>& env,
