@@ -6,8 +6,9 @@
 /// Method: x = n·π/2 + r with n = round(2x/π) and r ∈ [−π/4, π/4] computed with π/2 split in three
 /// parts (Cody & Waite; the split constants are fdlibm's), then the Taylor polynomials of sin r (to
 /// r¹⁷) and cos r (to r¹⁸), whose truncation error on [−π/4, π/4] is below 1e-19, and the quadrant
-/// swap (n rounded by the 1.5·2^52 trick: no libm call). Accuracy: within 2 ulp of the true values for |x| ≤ 1e5 (tested against std::sin/cos);
-/// larger |x| and non-finite x fall back to std::sin and std::cos.
+/// swap; n is rounded by adding and subtracting 1.5·2^52 (no libm call). Accuracy: within 2 ulp of
+/// the true values for |x| ≤ 1e5 (tested against std::sin/cos); larger |x| and non-finite x fall
+/// back to std::sin and std::cos.
 
 #include <cmath>
 

@@ -62,8 +62,13 @@ class Pr2Model {
   static constexpr Scalar kUpperArm = Scalar(0.4);        ///< L1: lift/roll point → elbow
   static constexpr Scalar kForearm = Scalar(0.321);       ///< L2: elbow → wrist centre
   static constexpr Scalar kToolOffset = Scalar(0.18);     ///< d: wrist centre → tool frame (along tool x)
-  /// Shoulder-pan joint in base_footprint with the torso at 0 (base_link 0.051 + torso 0.739675).
-  static Vec<Scalar, 3> pan_origin(Scalar torso) noexcept { return {Scalar(-0.05), Scalar(-0.188), Scalar(0.790675) + torso}; }
+  /// Torso lift joint in base_footprint at torso 0: x, and z = base_link 0.051 + torso 0.739675.
+  static constexpr Scalar kTorsoX = Scalar(-0.05), kTorsoZ = Scalar(0.790675);
+  static constexpr Scalar kPanY = Scalar(-0.188);  ///< right shoulder pan joint in the torso link (y)
+  /// Torso link origin in base_footprint.
+  static Vec<Scalar, 3> torso_origin(Scalar torso) noexcept { return {kTorsoX, 0, kTorsoZ + torso}; }
+  /// Shoulder-pan joint in base_footprint.
+  static Vec<Scalar, 3> pan_origin(Scalar torso) noexcept { return {kTorsoX, kPanY, kTorsoZ + torso}; }
 
   /// @throws InvalidArgument for Pr2LimitSet::Custom (use the constructor that takes the limits).
   explicit Pr2Model(Pr2LimitSet limits = Pr2LimitSet::Hard) : chain_(make_chain()), limit_set_(limits) {
@@ -168,15 +173,15 @@ class Pr2Model {
     };
     const Vec<Scalar, 3> ex = Vec<Scalar, 3>::UnitX(), ey = Vec<Scalar, 3>::UnitY(), ez = Vec<Scalar, 3>::UnitZ();
     typename Chain::Joints joints = {
-        J{JointType::Prismatic, at(Scalar(-0.05), 0, Scalar(0.790675)), ez, "torso_lift_joint"},
-        J{JointType::Revolute, at(0, Scalar(-0.188), 0), ez, "r_shoulder_pan_joint"},
-        J{JointType::Revolute, at(Scalar(0.1), 0, 0), ey, "r_shoulder_lift_joint"},
+        J{JointType::Prismatic, at(kTorsoX, 0, kTorsoZ), ez, "torso_lift_joint"},
+        J{JointType::Revolute, at(0, kPanY, 0), ez, "r_shoulder_pan_joint"},
+        J{JointType::Revolute, at(kShoulderOffset, 0, 0), ey, "r_shoulder_lift_joint"},
         J{JointType::Revolute, at(0, 0, 0), ex, "r_upper_arm_roll_joint"},
-        J{JointType::Revolute, at(Scalar(0.4), 0, 0), ey, "r_elbow_flex_joint"},
+        J{JointType::Revolute, at(kUpperArm, 0, 0), ey, "r_elbow_flex_joint"},
         J{JointType::Revolute, at(0, 0, 0), ex, "r_forearm_roll_joint"},
-        J{JointType::Revolute, at(Scalar(0.321), 0, 0), ey, "r_wrist_flex_joint"},
+        J{JointType::Revolute, at(kForearm, 0, 0), ey, "r_wrist_flex_joint"},
         J{JointType::Revolute, at(0, 0, 0), ex, "r_wrist_roll_joint"}};
-    return Chain(joints, at(Scalar(0.18), 0, 0));
+    return Chain(joints, at(kToolOffset, 0, 0));
   }
 
   static std::array<Pr2CollisionPrimitive<Scalar>, kPrimitives> make_primitives() {
@@ -214,19 +219,20 @@ class Pr2Model {
 
 namespace detail {
 
-/// The PR2 chain's product of joint transforms written out for its structure (every origin has
-/// rpy = 0 and lies on one axis; joint axes z, z, y, x, y, x, y, x; the tool 0.18 m along x), from
-/// q (the torso) and cos/sin of the arm joints (entries 1 … 7 of c and s). The same frames as
-/// forward_kinematics(model.chain(), …) to rounding (tests/robot compares them), in about a third
-/// of the flops: x-rolls leave the x column that the next offset follows unchanged, and
-/// products with zeros are not formed. Link frames are stored only when `links` is not null.
+/// The PR2 chain's product of joint transforms written out for the structure make_chain() builds
+/// (every origin has rpy = 0 and lies on one axis; joint axes z, z, y, x, y, x, y, x; the tool
+/// kToolOffset along x), from q (the torso) and cos/sin of the arm joints (entries 1 … 7 of c and
+/// s). The same frames as forward_kinematics(model.chain(), …) to rounding (tests/robot compares
+/// them link by link) in fewer flops: x-rolls leave the x column that the next offset follows
+/// unchanged, and products with zeros are not formed. Link frames are stored only when `links` is
+/// not null.
 template <class Scalar>
 void pr2_chain_product(const Vec<Scalar, 8>& q, const Vec<Scalar, 8>& c, const Vec<Scalar, 8>& s,
                        SerialChainData<Scalar, 8>* links, Mat<Scalar, 3, 3>& R_BT, Vec<Scalar, 3>& p_BT) noexcept {
   using M = Pr2Model<Scalar>;
   using V3 = Vec<Scalar, 3>;
   using M3 = Mat<Scalar, 3, 3>;
-  const V3 p_torso(Scalar(-0.05), 0, Scalar(0.790675) + q[0]);
+  const V3 p_torso = M::torso_origin(q[0]);
   const V3 p_pan = M::pan_origin(q[0]);
   // Pan (z) then lift (y): R = Rz(q1)·Ry(q2) in closed form.
   M3 R;
