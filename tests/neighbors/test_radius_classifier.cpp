@@ -176,6 +176,20 @@ void check_against_oracle(int dim, Scalar r, Weights weights, std::optional<int>
   if (!outlier) REQUIRE(empty > 0);  // the query set reaches outside the data
 }
 
+// n points uniform in [0, 1]^4 with random labels 0 … classes − 1, fitted with distance weights
+// and outlier label 0.
+RadiusNeighborsClassifier<double, 4> uniform_cube_classifier(Rng& rng, int n, int classes, double radius) {
+  Eigen::Matrix<double, 4, Eigen::Dynamic> pts(4, n);
+  std::vector<int> labels(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < 4; ++i) pts(i, j) = rng.uniform();
+    labels[static_cast<std::size_t>(j)] = static_cast<int>(rng.uniform_int(static_cast<std::uint64_t>(classes)));
+  }
+  RadiusNeighborsClassifier<double, 4> clf(radius, Weights::Distance, 0);
+  clf.fit(pts, labels);
+  return clf;
+}
+
 }  // namespace
 
 TEST_CASE("neighbors: scikit-learn's documented example", "[neighbors]") {
@@ -370,14 +384,7 @@ TEST_CASE("neighbors: bad input is an InvalidArgument naming the field", "[neigh
 TEST_CASE("neighbors: queries allocate nothing", "[neighbors][alloc]") {
   Rng rng(51);
   const int n = 2000;
-  Eigen::Matrix<double, 4, Eigen::Dynamic> pts(4, n);
-  std::vector<int> labels(n);
-  for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < 4; ++i) pts(i, j) = rng.uniform();
-    labels[static_cast<std::size_t>(j)] = static_cast<int>(rng.uniform_int(3));
-  }
-  RadiusNeighborsClassifier<double, 4> clf(0.2, Weights::Distance, 0);
-  clf.fit(pts, labels);
+  const auto clf = uniform_cube_classifier(rng, n, 3, 0.2);
   Eigen::VectorXd proba(3);
   std::vector<int> out;
   out.reserve(static_cast<std::size_t>(n));
@@ -402,15 +409,7 @@ TEST_CASE("neighbors: queries allocate nothing", "[neighbors][alloc]") {
 
 TEST_CASE("neighbors: concurrent queries give the serial answers", "[neighbors]") {
   Rng rng(61);
-  const int n = 3000;
-  Eigen::Matrix<double, 4, Eigen::Dynamic> pts(4, n);
-  std::vector<int> labels(n);
-  for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < 4; ++i) pts(i, j) = rng.uniform();
-    labels[static_cast<std::size_t>(j)] = static_cast<int>(rng.uniform_int(4));
-  }
-  RadiusNeighborsClassifier<double, 4> clf(0.15, Weights::Distance, 0);
-  clf.fit(pts, labels);
+  const auto clf = uniform_cube_classifier(rng, 3000, 4, 0.15);
   std::vector<Vec<double, 4>> queries(4000);
   for (auto& q : queries) q = Vec<double, 4>(rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform());
   std::vector<int> serial(queries.size()), parallel(queries.size());

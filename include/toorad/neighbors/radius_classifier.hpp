@@ -300,16 +300,14 @@ class RadiusNeighborsClassifier {
   }
 
   Scalar distance_squared(int j, const Point& q) const noexcept {
-    const Scalar* p = sorted_points_.data() + static_cast<std::ptrdiff_t>(j) * dim_fixed();
+    const Scalar* p = sorted_points_.data() + static_cast<std::ptrdiff_t>(j) * dimension();
     Scalar d2 = 0;
-    for (int i = 0; i < dim_fixed(); ++i) {
+    for (int i = 0; i < dimension(); ++i) {
       const Scalar d = p[i] - q[i];
       d2 += d * d;
     }
     return d2;
   }
-
-  int dim_fixed() const noexcept { return D == Eigen::Dynamic ? dim_ : D; }
 
   // Calls visit(begin, end) for each run of sorted points in the cells the ball of q overlaps;
   // visit returns false to stop. A neighbor p has |p_i − q_i| ≤ r(1 + 4ε) on every axis; widening
@@ -318,7 +316,7 @@ class RadiusNeighborsClassifier {
   template <class Visit>
   void visit_runs(const Point& q, Visit&& visit) const noexcept {
     constexpr Scalar kSlack = 8 * std::numeric_limits<Scalar>::epsilon();
-    const int dim = dim_fixed();
+    const int dim = dimension();
     int lo[kArrayDim];
     int hi[kArrayDim];
     for (int i = 0; i < dim; ++i) {

@@ -94,7 +94,7 @@ void kmeans_plusplus(const KmeansPoints<Scalar, D>& x, int k, Rng& rng, KmeansPo
       double total = 0;
       for (Eigen::Index j = 0; j < n; ++j) {
         const double d = std::min(closest[static_cast<std::size_t>(j)],
-                                  static_cast<double>((x.col(j) - x.col(index)).squaredNorm()));
+                                  static_cast<double>(squared_distance<Scalar, D>(x, j, x, index)));
         candidate[static_cast<std::size_t>(j)] = d;
         total += d;
       }
@@ -153,11 +153,14 @@ void kmeans_update(const KmeansPoints<Scalar, D>& x, const std::vector<int>& lab
   for (Eigen::Index c = 0; c < k; ++c)
     if (counts[static_cast<std::size_t>(c)] == 0) empty.push_back(c);
   if (!empty.empty()) {
-    // The len(empty) points farthest from their centres (stable: lower index first on ties).
+    // The len(empty) points farthest from their centres (lower index first on ties); only those
+    // are ordered.
     std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
     std::iota(order.begin(), order.end(), Eigen::Index{0});
-    std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
-      return distance[static_cast<std::size_t>(a)] > distance[static_cast<std::size_t>(b)];
+    const auto farthest = order.begin() + static_cast<std::ptrdiff_t>(empty.size());
+    std::partial_sort(order.begin(), farthest, order.end(), [&](Eigen::Index a, Eigen::Index b) {
+      const double da = distance[static_cast<std::size_t>(a)], db = distance[static_cast<std::size_t>(b)];
+      return da > db || (da == db && a < b);
     });
     for (std::size_t e = 0; e < empty.size(); ++e) {
       const Eigen::Index j = order[e];
@@ -220,7 +223,7 @@ KmeansResult<Scalar, D> kmeans(const Eigen::Matrix<Scalar, D, Eigen::Dynamic>& p
     std::vector<double> distance(static_cast<std::size_t>(n));
     bool converged = false;
     int iteration = 0;
-    Points moved = centers;
+    Points moved;
     while (iteration < options.max_iterations) {
       ++iteration;
       detail::kmeans_assign<Scalar, D>(points, centers, labels, distance);

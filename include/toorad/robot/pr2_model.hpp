@@ -240,41 +240,26 @@ void pr2_chain_product(const Vec<Scalar, 8>& q, const Vec<Scalar, 8>& c, const V
       s[1] * c[2], c[1], s[1] * s[2],    //
       -s[2], 0, c[2];
   const V3 p_lift = p_pan + M::kShoulderOffset * V3(c[1], s[1], 0);
-  if (links) {
-    links->R_BL[0].setIdentity();
-    links->p_BL[0] = p_torso;
-    links->R_BL[1] << c[1], -s[1], 0, s[1], c[1], 0, 0, 0, 1;
-    links->p_BL[1] = p_pan;
-    links->R_BL[2] = R;
-    links->p_BL[2] = p_lift;
-  }
+  auto store = [links](int link, const M3& R_BL, const V3& p_BL) {
+    if (!links) return;
+    links->R_BL[static_cast<std::size_t>(link)] = R_BL;
+    links->p_BL[static_cast<std::size_t>(link)] = p_BL;
+  };
+  store(0, M3::Identity(), p_torso);
+  store(1, (M3() << c[1], -s[1], 0, s[1], c[1], 0, 0, 0, 1).finished(), p_pan);
+  store(2, R, p_lift);
   rotate_columns<1, 2>(R, c[3], s[3]);  // upper-arm roll (x)
   const V3 p_elbow = p_lift + M::kUpperArm * R.col(0);
-  if (links) {
-    links->R_BL[3] = R;
-    links->p_BL[3] = p_lift;
-  }
+  store(3, R, p_lift);
   rotate_columns<2, 0>(R, c[4], s[4]);  // elbow flex (y)
-  if (links) {
-    links->R_BL[4] = R;
-    links->p_BL[4] = p_elbow;
-  }
+  store(4, R, p_elbow);
   rotate_columns<1, 2>(R, c[5], s[5]);  // forearm roll (x)
   const V3 p_wrist = p_elbow + M::kForearm * R.col(0);
-  if (links) {
-    links->R_BL[5] = R;
-    links->p_BL[5] = p_elbow;
-  }
+  store(5, R, p_elbow);
   rotate_columns<2, 0>(R, c[6], s[6]);  // wrist flex (y)
-  if (links) {
-    links->R_BL[6] = R;
-    links->p_BL[6] = p_wrist;
-  }
+  store(6, R, p_wrist);
   rotate_columns<1, 2>(R, c[7], s[7]);  // wrist roll (x)
-  if (links) {
-    links->R_BL[7] = R;
-    links->p_BL[7] = p_wrist;
-  }
+  store(7, R, p_wrist);
   p_BT = p_wrist + M::kToolOffset * R.col(0);
   R_BT = R;
 }
