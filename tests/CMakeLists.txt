@@ -38,6 +38,7 @@ toorad_add_test_module(dexterity)
 toorad_add_test_module(ik_graph)
 toorad_add_test_module(dressing)
 toorad_add_test_module(neighbors)
+toorad_add_test_module(cloth)
 target_compile_definitions(test_io PRIVATE TOORAD_EXAMPLES_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
 
 # Every public header compiles on its own (and twice in one TU: include guards work).

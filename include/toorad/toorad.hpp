@@ -6,6 +6,7 @@
 /// plans for robot-assisted dressing via optimization and simulation", Autonomous Robots 2019).
 
 #include "toorad/body.hpp"
+#include "toorad/cloth.hpp"
 #include "toorad/core.hpp"
 #include "toorad/dexterity.hpp"
 #include "toorad/dressing.hpp"

@@ -106,6 +106,54 @@ Scalar best_capsule_parameter(const TaperedCapsule<Scalar>& b, const Vec<Scalar,
 
 }  // namespace detail
 
+/// A tapered capsule with the quantities its signed distance needs precomputed (axis, length, the
+/// slope of the cone), for shapes queried many times (cloth colliders). Same frame as the capsule.
+template <class Scalar>
+struct PreparedCapsule {
+  TaperedCapsule<Scalar> capsule;
+  Vec<Scalar, 3> axis_unit = Vec<Scalar, 3>::UnitX();  ///< (p1 − p0)/|p1 − p0| (unused if ball)
+  Scalar length = 0;                                   ///< |p1 − p0| [m]
+  Scalar sin_a = 0;  ///< (r0 − r1)/length: the tangent line's normal in the meridian section is
+  Scalar cos_a = 1;  ///< (sin a, cos a)
+  bool is_ball = true;  ///< one ball contains the other (|r0 − r1| ≥ length, incl. zero length)
+
+  PreparedCapsule() = default;
+  /// Allocation: none. Complexity: O(1).
+  explicit PreparedCapsule(const TaperedCapsule<Scalar>& c) noexcept : capsule(c) {
+    const Vec<Scalar, 3> axis = c.p1 - c.p0;
+    length = axis.norm();
+    const Scalar dr = c.r0 - c.r1;
+    is_ball = length <= std::abs(dr);
+    if (is_ball) return;
+    axis_unit = axis / length;
+    sin_a = dr / length;
+    cos_a = std::sqrt(std::max(Scalar(0), 1 - sin_a * sin_a));
+  }
+
+  /// Signed distance from p to the surface (negative inside) and, if requested, its gradient (the
+  /// outward unit normal of the nearest surface point). See capsule_signed_distance.
+  /// Allocation: none. Complexity: O(1).
+  Scalar signed_distance(const Vec<Scalar, 3>& p, Vec<Scalar, 3>* gradient = nullptr) const noexcept {
+    const TaperedCapsule<Scalar>& c = capsule;
+    if (is_ball) {
+      return c.r0 >= c.r1 ? detail::ball_signed_distance(c.p0, c.r0, p, gradient)
+                          : detail::ball_signed_distance(c.p1, c.r1, p, gradient);
+    }
+    const Vec<Scalar, 3> w = p - c.p0;
+    const Scalar x = w.dot(axis_unit);
+    const Vec<Scalar, 3> radial = w - x * axis_unit;
+    const Scalar y = radial.norm();
+    const Scalar along = x * cos_a - y * sin_a;  // coordinate along the tangent line
+    if (along < 0) return detail::ball_signed_distance(c.p0, c.r0, p, gradient);
+    if (along > length * cos_a) return detail::ball_signed_distance(c.p1, c.r1, p, gradient);
+    if (gradient) {
+      const Vec<Scalar, 3> radial_unit = y > 0 ? Vec<Scalar, 3>(radial / y) : detail::any_perpendicular(axis_unit);
+      *gradient = sin_a * axis_unit + cos_a * radial_unit;
+    }
+    return x * sin_a + y * cos_a - c.r0;
+  }
+};
+
 /// Signed distance from p to the surface of the tapered capsule c (negative inside) and, if
 /// requested, its gradient (the outward unit normal of the nearest surface point).
 ///
@@ -113,35 +161,14 @@ Scalar best_capsule_parameter(const TaperedCapsule<Scalar>& b, const Vec<Scalar,
 /// the common tangent line; the region of p along that line picks the piece. Degenerate cases: a
 /// capsule with one ball inside the other (|r0 − r1| ≥ length) is that larger ball; on the axis of
 /// the cone part (where the gradient is not unique) the normal in a fixed perpendicular direction
-/// is returned.
+/// is returned. For many queries against one capsule, build a PreparedCapsule once.
 /// @param p point, same frame as c.
 /// @param gradient optional output (unit vector, same frame).
 /// Allocation: none. Complexity: O(1).
 template <class Scalar>
 Scalar capsule_signed_distance(const TaperedCapsule<Scalar>& c, const Vec<Scalar, 3>& p,
                                Vec<Scalar, 3>* gradient = nullptr) noexcept {
-  const Vec<Scalar, 3> axis = c.p1 - c.p0;
-  const Scalar length = axis.norm();
-  const Scalar dr = c.r0 - c.r1;
-  if (length <= std::abs(dr)) {  // includes zero length
-    return c.r0 >= c.r1 ? detail::ball_signed_distance(c.p0, c.r0, p, gradient)
-                        : detail::ball_signed_distance(c.p1, c.r1, p, gradient);
-  }
-  const Vec<Scalar, 3> u = axis / length;
-  const Vec<Scalar, 3> w = p - c.p0;
-  const Scalar x = w.dot(u);
-  const Vec<Scalar, 3> radial = w - x * u;
-  const Scalar y = radial.norm();
-  const Scalar sin_a = dr / length;  // the tangent line's normal in the section is (sin a, cos a)
-  const Scalar cos_a = std::sqrt(std::max(Scalar(0), 1 - sin_a * sin_a));
-  const Scalar along = x * cos_a - y * sin_a;  // coordinate along the tangent line
-  if (along < 0) return detail::ball_signed_distance(c.p0, c.r0, p, gradient);
-  if (along > length * cos_a) return detail::ball_signed_distance(c.p1, c.r1, p, gradient);
-  if (gradient) {
-    const Vec<Scalar, 3> radial_unit = y > 0 ? Vec<Scalar, 3>(radial / y) : detail::any_perpendicular(u);
-    *gradient = sin_a * u + cos_a * radial_unit;
-  }
-  return x * sin_a + y * cos_a - c.r0;
+  return PreparedCapsule<Scalar>(c).signed_distance(p, gradient);
 }
 
 /// Closest pair of two tapered capsules.

@@ -1,0 +1,5 @@
+#pragma once
+/// @file
+/// Module umbrella: XPBD cloth (model, data, step) and the sleeve trial.
+#include "toorad/cloth/cloth_mesh.hpp"
+#include "toorad/cloth/xpbd_cloth.hpp"

@@ -1,0 +1,797 @@
+#pragma once
+/// @file
+/// Position-based cloth: XPBD (Macklin, Müller, Chentanez 2016) with small steps (Macklin et al.
+/// 2019: many substeps of one iteration each). Particles in structure-of-arrays storage; stretch
+/// (distance) constraints on every mesh edge, isometric bending (Bergou et al. 2006) on every
+/// interior edge, long-range attachments (tethers, Kim et al. 2012) from the gripped particles,
+/// kinematic particles driven by a tool pose, tapered-capsule and plane colliders with Coulomb
+/// friction (Macklin et al. 2014), velocity damping. Model/Data split: ClothModel is built once
+/// from a ClothMesh and is immutable; ClothData holds one simulation's state; step() advances one
+/// frame and never allocates. Runs are bit-identical for the same inputs; run many simulations in
+/// parallel with one ClothData per thread sharing one model.
+///
+/// One substep of length h = frame_dt / substeps:
+///   1. the gripped particles move to the tool pose interpolated at the substep's end (position
+///      linearly, orientation by slerp): no jumps, no injected energy;
+///   2. free particles: v += h g, x_prev = x, x += h v;
+///   3. `iterations` Gauss-Seidel sweeps (default 1) over stretch, bending and tether constraints,
+///      each type stored sorted by graph colour (no two consecutive constraints of one colour
+///      share a particle, which breaks the store-to-load dependency chain);
+///   4. collisions and friction against every collider, last, so that no particle ends a substep
+///      inside a collider (closer than `thickness`);
+///   5. v = (x − x_prev)/h, scaled by max(0, 1 − damping · h).
+///
+/// Bending: the quadratic isometric energy E = ½ k xᵀQx of the stencil of an interior edge, with
+/// Q = 3/(A₀+A₁) K Kᵀ (K the cotangent weights of the rest triangles, A their areas). Q has rank 1
+/// (per coordinate), so E = ½ k |v|² with v = Σ_i κ_i x_i, κ = √(3/(A₀+A₁)) K; toorad solves the
+/// XPBD constraint C = |v| with compliance 1/k, whose energy ½ C²/α is exactly E. The rest state
+/// of bending is flat (v = 0), as for fabric sewn from flat panels, whatever the rest mesh's shape.
+/// The corrections are translation- and rotation-invariant (Σ κ_i = 0, Δx ∥ v), so momentum and
+/// angular momentum are conserved.
+///
+/// Forces: the force the cloth exerts on the tool is Σ λ_j ∇_k C_j / h² over the constraints that
+/// touch gripped particles (stretch, bending, tethers), and the force on collider c is −Σ m_i Δx_i
+/// / h² over the collision and friction corrections of the particles touching it; both are
+/// averaged over the frame's substeps and kept in ClothData after each step().
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <iterator>
+#include <limits>
+#include <numeric>
+#include <queue>
+#include <utility>
+#include <vector>
+
+#include "toorad/cloth/cloth_mesh.hpp"
+#include "toorad/core/check.hpp"
+#include "toorad/core/types.hpp"
+#include "toorad/geometry/capsule.hpp"
+
+namespace toorad {
+
+/// Solver and material parameters. Defaults: a light woven fabric at 60 frames/s × 20 substeps.
+template <class Scalar>
+struct ClothParameters {
+  Scalar frame_dt = Scalar(1) / Scalar(60);  ///< [s] time advanced by one step(), > 0
+  int substeps = 20;                         ///< substeps per frame, ≥ 1
+  int iterations = 1;                        ///< Gauss-Seidel sweeps per substep, ≥ 1
+  Vec<Scalar, 3> gravity = Vec<Scalar, 3>(0, 0, Scalar(-9.81));  ///< [m/s²], simulation frame
+  Scalar stretch_compliance = 0;             ///< [m/N] of every edge; 0 = inextensible
+  Scalar bending_compliance = Scalar(1e4);   ///< [1/(N m)] = 1/k of the isometric energy; ≥ 0
+  int tethers_per_particle = 1;  ///< tethers from each free particle to its nearest gripped ones; ≥ 0
+  Scalar tether_slack = 1;       ///< tether length = slack × rest geodesic distance; ≥ 1
+  Scalar damping = 0;            ///< [1/s] velocity damping rate; ≥ 0
+  Scalar static_friction = Scalar(0.5);   ///< Coulomb μ_s against colliders; ≥ 0
+  Scalar kinetic_friction = Scalar(0.3);  ///< Coulomb μ_k against colliders; ≥ 0
+  Scalar thickness = Scalar(0.004);       ///< [m] particles are kept this far outside colliders; ≥ 0
+};
+
+/// A half-space collider: points x with normal · x ≥ offset are outside.
+template <class Scalar>
+struct ClothPlane {
+  Vec<Scalar, 3> normal = Vec<Scalar, 3>::UnitZ();  ///< unit outward normal (simulation frame)
+  Scalar offset = 0;                                ///< [m]
+};
+
+template <class Scalar>
+class ClothData;
+
+/// The immutable part of a cloth simulation: particles' masses, constraints sorted by colour,
+/// tethers, the gripped particles and the parameters.
+template <class Scalar>
+class ClothModel {
+ public:
+  /// Builds the constraints from a mesh.
+  /// @throws InvalidArgument naming the field and value: non-finite positions, a triangle with an
+  ///         index out of range, a repeated corner or zero area, mass ≤ 0, a gripped index out of
+  ///         range or repeated, parameters out of their documented ranges.
+  /// Allocation: O(particles · (tethers_per_particle + 6) + gripped · particles) at construction.
+  /// Complexity: O(gripped · edges · log particles) (one Dijkstra per gripped particle for the
+  /// tethers' geodesic lengths) + O(constraints · colours) for the colouring.
+  ClothModel(const ClothMesh<Scalar>& mesh, const ClothParameters<Scalar>& parameters);
+
+  int particle_count() const noexcept { return n_; }
+  const ClothParameters<Scalar>& parameters() const noexcept { return parameters_; }
+  /// Rest positions, 3 × n [m].
+  const Eigen::Matrix<Scalar, 3, Eigen::Dynamic>& rest_positions() const noexcept { return rest_; }
+  /// 1/m per particle [1/kg]; 0 for gripped particles.
+  const std::vector<Scalar>& inverse_masses() const noexcept { return inverse_mass_; }
+  /// Lumped mass per particle [kg] (also for gripped ones).
+  const std::vector<Scalar>& masses() const noexcept { return mass_; }
+  const std::vector<int>& gripped() const noexcept { return gripped_; }
+  /// The tool's pose at rest (ClothMesh::X_WT_rest).
+  const Iso3<Scalar>& tool_pose_at_rest() const noexcept { return X_WT_rest_; }
+  /// Number of stretch constraints (mesh edges with at least one free end).
+  int distance_count() const noexcept { return static_cast<int>(distance_rest_.size()); }
+  /// Number of bending stencils (interior edges with at least one free particle).
+  int bending_count() const noexcept { return static_cast<int>(bending_wk2_.size()); }
+  int tether_count() const noexcept { return static_cast<int>(tether_length_.size()); }
+  /// Number of colours of the stretch and bending constraints (diagnostics).
+  int distance_colours() const noexcept { return distance_colours_; }
+  int bending_colours() const noexcept { return bending_colours_; }
+  /// Stretch constraint j: its particles and rest length [m].
+  std::pair<int, int> distance_particles(int j) const noexcept {
+    return {distance_a_[static_cast<std::size_t>(j)], distance_b_[static_cast<std::size_t>(j)]};
+  }
+  Scalar distance_rest_length(int j) const noexcept { return distance_rest_[static_cast<std::size_t>(j)]; }
+
+ private:
+  template <class S>
+  friend void step(const ClothModel<S>&, ClothData<S>&, const Iso3<S>&) noexcept;
+  template <class S>
+  friend class ClothData;
+
+  void build_distance(const std::vector<std::array<int, 2>>& edges);
+  void build_bending(const std::vector<std::array<int, 4>>& stencils);
+  void build_tethers(const std::vector<std::array<int, 2>>& edges);
+
+  int n_ = 0;
+  ClothParameters<Scalar> parameters_;
+  Eigen::Matrix<Scalar, 3, Eigen::Dynamic> rest_;
+  std::vector<Scalar> inverse_mass_, mass_;
+  std::vector<int> gripped_;
+  Eigen::Matrix<Scalar, 3, Eigen::Dynamic> p_TG_;  // gripped particles in the tool frame
+  Iso3<Scalar> X_WT_rest_ = Iso3<Scalar>::Identity();
+  // Stretch: [0, distance_free_) all-free, then anchored ones with the gripped end in b.
+  std::vector<int> distance_a_, distance_b_;
+  std::vector<Scalar> distance_rest_;
+  int distance_free_ = 0, distance_colours_ = 0;
+  // Bending: 4 indices and 4 weights κ per stencil, Σ w κ²; [0, bending_free_) touch no gripped one.
+  std::vector<int> bending_index_;
+  std::vector<Scalar> bending_kappa_, bending_wk2_;
+  int bending_free_ = 0, bending_colours_ = 0;
+  // Tethers: free particle, gripped anchor, length; sorted by particle.
+  std::vector<int> tether_particle_, tether_anchor_;
+  std::vector<Scalar> tether_length_;
+};
+
+/// One simulation's state: particles (SoA), multipliers, colliders, tool pose, forces of the last
+/// frame. Sized once from the model; reused across trials with reset().
+template <class Scalar>
+class ClothData {
+ public:
+  /// At rest, with the tool at the model's rest pose and no colliders.
+  /// @param max_colliders capsules + planes that set_colliders accepts (≥ 0).
+  /// Allocation: O(particles + constraints + max_colliders). Complexity: the same.
+  explicit ClothData(const ClothModel<Scalar>& model, int max_colliders = 32);
+
+  /// Positions and velocities [m], [m/s], simulation frame, one array per coordinate.
+  std::vector<Scalar> x, y, z, vx, vy, vz;
+  /// Current tool pose (end of the last frame) and simulated time [s] since reset.
+  Iso3<Scalar> X_WT = Iso3<Scalar>::Identity();
+  Scalar time = 0;
+  /// Force of the cloth on the tool [N], mean over the last frame's substeps.
+  Vec<Scalar, 3> tool_force = Vec<Scalar, 3>::Zero();
+  /// Force of the cloth on each collider [N] (capsules first, then planes), mean over the last
+  /// frame's substeps.
+  std::vector<Vec<Scalar, 3>> contact_forces;
+
+  Vec<Scalar, 3> position(int i) const noexcept {
+    const auto k = static_cast<std::size_t>(i);
+    return {x[k], y[k], z[k]};
+  }
+  int capsule_count() const noexcept { return static_cast<int>(capsules_.size()); }
+  int plane_count() const noexcept { return static_cast<int>(planes_.size()); }
+  int max_colliders() const noexcept { return max_colliders_; }
+
+ private:
+  template <class S>
+  friend void step(const ClothModel<S>&, ClothData<S>&, const Iso3<S>&) noexcept;
+  template <class S, class C, class P>
+  friend void set_colliders(const ClothModel<S>&, ClothData<S>&, const C&, const P&);
+
+  int max_colliders_ = 0;
+  std::vector<Scalar> px_, py_, pz_;  // positions at the start of the substep
+  std::vector<Scalar> lambda_distance_, lambda_bending_;
+  std::vector<PreparedCapsule<Scalar>> capsules_;
+  std::vector<std::array<Scalar, 6>> capsule_boxes_;  // inflated AABB: min xyz, max xyz
+  std::vector<ClothPlane<Scalar>> planes_;
+};
+
+/// Puts the cloth at rest, rigidly moved with the tool to X_WT (particle i at X_WT · X_WT_rest⁻¹ ·
+/// rest_i), velocities and time zero. Colliders are kept.
+/// Allocation: none. Complexity: O(particles).
+template <class Scalar>
+void reset(const ClothModel<Scalar>& model, ClothData<Scalar>& data, const Iso3<Scalar>& X_WT) noexcept {
+  const Iso3<Scalar> X_rest_to_now = X_WT * model.tool_pose_at_rest().inverse();
+  for (int i = 0; i < model.particle_count(); ++i) {
+    const Vec<Scalar, 3> p = X_rest_to_now * Vec<Scalar, 3>(model.rest_positions().col(i));
+    const auto k = static_cast<std::size_t>(i);
+    data.x[k] = p.x();
+    data.y[k] = p.y();
+    data.z[k] = p.z();
+    data.vx[k] = data.vy[k] = data.vz[k] = 0;
+  }
+  data.X_WT = X_WT;
+  data.time = 0;
+  data.tool_force.setZero();
+  for (auto& f : data.contact_forces) f.setZero();
+}
+
+/// Replaces the colliders (static during steps; call again when they move between frames).
+/// `capsules` and `planes` are ranges of TaperedCapsule<Scalar> and ClothPlane<Scalar>.
+/// @throws InvalidArgument if there are more than data.max_colliders() in all, a capsule is not
+///         valid (make_tapered_capsule's rules) or a plane's normal is not a finite unit vector.
+/// Allocation: none (capacity reserved by ClothData). Complexity: O(colliders).
+template <class Scalar, class Capsules, class Planes>
+void set_colliders(const ClothModel<Scalar>& model, ClothData<Scalar>& data, const Capsules& capsules,
+                   const Planes& planes) {
+  const auto capsule_total = static_cast<int>(std::distance(std::begin(capsules), std::end(capsules)));
+  const auto plane_total = static_cast<int>(std::distance(std::begin(planes), std::end(planes)));
+  TOORAD_CHECK(capsule_total + plane_total <= data.max_colliders_, "set_colliders: ", capsule_total, " capsules + ",
+               plane_total, " planes: more than max_colliders = ", data.max_colliders_);
+  for (const auto& c : capsules) make_tapered_capsule(c.p0, c.p1, c.r0, c.r1, "set_colliders: capsule");
+  for (const auto& p : planes) {
+    TOORAD_CHECK(p.normal.allFinite() && std::isfinite(p.offset) && std::abs(p.normal.norm() - 1) < Scalar(1e-4),
+                 "set_colliders: plane normal = (", p.normal.x(), ", ", p.normal.y(), ", ", p.normal.z(),
+                 "), offset = ", p.offset, ": must be a finite unit vector and a finite offset");
+  }
+  const Scalar margin = model.parameters().thickness;
+  data.capsules_.clear();
+  data.capsule_boxes_.clear();
+  for (const auto& c : capsules) {
+    data.capsules_.emplace_back(c);
+    std::array<Scalar, 6> box{};
+    for (int a = 0; a < 3; ++a) {
+      box[static_cast<std::size_t>(a)] = std::min(c.p0[a] - c.r0, c.p1[a] - c.r1) - margin;
+      box[static_cast<std::size_t>(a + 3)] = std::max(c.p0[a] + c.r0, c.p1[a] + c.r1) + margin;
+    }
+    data.capsule_boxes_.push_back(box);
+  }
+  data.planes_.assign(std::begin(planes), std::end(planes));
+  data.contact_forces.assign(static_cast<std::size_t>(capsule_total + plane_total), Vec<Scalar, 3>::Zero());
+}
+
+/// Capsule colliders only (no planes).
+template <class Scalar, class Capsules>
+void set_colliders(const ClothModel<Scalar>& model, ClothData<Scalar>& data, const Capsules& capsules) {
+  set_colliders(model, data, capsules, std::vector<ClothPlane<Scalar>>{});
+}
+
+/// The largest relative stretch (|x_a − x_b| − L)/L over the stretch constraints.
+/// Allocation: none. Complexity: O(edges).
+template <class Scalar>
+Scalar max_edge_strain(const ClothModel<Scalar>& model, const ClothData<Scalar>& data) noexcept {
+  Scalar worst = 0;
+  for (int j = 0; j < model.distance_count(); ++j) {
+    const auto [a, b] = model.distance_particles(j);
+    const Scalar length = (data.position(a) - data.position(b)).norm();
+    worst = std::max(worst, (length - model.distance_rest_length(j)) / model.distance_rest_length(j));
+  }
+  return worst;
+}
+
+// ------------------------------------------------------------------------------------------------
+// Implementation
+// ------------------------------------------------------------------------------------------------
+
+namespace detail {
+
+/// Greedy colouring of constraints (each a set of K particles; gripped particles do not conflict
+/// since they never move): constraint j gets the smallest colour not used by any constraint
+/// sharing a free particle with it. Returns the colour per constraint and the number of colours.
+template <std::size_t K>
+std::pair<std::vector<int>, int> greedy_colours(const std::vector<std::array<int, K>>& sets, int particles,
+                                                const std::vector<bool>& gripped) {
+  std::vector<int> colour(sets.size(), 0);
+  std::size_t words = 1;
+  std::vector<std::uint64_t> used(static_cast<std::size_t>(particles) * words, 0);
+  int colours = 0;
+  for (std::size_t j = 0; j < sets.size(); ++j) {
+    int chosen = -1;
+    while (chosen < 0) {
+      for (std::size_t w = 0; w < words && chosen < 0; ++w) {
+        std::uint64_t taken = 0;
+        for (int p : sets[j]) {
+          if (!gripped[static_cast<std::size_t>(p)]) taken |= used[static_cast<std::size_t>(p) * words + w];
+        }
+        if (~taken != 0) {
+          int bit = 0;
+          while ((taken >> bit) & 1U) ++bit;
+          chosen = static_cast<int>(w) * 64 + bit;
+        }
+      }
+      if (chosen < 0) {  // every colour so far is taken: widen the masks
+        std::vector<std::uint64_t> wider(static_cast<std::size_t>(particles) * words * 2, 0);
+        for (std::size_t p = 0; p < static_cast<std::size_t>(particles); ++p) {
+          std::copy_n(used.begin() + static_cast<std::ptrdiff_t>(p * words), words,
+                      wider.begin() + static_cast<std::ptrdiff_t>(p * words * 2));
+        }
+        used.swap(wider);
+        words *= 2;
+      }
+    }
+    colour[j] = chosen;
+    colours = std::max(colours, chosen + 1);
+    const auto word = static_cast<std::size_t>(chosen / 64);
+    const std::uint64_t bit = std::uint64_t(1) << (chosen % 64);
+    for (int p : sets[j]) used[static_cast<std::size_t>(p) * words + word] |= bit;
+  }
+  return {std::move(colour), colours};
+}
+
+/// Constraint order: all-free constraints first, then those touching a gripped particle; by colour
+/// within each group; by index within a colour.
+template <std::size_t K>
+std::vector<std::size_t> colour_order(const std::vector<std::array<int, K>>& sets, const std::vector<int>& colour,
+                                      const std::vector<bool>& gripped, std::size_t& free_count) {
+  std::vector<char> anchored(sets.size(), 0);
+  for (std::size_t j = 0; j < sets.size(); ++j) {
+    for (int p : sets[j]) anchored[j] = static_cast<char>(anchored[j] | (gripped[static_cast<std::size_t>(p)] ? 1 : 0));
+  }
+  std::vector<std::size_t> order(sets.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t l, std::size_t r) {
+    if (anchored[l] != anchored[r]) return anchored[l] < anchored[r];
+    return colour[l] < colour[r];
+  });
+  free_count = static_cast<std::size_t>(std::count(anchored.begin(), anchored.end(), 0));
+  return order;
+}
+
+template <class Scalar>
+Scalar cotangent(const Vec<Scalar, 3>& a, const Vec<Scalar, 3>& b) noexcept {
+  return a.dot(b) / a.cross(b).norm();
+}
+
+}  // namespace detail
+
+template <class Scalar>
+ClothModel<Scalar>::ClothModel(const ClothMesh<Scalar>& mesh, const ClothParameters<Scalar>& parameters)
+    : n_(static_cast<int>(mesh.positions.cols())), parameters_(parameters), rest_(mesh.positions) {
+  const ClothParameters<Scalar>& p = parameters;
+  TOORAD_CHECK(std::isfinite(p.frame_dt) && p.frame_dt > 0, "ClothParameters.frame_dt = ", p.frame_dt,
+               ": must be finite and > 0");
+  TOORAD_CHECK(p.substeps >= 1, "ClothParameters.substeps = ", p.substeps, ": must be >= 1");
+  TOORAD_CHECK(p.iterations >= 1, "ClothParameters.iterations = ", p.iterations, ": must be >= 1");
+  TOORAD_CHECK(p.gravity.allFinite(), "ClothParameters.gravity must be finite");
+  auto check_non_negative = [](Scalar value, const char* field) {
+    TOORAD_CHECK(std::isfinite(value) && value >= 0, "ClothParameters.", field, " = ", value,
+                 ": must be finite and >= 0");
+  };
+  check_non_negative(p.stretch_compliance, "stretch_compliance");
+  check_non_negative(p.bending_compliance, "bending_compliance");
+  check_non_negative(p.damping, "damping");
+  check_non_negative(p.static_friction, "static_friction");
+  check_non_negative(p.kinetic_friction, "kinetic_friction");
+  check_non_negative(p.thickness, "thickness");
+  TOORAD_CHECK(p.tethers_per_particle >= 0, "ClothParameters.tethers_per_particle = ", p.tethers_per_particle,
+               ": must be >= 0");
+  TOORAD_CHECK(std::isfinite(p.tether_slack) && p.tether_slack >= 1, "ClothParameters.tether_slack = ", p.tether_slack,
+               ": must be finite and >= 1");
+  TOORAD_CHECK(n_ >= 1, "ClothMesh.positions: no particles");
+  TOORAD_CHECK(rest_.allFinite(), "ClothMesh.positions: must be finite");
+  TOORAD_CHECK(!mesh.triangles.empty() || !mesh.edges.empty(), "ClothMesh: no triangles and no edges");
+  TOORAD_CHECK(mesh.X_WT_rest.matrix().allFinite(), "ClothMesh.X_WT_rest must be finite");
+  X_WT_rest_ = mesh.X_WT_rest;
+
+  // Edges (with the triangles on each side of them) and, unless given, masses lumped by area.
+  mass_.assign(static_cast<std::size_t>(n_), 0);
+  Scalar total_area = 0;
+  std::vector<std::array<int, 3>> edge_side;  // (lo, hi, opposite corner or −1 for an extra edge)
+  edge_side.reserve(mesh.triangles.size() * 3 + mesh.edges.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& tri = mesh.triangles[t];
+    for (int k = 0; k < 3; ++k) {
+      const int v = tri[static_cast<std::size_t>(k)];
+      TOORAD_CHECK(v >= 0 && v < n_, "ClothMesh.triangles[", t, "][", k, "] = ", v, ": must be in [0, ", n_, ")");
+    }
+    TOORAD_CHECK(tri[0] != tri[1] && tri[1] != tri[2] && tri[0] != tri[2], "ClothMesh.triangles[", t,
+                 "]: repeated corner ", tri[0], ", ", tri[1], ", ", tri[2]);
+    const Vec<Scalar, 3> a = rest_.col(tri[0]), b = rest_.col(tri[1]), c = rest_.col(tri[2]);
+    const Scalar area = (b - a).cross(c - a).norm() / 2;
+    TOORAD_CHECK(area > 0, "ClothMesh.triangles[", t, "]: zero area");
+    total_area += area;
+    for (int v : tri) mass_[static_cast<std::size_t>(v)] += area / 3;
+    for (int k = 0; k < 3; ++k) {
+      const int u = tri[static_cast<std::size_t>(k)], v = tri[static_cast<std::size_t>((k + 1) % 3)];
+      edge_side.push_back({std::min(u, v), std::max(u, v), tri[static_cast<std::size_t>((k + 2) % 3)]});
+    }
+  }
+  for (std::size_t e = 0; e < mesh.edges.size(); ++e) {
+    const int u = mesh.edges[e][0], v = mesh.edges[e][1];
+    TOORAD_CHECK(u >= 0 && u < n_ && v >= 0 && v < n_ && u != v, "ClothMesh.edges[", e, "] = (", u, ", ", v,
+                 "): must be two different indices in [0, ", n_, ")");
+    edge_side.push_back({std::min(u, v), std::max(u, v), -1});
+  }
+  if (mesh.particle_masses.empty()) {
+    TOORAD_CHECK(std::isfinite(mesh.mass) && mesh.mass > 0, "ClothMesh.mass = ", mesh.mass, ": must be finite and > 0");
+    for (std::size_t i = 0; i < mass_.size(); ++i) {
+      TOORAD_CHECK(mass_[i] > 0, "ClothMesh: particle ", i, " belongs to no triangle (give particle_masses)");
+      mass_[i] *= mesh.mass / total_area;
+    }
+  } else {
+    TOORAD_CHECK(mesh.particle_masses.size() == mass_.size(), "ClothMesh.particle_masses: size ",
+                 mesh.particle_masses.size(), " != ", mass_.size(), " particles");
+    for (std::size_t i = 0; i < mass_.size(); ++i) {
+      TOORAD_CHECK(std::isfinite(mesh.particle_masses[i]) && mesh.particle_masses[i] > 0, "ClothMesh.particle_masses[",
+                   i, "] = ", mesh.particle_masses[i], ": must be finite and > 0");
+    }
+    mass_ = mesh.particle_masses;
+  }
+
+  std::vector<bool> is_gripped(static_cast<std::size_t>(n_), false);
+  for (std::size_t k = 0; k < mesh.gripped.size(); ++k) {
+    const int g = mesh.gripped[k];
+    TOORAD_CHECK(g >= 0 && g < n_, "ClothMesh.gripped[", k, "] = ", g, ": must be in [0, ", n_, ")");
+    TOORAD_CHECK(!is_gripped[static_cast<std::size_t>(g)], "ClothMesh.gripped[", k, "] = ", g, ": listed twice");
+    is_gripped[static_cast<std::size_t>(g)] = true;
+  }
+  gripped_ = mesh.gripped;
+  inverse_mass_.resize(static_cast<std::size_t>(n_));
+  for (std::size_t i = 0; i < inverse_mass_.size(); ++i) {
+    inverse_mass_[i] = is_gripped[i] ? Scalar(0) : 1 / mass_[i];
+  }
+  p_TG_.resize(3, static_cast<Eigen::Index>(gripped_.size()));
+  const Iso3<Scalar> X_TW = X_WT_rest_.inverse();
+  for (std::size_t k = 0; k < gripped_.size(); ++k) {
+    p_TG_.col(static_cast<Eigen::Index>(k)) = X_TW * Vec<Scalar, 3>(rest_.col(gripped_[k]));
+  }
+
+  std::sort(edge_side.begin(), edge_side.end());
+  std::vector<std::array<int, 2>> edges;
+  std::vector<std::array<int, 4>> stencils;
+  for (std::size_t s = 0; s < edge_side.size();) {
+    std::size_t e = s;
+    while (e < edge_side.size() && edge_side[e][0] == edge_side[s][0] && edge_side[e][1] == edge_side[s][1]) ++e;
+    const int a = edge_side[s][0], b = edge_side[s][1];
+    if (!is_gripped[static_cast<std::size_t>(a)] || !is_gripped[static_cast<std::size_t>(b)]) edges.push_back({a, b});
+    // Bending on edges shared by exactly two triangles (extra edges sort first, opposite = −1).
+    std::size_t first_triangle = s;
+    while (first_triangle < e && edge_side[first_triangle][2] < 0) ++first_triangle;
+    if (e - first_triangle == 2) stencils.push_back({a, b, edge_side[first_triangle][2], edge_side[first_triangle + 1][2]});
+    s = e;
+  }
+  build_distance(edges);
+  // Bending stencils that move something (not all four gripped).
+  std::vector<std::array<int, 4>> moving;
+  for (const auto& st : stencils) {
+    if (std::any_of(st.begin(), st.end(), [&](int v) { return !is_gripped[static_cast<std::size_t>(v)]; })) {
+      moving.push_back(st);
+    }
+  }
+  build_bending(moving);
+  build_tethers(edges);
+}
+
+template <class Scalar>
+void ClothModel<Scalar>::build_distance(const std::vector<std::array<int, 2>>& edges) {
+  std::vector<bool> gripped(static_cast<std::size_t>(n_));
+  for (std::size_t i = 0; i < gripped.size(); ++i) gripped[i] = inverse_mass_[i] == 0;
+  auto [colour, colours] = detail::greedy_colours(edges, n_, gripped);
+  distance_colours_ = colours;
+  std::size_t free_count = 0;
+  const auto order = detail::colour_order(edges, colour, gripped, free_count);
+  distance_free_ = static_cast<int>(free_count);
+  for (std::size_t j : order) {
+    int a = edges[j][0], b = edges[j][1];
+    if (gripped[static_cast<std::size_t>(a)]) std::swap(a, b);  // the gripped end (if any) is b
+    distance_a_.push_back(a);
+    distance_b_.push_back(b);
+    const Scalar rest = (rest_.col(a) - rest_.col(b)).norm();
+    TOORAD_CHECK(rest > 0, "ClothMesh.positions: particles ", a, " and ", b, " coincide");
+    distance_rest_.push_back(rest);
+  }
+}
+
+template <class Scalar>
+void ClothModel<Scalar>::build_bending(const std::vector<std::array<int, 4>>& stencils) {
+  std::vector<bool> gripped(static_cast<std::size_t>(n_));
+  for (std::size_t i = 0; i < gripped.size(); ++i) gripped[i] = inverse_mass_[i] == 0;
+  auto [colour, colours] = detail::greedy_colours(stencils, n_, gripped);
+  bending_colours_ = colours;
+  std::size_t free_count = 0;
+  const auto order = detail::colour_order(stencils, colour, gripped, free_count);
+  bending_free_ = static_cast<int>(free_count);
+  for (std::size_t j : order) {
+    const auto& s = stencils[j];
+    const Vec<Scalar, 3> x0 = rest_.col(s[0]), x1 = rest_.col(s[1]), x2 = rest_.col(s[2]), x3 = rest_.col(s[3]);
+    const Vec<Scalar, 3> e0 = x1 - x0, e1 = x2 - x0, e2 = x3 - x0, e3 = x2 - x1, e4 = x3 - x1;
+    const Scalar c01 = detail::cotangent<Scalar>(e0, e1), c02 = detail::cotangent<Scalar>(e0, e2);
+    const Scalar c03 = detail::cotangent<Scalar>(-e0, e3), c04 = detail::cotangent<Scalar>(-e0, e4);
+    const Scalar area = (e0.cross(e1).norm() + e0.cross(e2).norm()) / 2;
+    const Scalar scale = std::sqrt(3 / area);
+    const std::array<Scalar, 4> kappa = {scale * (c03 + c04), scale * (c01 + c02), -scale * (c01 + c03),
+                                         -scale * (c02 + c04)};
+    Scalar wk2 = 0;
+    for (std::size_t k = 0; k < 4; ++k) {
+      bending_index_.push_back(s[k]);
+      bending_kappa_.push_back(kappa[k]);
+      wk2 += inverse_mass_[static_cast<std::size_t>(s[k])] * kappa[k] * kappa[k];
+    }
+    bending_wk2_.push_back(wk2);
+  }
+}
+
+template <class Scalar>
+void ClothModel<Scalar>::build_tethers(const std::vector<std::array<int, 2>>& edges) {
+  const int per_particle = parameters_.tethers_per_particle;
+  if (per_particle == 0 || gripped_.empty()) return;
+  // Adjacency (CSR) of the mesh edges, lengths at rest.
+  std::vector<int> start(static_cast<std::size_t>(n_) + 1, 0), next;
+  std::vector<Scalar> length;
+  for (const auto& e : edges) {
+    ++start[static_cast<std::size_t>(e[0]) + 1];
+    ++start[static_cast<std::size_t>(e[1]) + 1];
+  }
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  next.resize(static_cast<std::size_t>(start.back()));
+  length.resize(next.size());
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (const auto& e : edges) {
+    const Scalar l = (rest_.col(e[0]) - rest_.col(e[1])).norm();
+    for (int side = 0; side < 2; ++side) {
+      const int u = e[static_cast<std::size_t>(side)], v = e[static_cast<std::size_t>(1 - side)];
+      const auto slot = static_cast<std::size_t>(fill[static_cast<std::size_t>(u)]++);
+      next[slot] = v;
+      length[slot] = l;
+    }
+  }
+  // Geodesic (shortest edge path) distance from every gripped particle.
+  const Scalar infinity = std::numeric_limits<Scalar>::infinity();
+  std::vector<std::vector<Scalar>> distance(gripped_.size(), std::vector<Scalar>(static_cast<std::size_t>(n_), infinity));
+  using Item = std::pair<Scalar, int>;
+  for (std::size_t g = 0; g < gripped_.size(); ++g) {
+    std::vector<Scalar>& d = distance[g];
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+    d[static_cast<std::size_t>(gripped_[g])] = 0;
+    queue.push({Scalar(0), gripped_[g]});
+    while (!queue.empty()) {
+      const auto [du, u] = queue.top();
+      queue.pop();
+      if (du > d[static_cast<std::size_t>(u)]) continue;
+      for (int s = start[static_cast<std::size_t>(u)]; s < start[static_cast<std::size_t>(u) + 1]; ++s) {
+        const int v = next[static_cast<std::size_t>(s)];
+        const Scalar dv = du + length[static_cast<std::size_t>(s)];
+        if (dv < d[static_cast<std::size_t>(v)]) {
+          d[static_cast<std::size_t>(v)] = dv;
+          queue.push({dv, v});
+        }
+      }
+    }
+  }
+  std::vector<std::pair<Scalar, int>> candidates(gripped_.size());
+  for (int i = 0; i < n_; ++i) {
+    if (inverse_mass_[static_cast<std::size_t>(i)] == 0) continue;
+    for (std::size_t g = 0; g < gripped_.size(); ++g) candidates[g] = {distance[g][static_cast<std::size_t>(i)], static_cast<int>(g)};
+    const auto keep = std::min(static_cast<std::size_t>(per_particle), candidates.size());
+    std::partial_sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(keep), candidates.end());
+    for (std::size_t k = 0; k < keep; ++k) {
+      if (!(candidates[k].first < infinity)) break;  // not connected to the gripped particles
+      tether_particle_.push_back(i);
+      tether_anchor_.push_back(gripped_[static_cast<std::size_t>(candidates[k].second)]);
+      tether_length_.push_back(parameters_.tether_slack * candidates[k].first);
+    }
+  }
+}
+
+template <class Scalar>
+ClothData<Scalar>::ClothData(const ClothModel<Scalar>& model, int max_colliders) {
+  TOORAD_CHECK(max_colliders >= 0, "ClothData: max_colliders = ", max_colliders, ": must be >= 0");
+  max_colliders_ = max_colliders;
+  const auto n = static_cast<std::size_t>(model.particle_count());
+  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &px_, &py_, &pz_}) v->assign(n, 0);
+  lambda_distance_.assign(static_cast<std::size_t>(model.distance_count()), 0);
+  lambda_bending_.assign(static_cast<std::size_t>(model.bending_count()), 0);
+  capsules_.reserve(static_cast<std::size_t>(max_colliders));
+  capsule_boxes_.reserve(static_cast<std::size_t>(max_colliders));
+  planes_.reserve(static_cast<std::size_t>(max_colliders));
+  contact_forces.reserve(static_cast<std::size_t>(max_colliders));
+  reset(model, *this, model.tool_pose_at_rest());
+}
+
+/// Advances the simulation by one frame (parameters().frame_dt) while the tool moves from
+/// data.X_WT to X_WT_end. See the file comment for the substep. Records data.tool_force and
+/// data.contact_forces (means over the frame's substeps).
+/// Allocation: none. Complexity: O(substeps · iterations · (particles + constraints) + substeps ·
+/// particles · colliders).
+template <class Scalar>
+void step(const ClothModel<Scalar>& model, ClothData<Scalar>& data, const Iso3<Scalar>& X_WT_end) noexcept {
+  using V3 = Vec<Scalar, 3>;
+  const ClothParameters<Scalar>& prm = model.parameters_;
+  const int n = model.n_;
+  const int substeps = prm.substeps;
+  const Scalar h = prm.frame_dt / Scalar(substeps);
+  const Scalar inv_h = 1 / h;
+  const Scalar alpha_stretch = prm.stretch_compliance / (h * h);
+  const Scalar alpha_bend = prm.bending_compliance / (h * h);
+  const Scalar keep = std::max(Scalar(0), 1 - prm.damping * h);
+  const V3 dv = h * prm.gravity;
+  const Scalar delta = prm.thickness;
+  const Scalar mu_s = prm.static_friction, mu_k = prm.kinetic_friction;
+
+  Scalar* x = data.x.data();
+  Scalar* y = data.y.data();
+  Scalar* z = data.z.data();
+  Scalar* vx = data.vx.data();
+  Scalar* vy = data.vy.data();
+  Scalar* vz = data.vz.data();
+  Scalar* px = data.px_.data();
+  Scalar* py = data.py_.data();
+  Scalar* pz = data.pz_.data();
+  const Scalar* w = model.inverse_mass_.data();
+  const Scalar* mass = model.mass_.data();
+
+  const Eigen::Quaternion<Scalar> q0(data.X_WT.rotation()), q1(X_WT_end.rotation());
+  const V3 t0 = data.X_WT.translation(), t1 = X_WT_end.translation();
+  V3 tool_force = V3::Zero();
+  const std::size_t capsule_total = data.capsules_.size();
+  const std::size_t collider_total = capsule_total + data.planes_.size();
+  for (std::size_t c = 0; c < collider_total; ++c) data.contact_forces[c].setZero();
+
+  const int n_dist = model.distance_count();
+  const int n_bend = model.bending_count();
+  const int n_tether = model.tether_count();
+  const int* da = model.distance_a_.data();
+  const int* db = model.distance_b_.data();
+  const Scalar* dl0 = model.distance_rest_.data();
+  Scalar* lam_d = data.lambda_distance_.data();
+  const int* bi = model.bending_index_.data();
+  const Scalar* bk = model.bending_kappa_.data();
+  const Scalar* bw = model.bending_wk2_.data();
+  Scalar* lam_b = data.lambda_bending_.data();
+
+  // Stretch constraint j; returns the multiplier increment times the unit direction a − b, the
+  // force direction on b (used for the gripped end).
+  auto solve_distance = [&](int j) noexcept -> V3 {
+    const int a = da[j], b = db[j];
+    const Scalar ex = x[a] - x[b], ey = y[a] - y[b], ez = z[a] - z[b];
+    const Scalar len = std::sqrt(ex * ex + ey * ey + ez * ez);
+    if (!(len > Scalar(1e-9))) return V3::Zero();
+    const Scalar wa = w[a], wb = w[b];
+    const Scalar dlambda = (-(len - dl0[j]) - alpha_stretch * lam_d[j]) / (wa + wb + alpha_stretch);
+    lam_d[j] += dlambda;
+    const Scalar s = dlambda / len;
+    x[a] += wa * s * ex;
+    y[a] += wa * s * ey;
+    z[a] += wa * s * ez;
+    x[b] -= wb * s * ex;
+    y[b] -= wb * s * ey;
+    z[b] -= wb * s * ez;
+    return V3(-s * ex, -s * ey, -s * ez);  // Δλ ∇_b C
+  };
+  // Bending stencil j; returns Δλ n (∇_i C = κ_i n).
+  auto solve_bending = [&](int j) noexcept -> V3 {
+    const int* idx = bi + 4 * j;
+    const Scalar* k = bk + 4 * j;
+    Scalar ux = 0, uy = 0, uz = 0;
+    for (int m = 0; m < 4; ++m) {
+      ux += k[m] * x[idx[m]];
+      uy += k[m] * y[idx[m]];
+      uz += k[m] * z[idx[m]];
+    }
+    const Scalar c = std::sqrt(ux * ux + uy * uy + uz * uz);
+    if (!(c > Scalar(1e-12))) return V3::Zero();
+    const Scalar dlambda = (-c - alpha_bend * lam_b[j]) / (bw[j] + alpha_bend);
+    lam_b[j] += dlambda;
+    const Scalar s = dlambda / c;
+    for (int m = 0; m < 4; ++m) {
+      const Scalar f = w[idx[m]] * k[m] * s;
+      x[idx[m]] += f * ux;
+      y[idx[m]] += f * uy;
+      z[idx[m]] += f * uz;
+    }
+    return V3(s * ux, s * uy, s * uz);
+  };
+
+  for (int sub = 1; sub <= substeps; ++sub) {
+    // 1. Gripped particles follow the tool.
+    const Scalar t = Scalar(sub) / Scalar(substeps);
+    Iso3<Scalar> X_WT = Iso3<Scalar>::Identity();
+    X_WT.linear() = q0.slerp(t, q1).toRotationMatrix();
+    X_WT.translation() = (1 - t) * t0 + t * t1;
+    for (std::size_t g = 0; g < model.gripped_.size(); ++g) {
+      const int i = model.gripped_[g];
+      const V3 p = X_WT * V3(model.p_TG_.col(static_cast<Eigen::Index>(g)));
+      px[i] = x[i];
+      py[i] = y[i];
+      pz[i] = z[i];
+      x[i] = p.x();
+      y[i] = p.y();
+      z[i] = p.z();
+    }
+    // 2. Integrate the free particles.
+    for (int i = 0; i < n; ++i) {
+      if (w[i] == 0) continue;
+      vx[i] += dv.x();
+      vy[i] += dv.y();
+      vz[i] += dv.z();
+      px[i] = x[i];
+      py[i] = y[i];
+      pz[i] = z[i];
+      x[i] += h * vx[i];
+      y[i] += h * vy[i];
+      z[i] += h * vz[i];
+    }
+    // 3. Constraints.
+    std::fill(data.lambda_distance_.begin(), data.lambda_distance_.end(), Scalar(0));
+    std::fill(data.lambda_bending_.begin(), data.lambda_bending_.end(), Scalar(0));
+    V3 sub_force = V3::Zero();
+    for (int it = 0; it < prm.iterations; ++it) {
+      for (int j = 0; j < model.distance_free_; ++j) solve_distance(j);
+      for (int j = model.distance_free_; j < n_dist; ++j) sub_force += solve_distance(j);
+      for (int j = 0; j < model.bending_free_; ++j) solve_bending(j);
+      for (int j = model.bending_free_; j < n_bend; ++j) {
+        const V3 dn = solve_bending(j);
+        for (int m = 0; m < 4; ++m) {
+          const std::size_t slot = static_cast<std::size_t>(4 * j + m);
+          if (w[bi[slot]] == 0) sub_force += bk[slot] * dn;
+        }
+      }
+      for (int j = 0; j < n_tether; ++j) {
+        const int i = model.tether_particle_[static_cast<std::size_t>(j)];
+        const int a = model.tether_anchor_[static_cast<std::size_t>(j)];
+        const Scalar ex = x[i] - x[a], ey = y[i] - y[a], ez = z[i] - z[a];
+        const Scalar len2 = ex * ex + ey * ey + ez * ez;
+        const Scalar limit = model.tether_length_[static_cast<std::size_t>(j)];
+        if (len2 <= limit * limit) continue;
+        const Scalar len = std::sqrt(len2);
+        const Scalar s = limit / len;
+        // C = len − limit, Δλ = −C / w_i, ∇_a C = −(x_i − x_a)/len: Δλ ∇_a C = (x_i − x_a) C m_i / len.
+        sub_force += ((len - limit) * mass[i] / len) * V3(ex, ey, ez);
+        x[i] = x[a] + s * ex;
+        y[i] = y[a] + s * ey;
+        z[i] = z[a] + s * ez;
+      }
+    }
+    tool_force += sub_force;
+    // 4. Collisions and friction, last.
+    if (collider_total != 0) {
+      for (int i = 0; i < n; ++i) {
+        if (w[i] == 0) continue;
+        V3 p(x[i], y[i], z[i]);
+        const V3 before = p;
+        const V3 start(px[i], py[i], pz[i]);
+        auto respond = [&](Scalar phi, const V3& normal, std::size_t collider) noexcept {
+          const V3 entry = p;
+          const Scalar depth = delta - phi;
+          p += depth * normal;
+          const V3 slide = (p - start) - (p - start).dot(normal) * normal;
+          const Scalar slide_length = slide.norm();
+          if (slide_length < mu_s * depth) {
+            p -= slide;
+          } else if (slide_length > 0) {
+            p -= std::min(mu_k * depth / slide_length, Scalar(1)) * slide;
+          }
+          data.contact_forces[collider] -= mass[i] * (p - entry);
+        };
+        for (std::size_t c = 0; c < capsule_total; ++c) {
+          const auto& box = data.capsule_boxes_[c];
+          if (p.x() < box[0] || p.y() < box[1] || p.z() < box[2] || p.x() > box[3] || p.y() > box[4] || p.z() > box[5]) {
+            continue;
+          }
+          V3 normal;
+          const Scalar phi = data.capsules_[c].signed_distance(p, &normal);
+          if (phi < delta) respond(phi, normal, c);
+        }
+        for (std::size_t c = 0; c < data.planes_.size(); ++c) {
+          const ClothPlane<Scalar>& plane = data.planes_[c];
+          const Scalar phi = plane.normal.dot(p) - plane.offset;
+          if (phi < delta) respond(phi, plane.normal, capsule_total + c);
+        }
+        if (p != before) {
+          x[i] = p.x();
+          y[i] = p.y();
+          z[i] = p.z();
+        }
+      }
+    }
+    // 5. Velocities.
+    for (int i = 0; i < n; ++i) {
+      const Scalar k = w[i] == 0 ? inv_h : keep * inv_h;
+      vx[i] = (x[i] - px[i]) * k;
+      vy[i] = (y[i] - py[i]) * k;
+      vz[i] = (z[i] - pz[i]) * k;
+    }
+  }
+  const Scalar to_force = 1 / (h * h * Scalar(substeps));
+  data.tool_force = tool_force * to_force;
+  for (std::size_t c = 0; c < collider_total; ++c) data.contact_forces[c] *= to_force;
+  data.X_WT = X_WT_end;
+  data.time += prm.frame_dt;
+}
+
+}  // namespace toorad
