@@ -60,7 +60,8 @@ struct ClothParameters {
   int iterations = 1;                        ///< Gauss-Seidel sweeps per substep, ≥ 1
   Vec<Scalar, 3> gravity = Vec<Scalar, 3>(0, 0, Scalar(-9.81));  ///< [m/s²], simulation frame
   Scalar stretch_compliance = 0;             ///< [m/N] of every edge; 0 = inextensible
-  Scalar bending_compliance = Scalar(1e4);   ///< [1/(N m)] = 1/k of the isometric energy; ≥ 0
+  /// [1/(N m)] = 1/k of the isometric bending energy; ≥ 0, +∞ = no bending constraints at all.
+  Scalar bending_compliance = Scalar(1e4);
   int tethers_per_particle = 1;  ///< tethers from each free particle to its nearest gripped ones; ≥ 0
   Scalar tether_slack = 1;       ///< tether length = slack × rest geodesic distance; ≥ 1
   Scalar damping = 0;            ///< [1/s] velocity damping rate; ≥ 0
@@ -353,7 +354,8 @@ ClothModel<Scalar>::ClothModel(const ClothMesh<Scalar>& mesh, const ClothParamet
                  ": must be finite and >= 0");
   };
   check_non_negative(p.stretch_compliance, "stretch_compliance");
-  check_non_negative(p.bending_compliance, "bending_compliance");
+  TOORAD_CHECK(!std::isnan(p.bending_compliance) && p.bending_compliance >= 0, "ClothParameters.bending_compliance = ",
+               p.bending_compliance, ": must be >= 0 (+inf: no bending)");
   check_non_negative(p.damping, "damping");
   check_non_negative(p.static_friction, "static_friction");
   check_non_negative(p.kinetic_friction, "kinetic_friction");
@@ -453,6 +455,7 @@ ClothModel<Scalar>::ClothModel(const ClothMesh<Scalar>& mesh, const ClothParamet
       moving.push_back(st);
     }
   }
+  if (std::isinf(p.bending_compliance)) moving.clear();
   build_bending(moving);
   build_tethers(edges);
 }
