@@ -26,3 +26,11 @@ add_test(NAME "examples: show_profile exits 2 on a bad profile"
 add_test(NAME "examples: show_profile exits 2 on a bad pose"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:show_profile> "-DARGS=--pose;10,20,x,4"
                  -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=--pose '10,20,x,4'" -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
+
+toorad_add_example(sleeve_sweep)
+add_test(NAME "examples: sleeve_sweep runs one trial"
+         COMMAND sleeve_sweep --angles=0 --y=0:0:0.1 --z=-0:0.1:0.1 --threads 1 --out ${CMAKE_CURRENT_BINARY_DIR}/sweep)
+set_tests_properties("examples: sleeve_sweep runs one trial" PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*sweep.csv")
+add_test(NAME "examples: sleeve_sweep exits 2 on a bad range"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sleeve_sweep> "-DARGS=--y=0.2:-0.2:0.1;--out;x"
+                 -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=--y '0.2:-0.2:0.1'" -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)

@@ -3,3 +3,6 @@
 /// Module umbrella: XPBD cloth (model, data, step) and the sleeve trial.
 #include "toorad/cloth/cloth_mesh.hpp"
 #include "toorad/cloth/xpbd_cloth.hpp"
+#include "toorad/cloth/sleeve.hpp"
+#include "toorad/cloth/sleeve_outcome.hpp"
+#include "toorad/cloth/sleeve_trial.hpp"

@@ -1,0 +1,207 @@
+// Reproduces the paper's Fig. 3: pulls the simulated sleeve along a forearm of the 50th-percentile
+// model held at several angles from horizontal, from tool start offsets (Y, Z) on a grid, and maps
+// where it goes on (success), catches, or misses.
+//
+//   sleeve_sweep [--angles=-30,0,30] [--y=MIN:MAX:STEP] [--z=MIN:MAX:STEP] [--threads N] --out DIR
+//
+// Defaults: angles -40..40 every 10 degrees, Y -0.2..0.2 m and Z 0..0.3 m every 0.025 m, all
+// cores. Writes DIR/sweep.csv (angle_deg,y_m,z_m,outcome,tool_arm_collision,peak_force_n) and one
+// DIR/sweep_angle_<deg>.svg map per angle, and prints each angle's success count and centroid.
+// Options take "--name=value" or "--name value". Exit code 0 on success, 2 on a bad argument, 1 when
+// an output cannot be written.
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <toorad/toorad.hpp>
+#include <toorad/io/svg_sleeve_map.hpp>
+
+namespace {
+
+struct Range {
+  double min, max, step;
+  std::vector<double> values() const {
+    std::vector<double> v;
+    const int count = static_cast<int>(std::floor((max - min) / step + 1e-9)) + 1;
+    for (int i = 0; i < count; ++i) v.push_back(min + i * step);
+    return v;
+  }
+};
+
+struct Arguments {
+  std::vector<double> angles_deg = {-40, -30, -20, -10, 0, 10, 20, 30, 40};
+  Range y{-0.2, 0.2, 0.025};
+  Range z{0.0, 0.3, 0.025};
+  int threads = 0;
+  std::string out;
+};
+
+double parse_number(const std::string& text, const std::string& option) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v))
+    throw toorad::InvalidArgument(option + " '" + text + "': not a finite number");
+  return v;
+}
+
+Range parse_range(const std::string& text, const std::string& option) {
+  const auto a = text.find(':'), b = text.find(':', a == std::string::npos ? a : a + 1);
+  if (a == std::string::npos || b == std::string::npos)
+    throw toorad::InvalidArgument(option + " '" + text + "': expected MIN:MAX:STEP");
+  const Range r{parse_number(text.substr(0, a), option), parse_number(text.substr(a + 1, b - a - 1), option),
+                parse_number(text.substr(b + 1), option)};
+  if (!(r.step > 0) || r.max < r.min || (r.max - r.min) / r.step > 1000)
+    throw toorad::InvalidArgument(option + " '" + text + "': needs STEP > 0, MAX >= MIN and at most 1001 values");
+  return r;
+}
+
+Arguments parse(int argc, char** argv) {
+  Arguments a;
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i], value;
+    const auto eq = arg.find('=');
+    const bool inline_value = eq != std::string::npos;
+    if (inline_value) {
+      value = arg.substr(eq + 1);
+      arg = arg.substr(0, eq);
+    }
+    auto next = [&]() -> std::string {
+      if (inline_value) return value;
+      if (i + 1 >= argc) throw toorad::InvalidArgument(arg + ": missing value");
+      return argv[++i];
+    };
+    if (arg == "--angles") {
+      a.angles_deg.clear();
+      const std::string list = next();
+      std::size_t start = 0;
+      while (start <= list.size()) {
+        const auto comma = list.find(',', start);
+        const double angle = parse_number(list.substr(start, comma - start), "--angles");
+        if (std::abs(angle) >= 90) throw toorad::InvalidArgument("--angles: " + list + ": each angle must be in (-90, 90)");
+        a.angles_deg.push_back(angle);
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+      }
+    } else if (arg == "--y") {
+      a.y = parse_range(next(), "--y");
+    } else if (arg == "--z") {
+      a.z = parse_range(next(), "--z");
+    } else if (arg == "--threads") {
+      const double t = parse_number(next(), "--threads");
+      if (t < 0 || t > 1024 || t != std::floor(t)) throw toorad::InvalidArgument("--threads: must be an integer in [0, 1024]");
+      a.threads = static_cast<int>(t);
+    } else if (arg == "--out") {
+      a.out = next();
+    } else {
+      throw toorad::InvalidArgument("unknown option '" + std::string(argv[i]) +
+                                    "' (usage: sleeve_sweep [--angles=A,B] [--y=MIN:MAX:STEP] [--z=MIN:MAX:STEP] "
+                                    "[--threads N] --out DIR)");
+    }
+  }
+  if (a.out.empty()) throw toorad::InvalidArgument("--out DIR is required");
+  return a;
+}
+
+/// The 50th-percentile forearm and hand, elbow at the origin, raised by `angle` from horizontal.
+toorad::SleeveArm<double> forearm_at(double angle_rad) {
+  const toorad::ArmMeasurements<double> m;
+  const toorad::Vec<double, 3> d(std::cos(angle_rad), 0, std::sin(angle_rad));
+  const toorad::Vec<double, 3> elbow = toorad::Vec<double, 3>::Zero();
+  const toorad::Vec<double, 3> wrist = elbow + m.forearm_length_m * d, fist = wrist + m.hand_length_m * d;
+  return toorad::make_sleeve_arm<double>(
+      {toorad::make_tapered_capsule<double>(elbow, wrist, m.forearm_proximal_radius_m, m.forearm_distal_radius_m),
+       toorad::make_tapered_capsule<double>(wrist, fist, m.hand_proximal_radius_m, m.fist_radius_m)});
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Arguments args;
+  try {
+    args = parse(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sleeve_sweep: %s\n", e.what());
+    return 2;
+  }
+  const toorad::SleeveParameters<double> parameters;
+  const auto sleeve = toorad::make_sleeve(parameters);
+  const toorad::ClothModel<double> model(sleeve.mesh, parameters.cloth);
+  const std::vector<double> ys = args.y.values(), zs = args.z.values();
+  struct Trial {
+    double angle_deg, y, z;
+    toorad::SleeveOutcome outcome = toorad::SleeveOutcome::Missed;
+    bool collision = false;
+    double peak_force = 0;
+  };
+  std::vector<Trial> trials;
+  for (double angle : args.angles_deg)
+    for (double y : ys)
+      for (double z : zs) trials.push_back({angle, y, z});
+
+  toorad::ThreadPool pool(args.threads);
+  std::fprintf(stderr, "sleeve_sweep: %zu trials (%zu angles x %zu x %zu) on %d threads\n", trials.size(),
+               args.angles_deg.size(), ys.size(), zs.size(), pool.size());
+  const auto start = std::chrono::steady_clock::now();
+  std::atomic<std::size_t> done{0};
+  toorad::parallel_for(&pool, trials.size(), [&](std::size_t k) {
+    Trial& t = trials[k];
+    const auto arm = forearm_at(t.angle_deg * M_PI / 180);
+    toorad::ClothData<double> data(model);
+    const auto result = toorad::run_sleeve_trial(model, data, sleeve, arm, toorad::straight_pull_path(arm, t.y, t.z));
+    t.outcome = result.outcome();
+    t.collision = result.tool_arm_collision;
+    t.peak_force = result.verdict.peak_tool_force;
+    const std::size_t n = ++done;
+    if (n % 50 == 0 || n == trials.size()) std::fprintf(stderr, "\r  %zu/%zu", n, trials.size());
+  });
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::fprintf(stderr, "\n");
+
+  std::error_code error;
+  std::filesystem::create_directories(args.out, error);
+  std::ofstream csv(args.out + "/sweep.csv");
+  if (!csv) {
+    std::fprintf(stderr, "sleeve_sweep: cannot write %s/sweep.csv\n", args.out.c_str());
+    return 1;
+  }
+  csv << "angle_deg,y_m,z_m,outcome,tool_arm_collision,peak_force_n\n";
+  char line[160];
+  for (const Trial& t : trials) {
+    std::snprintf(line, sizeof(line), "%g,%.4f,%.4f,%s,%d,%.3f\n", t.angle_deg, t.y, t.z, to_string(t.outcome),
+                  t.collision ? 1 : 0, t.peak_force);
+    csv << line;
+  }
+  std::printf("%-9s %-10s %-24s\n", "angle", "success", "centroid (Y, Z) [m]");
+  for (double angle : args.angles_deg) {
+    std::vector<toorad::SleeveMapCell> cells;
+    for (const Trial& t : trials)
+      if (t.angle_deg == angle) cells.push_back({t.y, t.z, t.outcome, t.collision});
+    const auto centroid = toorad::sleeve_success_centroid(cells);
+    int successes = 0;
+    for (const auto& c : cells) successes += c.outcome == toorad::SleeveOutcome::Success ? 1 : 0;
+    char name[64];
+    std::snprintf(name, sizeof(name), "/sweep_angle_%g.svg", angle);
+    char title[128];
+    std::snprintf(title, sizeof(title), "Sleeve pulled along the forearm at %g deg from horizontal", angle);
+    std::ofstream svg(args.out + name);
+    svg << toorad::sleeve_map_svg(cells, ys.size() > 1 ? args.y.step : 0.025, zs.size() > 1 ? args.z.step : 0.025, title);
+    if (!svg) {
+      std::fprintf(stderr, "sleeve_sweep: cannot write %s%s\n", args.out.c_str(), name);
+      return 1;
+    }
+    if (centroid.found)
+      std::printf("%-9g %4d/%-5zu (%+.3f, %.3f)\n", angle, successes, cells.size(), centroid.y_m, centroid.z_m);
+    else
+      std::printf("%-9g %4d/%-5zu none\n", angle, successes, cells.size());
+  }
+  std::printf("wrote %s/sweep.csv and %zu maps; %.1f s wall for %zu trials\n", args.out.c_str(), args.angles_deg.size(),
+              seconds, trials.size());
+  return 0;
+}
