@@ -4,7 +4,8 @@
 //
 //   sleeve_sweep [--angles=-30,0,30] [--y=MIN:MAX:STEP] [--z=MIN:MAX:STEP] [--threads N] --out DIR
 //
-// Defaults: angles -40..40 every 10 degrees, Y -0.2..0.2 m and Z 0..0.3 m every 0.025 m, all
+// Y is the tool's lateral offset (horizontal, positive to the left of the direction of travel), Z its
+// height above the forearm's axis. Defaults: angles -40..40 every 10 degrees, Y -0.2..0.2 m and Z 0..0.3 m every 0.025 m, all
 // cores. Writes DIR/sweep.csv (angle_deg,y_m,z_m,outcome,tool_arm_collision,peak_force_n) and one
 // DIR/sweep_angle_<deg>.svg map per angle, and prints each angle's success count and centroid.
 // Options take "--name=value" or "--name value". Exit code 0 on success, 2 on a bad argument, 1 when

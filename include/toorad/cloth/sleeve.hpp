@@ -58,9 +58,10 @@ struct SleeveMesh {
 /// ring's top on the line y = z = 0 (the seam), perimeter linear from armhole to cuff. Ring k,
 /// particle j sits at angle φ = 2πj/around from the top; index k·around + j. Quads are split
 /// along diagonals alternating with k + j, so the mesh is mirror-symmetric about y = 0. The
-/// gripped particles are those within jaw_depth of the armhole and jaw_width/2 (arc) of the top.
+/// gripped particles are those within jaw_depth of the armhole and jaw_width/2 (arc) of the top
+/// (at least the top particle).
 /// @throws InvalidArgument naming the field for non-finite or non-positive sizes, an odd or too
-///         small `around`, rings < 2, or a jaw that grips nothing.
+///         small `around`, or rings < 2.
 /// Allocation: the mesh. Complexity: O(around · rings).
 template <class Scalar>
 SleeveMesh<Scalar> make_sleeve(const SleeveParameters<Scalar>& p) {
@@ -92,7 +93,6 @@ SleeveMesh<Scalar> make_sleeve(const SleeveParameters<Scalar>& p) {
       if (-x <= p.jaw_depth && arc <= p.jaw_width / 2) mesh.gripped.push_back(k * p.around + j);
     }
   }
-  TOORAD_CHECK(!mesh.gripped.empty(), "SleeveParameters.jaw_width = ", p.jaw_width, ": the jaw grips no particle");
   for (int k = 0; k + 1 < p.rings; ++k) {
     for (int j = 0; j < p.around; ++j) {
       const int a = k * p.around + j, b = k * p.around + (j + 1) % p.around;

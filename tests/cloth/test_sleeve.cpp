@@ -1,0 +1,232 @@
+// The sleeve: its mesh, the outcome signals and rule on constructed cases, and the end-to-end trial
+// properties of ../shared/reference/cloth.md §4 T8 (a)–(c) plus determinism. The grid properties
+// (symmetry, refinement, Fig. 3) are measured by examples/sleeve_sweep and reported in the README.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <toorad/toorad.hpp>
+
+#include "support/invalid_argument.hpp"
+
+using namespace toorad;
+
+namespace {
+
+using V3 = Vec<double, 3>;
+
+/// T8's scene: a horizontal forearm (0.0552 → 0.0528 m, 0.2425 m long) and a fist ball (r 0.05),
+/// elbow at the origin, hand towards +x.
+SleeveArm<double> t8_arm() {
+  const V3 elbow = V3::Zero(), wrist(0.2425, 0, 0), fist(0.2425 + 0.0573, 0, 0);
+  return make_sleeve_arm<double>({make_tapered_capsule<double>(elbow, wrist, 0.0552, 0.0528),
+                                  make_tapered_capsule<double>(wrist, fist, 0.0528, 0.05)});
+}
+
+struct Trial {
+  SleeveParameters<double> parameters;
+  SleeveMesh<double> sleeve = make_sleeve(parameters);
+  ClothModel<double> model{sleeve.mesh, parameters.cloth};
+  SleeveTrialResult<double> run(double y, double z, double speed = 0.10) const {
+    ClothData<double> data(model);
+    SleeveTrialOptions<double> options;
+    options.speed = speed;
+    const auto arm = t8_arm();
+    return run_sleeve_trial(model, data, sleeve, arm, straight_pull_path(arm, y, z), options);
+  }
+};
+
+const Trial& trial() {
+  static const Trial t;
+  return t;
+}
+
+/// A ring of `n` points of radius r around the x axis at x = x0, centre offset by (0, dy, dz).
+std::vector<V3> ring(int n, double r, double x0, double dy = 0, double dz = 0) {
+  std::vector<V3> p;
+  for (int j = 0; j < n; ++j) {
+    const double phi = 2 * M_PI * j / n;
+    p.emplace_back(x0, dy + r * std::sin(phi), dz + r * std::cos(phi));
+  }
+  return p;
+}
+
+bool encircles(const ArmAxis<double>& axis, const std::vector<V3>& points) {
+  std::vector<double> x, y, z;
+  std::vector<int> index;
+  for (const V3& p : points) {
+    index.push_back(static_cast<int>(x.size()));
+    x.push_back(p.x());
+    y.push_back(p.y());
+    z.push_back(p.z());
+  }
+  return rim_encircles(axis, x.data(), y.data(), z.data(), index);
+}
+
+}  // namespace
+
+TEST_CASE("sleeve: the tube has the requested openings and grip", "[cloth][sleeve]") {
+  SleeveParameters<double> p;
+  const auto sleeve = make_sleeve(p);
+  REQUIRE(sleeve.mesh.positions.cols() == p.around * p.rings);
+  REQUIRE(sleeve.armhole.size() == static_cast<std::size_t>(p.around));
+  auto perimeter = [&](const std::vector<int>& rim) {
+    double l = 0;
+    for (std::size_t k = 0; k < rim.size(); ++k)
+      l += (sleeve.mesh.positions.col(rim[k]) - sleeve.mesh.positions.col(rim[(k + 1) % rim.size()])).norm();
+    return l;
+  };
+  // A polygon inscribed in the circle: perimeter 2πR·sin(π/n)/(π/n).
+  const double inscribed = std::sin(M_PI / p.around) / (M_PI / p.around);
+  CHECK(perimeter(sleeve.armhole) == Approx(p.armhole_perimeter * inscribed).epsilon(1e-12));
+  CHECK(perimeter(sleeve.cuff) == Approx(p.cuff_perimeter * inscribed).epsilon(1e-12));
+  CHECK(sleeve.mesh.positions.row(0).minCoeff() == Approx(-p.length));
+  // Gripped: armhole particles within half the jaw (arc) of the top, the top at the tool origin.
+  const double radius = p.armhole_perimeter / (2 * M_PI);
+  for (int i : sleeve.mesh.gripped) {
+    const V3 q = sleeve.mesh.positions.col(i);
+    CHECK(i < p.around);
+    CHECK(radius * std::acos(1 + q.z() / radius) <= p.jaw_width / 2 + 1e-12);
+  }
+  CHECK(sleeve.mesh.gripped.size() == 9);  // arc 0.16 m at a 0.0175 m spacing: the top ± 4
+  CHECK(sleeve.mesh.positions.col(0).norm() == 0);
+  // Mirror symmetry about y = 0: particle (k, j) ↔ (k, −j).
+  for (int k = 0; k < p.rings; ++k) {
+    for (int j = 0; j < p.around; ++j) {
+      const V3 a = sleeve.mesh.positions.col(k * p.around + j);
+      const V3 b = sleeve.mesh.positions.col(k * p.around + (p.around - j) % p.around);
+      CHECK((a - V3(b.x(), -b.y(), b.z())).norm() < 1e-15);
+    }
+  }
+}
+
+TEST_CASE("sleeve: bad parameters are named", "[cloth][sleeve][validation]") {
+  using test::invalid_argument_message;
+  auto message = [](auto&& edit) {
+    SleeveParameters<double> p;
+    edit(p);
+    return invalid_argument_message([&] { make_sleeve(p); });
+  };
+  auto contains = [](const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; };
+  CHECK(contains(message([](auto& p) { p.around = 7; }), "SleeveParameters.around = 7"));
+  CHECK(contains(message([](auto& p) { p.rings = 1; }), "SleeveParameters.rings = 1"));
+  CHECK(contains(message([](auto& p) { p.length = -0.4; }), "SleeveParameters.length = -0.4"));
+  CHECK(contains(message([](auto& p) { p.cuff_perimeter = NAN; }), "SleeveParameters.cuff_perimeter = nan"));
+  CHECK(contains(message([](auto& p) { p.jaw_width = 0; }), "SleeveParameters.jaw_width = 0"));
+  CHECK(contains(invalid_argument_message([] { make_sleeve_arm<double>({}); }), "no limbs"));
+  CHECK(contains(invalid_argument_message([] {
+                   make_sleeve_arm<double>({make_tapered_capsule<double>(V3::Zero(), V3(0.2, 0, 0), 0.05, 0.05),
+                                            make_tapered_capsule<double>(V3(0.3, 0, 0), V3(0.4, 0, 0), 0.05, 0.05)});
+                 }),
+                 "limbs 0 and 1 are not joined"));
+  const auto arm = t8_arm();
+  CHECK(contains(invalid_argument_message([&] {
+                   ClothData<double> data(trial().model);
+                   SleeveTrialOptions<double> options;
+                   options.speed = 0;
+                   run_sleeve_trial(trial().model, data, trial().sleeve, arm, straight_pull_path(arm, 0.0, 0.1), options);
+                 }),
+                 "SleeveTrialOptions.speed = 0"));
+}
+
+TEST_CASE("sleeve: the arm axis measures progress from the fist's tip", "[cloth][sleeve]") {
+  const auto arm = t8_arm();
+  REQUIRE(arm.axis.points().size() == 4);
+  CHECK(arm.axis.points().front().x() == Approx(0.2998 + 0.05));
+  CHECK(arm.pass_progress == Approx(0.05 + 0.0573));
+  CHECK(arm.goal_progress == Approx(0.05 + 0.0573 + 0.2425));
+  CHECK(arm.axis.project(V3(0.1, 0.3, 0.2)) == Approx(0.3498 - 0.1));
+  CHECK(arm.axis.project(V3(0.5, 0, 0)) == Approx(-0.1502));  // ahead of the hand: negative
+  CHECK(arm.axis.project(V3(-0.2, 0, 0)) == Approx(arm.goal_progress));
+  const auto path = straight_pull_path(arm, 0.02, 0.1);
+  REQUIRE(path.size() == 2);
+  // 0.3 m beyond the tip; Y along the tool's y, left of the travel (−x): −y in this frame.
+  CHECK((path[0].translation() - V3(0.6498, -0.02, 0.1)).norm() < 1e-12);
+  CHECK((path[1].translation() - V3(0, -0.02, 0.1)).norm() < 1e-12);
+  CHECK((path[0].linear().col(0) - V3(-1, 0, 0)).norm() < 1e-12);  // x: towards the elbow
+  CHECK(path[0].linear().col(2).z() == Approx(1));                  // z: up
+}
+
+TEST_CASE("sleeve: rim encirclement on constructed loops", "[cloth][sleeve]") {
+  const auto arm = t8_arm();
+  CHECK(encircles(arm.axis, ring(24, 0.08, 0.2)));                // round the forearm
+  CHECK(encircles(arm.axis, ring(24, 0.08, 0.1, 0.03, -0.04)));   // off-centre, still round it
+  CHECK_FALSE(encircles(arm.axis, ring(24, 0.05, 0.2, 0, 0.2)));  // above the arm
+  CHECK_FALSE(encircles(arm.axis, ring(24, 0.08, 0.6)));          // ahead of the fist: no crossing
+  auto reversed = ring(24, 0.08, 0.2);
+  std::reverse(reversed.begin(), reversed.end());
+  CHECK(encircles(arm.axis, reversed));  // either orientation
+  // A loop tilted 60° from the axis' normal plane still goes round it.
+  auto tilted = ring(24, 0.08, 0);
+  for (V3& p : tilted) p = Eigen::AngleAxisd(M_PI / 3, V3::UnitY()) * p + V3(0.15, 0, 0);
+  CHECK(encircles(arm.axis, tilted));
+  // A collapsed loop (two strands on top of each other) encloses nothing.
+  std::vector<V3> collapsed;
+  for (int j = 0; j < 12; ++j) collapsed.emplace_back(0.2, 0, 0.1 - 0.02 * j);
+  for (int j = 11; j >= 0; --j) collapsed.emplace_back(0.2, 0, 0.1 - 0.02 * j);
+  CHECK_FALSE(encircles(arm.axis, collapsed));
+}
+
+TEST_CASE("sleeve: the outcome rule on constructed runs", "[cloth][sleeve]") {
+  SleeveOutcomeRule<double> rule;
+  rule.pass_progress = 0.1;
+  rule.goal_progress = 0.35;
+  // The tool from −0.1 to 0.35; the rim following `lag` behind, encircling from `encircled_from`.
+  auto run = [&](double lag, double stop_at, double encircled_from, double force = 0.5) {
+    std::vector<SleeveFrame<double>> frames;
+    for (int f = 0; f <= 100; ++f) {
+      SleeveFrame<double> fr;
+      fr.tool_progress = -0.1 + 0.45 * f / 100;
+      fr.rim_progress = std::min(fr.tool_progress - lag, stop_at);
+      fr.encircled = fr.rim_progress >= encircled_from;
+      fr.tool_force = force;
+      fr.arm_force = fr.rim_progress > 0 ? 0.2 : 0;
+      frames.push_back(fr);
+    }
+    return classify_sleeve(frames, rule);
+  };
+  const auto success = run(0.01, 1, 0.05);
+  CHECK(success.outcome == SleeveOutcome::Success);
+  CHECK(success.passed_hand);
+  CHECK(success.encircled_at_hand);
+  CHECK(success.reached_goal);
+  CHECK(success.force_cost == 0);
+  CHECK(run(0.01, 1, 0.5).outcome == SleeveOutcome::Missed);  // never round the arm
+  const auto stuck = run(0.01, 0.2, 0.05);                     // stops at 0.2 while the tool goes on
+  CHECK(stuck.outcome == SleeveOutcome::Caught);
+  CHECK(stuck.stalled);
+  CHECK(stuck.final_extra_lag == Approx(0.14));
+  CHECK(run(0.01, 0.05, 0.0).outcome == SleeveOutcome::Caught);  // stuck on the fist, touching
+  const auto pulled = run(0.01, 1, 0.05, 16);                       // arrives, but at 16 N
+  CHECK(pulled.outcome == SleeveOutcome::Caught);
+  CHECK(pulled.force_cost == Approx(15.0 / 9));
+  CHECK(to_string(SleeveOutcome::Caught) == std::string("caught"));
+}
+
+TEST_CASE("sleeve: the paper's best offset succeeds (T8a)", "[cloth][sleeve][trial]") {
+  const auto result = trial().run(0, 0.10);
+  INFO("final rim progress " << result.verdict.final_rim_progress << ", extra lag " << result.verdict.final_extra_lag
+                             << ", peak force " << result.verdict.peak_tool_force);
+  CHECK(result.outcome() == SleeveOutcome::Success);
+  CHECK_FALSE(result.tool_arm_collision);
+  CHECK(result.verdict.peak_tool_force < 5);
+  // Determinism: the same trial again, frame for frame.
+  const auto again = trial().run(0, 0.10);
+  REQUIRE(again.frames.size() == result.frames.size());
+  CHECK(std::memcmp(again.frames.data(), result.frames.data(), result.frames.size() * sizeof(result.frames[0])) == 0);
+}
+
+TEST_CASE("sleeve: a far lateral offset misses (T8b)", "[cloth][sleeve][trial]") {
+  // |Y| ≥ r_opening + r_fist + 0.05 m: the opening's radius (0.70 m / 2π) + 0.05 + 0.05.
+  const double y = trial().parameters.armhole_perimeter / (2 * M_PI) + 0.10;
+  CHECK(trial().run(y, 0.10).outcome() == SleeveOutcome::Missed);
+  CHECK(trial().run(-y, 0.10).outcome() == SleeveOutcome::Missed);
+}
+
+TEST_CASE("sleeve: a tool at Z = 0.05 m collides with the arm (T8c)", "[cloth][sleeve][trial]") {
+  CHECK(trial().run(0, 0.05).tool_arm_collision);
+  CHECK_FALSE(trial().run(0.2, 0.10).tool_arm_collision);
+}
