@@ -179,14 +179,23 @@ int main(int argc, char** argv) {
                   t.collision ? 1 : 0, t.peak_force);
     csv << line;
   }
-  std::printf("%-9s %-10s %-24s\n", "angle", "success", "centroid (Y, Z) [m]");
+  std::printf("%-9s %-11s %-18s %s\n", "angle", "success", "centroid (Y, Z) m", "same outcome at -Y");
   for (double angle : args.angles_deg) {
     std::vector<toorad::SleeveMapCell> cells;
     for (const Trial& t : trials)
       if (t.angle_deg == angle) cells.push_back({t.y, t.z, t.outcome, t.collision});
     const auto centroid = toorad::sleeve_success_centroid(cells);
-    int successes = 0;
-    for (const auto& c : cells) successes += c.outcome == toorad::SleeveOutcome::Success ? 1 : 0;
+    int successes = 0, mirrored = 0, agree = 0;
+    for (const auto& c : cells) {
+      successes += c.outcome == toorad::SleeveOutcome::Success ? 1 : 0;
+      for (const auto& m : cells) {
+        if (std::abs(m.y_m + c.y_m) > 1e-9 || std::abs(m.z_m - c.z_m) > 1e-9) continue;
+        ++mirrored;
+        agree += m.outcome == c.outcome ? 1 : 0;
+      }
+    }
+    char symmetry[48] = "-";
+    if (mirrored > 0) std::snprintf(symmetry, sizeof(symmetry), "%d/%d", agree, mirrored);
     char name[64];
     std::snprintf(name, sizeof(name), "/sweep_angle_%g.svg", angle);
     char title[128];
@@ -197,10 +206,9 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "sleeve_sweep: cannot write %s%s\n", args.out.c_str(), name);
       return 1;
     }
-    if (centroid.found)
-      std::printf("%-9g %4d/%-5zu (%+.3f, %.3f)\n", angle, successes, cells.size(), centroid.y_m, centroid.z_m);
-    else
-      std::printf("%-9g %4d/%-5zu none\n", angle, successes, cells.size());
+    char where[48] = "none";
+    if (centroid.found) std::snprintf(where, sizeof(where), "(%+.3f, %.3f)", centroid.y_m, centroid.z_m);
+    std::printf("%-9g %4d/%-6zu %-18s %s\n", angle, successes, cells.size(), where, symmetry);
   }
   std::printf("wrote %s/sweep.csv and %zu maps; %.1f s wall for %zu trials\n", args.out.c_str(), args.angles_deg.size(),
               seconds, trials.size());

@@ -62,7 +62,9 @@ struct ClothParameters {
   Scalar stretch_compliance = 0;             ///< [m/N] of every edge; 0 = inextensible
   /// [1/(N m)] = 1/k of the isometric bending energy; ≥ 0, +∞ = no bending constraints at all.
   Scalar bending_compliance = Scalar(1e4);
-  int tethers_per_particle = 1;  ///< tethers from each free particle to its nearest gripped ones; ≥ 0
+  /// Tethers from each free particle to its nearest gripped ones (by geodesic distance; anchors
+  /// tied with the last one are added too); ≥ 0.
+  int tethers_per_particle = 1;
   Scalar tether_slack = 1;       ///< tether length = slack × rest geodesic distance; ≥ 1
   Scalar damping = 0;            ///< [1/s] velocity damping rate; ≥ 0
   Scalar static_friction = Scalar(0.5);   ///< Coulomb μ_s against colliders; ≥ 0
@@ -562,7 +564,15 @@ void ClothModel<Scalar>::build_tethers(const std::vector<std::array<int, 2>>& ed
     for (std::size_t g = 0; g < gripped_.size(); ++g) candidates[g] = {distance[g][static_cast<std::size_t>(i)], static_cast<int>(g)};
     const auto keep = std::min(static_cast<std::size_t>(per_particle), candidates.size());
     std::partial_sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(keep), candidates.end());
-    for (std::size_t k = 0; k < keep; ++k) {
+    // Anchors tied with the last one kept are kept too (to 1e-9 relative), so that a mesh's
+    // symmetry is not broken by the order of the gripped list.
+    std::size_t count = keep;
+    if (keep > 0) {
+      const Scalar last = candidates[keep - 1].first;
+      std::sort(candidates.begin() + static_cast<std::ptrdiff_t>(keep), candidates.end());
+      while (count < candidates.size() && candidates[count].first <= last * (1 + Scalar(1e-9))) ++count;
+    }
+    for (std::size_t k = 0; k < count; ++k) {
       if (!(candidates[k].first < infinity)) break;  // not connected to the gripped particles
       tether_particle_.push_back(i);
       tether_anchor_.push_back(gripped_[static_cast<std::size_t>(candidates[k].second)]);
