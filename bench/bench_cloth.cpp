@@ -1,7 +1,8 @@
 // XPBD cloth throughput: particle-iterations per second (particles × substeps × iterations per
 // second of CPU), for a sheet gripped along one edge and swept back and forth by the tool over a
 // forearm, hand and upper-arm capsule, with stretch + bending + tethers + collisions and friction
-// (and stretch only, for the kernel's ceiling), float and double, ~1,000 and ~4,000 particles.
+// (and stretch only, for the kernel's ceiling), float and double, ~1,000 and ~4,000 particles; and
+// one whole sleeve trial.
 //
 //   build/release/bench/bench_cloth --benchmark_min_time=0.5
 //
@@ -63,7 +64,30 @@ void BM_ClothFrame(benchmark::State& state) {
   state.counters["particle_it/s"] = benchmark::Counter(per_frame * double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+/// One whole sleeve trial (settle 1 s, pull 0.7 m at 0.15 m/s, hold; ~350 frames of the default
+/// 1,000-particle sleeve at 15 substeps) along the 50th-percentile forearm, tool at (0, 0.10 m).
+void BM_SleeveTrial(benchmark::State& state) {
+  using V = toorad::Vec<double, 3>;
+  const toorad::SleeveParameters<double> parameters;
+  const auto sleeve = toorad::make_sleeve(parameters);
+  const toorad::ClothModel<double> model(sleeve.mesh, parameters.cloth);
+  toorad::ClothData<double> data(model);
+  const V elbow = V::Zero(), wrist(0.257, 0, 0), fist(0.257 + 0.074, 0, 0);
+  const auto arm = toorad::make_sleeve_arm<double>({toorad::make_tapered_capsule<double>(elbow, wrist, 0.033, 0.0215),
+                                                   toorad::make_tapered_capsule<double>(wrist, fist, 0.0215, 0.042)});
+  const auto path = toorad::straight_pull_path(arm, 0.0, 0.10);
+  std::size_t frames = 0;
+  for (auto _ : state) {
+    const auto result = toorad::run_sleeve_trial(model, data, sleeve, arm, path);
+    frames = result.frames.size();
+    benchmark::DoNotOptimize(result.verdict.outcome);
+  }
+  state.counters["pull_frames"] = double(frames);
+}
+
 }  // namespace
+
+BENCHMARK(BM_SleeveTrial)->Unit(benchmark::kMillisecond);
 
 // Args: (grid side, bending on). 32² = 1,024 and 64² = 4,096 particles; 20 substeps × 1 iteration.
 BENCHMARK_TEMPLATE(BM_ClothFrame, float)->Args({32, 1})->Args({64, 1})->Args({32, 0})->Unit(benchmark::kMicrosecond);

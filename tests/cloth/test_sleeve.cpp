@@ -230,3 +230,31 @@ TEST_CASE("sleeve: a tool at Z = 0.05 m collides with the arm (T8c)", "[cloth][s
   CHECK(trial().run(0, 0.05).tool_arm_collision);
   CHECK_FALSE(trial().run(0.2, 0.10).tool_arm_collision);
 }
+
+TEST_CASE("sleeve: hanging from the tool it keeps its length and weighs on the tool", "[cloth][sleeve]") {
+  // The production guard of T1 on the 1,000-particle sleeve: 3 s hanging at the default 15
+  // substeps. Measured: mean |strain| ≤ 0.6 %, the worst single edge ≈ 10 % (rim edges next to the
+  // jaw, which carry the loop; 4.4 % at 30 substeps).
+  const Trial& t = trial();
+  ClothData<double> data(t.model);
+  double worst = 0, worst_mean = 0;
+  for (int f = 0; f < 180; ++f) {
+    step(t.model, data, data.X_WT);
+    if (f < 60) continue;
+    worst = std::max(worst, max_edge_strain(t.model, data));
+    double sum = 0;
+    for (int j = 0; j < t.model.distance_count(); ++j) {
+      const auto [a, b] = t.model.distance_particles(j);
+      sum += std::abs((data.position(a) - data.position(b)).norm() / t.model.distance_rest_length(j) - 1);
+    }
+    worst_mean = std::max(worst_mean, sum / t.model.distance_count());
+  }
+  double free_mass = 0;
+  for (int i = 0; i < t.model.particle_count(); ++i) {
+    if (t.model.inverse_masses()[static_cast<std::size_t>(i)] > 0) free_mass += t.model.masses()[static_cast<std::size_t>(i)];
+  }
+  INFO("max strain " << worst << ", mean " << worst_mean << ", tool force " << data.tool_force.transpose());
+  CHECK(worst_mean <= 0.01);
+  CHECK(worst <= 0.15);
+  CHECK(data.tool_force.norm() == Approx(free_mass * 9.81).epsilon(0.02));
+}
