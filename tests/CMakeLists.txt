@@ -39,6 +39,10 @@ toorad_add_test_module(ik_graph)
 toorad_add_test_module(dressing)
 toorad_add_test_module(neighbors)
 toorad_add_test_module(cloth)
+# Hidden slow cases ([.slow]: sleeve trials on a grid) run in optimized builds only.
+if(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$" AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
+  add_test(NAME "cloth: slow sleeve grid cases" COMMAND test_cloth "[slow]")
+endif()
 target_compile_definitions(test_io PRIVATE TOORAD_EXAMPLES_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
 
 # Every public header compiles on its own (and twice in one TU: include guards work).
