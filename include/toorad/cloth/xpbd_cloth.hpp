@@ -127,6 +127,10 @@ class ClothModel {
   template <class S>
   friend class ClothData;
 
+  // The order in which constraints are solved (see detail::colour_order), their colour count and
+  // the number touching no gripped particle.
+  template <std::size_t K>
+  std::vector<std::size_t> solve_order(const std::vector<std::array<int, K>>& sets, int& colours, int& free_count) const;
   void build_distance(const std::vector<std::array<int, 2>>& edges);
   void build_bending(const std::vector<std::array<int, 4>>& stencils);
   void build_tethers(const std::vector<std::array<int, 2>>& edges);
@@ -463,17 +467,24 @@ ClothModel<Scalar>::ClothModel(const ClothMesh<Scalar>& mesh, const ClothParamet
 }
 
 template <class Scalar>
-void ClothModel<Scalar>::build_distance(const std::vector<std::array<int, 2>>& edges) {
+template <std::size_t K>
+std::vector<std::size_t> ClothModel<Scalar>::solve_order(const std::vector<std::array<int, K>>& sets, int& colours,
+                                                         int& free_count) const {
   std::vector<bool> gripped(static_cast<std::size_t>(n_));
   for (std::size_t i = 0; i < gripped.size(); ++i) gripped[i] = inverse_mass_[i] == 0;
-  auto [colour, colours] = detail::greedy_colours(edges, n_, gripped);
-  distance_colours_ = colours;
-  std::size_t free_count = 0;
-  const auto order = detail::colour_order(edges, colour, gripped, free_count);
-  distance_free_ = static_cast<int>(free_count);
-  for (std::size_t j : order) {
+  const auto coloured = detail::greedy_colours(sets, n_, gripped);
+  colours = coloured.second;
+  std::size_t free = 0;
+  auto order = detail::colour_order(sets, coloured.first, gripped, free);
+  free_count = static_cast<int>(free);
+  return order;
+}
+
+template <class Scalar>
+void ClothModel<Scalar>::build_distance(const std::vector<std::array<int, 2>>& edges) {
+  for (std::size_t j : solve_order(edges, distance_colours_, distance_free_)) {
     int a = edges[j][0], b = edges[j][1];
-    if (gripped[static_cast<std::size_t>(a)]) std::swap(a, b);  // the gripped end (if any) is b
+    if (inverse_mass_[static_cast<std::size_t>(a)] == 0) std::swap(a, b);  // the gripped end (if any) is b
     distance_a_.push_back(a);
     distance_b_.push_back(b);
     const Scalar rest = (rest_.col(a) - rest_.col(b)).norm();
@@ -484,14 +495,7 @@ void ClothModel<Scalar>::build_distance(const std::vector<std::array<int, 2>>& e
 
 template <class Scalar>
 void ClothModel<Scalar>::build_bending(const std::vector<std::array<int, 4>>& stencils) {
-  std::vector<bool> gripped(static_cast<std::size_t>(n_));
-  for (std::size_t i = 0; i < gripped.size(); ++i) gripped[i] = inverse_mass_[i] == 0;
-  auto [colour, colours] = detail::greedy_colours(stencils, n_, gripped);
-  bending_colours_ = colours;
-  std::size_t free_count = 0;
-  const auto order = detail::colour_order(stencils, colour, gripped, free_count);
-  bending_free_ = static_cast<int>(free_count);
-  for (std::size_t j : order) {
+  for (std::size_t j : solve_order(stencils, bending_colours_, bending_free_)) {
     const auto& s = stencils[j];
     const Vec<Scalar, 3> x0 = rest_.col(s[0]), x1 = rest_.col(s[1]), x2 = rest_.col(s[2]), x3 = rest_.col(s[3]);
     const Vec<Scalar, 3> e0 = x1 - x0, e1 = x2 - x0, e2 = x3 - x0, e3 = x2 - x1, e4 = x3 - x1;
