@@ -130,6 +130,18 @@ TEST_CASE("sleeve: bad parameters are named", "[cloth][sleeve][validation]") {
                    run_sleeve_trial(trial().model, data, trial().sleeve, arm, straight_pull_path(arm, 0.0, 0.1), options);
                  }),
                  "SleeveTrialOptions.speed = 0"));
+  CHECK(contains(invalid_argument_message([&] {
+                   ClothData<double> data(trial().model);
+                   SleeveTrialOptions<double> options;
+                   options.rule.stall_distance = NAN;
+                   run_sleeve_trial(trial().model, data, trial().sleeve, arm, straight_pull_path(arm, 0.0, 0.1), options);
+                 }),
+                 "SleeveTrialOptions.rule.stall_distance = nan"));
+  CHECK(contains(invalid_argument_message([&] {
+                   ClothData<double> data(trial().model);
+                   run_sleeve_trial(trial().model, data, trial().sleeve, SleeveArm<double>{}, straight_pull_path(arm, 0.0, 0.1));
+                 }),
+                 "the arm has no axis"));
 }
 
 TEST_CASE("sleeve: the arm axis measures progress from the fist's tip", "[cloth][sleeve]") {

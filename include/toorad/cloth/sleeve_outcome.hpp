@@ -134,7 +134,7 @@ bool rim_encircles(const ArmAxis<Scalar>& axis, const Scalar* rim_x, const Scala
 /// What one frame of a sleeve trial shows.
 template <class Scalar>
 struct SleeveFrame {
-  Scalar time = 0;           ///< [s] since the pull started (negative while settling)
+  Scalar time = 0;           ///< [s] since the pull started
   Scalar tool_progress = 0;  ///< arc length of the tool's projection on the arm axis [m]
   Scalar rim_progress = 0;   ///< arc length of the armhole centroid's projection [m]
   bool encircled = false;    ///< rim_encircles

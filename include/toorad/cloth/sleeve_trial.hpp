@@ -137,8 +137,9 @@ Iso3<Scalar> tool_pose_along(const std::vector<Iso3<Scalar>>& waypoints, Scalar 
 /// settle_time, pulls along the waypoints at `speed`, holds for hold_time, and classifies.
 /// `model` must have been built from `sleeve.mesh`. Deterministic: the same inputs give the same
 /// result bit for bit; run trials in parallel with one ClothData each.
-/// @throws InvalidArgument for fewer than 2 waypoints, non-finite waypoints, speed ≤ 0, negative
-///         times, or a data/model mismatch in collider capacity (set_colliders' rules).
+/// @throws InvalidArgument for fewer than 2 waypoints, non-finite waypoints, speed ≤ 0, negative or
+///         non-finite times and thresholds, an empty arm, a model not built from `sleeve`, or data
+///         that does not fit the model or the arm (set_colliders' rules).
 /// Allocation: the frames (O(frames)); none inside step(). Complexity: O(frames · step).
 template <class Scalar>
 SleeveTrialResult<Scalar> run_sleeve_trial(const ClothModel<Scalar>& model, ClothData<Scalar>& data,
@@ -155,8 +156,18 @@ SleeveTrialResult<Scalar> run_sleeve_trial(const ClothModel<Scalar>& model, Clot
                options.settle_time, ": must be finite and >= 0");
   TOORAD_CHECK(std::isfinite(options.hold_time) && options.hold_time >= 0, "SleeveTrialOptions.hold_time = ",
                options.hold_time, ": must be finite and >= 0");
+  auto non_negative = [](Scalar value, const char* field) {
+    TOORAD_CHECK(std::isfinite(value) && value >= 0, "SleeveTrialOptions.", field, " = ", value,
+                 ": must be finite and >= 0");
+  };
+  non_negative(options.tool_clearance, "tool_clearance");
+  non_negative(options.rule.goal_margin, "rule.goal_margin");
+  non_negative(options.rule.stall_distance, "rule.stall_distance");
+  non_negative(options.rule.caught_force, "rule.caught_force");
   TOORAD_CHECK(model.particle_count() == sleeve.mesh.positions.cols(), "run_sleeve_trial: the model has ",
                model.particle_count(), " particles, the sleeve ", sleeve.mesh.positions.cols());
+  TOORAD_CHECK(arm.axis.points().size() >= 2 && !arm.capsules.empty(),
+               "run_sleeve_trial: the arm has no axis or no capsules (build it with make_sleeve_arm)");
   set_colliders(model, data, arm.capsules);
   std::vector<PreparedCapsule<Scalar>> prepared(arm.capsules.begin(), arm.capsules.end());
 

@@ -26,8 +26,9 @@
 /// (per coordinate), so E = ½ k |v|² with v = Σ_i κ_i x_i, κ = √(3/(A₀+A₁)) K; toorad solves the
 /// XPBD constraint C = |v| with compliance 1/k, whose energy ½ C²/α is exactly E. The rest state
 /// of bending is flat (v = 0), as for fabric sewn from flat panels, whatever the rest mesh's shape.
-/// The corrections are translation- and rotation-invariant (Σ κ_i = 0, Δx ∥ v), so momentum and
-/// angular momentum are conserved.
+/// The corrections are translation- and rotation-invariant (Σ κ_i = 0, Δx ∥ v). Like every
+/// internal correction here they conserve linear momentum exactly; angular momentum, as in any
+/// position-based scheme (v = Δx/h), only to first order in h.
 ///
 /// Forces: the force the cloth exerts on the tool is Σ λ_j ∇_k C_j / h² over the constraints that
 /// touch gripped particles (stretch, bending, tethers), and the force on collider c is −Σ m_i Δx_i
@@ -124,8 +125,6 @@ class ClothModel {
  private:
   template <class S>
   friend void step(const ClothModel<S>&, ClothData<S>&, const Iso3<S>&) noexcept;
-  template <class S>
-  friend class ClothData;
 
   // The order in which constraints are solved (see detail::colour_order), their colour count and
   // the number touching no gripped particle.
@@ -173,7 +172,7 @@ class ClothData {
   /// Force of the cloth on the tool [N], mean over the last frame's substeps.
   Vec<Scalar, 3> tool_force = Vec<Scalar, 3>::Zero();
   /// Force of the cloth on each collider [N] (capsules first, then planes), mean over the last
-  /// frame's substeps.
+  /// frame's substeps. Sized by set_colliders; read it, do not resize it.
   std::vector<Vec<Scalar, 3>> contact_forces;
 
   Vec<Scalar, 3> position(int i) const noexcept {
@@ -226,6 +225,8 @@ void reset(const ClothModel<Scalar>& model, ClothData<Scalar>& data, const Iso3<
 template <class Scalar, class Capsules, class Planes>
 void set_colliders(const ClothModel<Scalar>& model, ClothData<Scalar>& data, const Capsules& capsules,
                    const Planes& planes) {
+  TOORAD_CHECK(data.x.size() == static_cast<std::size_t>(model.particle_count()), "set_colliders: the data has ",
+               data.x.size(), " particles, the model ", model.particle_count(), " (data of another model)");
   const auto capsule_total = static_cast<int>(std::distance(std::begin(capsules), std::end(capsules)));
   const auto plane_total = static_cast<int>(std::distance(std::begin(planes), std::end(planes)));
   TOORAD_CHECK(capsule_total + plane_total <= data.max_colliders_, "set_colliders: ", capsule_total, " capsules + ",
@@ -602,7 +603,8 @@ ClothData<Scalar>::ClothData(const ClothModel<Scalar>& model, int max_colliders)
 
 /// Advances the simulation by one frame (parameters().frame_dt) while the tool moves from
 /// data.X_WT to X_WT_end. See the file comment for the substep. Records data.tool_force and
-/// data.contact_forces (means over the frame's substeps).
+/// data.contact_forces (means over the frame's substeps). `data` must have been built from `model`
+/// (asserted in debug builds).
 /// Allocation: none. Complexity: O(substeps · iterations · (particles + constraints) + substeps ·
 /// particles · colliders).
 template <class Scalar>
@@ -610,6 +612,9 @@ void step(const ClothModel<Scalar>& model, ClothData<Scalar>& data, const Iso3<S
   using V3 = Vec<Scalar, 3>;
   const ClothParameters<Scalar>& prm = model.parameters_;
   const int n = model.n_;
+  TOORAD_ASSERT(data.x.size() == static_cast<std::size_t>(n) &&
+                data.lambda_distance_.size() == model.distance_rest_.size() &&
+                data.lambda_bending_.size() == model.bending_wk2_.size());
   const int substeps = prm.substeps;
   const Scalar h = prm.frame_dt / Scalar(substeps);
   const Scalar inv_h = 1 / h;
