@@ -254,12 +254,7 @@ TEST_CASE("sleeve: hanging from the tool it keeps its length and weighs on the t
     step(t.model, data, data.X_WT);
     if (f < 60) continue;
     worst = std::max(worst, max_edge_strain(t.model, data));
-    double sum = 0;
-    for (int j = 0; j < t.model.distance_count(); ++j) {
-      const auto [a, b] = t.model.distance_particles(j);
-      sum += std::abs((data.position(a) - data.position(b)).norm() / t.model.distance_rest_length(j) - 1);
-    }
-    worst_mean = std::max(worst_mean, sum / t.model.distance_count());
+    worst_mean = std::max(worst_mean, mean_edge_strain(t.model, data));
   }
   double free_mass = 0;
   for (int i = 0; i < t.model.particle_count(); ++i) {

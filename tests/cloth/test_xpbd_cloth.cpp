@@ -44,12 +44,7 @@ StrainRecord hang(const ClothMesh<double>& mesh, ClothParameters<double> paramet
     step(model, data, data.X_WT);
     if (f < last_second) continue;
     record.max_strain = std::max(record.max_strain, max_edge_strain(model, data));
-    double sum = 0;
-    for (int j = 0; j < model.distance_count(); ++j) {
-      const auto [a, b] = model.distance_particles(j);
-      sum += std::abs((data.position(a) - data.position(b)).norm() / model.distance_rest_length(j) - 1);
-    }
-    record.mean_strain = std::max(record.mean_strain, sum / model.distance_count());
+    record.mean_strain = std::max(record.mean_strain, mean_edge_strain(model, data));
   }
   return record;
 }

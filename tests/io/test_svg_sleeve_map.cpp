@@ -44,6 +44,6 @@ TEST_CASE("io: the sleeve map draws every trial and the centroid", "[io][svg]") 
   CHECK(count(svg, "fill=\"#d8433a\" stroke") == 18);  // missed
   CHECK(count(svg, "tool-arm collision</title>") == 10);
   CHECK(count(svg, "<circle") == 1);
-  CHECK(svg.find("angle 0 &lt; &amp; >") != std::string::npos);
+  CHECK(svg.find("angle 0 &lt; &amp; &gt;") != std::string::npos);
   CHECK_FALSE(sleeve_success_centroid({{0, 0, SleeveOutcome::Missed, false}}).found);
 }

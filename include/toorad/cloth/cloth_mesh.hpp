@@ -35,10 +35,24 @@ struct ClothMesh {
   Iso3<Scalar> X_WT_rest = Iso3<Scalar>::Identity();
 };
 
+/// Appends the two triangles of the quad (a, b) on one row, (c, d) on the next (a above c, b above
+/// d), split along a–d when `even`, else along b–c. Alternating `even` with the parity of the quad's
+/// row + column gives a mesh without a preferred shear direction that is symmetric under reversing
+/// the columns (the diagonal flips with the parity).
+/// Allocation: the triangles. Complexity: O(1).
+inline void append_quad(std::vector<std::array<int, 3>>& triangles, int a, int b, int c, int d, bool even) {
+  if (even) {
+    triangles.push_back({a, b, d});
+    triangles.push_back({a, d, c});
+  } else {
+    triangles.push_back({a, b, c});
+    triangles.push_back({b, d, c});
+  }
+}
+
 /// A rectangular sheet: (columns × rows) particles at origin + i/(columns−1)·edge_u +
-/// j/(rows−1)·edge_v, particle index j·columns + i, each quad split along a diagonal that alternates
-/// with the parity of i + j (so the mesh is symmetric under i → columns−1−i when columns is odd, and
-/// has no preferred shear direction). Nothing gripped; the tool rests at the identity.
+/// j/(rows−1)·edge_v, particle index j·columns + i, quads split by append_quad with the parity of
+/// i + j (so the mesh is symmetric under i → columns−1−i when columns is odd). Nothing gripped; the tool rests at the identity.
 /// @throws InvalidArgument if columns or rows < 2, or an edge vector is not finite or zero.
 /// Allocation: the mesh. Complexity: O(columns · rows).
 template <class Scalar>
@@ -62,13 +76,7 @@ ClothMesh<Scalar> make_grid_mesh(const Vec<Scalar, 3>& origin, const Vec<Scalar,
   for (int j = 0; j + 1 < rows; ++j) {
     for (int i = 0; i + 1 < columns; ++i) {
       const int a = j * columns + i, b = a + 1, c = a + columns, d = c + 1;
-      if ((i + j) % 2 == 0) {
-        mesh.triangles.push_back({a, b, d});
-        mesh.triangles.push_back({a, d, c});
-      } else {
-        mesh.triangles.push_back({a, b, c});
-        mesh.triangles.push_back({b, d, c});
-      }
+      append_quad(mesh.triangles, a, b, c, d, (i + j) % 2 == 0);
     }
   }
   return mesh;

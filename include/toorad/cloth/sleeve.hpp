@@ -96,14 +96,7 @@ SleeveMesh<Scalar> make_sleeve(const SleeveParameters<Scalar>& p) {
   for (int k = 0; k + 1 < p.rings; ++k) {
     for (int j = 0; j < p.around; ++j) {
       const int a = k * p.around + j, b = k * p.around + (j + 1) % p.around;
-      const int c = a + p.around, d = b + p.around;
-      if ((k + j) % 2 == 0) {
-        mesh.triangles.push_back({a, b, d});
-        mesh.triangles.push_back({a, d, c});
-      } else {
-        mesh.triangles.push_back({a, b, c});
-        mesh.triangles.push_back({b, d, c});
-      }
+      append_quad(mesh.triangles, a, b, a + p.around, b + p.around, (k + j) % 2 == 0);
     }
   }
   for (int j = 0; j < p.around; ++j) {

@@ -12,6 +12,7 @@
 
 #include "toorad/core/check.hpp"
 #include "toorad/core/types.hpp"
+#include "toorad/geometry/capsule.hpp"
 
 namespace toorad {
 
@@ -118,7 +119,7 @@ bool rim_encircles(const ArmAxis<Scalar>& axis, const Scalar* rim_x, const Scala
   }
   if (!found) return false;
   // Winding number in the plane (basis u, v ⊥ normal), by signed crossings of the ray +u from hit.
-  const V3 u = (std::abs(normal.x()) < Scalar(0.9) ? V3::UnitX() : V3::UnitY()).cross(normal).normalized();
+  const V3 u = detail::any_perpendicular(normal);
   const V3 v = normal.cross(u);
   int winding = 0;
   for (std::size_t k = 0; k < m; ++k) {

@@ -169,7 +169,6 @@ SleeveTrialResult<Scalar> run_sleeve_trial(const ClothModel<Scalar>& model, Clot
   TOORAD_CHECK(arm.axis.points().size() >= 2 && !arm.capsules.empty(),
                "run_sleeve_trial: the arm has no axis or no capsules (build it with make_sleeve_arm)");
   set_colliders(model, data, arm.capsules);
-  std::vector<PreparedCapsule<Scalar>> prepared(arm.capsules.begin(), arm.capsules.end());
 
   Scalar path_length = 0;
   for (std::size_t i = 0; i + 1 < waypoints.size(); ++i) {
@@ -201,7 +200,7 @@ SleeveTrialResult<Scalar> run_sleeve_trial(const ClothModel<Scalar>& model, Clot
     for (const auto& force : data.contact_forces) on_arm += force;
     frame.arm_force = on_arm.norm();
     result.frames.push_back(frame);
-    for (const auto& c : prepared) result.min_tool_distance = std::min(result.min_tool_distance, c.signed_distance(p_tool));
+    for (const auto& c : data.capsules()) result.min_tool_distance = std::min(result.min_tool_distance, c.signed_distance(p_tool));
     result.max_strain = std::max(result.max_strain, max_edge_strain(model, data));
   }
   result.tool_arm_collision = result.min_tool_distance < options.tool_clearance;

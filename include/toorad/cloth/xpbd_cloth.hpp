@@ -180,6 +180,8 @@ class ClothData {
     return {x[k], y[k], z[k]};
   }
   int capsule_count() const noexcept { return static_cast<int>(capsules_.size()); }
+  /// The capsule colliders as set_colliders prepared them.
+  const std::vector<PreparedCapsule<Scalar>>& capsules() const noexcept { return capsules_; }
   int plane_count() const noexcept { return static_cast<int>(planes_.size()); }
   int max_colliders() const noexcept { return max_colliders_; }
 
@@ -259,17 +261,31 @@ void set_colliders(const ClothModel<Scalar>& model, ClothData<Scalar>& data, con
   set_colliders(model, data, capsules, std::vector<ClothPlane<Scalar>>{});
 }
 
-/// The largest relative stretch (|x_a − x_b| − L)/L over the stretch constraints.
+/// Relative stretch (|x_a − x_b| − L)/L of stretch constraint j.
+/// Allocation: none. Complexity: O(1).
+template <class Scalar>
+Scalar edge_strain(const ClothModel<Scalar>& model, const ClothData<Scalar>& data, int j) noexcept {
+  const auto [a, b] = model.distance_particles(j);
+  const Scalar rest = model.distance_rest_length(j);
+  return ((data.position(a) - data.position(b)).norm() - rest) / rest;
+}
+
+/// The largest edge_strain over the stretch constraints.
 /// Allocation: none. Complexity: O(edges).
 template <class Scalar>
 Scalar max_edge_strain(const ClothModel<Scalar>& model, const ClothData<Scalar>& data) noexcept {
   Scalar worst = 0;
-  for (int j = 0; j < model.distance_count(); ++j) {
-    const auto [a, b] = model.distance_particles(j);
-    const Scalar length = (data.position(a) - data.position(b)).norm();
-    worst = std::max(worst, (length - model.distance_rest_length(j)) / model.distance_rest_length(j));
-  }
+  for (int j = 0; j < model.distance_count(); ++j) worst = std::max(worst, edge_strain(model, data, j));
   return worst;
+}
+
+/// The mean of |edge_strain| over the stretch constraints (0 for a cloth without edges).
+/// Allocation: none. Complexity: O(edges).
+template <class Scalar>
+Scalar mean_edge_strain(const ClothModel<Scalar>& model, const ClothData<Scalar>& data) noexcept {
+  Scalar sum = 0;
+  for (int j = 0; j < model.distance_count(); ++j) sum += std::abs(edge_strain(model, data, j));
+  return model.distance_count() > 0 ? sum / Scalar(model.distance_count()) : Scalar(0);
 }
 
 // ------------------------------------------------------------------------------------------------

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "toorad/cloth/sleeve_outcome.hpp"
+#include "toorad/io/svg.hpp"
 
 namespace toorad {
 
@@ -75,9 +76,9 @@ inline std::string sleeve_map_svg(const std::vector<SleeveMapCell>& cells, doubl
   add("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" font-family=\"sans-serif\" "
       "font-size=\"12\">\n",
       w + 2 * margin + legend, h + 2 * margin);
-  std::string escaped;
-  for (char ch : title) escaped += ch == '<' ? std::string("&lt;") : ch == '&' ? std::string("&amp;") : std::string(1, ch);
-  add("<text x=\"%.1f\" y=\"24\" font-size=\"15\">%s</text>\n", margin, escaped.c_str());
+  add("<text x=\"%.1f\" y=\"24\" font-size=\"15\">", margin);
+  detail::svg_text(out, title);
+  out += "</text>\n";
   for (const SleeveMapCell& c : cells) {
     const char* fill = c.outcome == SleeveOutcome::Success ? "#2e9d45" : c.outcome == SleeveOutcome::Caught ? "#f2c744" : "#d8433a";
     const double x = px(c.y_m) - cell_y_m * scale / 2, y = py(c.z_m) - cell_z_m * scale / 2;
