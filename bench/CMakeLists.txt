@@ -13,6 +13,7 @@ toorad_add_benchmark(bench_robot)
 toorad_add_benchmark(bench_kmeans)
 toorad_add_benchmark(bench_neighbors)
 toorad_add_benchmark(bench_cloth)
+toorad_add_benchmark(bench_dressing)
 
 # nanoflann (Debian: libnanoflann-dev, header-only) is an optional peer in bench_neighbors only.
 find_path(TOORAD_NANOFLANN_INCLUDE_DIR nanoflann.hpp)

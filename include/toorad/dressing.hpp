@@ -1,5 +1,10 @@
 #pragma once
 /// @file
-/// Module umbrella: the dressing method (so far: the robot score for one robot configuration).
+/// Module umbrella: the dressing method — subtasks, the trajectory policy, the stretch constraint,
+/// the feasibility of a person's arm configuration and the robot score.
 
+#include "toorad/dressing/feasibility.hpp"
 #include "toorad/dressing/robot_reach_score.hpp"
+#include "toorad/dressing/stretch.hpp"
+#include "toorad/dressing/subtask.hpp"
+#include "toorad/dressing/trajectory_policy.hpp"

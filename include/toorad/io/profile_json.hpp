@@ -43,24 +43,9 @@
 #include "toorad/body/range_of_motion.hpp"
 #include "toorad/body/wheelchair.hpp"
 #include "toorad/core/check.hpp"
+#include "toorad/dressing/subtask.hpp"
 
 namespace toorad {
-
-/// The part of an arm a subtask pulls the sleeve over.
-enum class SubtaskKind { WholeArm, Forearm, UpperArm };
-
-/// One dressing subtask: a side and a part ("left_all", "right_forearm", "left_upper_arm").
-struct Subtask {
-  Side side = Side::Left;
-  SubtaskKind kind = SubtaskKind::WholeArm;
-  bool operator==(const Subtask& o) const noexcept { return side == o.side && kind == o.kind; }
-};
-
-/// "left_all", "right_forearm", … (the profile's spelling).
-inline std::string to_string(const Subtask& s) {
-  const char* kind = s.kind == SubtaskKind::WholeArm ? "all" : s.kind == SubtaskKind::Forearm ? "forearm" : "upper_arm";
-  return std::string(to_string(s.side)) + "_" + kind;
-}
 
 /// A parsed, validated profile.
 struct Profile {

@@ -241,6 +241,19 @@ class RadiusNeighborsClassifier {
     return count;
   }
 
+  /// Number of training points within the radius of q that carry `label` (0 if it is not a class,
+  /// before fit() or for a bad q). Allocation: none. Complexity: O(3^D + m).
+  int count_neighbors_with_label(const Point& q, int label) const noexcept {
+    const int c = class_index(label);
+    if (c < 0 || !query_ok(q)) return 0;
+    int count = 0;
+    for_each_neighbor(q, [&](int j) {
+      count += sorted_class_[static_cast<std::size_t>(j)] == c;
+      return true;
+    });
+    return count;
+  }
+
  private:
   static constexpr auto kArrayDim = static_cast<std::size_t>(D == Eigen::Dynamic ? kMaxDimension : D);
   // The last axis is binned this many times finer than h: its cells are contiguous in memory, so
