@@ -34,3 +34,12 @@ set_tests_properties("examples: sleeve_sweep runs one trial" PROPERTIES PASS_REG
 add_test(NAME "examples: sleeve_sweep exits 2 on a bad range"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sleeve_sweep> "-DARGS=--y=0.2:-0.2:0.1;--out;x"
                  -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=--y '0.2:-0.2:0.1'" -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
+
+toorad_add_example(label_configurations)
+add_test(NAME "examples: label_configurations shards and resumes to the same file"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:label_configurations> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/labels
+                 -P ${PROJECT_SOURCE_DIR}/tests/support/check_label_pipeline.cmake)
+add_test(NAME "examples: label_configurations exits 2 on a bad shard"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:label_configurations>
+                 "-DARGS=--shard;3;--num-shards;2;--out;x.csv" -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=--shard 3: must be below"
+                 -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)

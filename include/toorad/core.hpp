@@ -6,6 +6,7 @@
 #include "toorad/core/check.hpp"
 #include "toorad/core/fast_atan2.hpp"
 #include "toorad/core/jacobi_eigen.hpp"
+#include "toorad/core/latin_hypercube.hpp"
 #include "toorad/core/parallel.hpp"
 #include "toorad/core/progress.hpp"
 #include "toorad/core/random.hpp"

@@ -5,6 +5,7 @@
 
 #include "toorad/dressing/feasibility.hpp"
 #include "toorad/dressing/robot_reach_score.hpp"
+#include "toorad/dressing/sleeve_labeller.hpp"
 #include "toorad/dressing/stretch.hpp"
 #include "toorad/dressing/subtask.hpp"
 #include "toorad/dressing/trajectory_policy.hpp"

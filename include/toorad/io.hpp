@@ -1,8 +1,11 @@
 #pragma once
 /// @file
-/// Module umbrella: file formats (profiles) and SVG pictures (person, wheelchair, robot).
+/// Module umbrella: file formats (profiles, feasibility datasets) and SVG pictures (person,
+/// wheelchair, robot, sleeve-outcome maps).
 
+#include "toorad/io/feasibility_dataset.hpp"
 #include "toorad/io/profile_json.hpp"
 #include "toorad/io/svg.hpp"
 #include "toorad/io/svg_person.hpp"
 #include "toorad/io/svg_robot.hpp"
+#include "toorad/io/svg_sleeve_map.hpp"

@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <cfenv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -510,6 +511,45 @@ inline nlohmann::ordered_json write_profile(const Profile& p) {
                                    {"wheel_width_m", d.wheel_width_m}};
   }
   return j;
+}
+
+/// The built-in profile: the 50th-percentile model with the authors' forearm window (±30° of
+/// horizontal) on both arms, dressing left then right — the same as
+/// examples/data/profiles/50th-percentile.json.
+inline Profile default_profile() {
+  Profile p;
+  p.name = "50th-percentile";
+  p.left_rom.forearm_elevation_tolerance_rad = 30 * M_PI / 180;
+  p.right_rom.forearm_elevation_tolerance_rad = 30 * M_PI / 180;
+  p.subtask_sequences = detail::default_sequences(p.dress);
+  return p;
+}
+
+namespace detail {
+/// 64-bit FNV-1a of a byte string.
+inline std::uint64_t fnv1a(std::string_view bytes) noexcept {
+  std::uint64_t h = 14695981039346656037ULL;
+  for (char c : bytes) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
+  return h;
+}
+/// 16 lowercase hex digits.
+inline std::string hex64(std::uint64_t h) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+}  // namespace detail
+
+/// Hash of the whole canonical profile (write_profile), 16 hex digits: two profiles with the same
+/// hash plan the same.
+inline std::string profile_hash(const Profile& p) { return detail::hex64(detail::fnv1a(write_profile(p).dump())); }
+
+/// Hash of what a sleeve map depends on — the body, both arms (measurements and range of motion)
+/// and the wheelchair, not the name or the subtask sequences — 16 hex digits.
+inline std::string model_hash(const Profile& p) {
+  const nlohmann::ordered_json j = write_profile(p);
+  const nlohmann::ordered_json model{{"body", j["body"]}, {"arms", j["arms"]}, {"wheelchair", j["wheelchair"]}};
+  return detail::hex64(detail::fnv1a(model.dump()));
 }
 
 }  // namespace toorad

@@ -1,0 +1,146 @@
+#pragma once
+/// @file
+/// Labels arm configurations for the sleeve map: a configuration that passes the person's geometric
+/// checks (range of motion, self-collision, wheelchair, tool path; dressing/feasibility.hpp) gets
+/// one cloth trial along its subtask's path (the trajectory policy's waypoints, at the trial's
+/// speed) past the arm's capsules, labelled Success, Caught or Missed; one that fails a check is
+/// labelled by that check without a trial. The sleeve map is then a fixed-radius classifier over
+/// the simulated labels.
+///
+/// The trial's arm is always the whole arm (upper arm, forearm, hand: the colliders). The sleeve's
+/// goal is the elbow for the forearm subtask and the shoulder otherwise; the upper-arm subtask
+/// starts at the forearm end, where the sleeve hangs from the tool around the elbow as a dressed
+/// forearm leaves it (an approximation: the trial starts with the settled, hanging sleeve, not one
+/// pulled along the forearm).
+
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
+#include "toorad/body/arm_kinematics.hpp"
+#include "toorad/body/human_model.hpp"
+#include "toorad/body/range_of_motion.hpp"
+#include "toorad/body/wheelchair.hpp"
+#include "toorad/cloth/sleeve.hpp"
+#include "toorad/cloth/sleeve_trial.hpp"
+#include "toorad/cloth/xpbd_cloth.hpp"
+#include "toorad/dressing/feasibility.hpp"
+#include "toorad/dressing/subtask.hpp"
+#include "toorad/dressing/trajectory_policy.hpp"
+
+namespace toorad {
+
+/// A configuration's label: a cloth-trial outcome (the first three, equal to SleeveOutcome's
+/// values) or the geometric check that ruled it out.
+enum class ConfigurationLabel : std::uint8_t { Success, Caught, Missed, RangeOfMotion, SelfCollision, Wheelchair, ToolPath };
+
+/// Number of ConfigurationLabel values.
+inline constexpr int kConfigurationLabelCount = 7;
+
+/// Snake-case name ("success", …, "tool_path").
+constexpr const char* to_string(ConfigurationLabel label) noexcept {
+  constexpr const char* kNames[] = {"success",        "caught",     "missed",   "range_of_motion",
+                                    "self_collision", "wheelchair", "tool_path"};
+  const int i = static_cast<int>(label);
+  return i >= 0 && i < kConfigurationLabelCount ? kNames[i] : "unknown";
+}
+
+/// The label named `name`, or nothing.
+inline std::optional<ConfigurationLabel> parse_configuration_label(std::string_view name) noexcept {
+  for (int i = 0; i < kConfigurationLabelCount; ++i)
+    if (name == to_string(static_cast<ConfigurationLabel>(i))) return static_cast<ConfigurationLabel>(i);
+  return std::nullopt;
+}
+
+/// True for the labels a cloth trial gave (the sleeve map's training labels).
+constexpr bool simulated(ConfigurationLabel label) noexcept { return static_cast<int>(label) <= 2; }
+
+/// One labelled configuration.
+template <class Scalar>
+struct LabelledConfiguration {
+  ArmConfig<Scalar> a = ArmConfig<Scalar>::Zero();
+  ConfigurationLabel label = ConfigurationLabel::Missed;
+  Scalar peak_force = 0;  ///< the trial's peak tool force [N] (0 without a trial)
+  Scalar force_cost = 0;  ///< TOORAD's force cost of the trial (0 without a trial)
+};
+
+/// Everything a labelling run holds fixed: the person, the arm and subtask, the sleeve and its
+/// cloth model, the trial's and the checks' settings. Immutable; label() is thread-safe given one
+/// ClothData per thread.
+template <class Scalar>
+class SleeveLabeller {
+ public:
+  /// @throws InvalidArgument for invalid settings (the sleeve, cloth, range of motion, trial
+  ///         options, policy) naming the field.
+  SleeveLabeller(const HumanModel<Scalar>& human, const RangeOfMotion<Scalar>& rom,
+                 std::optional<Wheelchair<Scalar>> wheelchair, Side side, SubtaskKind kind,
+                 const SleeveParameters<Scalar>& sleeve = SleeveParameters<Scalar>{},
+                 const SleeveTrialOptions<Scalar>& trial = SleeveTrialOptions<Scalar>{},
+                 const ArmFeasibilityOptions<Scalar>& checks = ArmFeasibilityOptions<Scalar>{})
+      : human_(human),
+        rom_(rom),
+        wheelchair_(std::move(wheelchair)),
+        side_(side),
+        kind_(kind),
+        sleeve_(make_sleeve(sleeve)),
+        cloth_(sleeve_.mesh, sleeve.cloth),
+        trial_(trial),
+        checks_(checks) {
+    checks_.tool_clearance = trial.tool_clearance;
+    validate_arm_feasibility(context(), checks_);
+  }
+
+  /// The cloth model (build each thread's ClothData from it).
+  const ClothModel<Scalar>& cloth_model() const noexcept { return cloth_; }
+  Side side() const noexcept { return side_; }
+  SubtaskKind kind() const noexcept { return kind_; }
+
+  /// Labels configuration a (see the file comment), using `data` (built from cloth_model()).
+  /// Deterministic: the same a gives the same label bit for bit.
+  /// @throws InvalidArgument for a data/model mismatch or a non-finite a.
+  /// Allocation: the trial's frames. Complexity: one cloth trial (~0.3–0.5 s for the default sleeve).
+  LabelledConfiguration<Scalar> label(const ArmConfig<Scalar>& a, ClothData<Scalar>& data) const {
+    TOORAD_CHECK(a.allFinite(), "SleeveLabeller.label: a = (", a[0], ", ", a[1], ", ", a[2], ", ", a[3],
+                 "): must be finite");
+    LabelledConfiguration<Scalar> out;
+    out.a = a;
+    ArmPose<Scalar> pose;
+    SubtaskPath<Scalar> path;
+    const ArmFeasibility<Scalar> f = check_arm_configuration(context(), side_, kind_, a, checks_, &pose, &path);
+    if (!f.feasible) {
+      out.label = f.failed == ArmCheck::RangeOfMotion ? ConfigurationLabel::RangeOfMotion
+                  : f.failed == ArmCheck::SelfCollision ? ConfigurationLabel::SelfCollision
+                  : f.failed == ArmCheck::Wheelchair    ? ConfigurationLabel::Wheelchair
+                                                        : ConfigurationLabel::ToolPath;
+      return out;
+    }
+    SleeveArm<Scalar> arm = make_sleeve_arm<Scalar>({pose.upper_arm, pose.forearm, pose.hand});
+    if (kind_ == SubtaskKind::Forearm) arm.goal_progress = arm.axis.arc_length(3);  // the elbow
+    const SleeveTrialResult<Scalar> r = run_sleeve_trial(cloth_, data, sleeve_, arm, path.to_vector(), trial_);
+    out.label = static_cast<ConfigurationLabel>(r.outcome());
+    out.peak_force = r.verdict.peak_tool_force;
+    out.force_cost = r.verdict.force_cost;
+    return out;
+  }
+
+ private:
+  ArmFeasibilityContext<Scalar> context() const noexcept {
+    ArmFeasibilityContext<Scalar> ctx;
+    ctx.human = &human_;
+    ctx.rom = &rom_;
+    ctx.wheelchair = wheelchair_ ? &*wheelchair_ : nullptr;
+    return ctx;
+  }
+
+  HumanModel<Scalar> human_;
+  RangeOfMotion<Scalar> rom_;
+  std::optional<Wheelchair<Scalar>> wheelchair_;
+  Side side_;
+  SubtaskKind kind_;
+  SleeveMesh<Scalar> sleeve_;
+  ClothModel<Scalar> cloth_;
+  SleeveTrialOptions<Scalar> trial_;
+  ArmFeasibilityOptions<Scalar> checks_;
+};
+
+}  // namespace toorad

@@ -1,0 +1,261 @@
+#pragma once
+/// @file
+/// The feasibility dataset: arm configurations labelled by cloth trials (dressing/
+/// sleeve_labeller.hpp), as a versioned CSV that says what produced it.
+///
+/// Format 1:
+/// ```
+/// # toorad feasibility dataset
+/// # format=1 profile=50th-percentile model_hash=3f2a… side=left subtask=all samples=2000 seed=1 sampler=latin_hypercube toorad=0.1.0
+/// index,a0_rad,a1_rad,a2_rad,a3_rad,label,peak_force_n,force_cost
+/// 0,0.123…,…,success,0.71,0
+/// ```
+/// `index` is the sample's column in latin_hypercube(rom box, samples, seed) — rows may be any
+/// subset of [0, samples) (a shard, or an interrupted run) and appear once each; angles are written
+/// with 17 significant digits (they read back bit-identical); label is a ConfigurationLabel name;
+/// the forces are 0 for configurations without a trial. Writers emit rows in index order, so one
+/// run, a resumed run and merged shards give the same bytes.
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "toorad/core/check.hpp"
+#include "toorad/dressing/sleeve_labeller.hpp"
+#include "toorad/dressing/subtask.hpp"
+#include "toorad/neighbors/radius_classifier.hpp"
+
+namespace toorad {
+
+/// What produced a dataset (its second line).
+struct FeasibilityDatasetHeader {
+  int format = 1;
+  std::string profile;     ///< profile name (no spaces)
+  std::string model_hash;  ///< model_hash() of the profile
+  Side side = Side::Left;
+  SubtaskKind kind = SubtaskKind::WholeArm;
+  int samples = 0;          ///< size of the sample the indices refer to
+  std::uint64_t seed = 0;   ///< its seed
+  std::string sampler = "latin_hypercube";
+  std::string toorad;       ///< version that wrote it
+  bool operator==(const FeasibilityDatasetHeader& o) const {
+    return format == o.format && profile == o.profile && model_hash == o.model_hash && side == o.side &&
+           kind == o.kind && samples == o.samples && seed == o.seed && sampler == o.sampler && toorad == o.toorad;
+  }
+  bool operator!=(const FeasibilityDatasetHeader& o) const { return !(*this == o); }
+};
+
+/// A dataset: its header and rows keyed by sample index (so: in index order).
+struct FeasibilityDataset {
+  FeasibilityDatasetHeader header;
+  std::map<int, LabelledConfiguration<double>> rows;
+};
+
+/// The header's key=value line, without the leading "# " and the newline.
+inline std::string feasibility_dataset_header_line(const FeasibilityDatasetHeader& h) {
+  std::ostringstream out;
+  out << "format=" << h.format << " profile=" << h.profile << " model_hash=" << h.model_hash
+      << " side=" << to_string(h.side) << " subtask=" << to_string(h.kind) << " samples=" << h.samples
+      << " seed=" << h.seed << " sampler=" << h.sampler << " toorad=" << h.toorad;
+  return out.str();
+}
+
+/// The three header lines (with newlines).
+inline std::string feasibility_dataset_header(const FeasibilityDatasetHeader& h) {
+  return "# toorad feasibility dataset\n# " + feasibility_dataset_header_line(h) +
+         "\nindex,a0_rad,a1_rad,a2_rad,a3_rad,label,peak_force_n,force_cost\n";
+}
+
+/// One data line (with its newline).
+inline std::string feasibility_dataset_row(int index, const LabelledConfiguration<double>& row) {
+  char text[256];
+  std::snprintf(text, sizeof text, "%d,%.17g,%.17g,%.17g,%.17g,%s,%.6g,%.6g\n", index, row.a[0], row.a[1], row.a[2],
+                row.a[3], to_string(row.label), row.peak_force, row.force_cost);
+  return text;
+}
+
+/// The whole file's text: header, then the rows in index order.
+inline std::string feasibility_dataset_text(const FeasibilityDataset& d) {
+  std::string text = feasibility_dataset_header(d.header);
+  for (const auto& [index, row] : d.rows) text += feasibility_dataset_row(index, row);
+  return text;
+}
+
+namespace detail {
+inline bool parse_int64(const std::string& s, long long& out) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  out = std::strtoll(s.c_str(), &end, 10);
+  return errno == 0 && end == s.c_str() + s.size();
+}
+inline bool parse_double(const std::string& s, double& out) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  out = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size() && std::isfinite(out);
+}
+}  // namespace detail
+
+/// Parses a dataset's text. With `allow_partial_last_line`, a last line without its newline (a run
+/// killed while writing) is ignored, and `complete_bytes` (if given) receives the length of the
+/// text up to it; otherwise such a line is an error.
+/// @throws InvalidArgument naming `source`, the line number and what is wrong (bad header keys or
+///         values, wrong column count, a non-finite or unparsable number, an unknown label, an index
+///         outside [0, samples) or given twice).
+inline FeasibilityDataset parse_feasibility_dataset(const std::string& text, const std::string& source = "dataset",
+                                                    bool allow_partial_last_line = false,
+                                                    std::size_t* complete_bytes = nullptr) {
+  FeasibilityDataset d;
+  std::size_t pos = 0;
+  int line_number = 0;
+  auto fail = [&](const std::string& what) {
+    throw InvalidArgument(source + ":" + std::to_string(line_number) + ": " + what);
+  };
+  auto next_line = [&](std::string& line) {
+    if (pos >= text.size()) return false;
+    const std::size_t end = text.find('\n', pos);
+    ++line_number;
+    if (end == std::string::npos) {
+      if (allow_partial_last_line) {
+        pos = text.size();
+        return false;
+      }
+      fail("the last line has no newline (truncated file?)");
+    }
+    line = text.substr(pos, end - pos);
+    pos = end + 1;
+    if (complete_bytes) *complete_bytes = pos;
+    return true;
+  };
+  if (complete_bytes) *complete_bytes = 0;
+  std::string line;
+  if (!next_line(line) || line != "# toorad feasibility dataset") fail("expected '# toorad feasibility dataset'");
+  if (!next_line(line) || line.rfind("# ", 0) != 0) fail("expected the '# format=1 …' line");
+  {
+    std::istringstream fields(line.substr(2));
+    std::string field;
+    std::map<std::string, std::string> kv;
+    while (fields >> field) {
+      const std::size_t eq = field.find('=');
+      if (eq == std::string::npos) fail("header field '" + field + "' is not key=value");
+      if (!kv.emplace(field.substr(0, eq), field.substr(eq + 1)).second) fail("header key '" + field.substr(0, eq) + "' twice");
+    }
+    const char* keys[] = {"format", "profile", "model_hash", "side", "subtask", "samples", "seed", "sampler", "toorad"};
+    for (const char* k : keys)
+      if (!kv.count(k)) fail(std::string("header has no '") + k + "'");
+    if (kv.size() != std::size(keys)) fail("header has an unknown key");
+    long long number = 0;
+    if (!detail::parse_int64(kv["format"], number) || number != 1) fail("format=" + kv["format"] + ": only 1 is known");
+    d.header.format = 1;
+    d.header.profile = kv["profile"];
+    d.header.model_hash = kv["model_hash"];
+    if (kv["side"] == "left") d.header.side = Side::Left;
+    else if (kv["side"] == "right") d.header.side = Side::Right;
+    else fail("side=" + kv["side"] + ": must be left or right");
+    bool kind_ok = false;
+    for (SubtaskKind k : {SubtaskKind::WholeArm, SubtaskKind::Forearm, SubtaskKind::UpperArm})
+      if (kv["subtask"] == to_string(k)) {
+        d.header.kind = k;
+        kind_ok = true;
+      }
+    if (!kind_ok) fail("subtask=" + kv["subtask"] + ": must be all, forearm or upper_arm");
+    if (!detail::parse_int64(kv["samples"], number) || number < 1 || number > 100000000)
+      fail("samples=" + kv["samples"] + ": must be an integer in [1, 1e8]");
+    d.header.samples = static_cast<int>(number);
+    char* end = nullptr;
+    errno = 0;
+    d.header.seed = std::strtoull(kv["seed"].c_str(), &end, 10);
+    if (kv["seed"].empty() || kv["seed"][0] == '-' || errno != 0 || *end != '\0') fail("seed=" + kv["seed"] + ": must be an unsigned integer");
+    d.header.sampler = kv["sampler"];
+    d.header.toorad = kv["toorad"];
+  }
+  if (!next_line(line) || line != "index,a0_rad,a1_rad,a2_rad,a3_rad,label,peak_force_n,force_cost")
+    fail("expected the column line 'index,a0_rad,a1_rad,a2_rad,a3_rad,label,peak_force_n,force_cost'");
+  while (next_line(line)) {
+    std::vector<std::string> cells;
+    std::size_t start = 0;
+    for (;;) {
+      const std::size_t comma = line.find(',', start);
+      cells.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    if (cells.size() != 8) fail(std::to_string(cells.size()) + " columns, expected 8");
+    long long index = 0;
+    if (!detail::parse_int64(cells[0], index) || index < 0 || index >= d.header.samples)
+      fail("index '" + cells[0] + "' is not in [0, " + std::to_string(d.header.samples) + ")");
+    LabelledConfiguration<double> row;
+    const char* names[] = {"a0_rad", "a1_rad", "a2_rad", "a3_rad"};
+    for (int k = 0; k < 4; ++k)
+      if (!detail::parse_double(cells[static_cast<std::size_t>(k) + 1], row.a[k]))
+        fail(std::string(names[k]) + " '" + cells[static_cast<std::size_t>(k) + 1] + "' is not a finite number");
+    const auto label = parse_configuration_label(cells[5]);
+    if (!label) fail("label '" + cells[5] + "' is not one of success, caught, missed, range_of_motion, self_collision, wheelchair, tool_path");
+    row.label = *label;
+    if (!detail::parse_double(cells[6], row.peak_force)) fail("peak_force_n '" + cells[6] + "' is not a finite number");
+    if (!detail::parse_double(cells[7], row.force_cost)) fail("force_cost '" + cells[7] + "' is not a finite number");
+    if (!d.rows.emplace(static_cast<int>(index), row).second) fail("index " + cells[0] + " appears twice");
+  }
+  return d;
+}
+
+/// Reads a dataset file (see parse_feasibility_dataset).
+/// @throws InvalidArgument if it cannot be read or is malformed.
+inline FeasibilityDataset load_feasibility_dataset(const std::string& path, bool allow_partial_last_line = false,
+                                                   std::size_t* complete_bytes = nullptr) {
+  std::ifstream in(path, std::ios::binary);
+  TOORAD_CHECK(in.good(), "feasibility dataset: cannot open '", path, "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_feasibility_dataset(text.str(), path, allow_partial_last_line, complete_bytes);
+}
+
+/// Joins shards of one sample: every header must be equal, and an index in two shards must carry
+/// the same row.
+/// @throws InvalidArgument naming the first mismatching shard or index.
+inline FeasibilityDataset merge_feasibility_datasets(const std::vector<FeasibilityDataset>& shards) {
+  TOORAD_CHECK(!shards.empty(), "merge_feasibility_datasets: no shards");
+  FeasibilityDataset merged;
+  merged.header = shards.front().header;
+  for (std::size_t s = 0; s < shards.size(); ++s) {
+    TOORAD_CHECK(shards[s].header == merged.header, "merge_feasibility_datasets: shard ", s,
+                 " has a different header: '", feasibility_dataset_header_line(shards[s].header), "'");
+    for (const auto& [index, row] : shards[s].rows) {
+      const auto [it, inserted] = merged.rows.emplace(index, row);
+      TOORAD_CHECK(inserted || feasibility_dataset_row(index, it->second) == feasibility_dataset_row(index, row),
+                   "merge_feasibility_datasets: index ", index, " differs between shards");
+    }
+  }
+  return merged;
+}
+
+/// The sleeve map of a dataset: a fixed-radius classifier (uniform weights, no outlier label) over
+/// its simulated rows, labelled int(SleeveOutcome); the authors' radius is 7.5°.
+/// @throws InvalidArgument if the dataset has no simulated row or radius ≤ 0.
+inline RadiusNeighborsClassifier<double, 4> make_sleeve_map(const FeasibilityDataset& d,
+                                                           double radius = 7.5 * M_PI / 180) {
+  std::vector<int> labels;
+  for (const auto& entry : d.rows)
+    if (simulated(entry.second.label)) labels.push_back(static_cast<int>(entry.second.label));
+  TOORAD_CHECK(!labels.empty(), "make_sleeve_map: the dataset (", d.header.profile, ", ", to_string(d.header.kind),
+               ") has no simulated configuration");
+  Eigen::Matrix<double, 4, Eigen::Dynamic> points(4, static_cast<Eigen::Index>(labels.size()));
+  Eigen::Index col = 0;
+  for (const auto& entry : d.rows)
+    if (simulated(entry.second.label)) points.col(col++) = entry.second.a;
+  RadiusNeighborsClassifier<double, 4> map(radius, Weights::Uniform, std::nullopt);
+  map.fit(points, labels);
+  return map;
+}
+
+}  // namespace toorad

@@ -1,0 +1,125 @@
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include <toorad/toorad.hpp>
+
+#include "support/invalid_argument.hpp"
+
+using namespace toorad;
+using toorad::test::invalid_argument_message;
+
+namespace {
+
+FeasibilityDataset small_dataset() {
+  FeasibilityDataset d;
+  d.header.profile = "test";
+  d.header.model_hash = "0123456789abcdef";
+  d.header.side = Side::Right;
+  d.header.kind = SubtaskKind::UpperArm;
+  d.header.samples = 10;
+  d.header.seed = 42;
+  d.header.toorad = kVersion;
+  LabelledConfiguration<double> row;
+  row.a = ArmConfig<double>(0.1, 1.0 / 3.0, -0.05, 2.0);
+  row.label = ConfigurationLabel::Caught;
+  row.peak_force = 3.25;
+  row.force_cost = 0.125;
+  d.rows[7] = row;
+  row.a = ArmConfig<double>(0.7, 0.2, 0.3, 0.4);
+  row.label = ConfigurationLabel::SelfCollision;
+  row.peak_force = row.force_cost = 0;
+  d.rows[2] = row;
+  return d;
+}
+
+std::string with_line(std::string text, int line, const std::string& replacement) {
+  std::size_t start = 0;
+  for (int i = 1; i < line; ++i) start = text.find('\n', start) + 1;
+  const std::size_t end = text.find('\n', start);
+  return text.replace(start, end - start, replacement);
+}
+
+}  // namespace
+
+TEST_CASE("io: feasibility dataset round trip is exact", "[io]") {
+  const FeasibilityDataset d = small_dataset();
+  const std::string text = feasibility_dataset_text(d);
+  CHECK(text.rfind("# toorad feasibility dataset\n# format=1 profile=test model_hash=0123456789abcdef side=right "
+                   "subtask=upper_arm samples=10 seed=42 sampler=latin_hypercube toorad=",
+                   0) == 0);
+  const FeasibilityDataset back = parse_feasibility_dataset(text);
+  CHECK(back.header == d.header);
+  REQUIRE(back.rows.size() == 2);
+  CHECK(back.rows.begin()->first == 2);  // index order
+  CHECK((back.rows.at(7).a - d.rows.at(7).a).norm() == 0);  // 17 digits: bit-identical
+  CHECK(back.rows.at(7).label == ConfigurationLabel::Caught);
+  CHECK(back.rows.at(7).peak_force == 3.25);
+  CHECK(feasibility_dataset_text(back) == text);
+}
+
+TEST_CASE("io: malformed feasibility datasets name the line and the problem", "[io]") {
+  const std::string text = feasibility_dataset_text(small_dataset());
+  auto message = [](const std::string& t) { return invalid_argument_message([&] { parse_feasibility_dataset(t, "d.csv"); }); };
+  CHECK(message(with_line(text, 1, "# something else")).find("d.csv:1: expected '# toorad feasibility dataset'") != std::string::npos);
+  CHECK(message(with_line(text, 2, "# format=2 profile=x")).find("d.csv:2: header has no 'model_hash'") != std::string::npos);
+  const std::string header2 = text.substr(29, text.find('\n', 29) - 29);
+  std::string bad_side = header2;
+  bad_side.replace(bad_side.find("side=right"), 10, "side=up");
+  CHECK(message(with_line(text, 2, bad_side)).find("d.csv:2: side=up: must be left or right") != std::string::npos);
+  CHECK(message(with_line(text, 4, "2,0.7,0.2,0.3,0.4,self_collision,0")).find("d.csv:4: 7 columns, expected 8") != std::string::npos);
+  CHECK(message(with_line(text, 4, "10,0.7,0.2,0.3,0.4,success,0,0")).find("d.csv:4: index '10' is not in [0, 10)") != std::string::npos);
+  CHECK(message(with_line(text, 4, "2,0.7,nan,0.3,0.4,success,0,0")).find("d.csv:4: a1_rad 'nan' is not a finite number") != std::string::npos);
+  CHECK(message(with_line(text, 4, "2,0.7,0.2,0.3,0.4,good,0,0")).find("d.csv:4: label 'good' is not one of") != std::string::npos);
+  CHECK(message(with_line(text, 5, "2,0.7,0.2,0.3,0.4,success,0,0")).find("d.csv:5: index 2 appears twice") != std::string::npos);
+  // A last line cut off mid-write: an error, or dropped on request (resuming).
+  const std::string cut = text.substr(0, text.size() - 5);
+  CHECK(message(cut).find("the last line has no newline") != std::string::npos);
+  std::size_t complete = 0;
+  const FeasibilityDataset partial = parse_feasibility_dataset(cut, "d.csv", true, &complete);
+  CHECK(partial.rows.size() == 1);
+  CHECK(complete == text.rfind('\n', text.size() - 2) + 1);
+}
+
+TEST_CASE("io: merging shards checks headers and agreeing rows", "[io]") {
+  const FeasibilityDataset all = small_dataset();
+  FeasibilityDataset a = all, b = all;
+  a.rows.erase(7);
+  b.rows.erase(2);
+  CHECK(feasibility_dataset_text(merge_feasibility_datasets({b, a})) == feasibility_dataset_text(all));
+  CHECK(feasibility_dataset_text(merge_feasibility_datasets({all, a})) == feasibility_dataset_text(all));
+  FeasibilityDataset other = b;
+  other.header.seed = 43;
+  CHECK(invalid_argument_message([&] { merge_feasibility_datasets({a, other}); }).find("shard 1 has a different header") !=
+        std::string::npos);
+  FeasibilityDataset conflict = all;
+  conflict.rows[2].label = ConfigurationLabel::Success;
+  CHECK(invalid_argument_message([&] { merge_feasibility_datasets({all, conflict}); }).find("index 2 differs") !=
+        std::string::npos);
+}
+
+TEST_CASE("io: the sleeve map is trained on the simulated rows only", "[io]") {
+  const FeasibilityDataset d = small_dataset();
+  const RadiusNeighborsClassifier<double, 4> map = make_sleeve_map(d);
+  CHECK(map.classes() == std::vector<int>{int(SleeveOutcome::Caught)});
+  CHECK(map.count_neighbors(d.rows.at(7).a) == 1);
+  CHECK(map.count_neighbors(d.rows.at(2).a) == 0);  // the self-colliding row is not a training point
+  FeasibilityDataset none = d;
+  none.rows.erase(7);
+  CHECK(invalid_argument_message([&] { make_sleeve_map(none); }).find("no simulated configuration") != std::string::npos);
+}
+
+TEST_CASE("io: the built-in profile is the shipped 50th-percentile file", "[io]") {
+  const Profile builtin = default_profile();
+  const Profile file = load_profile(std::string(TOORAD_EXAMPLES_DATA_DIR) + "/profiles/50th-percentile.json");
+  CHECK(profile_hash(builtin) == profile_hash(file));
+  CHECK(model_hash(builtin) == model_hash(file));
+  Profile renamed = builtin;
+  renamed.name = "someone";
+  CHECK(model_hash(renamed) == model_hash(builtin));  // the name does not change the model
+  CHECK(profile_hash(renamed) != profile_hash(builtin));
+  Profile longer = builtin;
+  longer.body.left.forearm_length_m += 0.01;
+  CHECK(model_hash(longer) != model_hash(builtin));
+  CHECK(model_hash(builtin).size() == 16);
+}
