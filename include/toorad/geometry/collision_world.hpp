@@ -116,6 +116,14 @@ class CollisionWorld {
     radii_.push_back(shape.bound.radius);
     return static_cast<int>(shapes_.size()) - 1;
   }
+  /// Replaces obstacle i's shape (a part that moves between queries, e.g. the dressed arm).
+  /// Allocation: none. Complexity: O(1).
+  void set(int i, const CollisionShape<Scalar>& shape) noexcept {
+    const auto k = static_cast<std::size_t>(i);
+    shapes_[k] = shape;
+    centers_[k] = shape.bound.center;
+    radii_[k] = shape.bound.radius;
+  }
   /// Bounding-sphere centre and radius of obstacle i (kept contiguous for the broad phase).
   const Vec<Scalar, 3>& bound_center(int i) const noexcept { return centers_[static_cast<std::size_t>(i)]; }
   Scalar bound_radius(int i) const noexcept { return radii_[static_cast<std::size_t>(i)]; }

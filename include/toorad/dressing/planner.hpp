@@ -1,0 +1,352 @@
+#pragma once
+/// @file
+/// The TOORAD planner: the three levels of the method (DESIGN.md §3) over a person's profile.
+///
+/// Per distinct subtask (a side, a part, and whether the other arm is already in its sleeve, which
+/// puts the stretch anchor on that shoulder's top):
+///  1. grid: every arm configuration at `grid_step` over the range-of-motion box through the
+///     person's checks (feasibility.hpp, with the subtask's sleeve map) → the feasible set;
+///  2. seeds: K-means (K = 3) centres of the feasible set, snapped to feasible members;
+///  3. mid level: one CMA-ES run over a from each seed (bounded by the box), each candidate scored
+///     by the objective (objective.hpp), whose low level is a robot search per candidate; the best
+///     evaluation of all runs is kept;
+///  4. refinement: that a fixed, one robot search from its robot configuration with the finer goal
+///     sampling and the refinement's budget; the plan's joint path is the best path there.
+/// Top level: every candidate sequence scores −ψ·N + mean F of its subtasks (ψ = 0.1), a sequence
+/// with a subtask that has no complete plan (R_reach < 1 after refinement, or no feasible
+/// configuration) is infeasible; the best feasible sequence wins.
+///
+/// Determinism: every CMA-ES draws from its own seeded stream and each candidate's score is a pure
+/// function of the candidate, so the plan is bit-identical for any thread count and any run.
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "toorad/body/human_model.hpp"
+#include "toorad/body/range_of_motion.hpp"
+#include "toorad/body/wheelchair.hpp"
+#include "toorad/core/check.hpp"
+#include "toorad/core/parallel.hpp"
+#include "toorad/core/progress.hpp"
+#include "toorad/dressing/dressing_scene.hpp"
+#include "toorad/dressing/feasibility.hpp"
+#include "toorad/dressing/objective.hpp"
+#include "toorad/dressing/robot_search.hpp"
+#include "toorad/dressing/subtask.hpp"
+#include "toorad/dressing/trajectory_policy.hpp"
+#include "toorad/neighbors/radius_classifier.hpp"
+#include "toorad/optim/cmaes.hpp"
+#include "toorad/robot/pr2_model.hpp"
+
+namespace toorad {
+
+/// Every number the planner's levels use. `paper()` is the paper's budget exactly; `fast()` a small
+/// one for tests and quick looks. Any field may be overridden.
+struct PlannerBudget {
+  std::string name = "paper";
+  double grid_step = 2.5 * M_PI / 180;  ///< [rad]
+  SeedOptions seeds;                    ///< K = 3
+  int arm_population = 20;
+  int arm_iterations = 50;               ///< per seed
+  double arm_sigma = 10 * M_PI / 180;    ///< per joint [rad]
+  double arm_c_mean = 0.5;
+  std::uint64_t arm_seed = 1234;
+  RobotSearchOptions<double> search;     ///< the low level (8 goals)
+  GoalSampling sampling = GoalSampling::optimizing();
+  RobotSearchOptions<double> refinement = refinement_search();  ///< seeds replaced by the best c_r
+  GoalSampling refinement_sampling = GoalSampling::refinement();
+
+  static RobotSearchOptions<double> refinement_search() {
+    RobotSearchOptions<double> o;
+    o.iterations = 80;
+    o.sigma = RobotConfig<double>(0.05, 0.05, 5 * M_PI / 180, 0.01);
+    return o;
+  }
+  /// The paper's numbers (DESIGN.md §3).
+  static PlannerBudget paper() { return PlannerBudget{}; }
+  /// A quick budget: 5° grid, 6 × 5 arm candidates per seed, 8 × 6 robot candidates per seed, a
+  /// 20-iteration refinement.
+  static PlannerBudget fast() {
+    PlannerBudget b;
+    b.name = "fast";
+    b.grid_step = 5 * M_PI / 180;
+    b.arm_population = 6;
+    b.arm_iterations = 5;
+    b.search.population = 8;
+    b.search.iterations = 6;
+    b.refinement.population = 10;
+    b.refinement.iterations = 20;
+    return b;
+  }
+};
+
+/// @throws InvalidArgument naming the field.
+inline void validate_planner_budget(const PlannerBudget& b) {
+  TOORAD_CHECK(std::isfinite(b.grid_step) && b.grid_step >= 0.1 * M_PI / 180, "PlannerBudget.grid_step = ",
+               b.grid_step, ": must be finite and >= 0.1 degrees");
+  TOORAD_CHECK(b.seeds.k >= 1, "PlannerBudget.seeds.k = ", b.seeds.k, ": must be >= 1");
+  TOORAD_CHECK(b.arm_population >= 2 && b.arm_population <= 1000, "PlannerBudget.arm_population = ",
+               b.arm_population, ": must be in [2, 1000]");
+  TOORAD_CHECK(b.arm_iterations >= 1 && b.arm_iterations <= 100000, "PlannerBudget.arm_iterations = ",
+               b.arm_iterations, ": must be in [1, 100000]");
+  TOORAD_CHECK(std::isfinite(b.arm_sigma) && b.arm_sigma > 0, "PlannerBudget.arm_sigma = ", b.arm_sigma,
+               ": must be finite and > 0");
+  TOORAD_CHECK(std::isfinite(b.arm_c_mean) && b.arm_c_mean > 0 && b.arm_c_mean <= 1, "PlannerBudget.arm_c_mean = ",
+               b.arm_c_mean, ": must be in (0, 1]");
+  validate_robot_search(b.search);
+  validate_robot_search(b.refinement);
+  validate_goal_sampling(b.sampling);
+  validate_goal_sampling(b.refinement_sampling);
+}
+
+/// The person and the world the planner plans for (pointers not owned).
+struct PlannerProblem {
+  HumanModel<double> human;
+  RangeOfMotion<double> left_rom, right_rom;
+  std::optional<Wheelchair<double>> wheelchair;
+  std::vector<Side> dress = {Side::Left, Side::Right};  ///< arms the robot dresses
+  std::vector<std::vector<Subtask>> sequences;           ///< candidate sequences
+  /// Sleeve maps per subtask kind (index int(SubtaskKind)); null = no map check for that kind.
+  std::array<const RadiusNeighborsClassifier<double, 4>*, 3> sleeve_maps{};
+  Pr2Model<double> robot;
+  ArmFeasibilityOptions<double> checks;
+  ObjectiveWeights<double> weights;
+  double psi = 0.1;  ///< per-subtask cost of a sequence
+};
+
+/// The plan of one subtask.
+struct SubtaskPlan {
+  Subtask subtask;
+  std::optional<Vec<double, 3>> stretch_anchor;  ///< the dressed shoulder's top, if any
+  bool complete = false;         ///< feasible and every refined goal reached
+  std::string reason;            ///< why not, when not complete
+  // Grid and seeds.
+  std::int64_t grid_points = 0;
+  int grid_feasible = 0;
+  std::array<std::int64_t, kArmCheckCount> grid_rejected{};
+  std::vector<ArmConfig<double>> seeds;
+  // Mid level: the best evaluation (8-goal objective).
+  SubtaskEvaluation<double> best;
+  std::int64_t arm_evaluations = 0;
+  std::int64_t robot_evaluations = 0;
+  // Refinement (20 goals) at best.a.
+  RobotSearchResult<double> refined;
+  double objective = -std::numeric_limits<double>::infinity();  ///< F with the refined R_r
+  std::vector<Iso3<double>> tool_goals;    ///< the refined goals of the sleeve's tool frame, in W
+  std::vector<RobotGoal<double>> gripper_goals;  ///< …of the PR2's r_gripper_tool_frame, in W
+  std::vector<Vec<double, 7>> joint_path;  ///< the arm's joints at each reached goal
+  std::vector<double> path_values;         ///< JLWKI at each reached goal
+  double seconds_grid = 0, seconds_optimize = 0, seconds_refine = 0;
+};
+
+/// One candidate sequence and its score.
+struct SequencePlan {
+  std::vector<Subtask> subtasks;
+  std::vector<int> plans;  ///< index into Plan::subtasks, per subtask
+  bool feasible = false;
+  double score = -std::numeric_limits<double>::infinity();  ///< −ψ·N + mean F
+  std::string reason;
+};
+
+/// The planner's answer.
+struct Plan {
+  std::string budget;
+  std::uint64_t seed = 0;
+  std::vector<SubtaskPlan> subtasks;   ///< every distinct subtask planned
+  std::vector<SequencePlan> sequences; ///< every candidate, in the problem's order
+  int best = -1;                       ///< the chosen sequence (−1: none feasible)
+  double seconds = 0;
+  bool feasible() const noexcept { return best >= 0; }
+};
+
+namespace detail {
+inline double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace detail
+
+/// The stretch anchor of subtask `index` of `sequence`: the other arm's shoulder top if that arm
+/// was dressed earlier in the sequence or is not dressed by the robot at all (its sleeve is
+/// already on); otherwise none.
+inline std::optional<Vec<double, 3>> stretch_anchor_for(const PlannerProblem& p, const std::vector<Subtask>& sequence,
+                                                        std::size_t index) {
+  const Side side = sequence[index].side;
+  const Side other = side == Side::Left ? Side::Right : Side::Left;
+  bool other_done = std::find(p.dress.begin(), p.dress.end(), other) == p.dress.end();
+  for (std::size_t k = 0; k < index; ++k) other_done = other_done || sequence[k].side == other;
+  if (!other_done) return std::nullopt;
+  return shoulder_top(p.human, other, p.checks.policy);
+}
+
+/// Plans one subtask (steps 1–4 of the file comment).
+/// @throws InvalidArgument for an invalid budget.
+inline SubtaskPlan plan_subtask(const PlannerProblem& p, const Subtask& subtask,
+                                const std::optional<Vec<double, 3>>& anchor, const PlannerBudget& budget,
+                                ThreadPool* pool = nullptr, const ProgressCallback& progress = {}) {
+  validate_planner_budget(budget);
+  SubtaskPlan plan;
+  plan.subtask = subtask;
+  plan.stretch_anchor = anchor;
+  const std::string name = to_string(subtask);
+  ArmFeasibilityContext<double> ctx;
+  ctx.human = &p.human;
+  ctx.rom = subtask.side == Side::Left ? &p.left_rom : &p.right_rom;
+  ctx.wheelchair = p.wheelchair ? &*p.wheelchair : nullptr;
+  ctx.sleeve_map = p.sleeve_maps[static_cast<std::size_t>(subtask.kind)];
+  ctx.stretch_anchor = anchor;
+  validate_arm_feasibility(ctx, p.checks);
+
+  // 1–2. Grid and seeds.
+  auto t0 = std::chrono::steady_clock::now();
+  const ArmGrid<double> grid = make_arm_grid(ctx.rom->lower, ctx.rom->upper, budget.grid_step);
+  const FeasibleSet<double> set = feasible_grid(ctx, subtask.side, subtask.kind, grid, p.checks, pool, progress);
+  plan.grid_points = set.evaluated;
+  plan.grid_feasible = set.size();
+  plan.grid_rejected = set.rejected;
+  plan.seconds_grid = detail::seconds_since(t0);
+  if (set.size() == 0) {
+    int worst = 1;
+    for (int c = 1; c < kArmCheckCount; ++c)
+      if (set.rejected[static_cast<std::size_t>(c)] > set.rejected[static_cast<std::size_t>(worst)]) worst = c;
+    plan.reason = "no feasible arm configuration on the grid (most rejected by " +
+                  std::string(to_string(static_cast<ArmCheck>(worst))) + ")";
+    return plan;
+  }
+  plan.seeds = feasible_seeds(set, budget.seeds);
+
+  // 3. Mid level: one evaluator per population slot (a pure function of the candidate).
+  t0 = std::chrono::steady_clock::now();
+  const DressingScene<double> scene(p.human, p.wheelchair);
+  std::vector<std::unique_ptr<SubtaskEvaluator<double>>> evaluators;
+  for (int k = 0; k < budget.arm_population; ++k)
+    evaluators.push_back(std::make_unique<SubtaskEvaluator<double>>(p.robot, scene, budget.search, budget.sampling, p.weights));
+  CmaesOptions<double> arm;
+  arm.sigma0 = budget.arm_sigma;
+  arm.lambda = budget.arm_population;
+  arm.c_mean = budget.arm_c_mean;
+  arm.lower = ctx.rom->lower;
+  arm.upper = ctx.rom->upper;
+  arm.max_iterations = budget.arm_iterations;
+  arm.tol_fun = 1e-3;
+  arm.tol_hist_fun = 1e-12;
+  arm.tol_x = 5e-4;
+  arm.tol_stagnation = 100;
+  arm.max_std = 4;
+  std::vector<SubtaskEvaluation<double>> results(static_cast<std::size_t>(budget.arm_population));
+  plan.best.cost = std::numeric_limits<double>::infinity();
+  const std::int64_t total_iterations = static_cast<std::int64_t>(plan.seeds.size()) * budget.arm_iterations;
+  std::int64_t iterations_done = 0;
+  for (std::size_t s = 0; s < plan.seeds.size(); ++s) {
+    arm.seed = budget.arm_seed + s;
+    Cmaes<double, 4> es(plan.seeds[s], arm);
+    VecX<double> fitness(budget.arm_population);
+    while (es.status() == CmaesStatus::Running) {
+      const auto& population = es.ask();
+      parallel_for(pool, results.size(), [&](std::size_t k) {
+        results[k] = evaluators[k]->evaluate(ctx, subtask.side, subtask.kind, population.col(static_cast<Eigen::Index>(k)),
+                                             p.checks);
+      });
+      for (std::size_t k = 0; k < results.size(); ++k) {
+        fitness[static_cast<Eigen::Index>(k)] = results[k].cost;
+        ++plan.arm_evaluations;
+        plan.robot_evaluations += results[k].robot.evaluations;
+        if (results[k].cost < plan.best.cost) plan.best = results[k];
+      }
+      es.tell(fitness);
+      ++iterations_done;
+      report_progress(progress, ProgressEvent{"optimize", name, iterations_done, total_iterations, -plan.best.cost,
+                                              detail::seconds_since(t0)});
+    }
+    iterations_done = static_cast<std::int64_t>(s + 1) * budget.arm_iterations;
+  }
+  plan.seconds_optimize = detail::seconds_since(t0);
+  if (!plan.best.human.feasible) {
+    plan.reason = std::string("the arm search found no configuration passing the person's checks (best failed ") +
+                  to_string(plan.best.human.failed) + ")";
+    return plan;
+  }
+
+  // 4. Refinement at the best a: finer goals, a robot search from the best configuration.
+  t0 = std::chrono::steady_clock::now();
+  RobotSearchOptions<double> refine = budget.refinement;
+  refine.seeds = {plan.best.robot.config};
+  SubtaskEvaluator<double> fine(p.robot, scene, refine, budget.refinement_sampling, p.weights);
+  const SubtaskEvaluation<double> final_eval = fine.evaluate(ctx, subtask.side, subtask.kind, plan.best.a, p.checks);
+  plan.refined = final_eval.robot;
+  plan.objective = final_eval.objective;
+  plan.tool_goals = fine.tool_goals();
+  plan.gripper_goals = fine.robot_goals();
+  plan.robot_evaluations += final_eval.robot.evaluations;
+  // The path at the refined configuration (the workspace holds the last evaluation's).
+  RobotReachWorkspace<double>& reach = fine.search().reach();
+  const RobotReachScore<double> again = robot_reach_score(p.robot, plan.gripper_goals, plan.refined.config,
+                                                          fine.scene().environment(), reach, refine.reach);
+  for (int g = 0; g < again.depth; ++g) {
+    plan.joint_path.push_back(reach.path_config(g));
+    plan.path_values.push_back(reach.path_value(g));
+  }
+  plan.seconds_refine = detail::seconds_since(t0);
+  plan.complete = again.complete;
+  if (!plan.complete)
+    plan.reason = "the refined robot configuration reaches " + std::to_string(again.depth) + " of " +
+                  std::to_string(plan.gripper_goals.size()) + " goals";
+  report_progress(progress, ProgressEvent{"refine", name, 1, 1, plan.objective, plan.seconds_refine});
+  return plan;
+}
+
+/// Plans every candidate sequence of `p` (see the file comment); each distinct subtask (side,
+/// part, anchor) is planned once and shared between the sequences that contain it.
+/// @throws InvalidArgument for an invalid budget or problem (no sequences, a sequence dressing an
+///         arm twice, …).
+inline Plan plan_dressing(const PlannerProblem& p, const PlannerBudget& budget, ThreadPool* pool = nullptr,
+                          const ProgressCallback& progress = {}) {
+  validate_planner_budget(budget);
+  TOORAD_CHECK(!p.sequences.empty(), "PlannerProblem.sequences is empty");
+  for (std::size_t s = 0; s < p.sequences.size(); ++s)
+    TOORAD_CHECK(!p.sequences[s].empty(), "PlannerProblem.sequences[", s, "] is empty");
+  TOORAD_CHECK(std::isfinite(p.psi) && p.psi >= 0, "PlannerProblem.psi = ", p.psi, ": must be finite and >= 0");
+  const auto t0 = std::chrono::steady_clock::now();
+  Plan plan;
+  plan.budget = budget.name;
+  plan.seed = budget.arm_seed;
+  std::map<std::tuple<int, int, bool>, int> index;  // (side, kind, anchored) → plan
+  for (const std::vector<Subtask>& sequence : p.sequences) {
+    SequencePlan sp;
+    sp.subtasks = sequence;
+    double sum = 0;
+    sp.feasible = true;
+    for (std::size_t k = 0; k < sequence.size(); ++k) {
+      const std::optional<Vec<double, 3>> anchor = stretch_anchor_for(p, sequence, k);
+      const auto key = std::make_tuple(static_cast<int>(sequence[k].side), static_cast<int>(sequence[k].kind),
+                                       anchor.has_value());
+      auto it = index.find(key);
+      if (it == index.end()) {
+        plan.subtasks.push_back(plan_subtask(p, sequence[k], anchor, budget, pool, progress));
+        it = index.emplace(key, static_cast<int>(plan.subtasks.size()) - 1).first;
+      }
+      sp.plans.push_back(it->second);
+      const SubtaskPlan& sub = plan.subtasks[static_cast<std::size_t>(it->second)];
+      if (!sub.complete && sp.feasible) {
+        sp.feasible = false;
+        sp.reason = to_string(sub.subtask) + ": " + sub.reason;
+      }
+      sum += sub.objective;
+    }
+    if (sp.feasible) sp.score = -p.psi * static_cast<double>(sequence.size()) + sum / static_cast<double>(sequence.size());
+    plan.sequences.push_back(sp);
+    const int s = static_cast<int>(plan.sequences.size()) - 1;
+    if (sp.feasible && (plan.best < 0 || sp.score > plan.sequences[static_cast<std::size_t>(plan.best)].score)) plan.best = s;
+  }
+  plan.seconds = detail::seconds_since(t0);
+  return plan;
+}
+
+}  // namespace toorad

@@ -1,0 +1,210 @@
+#pragma once
+/// @file
+/// TOORAD's low level: for one set of gripper goals, CMA-ES over the robot configuration
+/// c_r = (x, y, θ, z) from several seeds, maximizing R_r = α·R_reach + β·R_manip
+/// (robot_reach_score.hpp). The result is the best configuration seen over every evaluation of
+/// every run (as the authors kept it), not a run's final mean.
+///
+/// What CMA-ES minimizes, deterministic and graded so that a failed configuration still says which
+/// way is better (the authors drew random penalties for some cases; toorad does not):
+///  - some goal reached: −R_r ∈ [−(α + β), −α/N];
+///  - base or torso in collision: 3 + 1/(1 + d) ∈ (3, 4], d = horizontal distance from the base to
+///    the first goal (farther from the person is better);
+///  - no goal reached: 1 + e/(1 + e) ∈ [1, 2), e = how far the first goal lies beyond the arm's
+///    reach sphere [m] (closer is better).
+/// θ is periodic (searched on a circle, reported in [−π, π)); x, y are bounded; z lies in the
+/// torso lift's range. Per-axis initial steps are the intended σ of the authors' code (toorad-facts
+/// §5: their code never used them).
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "toorad/core/check.hpp"
+#include "toorad/core/types.hpp"
+#include "toorad/dressing/robot_reach_score.hpp"
+#include "toorad/optim/cmaes.hpp"
+#include "toorad/robot/pr2_model.hpp"
+#include "toorad/robot/robot_placement.hpp"
+
+namespace toorad {
+
+/// Settings of the robot search (defaults: the `paper` budget's fine stage).
+template <class Scalar>
+struct RobotSearchOptions {
+  /// Start configurations (x [m], y [m], θ [rad], z [m]); default: the authors' five around the
+  /// person (sides and front, the arm towards the person; z clamped into the torso's range).
+  std::vector<RobotConfig<Scalar>> seeds = default_seeds();
+  int population = 20;
+  int iterations = 20;  ///< per seed
+  RobotConfig<Scalar> sigma = RobotConfig<Scalar>(Scalar(0.1), Scalar(0.1), Scalar(10 * M_PI / 180), Scalar(0.02));
+  Scalar xy_bound = Scalar(1.5);  ///< |x|, |y| ≤ this [m]
+  Scalar alpha = 10;              ///< weight of R_reach
+  Scalar beta = 1;                ///< weight of R_manip
+  Scalar c_mean = Scalar(0.5);    ///< the authors' CMA_cmean
+  std::uint64_t seed = 12345;     ///< every CMA-ES draw derives from it
+  RobotReachOptions<Scalar> reach;
+
+  static std::vector<RobotConfig<Scalar>> default_seeds() {
+    const Scalar d = Scalar(M_PI / 180);
+    return {RobotConfig<Scalar>(Scalar(0.1), Scalar(0.6), 215 * d, Scalar(0.3)),
+            RobotConfig<Scalar>(Scalar(0.1), Scalar(-0.6), 35 * d, Scalar(0.3)),
+            RobotConfig<Scalar>(Scalar(0.8), Scalar(-0.3), 45 * d, Scalar(0.3)),
+            RobotConfig<Scalar>(Scalar(0.8), Scalar(0.3), -115 * d, Scalar(0.3)),
+            RobotConfig<Scalar>(Scalar(0.8), 0, 135 * d, Scalar(0.3))};
+  }
+};
+
+/// The best robot configuration found and its score.
+template <class Scalar>
+struct RobotSearchResult {
+  RobotConfig<Scalar> config = RobotConfig<Scalar>::Zero();
+  RobotReachScore<Scalar> score;
+  Scalar value = 0;     ///< R_r = α·R_reach + β·R_manip of `config` (0 if no goal was reached)
+  Scalar penalty = 0;   ///< the minimized value at `config` (see the file comment)
+  std::int64_t evaluations = 0;
+};
+
+namespace detail {
+template <class Scalar>
+CmaesOptions<Scalar> robot_cmaes_options(const Pr2Model<Scalar>& model, const RobotSearchOptions<Scalar>& o) {
+  CmaesOptions<Scalar> c;
+  c.sigma0 = 1;
+  c.stds = o.sigma;
+  c.lambda = o.population;
+  c.c_mean = o.c_mean;
+  c.lower = VecX<Scalar>(4);
+  c.upper = VecX<Scalar>(4);
+  c.lower << -o.xy_bound, -o.xy_bound, Scalar(-M_PI), model.lower()[0];
+  c.upper << o.xy_bound, o.xy_bound, Scalar(M_PI), model.upper()[0];
+  c.periodic = {2};
+  c.max_iterations = o.iterations;
+  // The authors' stopping rules (toorad-facts §5); with 20 iterations they rarely act.
+  c.tol_fun = Scalar(1e-3);
+  c.tol_hist_fun = Scalar(1e-12);
+  c.tol_x = Scalar(5e-4);
+  c.tol_stagnation = 100;
+  c.max_std = 4;
+  c.seed = o.seed;
+  return c;
+}
+}  // namespace detail
+
+/// @throws InvalidArgument naming the field (no seeds, a non-finite seed, population < 2,
+///         iterations < 1, σ not finite and > 0, xy_bound ≤ 0, negative weights, bad reach options).
+template <class Scalar>
+void validate_robot_search(const RobotSearchOptions<Scalar>& o) {
+  TOORAD_CHECK(!o.seeds.empty(), "RobotSearchOptions.seeds is empty");
+  for (std::size_t k = 0; k < o.seeds.size(); ++k)
+    TOORAD_CHECK(o.seeds[k].allFinite(), "RobotSearchOptions.seeds[", k, "] is not finite");
+  TOORAD_CHECK(o.population >= 2 && o.population <= 1000, "RobotSearchOptions.population = ", o.population,
+               ": must be in [2, 1000]");
+  TOORAD_CHECK(o.iterations >= 1 && o.iterations <= 100000, "RobotSearchOptions.iterations = ", o.iterations,
+               ": must be in [1, 100000]");
+  for (int i = 0; i < 4; ++i)
+    TOORAD_CHECK(std::isfinite(o.sigma[i]) && o.sigma[i] > 0, "RobotSearchOptions.sigma[", i, "] = ", o.sigma[i],
+                 ": must be finite and > 0");
+  TOORAD_CHECK(std::isfinite(o.xy_bound) && o.xy_bound > 0, "RobotSearchOptions.xy_bound = ", o.xy_bound,
+               ": must be finite and > 0");
+  TOORAD_CHECK(std::isfinite(o.alpha) && o.alpha >= 0, "RobotSearchOptions.alpha = ", o.alpha, ": must be finite and >= 0");
+  TOORAD_CHECK(std::isfinite(o.beta) && o.beta >= 0, "RobotSearchOptions.beta = ", o.beta, ": must be finite and >= 0");
+  TOORAD_CHECK(std::isfinite(o.c_mean) && o.c_mean > 0 && o.c_mean <= 1, "RobotSearchOptions.c_mean = ", o.c_mean,
+               ": must be in (0, 1]");
+}
+
+/// What one thread needs to run robot searches: the robot score's buffers and a CMA-ES instance,
+/// allocated once.
+template <class Scalar>
+class RobotSearchWorkspace {
+ public:
+  /// @throws InvalidArgument for invalid options (validate_robot_search).
+  RobotSearchWorkspace(const Pr2Model<Scalar>& model, const RobotSearchOptions<Scalar>& options, int max_goals = 20)
+      : options_((validate_robot_search(options), options)),
+        reach_(max_goals),
+        es_(clamp_seed(model, options.seeds.front()), detail::robot_cmaes_options(model, options)),
+        fitness_(options.population) {}
+
+  const RobotSearchOptions<Scalar>& options() const noexcept { return options_; }
+  /// The robot score's buffers (after robot_search: those of the last evaluation, not of the best;
+  /// call robot_reach_score again at result.config for the best one's path).
+  RobotReachWorkspace<Scalar>& reach() noexcept { return reach_; }
+
+  /// A seed moved into the search box (x, y clamped, θ wrapped, z clamped to the torso's range).
+  static RobotConfig<Scalar> clamp_seed(const Pr2Model<Scalar>& model, const RobotConfig<Scalar>& c) noexcept {
+    RobotConfig<Scalar> s = c;
+    s[2] = std::remainder(c[2], Scalar(2 * M_PI));
+    if (s[2] >= Scalar(M_PI)) s[2] -= Scalar(2 * M_PI);
+    s[3] = std::clamp(c[3], model.lower()[0], model.upper()[0]);
+    return s;
+  }
+
+ private:
+  template <class S>
+  friend RobotSearchResult<S> robot_search(const Pr2Model<S>&, const std::vector<RobotGoal<S>>&,
+                                           const RobotEnvironment<S>&, RobotSearchWorkspace<S>&);
+  RobotSearchOptions<Scalar> options_;
+  RobotReachWorkspace<Scalar> reach_;
+  Cmaes<Scalar, 4> es_;
+  VecX<Scalar> fitness_;
+};
+
+/// The minimized value of one robot configuration (see the file comment), with its score.
+/// Allocation: none (see robot_reach_score). Complexity: one robot score.
+template <class Scalar>
+Scalar robot_search_penalty(const Pr2Model<Scalar>& model, const std::vector<RobotGoal<Scalar>>& goals,
+                            const RobotConfig<Scalar>& c, const RobotEnvironment<Scalar>& env,
+                            RobotReachWorkspace<Scalar>& ws, const RobotSearchOptions<Scalar>& o,
+                            RobotReachScore<Scalar>& score) noexcept {
+  score = robot_reach_score(model, goals, c, env, ws, o.reach);
+  if (score.depth > 0) return -(o.alpha * score.reach + o.beta * score.manipulability);
+  if (goals.empty()) return 1;
+  const Vec<Scalar, 3> goal = goals.front().X_WG.translation();
+  const Iso3<Scalar> X_WB = robot_base_pose(c);
+  if (score.status == RobotReachStatus::BaseInCollision) {
+    const Scalar d = std::hypot(goal.x() - c[0], goal.y() - c[1]);
+    return 3 + 1 / (1 + d);
+  }
+  using Model = Pr2Model<Scalar>;
+  constexpr Scalar kReach = Model::kShoulderOffset + Model::kUpperArm + Model::kForearm + Model::kToolOffset;
+  const Scalar e = std::max(Scalar(0), (X_WB * Model::pan_origin(c[3]) - goal).norm() - kReach);
+  return 1 + e / (1 + e);
+}
+
+/// Runs the robot search for `goals` (see the file comment): one CMA-ES run per seed, each
+/// iterations × population evaluations, serially (parallelize over callers, one workspace each).
+/// Deterministic: the same inputs give the same result bit for bit.
+/// Allocation: none once ws has seen an obstacle world of this size. Complexity: seeds ×
+/// iterations × population robot scores.
+template <class Scalar>
+RobotSearchResult<Scalar> robot_search(const Pr2Model<Scalar>& model, const std::vector<RobotGoal<Scalar>>& goals,
+                                       const RobotEnvironment<Scalar>& env, RobotSearchWorkspace<Scalar>& ws) {
+  const RobotSearchOptions<Scalar>& o = ws.options_;
+  RobotSearchResult<Scalar> best;
+  best.penalty = std::numeric_limits<Scalar>::infinity();
+  RobotReachScore<Scalar> score;
+  for (const RobotConfig<Scalar>& seed : o.seeds) {
+    ws.es_.reset(RobotSearchWorkspace<Scalar>::clamp_seed(model, seed));
+    while (ws.es_.status() == CmaesStatus::Running) {
+      const auto& population = ws.es_.ask();
+      for (int k = 0; k < o.population; ++k) {
+        const RobotConfig<Scalar> c = population.col(k);
+        const Scalar f = robot_search_penalty(model, goals, c, env, ws.reach_, o, score);
+        ws.fitness_[k] = f;
+        ++best.evaluations;
+        if (f < best.penalty) {
+          best.penalty = f;
+          best.config = c;
+          best.score = score;
+        }
+      }
+      ws.es_.tell(ws.fitness_);
+    }
+  }
+  best.value = best.score.depth > 0 ? o.alpha * best.score.reach + o.beta * best.score.manipulability : Scalar(0);
+  return best;
+}
+
+}  // namespace toorad
