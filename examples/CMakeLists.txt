@@ -43,3 +43,21 @@ add_test(NAME "examples: label_configurations exits 2 on a bad shard"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:label_configurations>
                  "-DARGS=--shard;3;--num-shards;2;--out;x.csv" -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=--shard 3: must be below"
                  -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
+
+toorad_add_example(toorad_plan)
+target_compile_definitions(toorad_plan PRIVATE TOORAD_FEASIBILITY_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/feasibility")
+foreach(_profile IN LISTS _toorad_profiles)
+  get_filename_component(_name ${_profile} NAME_WE)
+  add_test(NAME "examples: toorad_plan plans ${_name} with the fast budget"
+           COMMAND toorad_plan --profile ${_profile} --budget fast --out ${CMAKE_CURRENT_BINARY_DIR}/plan_${_name})
+  set_tests_properties("examples: toorad_plan plans ${_name} with the fast budget" PROPERTIES PASS_REGULAR_EXPRESSION "planned in ")
+endforeach()
+add_test(NAME "examples: toorad_plan exits 2 on a bad profile"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan>
+                 "-DARGS=--profile;${PROJECT_SOURCE_DIR}/tests/data/bad-rom-profile.json"
+                 -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=arms.left.rom.a3_deg.max: -5 is below min 0"
+                 -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
+add_test(NAME "examples: toorad_plan exits 2 on a bad budget"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan> "-DARGS=--budget;slow"
+                 -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=--budget 'slow': must be paper or fast"
+                 -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)

@@ -1,0 +1,185 @@
+// The main job: plans robot-assisted dressing for one person.
+//
+//   toorad_plan [--profile P.json] [--budget paper|fast] [--threads N] [--seed S] [--out DIR]
+//               [--maps DIR | --no-maps]
+//
+// Without arguments: the built-in 50th-percentile profile, the `fast` budget, the shipped sleeve
+// maps (examples/data/feasibility/), output in the current directory: plan.json, plan.svg and
+// plan_<subtask>.svg per subtask of the chosen sequence. Prints a short summary. Exit codes: 0 a
+// plan, 2 bad input, 3 no feasible plan (the reason is printed).
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+
+#include <toorad/toorad.hpp>
+
+#ifndef TOORAD_FEASIBILITY_DATA_DIR
+#define TOORAD_FEASIBILITY_DATA_DIR "examples/data/feasibility"
+#endif
+
+namespace {
+
+struct Arguments {
+  std::string profile;
+  std::string budget = "fast";
+  int threads = 0;
+  std::uint64_t seed = 1234;
+  std::string out = ".";
+  std::string maps = TOORAD_FEASIBILITY_DATA_DIR;
+  bool use_maps = true;
+};
+
+Arguments parse(int argc, char** argv) {
+  Arguments a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) throw toorad::InvalidArgument(arg + ": missing value");
+      return argv[++i];
+    };
+    auto integer = [&](long long lo, long long hi) {
+      const std::string v = next();
+      char* end = nullptr;
+      errno = 0;
+      const long long n = std::strtoll(v.c_str(), &end, 10);
+      if (v.empty() || errno != 0 || *end != '\0' || n < lo || n > hi)
+        throw toorad::InvalidArgument(arg + " '" + v + "': must be an integer in [" + std::to_string(lo) + ", " +
+                                      std::to_string(hi) + "]");
+      return n;
+    };
+    if (arg == "--profile") {
+      a.profile = next();
+    } else if (arg == "--budget") {
+      a.budget = next();
+      if (a.budget != "paper" && a.budget != "fast")
+        throw toorad::InvalidArgument("--budget '" + a.budget + "': must be paper or fast");
+    } else if (arg == "--threads") {
+      a.threads = static_cast<int>(integer(0, 1024));
+    } else if (arg == "--seed") {
+      a.seed = static_cast<std::uint64_t>(integer(0, 1LL << 62));
+    } else if (arg == "--out") {
+      a.out = next();
+    } else if (arg == "--maps") {
+      a.maps = next();
+    } else if (arg == "--no-maps") {
+      a.use_maps = false;
+    } else if (arg == "--help" || arg == "-h") {
+      std::printf("usage: toorad_plan [--profile P.json] [--budget paper|fast] [--threads N] [--seed S] [--out DIR]\n"
+                  "                   [--maps DIR | --no-maps]\n");
+      std::exit(0);
+    } else {
+      throw toorad::InvalidArgument("unknown argument '" + arg + "' (see --help)");
+    }
+  }
+  return a;
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  if (!out.good()) throw std::runtime_error("cannot write '" + path + "'");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Arguments args;
+  toorad::Profile profile;
+  toorad::PlannerProblem problem;
+  std::array<std::unique_ptr<toorad::RadiusNeighborsClassifier<double, 4>>, 3> maps;
+  try {
+    args = parse(argc, argv);
+    profile = args.profile.empty() ? toorad::default_profile() : toorad::load_profile(args.profile);
+    problem.human = toorad::HumanModel<double>(profile.body);
+    problem.left_rom = profile.left_rom;
+    problem.right_rom = profile.right_rom;
+    if (profile.wheelchair) problem.wheelchair.emplace(*profile.wheelchair);
+    problem.dress = profile.dress;
+    problem.sequences = profile.subtask_sequences;
+    if (args.use_maps) {
+      // The shipped maps were labelled on the 50th-percentile left arm; arm angles are
+      // mirror-symmetric, so they serve both arms of a symmetric model.
+      const std::string hash = toorad::model_hash(profile);
+      for (toorad::SubtaskKind kind : {toorad::SubtaskKind::WholeArm, toorad::SubtaskKind::Forearm, toorad::SubtaskKind::UpperArm}) {
+        const std::string path = args.maps + "/50th-percentile-left-" + toorad::to_string(kind) + ".csv";
+        const toorad::FeasibilityDataset d = toorad::load_feasibility_dataset(path);
+        if (d.header.kind != kind)
+          throw toorad::InvalidArgument("'" + path + "' holds the " + toorad::to_string(d.header.kind) + " subtask");
+        if (d.header.model_hash != hash)
+          std::fprintf(stderr, "toorad_plan: note: %s was labelled for model %s, this profile's model is %s "
+                               "(label_configurations --profile makes a personalized map)\n", path.c_str(),
+                       d.header.model_hash.c_str(), hash.c_str());
+        maps[static_cast<std::size_t>(kind)] =
+            std::make_unique<toorad::RadiusNeighborsClassifier<double, 4>>(toorad::make_sleeve_map(d));
+        problem.sleeve_maps[static_cast<std::size_t>(kind)] = maps[static_cast<std::size_t>(kind)].get();
+      }
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "toorad_plan: %s\n", e.what());
+    return 2;
+  }
+  toorad::PlannerBudget budget = args.budget == "paper" ? toorad::PlannerBudget::paper() : toorad::PlannerBudget::fast();
+  budget.arm_seed = args.seed;
+
+  toorad::ThreadPool pool(args.threads);
+  std::fprintf(stderr, "toorad_plan: %s, budget %s, %zu candidate sequences, %d threads\n", profile.name.c_str(),
+               budget.name.c_str(), problem.sequences.size(), pool.size());
+  const auto progress = [](const toorad::ProgressEvent& e) {
+    const double eta = e.done > 0 ? e.elapsed_seconds / static_cast<double>(e.done) * static_cast<double>(e.total - e.done) : 0;
+    std::fprintf(stderr, "\r  %-16.*s %-14.*s %6lld/%-6lld best %8.3f  %5.1f s (about %.0f s left)   ",
+                 static_cast<int>(e.stage.size()), e.stage.data(), static_cast<int>(e.detail.size()), e.detail.data(),
+                 static_cast<long long>(e.done), static_cast<long long>(e.total), e.best, e.elapsed_seconds, eta);
+    if (e.stage == "refine") std::fprintf(stderr, "\n");
+  };
+  const toorad::Plan plan = toorad::plan_dressing(problem, budget, &pool, progress);
+
+  try {
+    std::filesystem::create_directories(args.out);
+    const toorad::PlanFileInfo info{profile.name, toorad::profile_hash(profile)};
+    write_file(args.out + "/plan.json", toorad::write_plan(plan, info).dump(2) + "\n");
+    if (plan.feasible()) {
+      const toorad::SvgOptions svg;
+      write_file(args.out + "/plan.svg",
+                 toorad::render_svg(toorad::plan_scene(problem.human, problem.wheelchair, problem.robot, plan), svg));
+      for (int index : plan.sequences[static_cast<std::size_t>(plan.best)].plans) {
+        const toorad::SubtaskPlan& s = plan.subtasks[static_cast<std::size_t>(index)];
+        write_file(args.out + "/plan_" + toorad::to_string(s.subtask) + ".svg",
+                   toorad::render_svg(toorad::subtask_plan_scene(problem.human, problem.wheelchair, problem.robot, s), svg));
+      }
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "toorad_plan: %s\n", e.what());
+    return 1;
+  }
+
+  constexpr double kDeg = 180 / M_PI;
+  for (const toorad::SequencePlan& s : plan.sequences) {
+    std::printf("candidate");
+    for (const toorad::Subtask& t : s.subtasks) std::printf(" %s", toorad::to_string(t).c_str());
+    if (s.feasible) std::printf(": score %.3f\n", s.score);
+    else std::printf(": infeasible (%s)\n", s.reason.c_str());
+  }
+  if (!plan.feasible()) {
+    std::printf("no feasible plan (%.1f s); wrote %s/plan.json\n", plan.seconds, args.out.c_str());
+    return 3;
+  }
+  const toorad::SequencePlan& best = plan.sequences[static_cast<std::size_t>(plan.best)];
+  std::printf("plan:");
+  for (const toorad::Subtask& t : best.subtasks) std::printf(" %s", toorad::to_string(t).c_str());
+  std::printf(" (score %.3f)\n", best.score);
+  for (int index : best.plans) {
+    const toorad::SubtaskPlan& s = plan.subtasks[static_cast<std::size_t>(index)];
+    std::printf("  %-15s arm (%.1f, %.1f, %.1f, %.1f) deg; PR2 at (%.2f, %.2f) m, %.0f deg, spine %.3f m; "
+                "R_reach %.2f, R_manip %.3f, F %.3f; %.1f + %.1f + %.1f s\n",
+                toorad::to_string(s.subtask).c_str(), s.best.a[0] * kDeg, s.best.a[1] * kDeg, s.best.a[2] * kDeg,
+                s.best.a[3] * kDeg, s.refined.config[0], s.refined.config[1], s.refined.config[2] * kDeg,
+                s.refined.config[3], s.refined.score.reach, s.refined.score.manipulability, s.objective, s.seconds_grid,
+                s.seconds_optimize, s.seconds_refine);
+  }
+  std::printf("planned in %.1f s; wrote %s/plan.json, plan.svg\n", plan.seconds, args.out.c_str());
+  return 0;
+}

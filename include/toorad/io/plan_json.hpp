@@ -1,0 +1,284 @@
+#pragma once
+/// @file
+/// plan.json: the planner's answer for one person, as the executor and people read it. Format 1
+/// (JSON Schema: examples/data/schema/plan.schema.json):
+/// ```
+/// { "toorad_plan": 1, "toorad_version": "0.1.0", "profile": "50th-percentile", "profile_hash": "…",
+///   "budget": "fast", "seed": 1234, "feasible": true, "reason": "",
+///   "sequence": ["left_all", "right_all"], "objective": 9.73,
+///   "candidates": [{"sequence": [...], "feasible": true, "score": 9.73, "reason": ""}, ...],
+///   "subtasks": [{ "name": "left_all", "arm": "left", "subtask": "all",
+///                  "arm_angles_deg": [4], "arm_angles_rad": [4],
+///                  "robot": {"x_m", "y_m", "theta_rad", "spine_m"},
+///                  "goals": [{"tool_W": {"p_m": [3], "q_wxyz": [4]}, "gripper_W": {...}, "gripper_B": {...}}],
+///                  "joint_path": [[7] per goal], "jlwki": [per goal],
+///                  "r_reach", "r_manip", "objective",
+///                  "breakdown": {"torque_cost", "stretch_excess_m", "stretch_anchor_m": [3] | null,
+///                                "r_reach_optimizing", "r_manip_optimizing", "objective_optimizing"},
+///                  "grid": {"points", "feasible", "rejected": {check: count}}, "seeds_deg": [[4]],
+///                  "evaluations": {"arm", "robot"}, "seconds": {"grid", "optimize", "refine"} }],
+///   "seconds": {"total": …} }
+/// ```
+/// `subtasks` lists the chosen sequence's subtasks in order (empty when no plan is feasible).
+/// Poses: positions in metres, unit quaternions (w, x, y, z); tool_W the sleeve's tool frame in W,
+/// gripper_W / gripper_B the PR2's r_gripper_tool_frame in W and in base_footprint. joint_path:
+/// the right arm's 7 joints [rad] (shoulder pan … wrist roll) at each goal, the torso at `spine_m`.
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "toorad/core/check.hpp"
+#include "toorad/core/version.hpp"
+#include "toorad/dressing/planner.hpp"
+#include "toorad/dressing/subtask.hpp"
+#include "toorad/robot/robot_placement.hpp"
+
+namespace toorad {
+
+namespace detail {
+inline nlohmann::ordered_json pose_json(const Iso3<double>& X) {
+  const Eigen::Quaterniond q(X.linear());
+  const Vec<double, 3>& p = X.translation();
+  return nlohmann::ordered_json{{"p_m", {p.x(), p.y(), p.z()}}, {"q_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
+}
+template <class V>
+nlohmann::ordered_json vector_json(const V& v) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v[i]);
+  return a;
+}
+inline nlohmann::ordered_json sequence_json(const std::vector<Subtask>& s) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (const Subtask& t : s) a.push_back(to_string(t));
+  return a;
+}
+}  // namespace detail
+
+/// What plan.json records besides the plan itself.
+struct PlanFileInfo {
+  std::string profile;       ///< profile name
+  std::string profile_hash;  ///< profile_hash() of it
+};
+
+/// plan.json for `plan` (see the file comment).
+/// Allocation: the document. Complexity: O(goals).
+inline nlohmann::ordered_json write_plan(const Plan& plan, const PlanFileInfo& info) {
+  using nlohmann::ordered_json;
+  constexpr double kDeg = 180 / M_PI;
+  ordered_json j;
+  j["toorad_plan"] = 1;
+  j["toorad_version"] = kVersion;
+  j["profile"] = info.profile;
+  j["profile_hash"] = info.profile_hash;
+  j["budget"] = plan.budget;
+  j["seed"] = plan.seed;
+  j["feasible"] = plan.feasible();
+  std::string reason;
+  if (!plan.feasible()) {
+    for (const SequencePlan& s : plan.sequences) reason += (reason.empty() ? "" : "; ") + s.reason;
+  }
+  j["reason"] = reason;
+  const SequencePlan* best = plan.feasible() ? &plan.sequences[static_cast<std::size_t>(plan.best)] : nullptr;
+  j["sequence"] = best ? detail::sequence_json(best->subtasks) : ordered_json::array();
+  j["objective"] = best ? ordered_json(best->score) : ordered_json(nullptr);
+  ordered_json candidates = ordered_json::array();
+  for (const SequencePlan& s : plan.sequences)
+    candidates.push_back(ordered_json{{"sequence", detail::sequence_json(s.subtasks)},
+                                      {"feasible", s.feasible},
+                                      {"score", s.feasible ? ordered_json(s.score) : ordered_json(nullptr)},
+                                      {"reason", s.reason}});
+  j["candidates"] = candidates;
+  ordered_json subtasks = ordered_json::array();
+  if (best) {
+    for (int index : best->plans) {
+      const SubtaskPlan& s = plan.subtasks[static_cast<std::size_t>(index)];
+      ordered_json t;
+      t["name"] = to_string(s.subtask);
+      t["arm"] = to_string(s.subtask.side);
+      t["subtask"] = to_string(s.subtask.kind);
+      t["arm_angles_deg"] = detail::vector_json(ArmConfig<double>(s.best.a * kDeg));
+      t["arm_angles_rad"] = detail::vector_json(s.best.a);
+      const RobotConfig<double>& c = s.refined.config;
+      t["robot"] = ordered_json{{"x_m", c[0]}, {"y_m", c[1]}, {"theta_rad", c[2]}, {"spine_m", c[3]}};
+      const Iso3<double> X_BW = robot_base_pose(c).inverse();
+      ordered_json goals = ordered_json::array();
+      for (std::size_t g = 0; g < s.tool_goals.size(); ++g)
+        goals.push_back(ordered_json{{"tool_W", detail::pose_json(s.tool_goals[g])},
+                                     {"gripper_W", detail::pose_json(s.gripper_goals[g].X_WG)},
+                                     {"gripper_B", detail::pose_json(X_BW * s.gripper_goals[g].X_WG)}});
+      t["goals"] = goals;
+      ordered_json path = ordered_json::array();
+      for (const Vec<double, 7>& q : s.joint_path) path.push_back(detail::vector_json(q));
+      t["joint_path"] = path;
+      t["jlwki"] = s.path_values;
+      t["r_reach"] = s.refined.score.reach;
+      t["r_manip"] = s.refined.score.manipulability;
+      t["objective"] = s.objective;
+      t["breakdown"] = ordered_json{
+          {"torque_cost", s.best.human.torque_cost},
+          {"stretch_excess_m", s.best.human.stretch_excess},
+          {"stretch_anchor_m", s.stretch_anchor ? detail::vector_json(*s.stretch_anchor) : ordered_json(nullptr)},
+          {"r_reach_optimizing", s.best.robot.score.reach},
+          {"r_manip_optimizing", s.best.robot.score.manipulability},
+          {"objective_optimizing", s.best.objective}};
+      ordered_json rejected;
+      for (int k = 1; k < kArmCheckCount; ++k) rejected[to_string(static_cast<ArmCheck>(k))] = s.grid_rejected[static_cast<std::size_t>(k)];
+      t["grid"] = ordered_json{{"points", s.grid_points}, {"feasible", s.grid_feasible}, {"rejected", rejected}};
+      ordered_json seeds = ordered_json::array();
+      for (const ArmConfig<double>& a : s.seeds) seeds.push_back(detail::vector_json(ArmConfig<double>(a * kDeg)));
+      t["seeds_deg"] = seeds;
+      t["evaluations"] = ordered_json{{"arm", s.arm_evaluations}, {"robot", s.robot_evaluations}};
+      t["seconds"] = ordered_json{{"grid", s.seconds_grid}, {"optimize", s.seconds_optimize}, {"refine", s.seconds_refine}};
+      subtasks.push_back(t);
+    }
+  }
+  j["subtasks"] = subtasks;
+  j["seconds"] = ordered_json{{"total", plan.seconds}};
+  return j;
+}
+
+/// What the executor needs of one planned subtask.
+struct PlannedSubtask {
+  Subtask subtask;
+  ArmConfig<double> a = ArmConfig<double>::Zero();
+  RobotConfig<double> robot = RobotConfig<double>::Zero();
+  std::vector<Iso3<double>> gripper_W;  ///< r_gripper_tool_frame goals in W
+  std::vector<Vec<double, 7>> joint_path;
+  double r_reach = 0, r_manip = 0, objective = 0;
+};
+
+/// A plan.json read back.
+struct PlanFile {
+  std::string profile, profile_hash, budget;
+  std::uint64_t seed = 0;
+  bool feasible = false;
+  std::vector<Subtask> sequence;
+  std::vector<PlannedSubtask> subtasks;
+};
+
+namespace detail {
+/// Field access with JSON-path errors ("subtasks[1].robot.x_m: missing").
+class PlanReader {
+ public:
+  PlanReader(const nlohmann::json& node, std::string path) : node_(node), path_(std::move(path)) {}
+  [[noreturn]] void fail(const std::string& what) const { throw InvalidArgument("plan: " + path_ + ": " + what); }
+  PlanReader at(const std::string& key) const {
+    if (!node_.is_object()) fail("must be an object");
+    const auto it = node_.find(key);
+    if (it == node_.end()) PlanReader(node_, path_ + "." + key).fail("missing");
+    return PlanReader(*it, path_.empty() ? key : path_ + "." + key);
+  }
+  PlanReader element(std::size_t i) const { return PlanReader(node_.at(i), path_ + "[" + std::to_string(i) + "]"); }
+  std::size_t array(std::size_t min, std::size_t max) const {
+    if (!node_.is_array()) fail("must be an array");
+    if (node_.size() < min || node_.size() > max)
+      fail("has " + std::to_string(node_.size()) + " elements, expected " + std::to_string(min) + " to " + std::to_string(max));
+    return node_.size();
+  }
+  double number() const {
+    if (!node_.is_number()) fail("must be a number");
+    const double v = node_.get<double>();
+    if (!std::isfinite(v)) fail("must be finite");
+    return v;
+  }
+  std::string string() const {
+    if (!node_.is_string()) fail("must be a string");
+    return node_.get<std::string>();
+  }
+  bool boolean() const {
+    if (!node_.is_boolean()) fail("must be true or false");
+    return node_.get<bool>();
+  }
+  template <int N>
+  Vec<double, N> vec() const {
+    array(N, N);
+    Vec<double, N> v;
+    for (int i = 0; i < N; ++i) v[i] = element(static_cast<std::size_t>(i)).number();
+    return v;
+  }
+  Iso3<double> pose() const {
+    const Vec<double, 3> p = at("p_m").vec<3>();
+    const Vec<double, 4> q = at("q_wxyz").vec<4>();
+    if (std::abs(q.norm() - 1) > 1e-6) at("q_wxyz").fail("is not a unit quaternion (norm " + std::to_string(q.norm()) + ")");
+    Iso3<double> X = Iso3<double>::Identity();
+    X.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+    X.translation() = p;
+    return X;
+  }
+  Subtask subtask() const {
+    const std::string s = string();
+    for (Side side : {Side::Left, Side::Right})
+      for (SubtaskKind kind : {SubtaskKind::WholeArm, SubtaskKind::Forearm, SubtaskKind::UpperArm})
+        if (s == to_string(Subtask{side, kind})) return Subtask{side, kind};
+    fail("'" + s + "' is not a subtask");
+  }
+
+ private:
+  const nlohmann::json& node_;
+  std::string path_;
+};
+}  // namespace detail
+
+/// Reads and validates plan.json text: the format version, the types, sizes and finiteness of
+/// every field the executor uses, unit quaternions, one 7-vector per goal in a feasible plan, and
+/// that `subtasks` follows `sequence`.
+/// @throws InvalidArgument starting with "plan: " and the field's JSON path.
+inline PlanFile parse_plan(const std::string& text) {
+  nlohmann::json document;
+  try {
+    document = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw InvalidArgument(std::string("plan: not valid JSON: ") + e.what());
+  }
+  const detail::PlanReader root(document, "");
+  if (root.at("toorad_plan").number() != 1) root.at("toorad_plan").fail("only format 1 is known");
+  PlanFile f;
+  f.profile = root.at("profile").string();
+  f.profile_hash = root.at("profile_hash").string();
+  f.budget = root.at("budget").string();
+  const double seed = root.at("seed").number();
+  if (seed < 0 || seed != std::floor(seed)) root.at("seed").fail("must be a non-negative integer");
+  f.seed = static_cast<std::uint64_t>(seed);
+  f.feasible = root.at("feasible").boolean();
+  const detail::PlanReader seq = root.at("sequence");
+  const std::size_t n = seq.array(f.feasible ? 1 : 0, 16);
+  for (std::size_t i = 0; i < n; ++i) f.sequence.push_back(seq.element(i).subtask());
+  const detail::PlanReader subs = root.at("subtasks");
+  subs.array(n, n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const detail::PlanReader s = subs.element(i);
+    PlannedSubtask t;
+    t.subtask = s.at("name").subtask();
+    if (t.subtask != f.sequence[i]) s.at("name").fail("is " + to_string(t.subtask) + " but sequence[" + std::to_string(i) + "] is " + to_string(f.sequence[i]));
+    t.a = s.at("arm_angles_rad").vec<4>();
+    const detail::PlanReader r = s.at("robot");
+    t.robot = RobotConfig<double>(r.at("x_m").number(), r.at("y_m").number(), r.at("theta_rad").number(), r.at("spine_m").number());
+    const detail::PlanReader goals = s.at("goals");
+    const std::size_t g = goals.array(1, 100);
+    for (std::size_t k = 0; k < g; ++k) t.gripper_W.push_back(goals.element(k).at("gripper_W").pose());
+    const detail::PlanReader path = s.at("joint_path");
+    path.array(f.feasible ? g : 0, g);
+    for (std::size_t k = 0; k < path.array(0, g); ++k) t.joint_path.push_back(path.element(k).vec<7>());
+    t.r_reach = s.at("r_reach").number();
+    t.r_manip = s.at("r_manip").number();
+    t.objective = s.at("objective").number();
+    f.subtasks.push_back(std::move(t));
+  }
+  return f;
+}
+
+/// Reads a plan.json file (see parse_plan).
+inline PlanFile load_plan(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  TOORAD_CHECK(in.good(), "plan: cannot open '", path, "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_plan(text.str());
+}
+
+}  // namespace toorad
