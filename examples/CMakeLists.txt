@@ -50,12 +50,34 @@ foreach(_profile IN LISTS _toorad_profiles)
   get_filename_component(_name ${_profile} NAME_WE)
   add_test(NAME "examples: toorad_plan plans ${_name} with the fast budget"
            COMMAND toorad_plan --profile ${_profile} --budget fast --out ${CMAKE_CURRENT_BINARY_DIR}/plan_${_name})
-  set_tests_properties("examples: toorad_plan plans ${_name} with the fast budget" PROPERTIES PASS_REGULAR_EXPRESSION "planned in ")
+  set_tests_properties("examples: toorad_plan plans ${_name} with the fast budget" PROPERTIES
+                       PASS_REGULAR_EXPRESSION "planned in " FIXTURES_SETUP "plan_${_name}")
 endforeach()
+# plan.json against its JSON Schema (python3-jsonschema, a test-only dependency).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import jsonschema" RESULT_VARIABLE _toorad_no_jsonschema
+                  OUTPUT_QUIET ERROR_QUIET)
+endif()
+if(Python3_FOUND AND NOT _toorad_no_jsonschema)
+  add_test(NAME "examples: toorad_plan writes plan.json valid against its schema"
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/support/check_plan_schema.py
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/schema/plan.schema.json
+                   ${CMAKE_CURRENT_BINARY_DIR}/plan_50th-percentile/plan.json)
+  set_tests_properties("examples: toorad_plan writes plan.json valid against its schema" PROPERTIES
+                       FIXTURES_REQUIRED "plan_50th-percentile")
+else()
+  message(STATUS "toorad: python3-jsonschema not found, plan.json is not checked against its schema")
+endif()
 add_test(NAME "examples: toorad_plan exits 2 on a bad profile"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan>
                  "-DARGS=--profile;${PROJECT_SOURCE_DIR}/tests/data/bad-rom-profile.json"
                  -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=arms.left.rom.a3_deg.max: -5 is below min 0"
+                 -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
+add_test(NAME "examples: toorad_plan exits 3 when no plan is feasible"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan>
+                 "-DARGS=--profile;${PROJECT_SOURCE_DIR}/tests/data/limited-shoulder-heading-windows.json;--out;${CMAKE_CURRENT_BINARY_DIR}/plan_infeasible"
+                 -DEXPECTED_CODE=3 "-DEXPECTED_STDERR=no feasible plan"
                  -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
 add_test(NAME "examples: toorad_plan exits 2 on a bad budget"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan> "-DARGS=--budget;slow"

@@ -164,6 +164,9 @@ int main(int argc, char** argv) {
     else std::printf(": infeasible (%s)\n", s.reason.c_str());
   }
   if (!plan.feasible()) {
+    std::fprintf(stderr, "toorad_plan: no feasible plan:");
+    for (const toorad::SequencePlan& s : plan.sequences) std::fprintf(stderr, " [%s]", s.reason.c_str());
+    std::fprintf(stderr, "\n");
     std::printf("no feasible plan (%.1f s); wrote %s/plan.json\n", plan.seconds, args.out.c_str());
     return 3;
   }

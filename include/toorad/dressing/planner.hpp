@@ -213,11 +213,12 @@ inline SubtaskPlan plan_subtask(const PlannerProblem& p, const Subtask& subtask,
   plan.grid_rejected = set.rejected;
   plan.seconds_grid = detail::seconds_since(t0);
   if (set.size() == 0) {
-    int worst = 1;
+    plan.reason = "no feasible arm configuration among the " + std::to_string(set.evaluated) + " grid points (rejected:";
     for (int c = 1; c < kArmCheckCount; ++c)
-      if (set.rejected[static_cast<std::size_t>(c)] > set.rejected[static_cast<std::size_t>(worst)]) worst = c;
-    plan.reason = "no feasible arm configuration on the grid (most rejected by " +
-                  std::string(to_string(static_cast<ArmCheck>(worst))) + ")";
+      if (set.rejected[static_cast<std::size_t>(c)] > 0)
+        plan.reason += " " + std::string(to_string(static_cast<ArmCheck>(c))) + " " +
+                       std::to_string(set.rejected[static_cast<std::size_t>(c)]);
+    plan.reason += ")";
     return plan;
   }
   plan.seeds = feasible_seeds(set, budget.seeds);

@@ -1,0 +1,231 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <vector>
+
+#include <toorad/toorad.hpp>
+
+#include "body/body_test_support.hpp"
+#include "support/invalid_argument.hpp"
+
+using namespace toorad;
+using toorad::test::deg;
+using A = ArmConfig<double>;
+using V3 = Vec<double, 3>;
+
+namespace {
+
+const A kForward(0, 0, deg(90), 0);  // left arm straight out in front
+
+PlannerProblem default_problem() {
+  const Profile profile = default_profile();
+  PlannerProblem p;
+  p.human = HumanModel<double>(profile.body);
+  p.left_rom = profile.left_rom;
+  p.right_rom = profile.right_rom;
+  p.wheelchair.emplace(*profile.wheelchair);
+  p.dress = profile.dress;
+  p.sequences = profile.subtask_sequences;
+  return p;
+}
+
+// A budget small enough for debug and sanitizer builds.
+PlannerBudget tiny_budget() {
+  PlannerBudget b = PlannerBudget::fast();
+  b.name = "tiny";
+  b.grid_step = deg(10);
+  b.arm_population = 4;
+  b.arm_iterations = 2;
+  b.seeds.k = 2;
+  b.search.population = 6;
+  b.search.iterations = 3;
+  b.search.seeds.resize(3);
+  b.refinement.population = 6;
+  b.refinement.iterations = 4;
+  return b;
+}
+
+ArmFeasibilityContext<double> context(const PlannerProblem& p, Side side) {
+  ArmFeasibilityContext<double> ctx;
+  ctx.human = &p.human;
+  ctx.rom = side == Side::Left ? &p.left_rom : &p.right_rom;
+  ctx.wheelchair = &*p.wheelchair;
+  return ctx;
+}
+
+}  // namespace
+
+TEST_CASE("dressing: graded penalties rank the failed checks and grow with the violation", "[dressing]") {
+  const ArmCheck order[] = {ArmCheck::RangeOfMotion, ArmCheck::SelfCollision, ArmCheck::Wheelchair,
+                            ArmCheck::ToolPath,      ArmCheck::Stretch,       ArmCheck::SleeveMap};
+  for (std::size_t k = 0; k + 1 < std::size(order); ++k) {
+    // Failing an earlier check is worse than failing a later one by any amount.
+    CHECK(human_check_penalty(order[k], 0.0) > human_check_penalty(order[k + 1], 1e9));
+  }
+  for (ArmCheck c : order) {
+    CHECK(human_check_penalty(c, 0.01) < human_check_penalty(c, 0.02));
+    CHECK(human_check_penalty(c, 1e9) < human_check_penalty(c, 0.0) + 1);
+    CHECK(human_check_penalty(c, 0.0) > 20);
+  }
+}
+
+TEST_CASE("dressing: robot search penalties are graded where no goal is reached", "[dressing]") {
+  const PlannerProblem p = default_problem();
+  const DressingScene<double> scene(p.human, p.wheelchair);
+  RobotSearchOptions<double> o;
+  RobotReachWorkspace<double> ws(8);
+  ArmPose<double> pose;
+  arm_forward_kinematics(p.human, Side::Left, kForward, pose);
+  std::vector<Iso3<double>> tool;
+  std::vector<RobotGoal<double>> goals;
+  const SubtaskPath<double> path = subtask_path(pose, SubtaskKind::WholeArm);
+  sample_goals(path, GoalSampling::optimizing(), tool);
+  gripper_goals(path, GoalSampling::optimizing(), tool, goals);
+  RobotReachScore<double> score;
+  // The base on the wheelchair: in collision, better farther from the goals.
+  const double in_chair = robot_search_penalty(p.robot, goals, RobotConfig<double>(0, 0, 0, 0.1), scene.environment(), ws, o, score);
+  CHECK(score.status == RobotReachStatus::BaseInCollision);
+  CHECK(in_chair > 3);
+  CHECK(in_chair <= 4);
+  // Far away: nothing in reach, better closer.
+  const double far = robot_search_penalty(p.robot, goals, RobotConfig<double>(3, 0, M_PI, 0.1), scene.environment(), ws, o, score);
+  const double nearer = robot_search_penalty(p.robot, goals, RobotConfig<double>(2.5, 0, M_PI, 0.1), scene.environment(), ws, o, score);
+  CHECK(far >= 1);
+  CHECK(far < 2);
+  CHECK(nearer < far);
+}
+
+TEST_CASE("dressing: the objective of an arm held forward combines its parts", "[dressing]") {
+  const PlannerProblem p = default_problem();
+  const DressingScene<double> scene(p.human, p.wheelchair);
+  SubtaskEvaluator<double> ev(p.robot, scene, RobotSearchOptions<double>{}, GoalSampling::optimizing());
+  const ArmFeasibilityContext<double> ctx = context(p, Side::Left);
+  const SubtaskEvaluation<double> e = ev.evaluate(ctx, Side::Left, SubtaskKind::WholeArm, kForward, {});
+  REQUIRE(e.human.feasible);
+  REQUIRE(e.robot_searched);
+  CHECK(e.robot.score.complete);  // the robot reaches all 8 goals from one of its seeds' searches
+  CHECK(e.complete());
+  const double r = 10 * e.robot.score.reach + e.robot.score.manipulability;
+  CHECK(e.robot.value == Approx(r).epsilon(1e-14));
+  CHECK(e.objective == Approx(-0.5 * e.human.torque_cost - 5 * e.human.stretch_excess + r).epsilon(1e-14));
+  CHECK(e.cost == -e.objective);
+  CHECK(ev.robot_goals().size() == 8);
+  // Deterministic: a second evaluation gives the same bits.
+  const SubtaskEvaluation<double> again = ev.evaluate(ctx, Side::Left, SubtaskKind::WholeArm, kForward, {});
+  CHECK(again.cost == e.cost);
+  CHECK((again.robot.config - e.robot.config).norm() == 0);
+  // A configuration the person cannot hold is never searched.
+  const SubtaskEvaluation<double> bad = ev.evaluate(ctx, Side::Left, SubtaskKind::WholeArm, A(0, 0, 0, 0), {});
+  CHECK_FALSE(bad.robot_searched);
+  CHECK(bad.cost == human_check_penalty(ArmCheck::RangeOfMotion, bad.human.violation));
+}
+
+TEST_CASE("dressing: graded penalties steer CMA-ES back to feasible arm configurations", "[dressing]") {
+  const PlannerProblem p = default_problem();
+  const DressingScene<double> scene(p.human, p.wheelchair);
+  RobotSearchOptions<double> search;
+  search.population = 4;
+  search.iterations = 2;
+  search.seeds.resize(1);
+  SubtaskEvaluator<double> ev(p.robot, scene, search, GoalSampling::optimizing());
+  const ArmFeasibilityContext<double> ctx = context(p, Side::Left);
+  CmaesOptions<double> o;
+  o.sigma0 = deg(10);
+  o.lambda = 8;
+  o.max_iterations = 25;
+  o.lower = p.left_rom.lower;
+  o.upper = p.left_rom.upper;
+  o.seed = 3;
+  const A start(deg(10), deg(10), deg(10), deg(10));  // forearm far below horizontal: outside the window
+  REQUIRE_FALSE(check_arm_configuration(ctx, Side::Left, SubtaskKind::WholeArm, start).feasible);
+  int first_feasible = -1, evaluations = 0;
+  const auto result = cmaes_minimize(
+      [&](const Vec<double, 4>& a) {
+        const SubtaskEvaluation<double> e = ev.evaluate(ctx, Side::Left, SubtaskKind::WholeArm, a, {});
+        if (e.human.feasible && first_feasible < 0) first_feasible = evaluations;
+        ++evaluations;
+        return e.cost;
+      },
+      Vec<double, 4>(start), o);
+  INFO("first feasible evaluation " << first_feasible << " of " << evaluations);
+  CHECK(first_feasible >= 0);
+  CHECK(result.f < 20);  // the best is a configuration the person can hold
+  CHECK(check_arm_configuration(ctx, Side::Left, SubtaskKind::WholeArm, result.x).feasible);
+}
+
+TEST_CASE("dressing: the stretch anchor follows the dressing order", "[dressing]") {
+  PlannerProblem p = default_problem();
+  const std::vector<Subtask> whole = {{Side::Left, SubtaskKind::WholeArm}, {Side::Right, SubtaskKind::WholeArm}};
+  CHECK_FALSE(stretch_anchor_for(p, whole, 0).has_value());
+  REQUIRE(stretch_anchor_for(p, whole, 1).has_value());
+  CHECK((*stretch_anchor_for(p, whole, 1) - shoulder_top(p.human, Side::Left)).norm() == 0);
+  const std::vector<Subtask> split = {{Side::Left, SubtaskKind::Forearm}, {Side::Left, SubtaskKind::UpperArm},
+                                      {Side::Right, SubtaskKind::Forearm}, {Side::Right, SubtaskKind::UpperArm}};
+  CHECK_FALSE(stretch_anchor_for(p, split, 1).has_value());  // the left arm is not done yet
+  CHECK(stretch_anchor_for(p, split, 2).has_value());
+  // One arm only: the other sleeve is already on, so the anchor is on that shoulder from the start.
+  p.dress = {Side::Left};
+  const std::vector<Subtask> one = {{Side::Left, SubtaskKind::WholeArm}};
+  REQUIRE(stretch_anchor_for(p, one, 0).has_value());
+  CHECK((*stretch_anchor_for(p, one, 0) - shoulder_top(p.human, Side::Right)).norm() == 0);
+}
+
+TEST_CASE("dressing: plans are identical for any thread count and repeated runs", "[dressing]") {
+  PlannerProblem p = default_problem();
+  p.sequences = {{{Side::Left, SubtaskKind::WholeArm}, {Side::Right, SubtaskKind::WholeArm}}};
+  const PlannerBudget budget = tiny_budget();
+  const Plan serial = plan_dressing(p, budget);
+  ThreadPool pool(2);
+  int reports = 0;
+  const Plan parallel = plan_dressing(p, budget, &pool, [&](const ProgressEvent&) { ++reports; });
+  CHECK(reports > 0);
+  REQUIRE(serial.subtasks.size() == 2);
+  REQUIRE(parallel.subtasks.size() == 2);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const SubtaskPlan& a = serial.subtasks[k];
+    const SubtaskPlan& b = parallel.subtasks[k];
+    INFO(to_string(a.subtask) << ": " << a.reason);
+    CHECK(a.grid_feasible == b.grid_feasible);
+    CHECK(a.grid_feasible > 0);
+    CHECK((a.best.a - b.best.a).norm() == 0);
+    CHECK(a.best.cost == b.best.cost);
+    CHECK((a.refined.config - b.refined.config).norm() == 0);
+    CHECK(a.objective == b.objective);
+    REQUIRE(a.joint_path.size() == b.joint_path.size());
+    for (std::size_t g = 0; g < a.joint_path.size(); ++g) CHECK((a.joint_path[g] - b.joint_path[g]).norm() == 0);
+    CHECK(a.tool_goals.size() == 20);  // the refinement's sampling
+    CHECK(a.arm_evaluations == budget.arm_population * budget.arm_iterations * budget.seeds.k);
+  }
+  CHECK(serial.subtasks[1].stretch_anchor.has_value());
+  CHECK(serial.best == parallel.best);
+  if (serial.feasible()) CHECK(serial.sequences[0].score == parallel.sequences[0].score);
+}
+
+TEST_CASE("dressing: planner input validation names the field", "[dressing]") {
+  using toorad::test::invalid_argument_message;
+  PlannerBudget b = PlannerBudget::fast();
+  b.arm_population = 1;
+  CHECK(invalid_argument_message([&] { validate_planner_budget(b); }).find("PlannerBudget.arm_population = 1") != std::string::npos);
+  b = PlannerBudget::fast();
+  b.search.sigma[2] = 0;
+  CHECK(invalid_argument_message([&] { validate_planner_budget(b); }).find("RobotSearchOptions.sigma[2] = 0") != std::string::npos);
+  b = PlannerBudget::fast();
+  b.refinement_sampling.per_limb_segment = 0;
+  CHECK(invalid_argument_message([&] { validate_planner_budget(b); }).find("GoalSampling.per_limb_segment = 0") != std::string::npos);
+  PlannerProblem p = default_problem();
+  p.sequences.clear();
+  CHECK(invalid_argument_message([&] { plan_dressing(p, PlannerBudget::fast()); }).find("PlannerProblem.sequences is empty") != std::string::npos);
+  // The paper's numbers.
+  const PlannerBudget paper = PlannerBudget::paper();
+  CHECK(paper.arm_population == 20);
+  CHECK(paper.arm_iterations == 50);
+  CHECK(paper.search.population == 20);
+  CHECK(paper.search.iterations == 20);
+  CHECK(paper.search.seeds.size() == 5);
+  CHECK(paper.refinement.iterations == 80);
+  CHECK(paper.grid_step == Approx(deg(2.5)));
+  PlannerProblem one = default_problem();
+  CHECK(one.psi == 0.1);
+  CHECK(one.weights.zeta == 0.5);
+  CHECK(one.weights.eta == 5);
+}

@@ -1,0 +1,84 @@
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include <toorad/toorad.hpp>
+
+#include "support/invalid_argument.hpp"
+
+using namespace toorad;
+using toorad::test::invalid_argument_message;
+
+namespace {
+
+// One small plan of the left arm (the planner's tiny budget), shared by the cases below.
+const Plan& small_plan() {
+  static const Plan plan = [] {
+    const Profile profile = default_profile();
+    PlannerProblem p;
+    p.human = HumanModel<double>(profile.body);
+    p.left_rom = profile.left_rom;
+    p.right_rom = profile.right_rom;
+    p.wheelchair.emplace(*profile.wheelchair);
+    p.sequences = {{{Side::Left, SubtaskKind::WholeArm}}};
+    PlannerBudget b = PlannerBudget::fast();
+    b.grid_step = 10 * M_PI / 180;
+    b.seeds.k = 1;
+    return plan_dressing(p, b);
+  }();
+  return plan;
+}
+
+}  // namespace
+
+TEST_CASE("io: plan.json reads back what was planned", "[io]") {
+  const Plan& plan = small_plan();
+  INFO(plan.sequences[0].reason);
+  REQUIRE(plan.feasible());
+  const std::string text = write_plan(plan, {"50th-percentile", "0123456789abcdef"}).dump(2);
+  const PlanFile f = parse_plan(text);
+  CHECK(f.profile == "50th-percentile");
+  CHECK(f.budget == "fast");
+  CHECK(f.feasible);
+  REQUIRE(f.sequence.size() == 1);
+  CHECK(f.sequence[0] == Subtask{Side::Left, SubtaskKind::WholeArm});
+  REQUIRE(f.subtasks.size() == 1);
+  const SubtaskPlan& s = plan.subtasks[0];
+  const PlannedSubtask& t = f.subtasks[0];
+  CHECK((t.a - s.best.a).norm() < 1e-15);
+  CHECK((t.robot - s.refined.config).norm() < 1e-15);
+  REQUIRE(t.gripper_W.size() == s.gripper_goals.size());
+  for (std::size_t g = 0; g < t.gripper_W.size(); ++g) {
+    CHECK((t.gripper_W[g].translation() - s.gripper_goals[g].X_WG.translation()).norm() < 1e-12);
+    CHECK((t.gripper_W[g].linear() - s.gripper_goals[g].X_WG.linear()).norm() < 1e-12);
+  }
+  REQUIRE(t.joint_path.size() == s.joint_path.size());
+  CHECK(t.joint_path.size() == t.gripper_W.size());
+  CHECK((t.joint_path.back() - s.joint_path.back()).norm() < 1e-15);
+  CHECK(t.r_reach == 1);
+  const nlohmann::json j = nlohmann::json::parse(text);
+  CHECK(j["subtasks"][0]["arm_angles_deg"].size() == 4);
+  CHECK(j["subtasks"][0]["robot"].contains("spine_m"));
+  CHECK(j["candidates"].size() == 1);
+}
+
+TEST_CASE("io: plan.json validation names the field", "[io]") {
+  const nlohmann::ordered_json good = write_plan(small_plan(), {"p", "0123456789abcdef"});
+  auto message = [](const nlohmann::ordered_json& j) { return invalid_argument_message([&] { parse_plan(j.dump()); }); };
+  nlohmann::ordered_json j = good;
+  j["subtasks"][0].erase("robot");
+  CHECK(message(j).find("plan: subtasks[0].robot: missing") != std::string::npos);
+  j = good;
+  j["subtasks"][0]["goals"][1]["gripper_W"]["q_wxyz"] = {1, 1, 0, 0};
+  CHECK(message(j).find("plan: subtasks[0].goals[1].gripper_W.q_wxyz: is not a unit quaternion") != std::string::npos);
+  j = good;
+  j["toorad_plan"] = 2;
+  CHECK(message(j).find("plan: toorad_plan: only format 1 is known") != std::string::npos);
+  j = good;
+  j["subtasks"][0]["joint_path"][0] = {1, 2, 3};
+  CHECK(message(j).find("plan: subtasks[0].joint_path[0]: has 3 elements, expected 7 to 7") != std::string::npos);
+  j = good;
+  j["sequence"][0] = "left_elbow";
+  CHECK(message(j).find("plan: sequence[0]: 'left_elbow' is not a subtask") != std::string::npos);
+  CHECK(invalid_argument_message([] { parse_plan("{"); }).find("plan: not valid JSON") != std::string::npos);
+}
