@@ -46,6 +46,9 @@ add_test(NAME "examples: label_configurations exits 2 on a bad shard"
 
 toorad_add_example(toorad_plan)
 target_compile_definitions(toorad_plan PRIVATE TOORAD_FEASIBILITY_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/feasibility")
+# A fast plan takes ~5 s optimized but over ten minutes unoptimized: whole plans run in optimized
+# builds only (release, and asan-ubsan at RelWithDebInfo); the planner's library tests run in all.
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
 foreach(_profile IN LISTS _toorad_profiles)
   get_filename_component(_name ${_profile} NAME_WE)
   add_test(NAME "examples: toorad_plan plans ${_name} with the fast budget"
@@ -69,15 +72,16 @@ if(Python3_FOUND AND NOT _toorad_no_jsonschema)
 else()
   message(STATUS "toorad: python3-jsonschema not found, plan.json is not checked against its schema")
 endif()
-add_test(NAME "examples: toorad_plan exits 2 on a bad profile"
-         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan>
-                 "-DARGS=--profile;${PROJECT_SOURCE_DIR}/tests/data/bad-rom-profile.json"
-                 -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=arms.left.rom.a3_deg.max: -5 is below min 0"
-                 -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
 add_test(NAME "examples: toorad_plan exits 3 when no plan is feasible"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan>
                  "-DARGS=--profile;${PROJECT_SOURCE_DIR}/tests/data/limited-shoulder-heading-windows.json;--out;${CMAKE_CURRENT_BINARY_DIR}/plan_infeasible"
                  -DEXPECTED_CODE=3 "-DEXPECTED_STDERR=no feasible plan"
+                 -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
+endif()
+add_test(NAME "examples: toorad_plan exits 2 on a bad profile"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan>
+                 "-DARGS=--profile;${PROJECT_SOURCE_DIR}/tests/data/bad-rom-profile.json"
+                 -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=arms.left.rom.a3_deg.max: -5 is below min 0"
                  -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
 add_test(NAME "examples: toorad_plan exits 2 on a bad budget"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan> "-DARGS=--budget;slow"
