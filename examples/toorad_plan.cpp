@@ -94,12 +94,7 @@ int main(int argc, char** argv) {
   try {
     args = parse(argc, argv);
     profile = args.profile.empty() ? toorad::default_profile() : toorad::load_profile(args.profile);
-    problem.human = toorad::HumanModel<double>(profile.body);
-    problem.left_rom = profile.left_rom;
-    problem.right_rom = profile.right_rom;
-    if (profile.wheelchair) problem.wheelchair.emplace(*profile.wheelchair);
-    problem.dress = profile.dress;
-    problem.sequences = profile.subtask_sequences;
+    problem = toorad::planner_problem(profile);
     if (args.use_maps) {
       // The shipped maps were labelled on the 50th-percentile left arm; arm angles are
       // mirror-symmetric, so they serve both arms of a symmetric model.

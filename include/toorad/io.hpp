@@ -6,6 +6,7 @@
 #include "toorad/io/feasibility_dataset.hpp"
 #include "toorad/io/profile_json.hpp"
 #include "toorad/io/plan_json.hpp"
+#include "toorad/io/planner_problem.hpp"
 #include "toorad/io/svg.hpp"
 #include "toorad/io/svg_person.hpp"
 #include "toorad/io/svg_plan.hpp"

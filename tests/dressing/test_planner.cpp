@@ -17,17 +17,7 @@ namespace {
 
 const A kForward(0, 0, deg(90), 0);  // left arm straight out in front
 
-PlannerProblem default_problem() {
-  const Profile profile = default_profile();
-  PlannerProblem p;
-  p.human = HumanModel<double>(profile.body);
-  p.left_rom = profile.left_rom;
-  p.right_rom = profile.right_rom;
-  p.wheelchair.emplace(*profile.wheelchair);
-  p.dress = profile.dress;
-  p.sequences = profile.subtask_sequences;
-  return p;
-}
+PlannerProblem default_problem() { return planner_problem(default_profile()); }
 
 // A budget small enough for debug and sanitizer builds.
 PlannerBudget tiny_budget() {

@@ -14,12 +14,7 @@ namespace {
 // One small plan of the left arm (the planner's tiny budget), shared by the cases below.
 const Plan& small_plan() {
   static const Plan plan = [] {
-    const Profile profile = default_profile();
-    PlannerProblem p;
-    p.human = HumanModel<double>(profile.body);
-    p.left_rom = profile.left_rom;
-    p.right_rom = profile.right_rom;
-    p.wheelchair.emplace(*profile.wheelchair);
+    PlannerProblem p = planner_problem(default_profile());
     p.sequences = {{{Side::Left, SubtaskKind::WholeArm}}};
     PlannerBudget b = PlannerBudget::fast();
     b.grid_step = 10 * M_PI / 180;

@@ -19,6 +19,7 @@
 /// Determinism: every CMA-ES draws from its own seeded stream and each candidate's score is a pure
 /// function of the candidate, so the plan is bit-identical for any thread count and any run.
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <optional>
 #include <string_view>
+#include <utility>
 
 #include "toorad/body/arm_kinematics.hpp"
 #include "toorad/body/human_model.hpp"
