@@ -219,3 +219,20 @@ TEST_CASE("dressing: planner input validation names the field", "[dressing]") {
   CHECK(one.weights.zeta == 0.5);
   CHECK(one.weights.eta == 5);
 }
+
+TEST_CASE("dressing: the scene moves the dressed arm in place", "[dressing]") {
+  const PlannerProblem p = default_problem();
+  DressingScene<double> scene(p.human, p.wheelchair);
+  CHECK(scene.obstacles().size() == kBodyPartCount + Wheelchair<double>::kBoxCount + 2);
+  CHECK(scene.gown_obstacles().size() == Wheelchair<double>::kBoxCount + 2);
+  ArmPose<double> pose;
+  arm_forward_kinematics(p.human, Side::Left, kForward, pose);
+  scene.pose_arm(pose);
+  const int forearm = static_cast<int>(arm_parts(Side::Left)[1]);
+  CHECK((scene.obstacles().shape(forearm).capsule.p1 - pose.wrist).norm() == 0);
+  CHECK((scene.obstacles().bound_center(forearm) - (pose.elbow + pose.wrist) / 2).norm() < 1e-15);
+  const int right_forearm = static_cast<int>(arm_parts(Side::Right)[1]);
+  CHECK((scene.obstacles().shape(right_forearm).capsule.p1 - p.human.rest_capsule(arm_parts(Side::Right)[1]).p1).norm() == 0);
+  const DressingScene<double> no_chair(p.human, std::nullopt);
+  CHECK(no_chair.environment().gown_obstacles == nullptr);
+}

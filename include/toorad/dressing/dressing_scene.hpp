@@ -19,8 +19,7 @@ namespace toorad {
 template <class Scalar>
 class DressingScene {
  public:
-  explicit DressingScene(const HumanModel<Scalar>& human, const std::optional<Wheelchair<Scalar>>& wheelchair)
-      : rest_(human) {
+  explicit DressingScene(const HumanModel<Scalar>& human, const std::optional<Wheelchair<Scalar>>& wheelchair) {
     for (int i = 0; i < kBodyPartCount; ++i) {
       const auto part = static_cast<BodyPart>(i);
       obstacles_.add(CollisionShape<Scalar>::of(human.rest_capsule(part)), to_string(part));
@@ -46,12 +45,6 @@ class DressingScene {
       obstacles_.set(static_cast<int>(parts[static_cast<std::size_t>(k)]), CollisionShape<Scalar>::of(*capsules[k]));
   }
 
-  /// Puts an arm back at rest (hanging).
-  void rest_arm(Side side) noexcept {
-    for (BodyPart part : arm_parts(side))
-      obstacles_.set(static_cast<int>(part), CollisionShape<Scalar>::of(rest_.rest_capsule(part)));
-  }
-
   const CollisionWorld<Scalar>& obstacles() const noexcept { return obstacles_; }
   const CollisionWorld<Scalar>& gown_obstacles() const noexcept { return gown_obstacles_; }
   /// The robot score's view (pointers into this scene).
@@ -60,7 +53,6 @@ class DressingScene {
   }
 
  private:
-  HumanModel<Scalar> rest_;
   CollisionWorld<Scalar> obstacles_;
   CollisionWorld<Scalar> gown_obstacles_;
 };
