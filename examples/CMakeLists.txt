@@ -87,3 +87,5 @@ add_test(NAME "examples: toorad_plan exits 2 on a bad budget"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan> "-DARGS=--budget;slow"
                  -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=--budget 'slow': must be paper or fast"
                  -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
+
+toorad_add_example(toorad_execute)

@@ -23,6 +23,8 @@
 
 #include <toorad/toorad.hpp>
 
+#include "cli.hpp"
+
 namespace {
 
 struct Arguments {
@@ -38,15 +40,7 @@ struct Arguments {
   std::vector<std::string> merge;
 };
 
-long long parse_integer(const std::string& option, const std::string& text, long long lo, long long hi) {
-  char* end = nullptr;
-  errno = 0;
-  const long long v = std::strtoll(text.c_str(), &end, 10);
-  if (text.empty() || errno != 0 || *end != '\0' || v < lo || v > hi)
-    throw toorad::InvalidArgument(option + " '" + text + "': must be an integer in [" + std::to_string(lo) + ", " +
-                                  std::to_string(hi) + "]");
-  return v;
-}
+using toorad_examples::parse_integer;
 
 Arguments parse(int argc, char** argv) {
   Arguments a;

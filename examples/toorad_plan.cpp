@@ -17,6 +17,8 @@
 
 #include <toorad/toorad.hpp>
 
+#include "cli.hpp"
+
 #ifndef TOORAD_FEASIBILITY_DATA_DIR
 #define TOORAD_FEASIBILITY_DATA_DIR "examples/data/feasibility"
 #endif
@@ -41,16 +43,7 @@ Arguments parse(int argc, char** argv) {
       if (i + 1 >= argc) throw toorad::InvalidArgument(arg + ": missing value");
       return argv[++i];
     };
-    auto integer = [&](long long lo, long long hi) {
-      const std::string v = next();
-      char* end = nullptr;
-      errno = 0;
-      const long long n = std::strtoll(v.c_str(), &end, 10);
-      if (v.empty() || errno != 0 || *end != '\0' || n < lo || n > hi)
-        throw toorad::InvalidArgument(arg + " '" + v + "': must be an integer in [" + std::to_string(lo) + ", " +
-                                      std::to_string(hi) + "]");
-      return n;
-    };
+    auto integer = [&](long long lo, long long hi) { return toorad_examples::parse_integer(arg, next(), lo, hi); };
     if (arg == "--profile") {
       a.profile = next();
     } else if (arg == "--budget") {

@@ -6,6 +6,7 @@
 #include "toorad/dressing/dressing_scene.hpp"
 #include "toorad/dressing/feasibility.hpp"
 #include "toorad/dressing/objective.hpp"
+#include "toorad/dressing/planned_subtask.hpp"
 #include "toorad/dressing/planner.hpp"
 #include "toorad/dressing/robot_reach_score.hpp"
 #include "toorad/dressing/robot_search.hpp"

@@ -7,6 +7,7 @@
 
 #include "toorad/body.hpp"
 #include "toorad/cloth.hpp"
+#include "toorad/control.hpp"
 #include "toorad/core.hpp"
 #include "toorad/dexterity.hpp"
 #include "toorad/dressing.hpp"

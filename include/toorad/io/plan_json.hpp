@@ -32,8 +32,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "toorad/io/json_reader.hpp"
+
 #include "toorad/core/check.hpp"
 #include "toorad/core/version.hpp"
+#include "toorad/dressing/planned_subtask.hpp"
 #include "toorad/dressing/planner.hpp"
 #include "toorad/dressing/subtask.hpp"
 #include "toorad/robot/robot_placement.hpp"
@@ -142,16 +145,6 @@ inline nlohmann::ordered_json write_plan(const Plan& plan, const PlanFileInfo& i
   return j;
 }
 
-/// What the executor needs of one planned subtask.
-struct PlannedSubtask {
-  Subtask subtask;
-  ArmConfig<double> a = ArmConfig<double>::Zero();
-  RobotConfig<double> robot = RobotConfig<double>::Zero();
-  std::vector<Iso3<double>> gripper_W;  ///< r_gripper_tool_frame goals in W
-  std::vector<Vec<double, 7>> joint_path;
-  double r_reach = 0, r_manip = 0, objective = 0;
-};
-
 /// A plan.json read back.
 struct PlanFile {
   std::string profile, profile_hash, budget;
@@ -161,68 +154,6 @@ struct PlanFile {
   std::vector<PlannedSubtask> subtasks;
 };
 
-namespace detail {
-/// Field access with JSON-path errors ("subtasks[1].robot.x_m: missing").
-class PlanReader {
- public:
-  PlanReader(const nlohmann::json& node, std::string path) : node_(node), path_(std::move(path)) {}
-  [[noreturn]] void fail(const std::string& what) const { throw InvalidArgument("plan: " + path_ + ": " + what); }
-  PlanReader at(const std::string& key) const {
-    if (!node_.is_object()) fail("must be an object");
-    const auto it = node_.find(key);
-    if (it == node_.end()) PlanReader(node_, path_ + "." + key).fail("missing");
-    return PlanReader(*it, path_.empty() ? key : path_ + "." + key);
-  }
-  PlanReader element(std::size_t i) const { return PlanReader(node_.at(i), path_ + "[" + std::to_string(i) + "]"); }
-  std::size_t array(std::size_t min, std::size_t max) const {
-    if (!node_.is_array()) fail("must be an array");
-    if (node_.size() < min || node_.size() > max)
-      fail("has " + std::to_string(node_.size()) + " elements, expected " + std::to_string(min) + " to " + std::to_string(max));
-    return node_.size();
-  }
-  double number() const {
-    if (!node_.is_number()) fail("must be a number");
-    const double v = node_.get<double>();
-    if (!std::isfinite(v)) fail("must be finite");
-    return v;
-  }
-  std::string string() const {
-    if (!node_.is_string()) fail("must be a string");
-    return node_.get<std::string>();
-  }
-  bool boolean() const {
-    if (!node_.is_boolean()) fail("must be true or false");
-    return node_.get<bool>();
-  }
-  template <int N>
-  Vec<double, N> vec() const {
-    array(N, N);
-    Vec<double, N> v;
-    for (int i = 0; i < N; ++i) v[i] = element(static_cast<std::size_t>(i)).number();
-    return v;
-  }
-  Iso3<double> pose() const {
-    const Vec<double, 3> p = at("p_m").vec<3>();
-    const Vec<double, 4> q = at("q_wxyz").vec<4>();
-    if (std::abs(q.norm() - 1) > 1e-6) at("q_wxyz").fail("is not a unit quaternion (norm " + std::to_string(q.norm()) + ")");
-    Iso3<double> X = Iso3<double>::Identity();
-    X.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
-    X.translation() = p;
-    return X;
-  }
-  Subtask subtask() const {
-    const std::string s = string();
-    for (Side side : {Side::Left, Side::Right})
-      for (SubtaskKind kind : {SubtaskKind::WholeArm, SubtaskKind::Forearm, SubtaskKind::UpperArm})
-        if (s == to_string(Subtask{side, kind})) return Subtask{side, kind};
-    fail("'" + s + "' is not a subtask");
-  }
-
- private:
-  const nlohmann::json& node_;
-  std::string path_;
-};
-}  // namespace detail
 
 /// Reads and validates plan.json text: the format version, the types, sizes and finiteness of
 /// every field the executor uses, unit quaternions, one 7-vector per goal in a feasible plan, and
@@ -235,7 +166,7 @@ inline PlanFile parse_plan(const std::string& text) {
   } catch (const nlohmann::json::exception& e) {
     throw InvalidArgument(std::string("plan: not valid JSON: ") + e.what());
   }
-  const detail::PlanReader root(document, "");
+  const detail::JsonReader root(document, "", "plan");
   if (root.at("toorad_plan").number() != 1) root.at("toorad_plan").fail("only format 1 is known");
   PlanFile f;
   f.profile = root.at("profile").string();
@@ -245,23 +176,23 @@ inline PlanFile parse_plan(const std::string& text) {
   if (seed < 0 || seed != std::floor(seed)) root.at("seed").fail("must be a non-negative integer");
   f.seed = static_cast<std::uint64_t>(seed);
   f.feasible = root.at("feasible").boolean();
-  const detail::PlanReader seq = root.at("sequence");
+  const detail::JsonReader seq = root.at("sequence");
   const std::size_t n = seq.array(f.feasible ? 1 : 0, 16);
   for (std::size_t i = 0; i < n; ++i) f.sequence.push_back(seq.element(i).subtask());
-  const detail::PlanReader subs = root.at("subtasks");
+  const detail::JsonReader subs = root.at("subtasks");
   subs.array(n, n);
   for (std::size_t i = 0; i < n; ++i) {
-    const detail::PlanReader s = subs.element(i);
+    const detail::JsonReader s = subs.element(i);
     PlannedSubtask t;
     t.subtask = s.at("name").subtask();
     if (t.subtask != f.sequence[i]) s.at("name").fail("is " + to_string(t.subtask) + " but sequence[" + std::to_string(i) + "] is " + to_string(f.sequence[i]));
     t.a = s.at("arm_angles_rad").vec<4>();
-    const detail::PlanReader r = s.at("robot");
+    const detail::JsonReader r = s.at("robot");
     t.robot = RobotConfig<double>(r.at("x_m").number(), r.at("y_m").number(), r.at("theta_rad").number(), r.at("spine_m").number());
-    const detail::PlanReader goals = s.at("goals");
+    const detail::JsonReader goals = s.at("goals");
     const std::size_t g = goals.array(1, 100);
     for (std::size_t k = 0; k < g; ++k) t.gripper_W.push_back(goals.element(k).at("gripper_W").pose());
-    const detail::PlanReader path = s.at("joint_path");
+    const detail::JsonReader path = s.at("joint_path");
     path.array(f.feasible ? g : 0, g);
     for (std::size_t k = 0; k < path.array(0, g); ++k) t.joint_path.push_back(path.element(k).vec<7>());
     t.r_reach = s.at("r_reach").number();

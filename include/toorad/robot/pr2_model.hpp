@@ -80,6 +80,8 @@ class Pr2Model {
     hard_upper_ << Scalar(0.33), Scalar(0.714601836603), Scalar(1.3963), Scalar(0.8), Scalar(0.0), pi, Scalar(0.0), pi;
     soft_lower_ << Scalar(0.0115), Scalar(-2.1353981634), Scalar(-0.3536), Scalar(-3.75), Scalar(-2.1213), -pi, Scalar(-2.0), -pi;
     soft_upper_ << Scalar(0.325), Scalar(0.564601836603), Scalar(1.2963), Scalar(0.65), Scalar(-0.15), pi, Scalar(-0.1), pi;
+    velocity_limit_ << Scalar(0.013), Scalar(2.088), Scalar(2.082), Scalar(3.27), Scalar(3.3), Scalar(3.6), Scalar(3.078),
+        Scalar(3.6);
     continuous_ = {false, false, false, false, false, true, false, true};
     primitives_ = make_primitives();
     for (auto& p : primitives_) {
@@ -144,6 +146,8 @@ class Pr2Model {
   const Config& upper(Pr2LimitSet set) const noexcept {
     return set == Pr2LimitSet::Hard ? hard_upper_ : set == Pr2LimitSet::Soft ? soft_upper_ : custom_upper_;
   }
+  /// The URDF's velocity limits [m/s for the torso, rad/s for the arm joints].
+  const Config& velocity_limit() const noexcept { return velocity_limit_; }
   /// Forearm roll (5) and wrist roll (7) are continuous.
   const std::array<bool, kJoints>& continuous() const noexcept { return continuous_; }
   /// True when every non-continuous joint of q is within the selected limits (± tolerance).
@@ -210,7 +214,7 @@ class Pr2Model {
 
   Chain chain_;
   Pr2LimitSet limit_set_;
-  Config hard_lower_, hard_upper_, soft_lower_, soft_upper_, custom_lower_, custom_upper_;
+  Config hard_lower_, hard_upper_, soft_lower_, soft_upper_, custom_lower_, custom_upper_, velocity_limit_;
   std::array<bool, kJoints> continuous_{};
   std::array<Pr2CollisionPrimitive<Scalar>, kPrimitives> primitives_{};
   Scalar shoulder_bound_radius_ = 0;

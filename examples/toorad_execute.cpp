@@ -1,0 +1,130 @@
+// Runs a plan on the mock PR2: every subtask of plan.json, with the person's arm moving as asked
+// and the faults of a fault file, under the 20 Hz dressing executor and its safety supervisor.
+//
+//   toorad_execute --plan plan.json [--profile P.json] [--motion still|drift|tremor|jerks|step]
+//                  [--faults FILE] [--seed S] [--report FILE] [--trace FILE]
+//
+// The person is the plan's profile (the built-in 50th-percentile one unless --profile names the
+// profile the plan was made for; its hash must match the plan's). Prints one line per subtask.
+// Exit codes: 0 every subtask succeeded, 1 a subtask stopped safely, 2 bad input.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <toorad/toorad.hpp>
+
+#include "cli.hpp"
+
+namespace {
+
+struct Arguments {
+  std::string plan, profile, faults, report, trace;
+  std::string motion = "still";
+  std::uint64_t seed = 1;
+};
+
+Arguments parse(int argc, char** argv) {
+  Arguments a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) throw toorad::InvalidArgument(arg + ": missing value");
+      return argv[++i];
+    };
+    if (arg == "--plan") {
+      a.plan = next();
+    } else if (arg == "--profile") {
+      a.profile = next();
+    } else if (arg == "--motion") {
+      a.motion = next();
+      toorad::parse_person_motion_kind(a.motion);
+    } else if (arg == "--faults") {
+      a.faults = next();
+    } else if (arg == "--seed") {
+      a.seed = static_cast<std::uint64_t>(toorad_examples::parse_integer(arg, next(), 0, 1LL << 62));
+    } else if (arg == "--report") {
+      a.report = next();
+    } else if (arg == "--trace") {
+      a.trace = next();
+    } else if (arg == "--help" || arg == "-h") {
+      std::printf("usage: toorad_execute --plan plan.json [--profile P.json] [--motion still|drift|tremor|jerks|step]\n"
+                  "                      [--faults FILE] [--seed S] [--report FILE] [--trace FILE]\n");
+      std::exit(0);
+    } else {
+      throw toorad::InvalidArgument("unknown argument '" + arg + "' (see --help)");
+    }
+  }
+  if (a.plan.empty()) throw toorad::InvalidArgument("--plan: missing (see --help)");
+  return a;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Arguments args;
+  toorad::PlanFile plan;
+  toorad::Profile profile;
+  toorad::ExecutionSettings settings;
+  try {
+    args = parse(argc, argv);
+    plan = toorad::load_plan(args.plan);
+    profile = args.profile.empty() ? toorad::default_profile() : toorad::load_profile(args.profile);
+    const std::string hash = toorad::profile_hash(profile);
+    if (hash != plan.profile_hash)
+      throw toorad::InvalidArgument("the plan was made for profile '" + plan.profile + "' (hash " + plan.profile_hash +
+                                    "), not '" + profile.name + "' (hash " + hash + "): pass it with --profile");
+    if (!plan.feasible || plan.subtasks.empty())
+      throw toorad::InvalidArgument("'" + args.plan + "' holds no feasible plan: nothing to execute");
+    settings.motion.kind = toorad::parse_person_motion_kind(args.motion);
+    if (!args.faults.empty()) settings.faults = toorad::load_fault_plan(args.faults);
+    settings.seed = args.seed;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "toorad_execute: %s\n", e.what());
+    return 2;
+  }
+
+  const toorad::PlannerProblem problem = toorad::planner_problem(profile);
+  toorad::MockPr2 mock(problem.robot, problem.human);
+  auto executor = std::make_unique<toorad::DressingExecutor>(problem.robot);
+  std::vector<toorad::ExecutedSubtask> runs;
+  std::vector<toorad::TickRecord> trace;
+  std::ofstream trace_out;
+  if (!args.trace.empty()) {
+    trace_out.open(args.trace, std::ios::binary | std::ios::trunc);
+    trace_out << toorad::kTraceCsvHeader << '\n';
+  }
+  std::printf("toorad_execute: %s (%s), motion %s, %d fault(s), seed %llu\n", args.plan.c_str(), plan.profile.c_str(),
+              args.motion.c_str(), settings.faults.size(), static_cast<unsigned long long>(args.seed));
+  try {
+    for (std::size_t i = 0; i < plan.subtasks.size(); ++i) {
+      const toorad::PlannedSubtask& s = plan.subtasks[i];
+      const toorad::SubtaskReport r = toorad::execute_subtask(mock, *executor, s, static_cast<int>(i), settings,
+                                                              args.trace.empty() ? nullptr : &trace);
+      runs.push_back({s.subtask, r});
+      char distance[64] = "-";
+      if (std::isfinite(r.min_distance_m))
+        std::snprintf(distance, sizeof distance, "%.1f-%.1f cm", r.min_distance_m * 100, r.max_distance_m * 100);
+      std::printf("  %-16s %-8s %-22s %5.1f s (tracking %5.1f s)  goals %d/%d  peak %5.2f N  distance %s\n",
+                  toorad::to_string(s.subtask).c_str(), r.success ? "success" : "stopped", toorad::to_string(r.stop_reason),
+                  r.duration_s, r.tracking_s, r.goals_reached, r.goal_count, r.peak_force_n, distance);
+      if (trace_out.is_open()) toorad::write_trace_csv(trace_out, s.subtask, trace);
+    }
+    const toorad::ExecutionInfo info{plan.profile, args.motion, args.seed};
+    const nlohmann::ordered_json report = toorad::write_execution_report(runs, info);
+    if (!args.report.empty()) {
+      std::ofstream out(args.report, std::ios::binary | std::ios::trunc);
+      out << report.dump(2) << '\n';
+      if (!out.good()) throw std::runtime_error("cannot write '" + args.report + "'");
+    }
+    if (trace_out.is_open() && !trace_out.good()) throw std::runtime_error("cannot write '" + args.trace + "'");
+    std::printf("%s: %s\n", report["success"].get<bool>() ? "all subtasks succeeded" : "stopped",
+                report["stop_reason"].get<std::string>().c_str());
+    return report["success"].get<bool>() ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "toorad_execute: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,408 @@
+#pragma once
+/// @file
+/// The dressing executor: the authors' 20 Hz Cartesian PD controller (toorad-facts §12) with a
+/// safety supervisor, written as a controller that sees only the hardware interface's State and
+/// writes a Command, tick by tick, on the caller's clock.
+///
+/// Each tick, in this order:
+///  1. Supervisor (latches a stop in the same tick): run-stop pressed; F/T reading invalid or
+///     saturated; |F| above the force limit (15 N); more than `max_stale_ticks` consecutive ticks of
+///     stale data (joint-state sequence, F/T stamp or capacitive stamp not advancing). While data is
+///     stale (up to that limit) the arm holds.
+///  2. Start trigger: no motion until a valid capacitive reading is within trigger_distance_m.
+///  3. Tracking: the gripper goal's position error in the current gripper frame G with its z zeroed,
+///     capped at max_step_m, drives Δp = Kp e + Kd (e − e_prev) in G's x/y; the capacitive reading
+///     holds distance_target_m along G's z (the arm lies along −z) outside a dead band (an error
+///     below −0.05 m is clamped; moving away is doubled, as the authors did); the orientation turns
+///     by Kp · orientation_gain × the error angle. The step's pose goes through the closed-form IK
+///     with the upper-arm roll held at its current value (else the full sweep), the solution nearest
+///     the current joints wins, and the joint velocities reach it in one nominal period, scaled
+///     down together to the joint speed limit. A goal is reached at a planar error below 2 cm and
+///     5°; the last goal ends the subtask with success.
+///  Never blind: with the capacitive reading invalid the arm holds (no planar motion, no approach)
+///  and, after capacitive_timeout_ticks, stops. After a latched stop the command is zero until
+///  reset(), which re-anchors to the measured pose (no old reference is replayed) and waits for the
+///  trigger again.
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "toorad/control/hardware_interface.hpp"
+#include "toorad/core/check.hpp"
+#include "toorad/robot/pr2_ik.hpp"
+#include "toorad/robot/pr2_model.hpp"
+
+namespace toorad {
+
+/// Why the executor stopped.
+enum class StopReason {
+  None,                  ///< still running (or waiting)
+  Completed,             ///< the final goal was reached
+  ForceLimit,            ///< |F| above the force limit
+  ForceSensorInvalid,    ///< the F/T reading was invalid (dropout, NaN) or saturated
+  EmergencyStop,         ///< the run-stop was pressed
+  StaleData,             ///< feedback did not advance for more than max_stale_ticks
+  CapacitiveLost,        ///< no valid capacitive reading for capacitive_timeout_ticks while tracking
+  IkFailure,             ///< no IK solution for max_ik_failures consecutive ticks
+  HardwareError,         ///< read() or write() returned Error (communication failure)
+  Timeout,               ///< the subtask's time budget ran out (the runner's)
+};
+
+constexpr const char* to_string(StopReason r) noexcept {
+  switch (r) {
+    case StopReason::None: return "none";
+    case StopReason::Completed: return "completed";
+    case StopReason::ForceLimit: return "force_limit";
+    case StopReason::ForceSensorInvalid: return "force_sensor_invalid";
+    case StopReason::EmergencyStop: return "emergency_stop";
+    case StopReason::StaleData: return "stale_data";
+    case StopReason::CapacitiveLost: return "capacitive_lost";
+    case StopReason::IkFailure: return "ik_failure";
+    case StopReason::HardwareError: return "hardware_error";
+    case StopReason::Timeout: return "timeout";
+  }
+  return "?";
+}
+
+/// Where the executor is.
+enum class ExecutorPhase { Idle, WaitingForTrigger, Tracking, Stopped, Done };
+
+constexpr const char* to_string(ExecutorPhase p) noexcept {
+  switch (p) {
+    case ExecutorPhase::Idle: return "idle";
+    case ExecutorPhase::WaitingForTrigger: return "waiting";
+    case ExecutorPhase::Tracking: return "tracking";
+    case ExecutorPhase::Stopped: return "stopped";
+    case ExecutorPhase::Done: return "done";
+  }
+  return "?";
+}
+
+/// The controller's parameters (defaults: the authors' executor and the safety limits).
+struct ExecutorOptions {
+  double rate_hz = 20;                     ///< nominal control rate
+  double kp = 0.14, kd = 0.1;              ///< PD gains on the planar error
+  double max_step_m = 0.04;                ///< the planar error's norm is capped here [m]
+  double orientation_gain = 0.5;           ///< orientation step = kp × this × error angle
+  double distance_target_m = 0.05;         ///< capacitive distance held along G's z [m]
+  double distance_dead_band_m = 0.005;
+  double distance_gain = 0.5;              ///< fraction of the distance error corrected per tick
+  double min_distance_error_m = -0.05;     ///< closer-than-target errors are clamped here [m]
+  double trigger_distance_m = 0.05;        ///< motion starts when the reading is this close [m]
+  double force_limit_n = 15;               ///< stop when |F| exceeds this [N]
+  int max_stale_ticks = 2;                 ///< stop when data is stale for more ticks than this
+  int capacitive_timeout_ticks = 40;       ///< stop after this many ticks without a valid reading
+  int max_ik_failures = 40;                ///< stop after this many consecutive IK failures
+  double goal_tolerance_m = 0.02;          ///< planar error to count a goal as reached [m]
+  double goal_tolerance_rad = 5 * M_PI / 180;
+  double joint_speed_limit = 20 * M_PI / 180;  ///< per joint [rad/s] (the authors' ≤ 20°/s)
+  double max_joint_step = 0.5;             ///< IK solutions farther than this from the current joints are refused [rad]
+  double ik_free_step = 0.1;               ///< the fallback IK sweep's upper-arm roll step [rad]
+
+  /// @throws InvalidArgument naming the field unless every value is finite and in range.
+  void validate() const {
+    const double positive[] = {rate_hz, max_step_m, distance_target_m, trigger_distance_m, force_limit_n,
+                               goal_tolerance_m, goal_tolerance_rad, joint_speed_limit, max_joint_step, ik_free_step};
+    const char* positive_names[] = {"rate_hz", "max_step_m", "distance_target_m", "trigger_distance_m",
+                                    "force_limit_n", "goal_tolerance_m", "goal_tolerance_rad", "joint_speed_limit",
+                                    "max_joint_step", "ik_free_step"};
+    for (int i = 0; i < 10; ++i)
+      TOORAD_CHECK(std::isfinite(positive[i]) && positive[i] > 0, "ExecutorOptions.", positive_names[i], " = ",
+                   positive[i], ": must be finite and > 0");
+    const double nonnegative[] = {kp, kd, orientation_gain, distance_dead_band_m, distance_gain};
+    const char* nonnegative_names[] = {"kp", "kd", "orientation_gain", "distance_dead_band_m", "distance_gain"};
+    for (int i = 0; i < 5; ++i)
+      TOORAD_CHECK(std::isfinite(nonnegative[i]) && nonnegative[i] >= 0, "ExecutorOptions.", nonnegative_names[i],
+                   " = ", nonnegative[i], ": must be finite and >= 0");
+    TOORAD_CHECK(std::isfinite(min_distance_error_m) && min_distance_error_m < 0,
+                 "ExecutorOptions.min_distance_error_m = ", min_distance_error_m, ": must be finite and < 0");
+    TOORAD_CHECK(max_stale_ticks >= 0, "ExecutorOptions.max_stale_ticks = ", max_stale_ticks, ": must be >= 0");
+    TOORAD_CHECK(capacitive_timeout_ticks >= 1, "ExecutorOptions.capacitive_timeout_ticks = ", capacitive_timeout_ticks,
+                 ": must be >= 1");
+    TOORAD_CHECK(max_ik_failures >= 1, "ExecutorOptions.max_ik_failures = ", max_ik_failures, ": must be >= 1");
+  }
+};
+
+/// What one tick did (for traces and tests).
+struct ExecutorTick {
+  ExecutorPhase phase = ExecutorPhase::Idle;  ///< after the tick
+  StopReason stop = StopReason::None;         ///< the latched reason (None while running)
+  bool stopped_this_tick = false;
+  bool stale = false;                         ///< the data of this tick was stale
+  bool ik_failed = false;
+  int goal = 0;                               ///< the goal being tracked after the tick
+  double planar_error_m = kNaN;               ///< to the goal, before the step
+  double force_n = kNaN;                      ///< |F| read (NaN if invalid)
+  Vec<double, 3> step_G = Vec<double, 3>::Zero();  ///< commanded Cartesian step in G [m]
+};
+
+/// The executor (see the file comment). Holds the goals of one subtask in a fixed-size array.
+class DressingExecutor {
+ public:
+  static constexpr int kMaxGoals = 128;
+
+  /// @throws InvalidArgument from ExecutorOptions::validate.
+  explicit DressingExecutor(const Pr2Model<double>& robot, const ExecutorOptions& options = {})
+      : robot_(robot), options_(options) {
+    options.validate();
+  }
+
+  const ExecutorOptions& options() const noexcept { return options_; }
+
+  /// Loads a subtask: its gripper goals X_BG (r_gripper_tool_frame in base_footprint), in order,
+  /// and optionally the planned right-arm joints per goal (the executor then steers the upper-arm
+  /// roll toward the planned one, at most joint_speed_limit, so the arm keeps the planned posture
+  /// instead of drifting into its joint limits), and waits for the trigger.
+  /// @throws InvalidArgument unless 1 ≤ count ≤ kMaxGoals, every pose is finite and rigid, and
+  ///         the planned joints (if any) are finite, one vector per goal.
+  template <class Goals>
+  void start(const Goals& goals_B, const std::vector<Vec<double, 7>>& planned_joints = {}) {
+    TOORAD_CHECK(planned_joints.empty() || planned_joints.size() == goals_B.size(), "DressingExecutor::start: ",
+                 planned_joints.size(), " planned joint vectors for ", goals_B.size(), " goals");
+    for (std::size_t i = 0; i < planned_joints.size(); ++i) {
+      TOORAD_CHECK(planned_joints[i].allFinite(), "DressingExecutor::start: planned joints of goal ", i, " are not finite");
+      planned_roll_[i] = planned_joints[i][2];
+    }
+    has_plan_ = !planned_joints.empty();
+    const std::size_t n = goals_B.size();
+    TOORAD_CHECK(n >= 1 && n <= static_cast<std::size_t>(kMaxGoals), "DressingExecutor::start: ", n,
+                 " goals, expected 1 to ", kMaxGoals);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Iso3<double>& X = goals_B[i];
+      TOORAD_CHECK(X.matrix().allFinite(), "DressingExecutor::start: goal ", i, " is not finite");
+      TOORAD_CHECK((X.linear().transpose() * X.linear() - Mat<double, 3, 3>::Identity()).norm() < 1e-6,
+                   "DressingExecutor::start: goal ", i, " has no rotation matrix");
+      goals_[i] = X;
+    }
+    goal_count_ = static_cast<int>(n);
+    goal_ = 0;
+    stop_ = StopReason::None;
+    phase_ = ExecutorPhase::WaitingForTrigger;
+    clear_counters();
+    have_sample_ = false;
+    last_ft_stamp_ = last_capacitive_stamp_ = Time{std::numeric_limits<std::int64_t>::min()};
+  }
+
+  ExecutorPhase phase() const noexcept { return phase_; }
+  StopReason stop_reason() const noexcept { return stop_; }
+  int goal() const noexcept { return goal_; }
+  int goal_count() const noexcept { return goal_count_; }
+
+  /// Latches a stop from outside (the runner's hardware error or timeout). Allocation: none.
+  void stop(StopReason reason) noexcept {
+    if (phase_ == ExecutorPhase::Stopped || phase_ == ExecutorPhase::Done) return;
+    stop_ = reason;
+    phase_ = ExecutorPhase::Stopped;
+  }
+
+  /// Clears a latched stop: the next ticks wait for the trigger and then track the current goal
+  /// from the measured pose. No effect after success.
+  void reset() noexcept {
+    if (phase_ != ExecutorPhase::Stopped) return;
+    stop_ = StopReason::None;
+    phase_ = ExecutorPhase::WaitingForTrigger;
+    clear_counters();
+    have_sample_ = false;
+  }
+
+  /// One control tick: reads `state`, writes `command` (zero unless tracking).
+  /// Allocation: none. Complexity: one FK and one IK at a fixed upper-arm roll (≤ 8 solutions);
+  /// the full IK sweep (~47 roll values) when that finds none.
+  ExecutorTick update(Time, Duration, const State& state, Command& command) noexcept {
+    ExecutorTick tick;
+    command.arm_velocity.setZero();
+    tick.force_n = state.ft.valid ? state.ft.force.norm() : kNaN;
+    if (phase_ == ExecutorPhase::Idle || phase_ == ExecutorPhase::Stopped || phase_ == ExecutorPhase::Done)
+      return finish(tick);
+
+    // 1. Supervisor.
+    const bool stale_joints = have_sample_ && state.sequence == last_sequence_;
+    const bool stale_ft = have_sample_ && state.ft.stamp <= last_ft_stamp_;
+    const bool stale_capacitive = have_sample_ && state.capacitive.stamp <= last_capacitive_stamp_;
+    tick.stale = stale_joints || stale_ft || stale_capacitive;
+    stale_ticks_ = tick.stale ? stale_ticks_ + 1 : 0;
+    have_sample_ = true;
+    last_sequence_ = state.sequence;
+    last_ft_stamp_ = std::max(last_ft_stamp_, state.ft.stamp);
+    last_capacitive_stamp_ = std::max(last_capacitive_stamp_, state.capacitive.stamp);
+    StopReason reason = StopReason::None;
+    if (state.emergency_stop) {
+      reason = StopReason::EmergencyStop;
+    } else if (!state.ft.valid || state.ft.saturated || !state.ft.force.allFinite()) {
+      reason = StopReason::ForceSensorInvalid;
+    } else if (state.ft.force.norm() > options_.force_limit_n) {
+      reason = StopReason::ForceLimit;
+    } else if (stale_ticks_ > options_.max_stale_ticks) {
+      reason = StopReason::StaleData;
+    } else if (!state.position.allFinite()) {
+      reason = StopReason::StaleData;
+    }
+    if (reason != StopReason::None) {
+      stop(reason);
+      tick.stopped_this_tick = true;
+      return finish(tick);
+    }
+    if (tick.stale) return finish(tick);
+
+    // 2. Trigger.
+    const CapacitiveReading& cap = state.capacitive;
+    const bool cap_ok = cap.valid && std::isfinite(cap.distance_m);
+    if (phase_ == ExecutorPhase::WaitingForTrigger) {
+      if (!(cap_ok && cap.distance_m <= options_.trigger_distance_m)) return finish(tick);
+      phase_ = ExecutorPhase::Tracking;
+      e_prev_.setZero();
+    }
+
+    // 3. Tracking.
+    if (!cap_ok) {
+      if (++capacitive_lost_ticks_ >= options_.capacitive_timeout_ticks) {
+        stop(StopReason::CapacitiveLost);
+        tick.stopped_this_tick = true;
+      }
+      return finish(tick);
+    }
+    capacitive_lost_ticks_ = 0;
+    const Vec<double, 8>& q = state.position;
+    const Iso3<double> X_BG = pr2_tool_pose(robot_, q);
+    const Mat<double, 3, 3> R_BG = X_BG.linear();
+    Vec<double, 3> e;
+    double angle = 0;
+    Eigen::AngleAxisd rotation_error;
+    for (;;) {
+      const Iso3<double>& goal = goals_[static_cast<std::size_t>(goal_)];
+      e = R_BG.transpose() * (goal.translation() - X_BG.translation());
+      e.z() = 0;
+      rotation_error = Eigen::AngleAxisd(R_BG.transpose() * goal.linear());
+      angle = std::abs(rotation_error.angle());
+      tick.planar_error_m = e.norm();
+      if (tick.planar_error_m >= options_.goal_tolerance_m || angle > options_.goal_tolerance_rad) break;
+      if (++goal_ == goal_count_) {
+        goal_ = goal_count_ - 1;
+        stop_ = StopReason::Completed;
+        phase_ = ExecutorPhase::Done;
+        return finish(tick);
+      }
+      e_prev_.setZero();
+    }
+    const double norm = e.norm();
+    if (norm > options_.max_step_m) e *= options_.max_step_m / norm;
+    Vec<double, 3> step = options_.kp * e + options_.kd * (e - e_prev_);
+    e_prev_ = e;
+    double distance_error = cap.distance_m - options_.distance_target_m;
+    if (std::abs(distance_error) <= options_.distance_dead_band_m) distance_error = 0;
+    distance_error = std::max(distance_error, options_.min_distance_error_m);
+    // Too far: approach along −z (toward the arm); too close: back off twice as fast.
+    step.z() = distance_error > 0 ? -options_.distance_gain * distance_error
+                                  : -2 * options_.distance_gain * distance_error;
+    const double turn = options_.kp * options_.orientation_gain * angle;
+    Iso3<double> X_target = X_BG;
+    X_target.translation() += R_BG * step;
+    if (angle > 1e-12) X_target.linear() = R_BG * Eigen::AngleAxisd(turn, rotation_error.axis()).toRotationMatrix();
+    Vec<double, 7> q_next;
+    if (!nearest_ik(X_target, q, q_next)) {
+      tick.ik_failed = true;
+      if (++ik_failures_ >= options_.max_ik_failures) {
+        stop(StopReason::IkFailure);
+        tick.stopped_this_tick = true;
+      }
+      return finish(tick);
+    }
+    ik_failures_ = 0;
+    const double rate = options_.rate_hz;
+    Vec<double, 7> v;
+    double scale = 1;
+    for (int i = 0; i < 7; ++i) {
+      double dq = q_next[i] - q[i + 1];
+      if (robot_.continuous()[static_cast<std::size_t>(i + 1)]) dq = std::remainder(dq, 2 * M_PI);
+      v[i] = dq * rate;
+      scale = std::max(scale, std::abs(v[i]) / std::min(options_.joint_speed_limit, robot_.velocity_limit()[i + 1]));
+    }
+    command.arm_velocity = v / scale;
+    tick.step_G = step / scale;
+    return finish(tick);
+  }
+
+ private:
+  void clear_counters() noexcept {
+    e_prev_.setZero();
+    stale_ticks_ = 0;
+    capacitive_lost_ticks_ = 0;
+    ik_failures_ = 0;
+  }
+
+  ExecutorTick& finish(ExecutorTick& tick) const noexcept {
+    tick.phase = phase_;
+    tick.stop = stop_;
+    tick.goal = goal_;
+    return tick;
+  }
+
+  /// The IK solution for X_BT nearest the current joints (largest joint change smallest), within
+  /// max_joint_step: first with the upper-arm roll stepped toward the plan's (if given), else held,
+  /// else with the roll moved by up to ±0.2 rad
+  /// in 0.025 rad steps (nearest first), else over the whole roll sweep.
+  bool nearest_ik(const Iso3<double>& X_BT, const Vec<double, 8>& q, Vec<double, 7>& best) noexcept {
+    const double torso = q[0];
+    double best_cost = std::numeric_limits<double>::infinity();
+    auto pick = [&]() {
+      for (int k = 0; k < solutions_.size(); ++k) {
+        double cost = 0;
+        for (int i = 0; i < 7; ++i) {
+          double dq = solutions_[k][i] - q[i + 1];
+          if (robot_.continuous()[static_cast<std::size_t>(i + 1)]) dq = std::remainder(dq, 2 * M_PI);
+          cost = std::max(cost, std::abs(dq));
+        }
+        if (cost < best_cost) {
+          best_cost = cost;
+          best = solutions_[k];
+        }
+      }
+    };
+    const double roll = q[3];
+    auto at_roll = [&](double r) {
+      if (!(r >= robot_.lower()[3] && r <= robot_.upper()[3])) return;
+      solutions_.clear();
+      pr2_arm_ik_at(robot_, X_BT, torso, r, solutions_);
+      pick();
+    };
+    if (has_plan_) {
+      const double max_turn = options_.joint_speed_limit / options_.rate_hz;
+      at_roll(roll + std::clamp(planned_roll_[static_cast<std::size_t>(goal_)] - roll, -max_turn, max_turn));
+    }
+    if (!(best_cost <= options_.max_joint_step)) at_roll(std::clamp(roll, robot_.lower()[3], robot_.upper()[3]));
+    // Held roll impossible (e.g. a joint at its limit): move the roll a little, nearest first.
+    for (int j = 1; j <= kRollSteps && !(best_cost <= options_.max_joint_step); ++j) {
+      at_roll(roll + j * kRollStep);
+      at_roll(roll - j * kRollStep);
+    }
+    if (!(best_cost <= options_.max_joint_step)) {
+      solutions_.clear();
+      pr2_arm_ik(robot_, X_BT, torso, options_.ik_free_step, solutions_);
+      pick();
+    }
+    return best_cost <= options_.max_joint_step;
+  }
+
+  static constexpr int kRollSteps = 8;
+  static constexpr double kRollStep = 0.025;  ///< [rad]: up to ±0.2 rad around the held roll
+
+  Pr2Model<double> robot_;
+  ExecutorOptions options_;
+  std::array<Iso3<double>, kMaxGoals> goals_{};
+  std::array<double, kMaxGoals> planned_roll_{};
+  bool has_plan_ = false;
+  int goal_count_ = 0;
+  int goal_ = 0;
+  ExecutorPhase phase_ = ExecutorPhase::Idle;
+  StopReason stop_ = StopReason::None;
+  Vec<double, 3> e_prev_ = Vec<double, 3>::Zero();
+  int stale_ticks_ = 0, capacitive_lost_ticks_ = 0, ik_failures_ = 0;
+  bool have_sample_ = false;
+  std::uint64_t last_sequence_ = 0;
+  Time last_ft_stamp_, last_capacitive_stamp_;
+  Pr2IkSolutions<double> solutions_;
+};
+
+}  // namespace toorad

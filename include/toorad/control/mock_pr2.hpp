@@ -1,0 +1,407 @@
+#pragma once
+/// @file
+/// A mock PR2 for one dressing subtask, in the role of ros2_control's mock_components, but with
+/// sensor physics and faults: the base and spine where the plan parks them, the right arm integrating
+/// joint-velocity commands under the URDF's velocity and position limits, a capacitive proximity
+/// sensor on the gripper (the authors' raw-capacitance model of the distance to the nearest arm
+/// capsule surface, with noise), a 6-axis force-torque sensor (a contact spring between the tool and
+/// the arm capsules plus the sleeve's drag), the person's dressed arm moving per a PersonMotion, and
+/// a seeded FaultPlan applied to what read() reports. The ground truth of every cycle is kept apart
+/// (truth()) so that tests and reports can judge what the controller could not see.
+///
+/// Lifecycle: set_scenario() while unconfigured or inactive; on_configure() poses the person and
+/// prepares everything (the only step that may allocate — nothing does); on_activate() accepts
+/// commands; read() advances the simulation to `time` under the last command. Time 0 is the
+/// scenario's start.
+
+#include <algorithm>
+#include <cmath>
+
+#include "toorad/body/arm_kinematics.hpp"
+#include "toorad/body/human_model.hpp"
+#include "toorad/control/capacitive_sensor.hpp"
+#include "toorad/control/fault_plan.hpp"
+#include "toorad/control/hardware_interface.hpp"
+#include "toorad/control/person_motion.hpp"
+#include "toorad/core/check.hpp"
+#include "toorad/core/random.hpp"
+#include "toorad/geometry/capsule.hpp"
+#include "toorad/robot/pr2_model.hpp"
+#include "toorad/robot/robot_placement.hpp"
+
+namespace toorad {
+
+/// The mock's physical parameters (not the scenario).
+struct MockPr2Config {
+  CapacitiveModel capacitive;
+  /// The capacitive electrode and the point where the gown is held, in r_gripper_tool_frame G [m]
+  /// (the sleeve tool frame's origin, TrajectoryPolicy::p_GT).
+  Vec<double, 3> p_GS = Vec<double, 3>(0.0303, 0, -0.03875);
+  double tool_radius_m = 0.02;           ///< the tool touches the arm when the electrode is this close [m]
+  double contact_stiffness = 800;        ///< tool–arm contact spring [N/m]
+  double drag_base_n = 0.8;              ///< the sleeve's drag when it starts moving [N]
+  double drag_per_metre_n = 3.0;         ///< drag growth with the path travelled [N/m]
+  double drag_full_speed = 0.05;         ///< drag is full at or above this tool speed [m/s]
+  double ft_noise_n = 0.05;              ///< F/T noise per force channel (standard deviation) [N]
+  double ft_range_n = 130;               ///< the F/T's range per force channel [N]
+
+  /// @throws InvalidArgument naming the field unless every value is finite and physically valid.
+  void validate() const {
+    capacitive.validate();
+    TOORAD_CHECK(p_GS.allFinite(), "MockPr2Config.p_GS: must be finite");
+    const double positive[] = {tool_radius_m, contact_stiffness, drag_full_speed, ft_range_n};
+    const char* positive_names[] = {"tool_radius_m", "contact_stiffness", "drag_full_speed", "ft_range_n"};
+    for (int i = 0; i < 4; ++i)
+      TOORAD_CHECK(std::isfinite(positive[i]) && positive[i] > 0, "MockPr2Config.", positive_names[i], " = ",
+                   positive[i], ": must be finite and > 0");
+    const double nonnegative[] = {drag_base_n, drag_per_metre_n, ft_noise_n};
+    const char* nonnegative_names[] = {"drag_base_n", "drag_per_metre_n", "ft_noise_n"};
+    for (int i = 0; i < 3; ++i)
+      TOORAD_CHECK(std::isfinite(nonnegative[i]) && nonnegative[i] >= 0, "MockPr2Config.", nonnegative_names[i], " = ",
+                   nonnegative[i], ": must be finite and >= 0");
+  }
+};
+
+/// One subtask's set-up: where the robot stands, how its arm starts, how the person holds and moves
+/// the dressed arm, and what goes wrong.
+struct MockScenario {
+  RobotConfig<double> robot = RobotConfig<double>(0, 0, 0, 0.1);    ///< (x, y, θ, spine) in W
+  Vec<double, 7> arm = Vec<double, 7>::Zero();                      ///< initial right-arm joints [rad]
+  Side side = Side::Left;                                           ///< the person's dressed arm
+  ArmConfig<double> a = ArmConfig<double>::Zero();                  ///< how the person holds it
+  PersonMotionOptions motion;
+  std::uint64_t motion_seed = 1;
+  std::uint64_t sensor_seed = 1;  ///< the capacitive and F/T noise streams
+  /// The person brings the arm toward the tool (a rotation about the shoulder) until its surface is
+  /// this far from the electrode [m], over `present_duration_s` from `present_start_s`; 0 duration
+  /// or a larger distance than the initial one: no presenting.
+  double present_distance_m = 0.035;
+  double present_start_s = 0.5;
+  double present_duration_s = 1.5;
+  FaultPlan faults;
+};
+
+/// What the mock knows and read() may hide (the latest read()).
+struct MockTruth {
+  Time time;
+  Vec<double, 8> q = Vec<double, 8>::Zero();           ///< torso and right-arm joints
+  Iso3<double> X_WG = Iso3<double>::Identity();        ///< gripper tool frame in W
+  Vec<double, 3> p_WS = Vec<double, 3>::Zero();       ///< the electrode in W
+  double distance_m = 0;                               ///< electrode → nearest arm surface (signed) [m]
+  Vec<double, 3> force_W = Vec<double, 3>::Zero();    ///< force on the tool [N]
+  double force_n = 0;                                  ///< its norm
+  double contact_force_n = 0;                          ///< the contact spring's part
+  double path_travelled_m = 0;                         ///< electrode path length since activation
+  TaperedCapsule<double> arm[3];                       ///< upper arm, forearm, hand in W
+};
+
+/// The mock robot (see the file comment).
+class MockPr2 final : public SystemInterface {
+ public:
+  /// @throws InvalidArgument from MockPr2Config::validate.
+  MockPr2(const Pr2Model<double>& robot, const HumanModel<double>& human, const MockPr2Config& config = {})
+      : robot_(robot), human_(human), config_(config) {
+    config.validate();
+  }
+
+  /// Sets up the next subtask (unconfigured or inactive only).
+  /// @throws InvalidArgument if the mock is active, or naming the field: a non-finite robot
+  ///         configuration, a spine or joint outside the model's limits, a bad motion or present time.
+  void set_scenario(const MockScenario& s) {
+    TOORAD_CHECK(lifecycle_ != LifecycleState::Active, "MockPr2::set_scenario: deactivate first");
+    TOORAD_CHECK(s.robot.allFinite(), "MockScenario.robot: must be finite");
+    const Vec<double, 8> q = full_config(s.robot[3], s.arm);
+    TOORAD_CHECK(q.allFinite(), "MockScenario.arm: must be finite");
+    for (int i = 0; i < 8; ++i)
+      TOORAD_CHECK(robot_.continuous()[static_cast<std::size_t>(i)] ||
+                       (q[i] >= robot_.lower(Pr2LimitSet::Hard)[i] - 1e-9 && q[i] <= robot_.upper(Pr2LimitSet::Hard)[i] + 1e-9),
+                   "MockScenario: joint ", i, " (", robot_.chain().joint(i).name, ") = ", q[i], " is outside [",
+                   robot_.lower(Pr2LimitSet::Hard)[i], ", ", robot_.upper(Pr2LimitSet::Hard)[i], "]");
+    TOORAD_CHECK(s.a.allFinite(), "MockScenario.a: must be finite");
+    s.motion.validate();
+    TOORAD_CHECK(std::isfinite(s.present_distance_m) && s.present_distance_m >= 0, "MockScenario.present_distance_m = ",
+                 s.present_distance_m, ": must be finite and >= 0");
+    TOORAD_CHECK(std::isfinite(s.present_start_s) && s.present_start_s >= 0, "MockScenario.present_start_s = ",
+                 s.present_start_s, ": must be finite and >= 0");
+    TOORAD_CHECK(std::isfinite(s.present_duration_s) && s.present_duration_s >= 0,
+                 "MockScenario.present_duration_s = ", s.present_duration_s, ": must be finite and >= 0");
+    scenario_ = s;
+    motion_ = PersonMotion(s.motion, s.motion_seed);
+    lifecycle_ = LifecycleState::Unconfigured;
+  }
+
+  LifecycleState lifecycle() const noexcept { return lifecycle_; }
+  const MockScenario& scenario() const noexcept { return scenario_; }
+  const MockTruth& truth() const noexcept { return truth_; }
+  const Pr2Model<double>& robot() const noexcept { return robot_; }
+
+  CallbackReturn on_configure() override {
+    if (lifecycle_ != LifecycleState::Unconfigured) return CallbackReturn::Failure;
+    X_WB_ = robot_base_pose(scenario_.robot);
+    q_ = full_config(scenario_.robot[3], scenario_.arm);
+    command_.setZero();
+    arm_forward_kinematics(human_, scenario_.side, scenario_.a, planned_pose_, ArmPoseContent::Collision);
+    compute_present_rotation();
+    rng_capacitive_ = Rng(scenario_.sensor_seed, 1);
+    rng_ft_ = Rng(scenario_.sensor_seed, 2);
+    last_time_ = Time{0};
+    sequence_ = 0;
+    comm_failed_ = false;
+    stuck_ = false;
+    have_last_ = false;
+    truth_ = MockTruth{};
+    update_truth(Time{0}, Duration{0});
+    previous_p_WS_ = truth_.p_WS;
+    last_state_ = State{};
+    lifecycle_ = LifecycleState::Inactive;
+    return CallbackReturn::Success;
+  }
+  CallbackReturn on_activate() override {
+    if (lifecycle_ != LifecycleState::Inactive) return CallbackReturn::Failure;
+    lifecycle_ = LifecycleState::Active;
+    return CallbackReturn::Success;
+  }
+  CallbackReturn on_deactivate() override {
+    if (lifecycle_ != LifecycleState::Active) return CallbackReturn::Failure;
+    command_.setZero();
+    lifecycle_ = LifecycleState::Inactive;
+    return CallbackReturn::Success;
+  }
+  CallbackReturn on_error() override {
+    command_.setZero();
+    lifecycle_ = LifecycleState::Unconfigured;
+    return CallbackReturn::Success;
+  }
+
+  /// Advances the simulation to `time` under the last command, then reports the sensors as the
+  /// fault plan corrupts them. Error when not configured, when time runs backwards, or on a
+  /// communication failure.
+  /// Allocation: none. Complexity: O(faults + jerks).
+  ReturnType read(Time time, Duration period, State& out) noexcept override {
+    if (lifecycle_ != LifecycleState::Inactive && lifecycle_ != LifecycleState::Active) return ReturnType::Error;
+    if (time < last_time_) return ReturnType::Error;
+    const double t = time.seconds();
+    if (comm_failed_ || scenario_.faults.active(FaultKind::CommunicationFailure, t)) {
+      comm_failed_ = true;
+      return ReturnType::Error;
+    }
+    integrate(time);
+    update_truth(time, period);
+    if (have_last_ && scenario_.faults.active(FaultKind::MissedTicks, t)) {
+      out = last_state_;  // feedback frozen: the previous sample, stamps and sequence unchanged
+      return ReturnType::Ok;
+    }
+    State& s = out;
+    s.stamp = time;
+    s.sequence = ++sequence_;
+    s.position = q_;
+    s.velocity.setZero();
+    if (lifecycle_ == LifecycleState::Active) s.velocity.tail<7>() = command_;
+    read_capacitive(t, time, s.capacitive);
+    read_ft(t, time, s.ft);
+    s.emergency_stop = scenario_.faults.active(FaultKind::EmergencyStop, t) != nullptr;
+    last_state_ = s;
+    have_last_ = true;
+    return ReturnType::Ok;
+  }
+
+  /// Takes joint velocities (applied until the next read). Error when not active, on a
+  /// communication failure, or for a non-finite command (which is not applied).
+  /// Allocation: none. Complexity: O(faults).
+  ReturnType write(Time time, Duration, const Command& command) noexcept override {
+    if (lifecycle_ != LifecycleState::Active) return ReturnType::Error;
+    if (comm_failed_ || scenario_.faults.active(FaultKind::CommunicationFailure, time.seconds())) {
+      comm_failed_ = true;
+      return ReturnType::Error;
+    }
+    if (!command.arm_velocity.allFinite()) return ReturnType::Error;
+    command_ = command.arm_velocity;
+    return ReturnType::Ok;
+  }
+
+  /// The person's dressed arm (upper arm, forearm, hand) at time t [s].
+  /// Allocation: none. Complexity: O(jerks).
+  void arm_at(double t, TaperedCapsule<double> (&arm)[3]) const noexcept {
+    arm_rotated(present_rotation_vector(t) + motion_.rotation(t), arm);
+  }
+
+ private:
+  /// The planned arm turned about the shoulder by the rotation vector w [rad].
+  void arm_rotated(const Vec<double, 3>& w, TaperedCapsule<double> (&arm)[3]) const noexcept {
+    const double angle = w.norm();
+    const Mat<double, 3, 3> R = angle > 1e-15 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix()
+                                              : Mat<double, 3, 3>::Identity();
+    const Vec<double, 3>& o = planned_pose_.shoulder;
+    const TaperedCapsule<double>* parts[3] = {&planned_pose_.upper_arm, &planned_pose_.forearm, &planned_pose_.hand};
+    for (int k = 0; k < 3; ++k) {
+      arm[k] = *parts[k];
+      arm[k].p0 = o + R * (parts[k]->p0 - o);
+      arm[k].p1 = o + R * (parts[k]->p1 - o);
+    }
+  }
+
+  static Vec<double, 8> full_config(double spine, const Vec<double, 7>& arm) noexcept {
+    Vec<double, 8> q;
+    q[0] = spine;
+    q.tail<7>() = arm;
+    return q;
+  }
+
+  Vec<double, 3> present_rotation_vector(double t) const noexcept {
+    if (scenario_.present_duration_s <= 0) return t >= scenario_.present_start_s ? present_rotation_ : Vec<double, 3>::Zero();
+    const double s = std::clamp((t - scenario_.present_start_s) / scenario_.present_duration_s, 0.0, 1.0);
+    return present_rotation_ * (s * s * (3 - 2 * s));
+  }
+
+  /// Signed distance from p to the nearest of the arm's capsules, with its outward normal.
+  static double arm_distance(const TaperedCapsule<double> (&arm)[3], const Vec<double, 3>& p,
+                             Vec<double, 3>& normal) noexcept {
+    double best = std::numeric_limits<double>::infinity();
+    for (const TaperedCapsule<double>& c : arm) {
+      Vec<double, 3> g;
+      const double d = capsule_signed_distance(c, p, &g);
+      if (d < best) {
+        best = d;
+        normal = g;
+      }
+    }
+    return best;
+  }
+
+  /// The rotation about the shoulder that brings the arm's surface to present_distance_m from the
+  /// electrode at the start pose (three Newton steps on the nearest point).
+  void compute_present_rotation() noexcept {
+    present_rotation_.setZero();
+    const Vec<double, 3> p_WS = X_WB_ * (pr2_tool_pose(robot_, q_) * config_.p_GS);
+    const Vec<double, 3>& o = planned_pose_.shoulder;
+    for (int iteration = 0; iteration < 3; ++iteration) {
+      TaperedCapsule<double> arm[3];
+      arm_rotated(present_rotation_, arm);
+      Vec<double, 3> n;
+      const double d = arm_distance(arm, p_WS, n);
+      const double gap = d - scenario_.present_distance_m;
+      if (!(gap > 1e-4)) break;
+      const Vec<double, 3> r = (p_WS - d * n) - o;  // shoulder → nearest surface point
+      const Vec<double, 3> axis = r.cross(n);
+      if (axis.norm() < 1e-9 || r.norm() < 1e-6) break;
+      present_rotation_ += axis.normalized() * (gap / r.norm());
+    }
+  }
+
+  void integrate(Time time) noexcept {
+    const double dt = static_cast<double>(time.ns - last_time_.ns) * 1e-9;
+    last_time_ = time;
+    if (lifecycle_ != LifecycleState::Active || dt <= 0) return;
+    const Vec<double, 8>& lo = robot_.lower(Pr2LimitSet::Hard);
+    const Vec<double, 8>& hi = robot_.upper(Pr2LimitSet::Hard);
+    for (int i = 1; i < 8; ++i) {
+      const double v_max = robot_.velocity_limit()[i];
+      const double v = std::clamp(command_[i - 1], -v_max, v_max);
+      q_[i] += v * dt;
+      if (robot_.continuous()[static_cast<std::size_t>(i)]) {
+        q_[i] = std::remainder(q_[i], 2 * M_PI);
+      } else {
+        q_[i] = std::clamp(q_[i], lo[i], hi[i]);
+      }
+    }
+  }
+
+  void update_truth(Time time, Duration period) noexcept {
+    truth_.time = time;
+    truth_.q = q_;
+    truth_.X_WG = X_WB_ * pr2_tool_pose(robot_, q_);
+    truth_.p_WS = truth_.X_WG * config_.p_GS;
+    arm_at(time.seconds(), truth_.arm);
+    Vec<double, 3> n = Vec<double, 3>::UnitZ();
+    truth_.distance_m = arm_distance(truth_.arm, truth_.p_WS, n);
+    const double penetration = config_.tool_radius_m - truth_.distance_m;
+    const Vec<double, 3> contact = penetration > 0 ? Vec<double, 3>(config_.contact_stiffness * penetration * n)
+                                                   : Vec<double, 3>::Zero();
+    Vec<double, 3> drag = Vec<double, 3>::Zero();
+    const Vec<double, 3> step = truth_.p_WS - previous_p_WS_;
+    previous_p_WS_ = truth_.p_WS;
+    const double dt = period.seconds();
+    if (lifecycle_ == LifecycleState::Active && dt > 0) {
+      const double moved = step.norm();
+      truth_.path_travelled_m += moved;
+      if (moved > 1e-9) {
+        const double speed_fraction = std::min(1.0, moved / dt / config_.drag_full_speed);
+        drag = -step / moved * (speed_fraction * (config_.drag_base_n + config_.drag_per_metre_n * truth_.path_travelled_m));
+      }
+    }
+    truth_.contact_force_n = contact.norm();
+    truth_.force_W = contact + drag;
+    truth_.force_n = truth_.force_W.norm();
+  }
+
+  void read_capacitive(double t, Time time, CapacitiveReading& out) noexcept {
+    const FaultPlan& faults = scenario_.faults;
+    const bool stuck_now = faults.active(FaultKind::CapacitiveStuck, t) != nullptr;
+    if (stuck_now && have_last_) {
+      if (!stuck_) stuck_reading_ = last_state_.capacitive;
+      stuck_ = true;
+      out = stuck_reading_;
+      return;
+    }
+    stuck_ = false;
+    const CapacitiveModel& m = config_.capacitive;
+    const double raw = capacitive_raw(m, truth_.distance_m) + m.noise_counts * rng_capacitive_.normal();
+    double d = capacitive_distance(m, raw);
+    const double extra_noise = rng_capacitive_.normal();  // drawn every cycle: faults never shift the stream
+    if (const Fault* f = faults.active(FaultKind::CapacitiveNoise, t)) d += f->magnitude * extra_noise;
+    if (const Fault* f = faults.active(FaultKind::CapacitiveBias, t)) d += f->magnitude;
+    out.stamp = time;
+    out.valid = d >= 0 && d <= m.range_m && !faults.active(FaultKind::CapacitiveDropout, t);
+    out.distance_m = out.valid ? d : kNaN;
+  }
+
+  void read_ft(double t, Time time, Wrench& out) noexcept {
+    const FaultPlan& faults = scenario_.faults;
+    const Mat<double, 3, 3> R_GW = truth_.X_WG.linear().transpose();
+    Vec<double, 3> f = R_GW * truth_.force_W;
+    for (int k = 0; k < 3; ++k) f[k] += config_.ft_noise_n * rng_ft_.normal();
+    if (const Fault* spike = faults.active(FaultKind::FtSpike, t)) f.z() -= spike->magnitude;
+    double range = config_.ft_range_n;
+    if (const Fault* s = faults.active(FaultKind::FtSaturation, t)) range = std::min(range, s->magnitude);
+    out.saturated = false;
+    for (int k = 0; k < 3; ++k) {
+      if (std::abs(f[k]) >= range) {
+        f[k] = std::copysign(range, f[k]);
+        out.saturated = true;
+      }
+    }
+    out.stamp = time;
+    if (faults.active(FaultKind::FtDropout, t)) {
+      out.force.setConstant(kNaN);
+      out.torque.setConstant(kNaN);
+      out.valid = false;
+      out.saturated = false;
+      return;
+    }
+    out.force = f;
+    out.torque = config_.p_GS.cross(f);
+    out.valid = true;
+  }
+
+  Pr2Model<double> robot_;
+  HumanModel<double> human_;
+  MockPr2Config config_;
+  MockScenario scenario_;
+  PersonMotion motion_{PersonMotionOptions{}, 1};
+  LifecycleState lifecycle_ = LifecycleState::Unconfigured;
+  Iso3<double> X_WB_ = Iso3<double>::Identity();
+  Vec<double, 8> q_ = Vec<double, 8>::Zero();
+  Vec<double, 7> command_ = Vec<double, 7>::Zero();
+  ArmPose<double> planned_pose_;
+  Vec<double, 3> present_rotation_ = Vec<double, 3>::Zero();
+  Vec<double, 3> previous_p_WS_ = Vec<double, 3>::Zero();
+  Rng rng_capacitive_, rng_ft_;
+  Time last_time_;
+  std::uint64_t sequence_ = 0;
+  bool comm_failed_ = false, stuck_ = false, have_last_ = false;
+  CapacitiveReading stuck_reading_;
+  State last_state_;
+  MockTruth truth_;
+};
+
+}  // namespace toorad

@@ -1,0 +1,24 @@
+#pragma once
+/// @file
+/// What executing one subtask needs of a plan (io/plan_json.hpp reads it from plan.json).
+
+#include <vector>
+
+#include "toorad/body/arm_kinematics.hpp"
+#include "toorad/core/types.hpp"
+#include "toorad/dressing/subtask.hpp"
+#include "toorad/robot/robot_placement.hpp"
+
+namespace toorad {
+
+/// One planned subtask as the executor sees it.
+struct PlannedSubtask {
+  Subtask subtask;
+  ArmConfig<double> a = ArmConfig<double>::Zero();          ///< how the person holds the arm [rad]
+  RobotConfig<double> robot = RobotConfig<double>::Zero();  ///< base (x, y, θ) in W and spine height
+  std::vector<Iso3<double>> gripper_W;                      ///< r_gripper_tool_frame goals in W
+  std::vector<Vec<double, 7>> joint_path;                   ///< right-arm joints per goal [rad]
+  double r_reach = 0, r_manip = 0, objective = 0;
+};
+
+}  // namespace toorad

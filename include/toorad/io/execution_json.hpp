@@ -1,0 +1,179 @@
+#pragma once
+/// @file
+/// The executor's files: fault plans (JSON) read for the mock PR2, and the execution report (JSON)
+/// and per-tick trace (CSV) written after a run.
+///
+/// Fault file, format 1:
+/// ```
+/// { "toorad_faults": 1,
+///   "faults": [ {"kind": "ft_spike", "start_s": 4.0, "end_s": 4.2, "magnitude": 30}, ... ] }
+/// ```
+/// `kind` is a FaultKind name (capacitive_dropout, capacitive_noise, capacitive_bias,
+/// capacitive_stuck, ft_spike, ft_dropout, ft_saturation, missed_ticks, jitter, emergency_stop,
+/// communication_failure); `end_s` may be omitted (the fault lasts), `magnitude` too (0).
+///
+/// Report, format 1: `{"toorad_execution": 1, "plan_profile", "motion", "seed", "success",
+/// "stop_reason", "duration_s", "peak_force_n", "max_consecutive_ticks_over_limit",
+/// "min_distance_m", "max_distance_m", "subtasks": [{"name", the same fields, "trigger_s",
+/// "tracking_s", "goals_reached", "goal_count", "ticks", "path_m", "peak_true_force_n",
+/// "min_true_distance_m"}]}` — distances are the capacitive readings while tracking (null if none);
+/// the force counts are the mock's ground truth.
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "toorad/control/dressing_run.hpp"
+#include "toorad/control/fault_plan.hpp"
+#include "toorad/core/check.hpp"
+#include "toorad/dressing/subtask.hpp"
+#include "toorad/io/json_reader.hpp"
+
+namespace toorad {
+
+/// Reads a fault file (see the file comment).
+/// @throws InvalidArgument starting with "faults: " and the field's JSON path.
+inline FaultPlan parse_fault_plan(const std::string& text) {
+  nlohmann::json document;
+  try {
+    document = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw InvalidArgument(std::string("faults: not valid JSON: ") + e.what());
+  }
+  const detail::JsonReader root(document, "", "faults");
+  if (root.at("toorad_faults").number() != 1) root.at("toorad_faults").fail("only format 1 is known");
+  const detail::JsonReader list = root.at("faults");
+  const std::size_t n = list.array(0, FaultPlan::kCapacity);
+  FaultPlan plan;
+  for (std::size_t i = 0; i < n; ++i) {
+    const detail::JsonReader item = list.element(i);
+    Fault f;
+    const std::string kind = item.at("kind").string();
+    try {
+      f.kind = parse_fault_kind(kind);
+    } catch (const InvalidArgument& e) {
+      item.at("kind").fail(e.what());
+    }
+    f.start_s = item.at("start_s").number();
+    if (item.has("end_s")) f.end_s = item.at("end_s").number();
+    if (item.has("magnitude")) f.magnitude = item.at("magnitude").number();
+    try {
+      plan.add(f);
+    } catch (const InvalidArgument& e) {
+      item.fail(e.what());
+    }
+  }
+  return plan;
+}
+
+/// Reads a fault file from disk (see parse_fault_plan).
+inline FaultPlan load_fault_plan(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  TOORAD_CHECK(in.good(), "faults: cannot open '", path, "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_fault_plan(text.str());
+}
+
+/// One executed subtask, for the report.
+struct ExecutedSubtask {
+  Subtask subtask;
+  SubtaskReport report;
+};
+
+/// What the report records besides the runs.
+struct ExecutionInfo {
+  std::string plan_profile;  ///< the plan's profile name
+  std::string motion;        ///< the person's motion
+  std::uint64_t seed = 0;
+};
+
+namespace detail {
+inline nlohmann::ordered_json number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
+}  // namespace detail
+
+/// The report (see the file comment); overall: success if every subtask succeeded, the first
+/// failed subtask's stop reason, durations summed, extremes over all subtasks.
+/// Allocation: the document. Complexity: O(subtasks).
+inline nlohmann::ordered_json write_execution_report(const std::vector<ExecutedSubtask>& runs, const ExecutionInfo& info) {
+  using nlohmann::ordered_json;
+  bool success = !runs.empty();
+  std::string stop_reason = runs.empty() ? "no_subtasks" : to_string(StopReason::Completed);
+  double duration = 0, peak = 0;
+  int over = 0;
+  double min_d = std::numeric_limits<double>::infinity(), max_d = -std::numeric_limits<double>::infinity();
+  ordered_json subtasks = ordered_json::array();
+  for (const ExecutedSubtask& run : runs) {
+    const SubtaskReport& r = run.report;
+    if (!r.success && success) stop_reason = to_string(r.stop_reason);
+    success = success && r.success;
+    duration += r.duration_s;
+    peak = std::max(peak, r.peak_force_n);
+    over = std::max(over, r.max_consecutive_ticks_over_limit);
+    if (std::isfinite(r.min_distance_m)) min_d = std::min(min_d, r.min_distance_m);
+    if (std::isfinite(r.max_distance_m)) max_d = std::max(max_d, r.max_distance_m);
+    subtasks.push_back(ordered_json{{"name", to_string(run.subtask)},
+                                    {"success", r.success},
+                                    {"stop_reason", to_string(r.stop_reason)},
+                                    {"duration_s", r.duration_s},
+                                    {"trigger_s", detail::number_or_null(r.trigger_s)},
+                                    {"tracking_s", r.tracking_s},
+                                    {"peak_force_n", r.peak_force_n},
+                                    {"peak_true_force_n", r.peak_true_force_n},
+                                    {"max_consecutive_ticks_over_limit", r.max_consecutive_ticks_over_limit},
+                                    {"min_distance_m", detail::number_or_null(r.min_distance_m)},
+                                    {"max_distance_m", detail::number_or_null(r.max_distance_m)},
+                                    {"min_true_distance_m", detail::number_or_null(r.min_true_distance_m)},
+                                    {"goals_reached", r.goals_reached},
+                                    {"goal_count", r.goal_count},
+                                    {"ticks", r.ticks},
+                                    {"path_m", r.path_m}});
+  }
+  ordered_json j;
+  j["toorad_execution"] = 1;
+  j["plan_profile"] = info.plan_profile;
+  j["motion"] = info.motion;
+  j["seed"] = info.seed;
+  j["success"] = success;
+  j["stop_reason"] = stop_reason;
+  j["duration_s"] = duration;
+  j["peak_force_n"] = peak;
+  j["max_consecutive_ticks_over_limit"] = over;
+  j["min_distance_m"] = detail::number_or_null(min_d);
+  j["max_distance_m"] = detail::number_or_null(max_d);
+  j["subtasks"] = subtasks;
+  return j;
+}
+
+/// The CSV header of write_trace_csv.
+inline constexpr const char* kTraceCsvHeader =
+    "subtask,t_s,phase,goal,stop_reason,stale,capacitive_valid,capacitive_m,ft_valid,force_n,true_distance_m,"
+    "true_force_n,command_rad_s,x_m,y_m,z_m";
+
+/// Appends a subtask's trace as CSV rows (NaN readings as empty fields).
+/// Allocation: the stream's. Complexity: O(ticks).
+inline void write_trace_csv(std::ostream& out, const Subtask& subtask, const std::vector<TickRecord>& trace) {
+  auto number = [&out](double v) {
+    if (std::isfinite(v)) out << v;
+  };
+  out << std::setprecision(9);
+  for (const TickRecord& r : trace) {
+    out << to_string(subtask) << ',' << r.t_s << ',' << to_string(r.phase) << ',' << r.goal << ','
+        << to_string(r.stop) << ',' << (r.stale ? 1 : 0) << ',' << (r.capacitive_valid ? 1 : 0) << ',';
+    number(r.capacitive_m);
+    out << ',' << (r.ft_valid ? 1 : 0) << ',';
+    number(r.force_n);
+    out << ',' << r.true_distance_m << ',' << r.true_force_n << ',' << r.command_norm << ',' << r.p_WS.x() << ','
+        << r.p_WS.y() << ',' << r.p_WS.z() << '\n';
+  }
+}
+
+}  // namespace toorad
