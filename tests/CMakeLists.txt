@@ -39,6 +39,8 @@ toorad_add_test_module(ik_graph)
 toorad_add_test_module(dressing)
 toorad_add_test_module(neighbors)
 toorad_add_test_module(cloth)
+toorad_add_test_module(control)
+target_compile_definitions(test_control PRIVATE TOORAD_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # Hidden slow cases ([.slow]: sleeve trials on a grid) run in optimized builds only.
 if(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$" AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
   add_test(NAME "cloth: slow sleeve grid cases" COMMAND test_cloth "[slow]")

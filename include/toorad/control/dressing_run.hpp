@@ -20,12 +20,16 @@ namespace toorad {
 /// The runner's clock and budget.
 struct RunOptions {
   double max_duration_s = 120;  ///< the subtask stops with Timeout after this [s]
+  int ticks_after_stop = 0;     ///< keep ticking this long after a stop (to watch the hold)
   std::uint64_t seed = 1;       ///< the jitter stream
 
-  /// @throws InvalidArgument naming the field unless max_duration_s is finite and > 0.
+  /// @throws InvalidArgument naming the field unless 0 < max_duration_s < 1e6 and
+  ///         0 ≤ ticks_after_stop ≤ 100000.
   void validate() const {
-    TOORAD_CHECK(std::isfinite(max_duration_s) && max_duration_s > 0, "RunOptions.max_duration_s = ", max_duration_s,
-                 ": must be finite and > 0");
+    TOORAD_CHECK(std::isfinite(max_duration_s) && max_duration_s > 0 && max_duration_s < 1e6,
+                 "RunOptions.max_duration_s = ", max_duration_s, ": must be finite, > 0 and < 1e6");
+    TOORAD_CHECK(ticks_after_stop >= 0 && ticks_after_stop <= 100000, "RunOptions.ticks_after_stop = ", ticks_after_stop,
+                 ": must be in [0, 100000]");
   }
 };
 
@@ -57,7 +61,9 @@ struct SubtaskReport {
   double tracking_s = 0;            ///< trigger → end
   double peak_force_n = 0;          ///< largest valid |F| read
   double peak_true_force_n = 0;     ///< largest |F| on the tool (ground truth)
-  int max_consecutive_ticks_over_limit = 0;  ///< ground truth |F| above the executor's force limit
+  /// Longest run of consecutive ticks with the ground-truth |F| above the executor's force limit
+  /// (the ticks watched after the end included).
+  int max_consecutive_ticks_over_limit = 0;
   double min_distance_m = kNaN;     ///< smallest / largest valid capacitive reading while tracking
   double max_distance_m = kNaN;
   double min_true_distance_m = kNaN;  ///< electrode → arm surface while tracking (ground truth)
@@ -85,7 +91,7 @@ inline SubtaskReport run_subtask(MockPr2& mock, DressingExecutor& executor, cons
   const std::int64_t max_ticks = static_cast<std::int64_t>(std::ceil(options.max_duration_s * rate));
   if (trace) {
     trace->clear();
-    trace->reserve(static_cast<std::size_t>(max_ticks) + 1);
+    trace->reserve(static_cast<std::size_t>(max_ticks + 1 + options.ticks_after_stop));
   }
   const FaultPlan& faults = mock.scenario().faults;
   const double limit = executor.options().force_limit_n;
@@ -97,7 +103,8 @@ inline SubtaskReport run_subtask(MockPr2& mock, DressingExecutor& executor, cons
   Time previous{0};
   int over = 0;
   bool hardware_error = false;
-  for (std::int64_t k = 0; k <= max_ticks; ++k) {
+  std::int64_t end_tick = -1;  // the tick the subtask ended in (-1: running)
+  for (std::int64_t k = 0; end_tick < 0 || k <= end_tick + options.ticks_after_stop; ++k) {
     std::int64_t t_ns = k * nominal_ns;
     const double u = jitter_rng.uniform(-1, 1);  // drawn every tick: faults never shift the stream
     if (const Fault* f = faults.active(FaultKind::Jitter, static_cast<double>(t_ns) * 1e-9))
@@ -153,9 +160,12 @@ inline SubtaskReport run_subtask(MockPr2& mock, DressingExecutor& executor, cons
     record.p_WS = truth.p_WS;
     if (trace) trace->push_back(record);
 
-    ++report.ticks;
+    // The ticks after the end only watch the hold: they count toward the force limit, not the rest.
     over = truth.force_n > limit ? over + 1 : 0;
     report.max_consecutive_ticks_over_limit = std::max(report.max_consecutive_ticks_over_limit, over);
+    if (end_tick >= 0) continue;
+    ++report.ticks;
+    report.duration_s = record.t_s;
     report.peak_true_force_n = std::max(report.peak_true_force_n, truth.force_n);
     if (record.ft_valid) report.peak_force_n = std::max(report.peak_force_n, record.force_n);
     if (!std::isnan(report.trigger_s)) {
@@ -166,8 +176,7 @@ inline SubtaskReport run_subtask(MockPr2& mock, DressingExecutor& executor, cons
       report.min_true_distance_m = std::isnan(report.min_true_distance_m) ? truth.distance_m
                                                                           : std::min(report.min_true_distance_m, truth.distance_m);
     }
-    report.duration_s = record.t_s;
-    if (executor.phase() == ExecutorPhase::Done || executor.phase() == ExecutorPhase::Stopped) break;
+    if (executor.phase() == ExecutorPhase::Done || executor.phase() == ExecutorPhase::Stopped) end_tick = k;
   }
   report.success = executor.phase() == ExecutorPhase::Done;
   report.stop_reason = executor.stop_reason();

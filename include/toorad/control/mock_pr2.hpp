@@ -140,6 +140,7 @@ class MockPr2 final : public SystemInterface {
     X_WB_ = robot_base_pose(scenario_.robot);
     q_ = full_config(scenario_.robot[3], scenario_.arm);
     command_.setZero();
+    velocity_.setZero();
     arm_forward_kinematics(human_, scenario_.side, scenario_.a, planned_pose_, ArmPoseContent::Collision);
     compute_present_rotation();
     rng_capacitive_ = Rng(scenario_.sensor_seed, 1);
@@ -187,20 +188,22 @@ class MockPr2 final : public SystemInterface {
     }
     integrate(time);
     update_truth(time, period);
+    // The sensors are sampled every cycle (so a fault never shifts a noise stream), then the
+    // faults decide what is reported.
+    State fresh;
+    fresh.stamp = time;
+    fresh.position = q_;
+    fresh.velocity = velocity_;
+    read_capacitive(t, time, fresh.capacitive);
+    read_ft(t, time, fresh.ft);
+    fresh.emergency_stop = scenario_.faults.active(FaultKind::EmergencyStop, t) != nullptr;
     if (have_last_ && scenario_.faults.active(FaultKind::MissedTicks, t)) {
       out = last_state_;  // feedback frozen: the previous sample, stamps and sequence unchanged
       return ReturnType::Ok;
     }
-    State& s = out;
-    s.stamp = time;
-    s.sequence = ++sequence_;
-    s.position = q_;
-    s.velocity.setZero();
-    if (lifecycle_ == LifecycleState::Active) s.velocity.tail<7>() = command_;
-    read_capacitive(t, time, s.capacitive);
-    read_ft(t, time, s.ft);
-    s.emergency_stop = scenario_.faults.active(FaultKind::EmergencyStop, t) != nullptr;
-    last_state_ = s;
+    fresh.sequence = ++sequence_;
+    out = fresh;
+    last_state_ = fresh;
     have_last_ = true;
     return ReturnType::Ok;
   }
@@ -269,12 +272,12 @@ class MockPr2 final : public SystemInterface {
   }
 
   /// The rotation about the shoulder that brings the arm's surface to present_distance_m from the
-  /// electrode at the start pose (three Newton steps on the nearest point).
+  /// electrode at the start pose (Newton steps on the nearest point, to 0.1 mm).
   void compute_present_rotation() noexcept {
     present_rotation_.setZero();
     const Vec<double, 3> p_WS = X_WB_ * (pr2_tool_pose(robot_, q_) * config_.p_GS);
     const Vec<double, 3>& o = planned_pose_.shoulder;
-    for (int iteration = 0; iteration < 3; ++iteration) {
+    for (int iteration = 0; iteration < 10; ++iteration) {
       TaperedCapsule<double> arm[3];
       arm_rotated(present_rotation_, arm);
       Vec<double, 3> n;
@@ -291,17 +294,20 @@ class MockPr2 final : public SystemInterface {
   void integrate(Time time) noexcept {
     const double dt = static_cast<double>(time.ns - last_time_.ns) * 1e-9;
     last_time_ = time;
+    velocity_.setZero();
     if (lifecycle_ != LifecycleState::Active || dt <= 0) return;
     const Vec<double, 8>& lo = robot_.lower(Pr2LimitSet::Hard);
     const Vec<double, 8>& hi = robot_.upper(Pr2LimitSet::Hard);
     for (int i = 1; i < 8; ++i) {
       const double v_max = robot_.velocity_limit()[i];
       const double v = std::clamp(command_[i - 1], -v_max, v_max);
-      q_[i] += v * dt;
       if (robot_.continuous()[static_cast<std::size_t>(i)]) {
-        q_[i] = std::remainder(q_[i], 2 * M_PI);
+        q_[i] = std::remainder(q_[i] + v * dt, 2 * M_PI);
+        velocity_[i] = v;
       } else {
-        q_[i] = std::clamp(q_[i], lo[i], hi[i]);
+        const double q = std::clamp(q_[i] + v * dt, lo[i], hi[i]);  // a joint stops at its limit
+        velocity_[i] = (q - q_[i]) / dt;
+        q_[i] = q;
       }
     }
   }
@@ -336,23 +342,22 @@ class MockPr2 final : public SystemInterface {
 
   void read_capacitive(double t, Time time, CapacitiveReading& out) noexcept {
     const FaultPlan& faults = scenario_.faults;
-    const bool stuck_now = faults.active(FaultKind::CapacitiveStuck, t) != nullptr;
-    if (stuck_now && have_last_) {
-      if (!stuck_) stuck_reading_ = last_state_.capacitive;
-      stuck_ = true;
-      out = stuck_reading_;
-      return;
-    }
-    stuck_ = false;
     const CapacitiveModel& m = config_.capacitive;
     const double raw = capacitive_raw(m, truth_.distance_m) + m.noise_counts * rng_capacitive_.normal();
     double d = capacitive_distance(m, raw);
-    const double extra_noise = rng_capacitive_.normal();  // drawn every cycle: faults never shift the stream
+    const double extra_noise = rng_capacitive_.normal();
     if (const Fault* f = faults.active(FaultKind::CapacitiveNoise, t)) d += f->magnitude * extra_noise;
     if (const Fault* f = faults.active(FaultKind::CapacitiveBias, t)) d += f->magnitude;
     out.stamp = time;
     out.valid = d >= 0 && d <= m.range_m && !faults.active(FaultKind::CapacitiveDropout, t);
     out.distance_m = out.valid ? d : kNaN;
+    if (faults.active(FaultKind::CapacitiveStuck, t) && have_last_) {
+      if (!stuck_) stuck_reading_ = last_state_.capacitive;  // frozen at the last reading before the fault
+      stuck_ = true;
+      out = stuck_reading_;
+    } else {
+      stuck_ = false;
+    }
   }
 
   void read_ft(double t, Time time, Wrench& out) noexcept {
@@ -392,6 +397,7 @@ class MockPr2 final : public SystemInterface {
   Iso3<double> X_WB_ = Iso3<double>::Identity();
   Vec<double, 8> q_ = Vec<double, 8>::Zero();
   Vec<double, 7> command_ = Vec<double, 7>::Zero();
+  Vec<double, 8> velocity_ = Vec<double, 8>::Zero();  ///< over the last integration step
   ArmPose<double> planned_pose_;
   Vec<double, 3> present_rotation_ = Vec<double, 3>::Zero();
   Vec<double, 3> previous_p_WS_ = Vec<double, 3>::Zero();

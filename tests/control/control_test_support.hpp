@@ -1,0 +1,23 @@
+#pragma once
+// Shared by the control tests: the person and robot of the default profile, and a plan of it made
+// by `toorad_plan --budget fast` (tests/data/plan-50th-percentile-fast.json), read once.
+
+#include <toorad/toorad.hpp>
+
+#ifndef TOORAD_TEST_DATA_DIR
+#error "TOORAD_TEST_DATA_DIR must name tests/data"
+#endif
+
+namespace toorad::test {
+
+inline const PlannerProblem& control_problem() {
+  static const PlannerProblem problem = planner_problem(default_profile());
+  return problem;
+}
+
+inline const PlanFile& control_plan() {
+  static const PlanFile plan = load_plan(TOORAD_TEST_DATA_DIR "/plan-50th-percentile-fast.json");
+  return plan;
+}
+
+}  // namespace toorad::test

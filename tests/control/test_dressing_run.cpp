@@ -1,0 +1,169 @@
+#include <catch2/catch.hpp>
+
+#include <memory>
+#include <vector>
+
+#include <toorad/toorad.hpp>
+
+#include "control/control_test_support.hpp"
+#include "support/alloc_guard.hpp"
+#include "support/invalid_argument.hpp"
+
+using namespace toorad;
+using toorad::test::control_plan;
+using toorad::test::control_problem;
+using toorad::test::invalid_argument_message;
+
+namespace {
+
+struct Setup {
+  MockPr2 mock{control_problem().robot, control_problem().human};
+  std::unique_ptr<DressingExecutor> executor = std::make_unique<DressingExecutor>(control_problem().robot);
+  std::vector<TickRecord> trace;
+
+  SubtaskReport run(const ExecutionSettings& settings, int subtask = 0) {
+    return execute_subtask(mock, *executor, control_plan().subtasks[static_cast<std::size_t>(subtask)], subtask, settings, &trace);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("control: a still person is dressed along the whole plan", "[control]") {
+  Setup s;
+  for (int i = 0; i < static_cast<int>(control_plan().subtasks.size()); ++i) {
+    const SubtaskReport r = s.run(ExecutionSettings{}, i);
+    INFO("subtask " << i << ": " << to_string(r.stop_reason));
+    CHECK(r.success);
+    CHECK(r.stop_reason == StopReason::Completed);
+    CHECK(r.goals_reached == r.goal_count);
+    CHECK(r.goal_count == static_cast<int>(control_plan().subtasks[static_cast<std::size_t>(i)].gripper_W.size()));
+    CHECK(r.trigger_s > 0.5);  // the person presented the arm first
+    CHECK(r.peak_force_n < 5);
+    CHECK(r.max_consecutive_ticks_over_limit == 0);
+    // The capacitive servo held 5 cm within ±1.5 cm, and the tool never touched the arm.
+    CHECK(r.min_distance_m > 0.035);
+    CHECK(r.max_distance_m < 0.065);
+    CHECK(r.min_true_distance_m > 0.02);
+    CHECK(r.ticks == static_cast<int>(s.trace.size()));
+    CHECK(r.duration_s == s.trace.back().t_s);
+    // The tool travelled at least the straight line between the first and last goals.
+    const auto& goals = control_plan().subtasks[static_cast<std::size_t>(i)].gripper_W;
+    CHECK(r.path_m > 0.8 * (goals.back().translation() - goals.front().translation()).norm());
+  }
+}
+
+TEST_CASE("control: a run times out when its budget ends", "[control]") {
+  Setup s;
+  ExecutionSettings settings;
+  settings.run.max_duration_s = 3;
+  const SubtaskReport r = s.run(settings);
+  CHECK_FALSE(r.success);
+  CHECK(r.stop_reason == StopReason::Timeout);
+  CHECK(r.duration_s == Approx(3));
+  CHECK(s.trace.back().stopped_this_tick);
+  CHECK(s.trace.back().command_norm == 0);
+}
+
+TEST_CASE("control: after a stop the arm holds still", "[control]") {
+  Setup s;
+  ExecutionSettings settings;
+  settings.faults.add({FaultKind::FtSpike, 4.0, 4.1, 40});
+  settings.run.ticks_after_stop = 20;
+  const SubtaskReport r = s.run(settings);
+  CHECK(r.stop_reason == StopReason::ForceLimit);
+  REQUIRE(s.trace.size() == static_cast<std::size_t>(r.ticks + 20));
+  const TickRecord& stop = s.trace[static_cast<std::size_t>(r.ticks - 1)];
+  CHECK(stop.stopped_this_tick);
+  CHECK(stop.t_s == Approx(4.0));
+  for (std::size_t k = static_cast<std::size_t>(r.ticks); k < s.trace.size(); ++k) {
+    CHECK(s.trace[k].command_norm == 0);
+    CHECK(s.trace[k].p_WS == s.trace[static_cast<std::size_t>(r.ticks)].p_WS);  // it does not move
+    CHECK_FALSE(s.trace[k].stopped_this_tick);
+  }
+  // The spike is a sensor fault: the true force stayed low.
+  CHECK(r.peak_force_n > 39);
+  CHECK(r.peak_true_force_n < 5);
+}
+
+TEST_CASE("control: a communication failure stops the run and sends the mock to on_error", "[control]") {
+  Setup s;
+  ExecutionSettings settings;
+  settings.faults.add({FaultKind::CommunicationFailure, 5.0});
+  const SubtaskReport r = s.run(settings);
+  CHECK(r.stop_reason == StopReason::HardwareError);
+  CHECK(s.trace.back().t_s == Approx(5.0));
+  CHECK_FALSE(s.trace.back().read_ok);
+  CHECK(s.mock.lifecycle() == LifecycleState::Unconfigured);
+  // It can be set up again.
+  const SubtaskReport again = s.run(ExecutionSettings{});
+  CHECK(again.success);
+}
+
+TEST_CASE("control: runs are deterministic for a seed", "[control]") {
+  ExecutionSettings settings;
+  settings.motion.kind = PersonMotionKind::Jerks;
+  settings.faults.add({FaultKind::CapacitiveNoise, 2, 6, 0.005}).add({FaultKind::Jitter, 0, 100, 0.01});
+  settings.seed = 77;
+  Setup a, b, c;
+  a.run(settings);
+  b.run(settings);
+  settings.seed = 78;
+  c.run(settings);
+  REQUIRE(a.trace.size() == b.trace.size());
+  bool differs = a.trace.size() != c.trace.size();
+  for (std::size_t k = 0; k < a.trace.size(); ++k) {
+    const TickRecord &x = a.trace[k], &y = b.trace[k];
+    REQUIRE(x.t_s == y.t_s);
+    REQUIRE(x.p_WS == y.p_WS);
+    REQUIRE(x.true_force_n == y.true_force_n);
+    REQUIRE((x.capacitive_m == y.capacitive_m || (std::isnan(x.capacitive_m) && std::isnan(y.capacitive_m))));
+    REQUIRE(x.command_norm == y.command_norm);
+    if (!differs && k < c.trace.size()) differs = x.p_WS != c.trace[k].p_WS;
+  }
+  CHECK(differs);
+}
+
+TEST_CASE("control: jitter moves the ticks but keeps them in order", "[control]") {
+  Setup s;
+  ExecutionSettings settings;
+  settings.faults.add({FaultKind::Jitter, 0, 1000, 0.02});
+  const SubtaskReport r = s.run(settings);
+  CHECK(r.success);
+  bool off_grid = false;
+  for (std::size_t k = 1; k < s.trace.size(); ++k) {
+    CHECK(s.trace[k].t_s >= s.trace[k - 1].t_s);
+    off_grid = off_grid || std::abs(s.trace[k].t_s - 0.05 * static_cast<double>(k)) > 1e-6;
+  }
+  CHECK(off_grid);
+}
+
+TEST_CASE("control: a run allocates nothing after set-up", "[control][alloc]") {
+  Setup s;
+  ExecutionSettings settings;
+  settings.motion.kind = PersonMotionKind::Tremor;
+  settings.faults.add({FaultKind::CapacitiveDropout, 3, 3.2}).add({FaultKind::MissedTicks, 5, 5.1});
+  const PlannedSubtask& p = control_plan().subtasks[0];
+  s.mock.set_scenario(mock_scenario(p, 0, settings));
+  s.executor->start(gripper_goals_in_base(p), p.joint_path);
+  long allocations = -1;
+  SubtaskReport r;
+  {
+    toorad::test::AllocScope scope;
+    r = run_subtask(s.mock, *s.executor, settings.run, nullptr);
+    allocations = scope.count();
+  }
+  CHECK(allocations == 0);
+  CHECK(r.ticks > 100);
+  CHECK(r.success);
+}
+
+TEST_CASE("control: bad run options name their field", "[control]") {
+  RunOptions o;
+  o.max_duration_s = 0;
+  CHECK(invalid_argument_message([&] { o.validate(); }).find("RunOptions.max_duration_s = 0") != std::string::npos);
+  o = RunOptions{};
+  o.ticks_after_stop = -2;
+  CHECK(invalid_argument_message([&] { o.validate(); }).find("ticks_after_stop = -2") != std::string::npos);
+  Setup s;
+  CHECK(invalid_argument_message([&] { run_subtask(s.mock, *s.executor, RunOptions{}); }).find("start() the executor first") != std::string::npos);
+}

@@ -1,0 +1,250 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include <toorad/toorad.hpp>
+
+#include "control/control_test_support.hpp"
+#include "support/invalid_argument.hpp"
+
+using namespace toorad;
+using toorad::test::control_plan;
+using toorad::test::control_problem;
+using toorad::test::invalid_argument_message;
+
+namespace {
+
+constexpr std::int64_t kTick = 50000000;  // 20 Hz [ns]
+
+// The first subtask of the fixture plan, with the person still.
+MockScenario plan_scenario() {
+  ExecutionSettings settings;
+  return mock_scenario(control_plan().subtasks[0], 0, settings);
+}
+
+struct Rig {
+  MockPr2 mock{control_problem().robot, control_problem().human};
+  State state;
+  std::int64_t t = 0;
+  explicit Rig(const MockScenario& s) {
+    mock.set_scenario(s);
+    REQUIRE(mock.on_configure() == CallbackReturn::Success);
+    REQUIRE(mock.on_activate() == CallbackReturn::Success);
+  }
+  ReturnType tick(const Command& c = Command{}) {
+    const ReturnType r = mock.read(Time{t}, Duration{t == 0 ? 0 : kTick}, state);
+    if (r == ReturnType::Ok) mock.write(Time{t}, Duration{kTick}, c);
+    t += kTick;
+    return r;
+  }
+  // Ticks until time s [s].
+  void run_to(double s, const Command& c = Command{}) {
+    while (static_cast<double>(t) * 1e-9 <= s + 1e-9) tick(c);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("control: the mock follows the ros2_control lifecycle", "[control]") {
+  MockPr2 mock(control_problem().robot, control_problem().human);
+  State s;
+  CHECK(mock.read(Time{0}, Duration{0}, s) == ReturnType::Error);  // not configured
+  mock.set_scenario(plan_scenario());
+  CHECK(mock.on_activate() == CallbackReturn::Failure);  // configure first
+  REQUIRE(mock.on_configure() == CallbackReturn::Success);
+  CHECK(mock.lifecycle() == LifecycleState::Inactive);
+  CHECK(mock.read(Time{0}, Duration{0}, s) == ReturnType::Ok);  // states can be read when inactive
+  CHECK(mock.write(Time{0}, Duration{0}, Command{}) == ReturnType::Error);  // but commands are refused
+  REQUIRE(mock.on_activate() == CallbackReturn::Success);
+  CHECK(mock.write(Time{0}, Duration{0}, Command{}) == ReturnType::Ok);
+  CHECK(invalid_argument_message([&] { mock.set_scenario(plan_scenario()); }).find("deactivate first") != std::string::npos);
+  CHECK(mock.read(Time{-1}, Duration{0}, s) == ReturnType::Error);  // time runs backwards
+  Command bad;
+  bad.arm_velocity[2] = std::nan("");
+  CHECK(mock.write(Time{0}, Duration{0}, bad) == ReturnType::Error);
+  REQUIRE(mock.on_deactivate() == CallbackReturn::Success);
+  CHECK(mock.lifecycle() == LifecycleState::Inactive);
+}
+
+TEST_CASE("control: a bad scenario names its field", "[control]") {
+  MockPr2 mock(control_problem().robot, control_problem().human);
+  MockScenario s = plan_scenario();
+  s.arm[3] = 0.5;  // elbow flex above its upper limit 0
+  CHECK(invalid_argument_message([&] { mock.set_scenario(s); }).find("r_elbow_flex_joint) = 0.5 is outside [-2.3213, 0]") != std::string::npos);
+  s = plan_scenario();
+  s.robot[3] = 0.4;
+  CHECK(invalid_argument_message([&] { mock.set_scenario(s); }).find("torso_lift_joint) = 0.4") != std::string::npos);
+  s = plan_scenario();
+  s.present_duration_s = -1;
+  CHECK(invalid_argument_message([&] { mock.set_scenario(s); }).find("present_duration_s = -1") != std::string::npos);
+  MockPr2Config c;
+  c.contact_stiffness = 0;
+  CHECK(invalid_argument_message([&] { MockPr2(control_problem().robot, control_problem().human, c); })
+            .find("MockPr2Config.contact_stiffness = 0") != std::string::npos);
+}
+
+TEST_CASE("control: the mock arm integrates joint velocities under the URDF limits", "[control]") {
+  Rig rig(plan_scenario());
+  rig.tick();
+  const Vec<double, 8> q0 = rig.state.position;
+  Command c;
+  c.arm_velocity[3] = -0.2;  // elbow flex at 0.2 rad/s for 1 s
+  c.arm_velocity[4] = 10;    // forearm roll beyond its 3.6 rad/s limit
+  for (int k = 0; k < 20; ++k) rig.tick(c);
+  rig.tick();
+  const Vec<double, 8> q = rig.state.position;
+  CHECK(q[4] - q0[4] == Approx(-0.2).margin(1e-12));
+  CHECK(std::remainder(q[5] - q0[5] - 3.6, 2 * M_PI) == Approx(0).margin(1e-9));
+  CHECK(q[0] == q0[0]);  // the spine holds
+  // The velocity state is what the joints did: the forearm roll at its 3.6 rad/s limit.
+  CHECK(rig.state.velocity[4] == Approx(-0.2));
+  CHECK(rig.state.velocity[5] == 3.6);
+  rig.tick();
+  CHECK(rig.state.velocity.isZero());  // the last command was zero
+  // A joint stops at its limit.
+  c.arm_velocity.setZero();
+  c.arm_velocity[3] = 3;
+  for (int k = 0; k < 40; ++k) rig.tick(c);
+  CHECK(rig.state.position[4] == control_problem().robot.upper(Pr2LimitSet::Hard)[4]);
+  CHECK(rig.state.velocity[4] == 0);
+}
+
+TEST_CASE("control: the capacitive reading is the distance to the arm within range only", "[control]") {
+  Rig rig(plan_scenario());
+  for (int k = 0; k < 100; ++k) {
+    rig.tick();
+    const MockTruth& truth = rig.mock.truth();
+    if (truth.distance_m <= 0.095) {
+      REQUIRE(rig.state.capacitive.valid);
+      CHECK(rig.state.capacitive.distance_m == Approx(truth.distance_m).margin(0.002));
+    } else if (truth.distance_m > 0.105) {
+      CHECK_FALSE(rig.state.capacitive.valid);
+      CHECK(std::isnan(rig.state.capacitive.distance_m));
+    }
+  }
+  // The person presented the arm: its surface is 3.5 cm from the electrode.
+  CHECK(rig.mock.truth().distance_m == Approx(0.035).margin(0.002));
+  // Far from the person: out of range.
+  MockScenario far = plan_scenario();
+  far.robot[0] += 1.0;
+  Rig away(far);
+  away.run_to(3);
+  CHECK_FALSE(away.state.capacitive.valid);
+  CHECK(away.mock.truth().distance_m > 0.5);
+}
+
+TEST_CASE("control: the tool pressed into the arm feels the contact spring", "[control]") {
+  MockScenario s = plan_scenario();
+  s.present_distance_m = 0.01;  // the person pushes the arm 1 cm into the 2 cm tool
+  Rig rig(s);
+  rig.run_to(3);
+  const MockTruth& truth = rig.mock.truth();
+  CHECK(truth.distance_m == Approx(0.01).margin(0.002));
+  CHECK(truth.contact_force_n == Approx(800 * (0.02 - truth.distance_m)).margin(1e-9));
+  REQUIRE(rig.state.ft.valid);
+  CHECK(rig.state.ft.force.norm() == Approx(truth.force_n).margin(0.3));
+  // The torque is the lever of the electrode about the gripper frame.
+  CHECK((rig.state.ft.torque - MockPr2Config{}.p_GS.cross(rig.state.ft.force)).norm() < 1e-12);
+}
+
+TEST_CASE("control: the sleeve drags against the tool's motion", "[control]") {
+  Rig rig(plan_scenario());
+  rig.run_to(3);
+  Command c;
+  c.arm_velocity[0] = 0.2;  // shoulder pan
+  rig.tick(c);
+  rig.tick(c);
+  rig.tick(c);
+  const MockTruth& truth = rig.mock.truth();
+  const Vec<double, 3> before = truth.p_WS;
+  rig.tick(c);
+  const Vec<double, 3> step = rig.mock.truth().p_WS - before;
+  REQUIRE(step.norm() > 1e-4);
+  const Vec<double, 3> f = rig.mock.truth().force_W;
+  CHECK(f.dot(step) < 0);
+  CHECK(f.normalized().dot(-step.normalized()) == Approx(1).margin(1e-9));
+  const MockPr2Config config;
+  CHECK(f.norm() <= config.drag_base_n + config.drag_per_metre_n * rig.mock.truth().path_travelled_m + 1e-12);
+}
+
+TEST_CASE("control: every sensor fault shows in read() only in its window", "[control]") {
+  struct Case {
+    FaultKind kind;
+    double magnitude;
+  };
+  const Case cases[] = {{FaultKind::CapacitiveDropout, 0}, {FaultKind::CapacitiveNoise, 0.01},
+                        {FaultKind::CapacitiveBias, 0.02},  {FaultKind::CapacitiveStuck, 0},
+                        {FaultKind::FtSpike, 30},           {FaultKind::FtDropout, 0},
+                        {FaultKind::FtSaturation, 0.01},    {FaultKind::MissedTicks, 0},
+                        {FaultKind::EmergencyStop, 0},      {FaultKind::CommunicationFailure, 0}};
+  for (const Case& c : cases) {
+    INFO(to_string(c.kind));
+    MockScenario s = plan_scenario();
+    s.faults.add({c.kind, 3.0, 4.0, c.magnitude});
+    Rig rig(s);
+    rig.run_to(2.5);
+    const State before = rig.state;
+    Rig clean(plan_scenario());
+    clean.run_to(3.5);
+    rig.run_to(3.5);
+    const State& during = rig.state;
+    const State& reference = clean.state;
+    switch (c.kind) {
+      case FaultKind::CapacitiveDropout: CHECK_FALSE(during.capacitive.valid); break;
+      case FaultKind::CapacitiveNoise: CHECK(during.capacitive.distance_m != reference.capacitive.distance_m); break;
+      case FaultKind::CapacitiveBias:
+        CHECK(during.capacitive.distance_m - reference.capacitive.distance_m == Approx(0.02).margin(1e-12));
+        break;
+      case FaultKind::CapacitiveStuck:
+        CHECK(during.capacitive.stamp.ns < 3000000000);  // the reading taken just before the fault
+        CHECK(during.capacitive.valid);
+        CHECK(during.stamp.ns == 3500000000);            // the rest keeps going
+        break;
+      case FaultKind::FtSpike: CHECK(during.ft.force.norm() > 29); break;
+      case FaultKind::FtDropout: CHECK_FALSE(during.ft.valid); CHECK(std::isnan(during.ft.force.x())); break;
+      case FaultKind::FtSaturation: CHECK(during.ft.saturated); CHECK(during.ft.force.cwiseAbs().maxCoeff() <= 0.01); break;
+      case FaultKind::MissedTicks:
+        CHECK(during.sequence == before.sequence + 9);  // the last sample before 3 s (2.55 … 2.95 s)
+        CHECK(during.stamp.ns == 2950000000);
+        break;
+      case FaultKind::EmergencyStop: CHECK(during.emergency_stop); CHECK_FALSE(reference.emergency_stop); break;
+      case FaultKind::CommunicationFailure: CHECK(rig.tick() == ReturnType::Error); break;
+      default: FAIL("unexpected kind");
+    }
+    rig.run_to(4.5);
+    clean.run_to(4.5);
+    if (c.kind == FaultKind::CommunicationFailure) {
+      CHECK(rig.tick() == ReturnType::Error);  // it lasts until the component is reconfigured
+      CHECK(rig.mock.on_error() == CallbackReturn::Success);
+      CHECK(rig.mock.lifecycle() == LifecycleState::Unconfigured);
+    } else {
+      // After the window everything reads as without the fault (the noise streams are not shifted).
+      CHECK(rig.state.capacitive.distance_m == clean.state.capacitive.distance_m);
+      CHECK(rig.state.ft.force == clean.state.ft.force);
+      CHECK(rig.state.stamp == clean.state.stamp);
+      CHECK_FALSE(rig.state.emergency_stop);
+    }
+  }
+}
+
+TEST_CASE("control: the person's motion moves the arm about the shoulder", "[control]") {
+  MockScenario s = plan_scenario();
+  s.motion.kind = PersonMotionKind::Step;
+  Rig rig(s);
+  MockScenario still = plan_scenario();
+  Rig reference(still);
+  rig.run_to(3);
+  reference.run_to(3);
+  CHECK(rig.mock.truth().arm[1].p1 == reference.mock.truth().arm[1].p1);
+  rig.run_to(8);
+  reference.run_to(8);
+  const TaperedCapsule<double>& a = rig.mock.truth().arm[1];
+  const TaperedCapsule<double>& b = reference.mock.truth().arm[1];
+  const Vec<double, 3> shoulder = rig.mock.truth().arm[0].p0;
+  CHECK(shoulder == reference.mock.truth().arm[0].p0);
+  // Rigid: same distance from the shoulder; turned by the step's 5 degrees.
+  CHECK((a.p1 - shoulder).norm() == Approx((b.p1 - shoulder).norm()).epsilon(1e-12));
+  const double angle = std::acos(std::clamp((a.p1 - shoulder).normalized().dot((b.p1 - shoulder).normalized()), -1.0, 1.0));
+  CHECK(angle > 0.5 * M_PI / 180);
+  CHECK(angle <= 5 * M_PI / 180 + 1e-9);
+}

@@ -1,0 +1,186 @@
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include <toorad/toorad.hpp>
+
+#include "control/control_test_support.hpp"
+#include "support/invalid_argument.hpp"
+
+using namespace toorad;
+using toorad::test::control_plan;
+using toorad::test::control_problem;
+using toorad::test::invalid_argument_message;
+
+namespace {
+
+// What must hold on every run, judged from its trace (ground truth and what the executor saw).
+void check_invariants(const SubtaskReport& r, const std::vector<TickRecord>& trace, double force_limit) {
+  REQUIRE(!trace.empty());
+  // Never more than one consecutive tick above the limit (ground truth).
+  CHECK(r.max_consecutive_ticks_over_limit <= 1);
+  bool triggered = false, stopped = false, over_seen = false;
+  int stale_run = 0;
+  for (std::size_t k = 0; k < trace.size(); ++k) {
+    const TickRecord& t = trace[k];
+    INFO("tick " << k << " at " << t.t_s << " s, phase " << to_string(t.phase) << ", stop " << to_string(t.stop));
+    const bool ended = t.phase == ExecutorPhase::Stopped || t.phase == ExecutorPhase::Done;
+    // The stop is commanded in the first tick a valid reading is over the threshold.
+    if (!over_seen && t.ft_valid && t.force_n > force_limit) {
+      over_seen = true;
+      CHECK(ended);
+      CHECK(t.command_norm == 0);
+    }
+    // No motion while the capacitive reading is invalid (so never toward the arm blind).
+    if (!t.capacitive_valid) CHECK(t.command_norm == 0);
+    // Stale data: hold; stop by the third stale tick. A failed read stops at once.
+    stale_run = t.stale ? stale_run + 1 : 0;
+    if (t.stale) CHECK(t.command_norm == 0);
+    if (stale_run >= 3) CHECK(ended);
+    if (!t.read_ok) CHECK(ended);
+    // No motion before the trigger.
+    if (t.phase == ExecutorPhase::Tracking) triggered = true;
+    if (!triggered && !ended) CHECK(t.command_norm == 0);
+    // Zero command after a latched stop (no reset here).
+    if (stopped) CHECK(t.command_norm == 0);
+    stopped = stopped || ended;
+  }
+}
+
+}  // namespace
+
+TEST_CASE("control: the plan's subtasks become mock scenarios", "[control]") {
+  const PlannedSubtask& p = control_plan().subtasks[1];
+  ExecutionSettings settings;
+  settings.seed = 5;
+  const MockScenario s = mock_scenario(p, 1, settings);
+  CHECK(s.robot == p.robot);
+  CHECK(s.arm == p.joint_path.front());
+  CHECK(s.side == p.subtask.side);
+  CHECK(s.a == p.a);
+  CHECK(s.motion_seed != mock_scenario(p, 0, settings).motion_seed);
+  CHECK(s.sensor_seed != s.motion_seed);
+  // The goals in base_footprint are the plan's gripper goals seen from the parked base, and the
+  // plan's first joint vector reaches the first of them.
+  const std::vector<Iso3<double>> goals = gripper_goals_in_base(p);
+  REQUIRE(goals.size() == p.gripper_W.size());
+  const Iso3<double> X_BG0 = pr2_tool_pose(control_problem().robot, pr2_full_config(p.robot[3], p.joint_path[0]));
+  CHECK((X_BG0.translation() - goals[0].translation()).norm() < 1e-6);
+  CHECK((robot_base_pose(p.robot) * goals.back()).isApprox(p.gripper_W.back(), 1e-12));
+  PlannedSubtask empty = p;
+  empty.joint_path.clear();
+  CHECK(invalid_argument_message([&] { mock_scenario(empty, 0, settings); }).find("no joint path") != std::string::npos);
+}
+
+TEST_CASE("control: a gently moving person is dressed along the whole plan", "[control]") {
+  MockPr2 mock(control_problem().robot, control_problem().human);
+  auto executor = std::make_unique<DressingExecutor>(control_problem().robot);
+  std::vector<TickRecord> trace;
+  for (PersonMotionKind kind : {PersonMotionKind::Still, PersonMotionKind::Drift, PersonMotionKind::Tremor, PersonMotionKind::Step}) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      for (int i = 0; i < static_cast<int>(control_plan().subtasks.size()); ++i) {
+        ExecutionSettings settings;
+        settings.motion.kind = kind;
+        settings.seed = seed;
+        const SubtaskReport r = execute_subtask(mock, *executor, control_plan().subtasks[static_cast<std::size_t>(i)], i, settings, &trace);
+        INFO(to_string(kind) << " seed " << seed << " subtask " << i << ": " << to_string(r.stop_reason));
+        CHECK(r.success);
+        check_invariants(r, trace, executor->options().force_limit_n);
+      }
+    }
+  }
+}
+
+TEST_CASE("control: the fault matrix keeps every safety invariant", "[control][faults]") {
+#ifdef NDEBUG
+  constexpr std::uint64_t kSeeds = 80;
+#else
+  constexpr std::uint64_t kSeeds = 8;  // unoptimized builds: a smaller matrix, the same checks
+#endif
+  MockPr2 mock(control_problem().robot, control_problem().human);
+  auto executor = std::make_unique<DressingExecutor>(control_problem().robot);
+  const double limit = executor->options().force_limit_n;
+  std::vector<TickRecord> trace;
+  // Every fault kind, then the two person motions that are faults of their own (jerks, a step).
+  constexpr int kCases = kFaultKindCount + 2;
+  std::array<int, kCases> successes{}, runs{};
+  std::array<std::array<int, 10>, kCases> reasons{};
+  for (int c = 0; c < kCases; ++c) {
+    for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
+      Rng rng(seed, static_cast<std::uint64_t>(c));
+      ExecutionSettings settings;
+      settings.seed = mix64(seed * 131 + static_cast<std::uint64_t>(c));
+      settings.run.ticks_after_stop = 10;
+      const PersonMotionKind gentle[] = {PersonMotionKind::Still, PersonMotionKind::Drift, PersonMotionKind::Tremor};
+      settings.motion.kind = gentle[rng.uniform_int(3)];
+      Fault f;
+      f.start_s = rng.uniform(1.5, 9.0);
+      f.end_s = f.start_s + rng.uniform(0.05, 1.5);
+      if (c < kFaultKindCount) {
+        f.kind = static_cast<FaultKind>(c);
+        switch (f.kind) {
+          case FaultKind::CapacitiveNoise: f.magnitude = rng.uniform(0.001, 0.02); break;
+          case FaultKind::CapacitiveBias: f.magnitude = rng.uniform(-0.03, 0.03); break;
+          case FaultKind::FtSpike: f.magnitude = rng.uniform(5, 60); break;
+          case FaultKind::FtSaturation: f.magnitude = rng.uniform(0.5, 10); break;
+          case FaultKind::Jitter: f.start_s = 0; f.end_s = 1000; f.magnitude = rng.uniform(0.001, 0.02); break;
+          case FaultKind::EmergencyStop:
+          case FaultKind::CommunicationFailure: f.end_s = std::numeric_limits<double>::infinity(); break;
+          default: break;
+        }
+        settings.faults.add(f);
+      } else {
+        settings.motion.kind = c == kFaultKindCount ? PersonMotionKind::Jerks : PersonMotionKind::Step;
+        settings.motion.jerk_rate_hz = 0.5;
+        settings.motion.jerk_amplitude_rad = 8 * M_PI / 180;
+        settings.motion.step_time_s = f.start_s;
+        settings.motion.step_amplitude_rad = rng.uniform(2, 10) * M_PI / 180;
+      }
+      const int subtask = static_cast<int>(rng.uniform_int(control_plan().subtasks.size()));
+      const SubtaskReport r = execute_subtask(mock, *executor, control_plan().subtasks[static_cast<std::size_t>(subtask)],
+                                              subtask, settings, &trace);
+      INFO("case " << c << " (" << (c < kFaultKindCount ? to_string(static_cast<FaultKind>(c)) : "motion") << ") seed "
+                   << seed << ": fault " << f.start_s << " to " << f.end_s << " s, magnitude " << f.magnitude
+                   << ", motion " << to_string(settings.motion.kind) << ", stop " << to_string(r.stop_reason));
+      check_invariants(r, trace, limit);
+      ++runs[static_cast<std::size_t>(c)];
+      successes[static_cast<std::size_t>(c)] += r.success ? 1 : 0;
+      ++reasons[static_cast<std::size_t>(c)][static_cast<std::size_t>(r.stop_reason)];
+      // What a fault that struck while the robot was still working must end in.
+      const bool struck = f.start_s < r.duration_s;
+      if (c < kFaultKindCount && struck) {
+        switch (f.kind) {
+          case FaultKind::EmergencyStop: CHECK(r.stop_reason == StopReason::EmergencyStop); break;
+          case FaultKind::CommunicationFailure: CHECK(r.stop_reason == StopReason::HardwareError); break;
+          case FaultKind::FtDropout: CHECK(r.stop_reason == StopReason::ForceSensorInvalid); break;
+          case FaultKind::FtSpike:
+            if (f.magnitude > 20) CHECK(r.stop_reason == StopReason::ForceLimit);
+            if (f.magnitude < 10) CHECK(r.success);
+            break;
+          case FaultKind::MissedTicks:
+          case FaultKind::CapacitiveStuck:
+            if (f.end_s - f.start_s > 0.16) CHECK(r.stop_reason == StopReason::StaleData);
+            break;
+          case FaultKind::Jitter: CHECK(r.success); break;
+          default: break;
+        }
+      }
+    }
+  }
+  int total = 0;
+  for (int c = 0; c < kCases; ++c) {
+    total += runs[static_cast<std::size_t>(c)];
+    std::string line = std::string(c < kFaultKindCount ? to_string(static_cast<FaultKind>(c)) : c == kFaultKindCount ? "jerks" : "step") +
+                       ": " + std::to_string(successes[static_cast<std::size_t>(c)]) + "/" +
+                       std::to_string(runs[static_cast<std::size_t>(c)]) + " completed;";
+    for (int k = 0; k < 10; ++k)
+      if (reasons[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)] > 0)
+        line += std::string(" ") + to_string(static_cast<StopReason>(k)) + " " +
+                std::to_string(reasons[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)]);
+    WARN(line);
+  }
+  CHECK(total == static_cast<int>(kCases * kSeeds));
+}
