@@ -89,3 +89,41 @@ add_test(NAME "examples: toorad_plan exits 2 on a bad budget"
                  -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
 
 toorad_add_example(toorad_execute)
+set(_toorad_fixture_plan ${PROJECT_SOURCE_DIR}/tests/data/plan-50th-percentile-fast.json)
+set(_toorad_check_exit ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
+# Plan, then execute: every shipped profile's fast plan runs on the mock with a trembling person.
+foreach(_profile IN LISTS _toorad_profiles)
+  get_filename_component(_name ${_profile} NAME_WE)
+  add_test(NAME "examples: toorad_execute runs the fast plan of ${_name}"
+           COMMAND toorad_execute --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_${_name}/plan.json --profile ${_profile}
+                   --motion tremor --report ${CMAKE_CURRENT_BINARY_DIR}/plan_${_name}/report.json
+                   --trace ${CMAKE_CURRENT_BINARY_DIR}/plan_${_name}/trace.csv)
+  set_tests_properties("examples: toorad_execute runs the fast plan of ${_name}" PROPERTIES
+                       PASS_REGULAR_EXPRESSION "all subtasks succeeded" FIXTURES_REQUIRED "plan_${_name}")
+endforeach()
+endif()
+add_test(NAME "examples: toorad_execute exits 1 when the executor stops safely"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_execute>
+                 "-DARGS=--plan;${_toorad_fixture_plan};--faults;${CMAKE_CURRENT_SOURCE_DIR}/data/faults/ft-spike.json"
+                 -DEXPECTED_CODE=1 "-DEXPECTED_STDOUT=stopped: force_limit" -P ${_toorad_check_exit})
+add_test(NAME "examples: toorad_execute holds through flaky sensors"
+         COMMAND toorad_execute --plan ${_toorad_fixture_plan} --motion drift
+                 --faults ${CMAKE_CURRENT_SOURCE_DIR}/data/faults/flaky-sensors.json)
+set_tests_properties("examples: toorad_execute holds through flaky sensors" PROPERTIES
+                     PASS_REGULAR_EXPRESSION "all subtasks succeeded")
+add_test(NAME "examples: toorad_execute exits 2 without a plan"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_execute> -DEXPECTED_CODE=2
+                 "-DEXPECTED_STDERR=--plan: missing" -P ${_toorad_check_exit})
+add_test(NAME "examples: toorad_execute exits 2 on a bad motion"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_execute> "-DARGS=--plan;${_toorad_fixture_plan};--motion;dance"
+                 -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=person motion 'dance'" -P ${_toorad_check_exit})
+add_test(NAME "examples: toorad_execute exits 2 on a bad fault file"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_execute>
+                 "-DARGS=--plan;${_toorad_fixture_plan};--faults;${PROJECT_SOURCE_DIR}/tests/data/bad-faults.json"
+                 -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=faults[0]: fault ft_spike.end_s = 1: must be > start_s = 2"
+                 -P ${_toorad_check_exit})
+add_test(NAME "examples: toorad_execute exits 2 when the profile is not the plan's"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_execute>
+                 "-DARGS=--plan;${_toorad_fixture_plan};--profile;${CMAKE_CURRENT_SOURCE_DIR}/data/profiles/long-arms.json"
+                 -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=the plan was made for profile '50th-percentile'" -P ${_toorad_check_exit})

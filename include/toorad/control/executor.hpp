@@ -15,9 +15,9 @@
 ///     holds distance_target_m along G's z (the arm lies along −z) outside a dead band (an error
 ///     below −0.05 m is clamped; moving away is doubled, as the authors did); the orientation turns
 ///     by Kp · orientation_gain × the error angle. The step's pose goes through the closed-form IK
-///     with the upper-arm roll held at its current value (else the full sweep), the solution nearest
-///     the current joints wins, and the joint velocities reach it in one nominal period, scaled
-///     down together to the joint speed limit. A goal is reached at a planar error below 2 cm and
+///     at upper-arm rolls near the current one (the arm's redundancy): of the solutions that move no
+///     joint far, the one farthest from the joint limits wins (see choose_ik), and the joint
+///     velocities reach it in one nominal period, scaled down together to the joint speed limit. A goal is reached at a planar error below 2 cm and
 ///     5°; the last goal ends the subtask with success.
 ///  Never blind: with the capacitive reading invalid the arm holds (no planar motion, no approach)
 ///  and, after capacitive_timeout_ticks, stops. After a latched stop the command is zero until
@@ -152,9 +152,8 @@ class DressingExecutor {
   const ExecutorOptions& options() const noexcept { return options_; }
 
   /// Loads a subtask: its gripper goals X_BG (r_gripper_tool_frame in base_footprint), in order,
-  /// and optionally the planned right-arm joints per goal (the executor then steers the upper-arm
-  /// roll toward the planned one, at most joint_speed_limit, so the arm keeps the planned posture
-  /// instead of drifting into its joint limits), and waits for the trigger.
+  /// and optionally the planned right-arm joints per goal (their upper-arm roll breaks ties when
+  /// the executor resolves the arm's redundancy), and waits for the trigger.
   /// @throws InvalidArgument unless 1 ≤ count ≤ kMaxGoals, every pose is finite and rigid, and
   ///         the planned joints (if any) are finite, one vector per goal.
   template <class Goals>
@@ -301,7 +300,7 @@ class DressingExecutor {
     X_target.translation() += R_BG * step;
     if (angle > 1e-12) X_target.linear() = R_BG * Eigen::AngleAxisd(turn, rotation_error.axis()).toRotationMatrix();
     Vec<double, 7> q_next;
-    if (!nearest_ik(X_target, q, q_next)) {
+    if (!choose_ik(X_target, q, q_next)) {
       tick.ik_failed = true;
       if (++ik_failures_ >= options_.max_ik_failures) {
         stop(StopReason::IkFailure);
@@ -339,54 +338,92 @@ class DressingExecutor {
     return tick;
   }
 
-  /// The IK solution for X_BT nearest the current joints (largest joint change smallest), within
-  /// max_joint_step: first with the upper-arm roll stepped toward the plan's (if given), else held,
-  /// else with the roll moved by up to ±0.2 rad
-  /// in 0.025 rad steps (nearest first), else over the whole roll sweep.
-  bool nearest_ik(const Iso3<double>& X_BT, const Vec<double, 8>& q, Vec<double, 7>& best) noexcept {
-    const double torso = q[0];
-    double best_cost = std::numeric_limits<double>::infinity();
-    auto pick = [&]() {
+  /// Largest joint change from q to the arm solution [rad] (continuous joints wrapped).
+  double joint_step(const Vec<double, 7>& solution, const Vec<double, 8>& q) const noexcept {
+    double step = 0;
+    for (int i = 0; i < 7; ++i) {
+      double dq = solution[i] - q[i + 1];
+      if (robot_.continuous()[static_cast<std::size_t>(i + 1)]) dq = std::remainder(dq, 2 * M_PI);
+      step = std::max(step, std::abs(dq));
+    }
+    return step;
+  }
+
+  /// Smallest distance of a solution's limited joints to their limits, over each joint's range.
+  double limit_margin(const Vec<double, 7>& solution) const noexcept {
+    double margin = 1;
+    for (int i = 0; i < 7; ++i) {
+      if (robot_.continuous()[static_cast<std::size_t>(i + 1)]) continue;
+      const double lo = robot_.lower()[i + 1], hi = robot_.upper()[i + 1];
+      margin = std::min(margin, std::min(solution[i] - lo, hi - solution[i]) / (hi - lo));
+    }
+    return margin;
+  }
+
+  /// The next arm joints for X_BT. Redundancy first: among the IK solutions at upper-arm rolls up
+  /// to two speed-limited steps from the current roll (and at the roll steered toward the plan's,
+  /// if given) that move no joint more than max_joint_step, the one farthest from the joint limits
+  /// (ties to the plan's roll). Else the nearest solution with the roll moved up to ±0.2 rad, else
+  /// the nearest over the whole roll sweep.
+  bool choose_ik(const Iso3<double>& X_BT, const Vec<double, 8>& q, Vec<double, 7>& best) noexcept {
+    const double torso = q[0], roll = q[3];
+    const double roll_range = robot_.upper()[3] - robot_.lower()[3];
+    const double planned = has_plan_ ? planned_roll_[static_cast<std::size_t>(goal_)] : roll;
+    const double turn = options_.joint_speed_limit / options_.rate_hz;
+    auto solve_at = [&](double r) {
+      solutions_.clear();
+      if (r >= robot_.lower()[3] && r <= robot_.upper()[3]) pr2_arm_ik_at(robot_, X_BT, torso, r, solutions_);
+    };
+    double best_score = -std::numeric_limits<double>::infinity();
+    auto consider_best_margin = [&]() {
       for (int k = 0; k < solutions_.size(); ++k) {
-        double cost = 0;
-        for (int i = 0; i < 7; ++i) {
-          double dq = solutions_[k][i] - q[i + 1];
-          if (robot_.continuous()[static_cast<std::size_t>(i + 1)]) dq = std::remainder(dq, 2 * M_PI);
-          cost = std::max(cost, std::abs(dq));
-        }
-        if (cost < best_cost) {
-          best_cost = cost;
+        if (!(joint_step(solutions_[k], q) <= options_.max_joint_step)) continue;
+        const double score = std::min(limit_margin(solutions_[k]), kComfortMargin) -
+                             kPlanRollWeight * std::abs(solutions_[k][2] - planned) / roll_range;
+        if (score > best_score) {
+          best_score = score;
           best = solutions_[k];
         }
       }
     };
-    const double roll = q[3];
-    auto at_roll = [&](double r) {
-      if (!(r >= robot_.lower()[3] && r <= robot_.upper()[3])) return;
-      solutions_.clear();
-      pr2_arm_ik_at(robot_, X_BT, torso, r, solutions_);
-      pick();
-    };
+    for (int j = -2; j <= 2; ++j) {
+      solve_at(roll + j * turn);
+      consider_best_margin();
+    }
     if (has_plan_) {
-      const double max_turn = options_.joint_speed_limit / options_.rate_hz;
-      at_roll(roll + std::clamp(planned_roll_[static_cast<std::size_t>(goal_)] - roll, -max_turn, max_turn));
+      solve_at(roll + std::clamp(planned - roll, -turn, turn));
+      consider_best_margin();
     }
-    if (!(best_cost <= options_.max_joint_step)) at_roll(std::clamp(roll, robot_.lower()[3], robot_.upper()[3]));
-    // Held roll impossible (e.g. a joint at its limit): move the roll a little, nearest first.
-    for (int j = 1; j <= kRollSteps && !(best_cost <= options_.max_joint_step); ++j) {
-      at_roll(roll + j * kRollStep);
-      at_roll(roll - j * kRollStep);
+    if (best_score > -std::numeric_limits<double>::infinity()) return true;
+    double best_step = std::numeric_limits<double>::infinity();
+    auto consider_nearest = [&]() {
+      for (int k = 0; k < solutions_.size(); ++k) {
+        const double step = joint_step(solutions_[k], q);
+        if (step < best_step) {
+          best_step = step;
+          best = solutions_[k];
+        }
+      }
+    };
+    for (int j = 1; j <= kRollSteps && !(best_step <= options_.max_joint_step); ++j) {
+      solve_at(roll + j * kRollStep);
+      consider_nearest();
+      solve_at(roll - j * kRollStep);
+      consider_nearest();
     }
-    if (!(best_cost <= options_.max_joint_step)) {
+    if (!(best_step <= options_.max_joint_step)) {
       solutions_.clear();
       pr2_arm_ik(robot_, X_BT, torso, options_.ik_free_step, solutions_);
-      pick();
+      consider_nearest();
     }
-    return best_cost <= options_.max_joint_step;
+    return best_step <= options_.max_joint_step;
   }
 
   static constexpr int kRollSteps = 8;
   static constexpr double kRollStep = 0.025;  ///< [rad]: up to ±0.2 rad around the held roll
+  /// Margins to the joint limits above this fraction of the range count the same (see choose_ik).
+  static constexpr double kComfortMargin = 0.05;
+  static constexpr double kPlanRollWeight = 1;  ///< per roll range of distance from the plan's roll
 
   Pr2Model<double> robot_;
   ExecutorOptions options_;

@@ -1,0 +1,103 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <toorad/toorad.hpp>
+
+#include "support/invalid_argument.hpp"
+
+using namespace toorad;
+using toorad::test::invalid_argument_message;
+
+TEST_CASE("io: a fault file reads into a fault plan", "[io]") {
+  const FaultPlan p = parse_fault_plan(R"({"toorad_faults": 1, "faults": [
+      {"kind": "ft_spike", "start_s": 4.0, "end_s": 4.2, "magnitude": 30},
+      {"kind": "emergency_stop", "start_s": 9}]})");
+  REQUIRE(p.size() == 2);
+  CHECK(p[0].kind == FaultKind::FtSpike);
+  CHECK(p[0].start_s == 4.0);
+  CHECK(p[0].end_s == 4.2);
+  CHECK(p[0].magnitude == 30);
+  CHECK(p[1].kind == FaultKind::EmergencyStop);
+  CHECK(std::isinf(p[1].end_s));
+  CHECK(p[1].magnitude == 0);
+  CHECK(parse_fault_plan(R"({"toorad_faults": 1, "faults": []})").empty());
+}
+
+TEST_CASE("io: a bad fault file names the field", "[io]") {
+  auto message = [](const std::string& text) { return invalid_argument_message([&] { parse_fault_plan(text); }); };
+  CHECK(message("{").find("faults: not valid JSON") != std::string::npos);
+  CHECK(message(R"({"toorad_faults": 2, "faults": []})").find("faults: toorad_faults: only format 1") != std::string::npos);
+  CHECK(message(R"({"toorad_faults": 1})").find("faults: .faults: missing") != std::string::npos);
+  CHECK(message(R"({"toorad_faults": 1, "faults": [{"kind": "gremlins", "start_s": 1}]})")
+            .find("faults[0].kind: fault kind 'gremlins' is not known") != std::string::npos);
+  CHECK(message(R"({"toorad_faults": 1, "faults": [{"kind": "ft_spike"}]})").find("faults[0].start_s: missing") != std::string::npos);
+  CHECK(message(R"({"toorad_faults": 1, "faults": [{"kind": "ft_spike", "start_s": "soon"}]})")
+            .find("faults[0].start_s: must be a number") != std::string::npos);
+  CHECK(message(R"({"toorad_faults": 1, "faults": [{"kind": "jitter", "start_s": 0, "magnitude": 0.5}]})")
+            .find("faults[0]: fault jitter.magnitude = 0.5") != std::string::npos);
+  CHECK(message(R"({"toorad_faults": 1, "faults": [{"kind": "ft_dropout", "start_s": 3, "end_s": 1}]})")
+            .find("end_s = 1: must be > start_s = 3") != std::string::npos);
+  std::string many = R"({"toorad_faults": 1, "faults": [)";
+  for (int i = 0; i < 33; ++i) many += std::string(i ? "," : "") + R"({"kind": "emergency_stop", "start_s": 1})";
+  CHECK(message(many + "]}").find("has 33 elements, expected 0 to 32") != std::string::npos);
+  CHECK(invalid_argument_message([] { load_fault_plan("/nonexistent/faults.json"); }).find("cannot open") != std::string::npos);
+}
+
+TEST_CASE("io: the execution report sums the subtasks", "[io]") {
+  SubtaskReport a;
+  a.success = true;
+  a.stop_reason = StopReason::Completed;
+  a.duration_s = 10;
+  a.trigger_s = 1.5;
+  a.peak_force_n = 3;
+  a.min_distance_m = 0.04;
+  a.max_distance_m = 0.06;
+  SubtaskReport b = a;
+  b.success = false;
+  b.stop_reason = StopReason::ForceLimit;
+  b.duration_s = 4;
+  b.peak_force_n = 16;
+  b.max_consecutive_ticks_over_limit = 1;
+  b.min_distance_m = 0.03;
+  b.trigger_s = kNaN;
+  const std::vector<ExecutedSubtask> runs = {{{Side::Left, SubtaskKind::WholeArm}, a}, {{Side::Right, SubtaskKind::WholeArm}, b}};
+  const nlohmann::ordered_json j = write_execution_report(runs, {"50th-percentile", "tremor", 7});
+  CHECK(j["toorad_execution"] == 1);
+  CHECK(j["success"] == false);
+  CHECK(j["stop_reason"] == "force_limit");
+  CHECK(j["duration_s"] == 14.0);
+  CHECK(j["peak_force_n"] == 16.0);
+  CHECK(j["max_consecutive_ticks_over_limit"] == 1);
+  CHECK(j["min_distance_m"] == 0.03);
+  CHECK(j["max_distance_m"] == 0.06);
+  REQUIRE(j["subtasks"].size() == 2);
+  CHECK(j["subtasks"][0]["name"] == "left_all");
+  CHECK(j["subtasks"][0]["success"] == true);
+  CHECK(j["subtasks"][1]["trigger_s"].is_null());
+  CHECK(write_execution_report({runs[0]}, {})["stop_reason"] == "completed");
+  CHECK(write_execution_report({}, {})["success"] == false);
+}
+
+TEST_CASE("io: the trace CSV has one row per tick under its header", "[io]") {
+  std::vector<TickRecord> trace(3);
+  trace[1].t_s = 0.05;
+  trace[1].capacitive_valid = true;
+  trace[1].capacitive_m = 0.05;
+  std::ostringstream out;
+  write_trace_csv(out, {Side::Right, SubtaskKind::Forearm}, trace);
+  const std::string text = out.str();
+  CHECK(std::count(text.begin(), text.end(), '\n') == 3);
+  std::istringstream lines(text);
+  std::string line;
+  const std::string header = kTraceCsvHeader;
+  const auto columns = std::count(header.begin(), header.end(), ',');
+  while (std::getline(lines, line)) {
+    CHECK(std::count(line.begin(), line.end(), ',') == columns);
+    CHECK(line.rfind("right_forearm,", 0) == 0);
+  }
+  CHECK(text.find(",0.05,") != std::string::npos);
+}
