@@ -14,6 +14,8 @@ toorad_add_benchmark(bench_kmeans)
 toorad_add_benchmark(bench_neighbors)
 toorad_add_benchmark(bench_cloth)
 toorad_add_benchmark(bench_dressing)
+toorad_add_benchmark(bench_control)
+target_compile_definitions(bench_control PRIVATE TOORAD_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 
 # nanoflann (Debian: libnanoflann-dev, header-only) is an optional peer in bench_neighbors only.
 find_path(TOORAD_NANOFLANN_INCLUDE_DIR nanoflann.hpp)

@@ -109,7 +109,8 @@ add_test(NAME "examples: toorad_execute exits 1 when the executor stops safely"
                  -DEXPECTED_CODE=1 "-DEXPECTED_STDOUT=stopped: force_limit" -P ${_toorad_check_exit})
 add_test(NAME "examples: toorad_execute holds through flaky sensors"
          COMMAND toorad_execute --plan ${_toorad_fixture_plan} --motion drift
-                 --faults ${CMAKE_CURRENT_SOURCE_DIR}/data/faults/flaky-sensors.json)
+                 --faults ${CMAKE_CURRENT_SOURCE_DIR}/data/faults/flaky-sensors.json
+                 --plot ${CMAKE_CURRENT_BINARY_DIR}/flaky-sensors.svg)
 set_tests_properties("examples: toorad_execute holds through flaky sensors" PROPERTIES
                      PASS_REGULAR_EXPRESSION "all subtasks succeeded")
 add_test(NAME "examples: toorad_execute exits 2 without a plan"

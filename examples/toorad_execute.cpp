@@ -2,10 +2,12 @@
 // and the faults of a fault file, under the 20 Hz dressing executor and its safety supervisor.
 //
 //   toorad_execute --plan plan.json [--profile P.json] [--motion still|drift|tremor|jerks|step]
-//                  [--faults FILE] [--seed S] [--report FILE] [--trace FILE]
+//                  [--faults FILE] [--seed S] [--report FILE] [--trace FILE] [--plot FILE]
 //
 // The person is the plan's profile (the built-in 50th-percentile one unless --profile names the
-// profile the plan was made for; its hash must match the plan's). Prints one line per subtask.
+// profile the plan was made for; its hash must match the plan's). Prints one line per subtask;
+// --report writes the report as JSON, --trace every tick as CSV, --plot distance and force over
+// time as SVG.
 // Exit codes: 0 every subtask succeeded, 1 a subtask stopped safely, 2 bad input.
 #include <cmath>
 #include <cstdio>
@@ -21,7 +23,7 @@
 namespace {
 
 struct Arguments {
-  std::string plan, profile, faults, report, trace;
+  std::string plan, profile, faults, report, trace, plot;
   std::string motion = "still";
   std::uint64_t seed = 1;
 };
@@ -49,9 +51,11 @@ Arguments parse(int argc, char** argv) {
       a.report = next();
     } else if (arg == "--trace") {
       a.trace = next();
+    } else if (arg == "--plot") {
+      a.plot = next();
     } else if (arg == "--help" || arg == "-h") {
       std::printf("usage: toorad_execute --plan plan.json [--profile P.json] [--motion still|drift|tremor|jerks|step]\n"
-                  "                      [--faults FILE] [--seed S] [--report FILE] [--trace FILE]\n");
+                  "                      [--faults FILE] [--seed S] [--report FILE] [--trace FILE] [--plot FILE]\n");
       std::exit(0);
     } else {
       throw toorad::InvalidArgument("unknown argument '" + arg + "' (see --help)");
@@ -90,7 +94,8 @@ int main(int argc, char** argv) {
   toorad::MockPr2 mock(problem.robot, problem.human);
   auto executor = std::make_unique<toorad::DressingExecutor>(problem.robot);
   std::vector<toorad::ExecutedSubtask> runs;
-  std::vector<toorad::TickRecord> trace;
+  const bool keep_traces = !args.trace.empty() || !args.plot.empty();
+  std::vector<std::vector<toorad::TickRecord>> traces(plan.subtasks.size());
   std::ofstream trace_out;
   if (!args.trace.empty()) {
     trace_out.open(args.trace, std::ios::binary | std::ios::trunc);
@@ -102,7 +107,7 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < plan.subtasks.size(); ++i) {
       const toorad::PlannedSubtask& s = plan.subtasks[i];
       const toorad::SubtaskReport r = toorad::execute_subtask(mock, *executor, s, static_cast<int>(i), settings,
-                                                              args.trace.empty() ? nullptr : &trace);
+                                                              keep_traces ? &traces[i] : nullptr);
       runs.push_back({s.subtask, r});
       char distance[64] = "-";
       if (std::isfinite(r.min_distance_m))
@@ -110,7 +115,7 @@ int main(int argc, char** argv) {
       std::printf("  %-16s %-8s %-22s %5.1f s (tracking %5.1f s)  goals %d/%d  peak %5.2f N  distance %s\n",
                   toorad::to_string(s.subtask).c_str(), r.success ? "success" : "stopped", toorad::to_string(r.stop_reason),
                   r.duration_s, r.tracking_s, r.goals_reached, r.goal_count, r.peak_force_n, distance);
-      if (trace_out.is_open()) toorad::write_trace_csv(trace_out, s.subtask, trace);
+      if (trace_out.is_open()) toorad::write_trace_csv(trace_out, s.subtask, traces[i]);
     }
     const toorad::ExecutionInfo info{plan.profile, args.motion, args.seed};
     const nlohmann::ordered_json report = toorad::write_execution_report(runs, info);
@@ -120,6 +125,16 @@ int main(int argc, char** argv) {
       if (!out.good()) throw std::runtime_error("cannot write '" + args.report + "'");
     }
     if (trace_out.is_open() && !trace_out.good()) throw std::runtime_error("cannot write '" + args.trace + "'");
+    if (!args.plot.empty()) {
+      std::vector<toorad::ExecutionPlotRow> rows;
+      for (std::size_t i = 0; i < runs.size(); ++i) rows.push_back({runs[i].subtask, &traces[i], runs[i].report});
+      toorad::ExecutionPlotOptions plot;
+      plot.distance_target_m = executor->options().distance_target_m;
+      plot.force_limit_n = executor->options().force_limit_n;
+      std::ofstream out(args.plot, std::ios::binary | std::ios::trunc);
+      out << toorad::execution_plot_svg(rows, plot);
+      if (!out.good()) throw std::runtime_error("cannot write '" + args.plot + "'");
+    }
     std::printf("%s: %s\n", report["success"].get<bool>() ? "all subtasks succeeded" : "stopped",
                 report["stop_reason"].get<std::string>().c_str());
     return report["success"].get<bool>() ? 0 : 1;

@@ -10,6 +10,7 @@
 #include "toorad/io/plan_json.hpp"
 #include "toorad/io/planner_problem.hpp"
 #include "toorad/io/svg.hpp"
+#include "toorad/io/svg_execution.hpp"
 #include "toorad/io/svg_person.hpp"
 #include "toorad/io/svg_plan.hpp"
 #include "toorad/io/svg_robot.hpp"

@@ -167,3 +167,42 @@ TEST_CASE("control: bad run options name their field", "[control]") {
   Setup s;
   CHECK(invalid_argument_message([&] { run_subtask(s.mock, *s.executor, RunOptions{}); }).find("start() the executor first") != std::string::npos);
 }
+
+TEST_CASE("control: after a reset the executor resumes from the measured pose and completes", "[control]") {
+  Setup s;
+  ExecutionSettings settings;
+  settings.faults.add({FaultKind::FtSpike, 4.0, 4.1, 40});
+  const PlannedSubtask& p = control_plan().subtasks[0];
+  s.mock.set_scenario(mock_scenario(p, 0, settings));
+  s.executor->start(gripper_goals_in_base(p), p.joint_path);
+  REQUIRE(s.mock.on_configure() == CallbackReturn::Success);
+  REQUIRE(s.mock.on_activate() == CallbackReturn::Success);
+  State state;
+  Command command;
+  int goal_at_stop = -1;
+  bool reset_done = false;
+  Vec<double, 8> q_at_stop = Vec<double, 8>::Zero();
+  for (std::int64_t k = 0; k < 2400 && s.executor->phase() != ExecutorPhase::Done; ++k) {
+    const Time t{k * 50000000};
+    REQUIRE(s.mock.read(t, Duration{k == 0 ? 0 : 50000000}, state) == ReturnType::Ok);
+    const ExecutorTick tick = s.executor->update(t, Duration{50000000}, state, command);
+    if (tick.stopped_this_tick) {
+      CHECK(tick.stop == StopReason::ForceLimit);
+      goal_at_stop = tick.goal;
+      q_at_stop = state.position;
+    }
+    if (s.executor->phase() == ExecutorPhase::Stopped) {
+      CHECK(command.arm_velocity.isZero(0));
+      if (t.seconds() >= 5.0) {  // the operator resets a second later
+        s.executor->reset();
+        reset_done = true;
+        CHECK(state.position == q_at_stop);  // the arm held where it stopped
+      }
+    }
+    REQUIRE(s.mock.write(t, Duration{50000000}, command) == ReturnType::Ok);
+  }
+  CHECK(reset_done);
+  REQUIRE(goal_at_stop > 0);
+  CHECK(s.executor->phase() == ExecutorPhase::Done);
+  CHECK(s.executor->stop_reason() == StopReason::Completed);
+}
