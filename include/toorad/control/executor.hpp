@@ -21,8 +21,8 @@
 ///     5°; the last goal ends the subtask with success.
 ///  Never blind: with the capacitive reading invalid the arm holds (no planar motion, no approach)
 ///  and, after capacitive_timeout_ticks, stops. After a latched stop the command is zero until
-///  reset(), which re-anchors to the measured pose (no old reference is replayed) and waits for the
-///  trigger again.
+///  reset(), which re-anchors to the measured pose (no old reference is replayed) and waits for a
+///  valid reading within the servo's band before moving again.
 
 #include <array>
 #include <cmath>
@@ -181,6 +181,7 @@ class DressingExecutor {
     phase_ = ExecutorPhase::WaitingForTrigger;
     clear_counters();
     have_sample_ = false;
+    resuming_ = false;
     last_ft_stamp_ = last_capacitive_stamp_ = Time{std::numeric_limits<std::int64_t>::min()};
   }
 
@@ -196,14 +197,17 @@ class DressingExecutor {
     phase_ = ExecutorPhase::Stopped;
   }
 
-  /// Clears a latched stop: the next ticks wait for the trigger and then track the current goal
-  /// from the measured pose. No effect after success.
+  /// Clears a latched stop (the operator's explicit decision): the next ticks wait for a valid
+  /// capacitive reading within the servo's band (distance target + dead band, or the trigger
+  /// distance if larger — the arm held where the servo left it) and then track the current goal
+  /// from the measured pose; nothing of the old reference is replayed. No effect unless stopped.
   void reset() noexcept {
     if (phase_ != ExecutorPhase::Stopped) return;
     stop_ = StopReason::None;
     phase_ = ExecutorPhase::WaitingForTrigger;
     clear_counters();
     have_sample_ = false;
+    resuming_ = true;
   }
 
   /// One control tick: reads `state`, writes `command` (zero unless tracking).
@@ -249,8 +253,12 @@ class DressingExecutor {
     const CapacitiveReading& cap = state.capacitive;
     const bool cap_ok = cap.valid && std::isfinite(cap.distance_m);
     if (phase_ == ExecutorPhase::WaitingForTrigger) {
-      if (!(cap_ok && cap.distance_m <= options_.trigger_distance_m)) return finish(tick);
+      const double trigger = resuming_ ? std::max(options_.trigger_distance_m,
+                                                  options_.distance_target_m + options_.distance_dead_band_m)
+                                       : options_.trigger_distance_m;
+      if (!(cap_ok && cap.distance_m <= trigger)) return finish(tick);
       phase_ = ExecutorPhase::Tracking;
+      resuming_ = false;
       e_prev_.setZero();
     }
 
@@ -437,6 +445,7 @@ class DressingExecutor {
   Vec<double, 3> e_prev_ = Vec<double, 3>::Zero();
   int stale_ticks_ = 0, capacitive_lost_ticks_ = 0, ik_failures_ = 0;
   bool have_sample_ = false;
+  bool resuming_ = false;  ///< waiting after a reset (see reset())
   std::uint64_t last_sequence_ = 0;
   Time last_ft_stamp_, last_capacitive_stamp_;
   Pr2IkSolutions<double> solutions_;
