@@ -8,6 +8,13 @@
 
 namespace toorad_examples {
 
+/// The value that follows the option argv[i] (i then points at it), else InvalidArgument
+/// "<option>: missing value".
+inline std::string option_value(int argc, char** argv, int& i) {
+  if (i + 1 >= argc) throw toorad::InvalidArgument(std::string(argv[i]) + ": missing value");
+  return argv[++i];
+}
+
 /// `text` as an integer in [lo, hi], else InvalidArgument naming the option and the value.
 inline long long parse_integer(const std::string& option, const std::string& text, long long lo, long long hi) {
   char* end = nullptr;

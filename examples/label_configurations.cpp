@@ -47,10 +47,7 @@ Arguments parse(int argc, char** argv) {
   bool merging = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) throw toorad::InvalidArgument(arg + ": missing value");
-      return argv[++i];
-    };
+    auto next = [&] { return toorad_examples::option_value(argc, argv, i); };
     if (arg == "--profile") {
       a.profile = next();
     } else if (arg == "--side") {

@@ -32,10 +32,7 @@ Arguments parse(int argc, char** argv) {
   Arguments a;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) throw toorad::InvalidArgument(arg + ": missing value");
-      return argv[++i];
-    };
+    auto next = [&] { return toorad_examples::option_value(argc, argv, i); };
     if (arg == "--plan") {
       a.plan = next();
     } else if (arg == "--profile") {

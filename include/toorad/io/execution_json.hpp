@@ -20,10 +20,9 @@
 /// the force counts are the mock's ground truth.
 
 #include <cmath>
-#include <fstream>
 #include <iomanip>
 #include <limits>
-#include <sstream>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -74,11 +73,7 @@ inline FaultPlan parse_fault_plan(const std::string& text) {
 
 /// Reads a fault file from disk (see parse_fault_plan).
 inline FaultPlan load_fault_plan(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  TOORAD_CHECK(in.good(), "faults: cannot open '", path, "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_fault_plan(text.str());
+  return parse_fault_plan(detail::read_text_file(path, "faults"));
 }
 
 /// One executed subtask, for the report.

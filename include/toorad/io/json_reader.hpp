@@ -4,6 +4,8 @@
 /// field's JSON path, for plan.json and fault files.
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -15,6 +17,15 @@
 namespace toorad {
 
 namespace detail {
+/// The whole file at `path` ("<document>: cannot open '<path>'" if it cannot be read).
+inline std::string read_text_file(const std::string& path, const char* document) {
+  std::ifstream in(path, std::ios::binary);
+  TOORAD_CHECK(in.good(), document, ": cannot open '", path, "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 /// Field access with JSON-path errors ("plan: subtasks[1].robot.x_m: missing").
 class JsonReader {
  public:

@@ -25,8 +25,6 @@
 /// the right arm's 7 joints [rad] (shoulder pan … wrist roll) at each goal, the torso at `spine_m`.
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -204,12 +202,6 @@ inline PlanFile parse_plan(const std::string& text) {
 }
 
 /// Reads a plan.json file (see parse_plan).
-inline PlanFile load_plan(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  TOORAD_CHECK(in.good(), "plan: cannot open '", path, "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_plan(text.str());
-}
+inline PlanFile load_plan(const std::string& path) { return parse_plan(detail::read_text_file(path, "plan")); }
 
 }  // namespace toorad
