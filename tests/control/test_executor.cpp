@@ -246,5 +246,8 @@ TEST_CASE("control: bad executor options and goals name their field", "[control]
   goals[0] = Iso3<double>::Identity();
   const std::vector<Vec<double, 7>> joints(3, Vec<double, 7>::Zero());
   CHECK(invalid_argument_message([&] { executor->start(goals, joints); }).find("3 planned joint vectors for 2 goals") != std::string::npos);
+  const std::vector<Iso3<double>> too_many(DressingExecutor::kMaxGoals + 1, Iso3<double>::Identity());
+  const std::vector<Vec<double, 7>> joints_for_all(too_many.size(), Vec<double, 7>::Zero());
+  CHECK(invalid_argument_message([&] { executor->start(too_many, joints_for_all); }).find("129 goals, expected 1 to 128") != std::string::npos);
   CHECK(executor->phase() == ExecutorPhase::Idle);
 }

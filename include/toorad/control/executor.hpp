@@ -158,16 +158,16 @@ class DressingExecutor {
   ///         the planned joints (if any) are finite, one vector per goal.
   template <class Goals>
   void start(const Goals& goals_B, const std::vector<Vec<double, 7>>& planned_joints = {}) {
-    TOORAD_CHECK(planned_joints.empty() || planned_joints.size() == goals_B.size(), "DressingExecutor::start: ",
-                 planned_joints.size(), " planned joint vectors for ", goals_B.size(), " goals");
+    const std::size_t n = goals_B.size();
+    TOORAD_CHECK(n >= 1 && n <= static_cast<std::size_t>(kMaxGoals), "DressingExecutor::start: ", n,
+                 " goals, expected 1 to ", kMaxGoals);
+    TOORAD_CHECK(planned_joints.empty() || planned_joints.size() == n, "DressingExecutor::start: ",
+                 planned_joints.size(), " planned joint vectors for ", n, " goals");
     for (std::size_t i = 0; i < planned_joints.size(); ++i) {
       TOORAD_CHECK(planned_joints[i].allFinite(), "DressingExecutor::start: planned joints of goal ", i, " are not finite");
       planned_roll_[i] = planned_joints[i][2];
     }
     has_plan_ = !planned_joints.empty();
-    const std::size_t n = goals_B.size();
-    TOORAD_CHECK(n >= 1 && n <= static_cast<std::size_t>(kMaxGoals), "DressingExecutor::start: ", n,
-                 " goals, expected 1 to ", kMaxGoals);
     for (std::size_t i = 0; i < n; ++i) {
       const Iso3<double>& X = goals_B[i];
       TOORAD_CHECK(X.matrix().allFinite(), "DressingExecutor::start: goal ", i, " is not finite");
@@ -211,8 +211,9 @@ class DressingExecutor {
   }
 
   /// One control tick: reads `state`, writes `command` (zero unless tracking).
-  /// Allocation: none. Complexity: one FK and one IK at a fixed upper-arm roll (≤ 8 solutions);
-  /// the full IK sweep (~47 roll values) when that finds none.
+  /// Allocation: none. Complexity: one FK and the closed-form IK at up to six upper-arm rolls
+  /// (≤ 8 solutions each); the ±0.2 rad roll scan and the full sweep (~47 rolls) only when those
+  /// find no solution close to the current joints.
   ExecutorTick update(Time, Duration, const State& state, Command& command) noexcept {
     ExecutorTick tick;
     command.arm_velocity.setZero();
