@@ -16,8 +16,9 @@
 ///     below −0.05 m is clamped; moving away is doubled, as the authors did); the orientation turns
 ///     by Kp · orientation_gain × the error angle. The step's pose goes through the closed-form IK
 ///     at upper-arm rolls near the current one (the arm's redundancy): of the solutions that move no
-///     joint far, the one farthest from the joint limits wins (see choose_ik), and the joint
-///     velocities reach it in one nominal period, scaled down together to the joint speed limit. A goal is reached at a planar error below 2 cm and
+///     joint far, the one farthest from the joint limits wins (see choose_ik); a step out of reach is
+///     retried as its planar part alone, then its distance part alone. The joint velocities reach
+///     the solution in one nominal period, scaled down together to the joint speed limit. A goal is reached at a planar error below 2 cm and
 ///     5°; the last goal ends the subtask with success.
 ///  Never blind: with the capacitive reading invalid the arm holds (no planar motion, no approach)
 ///  and, after capacitive_timeout_ticks, stops. After a latched stop the command is zero until
@@ -306,10 +307,20 @@ class DressingExecutor {
                                   : -2 * options_.distance_gain * distance_error;
     const double turn = options_.kp * options_.orientation_gain * angle;
     Iso3<double> X_target = X_BG;
-    X_target.translation() += R_BG * step;
     if (angle > 1e-12) X_target.linear() = R_BG * Eigen::AngleAxisd(turn, rotation_error.axis()).toRotationMatrix();
+    // The whole step; if the arm cannot make it (a joint at its limit), the planar part alone,
+    // then the distance part alone: neither moves toward the arm more than the whole step would.
+    const Vec<double, 3> attempts[3] = {step, Vec<double, 3>(step.x(), step.y(), 0), Vec<double, 3>(0, 0, step.z())};
     Vec<double, 7> q_next;
-    if (!choose_ik(X_target, q, q_next)) {
+    bool reachable = false;
+    for (const Vec<double, 3>& attempt : attempts) {
+      X_target.translation() = X_BG.translation() + R_BG * attempt;
+      if ((reachable = choose_ik(X_target, q, q_next))) {
+        step = attempt;
+        break;
+      }
+    }
+    if (!reachable) {
       tick.ik_failed = true;
       if (++ik_failures_ >= options_.max_ik_failures) {
         stop(StopReason::IkFailure);
