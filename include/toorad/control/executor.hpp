@@ -309,7 +309,8 @@ class DressingExecutor {
     Iso3<double> X_target = X_BG;
     if (angle > 1e-12) X_target.linear() = R_BG * Eigen::AngleAxisd(turn, rotation_error.axis()).toRotationMatrix();
     // The whole step; if the arm cannot make it (a joint at its limit), the planar part alone,
-    // then the distance part alone: neither moves toward the arm more than the whole step would.
+    // then the distance part alone (the planar part never moves toward the arm; the distance part
+    // exactly as the whole step would).
     const Vec<double, 3> attempts[3] = {step, Vec<double, 3>(step.x(), step.y(), 0), Vec<double, 3>(0, 0, step.z())};
     Vec<double, 7> q_next;
     bool reachable = false;
