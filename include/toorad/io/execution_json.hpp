@@ -39,12 +39,7 @@ namespace toorad {
 /// Reads a fault file (see the file comment).
 /// @throws InvalidArgument starting with "faults: " and the field's JSON path.
 inline FaultPlan parse_fault_plan(const std::string& text) {
-  nlohmann::json document;
-  try {
-    document = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw InvalidArgument(std::string("faults: not valid JSON: ") + e.what());
-  }
+  const nlohmann::json document = detail::parse_json_text(text, "faults");
   const detail::JsonReader root(document, "", "faults");
   if (root.at("toorad_faults").number() != 1) root.at("toorad_faults").fail("only format 1 is known");
   const detail::JsonReader list = root.at("faults");

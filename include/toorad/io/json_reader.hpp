@@ -26,6 +26,15 @@ inline std::string read_text_file(const std::string& path, const char* document)
   return text.str();
 }
 
+/// `text` parsed ("<document>: not valid JSON: …" if it is not).
+inline nlohmann::json parse_json_text(const std::string& text, const char* document) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw InvalidArgument(std::string(document) + ": not valid JSON: " + e.what());
+  }
+}
+
 /// Field access with JSON-path errors ("plan: subtasks[1].robot.x_m: missing").
 class JsonReader {
  public:

@@ -158,12 +158,7 @@ struct PlanFile {
 /// that `subtasks` follows `sequence`.
 /// @throws InvalidArgument starting with "plan: " and the field's JSON path.
 inline PlanFile parse_plan(const std::string& text) {
-  nlohmann::json document;
-  try {
-    document = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw InvalidArgument(std::string("plan: not valid JSON: ") + e.what());
-  }
+  const nlohmann::json document = detail::parse_json_text(text, "plan");
   const detail::JsonReader root(document, "", "plan");
   if (root.at("toorad_plan").number() != 1) root.at("toorad_plan").fail("only format 1 is known");
   PlanFile f;
