@@ -85,6 +85,18 @@ TEST_CASE("control: after a stop the arm holds still", "[control]") {
   CHECK(r.peak_true_force_n < 5);
 }
 
+TEST_CASE("control: a stop before the trigger leaves the run untriggered", "[control]") {
+  Setup s;
+  ExecutionSettings settings;
+  settings.faults.add({FaultKind::EmergencyStop, 0.2});
+  const SubtaskReport r = s.run(settings);
+  CHECK(r.stop_reason == StopReason::EmergencyStop);
+  CHECK(std::isnan(r.trigger_s));
+  CHECK(r.tracking_s == 0);
+  CHECK(std::isnan(r.min_distance_m));
+  CHECK(r.duration_s == Approx(0.2));
+}
+
 TEST_CASE("control: a communication failure stops the run and sends the mock to on_error", "[control]") {
   Setup s;
   ExecutionSettings settings;

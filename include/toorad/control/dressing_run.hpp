@@ -128,8 +128,8 @@ inline SubtaskReport run_subtask(MockPr2& mock, DressingExecutor& executor, cons
     } else {
       const ExecutorPhase before = executor.phase();
       tick = executor.update(now, period, state, command);
-      if (before == ExecutorPhase::WaitingForTrigger && tick.phase != ExecutorPhase::WaitingForTrigger &&
-          std::isnan(report.trigger_s))
+      const bool moved_on = tick.phase == ExecutorPhase::Tracking || tick.phase == ExecutorPhase::Done;
+      if (before == ExecutorPhase::WaitingForTrigger && moved_on && std::isnan(report.trigger_s))
         report.trigger_s = record.t_s;
     }
     if (k == max_ticks && executor.phase() != ExecutorPhase::Done && executor.phase() != ExecutorPhase::Stopped) {
