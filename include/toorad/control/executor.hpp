@@ -104,19 +104,22 @@ struct ExecutorOptions {
 
   /// @throws InvalidArgument naming the field unless every value is finite and in range.
   void validate() const {
-    const double positive[] = {rate_hz, max_step_m, distance_target_m, trigger_distance_m, force_limit_n,
-                               goal_tolerance_m, goal_tolerance_rad, joint_speed_limit, max_joint_step, ik_free_step};
-    const char* positive_names[] = {"rate_hz", "max_step_m", "distance_target_m", "trigger_distance_m",
-                                    "force_limit_n", "goal_tolerance_m", "goal_tolerance_rad", "joint_speed_limit",
-                                    "max_joint_step", "ik_free_step"};
-    for (int i = 0; i < 10; ++i)
-      TOORAD_CHECK(std::isfinite(positive[i]) && positive[i] > 0, "ExecutorOptions.", positive_names[i], " = ",
-                   positive[i], ": must be finite and > 0");
-    const double nonnegative[] = {kp, kd, orientation_gain, distance_dead_band_m, distance_gain};
-    const char* nonnegative_names[] = {"kp", "kd", "orientation_gain", "distance_dead_band_m", "distance_gain"};
-    for (int i = 0; i < 5; ++i)
-      TOORAD_CHECK(std::isfinite(nonnegative[i]) && nonnegative[i] >= 0, "ExecutorOptions.", nonnegative_names[i],
-                   " = ", nonnegative[i], ": must be finite and >= 0");
+    const char* owner = "ExecutorOptions";
+    check_positive(owner, "rate_hz", rate_hz);
+    check_positive(owner, "max_step_m", max_step_m);
+    check_positive(owner, "distance_target_m", distance_target_m);
+    check_positive(owner, "trigger_distance_m", trigger_distance_m);
+    check_positive(owner, "force_limit_n", force_limit_n);
+    check_positive(owner, "goal_tolerance_m", goal_tolerance_m);
+    check_positive(owner, "goal_tolerance_rad", goal_tolerance_rad);
+    check_positive(owner, "joint_speed_limit", joint_speed_limit);
+    check_positive(owner, "max_joint_step", max_joint_step);
+    check_positive(owner, "ik_free_step", ik_free_step);
+    check_nonnegative(owner, "kp", kp);
+    check_nonnegative(owner, "kd", kd);
+    check_nonnegative(owner, "orientation_gain", orientation_gain);
+    check_nonnegative(owner, "distance_dead_band_m", distance_dead_band_m);
+    check_nonnegative(owner, "distance_gain", distance_gain);
     TOORAD_CHECK(std::isfinite(min_distance_error_m) && min_distance_error_m < 0,
                  "ExecutorOptions.min_distance_error_m = ", min_distance_error_m, ": must be finite and < 0");
     TOORAD_CHECK(max_stale_ticks >= 0, "ExecutorOptions.max_stale_ticks = ", max_stale_ticks, ": must be >= 0");
@@ -330,15 +333,10 @@ class DressingExecutor {
       return finish(tick);
     }
     ik_failures_ = 0;
-    const double rate = options_.rate_hz;
-    Vec<double, 7> v;
+    const Vec<double, 7> v = arm_change(q_next, q) * options_.rate_hz;
     double scale = 1;
-    for (int i = 0; i < 7; ++i) {
-      double dq = q_next[i] - q[i + 1];
-      if (robot_.continuous()[static_cast<std::size_t>(i + 1)]) dq = std::remainder(dq, 2 * M_PI);
-      v[i] = dq * rate;
+    for (int i = 0; i < 7; ++i)
       scale = std::max(scale, std::abs(v[i]) / std::min(options_.joint_speed_limit, robot_.velocity_limit()[i + 1]));
-    }
     command.arm_velocity = v / scale;
     tick.step_G = step / scale;
     return finish(tick);
@@ -359,15 +357,18 @@ class DressingExecutor {
     return tick;
   }
 
-  /// Largest joint change from q to the arm solution [rad] (continuous joints wrapped).
+  /// The change of the arm joints from q to the arm solution [rad] (continuous joints wrapped to
+  /// (−π, π]).
+  Vec<double, 7> arm_change(const Vec<double, 7>& solution, const Vec<double, 8>& q) const noexcept {
+    Vec<double, 7> dq = solution - q.tail<7>();
+    for (int i = 0; i < 7; ++i)
+      if (robot_.continuous()[static_cast<std::size_t>(i + 1)]) dq[i] = std::remainder(dq[i], 2 * M_PI);
+    return dq;
+  }
+
+  /// Largest joint change from q to the arm solution [rad].
   double joint_step(const Vec<double, 7>& solution, const Vec<double, 8>& q) const noexcept {
-    double step = 0;
-    for (int i = 0; i < 7; ++i) {
-      double dq = solution[i] - q[i + 1];
-      if (robot_.continuous()[static_cast<std::size_t>(i + 1)]) dq = std::remainder(dq, 2 * M_PI);
-      step = std::max(step, std::abs(dq));
-    }
-    return step;
+    return arm_change(solution, q).cwiseAbs().maxCoeff();
   }
 
   /// Smallest distance of a solution's limited joints to their limits, over each joint's range.

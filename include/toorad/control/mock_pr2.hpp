@@ -26,6 +26,7 @@
 #include "toorad/core/check.hpp"
 #include "toorad/core/random.hpp"
 #include "toorad/geometry/capsule.hpp"
+#include "toorad/robot/pr2_ik.hpp"
 #include "toorad/robot/pr2_model.hpp"
 #include "toorad/robot/robot_placement.hpp"
 
@@ -49,16 +50,14 @@ struct MockPr2Config {
   void validate() const {
     capacitive.validate();
     TOORAD_CHECK(p_GS.allFinite(), "MockPr2Config.p_GS: must be finite");
-    const double positive[] = {tool_radius_m, contact_stiffness, drag_full_speed, ft_range_n};
-    const char* positive_names[] = {"tool_radius_m", "contact_stiffness", "drag_full_speed", "ft_range_n"};
-    for (int i = 0; i < 4; ++i)
-      TOORAD_CHECK(std::isfinite(positive[i]) && positive[i] > 0, "MockPr2Config.", positive_names[i], " = ",
-                   positive[i], ": must be finite and > 0");
-    const double nonnegative[] = {drag_base_n, drag_per_metre_n, ft_noise_n};
-    const char* nonnegative_names[] = {"drag_base_n", "drag_per_metre_n", "ft_noise_n"};
-    for (int i = 0; i < 3; ++i)
-      TOORAD_CHECK(std::isfinite(nonnegative[i]) && nonnegative[i] >= 0, "MockPr2Config.", nonnegative_names[i], " = ",
-                   nonnegative[i], ": must be finite and >= 0");
+    const char* owner = "MockPr2Config";
+    check_positive(owner, "tool_radius_m", tool_radius_m);
+    check_positive(owner, "contact_stiffness", contact_stiffness);
+    check_positive(owner, "drag_full_speed", drag_full_speed);
+    check_positive(owner, "ft_range_n", ft_range_n);
+    check_nonnegative(owner, "drag_base_n", drag_base_n);
+    check_nonnegative(owner, "drag_per_metre_n", drag_per_metre_n);
+    check_nonnegative(owner, "ft_noise_n", ft_noise_n);
   }
 };
 
@@ -110,7 +109,7 @@ class MockPr2 final : public SystemInterface {
   void set_scenario(const MockScenario& s) {
     TOORAD_CHECK(lifecycle_ != LifecycleState::Active, "MockPr2::set_scenario: deactivate first");
     TOORAD_CHECK(s.robot.allFinite(), "MockScenario.robot: must be finite");
-    const Vec<double, 8> q = full_config(s.robot[3], s.arm);
+    const Vec<double, 8> q = pr2_full_config(s.robot[3], s.arm);
     TOORAD_CHECK(q.allFinite(), "MockScenario.arm: must be finite");
     for (int i = 0; i < 8; ++i)
       TOORAD_CHECK(robot_.continuous()[static_cast<std::size_t>(i)] ||
@@ -138,7 +137,7 @@ class MockPr2 final : public SystemInterface {
   CallbackReturn on_configure() override {
     if (lifecycle_ != LifecycleState::Unconfigured) return CallbackReturn::Failure;
     X_WB_ = robot_base_pose(scenario_.robot);
-    q_ = full_config(scenario_.robot[3], scenario_.arm);
+    q_ = pr2_full_config(scenario_.robot[3], scenario_.arm);
     command_.setZero();
     velocity_.setZero();
     arm_forward_kinematics(human_, scenario_.side, scenario_.a, planned_pose_, ArmPoseContent::Collision);
@@ -241,13 +240,6 @@ class MockPr2 final : public SystemInterface {
       arm[k].p0 = o + R * (parts[k]->p0 - o);
       arm[k].p1 = o + R * (parts[k]->p1 - o);
     }
-  }
-
-  static Vec<double, 8> full_config(double spine, const Vec<double, 7>& arm) noexcept {
-    Vec<double, 8> q;
-    q[0] = spine;
-    q.tail<7>() = arm;
-    return q;
   }
 
   Vec<double, 3> present_rotation_vector(double t) const noexcept {

@@ -56,19 +56,18 @@ struct PersonMotionOptions {
   /// @throws InvalidArgument naming the field unless every value is finite and ≥ 0, and the
   ///         periods, durations and the horizon are > 0.
   void validate() const {
-    const double nonnegative[] = {drift_amplitude_rad, tremor_amplitude_rad, jerk_rate_hz, jerk_amplitude_rad,
-                                  step_time_s, step_amplitude_rad};
-    const char* nonnegative_names[] = {"drift_amplitude_rad", "tremor_amplitude_rad", "jerk_rate_hz",
-                                       "jerk_amplitude_rad", "step_time_s", "step_amplitude_rad"};
-    for (int i = 0; i < 6; ++i)
-      TOORAD_CHECK(std::isfinite(nonnegative[i]) && nonnegative[i] >= 0, "PersonMotionOptions.", nonnegative_names[i],
-                   " = ", nonnegative[i], ": must be finite and >= 0");
-    const double positive[] = {drift_period_s, tremor_frequency_hz, jerk_duration_s, step_duration_s, horizon_s};
-    const char* positive_names[] = {"drift_period_s", "tremor_frequency_hz", "jerk_duration_s", "step_duration_s",
-                                    "horizon_s"};
-    for (int i = 0; i < 5; ++i)
-      TOORAD_CHECK(std::isfinite(positive[i]) && positive[i] > 0, "PersonMotionOptions.", positive_names[i], " = ",
-                   positive[i], ": must be finite and > 0");
+    const char* owner = "PersonMotionOptions";
+    check_nonnegative(owner, "drift_amplitude_rad", drift_amplitude_rad);
+    check_nonnegative(owner, "tremor_amplitude_rad", tremor_amplitude_rad);
+    check_nonnegative(owner, "jerk_rate_hz", jerk_rate_hz);
+    check_nonnegative(owner, "jerk_amplitude_rad", jerk_amplitude_rad);
+    check_nonnegative(owner, "step_time_s", step_time_s);
+    check_nonnegative(owner, "step_amplitude_rad", step_amplitude_rad);
+    check_positive(owner, "drift_period_s", drift_period_s);
+    check_positive(owner, "tremor_frequency_hz", tremor_frequency_hz);
+    check_positive(owner, "jerk_duration_s", jerk_duration_s);
+    check_positive(owner, "step_duration_s", step_duration_s);
+    check_positive(owner, "horizon_s", horizon_s);
   }
 };
 

@@ -35,6 +35,13 @@ struct ExecutionSettings {
   RunOptions run;
 };
 
+namespace detail {
+/// The seed of one random stream (`salt`) of subtask `index` of a run seeded `seed`.
+inline std::uint64_t subtask_stream_seed(std::uint64_t seed, int index, std::uint64_t salt) noexcept {
+  return mix64(seed ^ mix64(static_cast<std::uint64_t>(index) + salt));
+}
+}  // namespace detail
+
 /// The mock's scenario for subtask `index` of a plan.
 /// @throws InvalidArgument if the plan has no joint vector for the first goal.
 inline MockScenario mock_scenario(const PlannedSubtask& s, int index, const ExecutionSettings& settings) {
@@ -45,8 +52,8 @@ inline MockScenario mock_scenario(const PlannedSubtask& s, int index, const Exec
   scenario.side = s.subtask.side;
   scenario.a = s.a;
   scenario.motion = settings.motion;
-  scenario.motion_seed = mix64(settings.seed ^ mix64(static_cast<std::uint64_t>(index) + 1));
-  scenario.sensor_seed = mix64(settings.seed ^ mix64(static_cast<std::uint64_t>(index) + 51));
+  scenario.motion_seed = detail::subtask_stream_seed(settings.seed, index, 1);
+  scenario.sensor_seed = detail::subtask_stream_seed(settings.seed, index, 51);
   scenario.faults = settings.faults;
   return scenario;
 }
@@ -59,7 +66,7 @@ inline SubtaskReport execute_subtask(MockPr2& mock, DressingExecutor& executor, 
   mock.set_scenario(mock_scenario(s, index, settings));
   executor.start(gripper_goals_in_base(s), s.joint_path);
   RunOptions run = settings.run;
-  run.seed = mix64(settings.seed ^ mix64(static_cast<std::uint64_t>(index) + 101));
+  run.seed = detail::subtask_stream_seed(settings.seed, index, 101);
   return run_subtask(mock, executor, run, trace);
 }
 

@@ -10,6 +10,7 @@
 
 #include <cassert>
 #include <charconv>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -53,6 +54,22 @@ template <class... Parts>
 }
 
 }  // namespace detail
+
+/// Checks a positive field: throws InvalidArgument "<owner>.<field> = <value>: must be finite and
+/// > 0" unless it is. For validate() functions (not hot paths).
+template <class Scalar>
+void check_positive(const char* owner, const char* field, Scalar value) {
+  if (!(std::isfinite(value) && value > 0))
+    detail::raise_invalid_argument(owner, ".", field, " = ", value, ": must be finite and > 0");
+}
+
+/// Checks a non-negative field: "<owner>.<field> = <value>: must be finite and >= 0" unless it is.
+template <class Scalar>
+void check_nonnegative(const char* owner, const char* field, Scalar value) {
+  if (!(std::isfinite(value) && value >= 0))
+    detail::raise_invalid_argument(owner, ".", field, " = ", value, ": must be finite and >= 0");
+}
+
 }  // namespace toorad
 
 #define TOORAD_CHECK(cond, ...)                                          \
