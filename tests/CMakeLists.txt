@@ -19,17 +19,29 @@ function(toorad_check_test_names sources)
   endforeach()
 endfunction()
 
+#
+# A module's test files compile as one unity translation unit (TOORAD_UNITY_TESTS, on by default):
+# they instantiate the same heavy templates, and one TU does that once — a third of the CPU time of
+# separate files for the control, dressing and io tests (measured, README "Building"). So helpers in a
+# test file's anonymous namespace must have names unique within its module. SEPARATE_FILES keeps
+# a module's files apart where one TU measured slower (optim: its CMA-ES instantiations for many
+# dimensions build faster on two cores in parallel).
+option(TOORAD_UNITY_TESTS "Compile each test module's files as one translation unit" ON)
 function(toorad_add_test_module module)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "SEPARATE_FILES" "" "")
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/test_*.cpp)
   toorad_check_test_names("${sources}")
   add_executable(test_${module} ${sources})
   target_link_libraries(test_${module} PRIVATE toorad_test_support toorad_warnings)
+  if(TOORAD_UNITY_TESTS AND NOT arg_SEPARATE_FILES)
+    set_target_properties(test_${module} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  endif()
   catch_discover_tests(test_${module} EXTRA_ARGS --rng-seed 20261213)
 endfunction()
 
 toorad_add_test_module(core)
 target_compile_definitions(test_core PRIVATE TOORAD_CMAKE_PROJECT_VERSION="${PROJECT_VERSION}")
-toorad_add_test_module(optim)
+toorad_add_test_module(optim SEPARATE_FILES)
 toorad_add_test_module(geometry)
 toorad_add_test_module(body)
 toorad_add_test_module(io)
@@ -47,18 +59,23 @@ if(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$" AND NOT CMAKE_CXX_FLAGS
 endif()
 target_compile_definitions(test_io PRIVATE TOORAD_EXAMPLES_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
 
-# Every public header compiles on its own (and twice in one TU: include guards work).
-file(GLOB_RECURSE public_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
-  ${PROJECT_SOURCE_DIR}/include/toorad/*.hpp)
-set(header_check_sources)
-foreach(header IN LISTS public_headers)
-  string(MAKE_C_IDENTIFIER ${header} id)
-  set(source ${CMAKE_CURRENT_BINARY_DIR}/header_check/${id}.cpp)
-  file(CONFIGURE OUTPUT ${source} CONTENT "#include <${header}>\n#include <${header}>\n")
-  list(APPEND header_check_sources ${source})
-endforeach()
-add_library(toorad_header_check OBJECT ${header_check_sources})
-target_link_libraries(toorad_header_check PRIVATE toorad::toorad toorad_warnings)
+# Every public header compiles on its own (and twice in one TU: include guards work). The check does
+# not depend on the build type, so the debug and sanitizer presets, which CI builds after release,
+# turn it off (TOORAD_HEADER_CHECK) to save their build time.
+option(TOORAD_HEADER_CHECK "Compile every public header on its own" ON)
+if(TOORAD_HEADER_CHECK)
+  file(GLOB_RECURSE public_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
+    ${PROJECT_SOURCE_DIR}/include/toorad/*.hpp)
+  set(header_check_sources)
+  foreach(header IN LISTS public_headers)
+    string(MAKE_C_IDENTIFIER ${header} id)
+    set(source ${CMAKE_CURRENT_BINARY_DIR}/header_check/${id}.cpp)
+    file(CONFIGURE OUTPUT ${source} CONTENT "#include <${header}>\n#include <${header}>\n")
+    list(APPEND header_check_sources ${source})
+  endforeach()
+  add_library(toorad_header_check OBJECT ${header_check_sources})
+  target_link_libraries(toorad_header_check PRIVATE toorad::toorad toorad_warnings)
+endif()
 
 # The installed package works for a separate project: install into the build tree, then configure,
 # build and run tests/consumer against it with find_package(toorad CONFIG REQUIRED).

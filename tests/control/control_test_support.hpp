@@ -2,6 +2,8 @@
 // Shared by the control tests: the person and robot of the default profile, and a plan of it made
 // by `toorad_plan --budget fast` (tests/data/plan-50th-percentile-fast.json), read once.
 
+#include <cstdint>
+
 #include <toorad/toorad.hpp>
 
 #ifndef TOORAD_TEST_DATA_DIR
@@ -9,6 +11,9 @@
 #endif
 
 namespace toorad::test {
+
+/// One control period at 20 Hz [ns].
+inline constexpr std::int64_t kTick = 50000000;
 
 inline const PlannerProblem& control_problem() {
   static const PlannerProblem problem = planner_problem(default_profile());

@@ -12,10 +12,9 @@ using namespace toorad;
 using toorad::test::control_plan;
 using toorad::test::control_problem;
 using toorad::test::invalid_argument_message;
+using toorad::test::kTick;
 
 namespace {
-
-constexpr std::int64_t kTick = 50000000;
 
 // Hand-made hardware states at the plan's first goal: the controller sees only these.
 struct Feed {

@@ -11,10 +11,9 @@ using namespace toorad;
 using toorad::test::control_plan;
 using toorad::test::control_problem;
 using toorad::test::invalid_argument_message;
+using toorad::test::kTick;
 
 namespace {
-
-constexpr std::int64_t kTick = 50000000;  // 20 Hz [ns]
 
 // The first subtask of the fixture plan, with the person still.
 MockScenario plan_scenario() {

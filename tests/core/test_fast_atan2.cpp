@@ -7,12 +7,11 @@
 #include <toorad/core/fast_atan2.hpp>
 #include <toorad/core/random.hpp>
 
+#include "support/ulps.hpp"
+
+using toorad::test::ulps;
+
 namespace {
-// Error of `got` in units of the ulp of libm's value (std::atan2 is within an ulp of the truth).
-double ulps(double got, double want) {
-  const double ulp = std::abs(std::nextafter(want, std::numeric_limits<double>::infinity()) - want);
-  return std::abs(got - want) / (ulp > 0 ? ulp : std::numeric_limits<double>::denorm_min());
-}
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 }  // namespace
 

@@ -6,13 +6,9 @@
 #include <toorad/core/random.hpp>
 #include <toorad/core/sincos.hpp>
 
-namespace {
-// Error of `got` against the correctly rounded-ish libm value, in units of the latter's ulp.
-double ulps(double got, double want) {
-  const double ulp = std::abs(std::nextafter(want, std::numeric_limits<double>::infinity()) - want);
-  return std::abs(got - want) / (ulp > 0 ? ulp : std::numeric_limits<double>::denorm_min());
-}
-}  // namespace
+#include "support/ulps.hpp"
+
+using toorad::test::ulps;
 
 TEST_CASE("core: sincos is within 2 ulp of libm over the kinematic range and beyond", "[core]") {
   toorad::Rng rng(5);

@@ -11,6 +11,7 @@
 
 using namespace toorad;
 using toorad::test::deg;
+using toorad::test::kArmForward;
 using V3 = Vec<double, 3>;
 using A = ArmConfig<double>;
 
@@ -29,13 +30,11 @@ struct Scene {
   }
 };
 
-const A kForward(0, 0, deg(90), 0);  // left arm straight out in front, horizontal
-
 }  // namespace
 
 TEST_CASE("dressing: a straight arm held forward is feasible at full torque cost", "[dressing]") {
   Scene s;
-  const ArmFeasibility<double> f = check_arm_configuration(s.ctx, Side::Left, SubtaskKind::WholeArm, kForward);
+  const ArmFeasibility<double> f = check_arm_configuration(s.ctx, Side::Left, SubtaskKind::WholeArm, kArmForward);
   CHECK(f.feasible);
   CHECK(f.failed == ArmCheck::None);
   CHECK(f.torque_cost == Approx(1.0).epsilon(1e-12));  // the normalizer is this very pose's torque
@@ -65,22 +64,22 @@ TEST_CASE("dressing: each check fails with a graded violation", "[dressing]") {
   SECTION("tool path: a policy that runs through the arm") {
     ArmFeasibilityOptions<double> o;
     o.policy.height = 0.02;
-    const ArmFeasibility<double> f = check_arm_configuration(s.ctx, Side::Left, SubtaskKind::WholeArm, kForward, o);
+    const ArmFeasibility<double> f = check_arm_configuration(s.ctx, Side::Left, SubtaskKind::WholeArm, kArmForward, o);
     CHECK(f.failed == ArmCheck::ToolPath);
     CHECK(f.violation > 0.015);
   }
   SECTION("stretch: anchored at the right shoulder's top, the left arm forward is within the soft band") {
     s.ctx.stretch_anchor = shoulder_top(s.human, Side::Right);
-    const ArmFeasibility<double> f = check_arm_configuration(s.ctx, Side::Left, SubtaskKind::WholeArm, kForward);
+    const ArmFeasibility<double> f = check_arm_configuration(s.ctx, Side::Left, SubtaskKind::WholeArm, kArmForward);
     ArmPose<double> pose;
-    arm_forward_kinematics(s.human, Side::Left, kForward, pose);
+    arm_forward_kinematics(s.human, Side::Left, kArmForward, pose);
     const SubtaskPath<double> path = subtask_path(pose, SubtaskKind::WholeArm);
     const double far = (path.waypoints[0].translation() - *s.ctx.stretch_anchor).norm();
     REQUIRE(far > 0.50);  // the start past the fist is beyond the hard limit
     CHECK(f.failed == ArmCheck::Stretch);
     CHECK(f.violation == Approx(far - 0.50).margin(1e-12));
     // The upper-arm subtask starts at the elbow: closer.
-    const ArmFeasibility<double> g = check_arm_configuration(s.ctx, Side::Left, SubtaskKind::UpperArm, kForward);
+    const ArmFeasibility<double> g = check_arm_configuration(s.ctx, Side::Left, SubtaskKind::UpperArm, kArmForward);
     const double upper_far = (path.waypoints[1].translation() - *s.ctx.stretch_anchor).norm();
     CHECK(g.feasible == (upper_far <= 0.50));
     CHECK(g.stretch_excess == Approx(std::max(0.0, upper_far - 0.46)).margin(1e-12));
@@ -88,12 +87,12 @@ TEST_CASE("dressing: each check fails with a graded violation", "[dressing]") {
   SECTION("sleeve map: the fraction of non-success neighbors") {
     RadiusNeighborsClassifier<double, 4> map(deg(7.5), Weights::Uniform, std::nullopt);
     Eigen::Matrix<double, 4, Eigen::Dynamic> points(4, 3);
-    points.col(0) = kForward + A(deg(1), 0, 0, 0);
-    points.col(1) = kForward - A(deg(1), 0, 0, 0);
-    points.col(2) = kForward + A(0, deg(30), 0, 0);  // far away
+    points.col(0) = kArmForward + A(deg(1), 0, 0, 0);
+    points.col(1) = kArmForward - A(deg(1), 0, 0, 0);
+    points.col(2) = kArmForward + A(0, deg(30), 0, 0);  // far away
     map.fit(points, {int(SleeveOutcome::Success), int(SleeveOutcome::Caught), int(SleeveOutcome::Caught)});
     s.ctx.sleeve_map = &map;
-    const ArmFeasibility<double> f = check_arm_configuration(s.ctx, Side::Left, SubtaskKind::WholeArm, kForward);
+    const ArmFeasibility<double> f = check_arm_configuration(s.ctx, Side::Left, SubtaskKind::WholeArm, kArmForward);
     CHECK(f.failed == ArmCheck::SleeveMap);
     CHECK(f.violation == Approx(0.5));
     // No neighbor: passes by default (the authors' rule), fails on request.
@@ -191,8 +190,8 @@ TEST_CASE("dressing: checking a configuration allocates nothing", "[dressing][al
   Scene s;
   RadiusNeighborsClassifier<double, 4> map(deg(7.5), Weights::Uniform, std::nullopt);
   Eigen::Matrix<double, 4, Eigen::Dynamic> points(4, 2);
-  points.col(0) = kForward;
-  points.col(1) = kForward + A(0, deg(20), 0, 0);
+  points.col(0) = kArmForward;
+  points.col(1) = kArmForward + A(0, deg(20), 0, 0);
   map.fit(points, {0, 1});
   s.ctx.sleeve_map = &map;
   s.ctx.stretch_anchor = shoulder_top(s.human, Side::Right);

@@ -10,12 +10,11 @@
 
 using namespace toorad;
 using toorad::test::deg;
+using toorad::test::kArmForward;
 using A = ArmConfig<double>;
 using V3 = Vec<double, 3>;
 
 namespace {
-
-const A kForward(0, 0, deg(90), 0);  // left arm straight out in front
 
 PlannerProblem default_problem() { return planner_problem(default_profile()); }
 
@@ -65,7 +64,7 @@ TEST_CASE("dressing: robot search penalties are graded where no goal is reached"
   RobotSearchOptions<double> o;
   RobotReachWorkspace<double> ws(8);
   ArmPose<double> pose;
-  arm_forward_kinematics(p.human, Side::Left, kForward, pose);
+  arm_forward_kinematics(p.human, Side::Left, kArmForward, pose);
   std::vector<Iso3<double>> tool;
   std::vector<RobotGoal<double>> goals;
   const SubtaskPath<double> path = subtask_path(pose, SubtaskKind::WholeArm);
@@ -90,7 +89,7 @@ TEST_CASE("dressing: the objective of an arm held forward combines its parts", "
   const DressingScene<double> scene(p.human, p.wheelchair);
   SubtaskEvaluator<double> ev(p.robot, scene, RobotSearchOptions<double>{}, GoalSampling::optimizing());
   const ArmFeasibilityContext<double> ctx = context(p, Side::Left);
-  const SubtaskEvaluation<double> e = ev.evaluate(ctx, Side::Left, SubtaskKind::WholeArm, kForward, {});
+  const SubtaskEvaluation<double> e = ev.evaluate(ctx, Side::Left, SubtaskKind::WholeArm, kArmForward, {});
   REQUIRE(e.human.feasible);
   REQUIRE(e.robot_searched);
   CHECK(e.robot.score.complete);  // the robot reaches all 8 goals from one of its seeds' searches
@@ -101,7 +100,7 @@ TEST_CASE("dressing: the objective of an arm held forward combines its parts", "
   CHECK(e.cost == -e.objective);
   CHECK(ev.robot_goals().size() == 8);
   // Deterministic: a second evaluation gives the same bits.
-  const SubtaskEvaluation<double> again = ev.evaluate(ctx, Side::Left, SubtaskKind::WholeArm, kForward, {});
+  const SubtaskEvaluation<double> again = ev.evaluate(ctx, Side::Left, SubtaskKind::WholeArm, kArmForward, {});
   CHECK(again.cost == e.cost);
   CHECK((again.robot.config - e.robot.config).norm() == 0);
   // A configuration the person cannot hold is never searched.
@@ -226,7 +225,7 @@ TEST_CASE("dressing: the scene moves the dressed arm in place", "[dressing]") {
   CHECK(scene.obstacles().size() == kBodyPartCount + Wheelchair<double>::kBoxCount + 2);
   CHECK(scene.gown_obstacles().size() == Wheelchair<double>::kBoxCount + 2);
   ArmPose<double> pose;
-  arm_forward_kinematics(p.human, Side::Left, kForward, pose);
+  arm_forward_kinematics(p.human, Side::Left, kArmForward, pose);
   scene.pose_arm(pose);
   const int forearm = static_cast<int>(arm_parts(Side::Left)[1]);
   CHECK((scene.obstacles().shape(forearm).capsule.p1 - pose.wrist).norm() == 0);

@@ -15,12 +15,12 @@ namespace {
 
 // A robot configuration and goals made by forward kinematics of a smooth arm motion, so that a
 // complete path exists (the arm configurations themselves, 0.05 rad apart).
-struct Scene {
+struct ReachScene {
   Pr2Model<double> model;
   RobotConfig<double> c = RobotConfig<double>(0.9, -0.4, 2.6, 0.2);
   std::vector<RobotGoal<double>> goals;
   std::vector<Vec<double, 7>> arm;
-  explicit Scene(int count) {
+  explicit ReachScene(int count) {
     Vec<double, 7> q;
     q << -0.6, 0.3, -1.2, -1.1, 0.4, -0.9, 0.2;
     const Iso3<double> X_WB = robot_base_pose(c);
@@ -45,7 +45,7 @@ double arm_step(const Vec<double, 7>& a, const Vec<double, 7>& b) {
 }  // namespace
 
 TEST_CASE("dressing: a reachable motion without obstacles scores a complete path", "[dressing]") {
-  const Scene scene(8);
+  const ReachScene scene(8);
   RobotReachWorkspace<double> ws(8);
   const RobotReachScore<double> s = robot_reach_score(scene.model, scene.goals, scene.c, {}, ws);
   REQUIRE(s.status == RobotReachStatus::Ok);
@@ -78,7 +78,7 @@ TEST_CASE("dressing: a reachable motion without obstacles scores a complete path
 }
 
 TEST_CASE("dressing: goals out of reach or blocked end the path there", "[dressing]") {
-  Scene scene(8);
+  ReachScene scene(8);
   RobotReachWorkspace<double> ws(8);
   SECTION("a goal beyond the reach sphere skips IK") {
     scene.goals[5].X_WG.translation() += V3(3, 0, 0);
@@ -185,7 +185,7 @@ TEST_CASE("dressing: collision filtering equals a brute-force check of every sol
 }
 
 TEST_CASE("dressing: the base in collision and bad input", "[dressing]") {
-  const Scene scene(4);
+  const ReachScene scene(4);
   RobotReachWorkspace<double> ws(4);
   CollisionWorld<double> world;
   world.add(CollisionShape<double>::of(TaperedCapsule<double>{V3(5, 5, 0), V3(5, 5, 1), 0.1, 0.1}), "far");
@@ -214,7 +214,7 @@ TEST_CASE("dressing: the base in collision and bad input", "[dressing]") {
 }
 
 TEST_CASE("dressing: the robot score allocates nothing once its workspace exists", "[dressing][alloc]") {
-  const Scene scene(8);
+  const ReachScene scene(8);
   const HumanModel<double> person;
   CollisionWorld<double> world;
   for (int i = 0; i < kBodyPartCount; ++i)

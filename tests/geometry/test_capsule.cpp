@@ -9,19 +9,17 @@
 #include <toorad/core/random.hpp>
 #include <toorad/geometry/capsule.hpp>
 
+#include "geometry/geometry_test_support.hpp"
 #include "support/alloc_guard.hpp"
 
 using V3 = toorad::Vec<double, 3>;
-using Capsule = toorad::TaperedCapsule<double>;
+using toorad::test::random_point;
+using TaperedCapsuleD = toorad::TaperedCapsule<double>;
 
 namespace {
 
-V3 random_point(toorad::Rng& rng, double scale) {
-  return V3(rng.uniform(-scale, scale), rng.uniform(-scale, scale), rng.uniform(-scale, scale));
-}
-
-Capsule random_capsule(toorad::Rng& rng, bool tapered) {
-  Capsule c;
+TaperedCapsuleD random_capsule(toorad::Rng& rng, bool tapered) {
+  TaperedCapsuleD c;
   c.p0 = random_point(rng, 0.5);
   c.p1 = c.p0 + random_point(rng, 0.3);
   c.r0 = rng.uniform(0.02, 0.15);
@@ -31,8 +29,8 @@ Capsule random_capsule(toorad::Rng& rng, bool tapered) {
 
 // Oracle 1: FCL 0.7's capsule–capsule distance (equal radii only). FCL capsules are centred on their
 // origin along local z with full length lz.
-double fcl_distance(const Capsule& a, const Capsule& b) {
-  auto to_fcl = [](const Capsule& c, fcl::Transform3d& X) {
+double fcl_distance(const TaperedCapsuleD& a, const TaperedCapsuleD& b) {
+  auto to_fcl = [](const TaperedCapsuleD& c, fcl::Transform3d& X) {
     const V3 axis = c.p1 - c.p0;
     X = fcl::Transform3d::Identity();
     X.translation() = 0.5 * (c.p0 + c.p1);
@@ -61,7 +59,7 @@ double golden_min(const std::function<double(double)>& f) {
   }
   return std::min({f(0.0), f(1.0), f(0.5 * (lo + hi))});
 }
-double nested_golden_distance(const Capsule& a, const Capsule& b) {
+double nested_golden_distance(const TaperedCapsuleD& a, const TaperedCapsuleD& b) {
   return golden_min([&](double s) {
     return golden_min([&](double t) { return (a.center(s) - b.center(t)).norm() - a.radius(s) - b.radius(t); });
   });
@@ -70,7 +68,7 @@ double nested_golden_distance(const Capsule& a, const Capsule& b) {
 // Oracle 3 (point SDF inside): the depth of an interior point of a convex body is the minimum over
 // unit directions n of h(n) − n·p, with the hull's support function h(n) = max(n·p0 + r0,
 // n·p1 + r1). By symmetry the minimizing n lies in the plane of the axis and p: sample it densely.
-double sampled_depth(const Capsule& c, const V3& p) {
+double sampled_depth(const TaperedCapsuleD& c, const V3& p) {
   const V3 u = (c.p1 - c.p0).normalized();
   V3 radial = (p - c.p0) - (p - c.p0).dot(u) * u;
   radial = radial.norm() > 1e-12 ? V3(radial.normalized()) : V3(u.unitOrthogonal());
@@ -100,7 +98,7 @@ TEST_CASE("geometry: equal-radius capsule distance agrees with FCL to 1e-12", "[
   toorad::Rng rng(1);
   int overlapping = 0;
   for (int trial = 0; trial < 2000; ++trial) {
-    const Capsule a = random_capsule(rng, false), b = random_capsule(rng, false);
+    const TaperedCapsuleD a = random_capsule(rng, false), b = random_capsule(rng, false);
     const double ours = toorad::capsule_capsule_distance(a, b);
     const double theirs = fcl_distance(a, b);
     overlapping += ours < 0;
@@ -114,7 +112,7 @@ TEST_CASE("geometry: equal-radius capsule distance agrees with FCL to 1e-12", "[
 TEST_CASE("geometry: tapered capsule distance matches an independent search to 1e-12", "[geometry][property]") {
   toorad::Rng rng(2);
   for (int trial = 0; trial < 300; ++trial) {
-    const Capsule a = random_capsule(rng, true), b = random_capsule(rng, true);
+    const TaperedCapsuleD a = random_capsule(rng, true), b = random_capsule(rng, true);
     toorad::CapsulePair<double> pair;
     const double ours = toorad::capsule_capsule_distance(a, b, &pair);
     const double oracle = nested_golden_distance(a, b);
@@ -132,22 +130,22 @@ TEST_CASE("geometry: tapered capsule distance matches an independent search to 1
 
 TEST_CASE("geometry: capsule distance in special configurations", "[geometry]") {
   // parallel equal capsules side by side
-  const Capsule a{V3(0, 0, 0), V3(1, 0, 0), 0.1, 0.1};
-  const Capsule b{V3(0, 0.5, 0), V3(1, 0.5, 0), 0.1, 0.1};
+  const TaperedCapsuleD a{V3(0, 0, 0), V3(1, 0, 0), 0.1, 0.1};
+  const TaperedCapsuleD b{V3(0, 0.5, 0), V3(1, 0.5, 0), 0.1, 0.1};
   REQUIRE(toorad::capsule_capsule_distance(a, b) == Approx(0.3));
   // a ball (zero length) against a tapered capsule, on the cone side: exact by the section formula
-  const Capsule cone{V3(0, 0, 0), V3(1, 0, 0), 0.3, 0.1};
-  const Capsule ball{V3(0.5, 1.0, 0), V3(0.5, 1.0, 0), 0.05, 0.05};
+  const TaperedCapsuleD cone{V3(0, 0, 0), V3(1, 0, 0), 0.3, 0.1};
+  const TaperedCapsuleD ball{V3(0.5, 1.0, 0), V3(0.5, 1.0, 0), 0.05, 0.05};
   REQUIRE(toorad::capsule_capsule_distance(cone, ball) ==
           Approx(toorad::capsule_signed_distance(cone, V3(0.5, 1.0, 0)) - 0.05).margin(1e-12));
   // one ball inside the other: the capsule is the big ball
-  const Capsule nested{V3(0, 0, 0), V3(0.1, 0, 0), 0.5, 0.2};
+  const TaperedCapsuleD nested{V3(0, 0, 0), V3(0.1, 0, 0), 0.5, 0.2};
   REQUIRE(toorad::capsule_capsule_distance(nested, ball) == Approx(std::hypot(0.5, 1.0) - 0.5 - 0.05).margin(1e-12));
   // touching
-  const Capsule touching{V3(0, 0.2, 0), V3(1, 0.2, 0), 0.1, 0.1};
+  const TaperedCapsuleD touching{V3(0, 0.2, 0), V3(1, 0.2, 0), 0.1, 0.1};
   REQUIRE(toorad::capsule_capsule_distance(a, touching) == Approx(0.0).margin(1e-15));
   // crossing axes: deeply overlapping, negative
-  const Capsule crossing{V3(0.5, -1, 0), V3(0.5, 1, 0), 0.05, 0.2};
+  const TaperedCapsuleD crossing{V3(0.5, -1, 0), V3(0.5, 1, 0), 0.05, 0.2};
   REQUIRE(toorad::capsule_capsule_distance(a, crossing) < -0.1);
 }
 
@@ -155,7 +153,7 @@ TEST_CASE("geometry: tapered capsule signed distance inside matches the support-
   toorad::Rng rng(3);
   int inside = 0;
   for (int trial = 0; trial < 400 && inside < 60; ++trial) {
-    const Capsule c = random_capsule(rng, true);
+    const TaperedCapsuleD c = random_capsule(rng, true);
     const V3 p = c.center(rng.uniform()) + random_point(rng, 0.1);
     const double ours = toorad::capsule_signed_distance(c, p);
     if (ours >= 0) continue;
@@ -171,7 +169,7 @@ TEST_CASE("geometry: signed distance outside equals the distance to a ball of th
   toorad::Rng rng(4);
   int outside = 0;
   for (int trial = 0; trial < 500; ++trial) {
-    const Capsule c = random_capsule(rng, true);
+    const TaperedCapsuleD c = random_capsule(rng, true);
     const V3 p = random_point(rng, 0.8);
     const double ours = toorad::capsule_signed_distance(c, p);
     const double union_distance = golden_min([&](double s) { return (p - c.center(s)).norm() - c.radius(s); });
@@ -189,7 +187,7 @@ TEST_CASE("geometry: signed distance gradient is the finite-difference gradient"
   toorad::Rng rng(5);
   int checked = 0;
   for (int trial = 0; trial < 500; ++trial) {
-    const Capsule c = random_capsule(rng, true);
+    const TaperedCapsuleD c = random_capsule(rng, true);
     const V3 p = random_point(rng, 0.8);
     V3 g;
     const double d = toorad::capsule_signed_distance(c, p, &g);
@@ -213,7 +211,7 @@ TEST_CASE("geometry: signed distance gradient is the finite-difference gradient"
 TEST_CASE("geometry: overlap test agrees with the distance", "[geometry]") {
   toorad::Rng rng(6);
   for (int trial = 0; trial < 3000; ++trial) {
-    const Capsule a = random_capsule(rng, true), b = random_capsule(rng, true);
+    const TaperedCapsuleD a = random_capsule(rng, true), b = random_capsule(rng, true);
     const double margin = rng.uniform(0.0, 0.05);
     REQUIRE(toorad::capsules_within(a, b, margin) == (toorad::capsule_capsule_distance(a, b) < margin));
   }
@@ -231,7 +229,7 @@ TEST_CASE("geometry: capsule construction validates its input", "[geometry]") {
 
 TEST_CASE("geometry: capsule queries allocate nothing", "[geometry][alloc]") {
   toorad::Rng rng(7);
-  std::vector<Capsule> caps;
+  std::vector<TaperedCapsuleD> caps;
   for (int i = 0; i < 64; ++i) caps.push_back(random_capsule(rng, i % 2 == 0));
   double sink = 0;
   long count = 0;
@@ -253,7 +251,7 @@ TEST_CASE("geometry: capsule distance bounds enclose the distance", "[geometry][
   toorad::Rng rng(15);
   for (int trial = 0; trial < 2000; ++trial) {
     const bool tapered = trial % 2 == 0;
-    const Capsule a = random_capsule(rng, tapered), b = random_capsule(rng, tapered);
+    const TaperedCapsuleD a = random_capsule(rng, tapered), b = random_capsule(rng, tapered);
     const auto bounds = toorad::capsule_distance_bounds(a, b);
     const double d = toorad::capsule_capsule_distance(a, b);
     REQUIRE(bounds.lower <= d + 1e-12);

@@ -5,12 +5,12 @@
 #include <toorad/core/random.hpp>
 #include <toorad/geometry/segment_distance.hpp>
 
+#include "geometry/geometry_test_support.hpp"
+
 using V3 = toorad::Vec<double, 3>;
+using toorad::test::random_point;
 
 namespace {
-V3 random_point(toorad::Rng& rng, double scale = 1.0) {
-  return V3(rng.uniform(-scale, scale), rng.uniform(-scale, scale), rng.uniform(-scale, scale));
-}
 // Brute force: dense grid over (s, t), then a local refinement on a finer grid around the best.
 double brute_force_distance(const V3& p0, const V3& p1, const V3& q0, const V3& q1) {
   double best = INFINITY, bs = 0, bt = 0;
@@ -33,7 +33,7 @@ double brute_force_distance(const V3& p0, const V3& p1, const V3& q0, const V3& 
 TEST_CASE("geometry: segment-segment distance matches brute force on random segments", "[geometry][property]") {
   toorad::Rng rng(31);
   for (int trial = 0; trial < 300; ++trial) {
-    const V3 p0 = random_point(rng), p1 = random_point(rng), q0 = random_point(rng), q1 = random_point(rng);
+    const V3 p0 = random_point(rng, 1.0), p1 = random_point(rng, 1.0), q0 = random_point(rng, 1.0), q1 = random_point(rng, 1.0);
     const auto c = toorad::closest_points_segment_segment(p0, p1, q0, q1);
     REQUIRE(c.s >= 0);
     REQUIRE(c.s <= 1);

@@ -18,6 +18,7 @@
 #include "io/xml_check.hpp"
 
 using namespace toorad;
+using toorad_test::count_occurrences;
 using toorad_test::xml_well_formedness_error;
 
 namespace {
@@ -38,12 +39,6 @@ std::string view_text(const std::string& svg, SvgView view) {
   if (start == std::string::npos) return {};
   const std::size_t next = svg.find("<g data-view=", start + open.size());
   return svg.substr(start, next == std::string::npos ? std::string::npos : next - start);
-}
-
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
-  return n;
 }
 
 // Numbers in the `points` attribute of the first <polygon> in `text`.
@@ -79,19 +74,19 @@ TEST_CASE("io: the person SVG is well formed and every view holds every body and
     REQUIRE_FALSE(text.empty());
     for (int i = 0; i < kBodyPartCount; ++i) {
       INFO(to_string(view) << " view, " << to_string(static_cast<BodyPart>(i)));
-      CHECK(count(text, std::string("data-part=\"") + to_string(static_cast<BodyPart>(i)) + "\"") == 1);
+      CHECK(count_occurrences(text, std::string("data-part=\"") + to_string(static_cast<BodyPart>(i)) + "\"") == 1);
     }
     for (int i = 0; i < static_cast<int>(WheelchairPart::Count); ++i) {
       INFO(to_string(view) << " view, " << to_string(static_cast<WheelchairPart>(i)));
-      CHECK(count(text, std::string("data-part=\"wheelchair_") + to_string(static_cast<WheelchairPart>(i)) + "\"") ==
+      CHECK(count_occurrences(text, std::string("data-part=\"wheelchair_") + to_string(static_cast<WheelchairPart>(i)) + "\"") ==
             1);
     }
-    CHECK(count(text, "data-part=\"scale_bar\"") == 1);
+    CHECK(count_occurrences(text, "data-part=\"scale_bar\"") == 1);
   }
   // Callouts name every body part once, in the front view only.
-  CHECK(count(svg, ">left upper arm</text>") == 1);
-  CHECK(count(svg, ">right shin</text>") == 1);
-  CHECK(count(svg, "> m</text>") == 0);
+  CHECK(count_occurrences(svg, ">left upper arm</text>") == 1);
+  CHECK(count_occurrences(svg, ">right shin</text>") == 1);
+  CHECK(count_occurrences(svg, "> m</text>") == 0);
 }
 
 TEST_CASE("io: random arm poses always give well-formed SVG", "[io][svg]") {
@@ -126,8 +121,8 @@ TEST_CASE("io: projections are exact for balls and boxes", "[io][svg]") {
   options.pixels_per_meter = 100;
   const std::string svg = render_svg(scene, options);
   REQUIRE(xml_well_formedness_error(svg).empty());
-  CHECK(count(svg, "<circle data-part=\"ball\"") == 3);
-  CHECK(count(svg, " r=\"10.00\"") == 3);
+  CHECK(count_occurrences(svg, "<circle data-part=\"ball\"") == 3);
+  CHECK(count_occurrences(svg, " r=\"10.00\"") == 3);
   const std::array<Vec<double, 2>, 3> expected_extent = {Vec<double, 2>(40, 60), Vec<double, 2>(20, 60),
                                                         Vec<double, 2>(40, 20)};  // (y, z), (x, z), (y, x) × 100
   for (SvgView view : {SvgView::Front, SvgView::Side, SvgView::Top}) {
@@ -182,13 +177,13 @@ TEST_CASE("io: SVG text is escaped and the output is deterministic", "[io][svg]"
   CHECK(svg.find("a&lt;b &amp; &quot;c&quot; &apos;d&apos;") != std::string::npos);
   CHECK(svg.find("x &gt; y &amp; z") != std::string::npos);
   CHECK(svg.find("note &lt;1&gt;") != std::string::npos);
-  CHECK(count(svg, "<polyline data-part=\"path\"") == 3);
+  CHECK(count_occurrences(svg, "<polyline data-part=\"path\"") == 3);
   CHECK(render_svg(scene) == svg);
   SvgOptions front_only;
   front_only.views = {true, false, false};
   const std::string one = render_svg(scene, front_only);
   CHECK(xml_well_formedness_error(one).empty());
-  CHECK(count(one, "data-view=") == 1);
+  CHECK(count_occurrences(one, "data-view=") == 1);
 }
 
 TEST_CASE("io: bad SVG input names the field and the value", "[io][svg]") {
@@ -227,7 +222,7 @@ TEST_CASE("io: the PR2 is drawn with every collision primitive in every view", "
   REQUIRE(xml_well_formedness_error(svg).empty());
   for (SvgView view : {SvgView::Front, SvgView::Side, SvgView::Top})
     for (const auto& p : pr2.primitives())
-      CHECK(count(view_text(svg, view), std::string("data-part=\"pr2_") + p.name + "\"") == 1);
-  CHECK(count(svg, ">PR2 gripper</text>") == 1);
+      CHECK(count_occurrences(view_text(svg, view), std::string("data-part=\"pr2_") + p.name + "\"") == 1);
+  CHECK(count_occurrences(svg, ">PR2 gripper</text>") == 1);
   CHECK_THROWS_WITH(add_pr2(scene, pr2, RobotConfig<double>(std::nan(""), 0, 0, 0), arm), Catch::Contains("add_pr2"));
 }

@@ -10,17 +10,8 @@
 #include "io/xml_check.hpp"
 
 using namespace toorad;
+using toorad_test::count_occurrences;
 using toorad_test::xml_well_formedness_error;
-
-namespace {
-
-std::size_t count(const std::string& text, const std::string& part) {
-  std::size_t n = 0;
-  for (auto at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
-  return n;
-}
-
-}  // namespace
 
 TEST_CASE("io: the sleeve map draws every trial and the centroid", "[io][svg]") {
   std::vector<SleeveMapCell> cells;
@@ -39,11 +30,11 @@ TEST_CASE("io: the sleeve map draws every trial and the centroid", "[io][svg]") 
   CHECK(c.z_m == Approx(0.15));
   const std::string svg = sleeve_map_svg(cells, 0.05, 0.05, "angle 0 < & >");
   CHECK(xml_well_formedness_error(svg).empty());
-  CHECK(count(svg, "fill=\"#2e9d45\" stroke") == 6);  // successes
-  CHECK(count(svg, "fill=\"#f2c744\" stroke") == 1);  // caught
-  CHECK(count(svg, "fill=\"#d8433a\" stroke") == 18);  // missed
-  CHECK(count(svg, "tool-arm collision</title>") == 10);
-  CHECK(count(svg, "<circle") == 1);
+  CHECK(count_occurrences(svg, "fill=\"#2e9d45\" stroke") == 6);  // successes
+  CHECK(count_occurrences(svg, "fill=\"#f2c744\" stroke") == 1);  // caught
+  CHECK(count_occurrences(svg, "fill=\"#d8433a\" stroke") == 18);  // missed
+  CHECK(count_occurrences(svg, "tool-arm collision</title>") == 10);
+  CHECK(count_occurrences(svg, "<circle") == 1);
   CHECK(svg.find("angle 0 &lt; &amp; &gt;") != std::string::npos);
   CHECK_FALSE(sleeve_success_centroid({{0, 0, SleeveOutcome::Missed, false}}).found);
 }

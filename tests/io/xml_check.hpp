@@ -9,6 +9,13 @@
 
 namespace toorad_test {
 
+/// How many times `what` occurs in `text`, not overlapping.
+inline std::size_t count_occurrences(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
+  return n;
+}
+
 /// Empty when `xml` is well-formed, else what is wrong and at which offset.
 inline std::string xml_well_formedness_error(const std::string& xml) {
   std::size_t i = 0;
