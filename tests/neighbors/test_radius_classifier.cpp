@@ -269,6 +269,45 @@ TEST_CASE("neighbors: sparse data far apart gets coarser cells and stays exact",
   }
 }
 
+TEST_CASE("neighbors: dense balls with long runs and hundreds of candidates match the oracle", "[neighbors]") {
+  // 3,000 points in a 2-D box four radii wide: every query's cells hold hundreds of candidates in
+  // runs far longer than the index's 8-wide candidate lanes and its 256-candidate batches.
+  Rng rng(43);
+  Oracle<double> oracle{{}, {}, 0.25, Weights::Uniform, std::nullopt};
+  for (int j = 0; j < 3000; ++j) {
+    oracle.points.push_back({rng.uniform(0.0, 1.0), rng.uniform(0.0, 1.0)});
+    oracle.labels.push_back(rng.uniform() < 0.02 ? 1 : 0);
+  }
+  for (Weights w : {Weights::Uniform, Weights::Distance}) {
+    oracle.weights = w;
+    RadiusNeighborsClassifier<double, 2> clf(0.25, w);
+    clf.fit(to_matrix<double, 2>(oracle.points, 2), oracle.labels);
+    std::vector<int> got;
+    Eigen::VectorXd proba(2);
+    int largest = 0;
+    for (int t = 0; t < 200; ++t) {
+      const std::vector<double> q{rng.uniform(-0.1, 1.1), rng.uniform(-0.1, 1.1)};
+      const auto qv = to_vec<double, 2>(q);
+      const std::vector<int> want = oracle.neighbors(q);
+      largest = std::max(largest, static_cast<int>(want.size()));
+      clf.radius_neighbors(qv, got);
+      REQUIRE(got == want);
+      REQUIRE(clf.count_neighbors(qv) == static_cast<int>(want.size()));
+      REQUIRE(clf.count_neighbors_with_label(qv, 1) ==
+              std::count_if(want.begin(), want.end(), [&](int j) { return oracle.labels[static_cast<std::size_t>(j)] == 1; }));
+      if (want.empty()) continue;
+      clf.predict_proba(qv, proba);
+      const std::vector<double> want_proba = *oracle.proba(q);
+      REQUIRE(std::abs(proba[0] - want_proba[0]) <= 1e-12);
+      REQUIRE(std::abs(proba[1] - want_proba[1]) <= 1e-12);
+      bool any_bad = false;
+      for (int j : want) any_bad = any_bad || oracle.labels[static_cast<std::size_t>(j)] != 0;
+      REQUIRE(clf.passes_veto(qv, 0, EmptyBall::Reject) == !any_bad);
+    }
+    REQUIRE(largest > 256);
+  }
+}
+
 TEST_CASE("neighbors: ties go to the lowest class in both weightings", "[neighbors]") {
   Eigen::Matrix<double, 2, Eigen::Dynamic> x(2, 4);
   x << 1, -1, 0, 0,  //

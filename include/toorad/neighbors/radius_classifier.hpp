@@ -176,7 +176,7 @@ class RadiusNeighborsClassifier {
   void radius_neighbors(const Point& q, std::vector<int>& out) const {
     check_query(q, "radius_neighbors");
     out.clear();
-    for_each_neighbor(q, [&](int j) {
+    for_each_neighbor<Stop::Never>(q, [&](int j) {
       out.push_back(sorted_index_[static_cast<std::size_t>(j)]);
       return true;
     });
@@ -220,7 +220,7 @@ class RadiusNeighborsClassifier {
     const int success = class_index(success_label);
     bool any = false;
     bool vetoed = false;
-    for_each_neighbor(q, [&](int j) {
+    for_each_neighbor<Stop::Early>(q, [&](int j) {
       any = true;
       vetoed = sorted_class_[static_cast<std::size_t>(j)] != success;
       return !vetoed;
@@ -234,7 +234,7 @@ class RadiusNeighborsClassifier {
   int count_neighbors(const Point& q) const noexcept {
     if (!query_ok(q)) return 0;
     int count = 0;
-    for_each_neighbor(q, [&](int) {
+    for_each_neighbor<Stop::Never>(q, [&](int) {
       ++count;
       return true;
     });
@@ -247,7 +247,7 @@ class RadiusNeighborsClassifier {
     const int c = class_index(label);
     if (c < 0 || !query_ok(q)) return 0;
     int count = 0;
-    for_each_neighbor(q, [&](int j) {
+    for_each_neighbor<Stop::Never>(q, [&](int j) {
       count += sorted_class_[static_cast<std::size_t>(j)] == c;
       return true;
     });
@@ -322,8 +322,8 @@ class RadiusNeighborsClassifier {
     return d2;
   }
 
-  // Calls visit(begin, end) for each run of sorted points in the cells the ball of q overlaps;
-  // visit returns false to stop. A neighbor p has |p_i − q_i| ≤ r(1 + 4ε) on every axis; widening
+  // Calls visit(begin, end) for each run of sorted points in the cells the ball of q overlaps
+  // (begin ≤ end; empty runs too); visit returns false to stop. A neighbor p has |p_i − q_i| ≤ r(1 + 4ε) on every axis; widening
   // the range by 8ε(r + |q_i|) covers that and the rounding of q_i ± margin, and cell_coordinate is
   // monotone, so every neighbor's cell is inside the range.
   template <class Visit>
@@ -346,7 +346,7 @@ class RadiusNeighborsClassifier {
       for (int i = 0; i < last; ++i) base += static_cast<std::size_t>(c[i]) * stride_[i];
       const int begin = cell_start_[base + static_cast<std::size_t>(lo[last])];
       const int end = cell_start_[base + static_cast<std::size_t>(hi[last]) + 1];
-      if (begin < end && !visit(begin, end)) return;
+      if (!visit(begin, end)) return;
       int i = last - 1;
       for (; i >= 0; --i) {
         if (++c[i] <= hi[i]) break;
@@ -356,16 +356,54 @@ class RadiusNeighborsClassifier {
     }
   }
 
-  // Calls f(j) for each sorted point j within the radius of q, in sorted order, until f returns
-  // false.
-  template <class F>
+  // Calls f(j) for each sorted point j within the radius of q, in sorted order.
+  //
+  // Stop::Early (f returns false to stop): each run's candidates are tested and handed to f in
+  // turn, so the scan ends at the first neighbor f rejects.
+  //
+  // Stop::Never (f's result is ignored): the runs are short (a few points each in 4-D), so a loop
+  // per run would mispredict its exit once per run, and whether a candidate is in the ball is
+  // unpredictable. Instead the runs' indices are appended to one candidate list kLane at a time
+  // (a fixed-width store, the count advanced by the run's length; a longer run takes more lanes);
+  // when the list is full and at the end it is compacted in place to the neighbors, the count
+  // advanced by each distance test's outcome, and f runs on them.
+  enum class Stop { Never, Early };
+  template <Stop kStop, class F>
   void for_each_neighbor(const Point& q, F&& f) const noexcept {
-    visit_runs(q, [&](int begin, int end) {
-      for (int j = begin; j < end; ++j) {
-        if (distance_squared(j, q) <= radius_sq_ && !f(j)) return false;
-      }
-      return true;
-    });
+    if constexpr (kStop == Stop::Early) {
+      visit_runs(q, [&](int begin, int end) {
+        for (int j = begin; j < end; ++j) {
+          if (distance_squared(j, q) <= radius_sq_ && !f(j)) return false;
+        }
+        return true;
+      });
+    } else {
+      constexpr int kLane = 8;
+      constexpr int kCapacity = 256;
+      int candidates[kCapacity + kLane];
+      int count = 0;
+      auto flush = [&]() {
+        int inside = 0;
+        for (int k = 0; k < count; ++k) {
+          const int j = candidates[k];
+          candidates[inside] = j;
+          inside += distance_squared(j, q) <= radius_sq_ ? 1 : 0;
+        }
+        for (int k = 0; k < inside; ++k) f(candidates[k]);
+        count = 0;
+      };
+      visit_runs(q, [&](int begin, int end) {
+        for (;;) {
+          if (count > kCapacity - kLane) flush();
+          for (int k = 0; k < kLane; ++k) candidates[count + k] = begin + k;
+          const int left = end - begin;
+          count += std::min(left, kLane);
+          if (left <= kLane) return true;
+          begin += kLane;
+        }
+      });
+      flush();
+    }
   }
 
   bool query_ok(const Point& q) const noexcept {
@@ -398,7 +436,7 @@ class RadiusNeighborsClassifier {
     std::fill(proba, proba + k, Scalar(0));
     int neighbors = 0;
     bool at_zero = false;  // some neighbor at distance 0: only those vote
-    for_each_neighbor(q, [&](int j) {
+    for_each_neighbor<Stop::Never>(q, [&](int j) {
       ++neighbors;
       const auto c = static_cast<std::size_t>(sorted_class_[static_cast<std::size_t>(j)]);
       if (weights_ == Weights::Uniform) {
