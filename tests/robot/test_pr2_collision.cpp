@@ -51,6 +51,25 @@ TEST_CASE("robot: PR2 primitives are posed with their links", "[robot]") {
   CHECK(box_signed_distance(posed.shapes[static_cast<std::size_t>(gripper)].box, V3(X_WT.translation())) < 0);
 }
 
+TEST_CASE("robot: every posed primitive carries the bounding sphere of its posed shape", "[robot]") {
+  const Pr2Model<double> model;
+  Rng rng(7);
+  for (int t = 0; t < 50; ++t) {
+    const RobotConfig<double> c(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-M_PI, M_PI), 0.1);
+    SerialChainData<double, 8> data;
+    forward_kinematics(model.chain(), random_pr2_config(model, rng), data);
+    Pr2Shapes<double> posed;
+    pose_pr2_primitives(model, robot_base_pose(c), data, posed);
+    for (const CollisionShape<double>& s : posed.shapes) {
+      const BoundingSphere<double> want = s.kind == CollisionShape<double>::Kind::Capsule
+                                              ? bounding_sphere(s.capsule)
+                                              : BoundingSphere<double>{s.box.X_WB.translation(), s.box.half_size.norm()};
+      CHECK((s.bound.center - want.center).norm() < 1e-12);
+      CHECK(std::abs(s.bound.radius - want.radius) < 1e-12);
+    }
+  }
+}
+
 TEST_CASE("robot: PR2 self-collision flags arms folded into the body and not the stretched arm", "[robot]") {
   const Pr2Model<double> model;
   SerialChainData<double, 8> data;

@@ -26,23 +26,30 @@ template <class Scalar>
 void pose_pr2_primitive(const Pr2Model<Scalar>& model, int i, const Iso3<Scalar>& X_WB,
                         const SerialChainData<Scalar, 8>& data, CollisionShape<Scalar>& out) noexcept {
   const Pr2CollisionPrimitive<Scalar>& p = model.primitives()[static_cast<std::size_t>(i)];
+  if (p.kind == Pr2CollisionPrimitive<Scalar>::Kind::Capsule) {
+    // The two ends into B, then into W (cheaper than composing R_WL for two points).
+    Vec<Scalar, 3> p0_B = p.p0, p1_B = p.p1;
+    if (p.link >= 0) {
+      const auto l = static_cast<std::size_t>(p.link);
+      p0_B = data.R_BL[l] * p.p0 + data.p_BL[l];
+      p1_B = data.R_BL[l] * p.p1 + data.p_BL[l];
+    }
+    out.kind = CollisionShape<Scalar>::Kind::Capsule;
+    out.capsule = {X_WB * p0_B, X_WB * p1_B, p.radius, p.radius};
+    out.bound = {(out.capsule.p0 + out.capsule.p1) / 2, p.bound_radius};
+    return;
+  }
   Mat<Scalar, 3, 3> R_WL = X_WB.linear();
   Vec<Scalar, 3> p_WL = X_WB.translation();
   if (p.link >= 0) {
     p_WL.noalias() += X_WB.linear() * data.p_BL[static_cast<std::size_t>(p.link)];
     R_WL = X_WB.linear() * data.R_BL[static_cast<std::size_t>(p.link)];
   }
-  if (p.kind == Pr2CollisionPrimitive<Scalar>::Kind::Capsule) {
-    out.kind = CollisionShape<Scalar>::Kind::Capsule;
-    out.capsule = {R_WL * p.p0 + p_WL, R_WL * p.p1 + p_WL, p.radius, p.radius};
-    out.bound = bounding_sphere(out.capsule);
-    return;
-  }
   out.kind = CollisionShape<Scalar>::Kind::Box;
   out.box.X_WB.linear() = R_WL;
   out.box.X_WB.translation() = R_WL * ((p.p0 + p.p1) / 2) + p_WL;
   out.box.half_size = (p.p1 - p.p0) / 2;
-  out.bound = {out.box.X_WB.translation(), out.box.half_size.norm()};
+  out.bound = {out.box.X_WB.translation(), p.bound_radius};
 }
 
 /// Poses primitives [first, last) into `out.shapes`.

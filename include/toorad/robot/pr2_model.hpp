@@ -46,6 +46,9 @@ struct Pr2CollisionPrimitive {
   /// given pose (on the last link, or a sphere at a link origin that no later joint moves). Set by
   /// Pr2Model.
   bool tool_rigid = false;
+  /// Radius of the bounding sphere about the primitive's centre (capsule: half length + radius;
+  /// box: half diagonal), which posing does not change. Set by Pr2Model.
+  Scalar bound_radius = 0;
 };
 
 /// The PR2 model. Default = stock PR2 with the URDF's hard limits.
@@ -92,6 +95,8 @@ class Pr2Model {
         for (int j = p.link + 1; j < kJoints; ++j) rigid = rigid && !chain_.info(j).origin_translated;
       }
       p.tool_rigid = rigid;
+      p.bound_radius = p.kind == Pr2CollisionPrimitive<Scalar>::Kind::Capsule ? (p.p1 - p.p0).norm() / 2 + p.radius
+                                                                              : (p.p1 - p.p0).norm() / 2;
     }
     // Bounds for culling obstacles per goal: link-1 primitives around the pan joint, and the
     // primitives of links 2 … 6 around the lift → elbow → wrist chain (when they lie on it).
