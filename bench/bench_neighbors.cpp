@@ -4,7 +4,7 @@
 //   build/release/bench/bench_neighbors --benchmark_min_time=0.5
 //
 // The data are toorad::Rng draws unless TOORAD_NEIGHBORS_DATA names a file written by
-// bench/neighbors_vs_sklearn.py (which runs scikit-learn on the same data side by side); then
+// bench/compare_sklearn.py (which runs scikit-learn on the same data side by side); then
 // TOORAD_NEIGHBORS_PREDICTIONS, if set, receives toorad's predictions (uniform, then distance
 // weights) for the script to compare with scikit-learn's. nanoflann (Debian's libnanoflann-dev,
 // header-only, bench only) is timed on the same data when found: radiusSearch, then a uniform vote.
@@ -54,7 +54,7 @@ DataSet generate() {
   return d;
 }
 
-// File format (bench/neighbors_vs_sklearn.py): "n m", then n lines "x0 x1 x2 x3 label", then m
+// File format (bench/compare_sklearn.py): "n m", then n lines "x0 x1 x2 x3 label", then m
 // lines "x0 x1 x2 x3".
 DataSet load(const char* path) {
   std::ifstream in(path);

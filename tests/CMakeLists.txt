@@ -21,11 +21,10 @@ endfunction()
 
 #
 # A module's test files compile as one unity translation unit (TOORAD_UNITY_TESTS, on by default):
-# they instantiate the same heavy templates, and one TU does that once — a third of the CPU time of
-# separate files for the control, dressing and io tests (measured, README "Building"). So helpers in a
-# test file's anonymous namespace must have names unique within its module. SEPARATE_FILES keeps
-# a module's files apart where one TU measured slower (optim: its CMA-ES instantiations for many
-# dimensions build faster on two cores in parallel).
+# they instantiate the same heavy templates, and one TU does that once (about a third less CPU time
+# for all tests; README, "Build presets"). So helpers in a test file's anonymous namespace must have
+# names unique within its module. SEPARATE_FILES keeps a module's files apart where one TU measured
+# slower (optim: its CMA-ES instantiations for many dimensions build faster on two cores in parallel).
 option(TOORAD_UNITY_TESTS "Compile each test module's files as one translation unit" ON)
 function(toorad_add_test_module module)
   cmake_parse_arguments(PARSE_ARGV 1 arg "SEPARATE_FILES" "" "")
