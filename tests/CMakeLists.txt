@@ -19,7 +19,6 @@ function(toorad_check_test_names sources)
   endforeach()
 endfunction()
 
-#
 # A module's test files compile as one unity translation unit (TOORAD_UNITY_TESTS, on by default):
 # they instantiate the same heavy templates, and one TU does that once (about a third less CPU time
 # for all tests; README, "Build presets"). So helpers in a test file's anonymous namespace must have

@@ -323,9 +323,10 @@ class RadiusNeighborsClassifier {
   }
 
   // Calls visit(begin, end) for each run of sorted points in the cells the ball of q overlaps
-  // (begin ≤ end; empty runs too); visit returns false to stop. A neighbor p has |p_i − q_i| ≤ r(1 + 4ε) on every axis; widening
-  // the range by 8ε(r + |q_i|) covers that and the rounding of q_i ± margin, and cell_coordinate is
-  // monotone, so every neighbor's cell is inside the range.
+  // (begin ≤ end: empty runs too); visit returns false to stop. A neighbor p has
+  // |p_i − q_i| ≤ r(1 + 4ε) on every axis; widening the range by 8ε(r + |q_i|) covers that and the
+  // rounding of q_i ± margin, and cell_coordinate is monotone, so every neighbor's cell is inside
+  // the range.
   template <class Visit>
   void visit_runs(const Point& q, Visit&& visit) const noexcept {
     constexpr Scalar kSlack = 8 * std::numeric_limits<Scalar>::epsilon();
