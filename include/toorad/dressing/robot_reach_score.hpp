@@ -227,7 +227,6 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
     }
   }
 
-  constexpr Scalar kReach = Model::kShoulderOffset + Model::kUpperArm + Model::kForearm + Model::kToolOffset;
   const Vec<Scalar, 3> pan = Model::pan_origin(z);
   const Vec<Scalar, 7> lower = model.lower().template tail<7>(), upper = model.upper().template tail<7>();
   std::array<bool, 7> continuous{};
@@ -239,7 +238,7 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
     GoalOutcome& outcome = ws.outcome_[gi];
     const RobotGoal<Scalar>& goal = goals[gi];
     const Iso3<Scalar> X_BG = X_BW * goal.X_WG;
-    if ((X_BG.translation() - pan).norm() > kReach + Scalar(1e-9)) {
+    if ((X_BG.translation() - pan).norm() > Model::kArmReach + Scalar(1e-9)) {
       outcome = GoalOutcome::OutOfReach;
       break;
     }
@@ -261,7 +260,7 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
       const Vec<Scalar, 3> wrist_W = X_WB * Vec<Scalar, 3>(X_BG.translation() - Model::kToolOffset * X_BG.linear().col(0));
       const BoundingSphere<Scalar> shoulder{pan_W, model.shoulder_bound_radius()};
       const BoundingSphere<Scalar> chain{(pan_W + wrist_W) / 2,
-                                         (kReach - Model::kToolOffset) / 2 + model.chain_bound_radius()};
+                                         (Model::kArmReach - Model::kToolOffset) / 2 + model.chain_bound_radius()};
       near_count = obstacles_near(*env.obstacles, shoulder, chain, options.margin, ws.near_.data());
     }
     // One arm primitive against everything it must clear: obstacles, the robot's own base and

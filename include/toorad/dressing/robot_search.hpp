@@ -168,8 +168,7 @@ Scalar robot_search_penalty(const Pr2Model<Scalar>& model, const std::vector<Rob
     return 3 + 1 / (1 + d);
   }
   using Model = Pr2Model<Scalar>;
-  constexpr Scalar kReach = Model::kShoulderOffset + Model::kUpperArm + Model::kForearm + Model::kToolOffset;
-  const Scalar e = std::max(Scalar(0), (X_WB * Model::pan_origin(c[3]) - goal).norm() - kReach);
+  const Scalar e = std::max(Scalar(0), (X_WB * Model::pan_origin(c[3]) - goal).norm() - Model::kArmReach);
   return 1 + e / (1 + e);
 }
 

@@ -65,6 +65,9 @@ class Pr2Model {
   static constexpr Scalar kUpperArm = Scalar(0.4);        ///< L1: lift/roll point → elbow
   static constexpr Scalar kForearm = Scalar(0.321);       ///< L2: elbow → wrist centre
   static constexpr Scalar kToolOffset = Scalar(0.18);     ///< d: wrist centre → tool frame (along tool x)
+  /// The tool frame's reach from the shoulder-pan joint origin, a + L1 + L2 + d [m]: no arm
+  /// configuration puts the tool point farther from it.
+  static constexpr Scalar kArmReach = kShoulderOffset + kUpperArm + kForearm + kToolOffset;
   /// Torso lift joint in base_footprint at torso 0: x, and z = base_link 0.051 + torso 0.739675.
   static constexpr Scalar kTorsoX = Scalar(-0.05), kTorsoZ = Scalar(0.790675);
   static constexpr Scalar kPanY = Scalar(-0.188);  ///< right shoulder pan joint in the torso link (y)
