@@ -437,6 +437,7 @@ TEST_CASE("neighbors: queries allocate nothing", "[neighbors][alloc]") {
       clf.predict_proba(q, proba);
       checksum += clf.passes_veto(q, 1, EmptyBall::Pass) ? 1 : 0;
       checksum += clf.count_neighbors(q);
+      checksum += clf.count_neighbors_with_label(q, 1);
       clf.radius_neighbors(q, out);
       checksum += static_cast<int>(out.size());
     }

@@ -61,9 +61,10 @@ TEST_CASE("robot: every posed primitive carries the bounding sphere of its posed
     Pr2Shapes<double> posed;
     pose_pr2_primitives(model, robot_base_pose(c), data, posed);
     for (const CollisionShape<double>& s : posed.shapes) {
+      // What the generic constructors compute from the posed shape alone.
       const BoundingSphere<double> want = s.kind == CollisionShape<double>::Kind::Capsule
-                                              ? bounding_sphere(s.capsule)
-                                              : BoundingSphere<double>{s.box.X_WB.translation(), s.box.half_size.norm()};
+                                              ? CollisionShape<double>::of(s.capsule).bound
+                                              : CollisionShape<double>::of(s.box).bound;
       CHECK((s.bound.center - want.center).norm() < 1e-12);
       CHECK(std::abs(s.bound.radius - want.radius) < 1e-12);
     }
