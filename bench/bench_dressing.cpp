@@ -1,6 +1,6 @@
-// Dressing benchmarks: one configuration through the person's checks, and the paper's full grid
+// Dressing benchmarks: one configuration through the person's checks, the paper's full grid
 // search (every arm configuration at 2.5° over the default range-of-motion box, 4,789,125 points)
-// on 1 and 2 threads. Run:
+// on 1 and 2 threads, and one arm candidate through the `paper` low level. Run:
 //   build/release/bench/bench_dressing --benchmark_min_time=0.5
 #include <benchmark/benchmark.h>
 
@@ -72,5 +72,31 @@ void BM_FeasibleGrid(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * grid.size());
 }
 BENCHMARK(BM_FeasibleGrid)->Name("feasible_grid_2.5deg")->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+
+// The mid level's unit of work: one arm candidate of the 50th-percentile profile's left whole-arm
+// subtask evaluated with the `paper` budget's low level (person's checks, 8 goals, a robot search
+// of 5 seeds × 20 iterations × 20 robot configurations), as the planner does it, at the arm
+// configuration (60°, 0°, 0°, 90°). No sleeve map, no stretch anchor (the first subtask's case).
+void BM_SubtaskEvaluation(benchmark::State& state) {
+  const toorad::PlannerProblem p = toorad::planner_problem(toorad::default_profile());
+  toorad::ArmFeasibilityContext<double> ctx;
+  ctx.human = &p.human;
+  ctx.rom = &p.left_rom;
+  ctx.wheelchair = p.wheelchair ? &*p.wheelchair : nullptr;
+  const toorad::DressingScene<double> world(p.human, p.wheelchair);
+  const toorad::PlannerBudget budget = toorad::PlannerBudget::paper();
+  toorad::SubtaskEvaluator<double> evaluator(p.robot, world, budget.search, budget.sampling, p.weights);
+  const A a(deg(60), 0, 0, deg(90));
+  toorad::SubtaskEvaluation<double> e;
+  for (auto _ : state) {
+    e = evaluator.evaluate(ctx, toorad::Side::Left, toorad::SubtaskKind::WholeArm, a, p.checks);
+    benchmark::DoNotOptimize(e.cost);
+  }
+  state.SetLabel(e.human.feasible ? "feasible" : toorad::to_string(e.human.failed));
+  state.counters["robot_scores"] = static_cast<double>(e.robot.evaluations);
+  state.counters["R_reach"] = e.robot.score.reach;
+  state.SetItemsProcessed(state.iterations() * e.robot.evaluations);
+}
+BENCHMARK(BM_SubtaskEvaluation)->Name("subtask_evaluation_paper")->Unit(benchmark::kMillisecond);
 
 }  // namespace

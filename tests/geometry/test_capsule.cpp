@@ -213,7 +213,14 @@ TEST_CASE("geometry: overlap test agrees with the distance", "[geometry]") {
   for (int trial = 0; trial < 3000; ++trial) {
     const TaperedCapsuleD a = random_capsule(rng, true), b = random_capsule(rng, true);
     const double margin = rng.uniform(0.0, 0.05);
-    REQUIRE(toorad::capsules_within(a, b, margin) == (toorad::capsule_capsule_distance(a, b) < margin));
+    const double d = toorad::capsule_capsule_distance(a, b);
+    CAPTURE(trial, d, margin);
+    REQUIRE(toorad::capsules_within(a, b, margin) == (d < margin));
+    // Thresholds a hair either side of the distance (located to ~1e-12 m): the search decides them.
+    for (const double gap : {1e-9, 1e-6}) {
+      REQUIRE(toorad::capsules_within(a, b, d + gap));
+      REQUIRE_FALSE(toorad::capsules_within(a, b, d - gap));
+    }
   }
 }
 

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include <fcl/geometry/shape/box.h>
@@ -83,6 +84,70 @@ TEST_CASE("geometry: capsule-convex distance equals the best ball over dense sam
     REQUIRE(ours <= sampled + 1e-12);  // never worse than a sampled ball
     REQUIRE(ours >= sampled - 1e-4);   // and within the sampling's resolution
   }
+}
+
+TEST_CASE("geometry: the convex minimum test decides exactly and stops early on clear cases", "[geometry][property]") {
+  Rng rng(15);
+  for (int trial = 0; trial < 2000; ++trial) {
+    // φ(s) = k·|s − c|^p + m: minimum m at c (inside or outside [0, 1]), smooth (p = 2) or with a
+    // kink (p = 1).
+    const double c = rng.uniform(-0.3, 1.3), k = rng.uniform(0.01, 2.0), m = rng.uniform(-0.1, 0.1);
+    const bool kink = trial % 3 == 0;
+    int calls = 0;
+    auto value_slope = [&](double s, double& slope) {
+      ++calls;
+      const double u = s - c;
+      slope = kink ? (u > 0 ? k : (u < 0 ? -k : 0.0)) : 2 * k * u;
+      return kink ? k * std::abs(u) + m : k * u * u + m;
+    };
+    const double cc = std::clamp(c, 0.0, 1.0);
+    const double minimum = kink ? k * std::abs(cc - c) + m : k * (cc - c) * (cc - c) + m;
+    for (const double gap : {1e-9, 1e-6, 0.05}) {
+      CAPTURE(trial, c, k, m, gap);
+      calls = 0;
+      REQUIRE(convex_minimum_below(value_slope, minimum + gap));
+      REQUIRE(calls <= 102);
+      calls = 0;
+      REQUIRE_FALSE(convex_minimum_below(value_slope, minimum - gap));
+      REQUIRE(calls <= 102);
+    }
+    calls = 0;
+    REQUIRE_FALSE(convex_minimum_below(value_slope, minimum - 1.0));  // far below: the end tangents decide
+    REQUIRE(calls <= 3);
+  }
+  auto nan_function = [](double, double& slope) {
+    slope = std::nan("");
+    return std::nan("");
+  };
+  REQUIRE_FALSE(convex_minimum_below(nan_function, 1.0));
+}
+
+TEST_CASE("geometry: capsule-convex proximity test agrees with the distance at and near the margin", "[geometry][property]") {
+  Rng rng(16);
+  int near = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const TaperedCapsule<double> cap{random_point(rng, 0.6), random_point(rng, 0.6), rng.uniform(0.0, 0.1),
+                                     rng.uniform(0.0, 0.1)};
+    const OrientedBox<double> box = toorad::test::random_box(rng, 0.3, 0.02);
+    const Cylinder<double> cyl = make_cylinder(random_point(rng, 0.3), random_point(rng, 1.0), rng.uniform(0.02, 0.3),
+                                               rng.uniform(0.02, 0.5));
+    auto box_sdf = [&](const V3& p, V3* g) { return box_signed_distance(box, p, g); };
+    auto cyl_sdf = [&](const V3& p, V3* g) { return cylinder_signed_distance(cyl, p, g); };
+    const double d_box = capsule_convex_distance(cap, box_sdf), d_cyl = capsule_convex_distance(cap, cyl_sdf);
+    const double margin = rng.uniform(0.0, 0.05);
+    CAPTURE(trial, d_box, d_cyl, margin);
+    REQUIRE(capsule_convex_within(cap, box_sdf, margin) == (d_box < margin));
+    REQUIRE(capsule_convex_within(cap, cyl_sdf, margin) == (d_cyl < margin));
+    // Thresholds a hair either side of the distance (the search locates it to ~1e-12 m).
+    for (const double gap : {1e-9, 1e-6}) {
+      REQUIRE(capsule_convex_within(cap, box_sdf, d_box + gap));
+      REQUIRE_FALSE(capsule_convex_within(cap, box_sdf, d_box - gap));
+      REQUIRE(capsule_convex_within(cap, cyl_sdf, d_cyl + gap));
+      REQUIRE_FALSE(capsule_convex_within(cap, cyl_sdf, d_cyl - gap));
+    }
+    near += std::abs(d_box - margin) < 0.01;
+  }
+  REQUIRE(near > 100);
 }
 
 TEST_CASE("geometry: capsule-box and capsule-cylinder distances agree with FCL", "[geometry][oracle]") {

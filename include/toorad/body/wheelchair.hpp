@@ -92,7 +92,8 @@ struct WheelchairCollision {
 
 /// Checks the posed arm's forearm and hand (with the fist) against every wheelchair part; a pair
 /// collides when closer than `margin`. With ContactDetail::FirstContact it returns at the first
-/// colliding pair (penetration 0), testing the capsule's end balls before any search.
+/// colliding pair (penetration 0), deciding each pair with capsule_convex_within (which stops as
+/// soon as the pair is decided) instead of measuring its distance.
 /// Allocation: none. Complexity: 16 SDF evaluations, plus a capsule–convex search per near part.
 template <class Scalar>
 WheelchairCollision<Scalar> check_wheelchair_collision(const Wheelchair<Scalar>& chair, const ArmPose<Scalar>& pose,
@@ -118,9 +119,7 @@ WheelchairCollision<Scalar> check_wheelchair_collision(const Wheelchair<Scalar>&
                   WheelchairPart part, const auto& sdf) {
     if (sdf(bound.center, static_cast<Vec<Scalar, 3>*>(nullptr)) - bound.radius >= margin) return;
     if (detail == ContactDetail::FirstContact) {
-      const bool end_touches = sdf(capsule.p0, static_cast<Vec<Scalar, 3>*>(nullptr)) - capsule.r0 < margin ||
-                               sdf(capsule.p1, static_cast<Vec<Scalar, 3>*>(nullptr)) - capsule.r1 < margin;
-      if (end_touches || capsule_convex_distance(capsule, sdf) < margin) {
+      if (capsule_convex_within(capsule, sdf, margin)) {
         out.colliding = true;
         out.arm_part = arm_part;
         out.chair_part = part;

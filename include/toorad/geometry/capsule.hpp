@@ -251,15 +251,28 @@ CapsuleDistanceBounds<Scalar> capsule_distance_bounds(const TaperedCapsule<Scala
 }
 
 /// True when the capsules are closer than `margin` (overlap for margin = 0). Cheaper than
-/// capsule_capsule_distance on clear cases: capsule_distance_bounds decides most pairs; only an
-/// undecided one runs the full search.
+/// capsule_capsule_distance on clear cases: capsule_distance_bounds decides most pairs; an
+/// undecided (tapered) one runs the same convex search, stopped as soon as it is decided
+/// (convex_minimum_below).
 /// Allocation: none. Complexity: O(1) on clear cases.
 template <class Scalar>
 bool capsules_within(const TaperedCapsule<Scalar>& a, const TaperedCapsule<Scalar>& b, Scalar margin) noexcept {
   const CapsuleDistanceBounds<Scalar> bounds = capsule_distance_bounds(a, b);
   if (bounds.lower >= margin) return false;
   if (bounds.upper < margin) return true;
-  return capsule_capsule_distance(a, b) < margin;
+  // Tapered (equal radii are decided by the exact bounds): φ(s) = min_t g(s, t) as in
+  // capsule_capsule_distance, asked only whether its minimum is below the margin.
+  const Vec<Scalar, 3> ea = a.p1 - a.p0;
+  const Scalar delta_a = a.r1 - a.r0;
+  auto value_slope = [&](Scalar s, Scalar& slope) {
+    const Vec<Scalar, 3> pa = a.center(s);
+    const Scalar t = detail::best_capsule_parameter(b, pa);
+    const Vec<Scalar, 3> diff = pa - b.center(t);
+    const Scalar norm = diff.norm();
+    slope = (norm > 0 ? diff.dot(ea) / norm : Scalar(0)) - delta_a;
+    return norm - a.radius(s) - b.radius(t);
+  };
+  return convex_minimum_below(value_slope, margin);
 }
 
 }  // namespace toorad

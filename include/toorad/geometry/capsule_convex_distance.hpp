@@ -39,4 +39,22 @@ Scalar capsule_convex_distance(const TaperedCapsule<Scalar>& capsule, const Sdf&
   return sdf(capsule.center(s), static_cast<Vec<Scalar, 3>*>(nullptr)) - capsule.radius(s);
 }
 
+/// Whether the tapered capsule `capsule` comes closer than `margin` to the convex shape of `sdf`
+/// (overlap for margin = 0): capsule_convex_distance(capsule, sdf) < margin, decided by
+/// convex_minimum_below on the same convex function, so clear cases stop after two or three sdf
+/// evaluations instead of locating the minimum.
+/// Allocation: none. Complexity: ≤ 102 sdf evaluations, typically 2–4.
+template <class Scalar, class Sdf>
+bool capsule_convex_within(const TaperedCapsule<Scalar>& capsule, const Sdf& sdf, Scalar margin) noexcept {
+  const Vec<Scalar, 3> axis = capsule.p1 - capsule.p0;
+  const Scalar delta = capsule.r1 - capsule.r0;
+  auto value_slope = [&](Scalar s, Scalar& slope) {
+    Vec<Scalar, 3> g;
+    const Scalar value = sdf(capsule.center(s), &g) - capsule.radius(s);
+    slope = g.dot(axis) - delta;
+    return value;
+  };
+  return convex_minimum_below(value_slope, margin);
+}
+
 }  // namespace toorad

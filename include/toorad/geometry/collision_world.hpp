@@ -5,7 +5,7 @@
 ///
 /// Pair tests use the exact method each pair has: capsule–capsule in closed form or by convex
 /// search (capsules_within), capsule–box and capsule–cylinder by a convex line search on the
-/// shape's signed distance, box–box and box–cylinder by GJK (convex_distance). Every test first
+/// shape's signed distance (capsule_convex_within, stopped once decided), box–box and box–cylinder by GJK (convex_distance). Every test first
 /// rejects on bounding spheres.
 
 #include <cmath>
@@ -58,12 +58,14 @@ struct CollisionShape {
 
 namespace detail {
 template <class Scalar>
-Scalar capsule_to(const TaperedCapsule<Scalar>& c, const OrientedBox<Scalar>& b) noexcept {
-  return capsule_convex_distance(c, [&](const Vec<Scalar, 3>& p, Vec<Scalar, 3>* g) { return box_signed_distance(b, p, g); });
+bool capsule_within(const TaperedCapsule<Scalar>& c, const OrientedBox<Scalar>& b, Scalar margin) noexcept {
+  return capsule_convex_within(
+      c, [&](const Vec<Scalar, 3>& p, Vec<Scalar, 3>* g) { return box_signed_distance(b, p, g); }, margin);
 }
 template <class Scalar>
-Scalar capsule_to(const TaperedCapsule<Scalar>& c, const Cylinder<Scalar>& y) noexcept {
-  return capsule_convex_distance(c, [&](const Vec<Scalar, 3>& p, Vec<Scalar, 3>* g) { return cylinder_signed_distance(y, p, g); });
+bool capsule_within(const TaperedCapsule<Scalar>& c, const Cylinder<Scalar>& y, Scalar margin) noexcept {
+  return capsule_convex_within(
+      c, [&](const Vec<Scalar, 3>& p, Vec<Scalar, 3>* g) { return cylinder_signed_distance(y, p, g); }, margin);
 }
 
 /// shapes_within for a pair whose bounding spheres are known to meet.
@@ -83,8 +85,8 @@ bool shapes_within_narrow(const CollisionShape<Scalar>& a, const CollisionShape<
     const CollisionShape<Scalar>& other = a.kind == Kind::Capsule ? b : a;
     switch (other.kind) {
       case Kind::Capsule: return capsules_within(cap.capsule, other.capsule, margin);
-      case Kind::Box: return detail::capsule_to(cap.capsule, other.box) < margin;
-      case Kind::Cylinder: return detail::capsule_to(cap.capsule, other.cylinder) < margin;
+      case Kind::Box: return detail::capsule_within(cap.capsule, other.box, margin);
+      case Kind::Cylinder: return detail::capsule_within(cap.capsule, other.cylinder, margin);
     }
   }
   // GJK reports an overlap as distance 0 (not negative): test the flag too.

@@ -41,4 +41,50 @@ Scalar minimize_convex_on_unit_interval(const Slope& slope, Scalar slope_toleran
   return s;
 }
 
+/// Whether min over s ∈ [0, 1] of a convex φ lies below `threshold`, from `value_slope(s, slope)`
+/// = φ(s) that also writes φ'(s) (or a subgradient) to `slope`. Decides as soon as it can, exactly
+/// for a convex φ: yes at the first s with φ(s) < threshold; no once the two tangents at the ends
+/// of the bracket [lo, hi] around the minimizer (φ'(lo) < 0 < φ'(hi)) meet at or above the
+/// threshold (φ lies above both tangents), or when φ'(s) = 0 at a probe. Each probe is where the
+/// tangents meet (the cutting-plane point). A bracket narrower than 1e-13 answers no: φ is then
+/// within 1e-13·max|φ'| of its minimum at both ends, which are not below the threshold.
+/// Allocation: none. Complexity: at most 102 calls of value_slope; two or three when φ stays well
+/// clear of the threshold.
+template <class Scalar, class ValueSlope>
+bool convex_minimum_below(const ValueSlope& value_slope, Scalar threshold) noexcept {
+  Scalar lo = 0, hi = 1, d_lo = 0, d_hi = 0;
+  const Scalar v_lo0 = value_slope(lo, d_lo);
+  if (v_lo0 < threshold) return true;
+  if (!(d_lo < 0)) return false;  // minimum at 0 (a NaN slope: nothing to decide on)
+  const Scalar v_hi0 = value_slope(hi, d_hi);
+  if (v_hi0 < threshold) return true;
+  if (!(d_hi > 0)) return false;  // minimum at 1
+  Scalar v_lo = v_lo0, v_hi = v_hi0;
+  for (int iteration = 0; iteration < 100 && hi - lo > Scalar(1e-13); ++iteration) {
+    // Tangents v_lo + d_lo (s − lo) and v_hi + d_hi (s − hi) meet at s; their value bounds φ below.
+    // (Rounding may put the meeting point outside the bracket: then probe the middle, no bound.)
+    Scalar s = (v_hi - v_lo + d_lo * lo - d_hi * hi) / (d_lo - d_hi);
+    if (s > lo && s < hi) {
+      if (v_lo + d_lo * (s - lo) >= threshold) return false;
+    } else {
+      s = Scalar(0.5) * (lo + hi);
+    }
+    Scalar d = 0;
+    const Scalar v = value_slope(s, d);
+    if (v < threshold) return true;
+    if (d < 0) {
+      lo = s;
+      v_lo = v;
+      d_lo = d;
+    } else if (d > 0) {
+      hi = s;
+      v_hi = v;
+      d_hi = d;
+    } else {
+      return false;  // the minimum, not below the threshold (or a NaN slope)
+    }
+  }
+  return false;
+}
+
 }  // namespace toorad
