@@ -5,8 +5,8 @@
 ///
 /// Pair tests use the exact method each pair has: capsule–capsule in closed form or by convex
 /// search (capsules_within), capsule–box and capsule–cylinder by a convex line search on the
-/// shape's signed distance (capsule_convex_within, stopped once decided), box–box and box–cylinder by GJK (convex_distance). Every test first
-/// rejects on bounding spheres.
+/// shape's signed distance (capsule_convex_within, stopped once decided), box–box and
+/// box–cylinder by GJK (convex_distance). Every test first rejects on bounding spheres.
 
 #include <cmath>
 #include <cstdint>
