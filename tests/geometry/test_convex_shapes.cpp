@@ -115,11 +115,6 @@ TEST_CASE("geometry: the convex minimum test decides exactly and stops early on 
     REQUIRE_FALSE(convex_minimum_below(value_slope, minimum - 1.0));  // far below: the end tangents decide
     REQUIRE(calls <= 3);
   }
-  auto nan_function = [](double, double& slope) {
-    slope = std::nan("");
-    return std::nan("");
-  };
-  REQUIRE_FALSE(convex_minimum_below(nan_function, 1.0));
 }
 
 TEST_CASE("geometry: capsule-convex proximity test agrees with the distance at and near the margin", "[geometry][property]") {

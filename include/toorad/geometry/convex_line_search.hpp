@@ -55,7 +55,7 @@ bool convex_minimum_below(const ValueSlope& value_slope, Scalar threshold) noexc
   Scalar lo = 0, hi = 1, d_lo = 0, d_hi = 0;
   const Scalar v_lo0 = value_slope(lo, d_lo);
   if (v_lo0 < threshold) return true;
-  if (!(d_lo < 0)) return false;  // minimum at 0 (a NaN slope: nothing to decide on)
+  if (!(d_lo < 0)) return false;  // minimum at 0
   const Scalar v_hi0 = value_slope(hi, d_hi);
   if (v_hi0 < threshold) return true;
   if (!(d_hi > 0)) return false;  // minimum at 1
@@ -81,7 +81,7 @@ bool convex_minimum_below(const ValueSlope& value_slope, Scalar threshold) noexc
       v_hi = v;
       d_hi = d;
     } else {
-      return false;  // the minimum, not below the threshold (or a NaN slope)
+      return false;  // the minimum, not below the threshold
     }
   }
   return false;
