@@ -181,6 +181,21 @@ struct CapsulePair {
   Vec<Scalar, 3> point_b = Vec<Scalar, 3>::Zero();  ///< witness on the second surface
 };
 
+namespace detail {
+/// φ(s) = min_t |A(s) − B(t)| − r_A(s) − r_B(t) of two tapered capsules (convex in s) at s, with
+/// φ'(s) written to `slope` (= ∂/∂s at the best t, by the envelope theorem).
+template <class Scalar>
+Scalar capsule_pair_value_slope(const TaperedCapsule<Scalar>& a, const TaperedCapsule<Scalar>& b, Scalar s,
+                                Scalar& slope) noexcept {
+  const Vec<Scalar, 3> pa = a.center(s);
+  const Scalar t = best_capsule_parameter(b, pa);
+  const Vec<Scalar, 3> diff = pa - b.center(t);
+  const Scalar norm = diff.norm();
+  slope = (norm > 0 ? diff.dot(a.p1 - a.p0) / norm : Scalar(0)) - (a.r1 - a.r0);
+  return norm - a.radius(s) - b.radius(t);
+}
+}  // namespace detail
+
 /// Distance between two tapered capsules: min over (s, t) of |A(s) − B(t)| − r_A(s) − r_B(t).
 ///
 /// For separated capsules this is the exact Euclidean distance; for overlapping ones it is negative
@@ -200,16 +215,12 @@ Scalar capsule_capsule_distance(const TaperedCapsule<Scalar>& a, const TaperedCa
     s = seg.s;
     t = seg.t;
   } else {
-    const Vec<Scalar, 3> ea = a.p1 - a.p0;
-    const Scalar delta_a = a.r1 - a.r0;
-    // φ(s) = min_t g(s, t) is convex; by the envelope theorem φ'(s) = ∂g/∂s at the best t.
     auto slope = [&](Scalar si) {
-      const Vec<Scalar, 3> pa = a.center(si);
-      const Vec<Scalar, 3> diff = pa - b.center(detail::best_capsule_parameter(b, pa));
-      const Scalar norm = diff.norm();
-      return (norm > 0 ? diff.dot(ea) / norm : Scalar(0)) - delta_a;
+      Scalar d = 0;
+      static_cast<void>(detail::capsule_pair_value_slope(a, b, si, d));
+      return d;
     };
-    const Scalar tolerance = 16 * std::numeric_limits<Scalar>::epsilon() * (ea.norm() + std::abs(delta_a));
+    const Scalar tolerance = 16 * std::numeric_limits<Scalar>::epsilon() * ((a.p1 - a.p0).norm() + std::abs(a.r1 - a.r0));
     s = minimize_convex_on_unit_interval(slope, tolerance);
     t = detail::best_capsule_parameter(b, a.center(s));
   }
@@ -260,18 +271,9 @@ bool capsules_within(const TaperedCapsule<Scalar>& a, const TaperedCapsule<Scala
   const CapsuleDistanceBounds<Scalar> bounds = capsule_distance_bounds(a, b);
   if (bounds.lower >= margin) return false;
   if (bounds.upper < margin) return true;
-  // Tapered (equal radii are decided by the exact bounds): φ(s) = min_t g(s, t) as in
-  // capsule_capsule_distance, asked only whether its minimum is below the margin.
-  const Vec<Scalar, 3> ea = a.p1 - a.p0;
-  const Scalar delta_a = a.r1 - a.r0;
-  auto value_slope = [&](Scalar s, Scalar& slope) {
-    const Vec<Scalar, 3> pa = a.center(s);
-    const Scalar t = detail::best_capsule_parameter(b, pa);
-    const Vec<Scalar, 3> diff = pa - b.center(t);
-    const Scalar norm = diff.norm();
-    slope = (norm > 0 ? diff.dot(ea) / norm : Scalar(0)) - delta_a;
-    return norm - a.radius(s) - b.radius(t);
-  };
+  // Tapered (equal radii are decided by the exact bounds): the φ of capsule_capsule_distance,
+  // asked only whether its minimum is below the margin.
+  auto value_slope = [&](Scalar s, Scalar& slope) { return detail::capsule_pair_value_slope(a, b, s, slope); };
   return convex_minimum_below(value_slope, margin);
 }
 

@@ -12,6 +12,18 @@
 
 namespace toorad {
 
+namespace detail {
+/// φ(s) = sdf(c(s)) − r(s) of a tapered capsule against a convex shape's SDF at s, with φ'(s)
+/// (sdf's gradient along the axis minus the radius slope) written to `slope`.
+template <class Scalar, class Sdf>
+Scalar capsule_sdf_value_slope(const TaperedCapsule<Scalar>& capsule, const Sdf& sdf, Scalar s, Scalar& slope) noexcept {
+  Vec<Scalar, 3> g;
+  const Scalar value = sdf(capsule.center(s), &g) - capsule.radius(s);
+  slope = g.dot(capsule.p1 - capsule.p0) - (capsule.r1 - capsule.r0);
+  return value;
+}
+}  // namespace detail
+
 /// min over s ∈ [0, 1] of sdf(c(s)) − r(s) for the tapered capsule `capsule` (balls c(s), r(s)) and
 /// a convex shape's signed distance function `sdf(p, gradient*)`.
 ///
@@ -26,14 +38,13 @@ namespace toorad {
 /// Allocation: none. Complexity: ≤ 100 sdf evaluations, typically under 10.
 template <class Scalar, class Sdf>
 Scalar capsule_convex_distance(const TaperedCapsule<Scalar>& capsule, const Sdf& sdf, Scalar* s_out = nullptr) noexcept {
-  const Vec<Scalar, 3> axis = capsule.p1 - capsule.p0;
-  const Scalar delta = capsule.r1 - capsule.r0;
   auto slope = [&](Scalar s) {
-    Vec<Scalar, 3> g;
-    static_cast<void>(sdf(capsule.center(s), &g));
-    return g.dot(axis) - delta;
+    Scalar d = 0;
+    static_cast<void>(detail::capsule_sdf_value_slope(capsule, sdf, s, d));
+    return d;
   };
-  const Scalar tolerance = 16 * std::numeric_limits<Scalar>::epsilon() * (axis.norm() + std::abs(delta));
+  const Scalar tolerance =
+      16 * std::numeric_limits<Scalar>::epsilon() * ((capsule.p1 - capsule.p0).norm() + std::abs(capsule.r1 - capsule.r0));
   const Scalar s = minimize_convex_on_unit_interval(slope, tolerance);
   if (s_out) *s_out = s;
   return sdf(capsule.center(s), static_cast<Vec<Scalar, 3>*>(nullptr)) - capsule.radius(s);
@@ -46,14 +57,7 @@ Scalar capsule_convex_distance(const TaperedCapsule<Scalar>& capsule, const Sdf&
 /// Allocation: none. Complexity: ≤ 102 sdf evaluations, typically 2–4.
 template <class Scalar, class Sdf>
 bool capsule_convex_within(const TaperedCapsule<Scalar>& capsule, const Sdf& sdf, Scalar margin) noexcept {
-  const Vec<Scalar, 3> axis = capsule.p1 - capsule.p0;
-  const Scalar delta = capsule.r1 - capsule.r0;
-  auto value_slope = [&](Scalar s, Scalar& slope) {
-    Vec<Scalar, 3> g;
-    const Scalar value = sdf(capsule.center(s), &g) - capsule.radius(s);
-    slope = g.dot(axis) - delta;
-    return value;
-  };
+  auto value_slope = [&](Scalar s, Scalar& slope) { return detail::capsule_sdf_value_slope(capsule, sdf, s, slope); };
   return convex_minimum_below(value_slope, margin);
 }
 

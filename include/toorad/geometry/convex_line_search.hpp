@@ -53,13 +53,12 @@ Scalar minimize_convex_on_unit_interval(const Slope& slope, Scalar slope_toleran
 template <class Scalar, class ValueSlope>
 bool convex_minimum_below(const ValueSlope& value_slope, Scalar threshold) noexcept {
   Scalar lo = 0, hi = 1, d_lo = 0, d_hi = 0;
-  const Scalar v_lo0 = value_slope(lo, d_lo);
-  if (v_lo0 < threshold) return true;
+  Scalar v_lo = value_slope(lo, d_lo);
+  if (v_lo < threshold) return true;
   if (!(d_lo < 0)) return false;  // minimum at 0
-  const Scalar v_hi0 = value_slope(hi, d_hi);
-  if (v_hi0 < threshold) return true;
+  Scalar v_hi = value_slope(hi, d_hi);
+  if (v_hi < threshold) return true;
   if (!(d_hi > 0)) return false;  // minimum at 1
-  Scalar v_lo = v_lo0, v_hi = v_hi0;
   for (int iteration = 0; iteration < 100 && hi - lo > Scalar(1e-13); ++iteration) {
     // Tangents v_lo + d_lo (s − lo) and v_hi + d_hi (s − hi) meet at s; their value bounds φ below.
     // (Rounding may put the meeting point outside the bracket: then probe the middle, no bound.)
