@@ -6,6 +6,14 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+/// `inline`, and inlined whatever the compiler's size heuristics say: for the few-flop kernels of
+/// kinematics hot loops (a 3×3 column rotation), where a call costs as much as the work.
+#if defined(__GNUC__) || defined(__clang__)
+#define TOORAD_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define TOORAD_ALWAYS_INLINE inline
+#endif
+
 namespace toorad {
 
 /// Marker for a size known only at run time (Eigen::Dynamic).

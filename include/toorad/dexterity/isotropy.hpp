@@ -15,8 +15,9 @@
 /// defaults φ = 0.5, λ = 0.05), t = 1 for continuous joints. Outside the limits δ < 0 and t < 1 − φ;
 /// t is clamped at 0 (reached at δ = −λ), so a joint far outside its limits removes its column.
 ///
-/// Numerics: det(A) comes from a Cholesky factorization of A / (tr(A)/M). A squared pivot below
-/// 1e3·M·ε there is treated as exactly rank-deficient and the result is 0: in double precision Δ
+/// Numerics: det(A) comes from a fraction-free elimination of A / (tr(A)/M). A squared Cholesky
+/// pivot below 1e3·M·ε there is treated as exactly rank-deficient and the result is 0: in double
+/// precision Δ
 /// cannot be resolved below about (1e3·M·ε)^(1/M) ≈ 0.01 for M = 6 anyway. The result is never
 /// NaN: non-finite input gives 0.
 
@@ -53,25 +54,43 @@ Scalar isotropy_of_gram(const Mat<Scalar, M, M>& A) noexcept {
     }
     return std::pow(det_ratio, Scalar(1) / Scalar(m));
   }
-  // Cholesky pivots (A = L·Lᵀ, det A = Π L_ii²) of A/mean, so that the product neither over- nor
-  // underflows; only the lower triangle of A is read. Plain loops over the compile-time size.
+  // Fraction-free (Bareiss) elimination of B = A/mean: after step k, B_kk is the leading
+  // (k+1)×(k+1) minor of B, and B_kk / B_(k−1)(k−1) the k-th Cholesky pivot (squared), so the
+  // last B_kk is det(B) ≤ 1 and no quantity over- or underflows. The only division, by the
+  // previous minor, is known a step ahead and off the elimination's critical path (a Cholesky
+  // factorization waits for a square root and a division per column). Only the lower triangle of
+  // A is read. Plain loops over the compile-time size.
   constexpr std::size_t kM = M == Eigen::Dynamic ? 1 : static_cast<std::size_t>(M);
-  Scalar L[kM][kM] = {};
-  Scalar det_ratio = 1;
-  for (std::size_t j = 0; j < kM; ++j) {
-    Scalar d = A(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(j)) / mean;
-    for (std::size_t k = 0; k < j; ++k) d -= L[j][k] * L[j][k];
-    if (!(d > tolerance)) return 0;  // (numerically) rank-deficient, or not positive semi-definite
-    det_ratio *= d;
-    const Scalar root = std::sqrt(d);
-    L[j][j] = root;
-    for (std::size_t i = j + 1; i < kM; ++i) {
-      Scalar v = A(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) / mean;
-      for (std::size_t k = 0; k < j; ++k) v -= L[i][k] * L[j][k];
-      L[i][j] = v / root;
+  const Scalar inv_mean = Scalar(1) / mean;
+  Scalar B[kM][kM];
+  for (std::size_t j = 0; j < kM; ++j)
+    for (std::size_t i = j; i < kM; ++i)
+      B[i][j] = A(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) * inv_mean;
+  Scalar minor = 1;  // the previous leading minor
+  for (std::size_t k = 0; k < kM; ++k) {
+    const Scalar pivot = B[k][k];
+    // Cholesky pivot pivot/minor: (numerically) rank-deficient, or not positive semi-definite.
+    if (!(pivot > tolerance * minor)) return 0;
+    const Scalar inv_minor = Scalar(1) / minor;
+    for (std::size_t j = k + 1; j < kM; ++j)
+      for (std::size_t i = j; i < kM; ++i) B[i][j] = (pivot * B[i][j] - B[i][k] * B[j][k]) * inv_minor;
+    minor = pivot;
+  }
+  return std::pow(minor, Scalar(1) / Scalar(m));
+}
+
+/// The lower triangle of J·diag(t)·Jᵀ (the upper is left unset): what isotropy_of_gram reads, in
+/// half the products of the full matrix.
+template <class Scalar, int M, int N>
+void lower_weighted_gram(const Mat<Scalar, M, N>& J, const Vec<Scalar, N>& t, Mat<Scalar, M, M>& A) noexcept {
+  const Eigen::Index m = J.rows(), n = J.cols();
+  for (Eigen::Index j = 0; j < m; ++j) {
+    for (Eigen::Index i = j; i < m; ++i) {
+      Scalar sum = 0;
+      for (Eigen::Index k = 0; k < n; ++k) sum += J(i, k) * t[k] * J(j, k);
+      A(i, j) = sum;
     }
   }
-  return std::pow(det_ratio, Scalar(1) / Scalar(m));
 }
 
 /// The JLWKI weight with log φ given: t = 1 − exp(κ·log φ), clamped at 0.
@@ -94,8 +113,14 @@ Scalar jlwki_validated(const Mat<Scalar, M, N>& J, const Vec<Scalar, N>& q, cons
   Vec<Scalar, N> t;
   for (int i = 0; i < N; ++i)
     t[i] = jlwki_weight(q[i], lower[i], upper[i], continuous[static_cast<std::size_t>(i)], log_phi, lambda);
-  const Mat<Scalar, M, M> A = J * t.asDiagonal() * J.transpose();
-  return isotropy_of_gram<Scalar, M>(A);
+  if constexpr (M == Eigen::Dynamic || N == Eigen::Dynamic) {
+    const Mat<Scalar, M, M> A = J * t.asDiagonal() * J.transpose();
+    return isotropy_of_gram<Scalar, M>(A);
+  } else {
+    Mat<Scalar, M, M> A;
+    lower_weighted_gram(J, t, A);
+    return isotropy_of_gram<Scalar, M>(A);
+  }
 }
 }  // namespace detail
 

@@ -278,9 +278,9 @@ void pr2_chain_product(const Vec<Scalar, 8>& q, const Vec<Scalar, 8>& c, const V
 
 template <class Scalar>
 void pr2_sincos(const Vec<Scalar, 8>& q, Vec<Scalar, 8>& c, Vec<Scalar, 8>& s) noexcept {
-  c[0] = 1;
+  sincos(q, s, c);
+  c[0] = 1;  // the torso is prismatic
   s[0] = 0;
-  for (int i = 1; i < 8; ++i) sincos(q[i], s[i], c[i]);
 }
 
 }  // namespace detail

@@ -120,7 +120,7 @@ struct SerialChainData {
 namespace detail {
 /// R ← R · Rot(e_k, angle) for a compile-time axis k: only columns A = k + 1 and B = k + 2 (mod 3) change.
 template <int A, int B, class Scalar>
-void rotate_columns(Mat<Scalar, 3, 3>& R, Scalar c, Scalar s) noexcept {
+TOORAD_ALWAYS_INLINE void rotate_columns(Mat<Scalar, 3, 3>& R, Scalar c, Scalar s) noexcept {
   const Vec<Scalar, 3> ca = R.col(A), cb = R.col(B);
   R.col(A) = c * ca + s * cb;
   R.col(B) = c * cb - s * ca;
@@ -174,13 +174,11 @@ void chain_product(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N>& q,
 
 template <class Scalar, int N>
 void chain_sincos(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N>& q, Vec<Scalar, N>& c, Vec<Scalar, N>& s) noexcept {
+  sincos(q, s, c);  // all at once; the non-revolute entries are then reset
   for (int i = 0; i < N; ++i) {
-    if (chain.joint(i).type == JointType::Revolute) {
-      sincos(q[i], s[i], c[i]);
-    } else {
-      c[i] = 1;
-      s[i] = 0;
-    }
+    if (chain.joint(i).type == JointType::Revolute) continue;
+    c[i] = 1;
+    s[i] = 0;
   }
 }
 }  // namespace detail
