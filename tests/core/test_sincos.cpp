@@ -45,3 +45,33 @@ TEST_CASE("core: sincos at special values", "[core]") {
   toorad::sincos(0.5f, fs, fc);
   CHECK(fs == Approx(std::sin(0.5f)));
 }
+
+TEST_CASE("core: sincos of a vector equals the scalar form entry by entry", "[core]") {
+  toorad::Rng rng(9);
+  for (int trial = 0; trial < 2000; ++trial) {
+    toorad::Vec<double, 7> x;
+    for (int i = 0; i < 7; ++i) x[i] = trial % 3 == 0 ? rng.uniform(-1e5, 1e5) : rng.uniform(-8, 8);
+    if (trial % 50 == 1) x[trial % 7] = 1e9;  // one entry beyond the reduction range: every entry by the scalar form
+    toorad::Vec<double, 7> s, c;
+    toorad::sincos(x, s, c);
+    for (int i = 0; i < 7; ++i) {
+      double si = 0, ci = 0;
+      toorad::sincos(x[i], si, ci);
+      CHECK(s[i] == si);
+      CHECK(c[i] == ci);
+    }
+  }
+  toorad::Vec<double, 3> special(0.0, -0.0, std::numeric_limits<double>::quiet_NaN());
+  toorad::Vec<double, 3> s, c;
+  toorad::sincos(special, s, c);
+  CHECK(s[0] == 0);
+  CHECK(c[0] == 1);
+  CHECK(s[1] == 0);
+  CHECK(c[1] == 1);
+  CHECK(std::isnan(s[2]));
+  CHECK(std::isnan(c[2]));
+  toorad::Vec<float, 2> xf(0.5f, -2.0f), sf, cf;
+  toorad::sincos(xf, sf, cf);
+  CHECK(sf[0] == Approx(std::sin(0.5f)));
+  CHECK(cf[1] == Approx(std::cos(-2.0f)));
+}

@@ -26,6 +26,7 @@
 #include <type_traits>
 
 #include "toorad/core/fast_atan2.hpp"
+#include "toorad/core/sincos.hpp"
 #include "toorad/core/types.hpp"
 #include "toorad/robot/pr2_model.hpp"
 #include "toorad/robot/serial_chain.hpp"
@@ -241,7 +242,8 @@ template <class Scalar>
 void pr2_ik_at_roll(const Pr2IkProblem<Scalar>& pb, Scalar q3, Pr2IkSolutions<Scalar>& out) noexcept {
   using M = Pr2Model<Scalar>;
   const Scalar a = M::kShoulderOffset, L1 = M::kUpperArm, L2 = M::kForearm;
-  const Scalar c3 = std::cos(q3), s3 = std::sin(q3);
+  Scalar c3, s3;
+  sincos(q3, s3, c3);
   const Scalar K = pb.w.squaredNorm() - a * a - L1 * L1 - L2 * L2;
   const Scalar A = (L1 * L2 / a) * (L1 * L2 / a) - L2 * L2 * s3 * s3;
   const Scalar B = -L1 * L2 * (K / (a * a) + 2);
