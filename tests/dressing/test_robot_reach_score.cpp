@@ -7,6 +7,7 @@
 #include <toorad/toorad.hpp>
 
 #include "support/alloc_guard.hpp"
+#include "support/person_world.hpp"
 
 using namespace toorad;
 using V3 = Vec<double, 3>;
@@ -132,11 +133,8 @@ TEST_CASE("dressing: goals out of reach or blocked end the path there", "[dressi
 
 TEST_CASE("dressing: collision filtering equals a brute-force check of every solution next to a person", "[dressing]") {
   const Pr2Model<double> model;
-  const HumanModel<double> person;
   const Wheelchair<double> chair;
-  CollisionWorld<double> world;
-  for (int i = 0; i < kBodyPartCount; ++i)
-    world.add(CollisionShape<double>::of(person.rest_capsule(static_cast<BodyPart>(i))), to_string(static_cast<BodyPart>(i)));
+  CollisionWorld<double> world = test::person_world();
   for (int i = 0; i < Wheelchair<double>::kBoxCount; ++i) world.add(CollisionShape<double>::of(chair.box(i)), "chair box");
   for (int i = 0; i < 2; ++i) world.add(CollisionShape<double>::of(chair.wheel(i)), "wheel");
   RobotEnvironment<double> env;
@@ -215,10 +213,7 @@ TEST_CASE("dressing: the base in collision and bad input", "[dressing]") {
 
 TEST_CASE("dressing: the robot score allocates nothing once its workspace exists", "[dressing][alloc]") {
   const ReachScene scene(8);
-  const HumanModel<double> person;
-  CollisionWorld<double> world;
-  for (int i = 0; i < kBodyPartCount; ++i)
-    world.add(CollisionShape<double>::of(person.rest_capsule(static_cast<BodyPart>(i))), to_string(static_cast<BodyPart>(i)));
+  CollisionWorld<double> world = test::person_world();
   RobotEnvironment<double> env;
   env.obstacles = &world;
   auto ws = std::make_unique<RobotReachWorkspace<double>>(8);

@@ -6,6 +6,7 @@
 #include <toorad/toorad.hpp>
 
 #include "support/alloc_guard.hpp"
+#include "support/person_world.hpp"
 
 using namespace toorad;
 
@@ -101,10 +102,7 @@ TEST_CASE("dressing: bad robot search options are rejected with the field", "[dr
 
 TEST_CASE("dressing: a robot search allocates nothing once its workspace has run", "[dressing][alloc]") {
   const SearchScene scene;
-  const HumanModel<double> person;
-  CollisionWorld<double> world;
-  for (int i = 0; i < kBodyPartCount; ++i)
-    world.add(CollisionShape<double>::of(person.rest_capsule(static_cast<BodyPart>(i))), to_string(static_cast<BodyPart>(i)));
+  CollisionWorld<double> world = test::person_world();
   RobotEnvironment<double> env;
   env.obstacles = &world;
   auto ws = std::make_unique<RobotSearchWorkspace<double>>(scene.model, scene.options, 8);

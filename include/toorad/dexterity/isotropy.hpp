@@ -17,9 +17,8 @@
 ///
 /// Numerics: det(A) comes from a fraction-free elimination of A / (tr(A)/M). A squared Cholesky
 /// pivot below 1e3·M·ε there is treated as exactly rank-deficient and the result is 0: in double
-/// precision Δ
-/// cannot be resolved below about (1e3·M·ε)^(1/M) ≈ 0.01 for M = 6 anyway. The result is never
-/// NaN: non-finite input gives 0.
+/// precision Δ cannot be resolved below about (1e3·M·ε)^(1/M) ≈ 0.01 for M = 6 anyway. The result
+/// is never NaN: non-finite input gives 0.
 
 #include <array>
 #include <cmath>
