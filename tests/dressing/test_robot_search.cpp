@@ -37,12 +37,6 @@ struct SearchScene {
   }
 };
 
-bool same_config(const RobotConfig<double>& a, const RobotConfig<double>& b) {
-  for (int i = 0; i < 4; ++i)
-    if (a[i] != b[i]) return false;
-  return true;
-}
-
 }  // namespace
 
 TEST_CASE("dressing: the robot search reaches every goal and reports the score of its best configuration", "[dressing]") {
@@ -75,13 +69,13 @@ TEST_CASE("dressing: the robot search is deterministic and independent of the wo
   const std::vector<RobotGoal<double>> other(scene.goals.begin(), scene.goals.begin() + 3);
   (void)robot_search(scene.model, other, {}, b);  // b has run another search before
   const RobotSearchResult<double> second = robot_search(scene.model, scene.goals, {}, b);
-  CHECK(same_config(first.config, second.config));
+  CHECK(first.config == second.config);
   CHECK(first.penalty == second.penalty);
   CHECK(first.evaluations == second.evaluations);
   RobotSearchOptions<double> reseeded = scene.options;
   reseeded.seed = 7;
   RobotSearchWorkspace<double> c(scene.model, reseeded, 8);
-  CHECK_FALSE(same_config(first.config, robot_search(scene.model, scene.goals, {}, c).config));
+  CHECK(first.config != robot_search(scene.model, scene.goals, {}, c).config);
 }
 
 TEST_CASE("dressing: bad robot search options are rejected with the field", "[dressing]") {

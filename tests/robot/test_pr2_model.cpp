@@ -186,6 +186,7 @@ TEST_CASE("robot: PR2 forward kinematics and Jacobian allocate nothing", "[robot
   const Pr2Model<double> model;
   Rng rng(1);
   const Vec<double, 8> q = random_pr2_config(model, rng);
+  SerialChainData<double, 8> data;
   double sink = 0;
   long count = 0;
   {
@@ -193,6 +194,10 @@ TEST_CASE("robot: PR2 forward kinematics and Jacobian allocate nothing", "[robot
     for (int i = 0; i < 100; ++i) {
       sink += pr2_tool_pose(model, q).translation().x();
       sink += pr2_jacobian(model, q)(2, 3);
+      pr2_forward_kinematics(model, q, data);
+      sink += data.p_BL[4].z();
+      forward_kinematics(model.chain(), q, data);  // the generic chain (its own sincos of every joint)
+      sink += data.p_BT.y();
     }
     count = scope.count();
   }

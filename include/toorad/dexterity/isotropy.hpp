@@ -112,7 +112,7 @@ Scalar jlwki_validated(const Mat<Scalar, M, N>& J, const Vec<Scalar, N>& q, cons
   Vec<Scalar, N> t;
   for (int i = 0; i < N; ++i)
     t[i] = jlwki_weight(q[i], lower[i], upper[i], continuous[static_cast<std::size_t>(i)], log_phi, lambda);
-  if constexpr (M == Eigen::Dynamic || N == Eigen::Dynamic) {
+  if constexpr (M == Eigen::Dynamic) {  // (N is fixed: `continuous` is a std::array)
     const Mat<Scalar, M, M> A = J * t.asDiagonal() * J.transpose();
     return isotropy_of_gram<Scalar, M>(A);
   } else {
