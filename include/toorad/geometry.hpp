@@ -10,3 +10,4 @@
 #include "toorad/geometry/convex_line_search.hpp"
 #include "toorad/geometry/cylinder.hpp"
 #include "toorad/geometry/segment_distance.hpp"
+#include "toorad/geometry/shape_set.hpp"

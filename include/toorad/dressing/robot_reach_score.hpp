@@ -28,6 +28,7 @@
 #include "toorad/core/types.hpp"
 #include "toorad/dexterity/isotropy.hpp"
 #include "toorad/geometry/collision_world.hpp"
+#include "toorad/geometry/shape_set.hpp"
 #include "toorad/ik_graph/layered_graph.hpp"
 #include "toorad/robot/pr2_collision.hpp"
 #include "toorad/robot/pr2_ik.hpp"
@@ -147,7 +148,9 @@ class RobotReachWorkspace {
   std::vector<Scalar> value_;  ///< their JLWKI
   std::vector<int> valid_count_;
   std::vector<GoalOutcome> outcome_;
-  std::vector<int> near_;  ///< obstacles near the arm for the current goal (sized to the world)
+  Pr2Shapes<Scalar> posed_;        ///< the robot's primitives in W (base and torso: this configuration's)
+  ShapeSet<Scalar> near_;          ///< obstacles near the arm for the current goal
+  ShapeSet<Scalar> near_or_body_;  ///< the same plus the base and torso (for links that can reach them)
   LayeredGraphWorkspace<Scalar> graph_;
 };
 
@@ -202,13 +205,16 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
     return score;
   }
   if (n == 0) return score;
-  if (env.obstacles && ws.near_.size() < static_cast<std::size_t>(env.obstacles->size()))
-    ws.near_.resize(static_cast<std::size_t>(env.obstacles->size()));  // only when the world grew
+  const auto world_size = static_cast<std::size_t>(env.obstacles ? env.obstacles->size() : 0);
+  if (ws.near_.capacity() < world_size) {  // only when the world grew
+    ws.near_.reserve(world_size);
+    ws.near_or_body_.reserve(world_size + Model::kPrimitives);
+  }
   const Iso3<Scalar> X_WB = robot_base_pose(c);
   const Iso3<Scalar> X_BW = X_WB.inverse();
 
   // Base and torso: once per configuration.
-  Pr2Shapes<Scalar> posed;
+  Pr2Shapes<Scalar>& posed = ws.posed_;
   SerialChainData<Scalar, 8> data;
   Vec<Scalar, 8> q = Vec<Scalar, 8>::Zero();
   q[0] = z;
@@ -254,28 +260,33 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
     // link) or near the lift → elbow → wrist chain, whose points x satisfy
     // |x − pan| + |x − wrist| ≤ a + L1 + L2, so lie in the sphere of that half-length around the
     // midpoint.
-    int near_count = 0;
+    ws.near_.clear();
+    ws.near_or_body_.clear();
     if (env.obstacles && !gown_blocked) {
       const Vec<Scalar, 3> pan_W = X_WB * pan;
       const Vec<Scalar, 3> wrist_W = X_WB * Vec<Scalar, 3>(X_BG.translation() - Model::kToolOffset * X_BG.linear().col(0));
       const BoundingSphere<Scalar> shoulder{pan_W, model.shoulder_bound_radius()};
       const BoundingSphere<Scalar> chain{(pan_W + wrist_W) / 2,
                                          (Model::kArmReach - Model::kToolOffset) / 2 + model.chain_bound_radius()};
-      near_count = obstacles_near(*env.obstacles, shoulder, chain, options.margin, ws.near_.data());
+      ws.near_.add_near(*env.obstacles, shoulder, chain, options.margin);
+      ws.near_or_body_.add_near(*env.obstacles, shoulder, chain, options.margin);
     }
-    // One arm primitive against everything it must clear: obstacles, the robot's own base and
+    for (int j = 0; j < Model::kPrimitives; ++j)  // ids after the world's
+      if (pr2_primitive_is_body(model, j)) ws.near_or_body_.add(posed.shapes[static_cast<std::size_t>(j)], static_cast<int>(world_size) + j);
+    // One arm primitive against everything it must clear: obstacles (all of them for the parts
+    // rigid with the tool, tested once; the near ones for the others), the robot's own base and
     // torso, and the gown box (not the gripper, which holds the gown).
     auto primitive_collides = [&](int i) {
       const CollisionShape<Scalar>& part = posed.shapes[static_cast<std::size_t>(i)];
-      if (env.obstacles) {
-        const bool rigid = model.primitives()[static_cast<std::size_t>(i)].tool_rigid;
-        const int hit = rigid ? first_collision(*env.obstacles, part, options.margin)
-                              : first_collision(*env.obstacles, part, options.margin, ws.near_.data(), near_count);
-        if (hit >= 0) return true;
+      const Pr2CollisionPrimitive<Scalar>& primitive = model.primitives()[static_cast<std::size_t>(i)];
+      if (primitive.tool_rigid) {
+        if (env.obstacles && first_collision(*env.obstacles, part, options.margin) >= 0) return true;
+        if (pr2_primitive_hits_body(model, posed, i, options.margin)) return true;
+      } else {
+        const ShapeSet<Scalar>& near = pr2_primitive_reaches_body(model, i) ? ws.near_or_body_ : ws.near_;
+        if (near.first_within(part, options.margin) >= 0) return true;
       }
-      if (pr2_primitive_hits_body(model, posed, i, options.margin)) return true;
-      return gown_box && model.primitives()[static_cast<std::size_t>(i)].link < Model::kJoints - 1 &&
-             shapes_within(part, gown, options.margin);
+      return gown_box && primitive.link < Model::kJoints - 1 && shapes_within(part, gown, options.margin);
     };
     // Each IK solution is tested as the IK stores it, on the link frames that verified it. Parts
     // rigid with the tool (gripper, wrist) are the same for every solution: tested on the first.

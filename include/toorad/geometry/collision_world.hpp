@@ -146,45 +146,15 @@ class CollisionWorld {
   std::vector<Scalar> radii_;
 };
 
-namespace detail {
-template <class Scalar>
-bool world_hit(const CollisionWorld<Scalar>& world, int i, const CollisionShape<Scalar>& shape, Scalar margin) noexcept {
-  const BoundingSphere<Scalar> bound{world.bound_center(i), world.bound_radius(i)};  // contiguous copy: broad phase
-  return !spheres_apart(bound, shape.bound, margin) && shapes_within_narrow(world.shape(i), shape, margin);
-}
-}  // namespace detail
-
 /// Index of the first obstacle of `world` closer than `margin` to `shape`, or −1.
 /// Allocation: none. Complexity: O(obstacles), most rejected by bounding spheres.
 template <class Scalar>
 int first_collision(const CollisionWorld<Scalar>& world, const CollisionShape<Scalar>& shape, Scalar margin = 0) noexcept {
-  for (int i = 0; i < world.size(); ++i)
-    if (detail::world_hit(world, i, shape, margin)) return i;
-  return -1;
-}
-
-/// The same over a subset of the obstacles: indices[0 … count) (e.g. those near a robot's arm).
-/// Allocation: none. Complexity: O(count).
-template <class Scalar>
-int first_collision(const CollisionWorld<Scalar>& world, const CollisionShape<Scalar>& shape, Scalar margin,
-                    const int* indices, int count) noexcept {
-  for (int k = 0; k < count; ++k)
-    if (detail::world_hit(world, indices[k], shape, margin)) return indices[k];
-  return -1;
-}
-
-/// Writes to `out` (size ≥ world.size()) the indices of the obstacles whose bounding spheres come
-/// within `margin` of sphere `s`, or of sphere `t`; returns their count.
-/// Allocation: none. Complexity: O(obstacles).
-template <class Scalar>
-int obstacles_near(const CollisionWorld<Scalar>& world, const BoundingSphere<Scalar>& s, const BoundingSphere<Scalar>& t,
-                   Scalar margin, int* out) noexcept {
-  int n = 0;
   for (int i = 0; i < world.size(); ++i) {
-    const BoundingSphere<Scalar> b{world.bound_center(i), world.bound_radius(i)};
-    if (!spheres_apart(b, s, margin) || !spheres_apart(b, t, margin)) out[n++] = i;
+    const BoundingSphere<Scalar> bound{world.bound_center(i), world.bound_radius(i)};  // contiguous copy: broad phase
+    if (!spheres_apart(bound, shape.bound, margin) && detail::shapes_within_narrow(world.shape(i), shape, margin)) return i;
   }
-  return n;
+  return -1;
 }
 
 }  // namespace toorad

@@ -61,16 +61,30 @@ void pose_pr2_primitives(const Pr2Model<Scalar>& model, const Iso3<Scalar>& X_WB
 }
 
 /// True when primitive i is one of the arm's distal primitives (elbow, forearm, wrist, gripper:
-/// links ≥ 4) and comes closer than `margin` to the base or the torso (links −1 and 0).
-/// Neighbouring links are never tested: their conservative primitives overlap at the joints.
+/// links ≥ 4), which can reach the base and the torso; the others are never tested against them
+/// (neighbouring links' conservative primitives overlap at the joints).
+/// Allocation: none. Complexity: O(1).
+template <class Scalar>
+bool pr2_primitive_reaches_body(const Pr2Model<Scalar>& model, int i) noexcept {
+  return model.primitives()[static_cast<std::size_t>(i)].link >= 4;
+}
+
+/// True when primitive i is part of the base or the torso (links −1 and 0).
+/// Allocation: none. Complexity: O(1).
+template <class Scalar>
+bool pr2_primitive_is_body(const Pr2Model<Scalar>& model, int i) noexcept {
+  return model.primitives()[static_cast<std::size_t>(i)].link <= 0;
+}
+
+/// True when primitive i reaches the body (pr2_primitive_reaches_body) and comes closer than
+/// `margin` to one of the base's or the torso's primitives.
 /// Allocation: none. Complexity: 7 pair tests, mostly rejected by bounding spheres.
 template <class Scalar>
 bool pr2_primitive_hits_body(const Pr2Model<Scalar>& model, const Pr2Shapes<Scalar>& posed, int i,
                              Scalar margin = 0) noexcept {
-  const auto& prims = model.primitives();
-  if (prims[static_cast<std::size_t>(i)].link < 4) return false;
+  if (!pr2_primitive_reaches_body(model, i)) return false;
   for (int j = 0; j < Pr2Model<Scalar>::kPrimitives; ++j) {
-    if (prims[static_cast<std::size_t>(j)].link > 0) continue;
+    if (!pr2_primitive_is_body(model, j)) continue;
     if (shapes_within(posed.shapes[static_cast<std::size_t>(i)], posed.shapes[static_cast<std::size_t>(j)], margin)) return true;
   }
   return false;
