@@ -183,9 +183,10 @@ struct CapsulePair {
 
 namespace detail {
 /// φ(s) = min_t |A(s) − B(t)| − r_A(s) − r_B(t) of two tapered capsules (convex in s) at s, with
-/// φ'(s) written to `slope` (= ∂/∂s at the best t, by the envelope theorem).
+/// φ'(s) written to `slope` (= ∂/∂s at the best t, by the envelope theorem). Always inlined: the
+/// searches call it once per probe, and GCC kept it out of line (~5 % of the arm checks).
 template <class Scalar>
-Scalar capsule_pair_value_slope(const TaperedCapsule<Scalar>& a, const TaperedCapsule<Scalar>& b, Scalar s,
+TOORAD_ALWAYS_INLINE Scalar capsule_pair_value_slope(const TaperedCapsule<Scalar>& a, const TaperedCapsule<Scalar>& b, Scalar s,
                                 Scalar& slope) noexcept {
   const Vec<Scalar, 3> pa = a.center(s);
   const Scalar t = best_capsule_parameter(b, pa);
