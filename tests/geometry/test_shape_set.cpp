@@ -61,19 +61,19 @@ TEST_CASE("geometry: a shape set answers the first member within the margin as a
   CHECK(empty.first_within(random_set_shape(rng, 0.6), 0.1) == -1);
 }
 
-TEST_CASE("geometry: a shape set gathers the world's obstacles near two spheres in world order", "[geometry][shape_set]") {
+TEST_CASE("geometry: a shape set gathers the world's obstacles near a sphere in world order", "[geometry][shape_set]") {
   Rng rng(72);
   CollisionWorld<double> world;
   for (int i = 0; i < 60; ++i) world.add(random_set_shape(rng, 1.0), "o");
-  const BoundingSphere<double> s{V3(0.3, 0, 0), 0.2}, t{V3(-0.4, 0.2, 0.1), 0.3};
+  const BoundingSphere<double> s{V3(0.3, 0, 0), 0.3};
   const double margin = 0.02;
   ShapeSet<double> set;
   set.add(world.shape(0), -5);  // add_near appends
-  set.add_near(world, s, t, margin);
+  set.add_near(world, s, margin);
   std::vector<int> expected;
   for (int i = 0; i < world.size(); ++i) {
     const BoundingSphere<double> b{world.bound_center(i), world.bound_radius(i)};
-    if (!spheres_apart(b, s, margin) || !spheres_apart(b, t, margin)) expected.push_back(i);
+    if (!spheres_apart(b, s, margin)) expected.push_back(i);
   }
   REQUIRE(!expected.empty());
   REQUIRE(static_cast<int>(expected.size()) < world.size());
@@ -86,7 +86,7 @@ TEST_CASE("geometry: a shape set gathers the world's obstacles near two spheres 
   CHECK(set.first_within(CollisionShape<double>::of(TaperedCapsule<double>{V3(9, 9, 9), V3(9, 9, 9), 0.1, 0.1}), 0.1) == -1);
   set.clear();
   CHECK(set.size() == 0);
-  set.add_near(world, s, t, margin);
+  set.add_near(world, s, margin);
   const CollisionShape<double>& first = world.shape(expected.front());
   CHECK(set.first_within(first, 0.001) == expected.front());
 }
@@ -105,8 +105,7 @@ TEST_CASE("geometry: a shape set allocates nothing within its reserved capacity"
     test::AllocScope scope;
     for (int round = 0; round < 20; ++round) {
       set.clear();
-      set.add_near(world, BoundingSphere<double>{probes[static_cast<std::size_t>(round)].bound.center, 0.5},
-                   BoundingSphere<double>{V3::Zero(), 0.1}, 0.0);
+      set.add_near(world, BoundingSphere<double>{probes[static_cast<std::size_t>(round)].bound.center, 0.5}, 0.0);
       set.add(probes[static_cast<std::size_t>(round)], -2);
       for (const auto& probe : probes) found += set.first_within(probe, 0.01) >= 0;
     }

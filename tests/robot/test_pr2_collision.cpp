@@ -71,6 +71,55 @@ TEST_CASE("robot: every posed primitive carries the bounding sphere of its posed
   }
 }
 
+TEST_CASE("robot: the shoulder and chain spheres hold their links' primitives in every configuration", "[robot]") {
+  // The robot score skips obstacles outside these spheres, so every point of the primitives must
+  // lie inside: the pan and lift links' within shoulder_bound_radius of the pan joint, links 2 … 6
+  // within the sphere around the midpoint of the pan joint and the wrist centre.
+  using Model = Pr2Model<double>;
+  const Model model;
+  Rng rng(8);
+  auto farthest = [](const CollisionShape<double>& s, const V3& centre) {
+    if (s.kind == CollisionShape<double>::Kind::Capsule)
+      return std::max((s.capsule.p0 - centre).norm() + s.capsule.r0, (s.capsule.p1 - centre).norm() + s.capsule.r1);
+    double d = 0;
+    for (int corner = 0; corner < 8; ++corner) {
+      const V3 sign((corner & 1) ? 1 : -1, (corner & 2) ? 1 : -1, (corner & 4) ? 1 : -1);
+      d = std::max(d, (s.box.X_WB * V3(sign.cwiseProduct(s.box.half_size)) - centre).norm());
+    }
+    return d;
+  };
+  double shoulder_slack = 1, chain_slack = 1;
+  int shoulder_parts = 0, chain_parts = 0;
+  for (int t = 0; t < 2000; ++t) {
+    const Vec<double, 8> q = random_pr2_config(model, rng);
+    SerialChainData<double, 8> data;
+    forward_kinematics(model.chain(), q, data);
+    Pr2Shapes<double> posed;
+    pose_pr2_primitives(model, Iso3<double>::Identity(), data, posed);  // W = B
+    const V3 pan = Model::pan_origin(q[0]);
+    const Iso3<double> X_BT = pr2_tool_pose(model, q);
+    const V3 wrist = X_BT.translation() - Model::kToolOffset * X_BT.linear().col(0);
+    const double chain_radius = (Model::kArmReach - Model::kToolOffset) / 2 + model.chain_bound_radius();
+    for (int i = 0; i < Model::kPrimitives; ++i) {
+      const int link = model.primitives()[static_cast<std::size_t>(i)].link;
+      const CollisionShape<double>& s = posed.shapes[static_cast<std::size_t>(i)];
+      if (link >= 1 && link <= Model::kLastShoulderLink) {
+        shoulder_slack = std::min(shoulder_slack, model.shoulder_bound_radius() - farthest(s, pan));
+        ++shoulder_parts;
+      }
+      if (link >= 2 && link <= 6) {
+        chain_slack = std::min(chain_slack, chain_radius - farthest(s, (pan + wrist) / 2));
+        ++chain_parts;
+      }
+    }
+  }
+  CHECK(shoulder_parts == 3 * 2000);  // counterbalance, housing, lift ball
+  CHECK(chain_parts == 5 * 2000);     // lift ball, upper arm, elbow ball, forearm, wrist ball
+  CHECK(shoulder_slack >= -1e-12);
+  CHECK(chain_slack >= -1e-12);
+  CHECK(shoulder_slack < 0.05);  // and not loose: some configuration comes close
+}
+
 TEST_CASE("robot: PR2 self-collision flags arms folded into the body and not the stretched arm", "[robot]") {
   const Pr2Model<double> model;
   SerialChainData<double, 8> data;

@@ -17,8 +17,11 @@
 ///
 /// Two shortcuts keep this exact and cheap: the parts rigid with the tool (gripper, wrist; see
 /// Pr2CollisionPrimitive::tool_rigid) are the same for every solution of a goal and are tested
-/// once per goal; the other arm parts are tested only against the obstacles whose bounding spheres
-/// meet the goal's two arm bounds (Pr2Model::shoulder_bound_radius, chain_bound_radius).
+/// once per goal; the pan and lift links' parts are tested only against the obstacles whose
+/// bounding spheres meet the sphere around the pan joint that holds them
+/// (Pr2Model::shoulder_bound_radius), and the others only against those that meet the goal's
+/// sphere around the lift → elbow → wrist chain (chain_bound_radius); a part with nothing near is
+/// not even posed.
 
 #include <array>
 #include <cmath>
@@ -148,9 +151,10 @@ class RobotReachWorkspace {
   std::vector<Scalar> value_;  ///< their JLWKI
   std::vector<int> valid_count_;
   std::vector<GoalOutcome> outcome_;
-  Pr2Shapes<Scalar> posed_;        ///< the robot's primitives in W (base and torso: this configuration's)
-  ShapeSet<Scalar> near_;          ///< obstacles near the arm for the current goal
-  ShapeSet<Scalar> near_or_body_;  ///< the same plus the base and torso (for links that can reach them)
+  Pr2Shapes<Scalar> posed_;           ///< the robot's primitives in W (base and torso: this configuration's)
+  ShapeSet<Scalar> near_shoulder_;    ///< obstacles near the pan and lift links (this configuration's)
+  ShapeSet<Scalar> near_chain_;       ///< obstacles near the lift → elbow → wrist chain (this goal's)
+  ShapeSet<Scalar> near_chain_body_;  ///< the same plus the base and torso (for links that can reach them)
   LayeredGraphWorkspace<Scalar> graph_;
 };
 
@@ -206,9 +210,10 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
   }
   if (n == 0) return score;
   const auto world_size = static_cast<std::size_t>(env.obstacles ? env.obstacles->size() : 0);
-  if (ws.near_.capacity() < world_size) {  // only when the world grew
-    ws.near_.reserve(world_size);
-    ws.near_or_body_.reserve(world_size + Model::kPrimitives);
+  if (ws.near_chain_.capacity() < world_size) {  // only when the world grew
+    ws.near_shoulder_.reserve(world_size);
+    ws.near_chain_.reserve(world_size);
+    ws.near_chain_body_.reserve(world_size + Model::kPrimitives);
   }
   const Iso3<Scalar> X_WB = robot_base_pose(c);
   const Iso3<Scalar> X_BW = X_WB.inverse();
@@ -233,7 +238,12 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
     }
   }
 
+  // Obstacles that the pan and lift links can reach: near the pan joint, for every goal.
   const Vec<Scalar, 3> pan = Model::pan_origin(z);
+  const Vec<Scalar, 3> pan_W = X_WB * pan;
+  ws.near_shoulder_.clear();
+  if (env.obstacles)
+    ws.near_shoulder_.add_near(*env.obstacles, BoundingSphere<Scalar>{pan_W, model.shoulder_bound_radius()}, options.margin);
   const Vec<Scalar, 7> lower = model.lower().template tail<7>(), upper = model.upper().template tail<7>();
   std::array<bool, 7> continuous{};
   for (int i = 0; i < 7; ++i) continuous[static_cast<std::size_t>(i)] = model.continuous()[static_cast<std::size_t>(i) + 1];
@@ -256,37 +266,40 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
       gown_box = true;
       gown_blocked = env.gown_obstacles && first_collision(*env.gown_obstacles, gown, options.margin) >= 0;
     }
-    // Obstacles that the non-rigid arm parts can reach for this goal: near the pan joint (pan
-    // link) or near the lift → elbow → wrist chain, whose points x satisfy
+    // Obstacles that the lift → elbow → wrist chain can reach for this goal: its points x satisfy
     // |x − pan| + |x − wrist| ≤ a + L1 + L2, so lie in the sphere of that half-length around the
     // midpoint.
-    ws.near_.clear();
-    ws.near_or_body_.clear();
+    ws.near_chain_.clear();
+    ws.near_chain_body_.clear();
     if (env.obstacles && !gown_blocked) {
-      const Vec<Scalar, 3> pan_W = X_WB * pan;
       const Vec<Scalar, 3> wrist_W = X_WB * Vec<Scalar, 3>(X_BG.translation() - Model::kToolOffset * X_BG.linear().col(0));
-      const BoundingSphere<Scalar> shoulder{pan_W, model.shoulder_bound_radius()};
       const BoundingSphere<Scalar> chain{(pan_W + wrist_W) / 2,
                                          (Model::kArmReach - Model::kToolOffset) / 2 + model.chain_bound_radius()};
-      ws.near_.add_near(*env.obstacles, shoulder, chain, options.margin);
-      ws.near_or_body_.add_near(*env.obstacles, shoulder, chain, options.margin);
+      ws.near_chain_.add_near(*env.obstacles, chain, options.margin);
+      ws.near_chain_body_.add_near(*env.obstacles, chain, options.margin);
     }
     for (int j = 0; j < Model::kPrimitives; ++j)  // ids after the world's
-      if (pr2_primitive_is_body(model, j)) ws.near_or_body_.add(posed.shapes[static_cast<std::size_t>(j)], static_cast<int>(world_size) + j);
+      if (pr2_primitive_is_body(model, j)) ws.near_chain_body_.add(posed.shapes[static_cast<std::size_t>(j)], static_cast<int>(world_size) + j);
+    // What a non-rigid arm primitive can hit: the pan and lift links' near the shoulder, the
+    // others' near the chain (plus the base and torso for the links that can reach them).
+    auto near_set = [&](int i) -> const ShapeSet<Scalar>& {
+      if (model.primitives()[static_cast<std::size_t>(i)].link <= Model::kLastShoulderLink) return ws.near_shoulder_;
+      return pr2_primitive_reaches_body(model, i) ? ws.near_chain_body_ : ws.near_chain_;
+    };
     // One arm primitive against everything it must clear: obstacles (all of them for the parts
     // rigid with the tool, tested once; the near ones for the others), the robot's own base and
     // torso, and the gown box (not the gripper, which holds the gown).
+    auto tests_gown = [&](int i) { return model.primitives()[static_cast<std::size_t>(i)].link < Model::kJoints - 1; };
     auto primitive_collides = [&](int i) {
       const CollisionShape<Scalar>& part = posed.shapes[static_cast<std::size_t>(i)];
       const Pr2CollisionPrimitive<Scalar>& primitive = model.primitives()[static_cast<std::size_t>(i)];
       if (primitive.tool_rigid) {
         if (env.obstacles && first_collision(*env.obstacles, part, options.margin) >= 0) return true;
         if (pr2_primitive_hits_body(model, posed, i, options.margin)) return true;
-      } else {
-        const ShapeSet<Scalar>& near = pr2_primitive_reaches_body(model, i) ? ws.near_or_body_ : ws.near_;
-        if (near.first_within(part, options.margin) >= 0) return true;
+      } else if (near_set(i).first_within(part, options.margin) >= 0) {
+        return true;
       }
-      return gown_box && primitive.link < Model::kJoints - 1 && shapes_within(part, gown, options.margin);
+      return gown_box && tests_gown(i) && shapes_within(part, gown, options.margin);
     };
     // Each IK solution is tested as the IK stores it, on the link frames that verified it. Parts
     // rigid with the tool (gripper, wrist) are the same for every solution: tested on the first.
@@ -303,6 +316,7 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
       if (!rigid_parts_clear) return;
       for (int i = first_arm; i < Model::kPrimitives; ++i) {
         if (model.primitives()[static_cast<std::size_t>(i)].tool_rigid) continue;
+        if (near_set(i).size() == 0 && !(gown_box && tests_gown(i))) continue;  // nothing it could hit
         pose_pr2_primitive(model, i, X_WB, frames, posed.shapes[static_cast<std::size_t>(i)]);
         if (primitive_collides(i)) return;
       }

@@ -47,14 +47,13 @@ class ShapeSet {
     z_.push_back(shape.bound.center.z());
     r_.push_back(shape.bound.radius);
   }
-  /// Adds the obstacles of `world` whose bounding spheres come within `margin` of sphere `s` or of
-  /// sphere `t`, with their world indices as ids (the world must outlive the set's use).
+  /// Adds the obstacles of `world` whose bounding spheres come within `margin` of sphere `s`, with
+  /// their world indices as ids (the world must outlive the set's use).
   /// Allocation: none while the members fit the reserved capacity. Complexity: O(world.size()).
-  void add_near(const CollisionWorld<Scalar>& world, const BoundingSphere<Scalar>& s, const BoundingSphere<Scalar>& t,
-                Scalar margin) {
+  void add_near(const CollisionWorld<Scalar>& world, const BoundingSphere<Scalar>& s, Scalar margin) {
     for (int i = 0; i < world.size(); ++i) {
       const BoundingSphere<Scalar> b{world.bound_center(i), world.bound_radius(i)};
-      if (!spheres_apart(b, s, margin) || !spheres_apart(b, t, margin)) add(world.shape(i), i);
+      if (!spheres_apart(b, s, margin)) add(world.shape(i), i);
     }
   }
   /// Id of the first member (in insertion order) closer than `margin` to `shape`, or −1: the same

@@ -57,6 +57,8 @@ class Pr2Model {
  public:
   static constexpr int kJoints = 8;
   static constexpr int kPrimitives = 15;
+  /// The last link whose primitives shoulder_bound_radius() holds (the lift link).
+  static constexpr int kLastShoulderLink = 2;
   using Chain = SerialChain<Scalar, kJoints>;
   using Config = Vec<Scalar, kJoints>;
 
@@ -101,19 +103,23 @@ class Pr2Model {
       p.bound_radius = p.kind == Pr2CollisionPrimitive<Scalar>::Kind::Capsule ? (p.p1 - p.p0).norm() / 2 + p.radius
                                                                               : (p.p1 - p.p0).norm() / 2;
     }
-    // Bounds for culling obstacles per goal: link-1 primitives around the pan joint, and the
+    // Bounds for culling obstacles per goal: the link-1 and link-2 primitives around the pan joint
+    // (a link-2 point v lies within |lift origin| + |v| of it, whatever the lift angle), and the
     // primitives of links 2 … 6 around the lift → elbow → wrist chain (when they lie on it).
     shoulder_bound_radius_ = 0;
     chain_bound_radius_ = 0;
     const Scalar link_length[kJoints] = {0, 0, 0, kUpperArm, 0, kForearm, 0, 0};
     for (const auto& p : primitives_) {
-      if (p.link == 1) {
+      if (p.link >= 1 && p.link <= kLastShoulderLink) {
+        Scalar offset = 0;  // |link origin − pan joint| ≤ Σ of the joint offsets in between
+        for (int j = 2; j <= p.link; ++j) offset += chain_.joint(j).origin.translation().norm();
         for (int corner = 0; corner < 8; ++corner) {
           const Vec<Scalar, 3> v((corner & 1) ? p.p1.x() : p.p0.x(), (corner & 2) ? p.p1.y() : p.p0.y(),
                                  (corner & 4) ? p.p1.z() : p.p0.z());
-          shoulder_bound_radius_ = std::max(shoulder_bound_radius_, v.norm() + p.radius);
+          shoulder_bound_radius_ = std::max(shoulder_bound_radius_, offset + v.norm() + p.radius);
         }
-      } else if (p.link >= 2 && p.link <= 6) {
+      }
+      if (p.link >= 2 && p.link <= 6) {
         const bool on_chain = p.kind == Pr2CollisionPrimitive<Scalar>::Kind::Capsule && p.p0.tail(2).isZero(0) &&
                               p.p1.tail(2).isZero(0) && p.p0.x() >= 0 && p.p1.x() >= 0 &&
                               p.p0.x() <= link_length[p.link] && p.p1.x() <= link_length[p.link];
@@ -169,7 +175,8 @@ class Pr2Model {
   /// base (4 boxes + bellows), the torso (2 boxes), and per arm link capsules, spheres and the
   /// closed-gripper box.
   const std::array<Pr2CollisionPrimitive<Scalar>, kPrimitives>& primitives() const noexcept { return primitives_; }
-  /// Radius around the shoulder-pan joint that holds the primitives of the pan link (1) [m].
+  /// Radius around the shoulder-pan joint that holds the primitives of links 1 … kLastShoulderLink
+  /// (pan and lift) in every configuration [m].
   Scalar shoulder_bound_radius() const noexcept { return shoulder_bound_radius_; }
   /// Largest distance of a link 2 … 6 primitive from the lift → elbow → wrist polyline [m]
   /// (infinite if one does not lie along it).
