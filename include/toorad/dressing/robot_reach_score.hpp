@@ -266,20 +266,25 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
       gown_box = true;
       gown_blocked = env.gown_obstacles && first_collision(*env.gown_obstacles, gown, options.margin) >= 0;
     }
-    // Obstacles that the lift → elbow → wrist chain can reach for this goal: its points x satisfy
-    // |x − pan| + |x − wrist| ≤ a + L1 + L2, so lie in the sphere of that half-length around the
-    // midpoint.
+    // Obstacles (and base and torso parts) that the lift → elbow → wrist chain can reach for this
+    // goal: its points x satisfy |x − pan| + |x − wrist| ≤ a + L1 + L2, so lie in the sphere of
+    // that half-length around the midpoint.
     ws.near_chain_.clear();
     ws.near_chain_body_.clear();
-    if (env.obstacles && !gown_blocked) {
+    if (!gown_blocked) {
       const Vec<Scalar, 3> wrist_W = X_WB * Vec<Scalar, 3>(X_BG.translation() - Model::kToolOffset * X_BG.linear().col(0));
       const BoundingSphere<Scalar> chain{(pan_W + wrist_W) / 2,
                                          (Model::kArmReach - Model::kToolOffset) / 2 + model.chain_bound_radius()};
-      ws.near_chain_.add_near(*env.obstacles, chain, options.margin);
-      ws.near_chain_body_.add_near(*env.obstacles, chain, options.margin);
+      if (env.obstacles) {
+        ws.near_chain_.add_near(*env.obstacles, chain, options.margin);
+        ws.near_chain_body_.add_near(*env.obstacles, chain, options.margin);
+      }
+      for (int j = 0; j < Model::kPrimitives; ++j) {  // ids after the world's
+        const CollisionShape<Scalar>& body = posed.shapes[static_cast<std::size_t>(j)];
+        if (pr2_primitive_is_body(model, j) && !spheres_apart(body.bound, chain, options.margin))
+          ws.near_chain_body_.add(body, static_cast<int>(world_size) + j);
+      }
     }
-    for (int j = 0; j < Model::kPrimitives; ++j)  // ids after the world's
-      if (pr2_primitive_is_body(model, j)) ws.near_chain_body_.add(posed.shapes[static_cast<std::size_t>(j)], static_cast<int>(world_size) + j);
     // What a non-rigid arm primitive can hit: the pan and lift links' near the shoulder, the
     // others' near the chain (plus the base and torso for the links that can reach them).
     auto near_set = [&](int i) -> const ShapeSet<Scalar>& {
