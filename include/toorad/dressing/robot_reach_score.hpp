@@ -242,8 +242,10 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
   const Vec<Scalar, 3> pan = Model::pan_origin(z);
   const Vec<Scalar, 3> pan_W = X_WB * pan;
   ws.near_shoulder_.clear();
-  if (env.obstacles)
-    ws.near_shoulder_.add_near(*env.obstacles, BoundingSphere<Scalar>{pan_W, model.shoulder_bound_radius()}, options.margin);
+  if (env.obstacles) {
+    const BoundingSphere<Scalar> shoulder{pan_W, model.shoulder_bound_radius()};
+    ws.near_shoulder_.add_near(*env.obstacles, shoulder, options.margin);
+  }
   const Vec<Scalar, 7> lower = model.lower().template tail<7>(), upper = model.upper().template tail<7>();
   std::array<bool, 7> continuous{};
   for (int i = 0; i < 7; ++i) continuous[static_cast<std::size_t>(i)] = model.continuous()[static_cast<std::size_t>(i) + 1];

@@ -186,8 +186,8 @@ namespace detail {
 /// φ'(s) written to `slope` (= ∂/∂s at the best t, by the envelope theorem). Always inlined: the
 /// searches call it once per probe, and GCC kept it out of line (~5 % of the arm checks).
 template <class Scalar>
-TOORAD_ALWAYS_INLINE Scalar capsule_pair_value_slope(const TaperedCapsule<Scalar>& a, const TaperedCapsule<Scalar>& b, Scalar s,
-                                Scalar& slope) noexcept {
+TOORAD_ALWAYS_INLINE Scalar capsule_pair_value_slope(const TaperedCapsule<Scalar>& a, const TaperedCapsule<Scalar>& b,
+                                                     Scalar s, Scalar& slope) noexcept {
   const Vec<Scalar, 3> pa = a.center(s);
   const Scalar t = best_capsule_parameter(b, pa);
   const Vec<Scalar, 3> diff = pa - b.center(t);

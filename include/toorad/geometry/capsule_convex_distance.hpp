@@ -17,7 +17,8 @@ namespace detail {
 /// (sdf's gradient along the axis minus the radius slope) written to `slope`. Always inlined (one
 /// call per probe of the searches).
 template <class Scalar, class Sdf>
-TOORAD_ALWAYS_INLINE Scalar capsule_sdf_value_slope(const TaperedCapsule<Scalar>& capsule, const Sdf& sdf, Scalar s, Scalar& slope) noexcept {
+TOORAD_ALWAYS_INLINE Scalar capsule_sdf_value_slope(const TaperedCapsule<Scalar>& capsule, const Sdf& sdf, Scalar s,
+                                                    Scalar& slope) noexcept {
   Vec<Scalar, 3> g;
   const Scalar value = sdf(capsule.center(s), &g) - capsule.radius(s);
   slope = g.dot(capsule.p1 - capsule.p0) - (capsule.r1 - capsule.r0);
