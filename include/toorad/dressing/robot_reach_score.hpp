@@ -277,10 +277,8 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
       const Vec<Scalar, 3> wrist_W = X_WB * Vec<Scalar, 3>(X_BG.translation() - Model::kToolOffset * X_BG.linear().col(0));
       const BoundingSphere<Scalar> chain{(pan_W + wrist_W) / 2,
                                          (Model::kArmReach - Model::kToolOffset) / 2 + model.chain_bound_radius()};
-      if (env.obstacles) {
-        ws.near_chain_.add_near(*env.obstacles, chain, options.margin);
-        ws.near_chain_body_.add_near(*env.obstacles, chain, options.margin);
-      }
+      if (env.obstacles) ws.near_chain_.add_near(*env.obstacles, chain, options.margin);
+      ws.near_chain_body_ = ws.near_chain_;  // within its reserved capacity: no allocation
       for (int j = 0; j < Model::kPrimitives; ++j) {  // ids after the world's
         const CollisionShape<Scalar>& body = posed.shapes[static_cast<std::size_t>(j)];
         if (pr2_primitive_is_body(model, j) && !spheres_apart(body.bound, chain, options.margin))
