@@ -28,10 +28,16 @@ namespace {
 
 struct Range {
   double min, max, step;
+  /// min + i·step up to max. When the steps end on max, the upper half counts down from max, so
+  /// that a range symmetric about 0 gives exactly opposite values (the mirror cells of a sweep).
   std::vector<double> values() const {
     std::vector<double> v;
-    const int count = static_cast<int>(std::floor((max - min) / step + 1e-9)) + 1;
-    for (int i = 0; i < count; ++i) v.push_back(min + i * step);
+    const double steps = (max - min) / step;
+    const int count = static_cast<int>(std::floor(steps + 1e-9)) + 1;
+    const bool ends_on_max = std::abs(steps - (count - 1)) <= 1e-9 * std::max(1.0, steps);
+    for (int i = 0; i < count; ++i) {
+      v.push_back(ends_on_max && 2 * i > count - 1 ? max - (count - 1 - i) * step : min + i * step);
+    }
     return v;
   }
 };

@@ -91,16 +91,28 @@ TEST_CASE("sleeve: the tube has the requested openings and grip", "[cloth][sleev
     CHECK(i < p.around);
     CHECK(radius * std::acos(1 + q.z() / radius) <= p.jaw_width / 2 + 1e-12);
   }
-  CHECK(sleeve.mesh.gripped.size() == 9);  // arc 0.16 m at a 0.0175 m spacing: the top ± 4
-  CHECK(sleeve.mesh.positions.col(0).norm() == 0);
-  // Mirror symmetry about y = 0: particle (k, j) ↔ (k, −j).
+  CHECK(sleeve.mesh.gripped.size() == 10);  // arc 0.16 m at a 0.0175 m spacing: 5 on each side of the top
+  // The two particles beside the top, half a step from it on either side of the plane y = 0.
+  const double half_step = M_PI / p.around;
+  CHECK((sleeve.mesh.positions.col(0) - V3(0, radius * std::sin(half_step), radius * (std::cos(half_step) - 1))).norm() <
+        1e-15);
+  // Exact mirror symmetry about y = 0, declared: particle (k, j) ↔ (k, around − 1 − j).
+  REQUIRE(sleeve.mesh.mirror.size() == static_cast<std::size_t>(p.around * p.rings));
   for (int k = 0; k < p.rings; ++k) {
     for (int j = 0; j < p.around; ++j) {
-      const V3 a = sleeve.mesh.positions.col(k * p.around + j);
-      const V3 b = sleeve.mesh.positions.col(k * p.around + (p.around - j) % p.around);
-      CHECK((a - V3(b.x(), -b.y(), b.z())).norm() < 1e-15);
+      const int i = k * p.around + j, image = k * p.around + p.around - 1 - j;
+      CHECK(sleeve.mesh.mirror[static_cast<std::size_t>(i)] == image);
+      const V3 a = sleeve.mesh.positions.col(i), b = sleeve.mesh.positions.col(image);
+      CHECK((a.x() == b.x() && a.y() == -b.y() && a.z() == b.z()));
+      CHECK(a.y() != 0);
+      CHECK(sleeve.mesh.particle_masses[static_cast<std::size_t>(i)] == sleeve.mesh.particle_masses[static_cast<std::size_t>(image)]);
     }
   }
+  double mass = 0;
+  for (double m : sleeve.mesh.particle_masses) mass += m;
+  CHECK(mass == Approx(p.mass).epsilon(1e-12));
+  // The model accepts the declared symmetry (it checks edges, triangles, masses and the grip).
+  CHECK(ClothModel<double>(sleeve.mesh, p.cloth).mirror() == sleeve.mesh.mirror);
 }
 
 TEST_CASE("sleeve: bad parameters are named", "[cloth][sleeve][validation]") {
@@ -243,6 +255,47 @@ TEST_CASE("sleeve: a tool at Z = 0.05 m collides with the arm (T8c)", "[cloth][s
   CHECK_FALSE(trial().run(0.2, 0.10).tool_arm_collision);
 }
 
+/// Pulls the sleeve from (±y, z) side by side for `frames` frames and counts the frames at which
+/// the two simulations are not exact mirror images of each other (x, z equal and y opposite for
+/// every particle and its image, bit for bit).
+template <class Scalar>
+int mirror_mismatches(Scalar y, Scalar z, int frames) {
+  using S3 = Vec<Scalar, 3>;
+  const SleeveParameters<Scalar> parameters;
+  const auto sleeve = make_sleeve(parameters);
+  const ClothModel<Scalar> model(sleeve.mesh, parameters.cloth);
+  const S3 elbow = S3::Zero(), wrist(Scalar(0.2425), 0, 0), fist(Scalar(0.2998), 0, 0);
+  const auto arm = make_sleeve_arm<Scalar>({make_tapered_capsule<Scalar>(elbow, wrist, Scalar(0.0552), Scalar(0.0528)),
+                                            make_tapered_capsule<Scalar>(wrist, fist, Scalar(0.0528), Scalar(0.05))});
+  const auto path = straight_pull_path(arm, y, z), image_path = straight_pull_path(arm, -y, z);
+  ClothData<Scalar> a(model), b(model);
+  set_colliders(model, a, arm.capsules);
+  set_colliders(model, b, arm.capsules);
+  reset(model, a, path.front());
+  reset(model, b, image_path.front());
+  int mismatches = 0;
+  for (int f = 1; f <= frames; ++f) {
+    const Scalar travelled = Scalar(f) * Scalar(0.15) / Scalar(60);
+    step(model, a, tool_pose_along(path, travelled));
+    step(model, b, tool_pose_along(image_path, travelled));
+    bool same = true;
+    for (int i = 0; i < model.particle_count(); ++i) {
+      const auto k = static_cast<std::size_t>(i), m = static_cast<std::size_t>(model.mirror()[k]);
+      same = same && a.x[k] == b.x[m] && a.y[k] == -b.y[m] && a.z[k] == b.z[m];
+    }
+    mismatches += same ? 0 : 1;
+  }
+  return mismatches;
+}
+
+TEST_CASE("sleeve: pulls from Y and -Y are exact mirror images (T8d)", "[cloth][sleeve][trial]") {
+  // 1.5 s of pull from 0.6 m ahead: the rim reaches the fist and slides over it.
+  CHECK(mirror_mismatches<double>(0.04, 0.09, 90) == 0);
+  CHECK(mirror_mismatches<float>(0.04f, 0.09f, 90) == 0);
+  // The trial's verdicts agree too.
+  CHECK(trial().run(0.03, 0.1).outcome() == trial().run(-0.03, 0.1).outcome());
+}
+
 TEST_CASE("sleeve: hanging from the tool it keeps its length and weighs on the tool", "[cloth][sleeve]") {
   // The production guard of T1 on the 1,000-particle sleeve: 3 s hanging at the default 15
   // substeps. Measured: mean |strain| ≤ 0.6 %, the worst single edge ≈ 10 % (rim edges next to the
@@ -294,8 +347,8 @@ TEST_CASE("sleeve: outcomes on a 9 x 9 grid are mirror-symmetric and centred 0.1
   REQUIRE(successes > 0);
   centroid_z /= successes;
   INFO("mirror agreement " << agree << "/81, success centroid Z " << centroid_z);
-  // cloth.md asks for ≥ 95 % (77/81); measured 75/81 (92.6 %): the sequential Gauss-Seidel order
-  // biases the sleeve towards −Y by one cell at the region's edges. Guarded at 90 %, not claimed.
-  CHECK(agree >= 73);
+  // cloth.md asks for ≥ 95 % (77/81). Measured 81/81: the simulations are exact mirror images (see
+  // T8d above); only the verdict's sums over the rim run in a different order on the two sides.
+  CHECK(agree >= 77);
   CHECK(std::abs(centroid_z - 0.10) <= 0.03);
 }

@@ -33,6 +33,15 @@ struct ClothMesh {
   std::vector<int> gripped;
   /// The tool's pose in the simulation frame when the cloth is at rest.
   Iso3<Scalar> X_WT_rest = Iso3<Scalar>::Identity();
+  /// Optional mirror symmetry (size n, or empty for none): particle i's image under a reflection
+  /// of the rest mesh is mirror[i]. It must be an involution that maps edges onto edges, triangles
+  /// onto triangles and gripped particles onto gripped ones, and a free particle may not be its own
+  /// image (a constraint and its image would both move it). ClothModel then solves every
+  /// constraint in the same colour as its image, with corresponding particle roles and identical
+  /// parameters, so that a simulation started from exactly mirrored positions, with a mirrored
+  /// tool path and mirrored colliders, stays the exact mirror image of the other, bit for bit (for
+  /// a reflection that negates one coordinate of the simulation frame, e.g. y → −y).
+  std::vector<int> mirror;
 };
 
 /// Appends the two triangles of the quad (a, b) on one row, (c, d) on the next (a above c, b above

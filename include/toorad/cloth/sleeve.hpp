@@ -3,6 +3,7 @@
 /// The hospital-gown sleeve: a tapered open tube whose leading opening (the armhole) is gripped at
 /// its top by a parallel-jaw tool, with the material and solver parameters of its simulation.
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -56,10 +57,14 @@ struct SleeveMesh {
 /// Builds the sleeve in the tool frame T (x: direction of travel, z: up): the armhole ring in the
 /// plane x = 0 with its top at the tool origin, the tube trailing along −x to the cuff, every
 /// ring's top on the line y = z = 0 (the seam), perimeter linear from armhole to cuff. Ring k,
-/// particle j sits at angle φ = 2πj/around from the top; index k·around + j. Quads are split
-/// along diagonals alternating with k + j, so the mesh is mirror-symmetric about y = 0. The
-/// gripped particles are those within jaw_depth of the armhole and jaw_width/2 (arc) of the top
-/// (at least the top particle).
+/// particle j sits at angle φ = 2π(j + ½)/around from the top (so that no particle lies on the
+/// plane y = 0); index k·around + j. The mesh is exactly mirror-symmetric about y = 0 and says so
+/// (ClothMesh::mirror: (k, j) ↔ (k, around − 1 − j), the positions of one half negated in y): the
+/// quads are split along diagonals alternating with k + j on one half and mirrored on the other,
+/// and the two columns of quads that straddle the plane (at the top and at the bottom) carry both
+/// diagonals and their rungs as stretch-only edges, without triangles. Masses are lumped by quad
+/// area (a quarter to each corner). The gripped particles are those within jaw_depth of the
+/// armhole and jaw_width/2 (arc) of the top (at least the two beside it).
 /// @throws InvalidArgument naming the field for non-finite or non-positive sizes, an odd or too
 ///         small `around`, or rings < 2.
 /// Allocation: the mesh. Complexity: O(around · rings).
@@ -78,30 +83,56 @@ SleeveMesh<Scalar> make_sleeve(const SleeveParameters<Scalar>& p) {
   TOORAD_CHECK(p.around >= 8 && p.around % 2 == 0, "SleeveParameters.around = ", p.around, ": must be even and >= 8");
   TOORAD_CHECK(p.rings >= 2, "SleeveParameters.rings = ", p.rings, ": must be >= 2");
   const Scalar pi = Scalar(3.14159265358979323846);
+  const int n = p.around, half = p.around / 2;
   SleeveMesh<Scalar> sleeve;
   ClothMesh<Scalar>& mesh = sleeve.mesh;
-  mesh.mass = p.mass;
-  mesh.positions.resize(3, p.around * p.rings);
+  mesh.positions.resize(3, n * p.rings);
+  mesh.mirror.resize(static_cast<std::size_t>(n * p.rings));
   for (int k = 0; k < p.rings; ++k) {
     const Scalar f = Scalar(k) / Scalar(p.rings - 1);
     const Scalar radius = ((1 - f) * p.armhole_perimeter + f * p.cuff_perimeter) / (2 * pi);
-    for (int j = 0; j < p.around; ++j) {
-      const Scalar phi = 2 * pi * Scalar(j) / Scalar(p.around);
-      const Scalar x = -f * p.length;
-      mesh.positions.col(k * p.around + j) = Vec<Scalar, 3>(x, radius * std::sin(phi), radius * (std::cos(phi) - 1));
-      const Scalar arc = radius * std::min(phi, 2 * pi - phi);
-      if (-x <= p.jaw_depth && arc <= p.jaw_width / 2) mesh.gripped.push_back(k * p.around + j);
+    const Scalar x = -f * p.length;
+    for (int j = 0; j < n; ++j) {
+      const int left = std::min(j, n - 1 - j);  // the column on the +y half
+      const Scalar phi = 2 * pi * (Scalar(left) + Scalar(0.5)) / Scalar(n);
+      const Scalar side = j < half ? radius * std::sin(phi) : -(radius * std::sin(phi));
+      mesh.positions.col(k * n + j) = Vec<Scalar, 3>(x, side, radius * (std::cos(phi) - 1));
+      mesh.mirror[static_cast<std::size_t>(k * n + j)] = k * n + n - 1 - j;
+      if (-x <= p.jaw_depth && (radius * phi <= p.jaw_width / 2 || left == 0)) mesh.gripped.push_back(k * n + j);
     }
   }
+  std::vector<Scalar> mass(static_cast<std::size_t>(n * p.rings), 0);
+  auto triangle_area = [&](int a, int b, int c) {
+    const Vec<Scalar, 3> pa = mesh.positions.col(a);
+    return (Vec<Scalar, 3>(mesh.positions.col(b)) - pa).cross(Vec<Scalar, 3>(mesh.positions.col(c)) - pa).norm() / 2;
+  };
+  Scalar total = 0;
   for (int k = 0; k + 1 < p.rings; ++k) {
-    for (int j = 0; j < p.around; ++j) {
-      const int a = k * p.around + j, b = k * p.around + (j + 1) % p.around;
-      append_quad(mesh.triangles, a, b, a + p.around, b + p.around, (k + j) % 2 == 0);
+    for (int j = 0; j < n; ++j) {
+      const int a = k * n + j, b = k * n + (j + 1) % n, c = a + n, d = b + n;
+      const Scalar area = triangle_area(a, b, d) + triangle_area(a, d, c);
+      total += area;
+      for (int v : {a, b, c, d}) mass[static_cast<std::size_t>(v)] += area / 4;
+      if (j == n - 1 || j == half - 1) {  // straddles the plane y = 0: both diagonals, no triangles
+        mesh.edges.push_back({a, d});
+        mesh.edges.push_back({b, c});
+      } else {
+        append_quad(mesh.triangles, a, b, c, d, (k + j + (j >= half ? 1 : 0)) % 2 == 0);
+      }
     }
   }
-  for (int j = 0; j < p.around; ++j) {
+  for (int k = 0; k < p.rings; ++k) {  // the rungs of the straddling columns
+    mesh.edges.push_back({k * n + n - 1, k * n});
+    mesh.edges.push_back({k * n + half - 1, k * n + half});
+  }
+  for (std::size_t i = 0; i < mass.size(); ++i) {
+    const auto image = static_cast<std::size_t>(mesh.mirror[i]);
+    mesh.particle_masses.push_back(p.mass / total * mass[std::min(i, image)]);  // mirror pairs weigh the same
+  }
+  mesh.mass = p.mass;
+  for (int j = 0; j < n; ++j) {
     sleeve.armhole.push_back(j);
-    sleeve.cuff.push_back((p.rings - 1) * p.around + j);
+    sleeve.cuff.push_back((p.rings - 1) * n + j);
   }
   return sleeve;
 }

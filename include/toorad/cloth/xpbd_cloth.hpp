@@ -91,7 +91,8 @@ class ClothModel {
   /// Builds the constraints from a mesh.
   /// @throws InvalidArgument naming the field and value: non-finite positions, a triangle with an
   ///         index out of range, a repeated corner or zero area, mass ≤ 0, a gripped index out of
-  ///         range or repeated, parameters out of their documented ranges.
+  ///         range or repeated, a `mirror` that is not a symmetry of the mesh (see ClothMesh::mirror),
+  ///         parameters out of their documented ranges.
   /// Allocation: O(particles · (tethers_per_particle + 6) + gripped · particles) at construction.
   /// Complexity: O(gripped · edges · log particles) (one Dijkstra per gripped particle for the
   /// tethers' geodesic lengths) + O(constraints · colours) for the colouring.
@@ -106,6 +107,8 @@ class ClothModel {
   /// Lumped mass per particle [kg] (also for gripped ones).
   const std::vector<Scalar>& masses() const noexcept { return mass_; }
   const std::vector<int>& gripped() const noexcept { return gripped_; }
+  /// ClothMesh::mirror (empty when the mesh declared no symmetry).
+  const std::vector<int>& mirror() const noexcept { return mirror_; }
   /// The tool's pose at rest (ClothMesh::X_WT_rest).
   const Iso3<Scalar>& tool_pose_at_rest() const noexcept { return X_WT_rest_; }
   /// Number of stretch constraints (mesh edges with at least one free end).
@@ -129,9 +132,10 @@ class ClothModel {
   // The order in which constraints are solved (see detail::colour_order), their colour count and
   // the number touching no gripped particle.
   template <std::size_t K>
-  std::vector<std::size_t> solve_order(const std::vector<std::array<int, K>>& sets, int& colours, int& free_count) const;
-  void build_distance(const std::vector<std::array<int, 2>>& edges);
-  void build_bending(const std::vector<std::array<int, 4>>& stencils);
+  std::vector<std::size_t> solve_order(const std::vector<std::array<int, K>>& sets,
+                                       const std::vector<std::size_t>& partner, int& colours, int& free_count) const;
+  void build_distance(const std::vector<std::array<int, 2>>& edges, const std::vector<std::size_t>& partner);
+  void build_bending(std::vector<std::array<int, 4>> stencils, const std::vector<std::size_t>& partner);
   void build_tethers(const std::vector<std::array<int, 2>>& edges);
 
   int n_ = 0;
@@ -139,6 +143,7 @@ class ClothModel {
   Eigen::Matrix<Scalar, 3, Eigen::Dynamic> rest_;
   std::vector<Scalar> inverse_mass_, mass_;
   std::vector<int> gripped_;
+  std::vector<int> mirror_;  // ClothMesh::mirror (empty: none)
   Eigen::Matrix<Scalar, 3, Eigen::Dynamic> p_TG_;  // gripped particles in the tool frame
   Iso3<Scalar> X_WT_rest_ = Iso3<Scalar>::Identity();
   // Stretch: [0, distance_free_) all-free, then anchored ones with the gripped end in b.
@@ -295,22 +300,29 @@ Scalar mean_edge_strain(const ClothModel<Scalar>& model, const ClothData<Scalar>
 namespace detail {
 
 /// Greedy colouring of constraints (each a set of K particles; gripped particles do not conflict
-/// since they never move): constraint j gets the smallest colour not used by any constraint
-/// sharing a free particle with it. Returns the colour per constraint and the number of colours.
+/// since they never move): in index order, constraint j and its partner (its mirror image,
+/// partner[j]; partner empty = each its own) get the smallest colour not used by any constraint
+/// sharing a free particle with either. Returns the colour per constraint and the number of
+/// colours. A constraint and its partner must share no free particle (the model checks).
 template <std::size_t K>
 std::pair<std::vector<int>, int> greedy_colours(const std::vector<std::array<int, K>>& sets, int particles,
-                                                const std::vector<bool>& gripped) {
-  std::vector<int> colour(sets.size(), 0);
+                                                const std::vector<bool>& gripped,
+                                                const std::vector<std::size_t>& partner) {
+  std::vector<int> colour(sets.size(), -1);
   std::size_t words = 1;
   std::vector<std::uint64_t> used(static_cast<std::size_t>(particles) * words, 0);
   int colours = 0;
   for (std::size_t j = 0; j < sets.size(); ++j) {
+    if (colour[j] >= 0) continue;  // coloured with its partner
+    const std::array<std::size_t, 2> group = {j, partner.empty() ? j : partner[j]};
     int chosen = -1;
     while (chosen < 0) {
       for (std::size_t w = 0; w < words && chosen < 0; ++w) {
         std::uint64_t taken = 0;
-        for (int p : sets[j]) {
-          if (!gripped[static_cast<std::size_t>(p)]) taken |= used[static_cast<std::size_t>(p) * words + w];
+        for (std::size_t member : group) {
+          for (int p : sets[member]) {
+            if (!gripped[static_cast<std::size_t>(p)]) taken |= used[static_cast<std::size_t>(p) * words + w];
+          }
         }
         if (~taken != 0) {
           int bit = 0;
@@ -328,11 +340,13 @@ std::pair<std::vector<int>, int> greedy_colours(const std::vector<std::array<int
         words *= 2;
       }
     }
-    colour[j] = chosen;
     colours = std::max(colours, chosen + 1);
     const auto word = static_cast<std::size_t>(chosen / 64);
     const std::uint64_t bit = std::uint64_t(1) << (chosen % 64);
-    for (int p : sets[j]) used[static_cast<std::size_t>(p) * words + word] |= bit;
+    for (std::size_t member : group) {
+      colour[member] = chosen;
+      for (int p : sets[member]) used[static_cast<std::size_t>(p) * words + word] |= bit;
+    }
   }
   return {std::move(colour), colours};
 }
@@ -354,6 +368,40 @@ std::vector<std::size_t> colour_order(const std::vector<std::array<int, K>>& set
   });
   free_count = static_cast<std::size_t>(std::count(anchored.begin(), anchored.end(), 0));
   return order;
+}
+
+/// The mirror image of every constraint: partner[j] is the constraint on the images of sets[j]'s
+/// first two particles (the key: sets are sorted by it, lowest first). Empty without a mirror.
+/// @throws InvalidArgument if an image is not among the sets or shares a free particle with the
+///         original (`what` names the kind of constraint).
+template <std::size_t K>
+std::vector<std::size_t> mirror_partners(const std::vector<std::array<int, K>>& sets, const std::vector<int>& mirror,
+                                         const std::vector<bool>& gripped, const char* what) {
+  std::vector<std::size_t> partner;
+  if (mirror.empty()) return partner;
+  auto key_less = [](const std::array<int, K>& l, const std::array<int, K>& r) {
+    return l[0] != r[0] ? l[0] < r[0] : l[1] < r[1];
+  };
+  for (const auto& set : sets) {
+    const int a = mirror[static_cast<std::size_t>(set[0])], b = mirror[static_cast<std::size_t>(set[1])];
+    std::array<int, K> key{};
+    key[0] = std::min(a, b);
+    key[1] = std::max(a, b);
+    const auto found = std::lower_bound(sets.begin(), sets.end(), key, key_less);
+    TOORAD_CHECK(found != sets.end() && (*found)[0] == key[0] && (*found)[1] == key[1], "ClothMesh.mirror: the ",
+                 what, " of edge (", set[0], ", ", set[1], ") maps to edge (", key[0], ", ", key[1],
+                 "), which has none: the mesh is not mirror-symmetric");
+    const std::size_t image = static_cast<std::size_t>(found - sets.begin());
+    partner.push_back(image);
+    if (image == partner.size() - 1) continue;  // its own image
+    for (int p : set) {
+      const bool shared = std::find(found->begin(), found->end(), p) != found->end();
+      TOORAD_CHECK(!shared || gripped[static_cast<std::size_t>(p)], "ClothMesh.mirror: the ", what, " of edge (",
+                   set[0], ", ", set[1], ") and its image share the free particle ", p,
+                   ": they cannot be solved in one colour");
+    }
+  }
+  return partner;
 }
 
 template <class Scalar>
@@ -446,6 +494,27 @@ ClothModel<Scalar>::ClothModel(const ClothMesh<Scalar>& mesh, const ClothParamet
     is_gripped[static_cast<std::size_t>(g)] = true;
   }
   gripped_ = mesh.gripped;
+  if (!mesh.mirror.empty()) {
+    TOORAD_CHECK(mesh.mirror.size() == mass_.size(), "ClothMesh.mirror: size ", mesh.mirror.size(), " != ", n_,
+                 " particles");
+    for (std::size_t i = 0; i < mesh.mirror.size(); ++i) {
+      const int m = mesh.mirror[i];
+      TOORAD_CHECK(m >= 0 && m < n_, "ClothMesh.mirror[", i, "] = ", m, ": must be in [0, ", n_, ")");
+      const auto image = static_cast<std::size_t>(m);
+      TOORAD_CHECK(mesh.mirror[image] == static_cast<int>(i), "ClothMesh.mirror[", i, "] = ", m, " but mirror[", m,
+                   "] = ", mesh.mirror[image], ": must be an involution");
+      TOORAD_CHECK(is_gripped[i] == is_gripped[image], "ClothMesh.mirror[", i, "] = ", m,
+                   ": one of the two is gripped, the other not");
+      TOORAD_CHECK(image != i || is_gripped[i], "ClothMesh.mirror[", i, "] = ", m,
+                   ": a free particle may not be its own image");
+      if (image < i) {  // the same mass, bit for bit
+        TOORAD_CHECK(std::abs(mass_[i] - mass_[image]) <= Scalar(1e-6) * mass_[image], "ClothMesh.mirror: particles ",
+                     m, " and ", i, " weigh ", mass_[image], " and ", mass_[i], " kg: not mirror-symmetric");
+        mass_[i] = mass_[image];
+      }
+    }
+  }
+  mirror_ = mesh.mirror;
   inverse_mass_.resize(static_cast<std::size_t>(n_));
   for (std::size_t i = 0; i < inverse_mass_.size(); ++i) {
     inverse_mass_[i] = is_gripped[i] ? Scalar(0) : 1 / mass_[i];
@@ -470,7 +539,7 @@ ClothModel<Scalar>::ClothModel(const ClothMesh<Scalar>& mesh, const ClothParamet
     if (e - first_triangle == 2) stencils.push_back({a, b, edge_side[first_triangle][2], edge_side[first_triangle + 1][2]});
     s = e;
   }
-  build_distance(edges);
+  build_distance(edges, detail::mirror_partners(edges, mirror_, is_gripped, "stretch constraint"));
   // Bending stencils that move something (not all four gripped).
   std::vector<std::array<int, 4>> moving;
   for (const auto& st : stencils) {
@@ -479,17 +548,18 @@ ClothModel<Scalar>::ClothModel(const ClothMesh<Scalar>& mesh, const ClothParamet
     }
   }
   if (std::isinf(p.bending_compliance)) moving.clear();
-  build_bending(moving);
+  build_bending(moving, detail::mirror_partners(moving, mirror_, is_gripped, "bending stencil"));
   build_tethers(edges);
 }
 
 template <class Scalar>
 template <std::size_t K>
-std::vector<std::size_t> ClothModel<Scalar>::solve_order(const std::vector<std::array<int, K>>& sets, int& colours,
+std::vector<std::size_t> ClothModel<Scalar>::solve_order(const std::vector<std::array<int, K>>& sets,
+                                                         const std::vector<std::size_t>& partner, int& colours,
                                                          int& free_count) const {
   std::vector<bool> gripped(static_cast<std::size_t>(n_));
   for (std::size_t i = 0; i < gripped.size(); ++i) gripped[i] = inverse_mass_[i] == 0;
-  const auto coloured = detail::greedy_colours(sets, n_, gripped);
+  const auto coloured = detail::greedy_colours(sets, n_, gripped, partner);
   colours = coloured.second;
   std::size_t free = 0;
   auto order = detail::colour_order(sets, coloured.first, gripped, free);
@@ -498,21 +568,47 @@ std::vector<std::size_t> ClothModel<Scalar>::solve_order(const std::vector<std::
 }
 
 template <class Scalar>
-void ClothModel<Scalar>::build_distance(const std::vector<std::array<int, 2>>& edges) {
-  for (std::size_t j : solve_order(edges, distance_colours_, distance_free_)) {
+void ClothModel<Scalar>::build_distance(const std::vector<std::array<int, 2>>& edges,
+                                        const std::vector<std::size_t>& partner) {
+  std::vector<Scalar> rest(edges.size());
+  for (std::size_t j = 0; j < edges.size(); ++j) {
+    const int a = edges[j][0], b = edges[j][1];
+    rest[j] = (rest_.col(a) - rest_.col(b)).norm();
+    TOORAD_CHECK(rest[j] > 0, "ClothMesh.positions: particles ", a, " and ", b, " coincide");
+    const std::size_t image = partner.empty() ? j : partner[j];
+    if (image < j) {  // the same rest length as its image, bit for bit
+      TOORAD_CHECK(std::abs(rest[j] - rest[image]) <= Scalar(1e-6) * rest[image], "ClothMesh.mirror: edge (", a, ", ",
+                   b, ") is ", rest[j], " m long, its image ", rest[image], " m: not mirror-symmetric");
+      rest[j] = rest[image];
+    }
+  }
+  for (std::size_t j : solve_order(edges, partner, distance_colours_, distance_free_)) {
     int a = edges[j][0], b = edges[j][1];
     if (inverse_mass_[static_cast<std::size_t>(a)] == 0) std::swap(a, b);  // the gripped end (if any) is b
     distance_a_.push_back(a);
     distance_b_.push_back(b);
-    const Scalar rest = (rest_.col(a) - rest_.col(b)).norm();
-    TOORAD_CHECK(rest > 0, "ClothMesh.positions: particles ", a, " and ", b, " coincide");
-    distance_rest_.push_back(rest);
+    distance_rest_.push_back(rest[j]);
   }
 }
 
 template <class Scalar>
-void ClothModel<Scalar>::build_bending(const std::vector<std::array<int, 4>>& stencils) {
-  for (std::size_t j : solve_order(stencils, bending_colours_, bending_free_)) {
+void ClothModel<Scalar>::build_bending(std::vector<std::array<int, 4>> stencils,
+                                       const std::vector<std::size_t>& partner) {
+  // With a mirror, the image of stencil j takes the images of j's particles in j's roles, so that
+  // both evaluate the same expressions on mirrored positions.
+  const auto image_of = [&](int v) { return mirror_[static_cast<std::size_t>(v)]; };
+  for (std::size_t j = 0; j < partner.size(); ++j) {
+    const std::size_t image = partner[j];
+    const auto& s = stencils[j];
+    const auto& t = stencils[image];
+    const int c = image_of(s[2]), d = image_of(s[3]);
+    TOORAD_CHECK((c == t[2] && d == t[3]) || (c == t[3] && d == t[2]), "ClothMesh.mirror: the triangles beside edge (",
+                 s[0], ", ", s[1], ") do not map onto those beside its image (", t[0], ", ", t[1],
+                 "): the mesh is not mirror-symmetric");
+    if (image > j) stencils[image] = {image_of(s[0]), image_of(s[1]), c, d};
+  }
+  std::vector<std::array<Scalar, 4>> kappa(stencils.size());
+  for (std::size_t j = 0; j < stencils.size(); ++j) {
     const auto& s = stencils[j];
     const Vec<Scalar, 3> x0 = rest_.col(s[0]), x1 = rest_.col(s[1]), x2 = rest_.col(s[2]), x3 = rest_.col(s[3]);
     const Vec<Scalar, 3> e0 = x1 - x0, e1 = x2 - x0, e2 = x3 - x0, e3 = x2 - x1, e4 = x3 - x1;
@@ -520,15 +616,33 @@ void ClothModel<Scalar>::build_bending(const std::vector<std::array<int, 4>>& st
     const Scalar c03 = detail::cotangent<Scalar>(-e0, e3), c04 = detail::cotangent<Scalar>(-e0, e4);
     const Scalar area = (e0.cross(e1).norm() + e0.cross(e2).norm()) / 2;
     const Scalar scale = std::sqrt(3 / area);
-    const std::array<Scalar, 4> kappa = {scale * (c03 + c04), scale * (c01 + c02), -scale * (c01 + c03),
-                                         -scale * (c02 + c04)};
-    Scalar wk2 = 0;
-    for (std::size_t k = 0; k < 4; ++k) {
-      bending_index_.push_back(s[k]);
-      bending_kappa_.push_back(kappa[k]);
-      wk2 += inverse_mass_[static_cast<std::size_t>(s[k])] * kappa[k] * kappa[k];
+    kappa[j] = {scale * (c03 + c04), scale * (c01 + c02), -scale * (c01 + c03), -scale * (c02 + c04)};
+    if (partner.empty()) continue;
+    const std::size_t image = partner[j];
+    if (image == j) {  // its own image: roles swap in pairs, so pairs of swapped roles get one weight
+      for (std::size_t r = 0; r < 4; ++r) {
+        const auto swapped = static_cast<std::size_t>(std::find(s.begin(), s.end(), image_of(s[r])) - s.begin());
+        if (r < swapped) kappa[j][r] = kappa[j][swapped] = (kappa[j][r] + kappa[j][swapped]) / 2;
+      }
+    } else if (image < j) {  // the same weights as its image, bit for bit
+      Scalar largest = 0, gap = 0;
+      for (std::size_t r = 0; r < 4; ++r) {
+        largest = std::max(largest, std::abs(kappa[image][r]));
+        gap = std::max(gap, std::abs(kappa[j][r] - kappa[image][r]));
+      }
+      TOORAD_CHECK(gap <= Scalar(1e-5) * largest, "ClothMesh.mirror: the bending weights of edge (", s[0], ", ", s[1],
+                   ") differ from its image's by ", gap, ": not mirror-symmetric");
+      kappa[j] = kappa[image];
     }
-    bending_wk2_.push_back(wk2);
+  }
+  for (std::size_t j : solve_order(stencils, partner, bending_colours_, bending_free_)) {
+    std::array<Scalar, 4> wk2{};
+    for (std::size_t k = 0; k < 4; ++k) {
+      bending_index_.push_back(stencils[j][k]);
+      bending_kappa_.push_back(kappa[j][k]);
+      wk2[k] = inverse_mass_[static_cast<std::size_t>(stencils[j][k])] * kappa[j][k] * kappa[j][k];
+    }
+    bending_wk2_.push_back((wk2[0] + wk2[1]) + (wk2[2] + wk2[3]));  // pairwise, like the solve's sums
   }
 }
 
@@ -580,8 +694,23 @@ void ClothModel<Scalar>::build_tethers(const std::vector<std::array<int, 2>>& ed
     }
   }
   std::vector<std::pair<Scalar, int>> candidates(gripped_.size());
+  std::vector<std::size_t> first(static_cast<std::size_t>(n_) + 1, 0);  // particle i's tethers: [first[i], first[i + 1])
   for (int i = 0; i < n_; ++i) {
+    first[static_cast<std::size_t>(i)] = tether_length_.size();
+    first[static_cast<std::size_t>(i) + 1] = tether_length_.size();
     if (inverse_mass_[static_cast<std::size_t>(i)] == 0) continue;
+    const int image = mirror_.empty() ? i : mirror_[static_cast<std::size_t>(i)];
+    if (image < i) {  // the images of its image's tethers, in the same order
+      for (std::size_t k = first[static_cast<std::size_t>(image)]; k < first[static_cast<std::size_t>(image) + 1]; ++k) {
+        const int anchor = mirror_[static_cast<std::size_t>(tether_anchor_[k])];
+        const Scalar tether = tether_length_[k];
+        tether_particle_.push_back(i);
+        tether_anchor_.push_back(anchor);
+        tether_length_.push_back(tether);
+      }
+      first[static_cast<std::size_t>(i) + 1] = tether_length_.size();
+      continue;
+    }
     for (std::size_t g = 0; g < gripped_.size(); ++g) candidates[g] = {distance[g][static_cast<std::size_t>(i)], static_cast<int>(g)};
     const auto keep = std::min(static_cast<std::size_t>(per_particle), candidates.size());
     std::partial_sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(keep), candidates.end());
@@ -599,6 +728,7 @@ void ClothModel<Scalar>::build_tethers(const std::vector<std::array<int, 2>>& ed
       tether_anchor_.push_back(gripped_[static_cast<std::size_t>(candidates[k].second)]);
       tether_length_.push_back(parameters_.tether_slack * candidates[k].first);
     }
+    first[static_cast<std::size_t>(i) + 1] = tether_length_.size();
   }
 }
 
@@ -695,12 +825,11 @@ void step(const ClothModel<Scalar>& model, ClothData<Scalar>& data, const Iso3<S
   auto solve_bending = [&](int j) noexcept -> V3 {
     const int* idx = bi + 4 * j;
     const Scalar* k = bk + 4 * j;
-    Scalar ux = 0, uy = 0, uz = 0;
-    for (int m = 0; m < 4; ++m) {
-      ux += k[m] * x[idx[m]];
-      uy += k[m] * y[idx[m]];
-      uz += k[m] * z[idx[m]];
-    }
+    // Summed in pairs (edge, opposite corners): the same bits when a mirror swaps the roles of a pair.
+    const int i0 = idx[0], i1 = idx[1], i2 = idx[2], i3 = idx[3];
+    const Scalar ux = (k[0] * x[i0] + k[1] * x[i1]) + (k[2] * x[i2] + k[3] * x[i3]);
+    const Scalar uy = (k[0] * y[i0] + k[1] * y[i1]) + (k[2] * y[i2] + k[3] * y[i3]);
+    const Scalar uz = (k[0] * z[i0] + k[1] * z[i1]) + (k[2] * z[i2] + k[3] * z[i3]);
     const Scalar c = std::sqrt(ux * ux + uy * uy + uz * uz);
     if (!(c > Scalar(1e-12))) return V3::Zero();
     const Scalar dlambda = (-c - alpha_bend * lam_b[j]) / (bw[j] + alpha_bend);
