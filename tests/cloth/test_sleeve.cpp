@@ -91,7 +91,7 @@ TEST_CASE("sleeve: the tube has the requested openings and grip", "[cloth][sleev
     CHECK(i < p.around);
     CHECK(radius * std::acos(1 + q.z() / radius) <= p.jaw_width / 2 + 1e-12);
   }
-  CHECK(sleeve.mesh.gripped.size() == 10);  // arc 0.16 m at a 0.0175 m spacing: 5 on each side of the top
+  CHECK(sleeve.mesh.gripped.size() == 10);  // arc 0.16 m at a 0.0152 m spacing: 5 on each side of the top
   // The two particles beside the top, half a step from it on either side of the plane y = 0.
   const double half_step = M_PI / p.around;
   CHECK((sleeve.mesh.positions.col(0) - V3(0, radius * std::sin(half_step), radius * (std::cos(half_step) - 1))).norm() <

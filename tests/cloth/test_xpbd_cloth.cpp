@@ -475,6 +475,37 @@ TEST_CASE("cloth: the model names bad input", "[cloth][validation]") {
                  "plane normal = (0, 0, 2)"));
 }
 
+TEST_CASE("cloth: a declared mirror must be a symmetry of the mesh", "[cloth][validation]") {
+  using test::invalid_argument_message;
+  auto contains = [](const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; };
+  auto message = [](auto&& edit) {
+    auto mesh = make_sleeve(SleeveParameters<double>{}).mesh;
+    edit(mesh);
+    return invalid_argument_message([&] { ClothModel<double>(mesh, ClothParameters<double>{}); });
+  };
+  CHECK(contains(message([](auto&) {}), "no exception"));
+  CHECK(contains(message([](auto& m) { m.mirror.resize(3); }), "ClothMesh.mirror: size 3 != 1150 particles"));
+  CHECK(contains(message([](auto& m) { m.mirror[7] = 1000; }), "ClothMesh.mirror[7] = 1000"));
+  CHECK(contains(message([](auto& m) { std::swap(m.mirror[50], m.mirror[51]); }), "must be an involution"));
+  CHECK(contains(message([](auto& m) { m.gripped.pop_back(); }), "one of the two is gripped"));
+  CHECK(contains(message([](auto& m) { m.particle_masses[45] *= 1.01; }), "kg: not mirror-symmetric"));
+  CHECK(contains(message([](auto& m) { m.positions(2, 123) += 1e-3; }), "m: not mirror-symmetric"));
+  // The first quad split along its other diagonal: that edge has no image.
+  CHECK(contains(message([](auto& m) {
+                   const int a = m.triangles[0][0], b = m.triangles[0][1], d = m.triangles[0][2], c = m.triangles[1][2];
+                   m.triangles[0] = {a, b, c};
+                   m.triangles[1] = {b, d, c};
+                 }),
+                 "which has none: the mesh is not mirror-symmetric"));
+  // A free particle on the mirror plane (the middle column of a 3 × 3 sheet).
+  auto sheet = make_grid_mesh<double>({-0.5, 0, 0}, {1, 0, 0}, {0, 1, 0}, 3, 3, 0.1);
+  sheet.gripped = {0, 2};
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) sheet.mirror.push_back(3 * j + 2 - i);
+  CHECK(contains(invalid_argument_message([&] { ClothModel<double>(sheet, ClothParameters<double>{}); }),
+                 "ClothMesh.mirror[1] = 1: a free particle may not be its own image"));
+}
+
 TEST_CASE("cloth: a step allocates nothing", "[cloth][alloc]") {
   auto mesh = make_grid_mesh<float>({-0.2f, -0.2f, 0.1f}, {0.4f, 0, 0}, {0, 0.4f, 0}, 20, 20, 0.05f);
   for (int i = 0; i < 20; ++i) mesh.gripped.push_back(i);

@@ -25,7 +25,7 @@ struct SleeveParameters {
   Scalar armhole_perimeter = Scalar(0.70);  ///< leading opening, gripped [m]
   Scalar cuff_perimeter = Scalar(0.40);     ///< trailing opening [m]
   Scalar length = Scalar(0.45);             ///< armhole → cuff along the seam [m]
-  int around = 40;                          ///< particles per ring, even, ≥ 8
+  int around = 46;                          ///< particles per ring, even, ≥ 8
   int rings = 25;                           ///< rings from armhole to cuff, ≥ 2
   Scalar mass = Scalar(0.05);               ///< [kg]
   Scalar jaw_width = Scalar(0.16);  ///< grip footprint along the rim, centred on the top [m]
