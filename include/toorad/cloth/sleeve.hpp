@@ -17,15 +17,16 @@ namespace toorad {
 /// Sleeve geometry, grip and material. Lengths in metres. Nobody published the PhysX sleeve's
 /// numbers: the starting values were cloth.md §2.4's and the authors' "opening is 28 cm long" (a
 /// 0.56 m perimeter); the defaults below are those calibrated against the paper's Fig. 3 (README,
-/// "Sleeve calibration"): a 0.70 m armhole held over 0.16 m of its rim (the gripped arc keeps the
-/// top of the opening spread, as the gown's own weight does on the real rig), limp fabric, low
-/// friction.
+/// "The sleeve trial and the paper's Fig. 3"): a 0.70 m armhole held over 0.16 m of its rim (the
+/// gripped arc keeps the top of the opening spread, as the gown's own weight does on the real
+/// rig), limp fabric, low friction, 46 particles per ring (the rim's resolution sets how much of
+/// the jaw's arc the gripped particles span, which the outcomes at steep forearms depend on).
 template <class Scalar>
 struct SleeveParameters {
   Scalar armhole_perimeter = Scalar(0.70);  ///< leading opening, gripped [m]
   Scalar cuff_perimeter = Scalar(0.40);     ///< trailing opening [m]
   Scalar length = Scalar(0.45);             ///< armhole → cuff along the seam [m]
-  int around = 46;                          ///< particles per ring, even, ≥ 8
+  int around = 46;                          ///< particles per ring, even, ≥ 8 (1,150 particles in all)
   int rings = 25;                           ///< rings from armhole to cuff, ≥ 2
   Scalar mass = Scalar(0.05);               ///< [kg]
   Scalar jaw_width = Scalar(0.16);  ///< grip footprint along the rim, centred on the top [m]
