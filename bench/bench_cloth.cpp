@@ -65,7 +65,7 @@ void BM_ClothFrame(benchmark::State& state) {
 }
 
 /// One whole sleeve trial (settle 1 s, pull 0.7 m at 0.15 m/s, hold; ~350 frames of the default
-/// 1,000-particle sleeve at 15 substeps) along the 50th-percentile forearm, tool at (0, 0.10 m).
+/// 1,150-particle sleeve at 15 substeps) along the 50th-percentile forearm, tool at (0, 0.10 m).
 void BM_SleeveTrial(benchmark::State& state) {
   using V = toorad::Vec<double, 3>;
   const toorad::SleeveParameters<double> parameters;

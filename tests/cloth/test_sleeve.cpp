@@ -297,7 +297,7 @@ TEST_CASE("sleeve: pulls from Y and -Y are exact mirror images (T8d)", "[cloth][
 }
 
 TEST_CASE("sleeve: hanging from the tool it keeps its length and weighs on the tool", "[cloth][sleeve]") {
-  // The production guard of T1 on the 1,000-particle sleeve: 3 s hanging at the default 15
+  // The production guard of T1 on the 1,150-particle sleeve: 3 s hanging at the default 15
   // substeps. Measured: mean |strain| ≤ 0.67 %, the worst single edge 10.5 % (rim edges next to the
   // jaw, which carry the loop; 3.8 % at 30 substeps).
   const Trial& t = trial();
