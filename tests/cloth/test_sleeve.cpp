@@ -257,9 +257,9 @@ TEST_CASE("sleeve: a tool at Z = 0.05 m collides with the arm (T8c)", "[cloth][s
 
 /// Pulls the sleeve from (±y, z) side by side for `frames` frames and counts the frames at which
 /// the two simulations are not exact mirror images of each other (x, z equal and y opposite for
-/// every particle and its image, bit for bit).
+/// every particle and its image, bit for bit); `touched` tells whether the sleeve met the arm.
 template <class Scalar>
-int mirror_mismatches(Scalar y, Scalar z, int frames) {
+int mirror_mismatches(Scalar y, Scalar z, int frames, bool& touched) {
   using S3 = Vec<Scalar, 3>;
   const SleeveParameters<Scalar> parameters;
   const auto sleeve = make_sleeve(parameters);
@@ -284,14 +284,18 @@ int mirror_mismatches(Scalar y, Scalar z, int frames) {
       same = same && a.x[k] == b.x[m] && a.y[k] == -b.y[m] && a.z[k] == b.z[m];
     }
     mismatches += same ? 0 : 1;
+    for (const auto& force : a.contact_forces) touched = touched || force.norm() > 0;
   }
   return mismatches;
 }
 
 TEST_CASE("sleeve: pulls from Y and -Y are exact mirror images (T8d)", "[cloth][sleeve][trial]") {
-  // 1.5 s of pull from 0.6 m ahead: the rim reaches the fist and slides over it.
-  CHECK(mirror_mismatches<double>(0.04, 0.09, 90) == 0);
-  CHECK(mirror_mismatches<float>(0.04f, 0.09f, 90) == 0);
+  // 3 s of pull from 0.3 m beyond the fist: the rim reaches the hand after 2 s and goes on over it.
+  bool touched_double = false, touched_float = false;
+  CHECK(mirror_mismatches<double>(0.04, 0.09, 180, touched_double) == 0);
+  CHECK(mirror_mismatches<float>(0.04f, 0.09f, 180, touched_float) == 0);
+  CHECK(touched_double);
+  CHECK(touched_float);
   // The trial's verdicts agree too.
   CHECK(trial().run(0.03, 0.1).outcome() == trial().run(-0.03, 0.1).outcome());
 }

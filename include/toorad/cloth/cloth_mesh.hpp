@@ -40,7 +40,9 @@ struct ClothMesh {
   /// constraint in the same colour as its image, with corresponding particle roles and identical
   /// parameters, so that a simulation started from exactly mirrored positions, with a mirrored
   /// tool path and mirrored colliders, stays the exact mirror image of the other, bit for bit (for
-  /// a reflection that negates one coordinate of the simulation frame, e.g. y → −y).
+  /// a reflection that negates one coordinate of the simulation frame, e.g. y → −y). One caveat:
+  /// where the compiler contracts a·b + c·d into a fused multiply-add, a bending stencil that is its
+  /// own image (possible only around gripped particles on the plane) may differ in the last bit.
   std::vector<int> mirror;
 };
 
