@@ -37,9 +37,12 @@ struct Scene {
   Scene(int side, bool bending) : model(mesh(side), parameters(bending)), data(model) {
     using V = toorad::Vec<Scalar, 3>;
     const std::vector<toorad::TaperedCapsule<Scalar>> arm = {
-        toorad::make_tapered_capsule<Scalar>(V(Scalar(-0.30), 0, 0), V(Scalar(-0.05), 0, 0), Scalar(0.0751), Scalar(0.0552)),
-        toorad::make_tapered_capsule<Scalar>(V(Scalar(-0.05), 0, 0), V(Scalar(0.19), 0, 0), Scalar(0.0552), Scalar(0.0528)),
-        toorad::make_tapered_capsule<Scalar>(V(Scalar(0.19), 0, 0), V(Scalar(0.25), 0, 0), Scalar(0.0528), Scalar(0.05))};
+        toorad::make_tapered_capsule<Scalar>(V(Scalar(-0.30), 0, 0), V(Scalar(-0.05), 0, 0), Scalar(0.0751),
+                                             Scalar(0.0552)),
+        toorad::make_tapered_capsule<Scalar>(V(Scalar(-0.05), 0, 0), V(Scalar(0.19), 0, 0), Scalar(0.0552),
+                                             Scalar(0.0528)),
+        toorad::make_tapered_capsule<Scalar>(V(Scalar(0.19), 0, 0), V(Scalar(0.25), 0, 0), Scalar(0.0528),
+                                             Scalar(0.05))};
     toorad::set_colliders(model, data, arm);
     for (int f = 0; f < 60; ++f) advance();  // drape first
   }
@@ -61,7 +64,8 @@ void BM_ClothFrame(benchmark::State& state) {
   const auto& p = scene.model.parameters();
   const double per_frame = double(scene.model.particle_count()) * p.substeps * p.iterations;
   state.counters["particles"] = scene.model.particle_count();
-  state.counters["particle_it/s"] = benchmark::Counter(per_frame * double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["particle_it/s"] =
+      benchmark::Counter(per_frame * double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 /// One whole sleeve trial (settle 1 s, pull 0.7 m at 0.15 m/s, hold; ~350 frames of the default
@@ -74,7 +78,7 @@ void BM_SleeveTrial(benchmark::State& state) {
   toorad::ClothData<double> data(model);
   const V elbow = V::Zero(), wrist(0.257, 0, 0), fist(0.257 + 0.074, 0, 0);
   const auto arm = toorad::make_sleeve_arm<double>({toorad::make_tapered_capsule<double>(elbow, wrist, 0.033, 0.0215),
-                                                   toorad::make_tapered_capsule<double>(wrist, fist, 0.0215, 0.042)});
+                                                    toorad::make_tapered_capsule<double>(wrist, fist, 0.0215, 0.042)});
   const auto path = toorad::straight_pull_path(arm, 0.0, 0.10);
   std::size_t frames = 0;
   for (auto _ : state) {

@@ -71,6 +71,10 @@ BENCHMARK_TEMPLATE(BM_CmaesIteration, 4)->Args({4, 0})->Args({4, 20})->Name("cma
 BENCHMARK_TEMPLATE(BM_CmaesIteration, 10)->Args({10, 0})->Name("cmaes_iteration/fixed/n=10");
 BENCHMARK_TEMPLATE(BM_CmaesIteration, 40)->Args({40, 0})->Name("cmaes_iteration/fixed/n=40");
 BENCHMARK_TEMPLATE(BM_CmaesIteration, Eigen::Dynamic)
-    ->Args({4, 0})->Args({4, 20})->Args({10, 0})->Args({40, 0})->Name("cmaes_iteration/dynamic");
+    ->Args({4, 0})
+    ->Args({4, 20})
+    ->Args({10, 0})
+    ->Args({40, 0})
+    ->Name("cmaes_iteration/dynamic");
 BENCHMARK_TEMPLATE(BM_CmaesConstruct, 4)->Name("cmaes_construct/fixed/n=4");
 BENCHMARK(BM_CmaesSphereRun4)->Name("cmaes_sphere_run/fixed/n=4")->Unit(benchmark::kMicrosecond);

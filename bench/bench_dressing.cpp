@@ -64,14 +64,21 @@ void BM_FeasibleGrid(benchmark::State& state) {
   toorad::ThreadPool pool(static_cast<int>(state.range(0)));
   int feasible = 0;
   for (auto _ : state) {
-    const auto set = toorad::feasible_grid(scene.ctx, toorad::Side::Left, toorad::SubtaskKind::WholeArm, grid, {}, &pool);
+    const auto set =
+        toorad::feasible_grid(scene.ctx, toorad::Side::Left, toorad::SubtaskKind::WholeArm, grid, {}, &pool);
     feasible = set.size();
     benchmark::DoNotOptimize(set.coarse_cost.data());
   }
   state.counters["feasible"] = feasible;
   state.SetItemsProcessed(state.iterations() * grid.size());
 }
-BENCHMARK(BM_FeasibleGrid)->Name("feasible_grid_2.5deg")->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_FeasibleGrid)
+    ->Name("feasible_grid_2.5deg")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 // The mid level's unit of work: one arm candidate of the 50th-percentile profile's left whole-arm
 // subtask evaluated with the `paper` budget's low level (person's checks, 8 goals, a robot search

@@ -63,7 +63,8 @@ void BM_FclCapsuleDistance(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     result.clear();
-    benchmark::DoNotOptimize(fcl::distance(&shapes[2 * i], poses[2 * i], &shapes[2 * i + 1], poses[2 * i + 1], request, result));
+    benchmark::DoNotOptimize(
+        fcl::distance(&shapes[2 * i], poses[2 * i], &shapes[2 * i + 1], poses[2 * i + 1], request, result));
     i = (i + 1) % kPairs;
   }
   state.SetItemsProcessed(state.iterations());

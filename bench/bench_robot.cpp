@@ -45,7 +45,8 @@ void BM_Pr2Jacobian(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
-std::vector<toorad::Iso3<double>> reachable_poses(const toorad::Pr2Model<double>& model, const std::vector<Config>& qs) {
+std::vector<toorad::Iso3<double>> reachable_poses(const toorad::Pr2Model<double>& model,
+                                                  const std::vector<Config>& qs) {
   std::vector<toorad::Iso3<double>> poses;
   for (const Config& q : qs) poses.push_back(toorad::pr2_tool_pose(model, q));
   return poses;
@@ -112,8 +113,9 @@ void BM_LayeredPath(benchmark::State& state) {
     const auto path = toorad::best_layered_path(
         layers, [](int) { return 30; }, [&](int l, int i) { return values[static_cast<std::size_t>(l * 30 + i)]; },
         [&](int l, int i, int j) {
-          return toorad::joint_step_within(qs[static_cast<std::size_t>(l * 30 + i)], qs[static_cast<std::size_t>((l + 1) * 30 + j)],
-                                           continuous, 1.5);  // wide threshold: random configurations are far apart
+          return toorad::joint_step_within(qs[static_cast<std::size_t>(l * 30 + i)],
+                                           qs[static_cast<std::size_t>((l + 1) * 30 + j)], continuous,
+                                           1.5);  // wide threshold: random configurations are far apart
         },
         ws);
     benchmark::DoNotOptimize(path.total);

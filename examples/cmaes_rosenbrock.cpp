@@ -24,7 +24,8 @@ struct Arguments {
 long parse_integer(const std::string& text, const char* name) {
   char* end = nullptr;
   const long value = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0') throw toorad::InvalidArgument(std::string(name) + ": '" + text + "' is not an integer");
+  if (text.empty() || *end != '\0')
+    throw toorad::InvalidArgument(std::string(name) + ": '" + text + "' is not an integer");
   return value;
 }
 

@@ -147,7 +147,8 @@ int label(const Arguments& args) {
   const auto sample = toorad::latin_hypercube<double, 4>(rom.lower, rom.upper, args.samples, args.seed);
   std::optional<toorad::Wheelchair<double>> chair;
   if (profile.wheelchair) chair.emplace(*profile.wheelchair);
-  const toorad::SleeveLabeller<double> labeller(toorad::HumanModel<double>(profile.body), rom, chair, args.side, args.kind);
+  const toorad::SleeveLabeller<double> labeller(toorad::HumanModel<double>(profile.body), rom, chair, args.side,
+                                                args.kind);
 
   toorad::ThreadPool pool(args.threads);
   std::fprintf(stderr, "label_configurations: %s %s, %zu of %d samples to label (shard %d/%d) on %d threads\n",
@@ -179,7 +180,8 @@ int label(const Arguments& args) {
   if (!out.good()) throw std::runtime_error("cannot write '" + args.out + "'");
   std::printf("labelled %zu configurations ->", todo.size());
   for (int c = 0; c < toorad::kConfigurationLabelCount; ++c)
-    std::printf(" %s %d", toorad::to_string(static_cast<toorad::ConfigurationLabel>(c)), counts[static_cast<std::size_t>(c)]);
+    std::printf(" %s %d", toorad::to_string(static_cast<toorad::ConfigurationLabel>(c)),
+                counts[static_cast<std::size_t>(c)]);
   std::printf("\nwrote %s\n", args.out.c_str());
   return 0;
 }

@@ -37,7 +37,8 @@ toorad::ArmConfig<double> parse_pose(const std::string& text) {
     a[i] = std::strtod(p, &end);
     const char expected = i < 3 ? ',' : '\0';
     if (end == p || *end != expected || !std::isfinite(a[i]) || std::abs(a[i]) > 360)
-      throw toorad::InvalidArgument("--pose '" + text + "': expected four finite angles a0,a1,a2,a3 in degrees (|a| <= 360)");
+      throw toorad::InvalidArgument("--pose '" + text +
+                                    "': expected four finite angles a0,a1,a2,a3 in degrees (|a| <= 360)");
     p = end + 1;
   }
   return a;
@@ -61,7 +62,8 @@ Arguments parse(int argc, char** argv) {
     } else if (arg == "--out") {
       a.out = next();
     } else if (arg == "--help" || arg == "-h") {
-      std::printf("usage: show_profile [--profile P.json] [--pose a0,a1,a2,a3] [--arm left|right|both] [--out person.svg]\n");
+      std::printf(
+          "usage: show_profile [--profile P.json] [--pose a0,a1,a2,a3] [--arm left|right|both] [--out person.svg]\n");
       std::exit(0);
     } else {
       throw toorad::InvalidArgument("unknown argument '" + arg + "' (see --help)");
@@ -80,8 +82,8 @@ std::string assess(const toorad::HumanModel<double>& model, const toorad::Profil
   if (rom.feasible) {
     os << "inside its range of motion";
   } else {
-    os << "outside its range of motion (" << to_string(rom.first_violated) << " by "
-       << rom.violation * 180 / M_PI << " deg)";
+    os << "outside its range of motion (" << to_string(rom.first_violated) << " by " << rom.violation * 180 / M_PI
+       << " deg)";
   }
   const auto self = toorad::check_self_collision(model, pose);
   if (self.colliding)
@@ -125,7 +127,10 @@ int main(int argc, char** argv) {
 
   std::ostringstream pose_text;
   pose_text << "pose (deg) a0 " << args.pose_deg[0] << ", a1 " << args.pose_deg[1] << ", a2 " << args.pose_deg[2]
-            << ", a3 " << args.pose_deg[3] << " on " << (args.left && args.right ? "both arms" : args.left ? "the left arm" : "the right arm")
+            << ", a3 " << args.pose_deg[3] << " on "
+            << (args.left && args.right ? "both arms"
+                : args.left             ? "the left arm"
+                                        : "the right arm")
             << (args.left && args.right ? "" : " (the other hangs at rest)");
   toorad::SvgScene scene("toorad profile: " + profile.name);
   scene.add_note(pose_text.str());

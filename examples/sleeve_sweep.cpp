@@ -5,8 +5,9 @@
 //   sleeve_sweep [--angles=-30,0,30] [--y=MIN:MAX:STEP] [--z=MIN:MAX:STEP] [--threads N] --out DIR
 //
 // Y is the tool's lateral offset (horizontal, positive to the left of the direction of travel), Z its
-// height above the forearm's axis. Defaults: angles -40..40 every 10 degrees, Y -0.2..0.2 m and Z 0..0.3 m every 0.025 m, all
-// cores. Writes DIR/sweep.csv (angle_deg,y_m,z_m,outcome,tool_arm_collision,peak_force_n) and one
+// height above the forearm's axis. Defaults: angles -40..40 every 10 degrees, Y -0.2..0.2 m and
+// Z 0..0.3 m every 0.025 m, all cores. Writes DIR/sweep.csv
+// (angle_deg,y_m,z_m,outcome,tool_arm_collision,peak_force_n) and one
 // DIR/sweep_angle_<deg>.svg map per angle, and prints each angle's success count and centroid.
 // Options take "--name=value" or "--name value". Exit code 0 on success, 2 on a bad argument, 1 when
 // an output cannot be written.
@@ -21,8 +22,8 @@
 #include <string>
 #include <vector>
 
-#include <toorad/toorad.hpp>
 #include <toorad/io/svg_sleeve_map.hpp>
+#include <toorad/toorad.hpp>
 
 namespace {
 
@@ -91,7 +92,8 @@ Arguments parse(int argc, char** argv) {
       while (start <= list.size()) {
         const auto comma = list.find(',', start);
         const double angle = parse_number(list.substr(start, comma - start), "--angles");
-        if (std::abs(angle) >= 90) throw toorad::InvalidArgument("--angles: " + list + ": each angle must be in (-90, 90)");
+        if (std::abs(angle) >= 90)
+          throw toorad::InvalidArgument("--angles: " + list + ": each angle must be in (-90, 90)");
         a.angles_deg.push_back(angle);
         if (comma == std::string::npos) break;
         start = comma + 1;
@@ -102,7 +104,8 @@ Arguments parse(int argc, char** argv) {
       a.z = parse_range(next(), "--z");
     } else if (arg == "--threads") {
       const double t = parse_number(next(), "--threads");
-      if (t < 0 || t > 1024 || t != std::floor(t)) throw toorad::InvalidArgument("--threads: must be an integer in [0, 1024]");
+      if (t < 0 || t > 1024 || t != std::floor(t))
+        throw toorad::InvalidArgument("--threads: must be an integer in [0, 1024]");
       a.threads = static_cast<int>(t);
     } else if (arg == "--out") {
       a.out = next();
@@ -207,7 +210,8 @@ int main(int argc, char** argv) {
     char title[128];
     std::snprintf(title, sizeof(title), "Sleeve pulled along the forearm at %g deg from horizontal", angle);
     std::ofstream svg(args.out + name);
-    svg << toorad::sleeve_map_svg(cells, ys.size() > 1 ? args.y.step : 0.025, zs.size() > 1 ? args.z.step : 0.025, title);
+    svg << toorad::sleeve_map_svg(cells, ys.size() > 1 ? args.y.step : 0.025, zs.size() > 1 ? args.z.step : 0.025,
+                                  title);
     if (!svg) {
       std::fprintf(stderr, "sleeve_sweep: cannot write %s%s\n", args.out.c_str(), name);
       return 1;

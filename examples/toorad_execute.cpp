@@ -11,8 +11,8 @@
 // Exit codes: 0 every subtask succeeded, 1 a subtask stopped safely, 2 bad input.
 #include <cmath>
 #include <cstdio>
-#include <memory>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -51,8 +51,9 @@ Arguments parse(int argc, char** argv) {
     } else if (arg == "--plot") {
       a.plot = next();
     } else if (arg == "--help" || arg == "-h") {
-      std::printf("usage: toorad_execute --plan plan.json [--profile P.json] [--motion still|drift|tremor|jerks|step]\n"
-                  "                      [--faults FILE] [--seed S] [--report FILE] [--trace FILE] [--plot FILE]\n");
+      std::printf(
+          "usage: toorad_execute --plan plan.json [--profile P.json] [--motion still|drift|tremor|jerks|step]\n"
+          "                      [--faults FILE] [--seed S] [--report FILE] [--trace FILE] [--plot FILE]\n");
       std::exit(0);
     } else {
       throw toorad::InvalidArgument("unknown argument '" + arg + "' (see --help)");
@@ -110,8 +111,9 @@ int main(int argc, char** argv) {
       if (std::isfinite(r.min_distance_m))
         std::snprintf(distance, sizeof distance, "%.1f-%.1f cm", r.min_distance_m * 100, r.max_distance_m * 100);
       std::printf("  %-16s %-8s %-22s %5.1f s (tracking %5.1f s)  goals %d/%d  peak %5.2f N  distance %s\n",
-                  toorad::to_string(s.subtask).c_str(), r.success ? "success" : "stopped", toorad::to_string(r.stop_reason),
-                  r.duration_s, r.tracking_s, r.goals_reached, r.goal_count, r.peak_force_n, distance);
+                  toorad::to_string(s.subtask).c_str(), r.success ? "success" : "stopped",
+                  toorad::to_string(r.stop_reason), r.duration_s, r.tracking_s, r.goals_reached, r.goal_count,
+                  r.peak_force_n, distance);
       if (trace_out.is_open()) toorad::write_trace_csv(trace_out, s.subtask, traces[i]);
     }
     const toorad::ExecutionInfo info{plan.profile, args.motion, args.seed};

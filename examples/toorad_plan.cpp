@@ -58,8 +58,9 @@ Arguments parse(int argc, char** argv) {
     } else if (arg == "--no-maps") {
       a.use_maps = false;
     } else if (arg == "--help" || arg == "-h") {
-      std::printf("usage: toorad_plan [--profile P.json] [--budget paper|fast] [--threads N] [--seed S] [--out DIR]\n"
-                  "                   [--maps DIR | --no-maps]\n");
+      std::printf(
+          "usage: toorad_plan [--profile P.json] [--budget paper|fast] [--threads N] [--seed S] [--out DIR]\n"
+          "                   [--maps DIR | --no-maps]\n");
       std::exit(0);
     } else {
       throw toorad::InvalidArgument("unknown argument '" + arg + "' (see --help)");
@@ -89,15 +90,17 @@ int main(int argc, char** argv) {
       // The shipped maps were labelled on the 50th-percentile left arm; arm angles are
       // mirror-symmetric, so they serve both arms of a symmetric model.
       const std::string hash = toorad::model_hash(profile);
-      for (toorad::SubtaskKind kind : {toorad::SubtaskKind::WholeArm, toorad::SubtaskKind::Forearm, toorad::SubtaskKind::UpperArm}) {
+      for (toorad::SubtaskKind kind :
+           {toorad::SubtaskKind::WholeArm, toorad::SubtaskKind::Forearm, toorad::SubtaskKind::UpperArm}) {
         const std::string path = args.maps + "/50th-percentile-left-" + toorad::to_string(kind) + ".csv";
         const toorad::FeasibilityDataset d = toorad::load_feasibility_dataset(path);
         if (d.header.kind != kind)
           throw toorad::InvalidArgument("'" + path + "' holds the " + toorad::to_string(d.header.kind) + " subtask");
         if (d.header.model_hash != hash)
-          std::fprintf(stderr, "toorad_plan: note: %s was labelled for model %s, this profile's model is %s "
-                               "(label_configurations --profile makes a personalized map)\n", path.c_str(),
-                       d.header.model_hash.c_str(), hash.c_str());
+          std::fprintf(stderr,
+                       "toorad_plan: note: %s was labelled for model %s, this profile's model is %s "
+                       "(label_configurations --profile makes a personalized map)\n",
+                       path.c_str(), d.header.model_hash.c_str(), hash.c_str());
         maps[static_cast<std::size_t>(kind)] =
             std::make_unique<toorad::RadiusNeighborsClassifier<double, 4>>(toorad::make_sleeve_map(d));
         problem.sleeve_maps[static_cast<std::size_t>(kind)] = maps[static_cast<std::size_t>(kind)].get();
@@ -107,14 +110,16 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "toorad_plan: %s\n", e.what());
     return 2;
   }
-  toorad::PlannerBudget budget = args.budget == "paper" ? toorad::PlannerBudget::paper() : toorad::PlannerBudget::fast();
+  toorad::PlannerBudget budget =
+      args.budget == "paper" ? toorad::PlannerBudget::paper() : toorad::PlannerBudget::fast();
   budget.arm_seed = args.seed;
 
   toorad::ThreadPool pool(args.threads);
   std::fprintf(stderr, "toorad_plan: %s, budget %s, %zu candidate sequences, %d threads\n", profile.name.c_str(),
                budget.name.c_str(), problem.sequences.size(), pool.size());
   const auto progress = [](const toorad::ProgressEvent& e) {
-    const double eta = e.done > 0 ? e.elapsed_seconds / static_cast<double>(e.done) * static_cast<double>(e.total - e.done) : 0;
+    const double eta =
+        e.done > 0 ? e.elapsed_seconds / static_cast<double>(e.done) * static_cast<double>(e.total - e.done) : 0;
     std::fprintf(stderr, "\r  %-16.*s %-14.*s %6lld/%-6lld best %8.3f  %5.1f s (about %.0f s left)   ",
                  static_cast<int>(e.stage.size()), e.stage.data(), static_cast<int>(e.detail.size()), e.detail.data(),
                  static_cast<long long>(e.done), static_cast<long long>(e.total), e.best, e.elapsed_seconds, eta);
@@ -132,8 +137,9 @@ int main(int argc, char** argv) {
                  toorad::render_svg(toorad::plan_scene(problem.human, problem.wheelchair, problem.robot, plan), svg));
       for (int index : plan.sequences[static_cast<std::size_t>(plan.best)].plans) {
         const toorad::SubtaskPlan& s = plan.subtasks[static_cast<std::size_t>(index)];
-        write_file(args.out + "/plan_" + toorad::to_string(s.subtask) + ".svg",
-                   toorad::render_svg(toorad::subtask_plan_scene(problem.human, problem.wheelchair, problem.robot, s), svg));
+        write_file(
+            args.out + "/plan_" + toorad::to_string(s.subtask) + ".svg",
+            toorad::render_svg(toorad::subtask_plan_scene(problem.human, problem.wheelchair, problem.robot, s), svg));
       }
     }
   } catch (const std::exception& e) {
@@ -161,12 +167,13 @@ int main(int argc, char** argv) {
   std::printf(" (score %.3f)\n", best.score);
   for (int index : best.plans) {
     const toorad::SubtaskPlan& s = plan.subtasks[static_cast<std::size_t>(index)];
-    std::printf("  %-15s arm (%.1f, %.1f, %.1f, %.1f) deg; PR2 at (%.2f, %.2f) m, %.0f deg, spine %.3f m; "
-                "R_reach %.2f, R_manip %.3f, F %.3f; %.1f + %.1f + %.1f s\n",
-                toorad::to_string(s.subtask).c_str(), s.best.a[0] * kDeg, s.best.a[1] * kDeg, s.best.a[2] * kDeg,
-                s.best.a[3] * kDeg, s.refined.config[0], s.refined.config[1], s.refined.config[2] * kDeg,
-                s.refined.config[3], s.refined.score.reach, s.refined.score.manipulability, s.objective, s.seconds_grid,
-                s.seconds_optimize, s.seconds_refine);
+    std::printf(
+        "  %-15s arm (%.1f, %.1f, %.1f, %.1f) deg; PR2 at (%.2f, %.2f) m, %.0f deg, spine %.3f m; "
+        "R_reach %.2f, R_manip %.3f, F %.3f; %.1f + %.1f + %.1f s\n",
+        toorad::to_string(s.subtask).c_str(), s.best.a[0] * kDeg, s.best.a[1] * kDeg, s.best.a[2] * kDeg,
+        s.best.a[3] * kDeg, s.refined.config[0], s.refined.config[1], s.refined.config[2] * kDeg, s.refined.config[3],
+        s.refined.score.reach, s.refined.score.manipulability, s.objective, s.seconds_grid, s.seconds_optimize,
+        s.seconds_refine);
   }
   std::printf("planned in %.1f s; wrote %s/plan.json, plan.svg\n", plan.seconds, args.out.c_str());
   return 0;

@@ -122,7 +122,8 @@ TEST_CASE("body: bad measurements are rejected naming the field", "[body]") {
       {"BodyMeasurements.shoulder_forward_m = 5", [](auto& m) { m.shoulder_forward_m = 5; }},
       {"BodyMeasurements.left.upper_arm_length_m = 0.04: must exceed upper_arm_proximal_radius_m = 0.053",
        [](auto& m) { m.left.upper_arm_length_m = 0.04; }},
-      {"BodyMeasurements.neck_height_m = 0.4: must exceed chest_height_m = 0.414", [](auto& m) { m.neck_height_m = 0.4; }},
+      {"BodyMeasurements.neck_height_m = 0.4: must exceed chest_height_m = 0.414",
+       [](auto& m) { m.neck_height_m = 0.4; }},
       {"BodyMeasurements.thigh_proximal_radius_m = -1", [](auto& m) { m.thigh_proximal_radius_m = -1; }},
       {"BodyMeasurements.head_radius_m = 0", [](auto& m) { m.head_radius_m = 0; }},
   };

@@ -50,8 +50,8 @@ TEST_CASE("body: upper arm not above horizontal", "[body]") {
 TEST_CASE("body: forearm elevation window and minimum elbow flexion and heading", "[body]") {
   RangeOfMotion<double> rom;
   rom.forearm_elevation_tolerance_rad = deg(30);
-  REQUIRE(check(rom, Side::Left, A(0, 0, 0, deg(90))).feasible);          // forearm horizontal
-  REQUIRE(check(rom, Side::Left, A(0, 0, 0, deg(60) + 1e-9)).feasible);   // just inside 30° below
+  REQUIRE(check(rom, Side::Left, A(0, 0, 0, deg(90))).feasible);         // forearm horizontal
+  REQUIRE(check(rom, Side::Left, A(0, 0, 0, deg(60) + 1e-9)).feasible);  // just inside 30° below
   REQUIRE(check(rom, Side::Left, A(0, 0, 0, deg(60) - 1e-6)).violation == Approx(1e-6).epsilon(1e-6));
   REQUIRE(check(rom, Side::Left, A(0, 0, 0, deg(50))).violation == Approx(deg(10)));
   REQUIRE(check(rom, Side::Left, A(0, 0, 0, deg(130))).violation == Approx(deg(10)));  // 40° above
@@ -61,12 +61,12 @@ TEST_CASE("body: forearm elevation window and minimum elbow flexion and heading"
   REQUIRE(check(elbow, Side::Right, A(0, 0, deg(45), deg(10))).violation == Approx(deg(20)));
   RangeOfMotion<double> heading;
   heading.upper_arm_heading_rad = std::make_pair(deg(30), deg(93));
-  REQUIRE(check(heading, Side::Left, A(deg(90), 0, 0, 0)).feasible);       // straight out: 90°
-  REQUIRE(check(heading, Side::Right, A(deg(90), 0, 0, 0)).feasible);      // mirrored
-  const auto forward = check(heading, Side::Left, A(0, 0, deg(90), 0));   // straight ahead: 0°
+  REQUIRE(check(heading, Side::Left, A(deg(90), 0, 0, 0)).feasible);     // straight out: 90°
+  REQUIRE(check(heading, Side::Right, A(deg(90), 0, 0, 0)).feasible);    // mirrored
+  const auto forward = check(heading, Side::Left, A(0, 0, deg(90), 0));  // straight ahead: 0°
   REQUIRE(forward.first_violated == RomConstraint::Heading);
   REQUIRE(forward.violation == Approx(deg(30)));
-  REQUIRE(check(heading, Side::Left, A::Zero()).feasible);                 // hanging: undefined, not checked
+  REQUIRE(check(heading, Side::Left, A::Zero()).feasible);  // hanging: undefined, not checked
 }
 
 TEST_CASE("body: elbow range coupled to shoulder elevation interpolates its table", "[body]") {

@@ -94,8 +94,9 @@ TEST_CASE("sleeve: the tube has the requested openings and grip", "[cloth][sleev
   CHECK(sleeve.mesh.gripped.size() == 10);  // arc 0.16 m at a 0.0152 m spacing: 5 on each side of the top
   // The two particles beside the top, half a step from it on either side of the plane y = 0.
   const double half_step = M_PI / p.around;
-  CHECK((sleeve.mesh.positions.col(0) - V3(0, radius * std::sin(half_step), radius * (std::cos(half_step) - 1))).norm() <
-        1e-15);
+  CHECK(
+      (sleeve.mesh.positions.col(0) - V3(0, radius * std::sin(half_step), radius * (std::cos(half_step) - 1))).norm() <
+      1e-15);
   // Exact mirror symmetry about y = 0, declared: particle (k, j) ↔ (k, around − 1 − j).
   REQUIRE(sleeve.mesh.mirror.size() == static_cast<std::size_t>(p.around * p.rings));
   for (int k = 0; k < p.rings; ++k) {
@@ -105,7 +106,8 @@ TEST_CASE("sleeve: the tube has the requested openings and grip", "[cloth][sleev
       const V3 a = sleeve.mesh.positions.col(i), b = sleeve.mesh.positions.col(image);
       CHECK((a.x() == b.x() && a.y() == -b.y() && a.z() == b.z()));
       CHECK(a.y() != 0);
-      CHECK(sleeve.mesh.particle_masses[static_cast<std::size_t>(i)] == sleeve.mesh.particle_masses[static_cast<std::size_t>(image)]);
+      CHECK(sleeve.mesh.particle_masses[static_cast<std::size_t>(i)] ==
+            sleeve.mesh.particle_masses[static_cast<std::size_t>(image)]);
     }
   }
   double mass = 0;
@@ -139,19 +141,22 @@ TEST_CASE("sleeve: bad parameters are named", "[cloth][sleeve][validation]") {
                    ClothData<double> data(trial().model);
                    SleeveTrialOptions<double> options;
                    options.speed = 0;
-                   run_sleeve_trial(trial().model, data, trial().sleeve, arm, straight_pull_path(arm, 0.0, 0.1), options);
+                   run_sleeve_trial(trial().model, data, trial().sleeve, arm, straight_pull_path(arm, 0.0, 0.1),
+                                    options);
                  }),
                  "SleeveTrialOptions.speed = 0"));
   CHECK(contains(invalid_argument_message([&] {
                    ClothData<double> data(trial().model);
                    SleeveTrialOptions<double> options;
                    options.rule.stall_distance = NAN;
-                   run_sleeve_trial(trial().model, data, trial().sleeve, arm, straight_pull_path(arm, 0.0, 0.1), options);
+                   run_sleeve_trial(trial().model, data, trial().sleeve, arm, straight_pull_path(arm, 0.0, 0.1),
+                                    options);
                  }),
                  "SleeveTrialOptions.rule.stall_distance = nan"));
   CHECK(contains(invalid_argument_message([&] {
                    ClothData<double> data(trial().model);
-                   run_sleeve_trial(trial().model, data, trial().sleeve, SleeveArm<double>{}, straight_pull_path(arm, 0.0, 0.1));
+                   run_sleeve_trial(trial().model, data, trial().sleeve, SleeveArm<double>{},
+                                    straight_pull_path(arm, 0.0, 0.1));
                  }),
                  "the arm has no axis"));
 }
@@ -171,7 +176,7 @@ TEST_CASE("sleeve: the arm axis measures progress from the fist's tip", "[cloth]
   CHECK((path[0].translation() - V3(0.6498, -0.02, 0.1)).norm() < 1e-12);
   CHECK((path[1].translation() - V3(0, -0.02, 0.1)).norm() < 1e-12);
   CHECK((path[0].linear().col(0) - V3(-1, 0, 0)).norm() < 1e-12);  // x: towards the elbow
-  CHECK(path[0].linear().col(2).z() == Approx(1));                  // z: up
+  CHECK(path[0].linear().col(2).z() == Approx(1));                 // z: up
 }
 
 TEST_CASE("sleeve: rim encirclement on constructed loops", "[cloth][sleeve]") {
@@ -219,12 +224,12 @@ TEST_CASE("sleeve: the outcome rule on constructed runs", "[cloth][sleeve]") {
   CHECK(success.reached_goal);
   CHECK(success.force_cost == 0);
   CHECK(run(0.01, 1, 0.5).outcome == SleeveOutcome::Missed);  // never round the arm
-  const auto stuck = run(0.01, 0.2, 0.05);                     // stops at 0.2 while the tool goes on
+  const auto stuck = run(0.01, 0.2, 0.05);                    // stops at 0.2 while the tool goes on
   CHECK(stuck.outcome == SleeveOutcome::Caught);
   CHECK(stuck.stalled);
   CHECK(stuck.final_extra_lag == Approx(0.14));
   CHECK(run(0.01, 0.05, 0.0).outcome == SleeveOutcome::Caught);  // stuck on the fist, touching
-  const auto pulled = run(0.01, 1, 0.05, 16);                       // arrives, but at 16 N
+  const auto pulled = run(0.01, 1, 0.05, 16);                    // arrives, but at 16 N
   CHECK(pulled.outcome == SleeveOutcome::Caught);
   CHECK(pulled.force_cost == Approx(15.0 / 9));
   CHECK(to_string(SleeveOutcome::Caught) == std::string("caught"));
@@ -315,7 +320,8 @@ TEST_CASE("sleeve: hanging from the tool it keeps its length and weighs on the t
   }
   double free_mass = 0;
   for (int i = 0; i < t.model.particle_count(); ++i) {
-    if (t.model.inverse_masses()[static_cast<std::size_t>(i)] > 0) free_mass += t.model.masses()[static_cast<std::size_t>(i)];
+    if (t.model.inverse_masses()[static_cast<std::size_t>(i)] > 0)
+      free_mass += t.model.masses()[static_cast<std::size_t>(i)];
   }
   INFO("max strain " << worst << ", mean " << worst_mean << ", tool force " << data.tool_force.transpose());
   CHECK(worst_mean <= 0.01);
@@ -325,13 +331,15 @@ TEST_CASE("sleeve: hanging from the tool it keeps its length and weighs on the t
 
 // Hidden (cost ≈ 20 s of CPU in release): run by ctest only in optimized builds, see
 // tests/CMakeLists.txt.
-TEST_CASE("sleeve: outcomes on a 9 x 9 grid are mirror-symmetric and centred 0.10 m up (T8d T8f)", "[cloth][sleeve][.slow]") {
+TEST_CASE("sleeve: outcomes on a 9 x 9 grid are mirror-symmetric and centred 0.10 m up (T8d T8f)",
+          "[cloth][sleeve][.slow]") {
   const std::vector<double> ys = {-0.2, -0.15, -0.1, -0.05, 0, 0.05, 0.1, 0.15, 0.2};
   std::vector<double> zs;
   for (int j = 0; j < 9; ++j) zs.push_back(0.3 * j / 8);
   std::vector<SleeveOutcome> outcome(ys.size() * zs.size());
   ThreadPool pool(2);
-  parallel_for(&pool, outcome.size(), [&](std::size_t k) { outcome[k] = trial().run(ys[k % 9], zs[k / 9], 0.15).outcome(); });
+  parallel_for(&pool, outcome.size(),
+               [&](std::size_t k) { outcome[k] = trial().run(ys[k % 9], zs[k / 9], 0.15).outcome(); });
   int agree = 0, successes = 0;
   double centroid_z = 0;
   std::string map;

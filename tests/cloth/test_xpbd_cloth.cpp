@@ -54,7 +54,8 @@ ClothMesh<double> chain(const std::vector<Vec<double, 3>>& points, double node_m
   ClothMesh<double> mesh;
   mesh.positions.resize(3, static_cast<Eigen::Index>(points.size()));
   for (std::size_t i = 0; i < points.size(); ++i) mesh.positions.col(static_cast<Eigen::Index>(i)) = points[i];
-  for (std::size_t i = 0; i + 1 < points.size(); ++i) mesh.edges.push_back({static_cast<int>(i), static_cast<int>(i + 1)});
+  for (std::size_t i = 0; i + 1 < points.size(); ++i)
+    mesh.edges.push_back({static_cast<int>(i), static_cast<int>(i + 1)});
   mesh.particle_masses.assign(points.size(), node_mass);
   return mesh;
 }
@@ -230,7 +231,8 @@ TEST_CASE("cloth: no particle ends a substep inside a capsule (T4)", "[cloth][or
     int touching = 0;
     for (int s = 0; s < 1800; ++s) {
       step(model, data, data.X_WT);
-      for (int i = 0; i < model.particle_count(); ++i) worst = std::min(worst, capsule.signed_distance(data.position(i)));
+      for (int i = 0; i < model.particle_count(); ++i)
+        worst = std::min(worst, capsule.signed_distance(data.position(i)));
     }
     for (int i = 0; i < model.particle_count(); ++i) {
       lowest_end = std::min(lowest_end, data.z[static_cast<std::size_t>(i)]);
@@ -373,7 +375,9 @@ TEST_CASE("cloth: a strip over a capsule stays with friction and slides off with
     parameters.damping = 0.5;
     ClothModel<double> model(mesh, parameters);
     ClothData<double> data(model);
-    set_colliders(model, data, std::vector<TaperedCapsule<double>>{make_tapered_capsule<double>({0, -0.2, 0}, {0, 0.2, 0}, 0.05, 0.05)});
+    set_colliders(
+        model, data,
+        std::vector<TaperedCapsule<double>>{make_tapered_capsule<double>({0, -0.2, 0}, {0, 0.2, 0}, 0.05, 0.05)});
     for (int f = 0; f < 180; ++f) step(model, data, data.X_WT);
     Vec<double, 3> centre = Vec<double, 3>::Zero();
     for (int i = 0; i < model.particle_count(); ++i) centre += data.position(i) / model.particle_count();
@@ -408,7 +412,8 @@ TEST_CASE("cloth: a cloth lying on a plane presses with its weight", "[cloth][ph
   ClothParameters<double> parameters;
   ClothModel<double> model(mesh, parameters);
   ClothData<double> data(model);
-  set_colliders(model, data, std::vector<TaperedCapsule<double>>{}, std::vector<ClothPlane<double>>{{Vec<double, 3>::UnitZ(), 0}});
+  set_colliders(model, data, std::vector<TaperedCapsule<double>>{},
+                std::vector<ClothPlane<double>>{{Vec<double, 3>::UnitZ(), 0}});
   for (int f = 0; f < 60; ++f) step(model, data, data.X_WT);
   REQUIRE(data.contact_forces.size() == 1);
   CHECK(data.contact_forces[0].z() == Approx(-0.05 * kG).epsilon(1e-6));
@@ -421,7 +426,9 @@ TEST_CASE("cloth: float and double agree on a short drop", "[cloth]") {
                                        {0, Scalar(0.5), 0}, 12, 12, Scalar(0.05));
     ClothModel<Scalar> model(mesh, ClothParameters<Scalar>{});
     ClothData<Scalar> data(model);
-    set_colliders(model, data, std::vector<TaperedCapsule<Scalar>>{make_tapered_capsule<Scalar>({0, Scalar(-0.3), 0}, {0, Scalar(0.3), 0}, Scalar(0.05), Scalar(0.05))});
+    set_colliders(model, data,
+                  std::vector<TaperedCapsule<Scalar>>{make_tapered_capsule<Scalar>(
+                      {0, Scalar(-0.3), 0}, {0, Scalar(0.3), 0}, Scalar(0.05), Scalar(0.05))});
     for (int f = 0; f < 30; ++f) step(model, data, data.X_WT);
     return std::vector<double>(data.z.begin(), data.z.end());
   };
@@ -459,9 +466,11 @@ TEST_CASE("cloth: the model names bad input", "[cloth][validation]") {
   CHECK(contains(message([](auto& m) { m.edges = {{3, 3}}; }, keep_parameters), "ClothMesh.edges[0] = (3, 3)"));
   CHECK(contains(message(keep_mesh, [](auto& p) { p.substeps = 0; }), "ClothParameters.substeps = 0"));
   CHECK(contains(message(keep_mesh, [](auto& p) { p.frame_dt = INFINITY; }), "ClothParameters.frame_dt = inf"));
-  CHECK(contains(message(keep_mesh, [](auto& p) { p.bending_compliance = -1; }), "ClothParameters.bending_compliance = -1"));
+  CHECK(contains(message(keep_mesh, [](auto& p) { p.bending_compliance = -1; }),
+                 "ClothParameters.bending_compliance = -1"));
   CHECK(contains(message(keep_mesh, [](auto& p) { p.tether_slack = 0.5; }), "ClothParameters.tether_slack = 0.5"));
-  CHECK(contains(message(keep_mesh, [](auto& p) { p.kinetic_friction = NAN; }), "ClothParameters.kinetic_friction = nan"));
+  CHECK(contains(message(keep_mesh, [](auto& p) { p.kinetic_friction = NAN; }),
+                 "ClothParameters.kinetic_friction = nan"));
   CHECK(contains(message(keep_mesh, keep_parameters), "no exception"));
 
   ClothModel<double> model(good(), ClothParameters<double>{});
@@ -513,8 +522,10 @@ TEST_CASE("cloth: a step allocates nothing", "[cloth][alloc]") {
   parameters.iterations = 2;
   ClothModel<float> model(mesh, parameters);
   ClothData<float> data(model);
-  set_colliders(model, data, std::vector<TaperedCapsule<float>>{make_tapered_capsule<float>({0, -0.3f, 0}, {0, 0.3f, 0}, 0.05f, 0.05f)},
-                std::vector<ClothPlane<float>>{{Vec<float, 3>::UnitZ(), -0.3f}});
+  set_colliders(
+      model, data,
+      std::vector<TaperedCapsule<float>>{make_tapered_capsule<float>({0, -0.3f, 0}, {0, 0.3f, 0}, 0.05f, 0.05f)},
+      std::vector<ClothPlane<float>>{{Vec<float, 3>::UnitZ(), -0.3f}});
   Iso3<float> X_WT = Iso3<float>::Identity();
   long allocations = 0;
   {

@@ -15,7 +15,8 @@ TEST_CASE("control: the capacitive model is the authors' formula", "[control]") 
   CHECK(capacitive_distance(m, 100) == Approx(1.101 / 2.687));
   // A reading below the baseline means closer.
   CHECK(capacitive_distance(m, -10) == Approx(1.101 / 16.187));
-  for (double d : {0.01, 0.03, 0.05, 0.08, 0.1, 0.3}) CHECK(capacitive_distance(m, capacitive_raw(m, d)) == Approx(d).epsilon(1e-12));
+  for (double d : {0.01, 0.03, 0.05, 0.08, 0.1, 0.3})
+    CHECK(capacitive_distance(m, capacitive_raw(m, d)) == Approx(d).epsilon(1e-12));
   // Nearer arm, lower raw reading.
   CHECK(capacitive_raw(m, 0.02) < capacitive_raw(m, 0.05));
 }
@@ -23,7 +24,8 @@ TEST_CASE("control: the capacitive model is the authors' formula", "[control]") 
 TEST_CASE("control: a bad capacitive model names its field", "[control]") {
   CapacitiveModel m;
   m.offset = 3.0;  // offset + clamp = -0.5: infinite distances
-  CHECK(invalid_argument_message([&] { m.validate(); }).find("CapacitiveModel.offset + clamp = -0.5") != std::string::npos);
+  CHECK(invalid_argument_message([&] { m.validate(); }).find("CapacitiveModel.offset + clamp = -0.5") !=
+        std::string::npos);
   m = CapacitiveModel{};
   m.range_m = 0;
   CHECK(invalid_argument_message([&] { m.validate(); }).find("CapacitiveModel.range_m = 0") != std::string::npos);

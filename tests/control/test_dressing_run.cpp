@@ -22,7 +22,8 @@ struct Setup {
   std::vector<TickRecord> trace;
 
   SubtaskReport run(const ExecutionSettings& settings, int subtask = 0) {
-    return execute_subtask(mock, *executor, control_plan().subtasks[static_cast<std::size_t>(subtask)], subtask, settings, &trace);
+    return execute_subtask(mock, *executor, control_plan().subtasks[static_cast<std::size_t>(subtask)], subtask,
+                           settings, &trace);
   }
 };
 
@@ -177,7 +178,9 @@ TEST_CASE("control: bad run options name their field", "[control]") {
   o.ticks_after_stop = -2;
   CHECK(invalid_argument_message([&] { o.validate(); }).find("ticks_after_stop = -2") != std::string::npos);
   Setup s;
-  CHECK(invalid_argument_message([&] { run_subtask(s.mock, *s.executor, RunOptions{}); }).find("start() the executor first") != std::string::npos);
+  CHECK(invalid_argument_message([&] {
+          run_subtask(s.mock, *s.executor, RunOptions{});
+        }).find("start() the executor first") != std::string::npos);
 }
 
 TEST_CASE("control: after a reset the executor resumes from the measured pose and completes", "[control]") {

@@ -44,7 +44,8 @@ struct Feed {
 struct Controller {
   std::unique_ptr<DressingExecutor> executor;
   Command command;
-  explicit Controller(const ExecutorOptions& o = {}) : executor(std::make_unique<DressingExecutor>(control_problem().robot, o)) {
+  explicit Controller(const ExecutorOptions& o = {})
+      : executor(std::make_unique<DressingExecutor>(control_problem().robot, o)) {
     const PlannedSubtask& p = control_plan().subtasks[0];
     executor->start(gripper_goals_in_base(p), p.joint_path);
   }
@@ -191,8 +192,8 @@ TEST_CASE("control: the distance servo approaches when far and backs off twice a
   };
   CHECK(step_z(0.052) == 0);  // in the dead band
   CHECK(step_z(0.047) == 0);
-  CHECK(step_z(0.09) < 0);   // toward the arm (−z)
-  CHECK(step_z(0.02) > 0);   // away
+  CHECK(step_z(0.09) < 0);  // toward the arm (−z)
+  CHECK(step_z(0.02) > 0);  // away
 }
 
 TEST_CASE("control: the distance step is the gain times the error and doubled when too close", "[control]") {
@@ -226,7 +227,9 @@ TEST_CASE("control: a timeout from the runner latches like any stop", "[control]
 TEST_CASE("control: bad executor options and goals name their field", "[control]") {
   ExecutorOptions o;
   o.kp = -1;
-  CHECK(invalid_argument_message([&] { DressingExecutor(control_problem().robot, o); }).find("ExecutorOptions.kp = -1") != std::string::npos);
+  CHECK(invalid_argument_message([&] {
+          DressingExecutor(control_problem().robot, o);
+        }).find("ExecutorOptions.kp = -1") != std::string::npos);
   o = ExecutorOptions{};
   o.rate_hz = 0;
   CHECK(invalid_argument_message([&] { o.validate(); }).find("rate_hz = 0") != std::string::npos);
@@ -238,15 +241,19 @@ TEST_CASE("control: bad executor options and goals name their field", "[control]
   CHECK(invalid_argument_message([&] { executor->start(none); }).find("0 goals") != std::string::npos);
   std::vector<Iso3<double>> goals(2, Iso3<double>::Identity());
   goals[1].linear() *= 2;
-  CHECK(invalid_argument_message([&] { executor->start(goals); }).find("goal 1 has no rotation matrix") != std::string::npos);
+  CHECK(invalid_argument_message([&] { executor->start(goals); }).find("goal 1 has no rotation matrix") !=
+        std::string::npos);
   goals[1] = Iso3<double>::Identity();
   goals[0].translation().x() = kNaN;
   CHECK(invalid_argument_message([&] { executor->start(goals); }).find("goal 0 is not finite") != std::string::npos);
   goals[0] = Iso3<double>::Identity();
   const std::vector<Vec<double, 7>> joints(3, Vec<double, 7>::Zero());
-  CHECK(invalid_argument_message([&] { executor->start(goals, joints); }).find("3 planned joint vectors for 2 goals") != std::string::npos);
+  CHECK(invalid_argument_message([&] { executor->start(goals, joints); }).find("3 planned joint vectors for 2 goals") !=
+        std::string::npos);
   const std::vector<Iso3<double>> too_many(DressingExecutor::kMaxGoals + 1, Iso3<double>::Identity());
   const std::vector<Vec<double, 7>> joints_for_all(too_many.size(), Vec<double, 7>::Zero());
-  CHECK(invalid_argument_message([&] { executor->start(too_many, joints_for_all); }).find("129 goals, expected 1 to 128") != std::string::npos);
+  CHECK(invalid_argument_message([&] {
+          executor->start(too_many, joints_for_all);
+        }).find("129 goals, expected 1 to 128") != std::string::npos);
   CHECK(executor->phase() == ExecutorPhase::Idle);
 }

@@ -31,12 +31,23 @@ TEST_CASE("control: fault names round-trip", "[control]") {
 
 TEST_CASE("control: bad faults name their field", "[control]") {
   FaultPlan p;
-  CHECK(invalid_argument_message([&] { p.add({FaultKind::FtSpike, -1, 2, 30}); }).find("fault ft_spike.start_s = -1") != std::string::npos);
-  CHECK(invalid_argument_message([&] { p.add({FaultKind::FtDropout, 3, 2, 0}); }).find("end_s = 2: must be > start_s = 3") != std::string::npos);
-  CHECK(invalid_argument_message([&] { p.add({FaultKind::CapacitiveNoise, 1, 2, 0}); }).find("capacitive_noise.magnitude = 0") != std::string::npos);
-  CHECK(invalid_argument_message([&] { p.add({FaultKind::Jitter, 1, 2, 0.05}); }).find("must be < 0.025 s") != std::string::npos);
-  CHECK(invalid_argument_message([&] { p.add({FaultKind::FtSpike, 1, 2, std::numeric_limits<double>::infinity()}); })
-            .find("magnitude = inf: must be finite") != std::string::npos);
+  CHECK(invalid_argument_message([&] {
+          p.add({FaultKind::FtSpike, -1, 2, 30});
+        }).find("fault ft_spike.start_s = -1") != std::string::npos);
+  CHECK(invalid_argument_message([&] {
+          p.add({FaultKind::FtDropout, 3, 2, 0});
+        }).find("end_s = 2: must be > start_s = 3") != std::string::npos);
+  CHECK(invalid_argument_message([&] {
+          p.add({FaultKind::CapacitiveNoise, 1, 2, 0});
+        }).find("capacitive_noise.magnitude = 0") != std::string::npos);
+  CHECK(invalid_argument_message([&] {
+          p.add({FaultKind::Jitter, 1, 2, 0.05});
+        }).find("must be < 0.025 s") != std::string::npos);
+  CHECK(invalid_argument_message([&] {
+          p.add({FaultKind::FtSpike, 1, 2, std::numeric_limits<double>::infinity()});
+        }).find("magnitude = inf: must be finite") != std::string::npos);
   for (int i = 0; i < FaultPlan::kCapacity; ++i) p.add({FaultKind::EmergencyStop, 1.0 * i});
-  CHECK(invalid_argument_message([&] { p.add({FaultKind::EmergencyStop, 0}); }).find("more than 32 faults") != std::string::npos);
+  CHECK(invalid_argument_message([&] {
+          p.add({FaultKind::EmergencyStop, 0});
+        }).find("more than 32 faults") != std::string::npos);
 }

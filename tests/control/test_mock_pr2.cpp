@@ -52,11 +52,12 @@ TEST_CASE("control: the mock follows the ros2_control lifecycle", "[control]") {
   CHECK(mock.on_activate() == CallbackReturn::Failure);  // configure first
   REQUIRE(mock.on_configure() == CallbackReturn::Success);
   CHECK(mock.lifecycle() == LifecycleState::Inactive);
-  CHECK(mock.read(Time{0}, Duration{0}, s) == ReturnType::Ok);  // states can be read when inactive
+  CHECK(mock.read(Time{0}, Duration{0}, s) == ReturnType::Ok);              // states can be read when inactive
   CHECK(mock.write(Time{0}, Duration{0}, Command{}) == ReturnType::Error);  // but commands are refused
   REQUIRE(mock.on_activate() == CallbackReturn::Success);
   CHECK(mock.write(Time{0}, Duration{0}, Command{}) == ReturnType::Ok);
-  CHECK(invalid_argument_message([&] { mock.set_scenario(plan_scenario()); }).find("deactivate first") != std::string::npos);
+  CHECK(invalid_argument_message([&] { mock.set_scenario(plan_scenario()); }).find("deactivate first") !=
+        std::string::npos);
   CHECK(mock.read(Time{-1}, Duration{0}, s) == ReturnType::Error);  // time runs backwards
   Command bad;
   bad.arm_velocity[2] = std::nan("");
@@ -69,7 +70,9 @@ TEST_CASE("control: a bad scenario names its field", "[control]") {
   MockPr2 mock(control_problem().robot, control_problem().human);
   MockScenario s = plan_scenario();
   s.arm[3] = 0.5;  // elbow flex above its upper limit 0
-  CHECK(invalid_argument_message([&] { mock.set_scenario(s); }).find("r_elbow_flex_joint) = 0.5 is outside [-2.3213, 0]") != std::string::npos);
+  CHECK(invalid_argument_message([&] {
+          mock.set_scenario(s);
+        }).find("r_elbow_flex_joint) = 0.5 is outside [-2.3213, 0]") != std::string::npos);
   s = plan_scenario();
   s.robot[3] = 0.4;
   CHECK(invalid_argument_message([&] { mock.set_scenario(s); }).find("torso_lift_joint) = 0.4") != std::string::npos);
@@ -78,8 +81,9 @@ TEST_CASE("control: a bad scenario names its field", "[control]") {
   CHECK(invalid_argument_message([&] { mock.set_scenario(s); }).find("present_duration_s = -1") != std::string::npos);
   MockPr2Config c;
   c.contact_stiffness = 0;
-  CHECK(invalid_argument_message([&] { MockPr2(control_problem().robot, control_problem().human, c); })
-            .find("MockPr2Config.contact_stiffness = 0") != std::string::npos);
+  CHECK(invalid_argument_message([&] {
+          MockPr2(control_problem().robot, control_problem().human, c);
+        }).find("MockPr2Config.contact_stiffness = 0") != std::string::npos);
 }
 
 TEST_CASE("control: the mock arm integrates joint velocities under the URDF limits", "[control]") {
@@ -172,10 +176,10 @@ TEST_CASE("control: every sensor fault shows in read() only in its window", "[co
     double magnitude;
   };
   const Case cases[] = {{FaultKind::CapacitiveDropout, 0}, {FaultKind::CapacitiveNoise, 0.01},
-                        {FaultKind::CapacitiveBias, 0.02},  {FaultKind::CapacitiveStuck, 0},
-                        {FaultKind::FtSpike, 30},           {FaultKind::FtDropout, 0},
-                        {FaultKind::FtSaturation, 0.01},    {FaultKind::MissedTicks, 0},
-                        {FaultKind::EmergencyStop, 0},      {FaultKind::CommunicationFailure, 0}};
+                        {FaultKind::CapacitiveBias, 0.02}, {FaultKind::CapacitiveStuck, 0},
+                        {FaultKind::FtSpike, 30},          {FaultKind::FtDropout, 0},
+                        {FaultKind::FtSaturation, 0.01},   {FaultKind::MissedTicks, 0},
+                        {FaultKind::EmergencyStop, 0},     {FaultKind::CommunicationFailure, 0}};
   for (const Case& c : cases) {
     INFO(to_string(c.kind));
     MockScenario s = plan_scenario();
@@ -189,26 +193,44 @@ TEST_CASE("control: every sensor fault shows in read() only in its window", "[co
     const State& during = rig.state;
     const State& reference = clean.state;
     switch (c.kind) {
-      case FaultKind::CapacitiveDropout: CHECK_FALSE(during.capacitive.valid); break;
-      case FaultKind::CapacitiveNoise: CHECK(during.capacitive.distance_m != reference.capacitive.distance_m); break;
+      case FaultKind::CapacitiveDropout:
+        CHECK_FALSE(during.capacitive.valid);
+        break;
+      case FaultKind::CapacitiveNoise:
+        CHECK(during.capacitive.distance_m != reference.capacitive.distance_m);
+        break;
       case FaultKind::CapacitiveBias:
         CHECK(during.capacitive.distance_m - reference.capacitive.distance_m == Approx(0.02).margin(1e-12));
         break;
       case FaultKind::CapacitiveStuck:
         CHECK(during.capacitive.stamp.ns < 3000000000);  // the reading taken just before the fault
         CHECK(during.capacitive.valid);
-        CHECK(during.stamp.ns == 3500000000);            // the rest keeps going
+        CHECK(during.stamp.ns == 3500000000);  // the rest keeps going
         break;
-      case FaultKind::FtSpike: CHECK(during.ft.force.norm() > 29); break;
-      case FaultKind::FtDropout: CHECK_FALSE(during.ft.valid); CHECK(std::isnan(during.ft.force.x())); break;
-      case FaultKind::FtSaturation: CHECK(during.ft.saturated); CHECK(during.ft.force.cwiseAbs().maxCoeff() <= 0.01); break;
+      case FaultKind::FtSpike:
+        CHECK(during.ft.force.norm() > 29);
+        break;
+      case FaultKind::FtDropout:
+        CHECK_FALSE(during.ft.valid);
+        CHECK(std::isnan(during.ft.force.x()));
+        break;
+      case FaultKind::FtSaturation:
+        CHECK(during.ft.saturated);
+        CHECK(during.ft.force.cwiseAbs().maxCoeff() <= 0.01);
+        break;
       case FaultKind::MissedTicks:
         CHECK(during.sequence == before.sequence + 9);  // the last sample before 3 s (2.55 … 2.95 s)
         CHECK(during.stamp.ns == 2950000000);
         break;
-      case FaultKind::EmergencyStop: CHECK(during.emergency_stop); CHECK_FALSE(reference.emergency_stop); break;
-      case FaultKind::CommunicationFailure: CHECK(rig.tick() == ReturnType::Error); break;
-      default: FAIL("unexpected kind");
+      case FaultKind::EmergencyStop:
+        CHECK(during.emergency_stop);
+        CHECK_FALSE(reference.emergency_stop);
+        break;
+      case FaultKind::CommunicationFailure:
+        CHECK(rig.tick() == ReturnType::Error);
+        break;
+      default:
+        FAIL("unexpected kind");
     }
     rig.run_to(4.5);
     clean.run_to(4.5);
@@ -243,7 +265,8 @@ TEST_CASE("control: the person's motion moves the arm about the shoulder", "[con
   CHECK(shoulder == reference.mock.truth().arm[0].p0);
   // Rigid: same distance from the shoulder; turned by the step's 5 degrees.
   CHECK((a.p1 - shoulder).norm() == Approx((b.p1 - shoulder).norm()).epsilon(1e-12));
-  const double angle = std::acos(std::clamp((a.p1 - shoulder).normalized().dot((b.p1 - shoulder).normalized()), -1.0, 1.0));
+  const double angle =
+      std::acos(std::clamp((a.p1 - shoulder).normalized().dot((b.p1 - shoulder).normalized()), -1.0, 1.0));
   CHECK(angle > 0.5 * M_PI / 180);
   CHECK(angle <= 5 * M_PI / 180 + 1e-9);
 }

@@ -23,7 +23,8 @@ TEST_CASE("control: a still person does not move", "[control]") {
 }
 
 TEST_CASE("control: person motion is a function of the seed and time", "[control]") {
-  for (PersonMotionKind k : {PersonMotionKind::Drift, PersonMotionKind::Tremor, PersonMotionKind::Jerks, PersonMotionKind::Step}) {
+  for (PersonMotionKind k :
+       {PersonMotionKind::Drift, PersonMotionKind::Tremor, PersonMotionKind::Jerks, PersonMotionKind::Step}) {
     const PersonMotion a(of(k), 11), b(of(k), 11), c(of(k), 12);
     bool differs = false;
     for (int i = 0; i < 2000; ++i) {

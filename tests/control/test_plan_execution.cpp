@@ -72,20 +72,23 @@ TEST_CASE("control: the plan's subtasks become mock scenarios", "[control]") {
   CHECK((robot_base_pose(p.robot) * goals.back()).isApprox(p.gripper_W.back(), 1e-12));
   PlannedSubtask empty = p;
   empty.joint_path.clear();
-  CHECK(invalid_argument_message([&] { mock_scenario(empty, 0, settings); }).find("no joint path") != std::string::npos);
+  CHECK(invalid_argument_message([&] { mock_scenario(empty, 0, settings); }).find("no joint path") !=
+        std::string::npos);
 }
 
 TEST_CASE("control: a gently moving person is dressed along the whole plan", "[control]") {
   MockPr2 mock(control_problem().robot, control_problem().human);
   auto executor = std::make_unique<DressingExecutor>(control_problem().robot);
   std::vector<TickRecord> trace;
-  for (PersonMotionKind kind : {PersonMotionKind::Still, PersonMotionKind::Drift, PersonMotionKind::Tremor, PersonMotionKind::Step}) {
+  for (PersonMotionKind kind :
+       {PersonMotionKind::Still, PersonMotionKind::Drift, PersonMotionKind::Tremor, PersonMotionKind::Step}) {
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       for (int i = 0; i < static_cast<int>(control_plan().subtasks.size()); ++i) {
         ExecutionSettings settings;
         settings.motion.kind = kind;
         settings.seed = seed;
-        const SubtaskReport r = execute_subtask(mock, *executor, control_plan().subtasks[static_cast<std::size_t>(i)], i, settings, &trace);
+        const SubtaskReport r =
+            execute_subtask(mock, *executor, control_plan().subtasks[static_cast<std::size_t>(i)], i, settings, &trace);
         INFO(to_string(kind) << " seed " << seed << " subtask " << i << ": " << to_string(r.stop_reason));
         CHECK(r.success);
         check_invariants(r, trace, executor->options().force_limit_n);
@@ -122,14 +125,29 @@ TEST_CASE("control: the fault matrix keeps every safety invariant", "[control][f
       if (c < kFaultKindCount) {
         f.kind = static_cast<FaultKind>(c);
         switch (f.kind) {
-          case FaultKind::CapacitiveNoise: f.magnitude = rng.uniform(0.001, 0.02); break;
-          case FaultKind::CapacitiveBias: f.magnitude = rng.uniform(-0.03, 0.03); break;
-          case FaultKind::FtSpike: f.magnitude = rng.uniform(5, 60); break;
-          case FaultKind::FtSaturation: f.magnitude = rng.uniform(0.5, 10); break;
-          case FaultKind::Jitter: f.start_s = 0; f.end_s = 1000; f.magnitude = rng.uniform(0.001, 0.02); break;
+          case FaultKind::CapacitiveNoise:
+            f.magnitude = rng.uniform(0.001, 0.02);
+            break;
+          case FaultKind::CapacitiveBias:
+            f.magnitude = rng.uniform(-0.03, 0.03);
+            break;
+          case FaultKind::FtSpike:
+            f.magnitude = rng.uniform(5, 60);
+            break;
+          case FaultKind::FtSaturation:
+            f.magnitude = rng.uniform(0.5, 10);
+            break;
+          case FaultKind::Jitter:
+            f.start_s = 0;
+            f.end_s = 1000;
+            f.magnitude = rng.uniform(0.001, 0.02);
+            break;
           case FaultKind::EmergencyStop:
-          case FaultKind::CommunicationFailure: f.end_s = std::numeric_limits<double>::infinity(); break;
-          default: break;
+          case FaultKind::CommunicationFailure:
+            f.end_s = std::numeric_limits<double>::infinity();
+            break;
+          default:
+            break;
         }
         settings.faults.add(f);
       } else {
@@ -140,8 +158,8 @@ TEST_CASE("control: the fault matrix keeps every safety invariant", "[control][f
         settings.motion.step_amplitude_rad = rng.uniform(2, 10) * M_PI / 180;
       }
       const int subtask = static_cast<int>(rng.uniform_int(control_plan().subtasks.size()));
-      const SubtaskReport r = execute_subtask(mock, *executor, control_plan().subtasks[static_cast<std::size_t>(subtask)],
-                                              subtask, settings, &trace);
+      const SubtaskReport r = execute_subtask(
+          mock, *executor, control_plan().subtasks[static_cast<std::size_t>(subtask)], subtask, settings, &trace);
       INFO("case " << c << " (" << (c < kFaultKindCount ? to_string(static_cast<FaultKind>(c)) : "motion") << ") seed "
                    << seed << ": fault " << f.start_s << " to " << f.end_s << " s, magnitude " << f.magnitude
                    << ", motion " << to_string(settings.motion.kind) << ", stop " << to_string(r.stop_reason));
@@ -153,9 +171,15 @@ TEST_CASE("control: the fault matrix keeps every safety invariant", "[control][f
       const bool struck = f.start_s < r.duration_s;
       if (c < kFaultKindCount && struck) {
         switch (f.kind) {
-          case FaultKind::EmergencyStop: CHECK(r.stop_reason == StopReason::EmergencyStop); break;
-          case FaultKind::CommunicationFailure: CHECK(r.stop_reason == StopReason::HardwareError); break;
-          case FaultKind::FtDropout: CHECK(r.stop_reason == StopReason::ForceSensorInvalid); break;
+          case FaultKind::EmergencyStop:
+            CHECK(r.stop_reason == StopReason::EmergencyStop);
+            break;
+          case FaultKind::CommunicationFailure:
+            CHECK(r.stop_reason == StopReason::HardwareError);
+            break;
+          case FaultKind::FtDropout:
+            CHECK(r.stop_reason == StopReason::ForceSensorInvalid);
+            break;
           case FaultKind::FtSpike:
             if (f.magnitude > 20) CHECK(r.stop_reason == StopReason::ForceLimit);
             if (f.magnitude < 10) CHECK(r.success);
@@ -164,8 +188,11 @@ TEST_CASE("control: the fault matrix keeps every safety invariant", "[control][f
           case FaultKind::CapacitiveStuck:
             if (f.end_s - f.start_s > 0.16) CHECK(r.stop_reason == StopReason::StaleData);
             break;
-          case FaultKind::Jitter: CHECK(r.success); break;
-          default: break;
+          case FaultKind::Jitter:
+            CHECK(r.success);
+            break;
+          default:
+            break;
         }
       }
     }
@@ -173,7 +200,9 @@ TEST_CASE("control: the fault matrix keeps every safety invariant", "[control][f
   int total = 0;
   for (int c = 0; c < kCases; ++c) {
     total += runs[static_cast<std::size_t>(c)];
-    std::string line = std::string(c < kFaultKindCount ? to_string(static_cast<FaultKind>(c)) : c == kFaultKindCount ? "jerks" : "step") +
+    std::string line = std::string(c < kFaultKindCount    ? to_string(static_cast<FaultKind>(c))
+                                   : c == kFaultKindCount ? "jerks"
+                                                          : "step") +
                        ": " + std::to_string(successes[static_cast<std::size_t>(c)]) + "/" +
                        std::to_string(runs[static_cast<std::size_t>(c)]) + " completed;";
     for (int k = 0; k < 10; ++k)

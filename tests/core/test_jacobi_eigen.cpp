@@ -7,8 +7,8 @@
 #include <Eigen/QR>
 
 #include <toorad/core/jacobi_eigen.hpp>
-#include <toorad/core/symmetric_eigen_solver.hpp>
 #include <toorad/core/random.hpp>
+#include <toorad/core/symmetric_eigen_solver.hpp>
 
 #include "support/alloc_guard.hpp"
 

@@ -37,7 +37,8 @@ TEST_CASE("core: Latin hypercube input validation", "[core]") {
   using toorad::test::invalid_argument_message;
   const Vec<double, 2> lo(0, 0), hi(1, 1);
   CHECK(invalid_argument_message([&] { latin_hypercube<double, 2>(lo, hi, 0, 1); }).find("n = 0") != std::string::npos);
-  CHECK(invalid_argument_message([&] { latin_hypercube<double, 2>(hi, lo, 5, 1); }).find("axis 0 = [1, 0]") != std::string::npos);
+  CHECK(invalid_argument_message([&] { latin_hypercube<double, 2>(hi, lo, 5, 1); }).find("axis 0 = [1, 0]") !=
+        std::string::npos);
   // A degenerate axis is allowed: every point on it.
   const auto flat = latin_hypercube<double, 2>(lo, Vec<double, 2>(1, 0), 4, 1);
   CHECK(flat.row(1).cwiseAbs().maxCoeff() == 0);

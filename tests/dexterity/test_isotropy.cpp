@@ -51,7 +51,9 @@ TEST_CASE("dexterity: isotropy lies between 0 and 1 and is invariant to rotating
     const double iso = kinematic_isotropy(J);
     CHECK(iso > 0);
     CHECK(iso <= 1);
-    const Mat<double, 3, 3> R = Eigen::AngleAxisd(rng.uniform(-3, 3), Vec<double, 3>(rng.normal(), rng.normal(), rng.normal()).normalized()).toRotationMatrix();
+    const Mat<double, 3, 3> R =
+        Eigen::AngleAxisd(rng.uniform(-3, 3), Vec<double, 3>(rng.normal(), rng.normal(), rng.normal()).normalized())
+            .toRotationMatrix();
     Mat<double, 6, 6> B = Mat<double, 6, 6>::Zero();
     B.topLeftCorner<3, 3>() = R;
     B.bottomRightCorner<3, 3>() = R;
@@ -74,16 +76,16 @@ TEST_CASE("dexterity: JLWKI joint weights at and around the limits", "[dexterity
   const double lo = -1, hi = 3;  // half range 2
   CHECK(jlwki_joint_weight(lo, lo, hi, false) == 0.5);
   CHECK(jlwki_joint_weight(hi, lo, hi, false) == 0.5);
-  CHECK(jlwki_joint_weight(lo + 0.05 * 2, lo, hi, false) == Approx(0.75).epsilon(1e-14));    // δ = 0.05
-  CHECK(jlwki_joint_weight(hi - 0.1 * 2, lo, hi, false) == Approx(0.875).epsilon(1e-14));    // δ = 0.1
+  CHECK(jlwki_joint_weight(lo + 0.05 * 2, lo, hi, false) == Approx(0.75).epsilon(1e-14));  // δ = 0.05
+  CHECK(jlwki_joint_weight(hi - 0.1 * 2, lo, hi, false) == Approx(0.875).epsilon(1e-14));  // δ = 0.1
   CHECK(jlwki_joint_weight(lo + 0.025 * 2, lo, hi, false) == Approx(1 - std::pow(0.5, 1.5)).epsilon(1e-14));
   CHECK(jlwki_joint_weight(1.0, lo, hi, false) == Approx(1 - std::pow(0.5, 21)).epsilon(1e-14));  // centre
-  CHECK(jlwki_joint_weight(lo - 0.02 * 2, lo, hi, false) < 0.5);                             // outside: below 0.5
+  CHECK(jlwki_joint_weight(lo - 0.02 * 2, lo, hi, false) < 0.5);                                  // outside: below 0.5
   CHECK(jlwki_joint_weight(lo - 0.02 * 2, lo, hi, false) > 0);
-  CHECK(jlwki_joint_weight(lo - 0.05 * 2, lo, hi, false) == Approx(0).margin(1e-15));        // δ = −λ: 0
-  CHECK(jlwki_joint_weight(hi + 10, lo, hi, false) == 0);                                    // clamped
-  CHECK(jlwki_joint_weight(hi + 10, lo, hi, true) == 1);                                     // continuous
-  CHECK(jlwki_joint_weight(lo, lo, hi, false, 0.25, 0.1) == 0.75);                           // 1 − φ at a limit
+  CHECK(jlwki_joint_weight(lo - 0.05 * 2, lo, hi, false) == Approx(0).margin(1e-15));  // δ = −λ: 0
+  CHECK(jlwki_joint_weight(hi + 10, lo, hi, false) == 0);                              // clamped
+  CHECK(jlwki_joint_weight(hi + 10, lo, hi, true) == 1);                               // continuous
+  CHECK(jlwki_joint_weight(lo, lo, hi, false, 0.25, 0.1) == 0.75);                     // 1 − φ at a limit
 }
 
 TEST_CASE("dexterity: JLWKI equals isotropy with every joint centred and drops near limits", "[dexterity]") {

@@ -100,7 +100,8 @@ TEST_CASE("dressing: each check fails with a graded violation", "[dressing]") {
     CHECK(check_arm_configuration(s.ctx, Side::Left, SubtaskKind::WholeArm, elsewhere).failed != ArmCheck::SleeveMap);
     ArmFeasibilityOptions<double> strict;
     strict.empty_ball = EmptyBall::Reject;
-    const ArmFeasibility<double> g = check_arm_configuration(s.ctx, Side::Left, SubtaskKind::WholeArm, elsewhere, strict);
+    const ArmFeasibility<double> g =
+        check_arm_configuration(s.ctx, Side::Left, SubtaskKind::WholeArm, elsewhere, strict);
     if (g.failed == ArmCheck::SleeveMap) CHECK(g.violation == 1.0);
     CHECK_FALSE(g.feasible);
   }
@@ -110,21 +111,26 @@ TEST_CASE("dressing: feasibility context validation names the field", "[dressing
   Scene s;
   ArmFeasibilityContext<double> ctx = s.ctx;
   ctx.human = nullptr;
-  CHECK(toorad::test::invalid_argument_message([&] { validate_arm_feasibility(ctx, {}); })
-            .find("ArmFeasibilityContext.human is null") != std::string::npos);
+  CHECK(toorad::test::invalid_argument_message([&] {
+          validate_arm_feasibility(ctx, {});
+        }).find("ArmFeasibilityContext.human is null") != std::string::npos);
   ctx = s.ctx;
   ctx.stretch_anchor = V3(0, std::nan(""), 0);
-  CHECK(toorad::test::invalid_argument_message([&] { validate_arm_feasibility(ctx, {}); })
-            .find("ArmFeasibilityContext.stretch_anchor = (0, nan, 0)") != std::string::npos);
+  CHECK(toorad::test::invalid_argument_message([&] {
+          validate_arm_feasibility(ctx, {});
+        }).find("ArmFeasibilityContext.stretch_anchor = (0, nan, 0)") != std::string::npos);
   RadiusNeighborsClassifier<double, 4> unfitted(0.1, Weights::Uniform, std::nullopt);
   ctx = s.ctx;
   ctx.sleeve_map = &unfitted;
-  CHECK(toorad::test::invalid_argument_message([&] { validate_arm_feasibility(ctx, {}); })
-            .find("sleeve_map is not fitted") != std::string::npos);
-  CHECK(toorad::test::invalid_argument_message([&] { make_arm_grid<double>(A::Zero(), A::Ones(), 0); })
-            .find("ArmGrid.step = 0") != std::string::npos);
-  CHECK(toorad::test::invalid_argument_message([&] { make_arm_grid<double>(A::Ones(), A::Zero(), 0.1); })
-            .find("ArmGrid box axis 0 = [1, 0]") != std::string::npos);
+  CHECK(toorad::test::invalid_argument_message([&] {
+          validate_arm_feasibility(ctx, {});
+        }).find("sleeve_map is not fitted") != std::string::npos);
+  CHECK(toorad::test::invalid_argument_message([&] {
+          make_arm_grid<double>(A::Zero(), A::Ones(), 0);
+        }).find("ArmGrid.step = 0") != std::string::npos);
+  CHECK(toorad::test::invalid_argument_message([&] {
+          make_arm_grid<double>(A::Ones(), A::Zero(), 0.1);
+        }).find("ArmGrid box axis 0 = [1, 0]") != std::string::npos);
   FeasibleSet<double> empty;
   CHECK(toorad::test::invalid_argument_message([&] { feasible_seeds(empty); }).find("feasible set is empty") !=
         std::string::npos);
@@ -164,7 +170,8 @@ TEST_CASE("dressing: grid search is exact and identical for any thread count", "
     else ++rejected;
   }
   REQUIRE(serial.size() == static_cast<int>(expected.size()));
-  for (int i = 0; i < serial.size(); ++i) CHECK((serial.configs.col(i) - expected[static_cast<std::size_t>(i)]).norm() == 0);
+  for (int i = 0; i < serial.size(); ++i)
+    CHECK((serial.configs.col(i) - expected[static_cast<std::size_t>(i)]).norm() == 0);
   std::int64_t sum = 0;
   for (std::int64_t r : serial.rejected) sum += r;
   CHECK(sum == rejected);
@@ -202,7 +209,8 @@ TEST_CASE("dressing: checking a configuration allocates nothing", "[dressing][al
   int feasible = 0;
   {
     toorad::test::AllocScope scope;
-    for (const A& a : configs) feasible += check_arm_configuration(s.ctx, Side::Left, SubtaskKind::UpperArm, a).feasible;
+    for (const A& a : configs)
+      feasible += check_arm_configuration(s.ctx, Side::Left, SubtaskKind::UpperArm, a).feasible;
     n = scope.count();
   }
   CHECK(n == 0);

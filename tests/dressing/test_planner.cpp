@@ -72,13 +72,16 @@ TEST_CASE("dressing: robot search penalties are graded where no goal is reached"
   gripper_goals(path, GoalSampling::optimizing(), tool, goals);
   RobotReachScore<double> score;
   // The base on the wheelchair: in collision, better farther from the goals.
-  const double in_chair = robot_search_penalty(p.robot, goals, RobotConfig<double>(0, 0, 0, 0.1), scene.environment(), ws, o, score);
+  const double in_chair =
+      robot_search_penalty(p.robot, goals, RobotConfig<double>(0, 0, 0, 0.1), scene.environment(), ws, o, score);
   CHECK(score.status == RobotReachStatus::BaseInCollision);
   CHECK(in_chair > 3);
   CHECK(in_chair <= 4);
   // Far away: nothing in reach, better closer.
-  const double far = robot_search_penalty(p.robot, goals, RobotConfig<double>(3, 0, M_PI, 0.1), scene.environment(), ws, o, score);
-  const double nearer = robot_search_penalty(p.robot, goals, RobotConfig<double>(2.5, 0, M_PI, 0.1), scene.environment(), ws, o, score);
+  const double far =
+      robot_search_penalty(p.robot, goals, RobotConfig<double>(3, 0, M_PI, 0.1), scene.environment(), ws, o, score);
+  const double nearer =
+      robot_search_penalty(p.robot, goals, RobotConfig<double>(2.5, 0, M_PI, 0.1), scene.environment(), ws, o, score);
   CHECK(far >= 1);
   CHECK(far < 2);
   CHECK(nearer < far);
@@ -148,8 +151,10 @@ TEST_CASE("dressing: the stretch anchor follows the dressing order", "[dressing]
   CHECK_FALSE(stretch_anchor_for(p, whole, 0).has_value());
   REQUIRE(stretch_anchor_for(p, whole, 1).has_value());
   CHECK((*stretch_anchor_for(p, whole, 1) - shoulder_top(p.human, Side::Left)).norm() == 0);
-  const std::vector<Subtask> split = {{Side::Left, SubtaskKind::Forearm}, {Side::Left, SubtaskKind::UpperArm},
-                                      {Side::Right, SubtaskKind::Forearm}, {Side::Right, SubtaskKind::UpperArm}};
+  const std::vector<Subtask> split = {{Side::Left, SubtaskKind::Forearm},
+                                      {Side::Left, SubtaskKind::UpperArm},
+                                      {Side::Right, SubtaskKind::Forearm},
+                                      {Side::Right, SubtaskKind::UpperArm}};
   CHECK_FALSE(stretch_anchor_for(p, split, 1).has_value());  // the left arm is not done yet
   CHECK(stretch_anchor_for(p, split, 2).has_value());
   // One arm only: the other sleeve is already on, so the anchor is on that shoulder from the start.
@@ -194,16 +199,21 @@ TEST_CASE("dressing: planner input validation names the field", "[dressing]") {
   using toorad::test::invalid_argument_message;
   PlannerBudget b = PlannerBudget::fast();
   b.arm_population = 1;
-  CHECK(invalid_argument_message([&] { validate_planner_budget(b); }).find("PlannerBudget.arm_population = 1") != std::string::npos);
+  CHECK(invalid_argument_message([&] { validate_planner_budget(b); }).find("PlannerBudget.arm_population = 1") !=
+        std::string::npos);
   b = PlannerBudget::fast();
   b.search.sigma[2] = 0;
-  CHECK(invalid_argument_message([&] { validate_planner_budget(b); }).find("RobotSearchOptions.sigma[2] = 0") != std::string::npos);
+  CHECK(invalid_argument_message([&] { validate_planner_budget(b); }).find("RobotSearchOptions.sigma[2] = 0") !=
+        std::string::npos);
   b = PlannerBudget::fast();
   b.refinement_sampling.per_limb_segment = 0;
-  CHECK(invalid_argument_message([&] { validate_planner_budget(b); }).find("GoalSampling.per_limb_segment = 0") != std::string::npos);
+  CHECK(invalid_argument_message([&] { validate_planner_budget(b); }).find("GoalSampling.per_limb_segment = 0") !=
+        std::string::npos);
   PlannerProblem p = default_problem();
   p.sequences.clear();
-  CHECK(invalid_argument_message([&] { plan_dressing(p, PlannerBudget::fast()); }).find("PlannerProblem.sequences is empty") != std::string::npos);
+  CHECK(invalid_argument_message([&] {
+          plan_dressing(p, PlannerBudget::fast());
+        }).find("PlannerProblem.sequences is empty") != std::string::npos);
   // The paper's numbers.
   const PlannerBudget paper = PlannerBudget::paper();
   CHECK(paper.arm_population == 20);
@@ -231,7 +241,9 @@ TEST_CASE("dressing: the scene moves the dressed arm in place", "[dressing]") {
   CHECK((scene.obstacles().shape(forearm).capsule.p1 - pose.wrist).norm() == 0);
   CHECK((scene.obstacles().bound_center(forearm) - (pose.elbow + pose.wrist) / 2).norm() < 1e-15);
   const int right_forearm = static_cast<int>(arm_parts(Side::Right)[1]);
-  CHECK((scene.obstacles().shape(right_forearm).capsule.p1 - p.human.rest_capsule(arm_parts(Side::Right)[1]).p1).norm() == 0);
+  CHECK(
+      (scene.obstacles().shape(right_forearm).capsule.p1 - p.human.rest_capsule(arm_parts(Side::Right)[1]).p1).norm() ==
+      0);
   const DressingScene<double> no_chair(p.human, std::nullopt);
   CHECK(no_chair.environment().gown_obstacles == nullptr);
 }

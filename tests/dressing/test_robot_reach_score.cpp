@@ -66,8 +66,8 @@ TEST_CASE("dressing: a reachable motion without obstacles scores a complete path
     // The value is the JLWKI of the arm columns, recomputed here.
     const Mat<double, 6, 7> J = pr2_jacobian(scene.model, pr2_full_config(scene.c[3], q)).rightCols<7>();
     const std::array<bool, 7> continuous = {false, false, false, false, true, false, true};
-    const double v = jlwki(J, q, Vec<double, 7>(scene.model.lower().tail<7>()), Vec<double, 7>(scene.model.upper().tail<7>()),
-                           continuous);
+    const double v = jlwki(J, q, Vec<double, 7>(scene.model.lower().tail<7>()),
+                           Vec<double, 7>(scene.model.upper().tail<7>()), continuous);
     CHECK(ws.path_value(g) == Approx(v).epsilon(1e-12));
     total += v;
     CHECK(ws.valid_solutions(g) >= 1);
@@ -135,7 +135,8 @@ TEST_CASE("dressing: collision filtering equals a brute-force check of every sol
   const Pr2Model<double> model;
   const Wheelchair<double> chair;
   CollisionWorld<double> world = test::person_world();
-  for (int i = 0; i < Wheelchair<double>::kBoxCount; ++i) world.add(CollisionShape<double>::of(chair.box(i)), "chair box");
+  for (int i = 0; i < Wheelchair<double>::kBoxCount; ++i)
+    world.add(CollisionShape<double>::of(chair.box(i)), "chair box");
   for (int i = 0; i < 2; ++i) world.add(CollisionShape<double>::of(chair.wheel(i)), "wheel");
   RobotEnvironment<double> env;
   env.obstacles = &world;
@@ -150,8 +151,10 @@ TEST_CASE("dressing: collision filtering equals a brute-force check of every sol
     std::vector<RobotGoal<double>> goals(6);
     for (int g = 0; g < 6; ++g) {
       goals[static_cast<std::size_t>(g)].X_WG.linear() =
-          Eigen::AngleAxisd(rng.uniform(-M_PI, M_PI), V3(rng.normal(), rng.normal(), rng.normal()).normalized()).toRotationMatrix();
-      goals[static_cast<std::size_t>(g)].X_WG.translation() = V3(rng.uniform(0.1, 0.5), rng.uniform(0.0, 0.5), rng.uniform(0.6, 1.1));
+          Eigen::AngleAxisd(rng.uniform(-M_PI, M_PI), V3(rng.normal(), rng.normal(), rng.normal()).normalized())
+              .toRotationMatrix();
+      goals[static_cast<std::size_t>(g)].X_WG.translation() =
+          V3(rng.uniform(0.1, 0.5), rng.uniform(0.0, 0.5), rng.uniform(0.6, 1.1));
     }
     const RobotReachScore<double> s = robot_reach_score(model, goals, c, env, ws);
     if (s.status != RobotReachStatus::Ok) continue;
@@ -168,7 +171,8 @@ TEST_CASE("dressing: collision filtering equals a brute-force check of every sol
         pose_pr2_primitives(model, X_WB, data, posed);
         bool free = !pr2_self_collision(model, posed);
         for (int i = 0; i < Pr2Model<double>::kPrimitives; ++i)
-          if (model.primitives()[static_cast<std::size_t>(i)].link >= 1 && first_collision(world, posed.shapes[static_cast<std::size_t>(i)]) >= 0)
+          if (model.primitives()[static_cast<std::size_t>(i)].link >= 1 &&
+              first_collision(world, posed.shapes[static_cast<std::size_t>(i)]) >= 0)
             free = false;
         brute += free;
       }
@@ -187,7 +191,8 @@ TEST_CASE("dressing: the base in collision and bad input", "[dressing]") {
   RobotReachWorkspace<double> ws(4);
   CollisionWorld<double> world;
   world.add(CollisionShape<double>::of(TaperedCapsule<double>{V3(5, 5, 0), V3(5, 5, 1), 0.1, 0.1}), "far");
-  world.add(CollisionShape<double>::of(TaperedCapsule<double>{V3(scene.c[0], scene.c[1], 0.1), V3(scene.c[0], scene.c[1], 0.5), 0.1, 0.1}),
+  world.add(CollisionShape<double>::of(
+                TaperedCapsule<double>{V3(scene.c[0], scene.c[1], 0.1), V3(scene.c[0], scene.c[1], 0.5), 0.1, 0.1}),
             "post under the robot");
   RobotEnvironment<double> env;
   env.obstacles = &world;
@@ -217,7 +222,8 @@ TEST_CASE("dressing: the robot score allocates nothing once its workspace exists
   RobotEnvironment<double> env;
   env.obstacles = &world;
   auto ws = std::make_unique<RobotReachWorkspace<double>>(8);
-  double sink = robot_reach_score(scene.model, scene.goals, scene.c, env, *ws).manipulability;  // sizes the obstacle index
+  double sink =
+      robot_reach_score(scene.model, scene.goals, scene.c, env, *ws).manipulability;  // sizes the obstacle index
   world.add(CollisionShape<double>::of(TaperedCapsule<double>{V3(9, 9, 9), V3(9, 9, 9), 0.1, 0.1}), "grown");
   sink += robot_reach_score(scene.model, scene.goals, scene.c, env, *ws).manipulability;  // the world grew: resize once
   long count = 0;

@@ -39,7 +39,8 @@ struct SearchScene {
 
 }  // namespace
 
-TEST_CASE("dressing: the robot search reaches every goal and reports the score of its best configuration", "[dressing]") {
+TEST_CASE("dressing: the robot search reaches every goal and reports the score of its best configuration",
+          "[dressing]") {
   const SearchScene scene;
   RobotSearchWorkspace<double> ws(scene.model, scene.options, 8);
   const RobotSearchResult<double> r = robot_search(scene.model, scene.goals, {}, ws);
@@ -56,8 +57,8 @@ TEST_CASE("dressing: the robot search reaches every goal and reports the score o
   CHECK(again.manipulability == r.score.manipulability);
   // And it is at least as good as the best seed's.
   for (const RobotConfig<double>& seed : scene.options.seeds) {
-    const RobotReachScore<double> s =
-        robot_reach_score(scene.model, scene.goals, RobotSearchWorkspace<double>::clamp_seed(scene.model, seed), {}, check);
+    const RobotReachScore<double> s = robot_reach_score(
+        scene.model, scene.goals, RobotSearchWorkspace<double>::clamp_seed(scene.model, seed), {}, check);
     CHECK(r.value >= scene.options.alpha * s.reach + scene.options.beta * s.manipulability);
   }
 }

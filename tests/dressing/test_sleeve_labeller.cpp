@@ -32,8 +32,9 @@ TEST_CASE("dressing: configurations ruled out by a check get that label without 
   CHECK_FALSE(simulated(rom.label));
   const LabelledConfiguration<double> self = labeller.label(A(0, deg(100), 0, deg(90)), data);
   CHECK(self.label == ConfigurationLabel::SelfCollision);
-  CHECK(toorad::test::invalid_argument_message([&] { (void)labeller.label(A(0, std::nan(""), 0, 0), data); })
-            .find("a = (0, nan, 0, 0): must be finite") != std::string::npos);
+  CHECK(toorad::test::invalid_argument_message([&] {
+          (void)labeller.label(A(0, std::nan(""), 0, 0), data);
+        }).find("a = (0, nan, 0, 0): must be finite") != std::string::npos);
 }
 
 TEST_CASE("dressing: a sleeve goes onto an arm held straight out in front", "[dressing]") {
@@ -56,5 +57,6 @@ TEST_CASE("dressing: a sleeve goes onto an arm held straight out in front", "[dr
   CHECK(parse_configuration_label("tool_path") == ConfigurationLabel::ToolPath);
   CHECK_FALSE(parse_configuration_label("good").has_value());
   for (int i = 0; i < kConfigurationLabelCount; ++i)
-    CHECK(parse_configuration_label(to_string(static_cast<ConfigurationLabel>(i))) == static_cast<ConfigurationLabel>(i));
+    CHECK(parse_configuration_label(to_string(static_cast<ConfigurationLabel>(i))) ==
+          static_cast<ConfigurationLabel>(i));
 }

@@ -52,7 +52,8 @@ TEST_CASE("dressing: subtask paths share the whole arm's waypoints", "[dressing]
   REQUIRE(upper.count == 3);
   CHECK(same_pose(fore.waypoints[0], whole.waypoints[0]));
   CHECK(same_pose(fore.waypoints[1], whole.waypoints[1]));
-  for (int w = 0; w < 3; ++w) CHECK(same_pose(upper.waypoints[static_cast<std::size_t>(w)], whole.waypoints[static_cast<std::size_t>(w) + 1]));
+  for (int w = 0; w < 3; ++w)
+    CHECK(same_pose(upper.waypoints[static_cast<std::size_t>(w)], whole.waypoints[static_cast<std::size_t>(w) + 1]));
   // Every waypoint is a proper rotation with a horizontal y, and `height` above its limb axis.
   for (int w = 0; w < 4; ++w) {
     const Iso3<double>& X = whole.waypoints[static_cast<std::size_t>(w)];
@@ -105,7 +106,8 @@ TEST_CASE("dressing: goals sample the straight segments evenly", "[dressing]") {
   CHECK(same_pose(goals[7], path.waypoints[3]));
   // Forearm segment: thirds of the way, orientation of both ends (they agree: the wrist is at 0).
   for (int j = 1; j <= 3; ++j) {
-    const V3 expected = path.waypoints[0].translation() + (j / 3.0) * (path.waypoints[1].translation() - path.waypoints[0].translation());
+    const V3 expected = path.waypoints[0].translation() +
+                        (j / 3.0) * (path.waypoints[1].translation() - path.waypoints[0].translation());
     CHECK((goals[static_cast<std::size_t>(j)].translation() - expected).norm() < 1e-12);
   }
   // Upper-arm segment: orientation turns monotonically from the forearm's to the upper arm's.
@@ -117,8 +119,9 @@ TEST_CASE("dressing: goals sample the straight segments evenly", "[dressing]") {
     previous = turned;
   }
   CHECK(std::abs(previous - q1.angularDistance(q2)) < 1e-9);
-  CHECK(toorad::test::invalid_argument_message([] { validate_goal_sampling(GoalSampling{0, 1}); })
-            .find("GoalSampling.per_limb_segment = 0") != std::string::npos);
+  CHECK(toorad::test::invalid_argument_message([] {
+          validate_goal_sampling(GoalSampling{0, 1});
+        }).find("GoalSampling.per_limb_segment = 0") != std::string::npos);
 }
 
 TEST_CASE("dressing: gripper goals hold the tool frame and flag the gown box on the forearm", "[dressing]") {
@@ -156,8 +159,9 @@ TEST_CASE("dressing: tool path clearance from the arm", "[dressing]") {
   CHECK(tool_path_clearance(subtask_path(pose, SubtaskKind::WholeArm, through), pose) < -0.03);
   TrajectoryPolicy<double> bad;
   bad.forearm_end_offset = std::nan("");
-  CHECK(toorad::test::invalid_argument_message([&] { validate_trajectory_policy(bad); })
-            .find("TrajectoryPolicy.forearm_end_offset = nan") != std::string::npos);
+  CHECK(toorad::test::invalid_argument_message([&] {
+          validate_trajectory_policy(bad);
+        }).find("TrajectoryPolicy.forearm_end_offset = nan") != std::string::npos);
 }
 
 TEST_CASE("dressing: stretch is graded over the soft band and infeasible beyond it", "[dressing]") {
@@ -183,6 +187,7 @@ TEST_CASE("dressing: stretch is graded over the soft band and infeasible beyond 
   CHECK((shoulder_top(human, Side::Right) - (human.shoulder(Side::Right) + V3(0, 0, 0.1))).norm() < 1e-15);
   StretchLimits<double> bad;
   bad.soft_band = -0.01;
-  CHECK(toorad::test::invalid_argument_message([&] { validate_stretch_limits(bad); })
-            .find("StretchLimits.soft_band = -0.01") != std::string::npos);
+  CHECK(toorad::test::invalid_argument_message([&] {
+          validate_stretch_limits(bad);
+        }).find("StretchLimits.soft_band = -0.01") != std::string::npos);
 }

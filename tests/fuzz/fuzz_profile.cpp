@@ -12,7 +12,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // A parsed profile must write and re-read to the same canonical form.
     const auto canonical = toorad::write_profile(p);
     if (toorad::write_profile(toorad::parse_profile(canonical.dump())) != canonical) __builtin_trap();
-  } catch (const toorad::InvalidArgument&) {
-  }
+  } catch (const toorad::InvalidArgument&) {}
   return 0;
 }

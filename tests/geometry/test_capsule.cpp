@@ -149,7 +149,8 @@ TEST_CASE("geometry: capsule distance in special configurations", "[geometry]") 
   REQUIRE(toorad::capsule_capsule_distance(a, crossing) < -0.1);
 }
 
-TEST_CASE("geometry: tapered capsule signed distance inside matches the support-function depth", "[geometry][property]") {
+TEST_CASE("geometry: tapered capsule signed distance inside matches the support-function depth",
+          "[geometry][property]") {
   toorad::Rng rng(3);
   int inside = 0;
   for (int trial = 0; trial < 400 && inside < 60; ++trial) {
@@ -231,7 +232,8 @@ TEST_CASE("geometry: capsule construction validates its input", "[geometry]") {
                       Catch::Contains("forearm.p0 = (nan, 0, 0)"));
   REQUIRE_THROWS_WITH(toorad::make_tapered_capsule<double>(V3::Zero(), V3::UnitX(), -0.1, 0.1, "forearm"),
                       Catch::Contains("forearm.r0 = -0.1"));
-  REQUIRE_THROWS_AS(toorad::make_tapered_capsule<double>(V3::Zero(), V3::UnitX(), 0.1, INFINITY), toorad::InvalidArgument);
+  REQUIRE_THROWS_AS(toorad::make_tapered_capsule<double>(V3::Zero(), V3::UnitX(), 0.1, INFINITY),
+                    toorad::InvalidArgument);
 }
 
 TEST_CASE("geometry: capsule queries allocate nothing", "[geometry][alloc]") {

@@ -14,7 +14,8 @@ TEST_CASE("geometry: shapes_within agrees with the exact distances for every pai
   auto random_shape = [&](int kind) {
     if (kind == 0) {
       const V3 p = point(0.35);
-      return CollisionShape<double>::of(TaperedCapsule<double>{p, V3(p + point(0.3)), rng.uniform(0, 0.1), rng.uniform(0, 0.1)});
+      return CollisionShape<double>::of(
+          TaperedCapsule<double>{p, V3(p + point(0.3)), rng.uniform(0, 0.1), rng.uniform(0, 0.1)});
     }
     if (kind == 1) {
       OrientedBox<double> b;
@@ -23,7 +24,8 @@ TEST_CASE("geometry: shapes_within agrees with the exact distances for every pai
       b.half_size = V3(rng.uniform(0.01, 0.2), rng.uniform(0.01, 0.2), rng.uniform(0.01, 0.2));
       return CollisionShape<double>::of(b);
     }
-    return CollisionShape<double>::of(make_cylinder(point(0.35), point(1), rng.uniform(0.02, 0.2), rng.uniform(0, 0.3)));
+    return CollisionShape<double>::of(
+        make_cylinder(point(0.35), point(1), rng.uniform(0.02, 0.2), rng.uniform(0, 0.3)));
   };
   auto distance = [](const CollisionShape<double>& a, const CollisionShape<double>& b) {
     using K = CollisionShape<double>::Kind;
@@ -31,7 +33,8 @@ TEST_CASE("geometry: shapes_within agrees with the exact distances for every pai
     if (a.kind == K::Capsule && b.kind == K::Box)
       return capsule_convex_distance(a.capsule, [&](const V3& p, V3* g) { return box_signed_distance(b.box, p, g); });
     if (a.kind == K::Capsule && b.kind == K::Cylinder)
-      return capsule_convex_distance(a.capsule, [&](const V3& p, V3* g) { return cylinder_signed_distance(b.cylinder, p, g); });
+      return capsule_convex_distance(a.capsule,
+                                     [&](const V3& p, V3* g) { return cylinder_signed_distance(b.cylinder, p, g); });
     // GJK pairs: an overlap is distance 0; count it as −1 so that `d < margin` holds for margin 0.
     auto gjk = [](const ConvexDistance<double>& r) { return r.overlapping ? -1.0 : r.distance; };
     if (a.kind == K::Box && b.kind == K::Box) return gjk(convex_distance(a.box, b.box));
@@ -40,7 +43,8 @@ TEST_CASE("geometry: shapes_within agrees with the exact distances for every pai
   };
   int near = 0;
   for (int trial = 0; trial < 3000; ++trial) {
-    const int ka = static_cast<int>(rng.uniform_int(3)), kb = ka + static_cast<int>(rng.uniform_int(static_cast<std::uint64_t>(3 - ka)));
+    const int ka = static_cast<int>(rng.uniform_int(3)),
+              kb = ka + static_cast<int>(rng.uniform_int(static_cast<std::uint64_t>(3 - ka)));
     const CollisionShape<double> a = random_shape(ka), b = random_shape(kb);
     const double margin = trial % 3 == 0 ? 0.0 : rng.uniform(0, 0.05);
     const double d = distance(a, b);
@@ -61,5 +65,6 @@ TEST_CASE("geometry: shapes_within agrees with the exact distances for every pai
   const auto box_probe = CollisionShape<double>::of(make_axis_aligned_box(V3(0.4, 0, 0), V3(0.3, 0.3, 0.3)));
   CHECK(shapes_within(world.shape(1), box_probe, 0.0));
   CHECK(world.name(1) == "box");
-  CHECK(first_collision(world, CollisionShape<double>::of(TaperedCapsule<double>{V3(3, 3, 3), V3(3, 3, 3), 0.1, 0.1})) == -1);
+  CHECK(first_collision(world,
+                        CollisionShape<double>::of(TaperedCapsule<double>{V3(3, 3, 3), V3(3, 3, 3), 0.1, 0.1})) == -1);
 }

@@ -25,7 +25,8 @@ namespace {
 std::array<V3, 8> corners(const OrientedBox<double>& b) {
   std::array<V3, 8> c;
   for (int i = 0; i < 8; ++i)
-    c[static_cast<std::size_t>(i)] = b.X_WB * V3(b.half_size.cwiseProduct(V3(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1)));
+    c[static_cast<std::size_t>(i)] =
+        b.X_WB * V3(b.half_size.cwiseProduct(V3(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1)));
   return c;
 }
 // Exact box–box distance from features: the closest points of two separated boxes lie on an edge of
@@ -41,7 +42,8 @@ double box_box_reference(const OrientedBox<double>& a, const OrientedBox<double>
       for (int bit = 1; bit < 8; bit <<= 1) {
         if (i & bit) continue;
         const TaperedCapsule<double> edge{c[static_cast<std::size_t>(i)], c[static_cast<std::size_t>(i | bit)], 0, 0};
-        best = std::min(best, capsule_convex_distance(edge, [&](const V3& p, V3* g) { return box_signed_distance(to, p, g); }));
+        best = std::min(
+            best, capsule_convex_distance(edge, [&](const V3& p, V3* g) { return box_signed_distance(to, p, g); }));
       }
   }
   return best;
@@ -80,16 +82,20 @@ TEST_CASE("geometry: GJK agrees with the closed forms for capsules and boxes and
   for (int trial = 0; trial < 2000; ++trial) {
     const V3 p0 = random_point(rng, 0.8);
     const TaperedCapsule<double> cap{p0, V3(p0 + random_point(rng, 0.4)), rng.uniform(0, 0.1), rng.uniform(0, 0.1)};
-    const TaperedCapsule<double> other{random_point(rng, 0.8), random_point(rng, 0.8), rng.uniform(0, 0.1), rng.uniform(0, 0.1)};
+    const TaperedCapsule<double> other{random_point(rng, 0.8), random_point(rng, 0.8), rng.uniform(0, 0.1),
+                                       rng.uniform(0, 0.1)};
     const OrientedBox<double> box = random_box(rng, 0.3);
-    const Cylinder<double> cyl = make_cylinder(random_point(rng, 0.3), random_point(rng, 1.0), rng.uniform(0.05, 0.3),
-                                               rng.uniform(0.01, 0.4));
+    const Cylinder<double> cyl =
+        make_cylinder(random_point(rng, 0.3), random_point(rng, 1.0), rng.uniform(0.05, 0.3), rng.uniform(0.01, 0.4));
     const double cap_cap = capsule_capsule_distance(cap, other);
-    const double cap_box = capsule_convex_distance(cap, [&](const V3& p, V3* g) { return box_signed_distance(box, p, g); });
-    const double cap_cyl = capsule_convex_distance(cap, [&](const V3& p, V3* g) { return cylinder_signed_distance(cyl, p, g); });
+    const double cap_box =
+        capsule_convex_distance(cap, [&](const V3& p, V3* g) { return box_signed_distance(box, p, g); });
+    const double cap_cyl =
+        capsule_convex_distance(cap, [&](const V3& p, V3* g) { return cylinder_signed_distance(cyl, p, g); });
     INFO("trial " << trial);
-    for (const auto& [exact, gjk] : {std::pair{cap_cap, convex_distance(cap, other)}, std::pair{cap_box, convex_distance(cap, box)},
-                                     std::pair{cap_cyl, convex_distance(cap, cyl)}}) {
+    for (const auto& [exact, gjk] :
+         {std::pair{cap_cap, convex_distance(cap, other)}, std::pair{cap_box, convex_distance(cap, box)},
+          std::pair{cap_cyl, convex_distance(cap, cyl)}}) {
       if (exact > 1e-6) {
         ++separated;
         CHECK(gjk.distance == Approx(exact).margin(2e-9));
@@ -108,8 +114,8 @@ TEST_CASE("geometry: GJK box–cylinder distance agrees with FCL", "[geometry][g
   int separated = 0;
   for (int trial = 0; trial < 1000; ++trial) {
     const OrientedBox<double> box = random_box(rng, 0.5);
-    const Cylinder<double> cyl = make_cylinder(random_point(rng, 0.5), random_point(rng, 1.0), rng.uniform(0.05, 0.3),
-                                               rng.uniform(0.01, 0.4));
+    const Cylinder<double> cyl =
+        make_cylinder(random_point(rng, 0.5), random_point(rng, 1.0), rng.uniform(0.05, 0.3), rng.uniform(0.01, 0.4));
     const fcl::Boxd fbox(2 * box.half_size);
     const fcl::Cylinderd fcyl(cyl.radius, cyl.length);
     fcl::DistanceResultd result;
@@ -132,11 +138,12 @@ TEST_CASE("geometry: support points lie on their shape also for directions along
   // noise with an axial component, which once normalized moved the support point off the cylinder.
   Rng rng(59);
   for (int trial = 0; trial < 2000; ++trial) {
-    const Cylinder<double> cyl = make_cylinder(random_point(rng, 0.5), random_point(rng, 1.0), rng.uniform(0.05, 0.3),
-                                               rng.uniform(0.0, 0.4));
+    const Cylinder<double> cyl =
+        make_cylinder(random_point(rng, 0.5), random_point(rng, 1.0), rng.uniform(0.05, 0.3), rng.uniform(0.0, 0.4));
     const double scale = rng.uniform(0.1, 2);
-    for (const V3& d : {V3(scale * cyl.axis), V3(-scale * cyl.axis), V3(scale * cyl.axis + 1e-17 * random_point(rng, 1)),
-                        V3(-scale * cyl.axis + 1e-12 * random_point(rng, 1)), random_point(rng, 1)}) {
+    for (const V3& d :
+         {V3(scale * cyl.axis), V3(-scale * cyl.axis), V3(scale * cyl.axis + 1e-17 * random_point(rng, 1)),
+          V3(-scale * cyl.axis + 1e-12 * random_point(rng, 1)), random_point(rng, 1)}) {
       INFO("trial " << trial);
       CHECK(std::abs(cylinder_signed_distance(cyl, support_point(cyl, d))) < 1e-12);
     }
@@ -148,7 +155,8 @@ TEST_CASE("geometry: support points lie on their shape also for directions along
 TEST_CASE("geometry: GJK on touching and degenerate shapes", "[geometry][gjk]") {
   const OrientedBox<double> unit = make_axis_aligned_box(V3(0, 0, 0), V3(1, 1, 1));
   // Face to face at 0.25, edge to edge, and exactly touching.
-  CHECK(convex_distance(unit, make_axis_aligned_box(V3(1.25, 0, 0), V3(1, 1, 1))).distance == Approx(0.25).margin(1e-12));
+  CHECK(convex_distance(unit, make_axis_aligned_box(V3(1.25, 0, 0), V3(1, 1, 1))).distance ==
+        Approx(0.25).margin(1e-12));
   CHECK(convex_distance(unit, make_axis_aligned_box(V3(1.1, 1.1, 0), V3(1, 1, 1))).distance ==
         Approx(0.1 * std::sqrt(2.0)).margin(1e-12));
   const ConvexDistance<double> touching = convex_distance(unit, make_axis_aligned_box(V3(1, 0.3, 0.2), V3(1, 1, 1)));

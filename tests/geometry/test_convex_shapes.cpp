@@ -48,12 +48,13 @@ V3 finite_difference(const F& f, const V3& p) {
 }
 }  // namespace
 
-TEST_CASE("geometry: box and cylinder signed distances match reference formulas and gradients", "[geometry][property]") {
+TEST_CASE("geometry: box and cylinder signed distances match reference formulas and gradients",
+          "[geometry][property]") {
   Rng rng(11);
   for (int trial = 0; trial < 2000; ++trial) {
     const OrientedBox<double> box = toorad::test::random_box(rng, 0.3, 0.02);
-    const Cylinder<double> cyl = make_cylinder(random_point(rng, 0.3), random_point(rng, 1.0), rng.uniform(0.02, 0.3),
-                                               rng.uniform(0.02, 0.5));
+    const Cylinder<double> cyl =
+        make_cylinder(random_point(rng, 0.3), random_point(rng, 1.0), rng.uniform(0.02, 0.3), rng.uniform(0.02, 0.5));
     const V3 p = random_point(rng, 0.6);
     V3 gb, gc;
     const double db = box_signed_distance(box, p, &gb), dc = cylinder_signed_distance(cyl, p, &gc);
@@ -71,7 +72,8 @@ TEST_CASE("geometry: box and cylinder signed distances match reference formulas 
 TEST_CASE("geometry: capsule-convex distance equals the best ball over dense sampling", "[geometry][property]") {
   Rng rng(12);
   for (int trial = 0; trial < 300; ++trial) {
-    TaperedCapsule<double> cap{random_point(rng, 0.6), random_point(rng, 0.6), rng.uniform(0.01, 0.1), rng.uniform(0.01, 0.1)};
+    TaperedCapsule<double> cap{random_point(rng, 0.6), random_point(rng, 0.6), rng.uniform(0.01, 0.1),
+                               rng.uniform(0.01, 0.1)};
     const OrientedBox<double> box = toorad::test::random_box(rng, 0.3, 0.02);
     auto sdf = [&](const V3& p, V3* g) { return box_signed_distance(box, p, g); };
     const double ours = capsule_convex_distance(cap, sdf);
@@ -117,15 +119,16 @@ TEST_CASE("geometry: the convex minimum test decides exactly and stops early on 
   }
 }
 
-TEST_CASE("geometry: capsule-convex proximity test agrees with the distance at and near the margin", "[geometry][property]") {
+TEST_CASE("geometry: capsule-convex proximity test agrees with the distance at and near the margin",
+          "[geometry][property]") {
   Rng rng(16);
   int near = 0;
   for (int trial = 0; trial < 3000; ++trial) {
     const TaperedCapsule<double> cap{random_point(rng, 0.6), random_point(rng, 0.6), rng.uniform(0.0, 0.1),
                                      rng.uniform(0.0, 0.1)};
     const OrientedBox<double> box = toorad::test::random_box(rng, 0.3, 0.02);
-    const Cylinder<double> cyl = make_cylinder(random_point(rng, 0.3), random_point(rng, 1.0), rng.uniform(0.02, 0.3),
-                                               rng.uniform(0.02, 0.5));
+    const Cylinder<double> cyl =
+        make_cylinder(random_point(rng, 0.3), random_point(rng, 1.0), rng.uniform(0.02, 0.3), rng.uniform(0.02, 0.5));
     auto box_sdf = [&](const V3& p, V3* g) { return box_signed_distance(box, p, g); };
     auto cyl_sdf = [&](const V3& p, V3* g) { return cylinder_signed_distance(cyl, p, g); };
     const double d_box = capsule_convex_distance(cap, box_sdf), d_cyl = capsule_convex_distance(cap, cyl_sdf);
@@ -154,10 +157,12 @@ TEST_CASE("geometry: capsule-box and capsule-cylinder distances agree with FCL",
     const V3 p0 = random_point(rng, 0.7);
     const TaperedCapsule<double> cap{p0, V3(p0 + random_point(rng, 0.3)), 0.05, 0.05};
     const OrientedBox<double> box = toorad::test::random_box(rng, 0.3, 0.02);
-    const Cylinder<double> cyl = make_cylinder(random_point(rng, 0.3), random_point(rng, 1.0), rng.uniform(0.05, 0.3),
-                                               rng.uniform(0.05, 0.4));
-    const double ours_box = capsule_convex_distance(cap, [&](const V3& p, V3* g) { return box_signed_distance(box, p, g); });
-    const double ours_cyl = capsule_convex_distance(cap, [&](const V3& p, V3* g) { return cylinder_signed_distance(cyl, p, g); });
+    const Cylinder<double> cyl =
+        make_cylinder(random_point(rng, 0.3), random_point(rng, 1.0), rng.uniform(0.05, 0.3), rng.uniform(0.05, 0.4));
+    const double ours_box =
+        capsule_convex_distance(cap, [&](const V3& p, V3* g) { return box_signed_distance(box, p, g); });
+    const double ours_cyl =
+        capsule_convex_distance(cap, [&](const V3& p, V3* g) { return cylinder_signed_distance(cyl, p, g); });
     const fcl::Capsuled fcap(0.05, (cap.p1 - cap.p0).norm());
     const fcl::Boxd fbox(2 * box.half_size);
     const fcl::Cylinderd fcyl(cyl.radius, cyl.length);

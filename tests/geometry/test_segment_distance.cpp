@@ -33,7 +33,8 @@ double brute_force_distance(const V3& p0, const V3& p1, const V3& q0, const V3& 
 TEST_CASE("geometry: segment-segment distance matches brute force on random segments", "[geometry][property]") {
   toorad::Rng rng(31);
   for (int trial = 0; trial < 300; ++trial) {
-    const V3 p0 = random_point(rng, 1.0), p1 = random_point(rng, 1.0), q0 = random_point(rng, 1.0), q1 = random_point(rng, 1.0);
+    const V3 p0 = random_point(rng, 1.0), p1 = random_point(rng, 1.0), q0 = random_point(rng, 1.0),
+             q1 = random_point(rng, 1.0);
     const auto c = toorad::closest_points_segment_segment(p0, p1, q0, q1);
     REQUIRE(c.s >= 0);
     REQUIRE(c.s <= 1);
@@ -41,8 +42,8 @@ TEST_CASE("geometry: segment-segment distance matches brute force on random segm
     REQUIRE(c.t <= 1);
     const double d = std::sqrt(c.distance_sq);
     const double brute = brute_force_distance(p0, p1, q0, q1);
-    REQUIRE(d <= brute + 1e-12);   // never worse than any sampled pair
-    REQUIRE(d >= brute - 2e-4);    // refinement grid spacing bounds the brute force's own error
+    REQUIRE(d <= brute + 1e-12);  // never worse than any sampled pair
+    REQUIRE(d >= brute - 2e-4);   // refinement grid spacing bounds the brute force's own error
     // the reported points realize the reported distance
     REQUIRE((p0 + c.s * (p1 - p0) - q0 - c.t * (q1 - q0)).squaredNorm() == Approx(c.distance_sq).margin(1e-15));
   }

@@ -26,7 +26,8 @@ CollisionShape<double> random_set_shape(Rng& rng, double spread) {
     b.half_size /= 2;
     return CollisionShape<double>::of(b);
   }
-  return CollisionShape<double>::of(make_cylinder(c, test::random_point(rng, 1), rng.uniform(0.01, 0.1), rng.uniform(0, 0.25)));
+  return CollisionShape<double>::of(
+      make_cylinder(c, test::random_point(rng, 1), rng.uniform(0.01, 0.1), rng.uniform(0, 0.25)));
 }
 }  // namespace
 
@@ -83,7 +84,8 @@ TEST_CASE("geometry: a shape set gathers the world's obstacles near a sphere in 
     CollisionShape<double> probe = world.shape(i);
     CHECK(set.first_within(probe, 0.001) >= 0);
   }
-  CHECK(set.first_within(CollisionShape<double>::of(TaperedCapsule<double>{V3(9, 9, 9), V3(9, 9, 9), 0.1, 0.1}), 0.1) == -1);
+  CHECK(set.first_within(CollisionShape<double>::of(TaperedCapsule<double>{V3(9, 9, 9), V3(9, 9, 9), 0.1, 0.1}), 0.1) ==
+        -1);
   set.clear();
   CHECK(set.size() == 0);
   set.add_near(world, s, margin);

@@ -31,7 +31,8 @@ RandomGraph random_graph(Rng& rng) {
     g.values.push_back(layer);
   }
   for (int l = 0; l + 1 < layers; ++l) {
-    const std::size_t n = g.values[static_cast<std::size_t>(l)].size(), m = g.values[static_cast<std::size_t>(l) + 1].size();
+    const std::size_t n = g.values[static_cast<std::size_t>(l)].size(),
+                      m = g.values[static_cast<std::size_t>(l) + 1].size();
     std::vector<std::vector<char>> e(n, std::vector<char>(m));
     for (auto& row : e)
       for (char& c : row) c = rng.uniform() < density ? 1 : 0;
@@ -79,7 +80,8 @@ TEST_CASE("ik_graph: best path equals brute-force enumeration on random layered 
   for (int trial = 0; trial < 3000; ++trial) {
     const RandomGraph g = random_graph(rng);
     const LayeredPath expected = brute_force(g);
-    const LayeredPath got = best_layered_path(g.values, [&](int l, int i, int j) { return g.edge(l, i, j); }, ws);
+    const LayeredPath got = best_layered_path(
+        g.values, [&](int l, int i, int j) { return g.edge(l, i, j); }, ws);
     INFO("trial " << trial);
     REQUIRE(got.depth == expected.depth);
     CHECK(got.complete == expected.complete);
@@ -89,7 +91,8 @@ TEST_CASE("ik_graph: best path equals brute-force enumeration on random layered 
     double total = 0;
     for (int l = 0; l < got.depth; ++l) {
       total += g.values[static_cast<std::size_t>(l)][static_cast<std::size_t>(got.nodes[static_cast<std::size_t>(l)])];
-      if (l > 0) CHECK(g.edge(l - 1, got.nodes[static_cast<std::size_t>(l) - 1], got.nodes[static_cast<std::size_t>(l)]));
+      if (l > 0)
+        CHECK(g.edge(l - 1, got.nodes[static_cast<std::size_t>(l) - 1], got.nodes[static_cast<std::size_t>(l)]));
     }
     CHECK(total == got.total);
     complete += got.complete;
@@ -108,7 +111,11 @@ TEST_CASE("ik_graph: a greedy or early-stopping search would be wrong here", "[i
   const std::vector<std::vector<std::vector<int>>> edges = {{{1, 0}, {0, 1}}, {{1}, {1}}};
   LayeredGraphWorkspace<double> ws;
   const LayeredPath p = best_layered_path(
-      values, [&](int l, int i, int j) { return edges[static_cast<std::size_t>(l)][static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] != 0; }, ws);
+      values,
+      [&](int l, int i, int j) {
+        return edges[static_cast<std::size_t>(l)][static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] != 0;
+      },
+      ws);
   CHECK(p.complete);
   CHECK(p.nodes == std::vector<int>{1, 1, 0});
   CHECK(p.total == Approx(1.55));

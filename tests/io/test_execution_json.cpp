@@ -31,11 +31,13 @@ TEST_CASE("io: a fault file reads into a fault plan", "[io]") {
 TEST_CASE("io: a bad fault file names the field", "[io]") {
   auto message = [](const std::string& text) { return invalid_argument_message([&] { parse_fault_plan(text); }); };
   CHECK(message("{").find("faults: not valid JSON") != std::string::npos);
-  CHECK(message(R"({"toorad_faults": 2, "faults": []})").find("faults: toorad_faults: only format 1") != std::string::npos);
+  CHECK(message(R"({"toorad_faults": 2, "faults": []})").find("faults: toorad_faults: only format 1") !=
+        std::string::npos);
   CHECK(message(R"({"toorad_faults": 1})").find("faults: .faults: missing") != std::string::npos);
   CHECK(message(R"({"toorad_faults": 1, "faults": [{"kind": "gremlins", "start_s": 1}]})")
             .find("faults[0].kind: fault kind 'gremlins' is not known") != std::string::npos);
-  CHECK(message(R"({"toorad_faults": 1, "faults": [{"kind": "ft_spike"}]})").find("faults[0].start_s: missing") != std::string::npos);
+  CHECK(message(R"({"toorad_faults": 1, "faults": [{"kind": "ft_spike"}]})").find("faults[0].start_s: missing") !=
+        std::string::npos);
   CHECK(message(R"({"toorad_faults": 1, "faults": [{"kind": "ft_spike", "start_s": "soon"}]})")
             .find("faults[0].start_s: must be a number") != std::string::npos);
   CHECK(message(R"({"toorad_faults": 1, "faults": [{"kind": "jitter", "start_s": 0, "magnitude": 0.5}]})")
@@ -45,7 +47,8 @@ TEST_CASE("io: a bad fault file names the field", "[io]") {
   std::string many = R"({"toorad_faults": 1, "faults": [)";
   for (int i = 0; i < 33; ++i) many += std::string(i ? "," : "") + R"({"kind": "emergency_stop", "start_s": 1})";
   CHECK(message(many + "]}").find("has 33 elements, expected 0 to 32") != std::string::npos);
-  CHECK(invalid_argument_message([] { load_fault_plan("/nonexistent/faults.json"); }).find("cannot open") != std::string::npos);
+  CHECK(invalid_argument_message([] { load_fault_plan("/nonexistent/faults.json"); }).find("cannot open") !=
+        std::string::npos);
 }
 
 TEST_CASE("io: the execution report sums the subtasks", "[io]") {
@@ -65,7 +68,8 @@ TEST_CASE("io: the execution report sums the subtasks", "[io]") {
   b.max_consecutive_ticks_over_limit = 1;
   b.min_distance_m = 0.03;
   b.trigger_s = kNaN;
-  const std::vector<ExecutedSubtask> runs = {{{Side::Left, SubtaskKind::WholeArm}, a}, {{Side::Right, SubtaskKind::WholeArm}, b}};
+  const std::vector<ExecutedSubtask> runs = {{{Side::Left, SubtaskKind::WholeArm}, a},
+                                             {{Side::Right, SubtaskKind::WholeArm}, b}};
   const nlohmann::ordered_json j = write_execution_report(runs, {"50th-percentile", "tremor", 7});
   CHECK(j["toorad_execution"] == 1);
   CHECK(j["success"] == false);
@@ -126,6 +130,7 @@ TEST_CASE("io: the execution plot is well-formed SVG with a line per series", "[
   std::size_t polylines = 0;
   for (std::size_t at = svg.find("<polyline"); at != std::string::npos; at = svg.find("<polyline", at + 1)) ++polylines;
   CHECK(polylines == 5);  // true distance, the reading in two pieces, true and read force
-  CHECK(invalid_argument_message([] { execution_plot_svg({{{Side::Left, SubtaskKind::Forearm}, nullptr, {}}}); })
-            .find("row 0 has no trace") != std::string::npos);
+  CHECK(invalid_argument_message([] {
+          execution_plot_svg({{{Side::Left, SubtaskKind::Forearm}, nullptr, {}}});
+        }).find("row 0 has no trace") != std::string::npos);
 }

@@ -51,7 +51,7 @@ TEST_CASE("io: feasibility dataset round trip is exact", "[io]") {
   const FeasibilityDataset back = parse_feasibility_dataset(text);
   CHECK(back.header == d.header);
   REQUIRE(back.rows.size() == 2);
-  CHECK(back.rows.begin()->first == 2);  // index order
+  CHECK(back.rows.begin()->first == 2);                     // index order
   CHECK((back.rows.at(7).a - d.rows.at(7).a).norm() == 0);  // 17 digits: bit-identical
   CHECK(back.rows.at(7).label == ConfigurationLabel::Caught);
   CHECK(back.rows.at(7).peak_force == 3.25);
@@ -60,18 +60,27 @@ TEST_CASE("io: feasibility dataset round trip is exact", "[io]") {
 
 TEST_CASE("io: malformed feasibility datasets name the line and the problem", "[io]") {
   const std::string text = feasibility_dataset_text(small_dataset());
-  auto message = [](const std::string& t) { return invalid_argument_message([&] { parse_feasibility_dataset(t, "d.csv"); }); };
-  CHECK(message(with_line(text, 1, "# something else")).find("d.csv:1: expected '# toorad feasibility dataset'") != std::string::npos);
-  CHECK(message(with_line(text, 2, "# format=2 profile=x")).find("d.csv:2: header has no 'model_hash'") != std::string::npos);
+  auto message = [](const std::string& t) {
+    return invalid_argument_message([&] { parse_feasibility_dataset(t, "d.csv"); });
+  };
+  CHECK(message(with_line(text, 1, "# something else")).find("d.csv:1: expected '# toorad feasibility dataset'") !=
+        std::string::npos);
+  CHECK(message(with_line(text, 2, "# format=2 profile=x")).find("d.csv:2: header has no 'model_hash'") !=
+        std::string::npos);
   const std::string header2 = text.substr(29, text.find('\n', 29) - 29);
   std::string bad_side = header2;
   bad_side.replace(bad_side.find("side=right"), 10, "side=up");
   CHECK(message(with_line(text, 2, bad_side)).find("d.csv:2: side=up: must be left or right") != std::string::npos);
-  CHECK(message(with_line(text, 4, "2,0.7,0.2,0.3,0.4,self_collision,0")).find("d.csv:4: 7 columns, expected 8") != std::string::npos);
-  CHECK(message(with_line(text, 4, "10,0.7,0.2,0.3,0.4,success,0,0")).find("d.csv:4: index '10' is not in [0, 10)") != std::string::npos);
-  CHECK(message(with_line(text, 4, "2,0.7,nan,0.3,0.4,success,0,0")).find("d.csv:4: a1_rad 'nan' is not a finite number") != std::string::npos);
-  CHECK(message(with_line(text, 4, "2,0.7,0.2,0.3,0.4,good,0,0")).find("d.csv:4: label 'good' is not one of") != std::string::npos);
-  CHECK(message(with_line(text, 5, "2,0.7,0.2,0.3,0.4,success,0,0")).find("d.csv:5: index 2 appears twice") != std::string::npos);
+  CHECK(message(with_line(text, 4, "2,0.7,0.2,0.3,0.4,self_collision,0")).find("d.csv:4: 7 columns, expected 8") !=
+        std::string::npos);
+  CHECK(message(with_line(text, 4, "10,0.7,0.2,0.3,0.4,success,0,0")).find("d.csv:4: index '10' is not in [0, 10)") !=
+        std::string::npos);
+  CHECK(message(with_line(text, 4, "2,0.7,nan,0.3,0.4,success,0,0"))
+            .find("d.csv:4: a1_rad 'nan' is not a finite number") != std::string::npos);
+  CHECK(message(with_line(text, 4, "2,0.7,0.2,0.3,0.4,good,0,0")).find("d.csv:4: label 'good' is not one of") !=
+        std::string::npos);
+  CHECK(message(with_line(text, 5, "2,0.7,0.2,0.3,0.4,success,0,0")).find("d.csv:5: index 2 appears twice") !=
+        std::string::npos);
   // A last line cut off mid-write: an error, or dropped on request (resuming).
   const std::string cut = text.substr(0, text.size() - 5);
   CHECK(message(cut).find("the last line has no newline") != std::string::npos);
@@ -90,12 +99,14 @@ TEST_CASE("io: merging shards checks headers and agreeing rows", "[io]") {
   CHECK(feasibility_dataset_text(merge_feasibility_datasets({all, a})) == feasibility_dataset_text(all));
   FeasibilityDataset other = b;
   other.header.seed = 43;
-  CHECK(invalid_argument_message([&] { merge_feasibility_datasets({a, other}); }).find("shard 1 has a different header") !=
-        std::string::npos);
+  CHECK(invalid_argument_message([&] {
+          merge_feasibility_datasets({a, other});
+        }).find("shard 1 has a different header") != std::string::npos);
   FeasibilityDataset conflict = all;
   conflict.rows[2].label = ConfigurationLabel::Success;
-  CHECK(invalid_argument_message([&] { merge_feasibility_datasets({all, conflict}); }).find("index 2 differs") !=
-        std::string::npos);
+  CHECK(invalid_argument_message([&] {
+          merge_feasibility_datasets({all, conflict});
+        }).find("index 2 differs") != std::string::npos);
 }
 
 TEST_CASE("io: the sleeve map is trained on the simulated rows only", "[io]") {
@@ -106,7 +117,8 @@ TEST_CASE("io: the sleeve map is trained on the simulated rows only", "[io]") {
   CHECK(map.count_neighbors(d.rows.at(2).a) == 0);  // the self-colliding row is not a training point
   FeasibilityDataset none = d;
   none.rows.erase(7);
-  CHECK(invalid_argument_message([&] { make_sleeve_map(none); }).find("no simulated configuration") != std::string::npos);
+  CHECK(invalid_argument_message([&] { make_sleeve_map(none); }).find("no simulated configuration") !=
+        std::string::npos);
 }
 
 TEST_CASE("io: the built-in profile is the shipped 50th-percentile file", "[io]") {

@@ -59,7 +59,9 @@ TEST_CASE("io: plan.json reads back what was planned", "[io]") {
 
 TEST_CASE("io: plan.json validation names the field", "[io]") {
   const nlohmann::ordered_json good = write_plan(small_plan(), {"p", "0123456789abcdef"});
-  auto message = [](const nlohmann::ordered_json& j) { return invalid_argument_message([&] { parse_plan(j.dump()); }); };
+  auto message = [](const nlohmann::ordered_json& j) {
+    return invalid_argument_message([&] { parse_plan(j.dump()); });
+  };
   nlohmann::ordered_json j = good;
   j["subtasks"][0].erase("robot");
   CHECK(message(j).find("plan: subtasks[0].robot: missing") != std::string::npos);

@@ -14,7 +14,7 @@ using namespace toorad;
 using nlohmann::json;
 
 namespace {
-const char* const kProfiles[] = {"50th-percentile", "short-arms", "long-arms", "limited-shoulder",
+const char* const kProfiles[] = {"50th-percentile",          "short-arms",    "long-arms", "limited-shoulder",
                                  "right-forearm-amputation", "one-arm-assist"};
 std::string profile_path(const std::string& name) {
   return std::string(TOORAD_EXAMPLES_DATA_DIR) + "/profiles/" + name + ".json";
@@ -92,35 +92,44 @@ TEST_CASE("io: malformed profiles are rejected with the JSON path in the message
       {"body.height_m: unknown key", [](json& j) { j["body"]["height_m"] = 1.7; }},
       {"body: expected an object, got array", [](json& j) { j["body"] = json::array(); }},
       {"body.shoulder_height_m: -1 must be > 0", [](json& j) { j["body"]["shoulder_height_m"] = -1; }},
-      {"body.shoulder_height_m: expected a number, got string", [](json& j) { j["body"]["shoulder_height_m"] = "tall"; }},
+      {"body.shoulder_height_m: expected a number, got string",
+       [](json& j) { j["body"]["shoulder_height_m"] = "tall"; }},
       {"body.shoulder_height_m: inf is not finite", [](json& j) { j["body"]["shoulder_height_m"] = INFINITY; }},
       {"body.shoulder_half_width_m: 0 must be > 0", [](json& j) { j["body"]["shoulder_half_width_m"] = 0; }},
       {"body.shoulder_half_width_m: 5 must be <= 1", [](json& j) { j["body"]["shoulder_half_width_m"] = 5; }},
-      {"body.shoulder_height_m = 0.3: must exceed shoulder_above_pelvis_m", [](json& j) { j["body"]["shoulder_height_m"] = 0.3; }},
+      {"body.shoulder_height_m = 0.3: must exceed shoulder_above_pelvis_m",
+       [](json& j) { j["body"]["shoulder_height_m"] = 0.3; }},
       {"body.chest_height_m = 0.2: must exceed waist_height_m", [](json& j) { j["body"]["chest_height_m"] = 0.2; }},
       {"body.shoulder_forward_m: -3 must be >= -2", [](json& j) { j["body"]["shoulder_forward_m"] = -3; }},
       {"body.neck_height_m: expected a number, got null", [](json& j) { j["body"]["neck_height_m"] = nullptr; }},
       {"arms: expected an object, got number", [](json& j) { j["arms"] = 3; }},
       {"arms.middle: unknown key", [](json& j) { j["arms"]["middle"] = json::object(); }},
       {"arms.left.forearm_length_m: -0.2 must be > 0", [](json& j) { j["arms"]["left"]["forearm_length_m"] = -0.2; }},
-      {"arms.left.forearm_length_m: expected a number, got boolean", [](json& j) { j["arms"]["left"]["forearm_length_m"] = true; }},
+      {"arms.left.forearm_length_m: expected a number, got boolean",
+       [](json& j) { j["arms"]["left"]["forearm_length_m"] = true; }},
       {"arms.right.fist_radius_m: 0.6 must be <= 0.499", [](json& j) { j["arms"]["right"]["fist_radius_m"] = 0.6; }},
       {"arms.left.upper_arm_length_m = 0.04: must exceed upper_arm_proximal_radius_m",
        [](json& j) { j["arms"]["left"]["upper_arm_length_m"] = 0.04; }},
       {"arms.left.rom: expected an object, got string", [](json& j) { j["arms"]["left"]["rom"] = "full"; }},
       {"arms.left.rom.a3_deg.max: -5 is below min 0", [](json& j) { j["arms"]["left"]["rom"]["a3_deg"]["max"] = -5; }},
-      {"arms.left.rom.a0_deg.min: 120 is above max 100", [](json& j) { j["arms"]["left"]["rom"]["a0_deg"]["min"] = 120; }},
+      {"arms.left.rom.a0_deg.min: 120 is above max 100",
+       [](json& j) { j["arms"]["left"]["rom"]["a0_deg"]["min"] = 120; }},
       {"arms.left.rom.a5_deg: unknown key", [](json& j) { j["arms"]["left"]["rom"]["a5_deg"] = json::object(); }},
       {"arms.left.rom.a1_deg.mid: unknown key", [](json& j) { j["arms"]["left"]["rom"]["a1_deg"]["mid"] = 3; }},
-      {"arms.right.rom.a2_deg.min: 400 must be <= 360", [](json& j) { j["arms"]["right"]["rom"]["a2_deg"]["min"] = 400; }},
+      {"arms.right.rom.a2_deg.min: 400 must be <= 360",
+       [](json& j) { j["arms"]["right"]["rom"]["a2_deg"]["min"] = 400; }},
       {"arms.left.rom.forearm_elevation_tolerance_deg: -5 must be >= 0",
        [](json& j) { j["arms"]["left"]["rom"]["forearm_elevation_tolerance_deg"] = -5; }},
       {"arms.left.rom.max_upper_arm_elevation_deg: 120 must be <= 90",
        [](json& j) { j["arms"]["left"]["rom"]["max_upper_arm_elevation_deg"] = 120; }},
       {"arms.left.rom.upper_arm_heading_deg.max: 20 is below min 50",
-       [](json& j) { j["arms"]["left"]["rom"]["upper_arm_heading_deg"] = {{"min", 50}, {"max", 20}}; }},
+       [](json& j) {
+         j["arms"]["left"]["rom"]["upper_arm_heading_deg"] = {{"min", 50}, {"max", 20}};
+       }},
       {"arms.left.rom.upper_arm_heading_deg: needs both min and max",
-       [](json& j) { j["arms"]["left"]["rom"]["upper_arm_heading_deg"] = {{"min", 50}}; }},
+       [](json& j) {
+         j["arms"]["left"]["rom"]["upper_arm_heading_deg"] = {{"min", 50}};
+       }},
       {"arms.left.rom.elbow_coupling: has 1 elements, expected 2 to 64",
        [](json& j) { j["arms"]["left"]["rom"]["elbow_coupling"].erase(1); }},
       {"arms.left.rom.elbow_coupling[1].upper_arm_elevation_deg: elevations must increase",
@@ -132,15 +141,23 @@ TEST_CASE("io: malformed profiles are rejected with the JSON path in the message
       {"arms.left.rom.elbow_coupling[0].slope: unknown key",
        [](json& j) { j["arms"]["left"]["rom"]["elbow_coupling"][0]["slope"] = 1; }},
       {"dress: has 0 elements", [](json& j) { j["dress"] = json::array(); }},
-      {"dress[1]: lists the left arm twice", [](json& j) { j["dress"] = {"left", "left"}; }},
+      {"dress[1]: lists the left arm twice",
+       [](json& j) {
+         j["dress"] = {"left", "left"};
+       }},
       {"dress[0]: 'middle' is not a side", [](json& j) { j["dress"] = {"middle"}; }},
       {"subtask_sequences[0]: must dress the right arm exactly once",
        [](json& j) { j["subtask_sequences"] = {{"left_all"}}; }},
       {"subtask_sequences[0]: left_upper_arm comes before left_forearm",
-       [](json& j) { j["subtask_sequences"] = {{"left_upper_arm", "left_forearm", "right_all"}}; }},
+       [](json& j) {
+         j["subtask_sequences"] = {{"left_upper_arm", "left_forearm", "right_all"}};
+       }},
       {"subtask_sequences[0]: must dress the left arm exactly once",
-       [](json& j) { j["subtask_sequences"] = {{"left_all", "left_forearm", "right_all"}}; }},
-      {"subtask_sequences[0][0]: 'left_sleeve' is not a subtask", [](json& j) { j["subtask_sequences"] = {{"left_sleeve"}}; }},
+       [](json& j) {
+         j["subtask_sequences"] = {{"left_all", "left_forearm", "right_all"}};
+       }},
+      {"subtask_sequences[0][0]: 'left_sleeve' is not a subtask",
+       [](json& j) { j["subtask_sequences"] = {{"left_sleeve"}}; }},
       {"subtask_sequences[0]: dresses the right arm, which 'dress' does not list",
        [](json& j) {
          j["dress"] = {"left"};
@@ -148,12 +165,27 @@ TEST_CASE("io: malformed profiles are rejected with the JSON path in the message
        }},
       {"subtask_sequences: has 0 elements", [](json& j) { j["subtask_sequences"] = json::array(); }},
       {"subtask_sequences[1]: has 5 elements, expected 1 to 4",
-       [](json& j) { j["subtask_sequences"] = {{"left_all", "right_all"}, {"left_all", "left_all", "left_all", "left_all", "left_all"}}; }},
+       [](json& j) {
+         j["subtask_sequences"] = {{"left_all", "right_all"},
+                                   {"left_all", "left_all", "left_all", "left_all", "left_all"}};
+       }},
       {"wheelchair: expected an object, got string", [](json& j) { j["wheelchair"] = "yes"; }},
-      {"wheelchair.seat_size_m: has 2 elements, expected 3 to 3", [](json& j) { j["wheelchair"] = {{"seat_size_m", {0.4, 0.46}}}; }},
-      {"wheelchair.seat_size_m[1]: -0.46 must be >= 0", [](json& j) { j["wheelchair"] = {{"seat_size_m", {0.4, -0.46, 0.02}}}; }},
-      {"wheelchair.wheel_radius_m: 0 must be > 0", [](json& j) { j["wheelchair"] = {{"wheel_radius_m", 0}}; }},
-      {"wheelchair.tray_m: unknown key", [](json& j) { j["wheelchair"] = {{"tray_m", 0.3}}; }},
+      {"wheelchair.seat_size_m: has 2 elements, expected 3 to 3",
+       [](json& j) {
+         j["wheelchair"] = {{"seat_size_m", {0.4, 0.46}}};
+       }},
+      {"wheelchair.seat_size_m[1]: -0.46 must be >= 0",
+       [](json& j) {
+         j["wheelchair"] = {{"seat_size_m", {0.4, -0.46, 0.02}}};
+       }},
+      {"wheelchair.wheel_radius_m: 0 must be > 0",
+       [](json& j) {
+         j["wheelchair"] = {{"wheel_radius_m", 0}};
+       }},
+      {"wheelchair.tray_m: unknown key",
+       [](json& j) {
+         j["wheelchair"] = {{"tray_m", 0.3}};
+       }},
   };
   REQUIRE(cases.size() >= 40);
   for (const Case& c : cases) {
@@ -169,8 +201,10 @@ TEST_CASE("io: text-level failures such as invalid JSON or oversize text or a mi
   REQUIRE_THROWS_WITH(parse_profile("{\"toorad_profile\": 1,"), Catch::StartsWith("profile: not valid JSON"));
   REQUIRE_THROWS_WITH(parse_profile(R"({"toorad_profile": 1, "name": "x", "body": {"shoulder_height_m": 1e999}})"),
                       Catch::StartsWith("profile: not valid JSON") && Catch::Contains("1e999"));
-  REQUIRE_THROWS_WITH(parse_profile(std::string((1u << 20) + 1, ' ')), Catch::Contains("larger than the 1 MiB allowed"));
-  REQUIRE_THROWS_WITH(load_profile("/nonexistent/profile.json"), Catch::Contains("cannot open '/nonexistent/profile.json'"));
+  REQUIRE_THROWS_WITH(parse_profile(std::string((1u << 20) + 1, ' ')),
+                      Catch::Contains("larger than the 1 MiB allowed"));
+  REQUIRE_THROWS_WITH(load_profile("/nonexistent/profile.json"),
+                      Catch::Contains("cannot open '/nonexistent/profile.json'"));
 }
 
 TEST_CASE("io: extreme but valid numbers survive the canonical round trip", "[io]") {

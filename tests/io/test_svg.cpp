@@ -78,8 +78,8 @@ TEST_CASE("io: the person SVG is well formed and every view holds every body and
     }
     for (int i = 0; i < static_cast<int>(WheelchairPart::Count); ++i) {
       INFO(to_string(view) << " view, " << to_string(static_cast<WheelchairPart>(i)));
-      CHECK(count_occurrences(text, std::string("data-part=\"wheelchair_") + to_string(static_cast<WheelchairPart>(i)) + "\"") ==
-            1);
+      CHECK(count_occurrences(
+                text, std::string("data-part=\"wheelchair_") + to_string(static_cast<WheelchairPart>(i)) + "\"") == 1);
     }
     CHECK(count_occurrences(text, "data-part=\"scale_bar\"") == 1);
   }
@@ -124,7 +124,7 @@ TEST_CASE("io: projections are exact for balls and boxes", "[io][svg]") {
   CHECK(count_occurrences(svg, "<circle data-part=\"ball\"") == 3);
   CHECK(count_occurrences(svg, " r=\"10.00\"") == 3);
   const std::array<Vec<double, 2>, 3> expected_extent = {Vec<double, 2>(40, 60), Vec<double, 2>(20, 60),
-                                                        Vec<double, 2>(40, 20)};  // (y, z), (x, z), (y, x) × 100
+                                                         Vec<double, 2>(40, 20)};  // (y, z), (x, z), (y, x) × 100
   for (SvgView view : {SvgView::Front, SvgView::Side, SvgView::Top}) {
     const std::vector<Vec<double, 2>> hull = first_polygon(view_text(svg, view));
     REQUIRE(hull.size() == 4);

@@ -30,8 +30,8 @@ TEST_CASE("io: the sleeve map draws every trial and the centroid", "[io][svg]") 
   CHECK(c.z_m == Approx(0.15));
   const std::string svg = sleeve_map_svg(cells, 0.05, 0.05, "angle 0 < & >");
   CHECK(xml_well_formedness_error(svg).empty());
-  CHECK(count_occurrences(svg, "fill=\"#2e9d45\" stroke") == 6);  // successes
-  CHECK(count_occurrences(svg, "fill=\"#f2c744\" stroke") == 1);  // caught
+  CHECK(count_occurrences(svg, "fill=\"#2e9d45\" stroke") == 6);   // successes
+  CHECK(count_occurrences(svg, "fill=\"#f2c744\" stroke") == 1);   // caught
   CHECK(count_occurrences(svg, "fill=\"#d8433a\" stroke") == 18);  // missed
   CHECK(count_occurrences(svg, "tool-arm collision</title>") == 10);
   CHECK(count_occurrences(svg, "<circle") == 1);

@@ -114,12 +114,12 @@ std::vector<std::vector<Scalar>> lattice_points(Rng& rng, int n, int dim, Scalar
 }
 
 template <class Scalar, int D>
-void check_against_oracle(int dim, Scalar r, Weights weights, std::optional<int> outlier, double offset,
-                          int extent, std::uint64_t seed) {
+void check_against_oracle(int dim, Scalar r, Weights weights, std::optional<int> outlier, double offset, int extent,
+                          std::uint64_t seed) {
   Rng rng(seed);
   const int n = 150 + static_cast<int>(rng.uniform_int(150));
-  Oracle<Scalar> oracle{lattice_points<Scalar>(rng, n, dim, r, extent, 0.3 * static_cast<double>(r), offset), {}, r,
-                        weights, outlier};
+  Oracle<Scalar> oracle{
+      lattice_points<Scalar>(rng, n, dim, r, extent, 0.3 * static_cast<double>(r), offset), {}, r, weights, outlier};
   for (int j = 0; j < n; ++j) oracle.labels.push_back(static_cast<int>(rng.uniform_int(3)) * 5 - 3);  // -3, 2, 7
   RadiusNeighborsClassifier<Scalar, D> clf(r, weights, outlier);
   clf.fit(to_matrix<Scalar, D>(oracle.points, dim), oracle.labels);
@@ -293,8 +293,9 @@ TEST_CASE("neighbors: dense balls with long runs and hundreds of candidates matc
       clf.radius_neighbors(qv, got);
       REQUIRE(got == want);
       REQUIRE(clf.count_neighbors(qv) == static_cast<int>(want.size()));
-      REQUIRE(clf.count_neighbors_with_label(qv, 1) ==
-              std::count_if(want.begin(), want.end(), [&](int j) { return oracle.labels[static_cast<std::size_t>(j)] == 1; }));
+      REQUIRE(clf.count_neighbors_with_label(qv, 1) == std::count_if(want.begin(), want.end(), [&](int j) {
+                return oracle.labels[static_cast<std::size_t>(j)] == 1;
+              }));
       if (want.empty()) continue;
       clf.predict_proba(qv, proba);
       const std::vector<double> want_proba = *oracle.proba(q);
@@ -373,26 +374,31 @@ TEST_CASE("neighbors: empty balls follow the outlier label and the veto's explic
 
   REQUIRE(none.passes_veto(far, 1, EmptyBall::Pass));
   REQUIRE_FALSE(none.passes_veto(far, 1, EmptyBall::Reject));
-  REQUIRE(none.passes_veto(Vec<double, 2>(-0.05, 0), 1, EmptyBall::Reject));  // only label-1 points
-  REQUIRE_FALSE(none.passes_veto(Vec<double, 2>(0.0, 0), 1, EmptyBall::Pass));  // 0.1 away: label 2, inclusive
+  REQUIRE(none.passes_veto(Vec<double, 2>(-0.05, 0), 1, EmptyBall::Reject));      // only label-1 points
+  REQUIRE_FALSE(none.passes_veto(Vec<double, 2>(0.0, 0), 1, EmptyBall::Pass));    // 0.1 away: label 2, inclusive
   REQUIRE_FALSE(none.passes_veto(Vec<double, 2>(-0.05, 0), 3, EmptyBall::Pass));  // 3 is no class: all veto
 }
 
 TEST_CASE("neighbors: bad input is an InvalidArgument naming the field", "[neighbors]") {
   using test::invalid_argument_message;
-  REQUIRE(invalid_argument_message([] { RadiusNeighborsClassifier<double, 4> c(0.0); }).find("radius = 0") != std::string::npos);
-  REQUIRE(invalid_argument_message([] { RadiusNeighborsClassifier<double, 4> c(-1.0); }).find("radius = -1") != std::string::npos);
+  REQUIRE(invalid_argument_message([] { RadiusNeighborsClassifier<double, 4> c(0.0); }).find("radius = 0") !=
+          std::string::npos);
+  REQUIRE(invalid_argument_message([] { RadiusNeighborsClassifier<double, 4> c(-1.0); }).find("radius = -1") !=
+          std::string::npos);
   REQUIRE(invalid_argument_message([] { RadiusNeighborsClassifier<double, 4> c(std::nan("")); }).find("radius = nan") !=
           std::string::npos);
-  REQUIRE(invalid_argument_message([] { RadiusNeighborsClassifier<double, 4> c(0.1, static_cast<Weights>(7)); })
-              .find("weights = 7") != std::string::npos);
+  REQUIRE(invalid_argument_message([] {
+            RadiusNeighborsClassifier<double, 4> c(0.1, static_cast<Weights>(7));
+          }).find("weights = 7") != std::string::npos);
 
   RadiusNeighborsClassifier<double, 4> clf(0.1);
   Eigen::Matrix<double, 4, Eigen::Dynamic> pts = Eigen::Matrix<double, 4, Eigen::Dynamic>::Zero(4, 3);
-  REQUIRE(invalid_argument_message([&] { clf.fit(pts, {1, 2}); }).find("labels.size() = 2 but points has 3 columns") !=
-          std::string::npos);
-  REQUIRE(invalid_argument_message([&] { clf.fit(Eigen::Matrix<double, 4, Eigen::Dynamic>(4, 0), {}); }).find("0 columns") !=
-          std::string::npos);
+  REQUIRE(invalid_argument_message([&] {
+            clf.fit(pts, {1, 2});
+          }).find("labels.size() = 2 but points has 3 columns") != std::string::npos);
+  REQUIRE(invalid_argument_message([&] {
+            clf.fit(Eigen::Matrix<double, 4, Eigen::Dynamic>(4, 0), {});
+          }).find("0 columns") != std::string::npos);
   pts(2, 1) = std::numeric_limits<double>::infinity();
   REQUIRE(invalid_argument_message([&] { clf.fit(pts, {1, 2, 3}); }).find("points(2, 1) = inf") != std::string::npos);
   REQUIRE_FALSE(clf.fitted());
@@ -412,11 +418,13 @@ TEST_CASE("neighbors: bad input is an InvalidArgument naming the field", "[neigh
 
   RadiusNeighborsClassifier<double, Eigen::Dynamic> dyn(0.1);
   dyn.fit(Eigen::MatrixXd::Zero(3, 5), {0, 0, 1, 1, 1});
-  REQUIRE(invalid_argument_message([&] { (void)dyn.predict(Eigen::VectorXd::Zero(4)); })
-              .find("q has size 4 but the training points have dimension 3") != std::string::npos);
+  REQUIRE(invalid_argument_message([&] {
+            (void)dyn.predict(Eigen::VectorXd::Zero(4));
+          }).find("q has size 4 but the training points have dimension 3") != std::string::npos);
   REQUIRE_FALSE(dyn.passes_veto(Eigen::VectorXd::Zero(2), 0, EmptyBall::Pass));
-  REQUIRE(invalid_argument_message([&] { dyn.fit(Eigen::MatrixXd::Zero(17, 5), {0, 0, 1, 1, 1}); }).find("17 rows") !=
-          std::string::npos);
+  REQUIRE(invalid_argument_message([&] {
+            dyn.fit(Eigen::MatrixXd::Zero(17, 5), {0, 0, 1, 1, 1});
+          }).find("17 rows") != std::string::npos);
   REQUIRE(dyn.dimension() == 3);  // a failed fit keeps the previous one
 }
 

@@ -14,7 +14,9 @@ namespace toorad::test {
 
 struct Sphere {
   template <class V>
-  double operator()(const V& x) const { return x.squaredNorm(); }
+  double operator()(const V& x) const {
+    return x.squaredNorm();
+  }
 };
 
 /// Ellipsoid with condition number `cond`: Σ cond^(i/(n−1)) x_i².
@@ -31,12 +33,16 @@ struct Ellipsoid {
 
 struct Cigar {
   template <class V>
-  double operator()(const V& x) const { return x[0] * x[0] + 1e6 * (x.squaredNorm() - x[0] * x[0]); }
+  double operator()(const V& x) const {
+    return x[0] * x[0] + 1e6 * (x.squaredNorm() - x[0] * x[0]);
+  }
 };
 
 struct Tablet {
   template <class V>
-  double operator()(const V& x) const { return 1e6 * x[0] * x[0] + (x.squaredNorm() - x[0] * x[0]); }
+  double operator()(const V& x) const {
+    return 1e6 * x[0] * x[0] + (x.squaredNorm() - x[0] * x[0]);
+  }
 };
 
 struct Rosenbrock {

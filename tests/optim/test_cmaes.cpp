@@ -92,8 +92,8 @@ TEST_CASE("optim: linear convergence rate on the sphere", "[optim][cmaes]") {
     r4.push_back(rate(Vec<double, 4>::Constant(3.0).eval(), seed));
     r10.push_back(rate(Vec<double, 10>::Constant(3.0).eval(), seed));
   }
-  CHECK(median(r4) == Approx(63).margin(5));    // pycma 63 [61–66]
-  CHECK(median(r10) == Approx(151).margin(10)); // pycma 151 [146–159]
+  CHECK(median(r4) == Approx(63).margin(5));     // pycma 63 [61–66]
+  CHECK(median(r10) == Approx(151).margin(10));  // pycma 151 [146–159]
 }
 
 TEST_CASE("optim: learns the ellipsoid's shape and keeps C positive definite", "[optim][cmaes]") {
@@ -330,9 +330,8 @@ TEST_CASE("optim: termination criteria stop runs and report their names", "[opti
     auto o = no_tolerance_options(1.0, 3, 5000);
     o.tol_stagnation = 0;  // pycma's default window
     Rng noise(9);
-    const auto r = cmaes_minimize(
-        [&](const Vec<double, 2>& x) { return x.squaredNorm() + noise.uniform(); }, Vec<double, 2>::Constant(2.0).eval(),
-        o);
+    const auto r = cmaes_minimize([&](const Vec<double, 2>& x) { return x.squaredNorm() + noise.uniform(); },
+                                  Vec<double, 2>::Constant(2.0).eval(), o);
     REQUIRE(r.status == CmaesStatus::Stagnation);
     REQUIRE(r.iterations < 5000);
   }
@@ -522,7 +521,8 @@ TEST_CASE("optim: dynamic size and float scalars", "[optim][cmaes]") {
   CmaesOptions<float> of;
   of.sigma0 = 0.5f;
   of.f_target = 1e-6f;
-  const auto rf = cmaes_minimize([](const Vec<float, 4>& x) { return x.squaredNorm(); }, Vec<float, 4>::Constant(3.0f).eval(), of);
+  const auto rf =
+      cmaes_minimize([](const Vec<float, 4>& x) { return x.squaredNorm(); }, Vec<float, 4>::Constant(3.0f).eval(), of);
   REQUIRE(rf.status == CmaesStatus::FTarget);
 }
 
@@ -559,11 +559,17 @@ TEST_CASE("optim: bad CMA-ES input is rejected with a message naming the field",
       {"CmaesOptions.stds[1] = -0.1", [](auto& o, auto&) { o.stds = Eigen::Vector2d(1, -0.1); }},
       {"CmaesOptions.c_mean = 1.5", [](auto& o, auto&) { o.c_mean = 1.5; }},
       {"CmaesOptions.lower[0] = 1 is not below upper[0] = 0",
-       [](auto& o, auto&) { o.lower = Eigen::Vector2d(1, 0); o.upper = Eigen::Vector2d(0, 1); }},
+       [](auto& o, auto&) {
+         o.lower = Eigen::Vector2d(1, 0);
+         o.upper = Eigen::Vector2d(0, 1);
+       }},
       {"CmaesOptions.lower has size 1", [](auto& o, auto&) { o.lower = Eigen::VectorXd::Zero(1); }},
       {"CmaesOptions.upper[1] = nan", [&](auto& o, auto&) { o.upper = Eigen::Vector2d(1, nan); }},
       {"x0[0] = 0.5 is outside the bounds [0.6, 1]",
-       [](auto& o, auto&) { o.lower = Eigen::Vector2d(0.6, 0); o.upper = Eigen::Vector2d(1, 1); }},
+       [](auto& o, auto&) {
+         o.lower = Eigen::Vector2d(0.6, 0);
+         o.upper = Eigen::Vector2d(1, 1);
+       }},
       {"CmaesOptions.periodic contains 2", [](auto& o, auto&) { o.periodic = {2}; }},
       {"CmaesOptions.periodic coordinate 0 needs finite lower and upper", [](auto& o, auto&) { o.periodic = {0}; }},
       {"CmaesOptions.max_evaluations = 0", [](auto& o, auto&) { o.max_evaluations = 0; }},

@@ -60,8 +60,10 @@ TEST_CASE("optim: zero decay: c1 + c_mu * sum(w) = 0 unless a cap binds", "[opti
     CAPTURE(n);
     REQUIRE(p.c1 + p.c_mu * p.sum_weights == Approx(0.0).margin(1e-15));
   }
-  for (int n : {1, 2, 3}) REQUIRE(cmaes_parameters<double>(n).c1 + cmaes_parameters<double>(n).c_mu *
-                                                                   cmaes_parameters<double>(n).sum_weights > 0);
+  for (int n : {1, 2, 3})
+    REQUIRE(cmaes_parameters<double>(n).c1 +
+                cmaes_parameters<double>(n).c_mu * cmaes_parameters<double>(n).sum_weights >
+            0);
   // With a huge population c_mu is large and the positive-definiteness cap binds: decay ≥ 0.
   const auto big = cmaes_parameters<double>(2, 200);
   REQUIRE(big.c1 + big.c_mu * big.sum_weights >= -1e-15);

@@ -97,8 +97,8 @@ TEST_CASE("kmeans: tiny sets reach the brute-force optimum", "[kmeans]") {
 TEST_CASE("kmeans: separated blobs give back their centres", "[kmeans]") {
   Rng rng(11);
   const Eigen::Matrix<double, 4, 3> truth = (Eigen::Matrix<double, 4, 3>() << 0, 1, 0,  //
-                                             0, 0, 1,                                  //
-                                             0, 1, 1,                                  //
+                                             0, 0, 1,                                   //
+                                             0, 1, 1,                                   //
                                              0, 0, -1)
                                                 .finished();
   const int per = 300;
@@ -170,8 +170,7 @@ TEST_CASE("kmeans: float and dynamic-size points", "[kmeans]") {
   Rng rng(17);
   Eigen::MatrixXf x(5, 400);
   for (Eigen::Index j = 0; j < x.cols(); ++j)
-    for (Eigen::Index i = 0; i < 5; ++i)
-      x(i, j) = static_cast<float>((j % 2 == 0 ? 0.0 : 3.0) + 0.1 * rng.normal());
+    for (Eigen::Index i = 0; i < 5; ++i) x(i, j) = static_cast<float>((j % 2 == 0 ? 0.0 : 3.0) + 0.1 * rng.normal());
   const auto r = kmeans(x, 2, KmeansOptions{});
   REQUIRE(r.centers.rows() == 5);
   REQUIRE(r.centers.cols() == 2);
@@ -182,19 +181,24 @@ TEST_CASE("kmeans: float and dynamic-size points", "[kmeans]") {
 TEST_CASE("kmeans: bad input is an InvalidArgument naming the field", "[kmeans]") {
   using test::invalid_argument_message;
   Eigen::Matrix<double, 2, Eigen::Dynamic> x = Eigen::Matrix<double, 2, Eigen::Dynamic>::Random(2, 4);
-  REQUIRE(invalid_argument_message([&] { kmeans(x, 5, KmeansOptions{}); }).find("k = 5: must be in [1, 4]") != std::string::npos);
+  REQUIRE(invalid_argument_message([&] { kmeans(x, 5, KmeansOptions{}); }).find("k = 5: must be in [1, 4]") !=
+          std::string::npos);
   REQUIRE(invalid_argument_message([&] { kmeans(x, 0, KmeansOptions{}); }).find("k = 0") != std::string::npos);
-  REQUIRE(invalid_argument_message([&] { kmeans(Eigen::Matrix<double, 2, Eigen::Dynamic>(2, 0), 1, KmeansOptions{}); })
-              .find("0 columns") != std::string::npos);
+  REQUIRE(invalid_argument_message([&] {
+            kmeans(Eigen::Matrix<double, 2, Eigen::Dynamic>(2, 0), 1, KmeansOptions{});
+          }).find("0 columns") != std::string::npos);
   KmeansOptions bad;
   bad.n_init = 0;
   REQUIRE(invalid_argument_message([&] { kmeans(x, 2, bad); }).find("KmeansOptions.n_init = 0") != std::string::npos);
   bad = KmeansOptions{};
   bad.max_iterations = -3;
-  REQUIRE(invalid_argument_message([&] { kmeans(x, 2, bad); }).find("KmeansOptions.max_iterations = -3") != std::string::npos);
+  REQUIRE(invalid_argument_message([&] { kmeans(x, 2, bad); }).find("KmeansOptions.max_iterations = -3") !=
+          std::string::npos);
   bad = KmeansOptions{};
   bad.tolerance = -1e-3;
-  REQUIRE(invalid_argument_message([&] { kmeans(x, 2, bad); }).find("KmeansOptions.tolerance = -0.001") != std::string::npos);
+  REQUIRE(invalid_argument_message([&] { kmeans(x, 2, bad); }).find("KmeansOptions.tolerance = -0.001") !=
+          std::string::npos);
   x(1, 2) = std::numeric_limits<double>::quiet_NaN();
-  REQUIRE(invalid_argument_message([&] { kmeans(x, 2, KmeansOptions{}); }).find("points(1, 2) = nan") != std::string::npos);
+  REQUIRE(invalid_argument_message([&] { kmeans(x, 2, KmeansOptions{}); }).find("points(1, 2) = nan") !=
+          std::string::npos);
 }

@@ -20,13 +20,24 @@ inline Vec<double, 8> random_pr2_config(const Pr2Model<double>& model, Rng& rng)
 /// Tool pose by a naive product of 4×4 homogeneous matrices, one per URDF joint on the chain
 /// (fixed ones included), typed in from the URDF's joint table: independent of SerialChain.
 inline Eigen::Matrix4d naive_pr2_tool_pose(const Vec<double, 8>& q) {
-  struct Row { double x, y, z; char type; int axis; int index; };  // type: f fixed, p prismatic, r revolute
-  const std::array<Row, 13> urdf = {{{0, 0, 0.051, 'f', 0, -1},       {-0.05, 0, 0.739675, 'p', 2, 0},
-                                     {0, -0.188, 0, 'r', 2, 1},       {0.1, 0, 0, 'r', 1, 2},
-                                     {0, 0, 0, 'r', 0, 3},            {0, 0, 0, 'f', 0, -1},
-                                     {0.4, 0, 0, 'r', 1, 4},          {0, 0, 0, 'r', 0, 5},
-                                     {0, 0, 0, 'f', 0, -1},           {0.321, 0, 0, 'r', 1, 6},
-                                     {0, 0, 0, 'r', 0, 7},            {0, 0, 0, 'f', 0, -1},
+  struct Row {
+    double x, y, z;
+    char type;
+    int axis;
+    int index;
+  };  // type: f fixed, p prismatic, r revolute
+  const std::array<Row, 13> urdf = {{{0, 0, 0.051, 'f', 0, -1},
+                                     {-0.05, 0, 0.739675, 'p', 2, 0},
+                                     {0, -0.188, 0, 'r', 2, 1},
+                                     {0.1, 0, 0, 'r', 1, 2},
+                                     {0, 0, 0, 'r', 0, 3},
+                                     {0, 0, 0, 'f', 0, -1},
+                                     {0.4, 0, 0, 'r', 1, 4},
+                                     {0, 0, 0, 'r', 0, 5},
+                                     {0, 0, 0, 'f', 0, -1},
+                                     {0.321, 0, 0, 'r', 1, 6},
+                                     {0, 0, 0, 'r', 0, 7},
+                                     {0, 0, 0, 'f', 0, -1},
                                      {0.18, 0, 0, 'f', 0, -1}}};
   Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
   for (const Row& r : urdf) {

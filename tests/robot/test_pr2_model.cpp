@@ -44,8 +44,10 @@ TEST_CASE("robot: the PR2's written-out kinematics equal the generic chain's lin
     forward_kinematics(model.chain(), q, generic);
     INFO("trial " << trial);
     for (int i = 0; i < 8; ++i) {
-      CHECK((fast.R_BL[static_cast<std::size_t>(i)] - generic.R_BL[static_cast<std::size_t>(i)]).cwiseAbs().maxCoeff() < 1e-15);
-      CHECK((fast.p_BL[static_cast<std::size_t>(i)] - generic.p_BL[static_cast<std::size_t>(i)]).cwiseAbs().maxCoeff() < 1e-15);
+      CHECK((fast.R_BL[static_cast<std::size_t>(i)] - generic.R_BL[static_cast<std::size_t>(i)]).cwiseAbs().maxCoeff() <
+            1e-15);
+      CHECK((fast.p_BL[static_cast<std::size_t>(i)] - generic.p_BL[static_cast<std::size_t>(i)]).cwiseAbs().maxCoeff() <
+            1e-15);
     }
     CHECK((fast.R_BT - generic.R_BT).cwiseAbs().maxCoeff() < 1e-15);
     CHECK((fast.p_BT - generic.p_BT).cwiseAbs().maxCoeff() < 1e-15);
@@ -144,10 +146,10 @@ TEST_CASE("robot: a general serial chain with an oblique axis and prismatic and 
   o2.translation() = Vec<double, 3>(0.4, 0, -0.1);
   o3.translation() = Vec<double, 3>(0, 0.25, 0);
   const Vec<double, 3> oblique = Vec<double, 3>(1, -1, 2);
-  const SerialChain<double, 4> chain({J{JointType::Revolute, o1, oblique, "a"}, J{JointType::Prismatic, o2, Vec<double, 3>::UnitY(), "b"},
-                                      J{JointType::Fixed, o3, Vec<double, 3>::UnitX(), "c"},
-                                      J{JointType::Revolute, o1, Vec<double, 3>::UnitZ(), "d"}},
-                                     o3);
+  const SerialChain<double, 4> chain(
+      {J{JointType::Revolute, o1, oblique, "a"}, J{JointType::Prismatic, o2, Vec<double, 3>::UnitY(), "b"},
+       J{JointType::Fixed, o3, Vec<double, 3>::UnitX(), "c"}, J{JointType::Revolute, o1, Vec<double, 3>::UnitZ(), "d"}},
+      o3);
   Rng rng(9);
   SerialChainData<double, 4> data;
   for (int trial = 0; trial < 200; ++trial) {

@@ -109,18 +109,34 @@ void* counted_new_aligned(std::size_t size, std::align_val_t alignment) {
 void* operator new(std::size_t size) { return counted_new(size); }
 void* operator new[](std::size_t size) { return counted_new(size); }
 void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  try { return counted_new(size); } catch (...) { return nullptr; }
+  try {
+    return counted_new(size);
+  } catch (...) {
+    return nullptr;
+  }
 }
 void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  try { return counted_new(size); } catch (...) { return nullptr; }
+  try {
+    return counted_new(size);
+  } catch (...) {
+    return nullptr;
+  }
 }
 void* operator new(std::size_t size, std::align_val_t a) { return counted_new_aligned(size, a); }
 void* operator new[](std::size_t size, std::align_val_t a) { return counted_new_aligned(size, a); }
 void* operator new(std::size_t size, std::align_val_t a, const std::nothrow_t&) noexcept {
-  try { return counted_new_aligned(size, a); } catch (...) { return nullptr; }
+  try {
+    return counted_new_aligned(size, a);
+  } catch (...) {
+    return nullptr;
+  }
 }
 void* operator new[](std::size_t size, std::align_val_t a, const std::nothrow_t&) noexcept {
-  try { return counted_new_aligned(size, a); } catch (...) { return nullptr; }
+  try {
+    return counted_new_aligned(size, a);
+  } catch (...) {
+    return nullptr;
+  }
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }

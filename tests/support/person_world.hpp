@@ -11,7 +11,8 @@ inline CollisionWorld<double> person_world() {
   const HumanModel<double> person;
   CollisionWorld<double> world;
   for (int i = 0; i < kBodyPartCount; ++i)
-    world.add(CollisionShape<double>::of(person.rest_capsule(static_cast<BodyPart>(i))), to_string(static_cast<BodyPart>(i)));
+    world.add(CollisionShape<double>::of(person.rest_capsule(static_cast<BodyPart>(i))),
+              to_string(static_cast<BodyPart>(i)));
   return world;
 }
 

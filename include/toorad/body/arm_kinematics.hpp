@@ -46,15 +46,15 @@ struct ArmPose {
   Vec<Scalar, 3> shoulder = Vec<Scalar, 3>::Zero();
   Vec<Scalar, 3> elbow = Vec<Scalar, 3>::Zero();
   Vec<Scalar, 3> wrist = Vec<Scalar, 3>::Zero();
-  Vec<Scalar, 3> fist = Vec<Scalar, 3>::Zero();  ///< fist sphere centre
+  Vec<Scalar, 3> fist = Vec<Scalar, 3>::Zero();                   ///< fist sphere centre
   Vec<Scalar, 3> upper_arm_direction = -Vec<Scalar, 3>::UnitZ();  ///< unit, shoulder → elbow
   Vec<Scalar, 3> forearm_direction = -Vec<Scalar, 3>::UnitZ();    ///< unit, elbow → wrist (= hand)
-  Iso3<Scalar> X_WU = Iso3<Scalar>::Identity();  ///< upper-arm frame, origin at the shoulder joint
-  Iso3<Scalar> X_WF = Iso3<Scalar>::Identity();  ///< forearm frame, origin at the elbow
-  Iso3<Scalar> X_WH = Iso3<Scalar>::Identity();  ///< hand frame, origin at the fist centre (x distal)
+  Iso3<Scalar> X_WU = Iso3<Scalar>::Identity();                   ///< upper-arm frame, origin at the shoulder joint
+  Iso3<Scalar> X_WF = Iso3<Scalar>::Identity();                   ///< forearm frame, origin at the elbow
+  Iso3<Scalar> X_WH = Iso3<Scalar>::Identity();                   ///< hand frame, origin at the fist centre (x distal)
   TaperedCapsule<Scalar> upper_arm;
   TaperedCapsule<Scalar> forearm;
-  TaperedCapsule<Scalar> hand;                   ///< wrist → fist centre; its distal ball is the fist
+  TaperedCapsule<Scalar> hand;  ///< wrist → fist centre; its distal ball is the fist
 };
 
 /// Rotation of the upper arm from hanging (along −z) for configuration a on a side:

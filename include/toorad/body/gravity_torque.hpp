@@ -17,8 +17,7 @@ Vec<Scalar, 3> shoulder_gravity_torque(const ArmPose<Scalar>& pose) noexcept {
   const Vec<Scalar, 3> r_upper = (pose.elbow - pose.shoulder) / 2;
   const Vec<Scalar, 3> r_forearm = (pose.elbow + pose.wrist) / 2 - pose.shoulder;
   const Vec<Scalar, 3> r_fist = pose.fist - pose.shoulder;
-  return (Model::kUpperArmMass * r_upper + Model::kForearmMass * r_forearm + Model::kHandMass * r_fist)
-      .cross(gravity);
+  return (Model::kUpperArmMass * r_upper + Model::kForearmMass * r_forearm + Model::kHandMass * r_fist).cross(gravity);
 }
 
 /// C_t = |τ| / |τ of the same arm held straight and horizontal| ∈ [0, 1]: 1 for the straight

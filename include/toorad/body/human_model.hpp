@@ -24,11 +24,22 @@ constexpr int side_sign(Side side) noexcept { return side == Side::Left ? 1 : -1
 
 /// The model's body parts (tapered capsules). The fist sphere is the distal end of the hand capsule.
 enum class BodyPart : int {
-  Pelvis, Abdomen, Chest, Head,
-  LeftGirdle, RightGirdle,        ///< chest root → shoulder joint
-  LeftUpperArm, LeftForearm, LeftHand,
-  RightUpperArm, RightForearm, RightHand,
-  LeftThigh, LeftShin, RightThigh, RightShin,
+  Pelvis,
+  Abdomen,
+  Chest,
+  Head,
+  LeftGirdle,
+  RightGirdle,  ///< chest root → shoulder joint
+  LeftUpperArm,
+  LeftForearm,
+  LeftHand,
+  RightUpperArm,
+  RightForearm,
+  RightHand,
+  LeftThigh,
+  LeftShin,
+  RightThigh,
+  RightShin,
   Count
 };
 
@@ -37,18 +48,19 @@ inline constexpr int kBodyPartCount = static_cast<int>(BodyPart::Count);
 
 /// Snake-case name of a body part ("left_upper_arm", …).
 constexpr const char* to_string(BodyPart part) noexcept {
-  constexpr const char* kNames[] = {"pelvis", "abdomen", "chest", "head", "left_girdle", "right_girdle",
-                                    "left_upper_arm", "left_forearm", "left_hand", "right_upper_arm",
-                                    "right_forearm", "right_hand", "left_thigh", "left_shin", "right_thigh",
-                                    "right_shin"};
+  constexpr const char* kNames[] = {"pelvis",      "abdomen",         "chest",          "head",
+                                    "left_girdle", "right_girdle",    "left_upper_arm", "left_forearm",
+                                    "left_hand",   "right_upper_arm", "right_forearm",  "right_hand",
+                                    "left_thigh",  "left_shin",       "right_thigh",    "right_shin"};
   const int i = static_cast<int>(part);
   return i >= 0 && i < kBodyPartCount ? kNames[i] : "unknown";
 }
 
 /// The upper arm, forearm and hand of a side.
 constexpr std::array<BodyPart, 3> arm_parts(Side side) noexcept {
-  return side == Side::Left ? std::array<BodyPart, 3>{BodyPart::LeftUpperArm, BodyPart::LeftForearm, BodyPart::LeftHand}
-                            : std::array<BodyPart, 3>{BodyPart::RightUpperArm, BodyPart::RightForearm, BodyPart::RightHand};
+  return side == Side::Left
+             ? std::array<BodyPart, 3>{BodyPart::LeftUpperArm, BodyPart::LeftForearm, BodyPart::LeftHand}
+             : std::array<BodyPart, 3>{BodyPart::RightUpperArm, BodyPart::RightForearm, BodyPart::RightHand};
 }
 
 /// Immutable capsule model of a seated person in W (DESIGN.md §2), built from measurements.
@@ -101,7 +113,8 @@ class HumanModel {
       set(side == Side::Left ? BodyPart::LeftShin : BodyPart::RightShin, knee, ankle, m.thigh_distal_radius_m,
           m.shin_distal_radius_m);
     }
-    for (int i = 0; i < kBodyPartCount; ++i) bounds_[static_cast<std::size_t>(i)] = bounding_sphere(capsules_[static_cast<std::size_t>(i)]);
+    for (int i = 0; i < kBodyPartCount; ++i)
+      bounds_[static_cast<std::size_t>(i)] = bounding_sphere(capsules_[static_cast<std::size_t>(i)]);
     for (Side side : {Side::Left, Side::Right}) {
       const ArmMeasurements<Scalar>& a = arm(side);
       const Scalar ua = a.upper_arm_length_m, fa = a.forearm_length_m, h = a.hand_length_m;
@@ -127,7 +140,9 @@ class HumanModel {
   /// A body part in the rest pose (arms hanging), in W.
   const Capsule& rest_capsule(BodyPart part) const noexcept { return capsules_[static_cast<std::size_t>(part)]; }
   /// Bounding sphere (centre, radius) of a rest-pose body part.
-  const BoundingSphere<Scalar>& rest_bound(BodyPart part) const noexcept { return bounds_[static_cast<std::size_t>(part)]; }
+  const BoundingSphere<Scalar>& rest_bound(BodyPart part) const noexcept {
+    return bounds_[static_cast<std::size_t>(part)];
+  }
   /// |τ| at the shoulder for the straight horizontal arm of a side [N·m], the normalizer of C_t.
   Scalar straight_arm_torque(Side side) const noexcept { return straight_torque_[index(side)]; }
 
@@ -144,16 +159,15 @@ class HumanModel {
   }
 
   static void validate_arm(const ArmMeasurements<Scalar>& a, const char* side) {
-    const std::pair<Scalar, const char*> lengths[] = {
-        {a.upper_arm_length_m, "upper_arm_length_m"}, {a.forearm_length_m, "forearm_length_m"},
-        {a.hand_length_m, "hand_length_m"}};
-    const std::pair<Scalar, const char*> radii[] = {
-        {a.upper_arm_proximal_radius_m, "upper_arm_proximal_radius_m"},
-        {a.upper_arm_distal_radius_m, "upper_arm_distal_radius_m"},
-        {a.forearm_proximal_radius_m, "forearm_proximal_radius_m"},
-        {a.forearm_distal_radius_m, "forearm_distal_radius_m"},
-        {a.hand_proximal_radius_m, "hand_proximal_radius_m"},
-        {a.fist_radius_m, "fist_radius_m"}};
+    const std::pair<Scalar, const char*> lengths[] = {{a.upper_arm_length_m, "upper_arm_length_m"},
+                                                      {a.forearm_length_m, "forearm_length_m"},
+                                                      {a.hand_length_m, "hand_length_m"}};
+    const std::pair<Scalar, const char*> radii[] = {{a.upper_arm_proximal_radius_m, "upper_arm_proximal_radius_m"},
+                                                    {a.upper_arm_distal_radius_m, "upper_arm_distal_radius_m"},
+                                                    {a.forearm_proximal_radius_m, "forearm_proximal_radius_m"},
+                                                    {a.forearm_distal_radius_m, "forearm_distal_radius_m"},
+                                                    {a.hand_proximal_radius_m, "hand_proximal_radius_m"},
+                                                    {a.fist_radius_m, "fist_radius_m"}};
     for (const auto& [value, name] : lengths)
       TOORAD_CHECK(std::isfinite(value) && value > 0 && value <= 2, "BodyMeasurements.", side, ".", name, " = ", value,
                    ": must be finite, > 0 and <= 2");
@@ -161,11 +175,11 @@ class HumanModel {
       TOORAD_CHECK(std::isfinite(value) && value > 0 && value < Scalar(0.5), "BodyMeasurements.", side, ".", name,
                    " = ", value, ": must be finite, > 0 and < 0.5");
     TOORAD_CHECK(a.upper_arm_length_m > a.upper_arm_proximal_radius_m, "BodyMeasurements.", side,
-                 ".upper_arm_length_m = ", a.upper_arm_length_m, ": must exceed upper_arm_proximal_radius_m = ",
-                 a.upper_arm_proximal_radius_m);
+                 ".upper_arm_length_m = ", a.upper_arm_length_m,
+                 ": must exceed upper_arm_proximal_radius_m = ", a.upper_arm_proximal_radius_m);
     TOORAD_CHECK(a.forearm_length_m > a.forearm_proximal_radius_m, "BodyMeasurements.", side,
-                 ".forearm_length_m = ", a.forearm_length_m, ": must exceed forearm_proximal_radius_m = ",
-                 a.forearm_proximal_radius_m);
+                 ".forearm_length_m = ", a.forearm_length_m,
+                 ": must exceed forearm_proximal_radius_m = ", a.forearm_proximal_radius_m);
   }
 
   static void validate(const BodyMeasurements<Scalar>& m) {
@@ -174,27 +188,31 @@ class HumanModel {
     TOORAD_CHECK(std::isfinite(m.shoulder_forward_m) && std::abs(m.shoulder_forward_m) <= 2,
                  "BodyMeasurements.shoulder_forward_m = ", m.shoulder_forward_m, ": must be finite and within ±2");
     check_positive(m.shoulder_above_pelvis_m, "shoulder_above_pelvis_m", 2);
-    TOORAD_CHECK(m.shoulder_height_m > m.shoulder_above_pelvis_m, "BodyMeasurements.shoulder_height_m = ",
-                 m.shoulder_height_m, ": must exceed shoulder_above_pelvis_m = ", m.shoulder_above_pelvis_m,
+    TOORAD_CHECK(m.shoulder_height_m > m.shoulder_above_pelvis_m,
+                 "BodyMeasurements.shoulder_height_m = ", m.shoulder_height_m,
+                 ": must exceed shoulder_above_pelvis_m = ", m.shoulder_above_pelvis_m,
                  " (the pelvis would be below the floor)");
-    const std::pair<Scalar, const char*> radii[] = {
-        {m.pelvis_radius_m, "pelvis_radius_m"}, {m.waist_radius_m, "waist_radius_m"},
-        {m.chest_radius_m, "chest_radius_m"},   {m.neck_radius_m, "neck_radius_m"},
-        {m.head_radius_m, "head_radius_m"},     {m.thigh_proximal_radius_m, "thigh_proximal_radius_m"},
-        {m.thigh_distal_radius_m, "thigh_distal_radius_m"}, {m.shin_distal_radius_m, "shin_distal_radius_m"}};
+    const std::pair<Scalar, const char*> radii[] = {{m.pelvis_radius_m, "pelvis_radius_m"},
+                                                    {m.waist_radius_m, "waist_radius_m"},
+                                                    {m.chest_radius_m, "chest_radius_m"},
+                                                    {m.neck_radius_m, "neck_radius_m"},
+                                                    {m.head_radius_m, "head_radius_m"},
+                                                    {m.thigh_proximal_radius_m, "thigh_proximal_radius_m"},
+                                                    {m.thigh_distal_radius_m, "thigh_distal_radius_m"},
+                                                    {m.shin_distal_radius_m, "shin_distal_radius_m"}};
     for (const auto& [value, name] : radii) check_positive(value, name, Scalar(0.5));
     check_positive(m.waist_height_m, "waist_height_m", 2);
     TOORAD_CHECK(std::isfinite(m.waist_forward_m) && std::abs(m.waist_forward_m) <= Scalar(0.5),
                  "BodyMeasurements.waist_forward_m = ", m.waist_forward_m, ": must be finite and within ±0.5");
     TOORAD_CHECK(std::isfinite(m.chest_height_m) && m.chest_height_m > m.waist_height_m,
-                 "BodyMeasurements.chest_height_m = ", m.chest_height_m, ": must exceed waist_height_m = ",
-                 m.waist_height_m);
+                 "BodyMeasurements.chest_height_m = ", m.chest_height_m,
+                 ": must exceed waist_height_m = ", m.waist_height_m);
     TOORAD_CHECK(std::isfinite(m.neck_height_m) && m.neck_height_m > m.chest_height_m,
-                 "BodyMeasurements.neck_height_m = ", m.neck_height_m, ": must exceed chest_height_m = ",
-                 m.chest_height_m);
+                 "BodyMeasurements.neck_height_m = ", m.neck_height_m,
+                 ": must exceed chest_height_m = ", m.chest_height_m);
     TOORAD_CHECK(std::isfinite(m.head_top_height_m) && m.head_top_height_m > m.neck_height_m,
-                 "BodyMeasurements.head_top_height_m = ", m.head_top_height_m, ": must exceed neck_height_m = ",
-                 m.neck_height_m);
+                 "BodyMeasurements.head_top_height_m = ", m.head_top_height_m,
+                 ": must exceed neck_height_m = ", m.neck_height_m);
     check_positive(m.hip_half_width_m, "hip_half_width_m", 1);
     check_positive(m.thigh_length_m, "thigh_length_m", 2);
     check_positive(m.shin_length_m, "shin_length_m", 2);

@@ -24,32 +24,32 @@ struct ArmMeasurements {
 /// reference point, +x the way the person faces, +y the person's left, +z up.
 template <class Scalar>
 struct BodyMeasurements {
-  Scalar shoulder_half_width_m = Scalar(0.179);  ///< midline → each shoulder joint centre
-  Scalar shoulder_height_m = Scalar(0.95);       ///< seated shoulder joint height above the floor
-  Scalar shoulder_forward_m = Scalar(0.0);       ///< x of the shoulder joints in W
+  Scalar shoulder_half_width_m = Scalar(0.179);    ///< midline → each shoulder joint centre
+  Scalar shoulder_height_m = Scalar(0.95);         ///< seated shoulder joint height above the floor
+  Scalar shoulder_forward_m = Scalar(0.0);         ///< x of the shoulder joints in W
   Scalar shoulder_above_pelvis_m = Scalar(0.361);  ///< shoulder joint above the pelvis origin
   // Torso: a chain of tapered capsules up the midline (heights above the pelvis origin).
-  Scalar pelvis_radius_m = Scalar(0.1335);       ///< bottom of the pelvis capsule (at the pelvis origin)
-  Scalar waist_height_m = Scalar(0.25556);       ///< pelvis → abdomen joint
-  Scalar waist_forward_m = Scalar(0.01278);      ///< forward offset of the abdomen joint
+  Scalar pelvis_radius_m = Scalar(0.1335);   ///< bottom of the pelvis capsule (at the pelvis origin)
+  Scalar waist_height_m = Scalar(0.25556);   ///< pelvis → abdomen joint
+  Scalar waist_forward_m = Scalar(0.01278);  ///< forward offset of the abdomen joint
   Scalar waist_radius_m = Scalar(0.127);
-  Scalar chest_height_m = Scalar(0.414);         ///< abdomen → chest joint (also the shoulder girdles' root)
+  Scalar chest_height_m = Scalar(0.414);  ///< abdomen → chest joint (also the shoulder girdles' root)
   Scalar chest_radius_m = Scalar(0.07667);
   Scalar neck_height_m = Scalar(0.544);
   Scalar neck_radius_m = Scalar(0.0585);
-  Scalar head_top_height_m = Scalar(0.6515);     ///< centre of the head's top sphere
+  Scalar head_top_height_m = Scalar(0.6515);  ///< centre of the head's top sphere
   Scalar head_radius_m = Scalar(0.0775);
   // Legs, seated: thighs forward and horizontal, shins down tilted back by 10° (hip 90°, knee
   // −100°). The hip offset is an estimate (the thighs inside the pelvis width); the authors' value
   // is not in the reference.
-  Scalar hip_half_width_m = Scalar(0.045);       ///< estimate
+  Scalar hip_half_width_m = Scalar(0.045);  ///< estimate
   Scalar thigh_length_m = Scalar(0.434);
   Scalar thigh_proximal_radius_m = Scalar(0.089);
   Scalar thigh_distal_radius_m = Scalar(0.053);
   Scalar shin_length_m = Scalar(0.422);
   Scalar shin_distal_radius_m = Scalar(0.048);
-  ArmMeasurements<Scalar> left;                  ///< the person's left arm (+y side)
-  ArmMeasurements<Scalar> right;                 ///< the person's right arm (−y side)
+  ArmMeasurements<Scalar> left;   ///< the person's left arm (+y side)
+  ArmMeasurements<Scalar> right;  ///< the person's right arm (−y side)
 };
 
 }  // namespace toorad

@@ -28,7 +28,7 @@ enum class RomConstraint : int {
 
 /// Snake-case name of a constraint.
 constexpr const char* to_string(RomConstraint c) noexcept {
-  constexpr const char* kNames[] = {"box", "upper_arm_elevation", "forearm_elevation", "min_elbow_flexion",
+  constexpr const char* kNames[] = {"box",     "upper_arm_elevation", "forearm_elevation", "min_elbow_flexion",
                                     "heading", "elbow_coupling"};
   const int i = static_cast<int>(c);
   return i >= 0 && i < static_cast<int>(RomConstraint::Count) ? kNames[i] : "none";
@@ -78,12 +78,11 @@ void validate_range_of_motion(const RangeOfMotion<Scalar>& rom, const char* what
                  kNames[i], ": bounds must lie within ±2π rad, got [", rom.lower[i], ", ", rom.upper[i], "]");
   }
   if (rom.max_upper_arm_elevation_rad)
-    TOORAD_CHECK(std::isfinite(*rom.max_upper_arm_elevation_rad), what, ".max_upper_arm_elevation = ",
-                 *rom.max_upper_arm_elevation_rad, ": must be finite");
+    TOORAD_CHECK(std::isfinite(*rom.max_upper_arm_elevation_rad), what,
+                 ".max_upper_arm_elevation = ", *rom.max_upper_arm_elevation_rad, ": must be finite");
   if (rom.forearm_elevation_tolerance_rad)
-    TOORAD_CHECK(std::isfinite(*rom.forearm_elevation_tolerance_rad) && *rom.forearm_elevation_tolerance_rad >= 0,
-                 what, ".forearm_elevation_tolerance = ", *rom.forearm_elevation_tolerance_rad,
-                 ": must be finite and >= 0");
+    TOORAD_CHECK(std::isfinite(*rom.forearm_elevation_tolerance_rad) && *rom.forearm_elevation_tolerance_rad >= 0, what,
+                 ".forearm_elevation_tolerance = ", *rom.forearm_elevation_tolerance_rad, ": must be finite and >= 0");
   if (rom.min_elbow_flexion_rad)
     TOORAD_CHECK(std::isfinite(*rom.min_elbow_flexion_rad), what, ".min_elbow_flexion = ", *rom.min_elbow_flexion_rad,
                  ": must be finite");
@@ -109,7 +108,7 @@ void validate_range_of_motion(const RangeOfMotion<Scalar>& rom, const char* what
 template <class Scalar>
 struct RomCheck {
   bool feasible = true;
-  Scalar violation = 0;  ///< sum of all violations [rad]
+  Scalar violation = 0;                                                             ///< sum of all violations [rad]
   std::array<Scalar, static_cast<std::size_t>(RomConstraint::Count)> violations{};  ///< per constraint [rad]
   RomConstraint first_violated = RomConstraint::Count;  ///< in checking order; Count if feasible
 };
@@ -132,9 +131,11 @@ RomCheck<Scalar> check_range_of_motion(const RangeOfMotion<Scalar>& rom, const A
     add(RomConstraint::Box, a[i] - rom.upper[i]);
   }
   const Scalar upper_elevation = elevation(pose.upper_arm_direction);
-  if (rom.max_upper_arm_elevation_rad) add(RomConstraint::UpperArmElevation, upper_elevation - *rom.max_upper_arm_elevation_rad);
+  if (rom.max_upper_arm_elevation_rad)
+    add(RomConstraint::UpperArmElevation, upper_elevation - *rom.max_upper_arm_elevation_rad);
   if (rom.forearm_elevation_tolerance_rad)
-    add(RomConstraint::ForearmElevation, std::abs(elevation(pose.forearm_direction)) - *rom.forearm_elevation_tolerance_rad);
+    add(RomConstraint::ForearmElevation,
+        std::abs(elevation(pose.forearm_direction)) - *rom.forearm_elevation_tolerance_rad);
   if (rom.min_elbow_flexion_rad) add(RomConstraint::MinElbowFlexion, *rom.min_elbow_flexion_rad - a[3]);
   if (rom.upper_arm_heading_rad && std::abs(pose.upper_arm_direction.z()) < Scalar(0.995)) {
     const Scalar heading = outward_heading(pose.side, pose.upper_arm_direction);
@@ -148,8 +149,9 @@ RomCheck<Scalar> check_range_of_motion(const RangeOfMotion<Scalar>& rom, const A
       lo = table.back().elbow_min_rad;
       hi = table.back().elbow_max_rad;
     } else if (upper_elevation > table.front().upper_arm_elevation_rad) {
-      const auto next = std::upper_bound(table.begin(), table.end(), upper_elevation,
-                                         [](Scalar e, const ElbowCouplingPoint<Scalar>& p) { return e < p.upper_arm_elevation_rad; });
+      const auto next =
+          std::upper_bound(table.begin(), table.end(), upper_elevation,
+                           [](Scalar e, const ElbowCouplingPoint<Scalar>& p) { return e < p.upper_arm_elevation_rad; });
       const auto prev = next - 1;
       const Scalar w = (upper_elevation - prev->upper_arm_elevation_rad) /
                        (next->upper_arm_elevation_rad - prev->upper_arm_elevation_rad);

@@ -26,12 +26,12 @@ struct SelfCollision {
 /// its own shoulder girdle (the upper arm always touches it), with the other arm hanging at rest.
 constexpr std::array<BodyPart, 12> self_collision_obstacles(Side side) noexcept {
   if (side == Side::Left)
-    return {BodyPart::Pelvis,   BodyPart::Abdomen,       BodyPart::Chest,        BodyPart::Head,
+    return {BodyPart::Pelvis,      BodyPart::Abdomen,       BodyPart::Chest,        BodyPart::Head,
             BodyPart::RightGirdle, BodyPart::RightUpperArm, BodyPart::RightForearm, BodyPart::RightHand,
-            BodyPart::LeftThigh, BodyPart::LeftShin,     BodyPart::RightThigh,   BodyPart::RightShin};
-  return {BodyPart::Pelvis,   BodyPart::Abdomen,      BodyPart::Chest,       BodyPart::Head,
+            BodyPart::LeftThigh,   BodyPart::LeftShin,      BodyPart::RightThigh,   BodyPart::RightShin};
+  return {BodyPart::Pelvis,     BodyPart::Abdomen,      BodyPart::Chest,       BodyPart::Head,
           BodyPart::LeftGirdle, BodyPart::LeftUpperArm, BodyPart::LeftForearm, BodyPart::LeftHand,
-          BodyPart::LeftThigh, BodyPart::LeftShin,     BodyPart::RightThigh,  BodyPart::RightShin};
+          BodyPart::LeftThigh,  BodyPart::LeftShin,     BodyPart::RightThigh,  BodyPart::RightShin};
 }
 
 /// How much a collision check reports.

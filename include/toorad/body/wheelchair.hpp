@@ -26,16 +26,24 @@ struct WheelchairDimensions {
   Vec<Scalar, 3> backrest_size_m = Vec<Scalar, 3>(0.02, 0.46, 0.44);
   Vec<Scalar, 3> armrest_center_m = Vec<Scalar, 3>(0.10, 0.255, 0.5875);  ///< left one; right at −y
   Vec<Scalar, 3> armrest_size_m = Vec<Scalar, 3>(0.40, 0.05, 0.295);
-  Vec<Scalar, 3> caster_center_m = Vec<Scalar, 3>(0.33, 0.26, 0.22);      ///< left front caster block
+  Vec<Scalar, 3> caster_center_m = Vec<Scalar, 3>(0.33, 0.26, 0.22);  ///< left front caster block
   Vec<Scalar, 3> caster_size_m = Vec<Scalar, 3>(0.15, 0.06, 0.44);
-  Vec<Scalar, 3> wheel_center_m = Vec<Scalar, 3>(-0.10, 0.26, 0.305);     ///< left rear wheel, axis along y
+  Vec<Scalar, 3> wheel_center_m = Vec<Scalar, 3>(-0.10, 0.26, 0.305);  ///< left rear wheel, axis along y
   Scalar wheel_radius_m = Scalar(0.305);
   Scalar wheel_width_m = Scalar(0.06);
 };
 
 /// The wheelchair's parts.
 enum class WheelchairPart : int {
-  Seat, Backrest, LeftArmrest, RightArmrest, LeftCaster, RightCaster, LeftWheel, RightWheel, Count
+  Seat,
+  Backrest,
+  LeftArmrest,
+  RightArmrest,
+  LeftCaster,
+  RightCaster,
+  LeftWheel,
+  RightWheel,
+  Count
 };
 
 /// Snake-case name of a wheelchair part.
@@ -85,8 +93,8 @@ class Wheelchair {
 template <class Scalar>
 struct WheelchairCollision {
   bool colliding = false;
-  Scalar penetration = 0;                           ///< deepest overlap [m], ≥ 0
-  BodyPart arm_part = BodyPart::Count;              ///< forearm or hand of the deepest pair
+  Scalar penetration = 0;               ///< deepest overlap [m], ≥ 0
+  BodyPart arm_part = BodyPart::Count;  ///< forearm or hand of the deepest pair
   WheelchairPart chair_part = WheelchairPart::Count;
 };
 
@@ -101,8 +109,8 @@ WheelchairCollision<Scalar> check_wheelchair_collision(const Wheelchair<Scalar>&
                                                        ContactDetail detail = ContactDetail::DeepestOverlap) noexcept {
   WheelchairCollision<Scalar> out;
   const auto ids = arm_parts(pose.side);
-  const std::array<std::pair<const TaperedCapsule<Scalar>*, BodyPart>, 2> arm = {
-      std::make_pair(&pose.forearm, ids[1]), std::make_pair(&pose.hand, ids[2])};
+  const std::array<std::pair<const TaperedCapsule<Scalar>*, BodyPart>, 2> arm = {std::make_pair(&pose.forearm, ids[1]),
+                                                                                 std::make_pair(&pose.hand, ids[2])};
   auto consider = [&](Scalar distance, BodyPart arm_part, WheelchairPart part) {
     if (!(distance < margin)) return;
     const Scalar depth = margin - distance;
@@ -131,7 +139,8 @@ WheelchairCollision<Scalar> check_wheelchair_collision(const Wheelchair<Scalar>&
   for (const auto& [capsule, arm_part] : arm) {
     if (out.colliding && detail == ContactDetail::FirstContact) break;
     const BoundingSphere<Scalar> bound = bounding_sphere(*capsule);
-    for (int i = 0; i < Wheelchair<Scalar>::kBoxCount && !(out.colliding && detail == ContactDetail::FirstContact); ++i) {
+    for (int i = 0; i < Wheelchair<Scalar>::kBoxCount && !(out.colliding && detail == ContactDetail::FirstContact);
+         ++i) {
       const OrientedBox<Scalar>& box = chair.box(i);
       test(*capsule, bound, arm_part, static_cast<WheelchairPart>(i),
            [&](const Vec<Scalar, 3>& p, Vec<Scalar, 3>* g) { return box_signed_distance(box, p, g); });

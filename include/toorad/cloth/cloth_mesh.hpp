@@ -63,7 +63,8 @@ inline void append_quad(std::vector<std::array<int, 3>>& triangles, int a, int b
 
 /// A rectangular sheet: (columns × rows) particles at origin + i/(columns−1)·edge_u +
 /// j/(rows−1)·edge_v, particle index j·columns + i, quads split by append_quad with the parity of
-/// i + j (so the mesh is symmetric under i → columns−1−i when columns is odd). Nothing gripped; the tool rests at the identity.
+/// i + j (so the mesh is symmetric under i → columns−1−i when columns is odd). Nothing gripped; the tool rests at the
+/// identity.
 /// @throws InvalidArgument if columns or rows < 2, or an edge vector is not finite or zero.
 /// Allocation: the mesh. Complexity: O(columns · rows).
 template <class Scalar>

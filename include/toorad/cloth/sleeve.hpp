@@ -23,14 +23,14 @@ namespace toorad {
 /// the jaw's arc the gripped particles span, which the outcomes at steep forearms depend on).
 template <class Scalar>
 struct SleeveParameters {
-  Scalar armhole_perimeter = Scalar(0.70);  ///< leading opening, gripped [m]
-  Scalar cuff_perimeter = Scalar(0.40);     ///< trailing opening [m]
-  Scalar length = Scalar(0.45);             ///< armhole → cuff along the seam [m]
-  int around = 46;                          ///< particles per ring, even, ≥ 8 (1,150 particles in all)
-  int rings = 25;                           ///< rings from armhole to cuff, ≥ 2
-  Scalar mass = Scalar(0.05);               ///< [kg]
-  Scalar jaw_width = Scalar(0.16);  ///< grip footprint along the rim, centred on the top [m]
-  Scalar jaw_depth = Scalar(0.015); ///< grip footprint from the rim along the sleeve [m]
+  Scalar armhole_perimeter = Scalar(0.70);          ///< leading opening, gripped [m]
+  Scalar cuff_perimeter = Scalar(0.40);             ///< trailing opening [m]
+  Scalar length = Scalar(0.45);                     ///< armhole → cuff along the seam [m]
+  int around = 46;                                  ///< particles per ring, even, ≥ 8 (1,150 particles in all)
+  int rings = 25;                                   ///< rings from armhole to cuff, ≥ 2
+  Scalar mass = Scalar(0.05);                       ///< [kg]
+  Scalar jaw_width = Scalar(0.16);                  ///< grip footprint along the rim, centred on the top [m]
+  Scalar jaw_depth = Scalar(0.015);                 ///< grip footprint from the rim along the sleeve [m]
   ClothParameters<Scalar> cloth = default_cloth();  ///< material and solver
 
   /// The calibrated material: inextensible with tethers, limp (bending stiffness 1e-6 N m), light
@@ -72,7 +72,8 @@ struct SleeveMesh {
 template <class Scalar>
 SleeveMesh<Scalar> make_sleeve(const SleeveParameters<Scalar>& p) {
   auto positive = [](Scalar value, const char* field) {
-    TOORAD_CHECK(std::isfinite(value) && value > 0, "SleeveParameters.", field, " = ", value, ": must be finite and > 0");
+    TOORAD_CHECK(std::isfinite(value) && value > 0, "SleeveParameters.", field, " = ", value,
+                 ": must be finite and > 0");
   };
   positive(p.armhole_perimeter, "armhole_perimeter");
   positive(p.cuff_perimeter, "cuff_perimeter");

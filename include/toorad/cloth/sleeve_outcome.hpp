@@ -95,7 +95,8 @@ bool rim_encircles(const ArmAxis<Scalar>& axis, const Scalar* rim_x, const Scala
   for (std::size_t k = 0; k < m; ++k) {
     const V3 a = at(k), b = at(k + 1);
     centroid += a;
-    normal += V3((a.y() - b.y()) * (a.z() + b.z()), (a.z() - b.z()) * (a.x() + b.x()), (a.x() - b.x()) * (a.y() + b.y()));
+    normal +=
+        V3((a.y() - b.y()) * (a.z() + b.z()), (a.z() - b.z()) * (a.x() + b.x()), (a.x() - b.x()) * (a.y() + b.y()));
   }
   centroid /= Scalar(m);
   const Scalar area2 = normal.norm();
@@ -146,9 +147,9 @@ struct SleeveFrame {
 /// The thresholds of the outcome rule.
 template <class Scalar>
 struct SleeveOutcomeRule {
-  Scalar pass_progress = 0;            ///< arc length of the back of the hand (the wrist) [m]
-  Scalar goal_progress = 0;            ///< where the opening should arrive (elbow, shoulder) [m]
-  Scalar goal_margin = Scalar(0.06);   ///< the opening may end this far short of the goal [m]
+  Scalar pass_progress = 0;              ///< arc length of the back of the hand (the wrist) [m]
+  Scalar goal_progress = 0;              ///< where the opening should arrive (elbow, shoulder) [m]
+  Scalar goal_margin = Scalar(0.06);     ///< the opening may end this far short of the goal [m]
   Scalar stall_distance = Scalar(0.06);  ///< lag of the opening behind the tool at the end, beyond
                                          ///< the lag it had while settling, that means stuck [m]
   Scalar caught_force = Scalar(15);      ///< tool force that means stuck [N] (the executor's stop)
@@ -158,16 +159,16 @@ struct SleeveOutcomeRule {
 template <class Scalar>
 struct SleeveVerdict {
   SleeveOutcome outcome = SleeveOutcome::Missed;
-  bool passed_hand = false;     ///< the opening's centroid came past pass_progress
+  bool passed_hand = false;        ///< the opening's centroid came past pass_progress
   bool encircled_at_hand = false;  ///< …and encircled the arm in that frame
-  bool reached_goal = false;    ///< final rim progress ≥ goal_progress − goal_margin
-  bool stalled = false;         ///< final extra lag > stall_distance or peak force > caught_force
-  bool touched_arm = false;     ///< some frame had an arm force
+  bool reached_goal = false;       ///< final rim progress ≥ goal_progress − goal_margin
+  bool stalled = false;            ///< final extra lag > stall_distance or peak force > caught_force
+  bool touched_arm = false;        ///< some frame had an arm force
   Scalar final_rim_progress = 0;
-  Scalar max_extra_lag = 0;     ///< largest (tool − rim progress) minus its value in frame 0 [m]
-  Scalar final_extra_lag = 0;   ///< the same in the last frame [m]
-  Scalar peak_tool_force = 0;   ///< [N]
-  Scalar force_cost = 0;        ///< TOORAD's: mean over frames of max(0, F − 1 N)/9 N
+  Scalar max_extra_lag = 0;    ///< largest (tool − rim progress) minus its value in frame 0 [m]
+  Scalar final_extra_lag = 0;  ///< the same in the last frame [m]
+  Scalar peak_tool_force = 0;  ///< [N]
+  Scalar force_cost = 0;       ///< TOORAD's: mean over frames of max(0, F − 1 N)/9 N
 };
 
 /// Classifies a trial from its frames (those of the pull, in time order; the first frame gives the

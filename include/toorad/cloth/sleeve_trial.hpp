@@ -43,8 +43,8 @@ SleeveArm<Scalar> make_sleeve_arm(const std::vector<TaperedCapsule<Scalar>>& lim
     make_tapered_capsule(limbs[i].p0, limbs[i].p1, limbs[i].r0, limbs[i].r1, "make_sleeve_arm: limb");
     TOORAD_CHECK((limbs[i].p1 - limbs[i].p0).norm() > 0, "make_sleeve_arm: limb ", i, " has zero length");
     if (i > 0) {
-      TOORAD_CHECK((limbs[i - 1].p1 - limbs[i].p0).norm() <= Scalar(1e-3), "make_sleeve_arm: limbs ", i - 1, " and ",
-                   i, " are not joined");
+      TOORAD_CHECK((limbs[i - 1].p1 - limbs[i].p0).norm() <= Scalar(1e-3), "make_sleeve_arm: limbs ", i - 1, " and ", i,
+                   " are not joined");
     }
   }
   const TaperedCapsule<Scalar>& hand = limbs.back();
@@ -91,12 +91,12 @@ std::vector<Iso3<Scalar>> straight_pull_path(const SleeveArm<Scalar>& arm, Scala
 /// How a trial runs and what counts as what.
 template <class Scalar>
 struct SleeveTrialOptions {
-  Scalar speed = Scalar(0.15);        ///< tool speed along the path [m/s] (real rig 0.10–0.15)
-  Scalar settle_time = Scalar(1.0);   ///< the sleeve hangs under the still tool first [s]
-  Scalar hold_time = Scalar(0.25);    ///< the tool rests at the end before the verdict [s]
+  Scalar speed = Scalar(0.15);            ///< tool speed along the path [m/s] (real rig 0.10–0.15)
+  Scalar settle_time = Scalar(1.0);       ///< the sleeve hangs under the still tool first [s]
+  Scalar hold_time = Scalar(0.25);        ///< the tool rests at the end before the verdict [s]
   Scalar tool_clearance = Scalar(0.015);  ///< tool–arm collision when the tool's origin comes
                                           ///< closer than this to the arm's surface (jaw size) [m]
-  SleeveOutcomeRule<Scalar> rule;     ///< pass/goal progress are taken from the arm
+  SleeveOutcomeRule<Scalar> rule;         ///< pass/goal progress are taken from the arm
 };
 
 /// A trial's verdict, its frames and the tool–arm collision flag.
@@ -105,7 +105,7 @@ struct SleeveTrialResult {
   SleeveVerdict<Scalar> verdict;
   bool tool_arm_collision = false;
   Scalar min_tool_distance = std::numeric_limits<Scalar>::infinity();  ///< to the arm's surface [m]
-  Scalar max_strain = 0;  ///< the largest edge strain at any frame of the pull (a health check)
+  Scalar max_strain = 0;                    ///< the largest edge strain at any frame of the pull (a health check)
   std::vector<SleeveFrame<Scalar>> frames;  ///< the pull's frames, one per step()
   SleeveOutcome outcome() const noexcept { return verdict.outcome; }
 };
@@ -152,10 +152,10 @@ SleeveTrialResult<Scalar> run_sleeve_trial(const ClothModel<Scalar>& model, Clot
   }
   TOORAD_CHECK(std::isfinite(options.speed) && options.speed > 0, "SleeveTrialOptions.speed = ", options.speed,
                ": must be finite and > 0");
-  TOORAD_CHECK(std::isfinite(options.settle_time) && options.settle_time >= 0, "SleeveTrialOptions.settle_time = ",
-               options.settle_time, ": must be finite and >= 0");
-  TOORAD_CHECK(std::isfinite(options.hold_time) && options.hold_time >= 0, "SleeveTrialOptions.hold_time = ",
-               options.hold_time, ": must be finite and >= 0");
+  TOORAD_CHECK(std::isfinite(options.settle_time) && options.settle_time >= 0,
+               "SleeveTrialOptions.settle_time = ", options.settle_time, ": must be finite and >= 0");
+  TOORAD_CHECK(std::isfinite(options.hold_time) && options.hold_time >= 0,
+               "SleeveTrialOptions.hold_time = ", options.hold_time, ": must be finite and >= 0");
   auto non_negative = [](Scalar value, const char* field) {
     TOORAD_CHECK(std::isfinite(value) && value >= 0, "SleeveTrialOptions.", field, " = ", value,
                  ": must be finite and >= 0");
@@ -200,7 +200,8 @@ SleeveTrialResult<Scalar> run_sleeve_trial(const ClothModel<Scalar>& model, Clot
     for (const auto& force : data.contact_forces) on_arm += force;
     frame.arm_force = on_arm.norm();
     result.frames.push_back(frame);
-    for (const auto& c : data.capsules()) result.min_tool_distance = std::min(result.min_tool_distance, c.signed_distance(p_tool));
+    for (const auto& c : data.capsules())
+      result.min_tool_distance = std::min(result.min_tool_distance, c.signed_distance(p_tool));
     result.max_strain = std::max(result.max_strain, max_edge_strain(model, data));
   }
   result.tool_arm_collision = result.min_tool_distance < options.tool_clearance;

@@ -56,18 +56,18 @@ namespace toorad {
 /// Solver and material parameters. Defaults: a light woven fabric at 60 frames/s × 20 substeps.
 template <class Scalar>
 struct ClothParameters {
-  Scalar frame_dt = Scalar(1) / Scalar(60);  ///< [s] time advanced by one step(), > 0
-  int substeps = 20;                         ///< substeps per frame, ≥ 1
-  int iterations = 1;                        ///< Gauss-Seidel sweeps per substep, ≥ 1
+  Scalar frame_dt = Scalar(1) / Scalar(60);                      ///< [s] time advanced by one step(), > 0
+  int substeps = 20;                                             ///< substeps per frame, ≥ 1
+  int iterations = 1;                                            ///< Gauss-Seidel sweeps per substep, ≥ 1
   Vec<Scalar, 3> gravity = Vec<Scalar, 3>(0, 0, Scalar(-9.81));  ///< [m/s²], simulation frame
-  Scalar stretch_compliance = 0;             ///< [m/N] of every edge; 0 = inextensible
+  Scalar stretch_compliance = 0;                                 ///< [m/N] of every edge; 0 = inextensible
   /// [1/(N m)] = 1/k of the isometric bending energy; ≥ 0, +∞ = no bending constraints at all.
   Scalar bending_compliance = Scalar(1e4);
   /// Tethers from each free particle to its nearest gripped ones (by geodesic distance; anchors
   /// tied with the last one are added too); ≥ 0.
   int tethers_per_particle = 1;
-  Scalar tether_slack = 1;       ///< tether length = slack × rest geodesic distance; ≥ 1
-  Scalar damping = 0;            ///< [1/s] velocity damping rate; ≥ 0
+  Scalar tether_slack = 1;                ///< tether length = slack × rest geodesic distance; ≥ 1
+  Scalar damping = 0;                     ///< [1/s] velocity damping rate; ≥ 0
   Scalar static_friction = Scalar(0.5);   ///< Coulomb μ_s against colliders; ≥ 0
   Scalar kinetic_friction = Scalar(0.3);  ///< Coulomb μ_k against colliders; ≥ 0
   Scalar thickness = Scalar(0.004);       ///< [m] particles are kept this far outside colliders; ≥ 0
@@ -143,7 +143,7 @@ class ClothModel {
   Eigen::Matrix<Scalar, 3, Eigen::Dynamic> rest_;
   std::vector<Scalar> inverse_mass_, mass_;
   std::vector<int> gripped_;
-  std::vector<int> mirror_;  // ClothMesh::mirror (empty: none)
+  std::vector<int> mirror_;                        // ClothMesh::mirror (empty: none)
   Eigen::Matrix<Scalar, 3, Eigen::Dynamic> p_TG_;  // gripped particles in the tool frame
   Iso3<Scalar> X_WT_rest_ = Iso3<Scalar>::Identity();
   // Stretch: [0, distance_free_) all-free, then anchored ones with the gripped end in b.
@@ -388,8 +388,8 @@ std::vector<std::size_t> mirror_partners(const std::vector<std::array<int, K>>& 
     key[0] = std::min(a, b);
     key[1] = std::max(a, b);
     const auto found = std::lower_bound(sets.begin(), sets.end(), key, key_less);
-    TOORAD_CHECK(found != sets.end() && (*found)[0] == key[0] && (*found)[1] == key[1], "ClothMesh.mirror: the ",
-                 what, " of edge (", set[0], ", ", set[1], ") maps to edge (", key[0], ", ", key[1],
+    TOORAD_CHECK(found != sets.end() && (*found)[0] == key[0] && (*found)[1] == key[1], "ClothMesh.mirror: the ", what,
+                 " of edge (", set[0], ", ", set[1], ") maps to edge (", key[0], ", ", key[1],
                  "), which has none: the mesh is not mirror-symmetric");
     const std::size_t image = static_cast<std::size_t>(found - sets.begin());
     partner.push_back(image);
@@ -425,8 +425,8 @@ ClothModel<Scalar>::ClothModel(const ClothMesh<Scalar>& mesh, const ClothParamet
                  ": must be finite and >= 0");
   };
   check_non_negative(p.stretch_compliance, "stretch_compliance");
-  TOORAD_CHECK(!std::isnan(p.bending_compliance) && p.bending_compliance >= 0, "ClothParameters.bending_compliance = ",
-               p.bending_compliance, ": must be >= 0 (+inf: no bending)");
+  TOORAD_CHECK(!std::isnan(p.bending_compliance) && p.bending_compliance >= 0,
+               "ClothParameters.bending_compliance = ", p.bending_compliance, ": must be >= 0 (+inf: no bending)");
   check_non_negative(p.damping, "damping");
   check_non_negative(p.static_friction, "static_friction");
   check_non_negative(p.kinetic_friction, "kinetic_friction");
@@ -536,7 +536,8 @@ ClothModel<Scalar>::ClothModel(const ClothMesh<Scalar>& mesh, const ClothParamet
     // Bending on edges shared by exactly two triangles (extra edges sort first, opposite = −1).
     std::size_t first_triangle = s;
     while (first_triangle < e && edge_side[first_triangle][2] < 0) ++first_triangle;
-    if (e - first_triangle == 2) stencils.push_back({a, b, edge_side[first_triangle][2], edge_side[first_triangle + 1][2]});
+    if (e - first_triangle == 2)
+      stencils.push_back({a, b, edge_side[first_triangle][2], edge_side[first_triangle + 1][2]});
     s = e;
   }
   build_distance(edges, detail::mirror_partners(edges, mirror_, is_gripped, "stretch constraint"));
@@ -672,7 +673,8 @@ void ClothModel<Scalar>::build_tethers(const std::vector<std::array<int, 2>>& ed
   }
   // Geodesic (shortest edge path) distance from every gripped particle.
   const Scalar infinity = std::numeric_limits<Scalar>::infinity();
-  std::vector<std::vector<Scalar>> distance(gripped_.size(), std::vector<Scalar>(static_cast<std::size_t>(n_), infinity));
+  std::vector<std::vector<Scalar>> distance(gripped_.size(),
+                                            std::vector<Scalar>(static_cast<std::size_t>(n_), infinity));
   using Item = std::pair<Scalar, int>;
   for (std::size_t g = 0; g < gripped_.size(); ++g) {
     std::vector<Scalar>& d = distance[g];
@@ -694,14 +696,16 @@ void ClothModel<Scalar>::build_tethers(const std::vector<std::array<int, 2>>& ed
     }
   }
   std::vector<std::pair<Scalar, int>> candidates(gripped_.size());
-  std::vector<std::size_t> first(static_cast<std::size_t>(n_) + 1, 0);  // particle i's tethers: [first[i], first[i + 1])
+  std::vector<std::size_t> first(static_cast<std::size_t>(n_) + 1,
+                                 0);  // particle i's tethers: [first[i], first[i + 1])
   for (int i = 0; i < n_; ++i) {
     first[static_cast<std::size_t>(i)] = tether_length_.size();
     first[static_cast<std::size_t>(i) + 1] = tether_length_.size();
     if (inverse_mass_[static_cast<std::size_t>(i)] == 0) continue;
     const int image = mirror_.empty() ? i : mirror_[static_cast<std::size_t>(i)];
     if (image < i) {  // the images of its image's tethers, in the same order
-      for (std::size_t k = first[static_cast<std::size_t>(image)]; k < first[static_cast<std::size_t>(image) + 1]; ++k) {
+      for (std::size_t k = first[static_cast<std::size_t>(image)]; k < first[static_cast<std::size_t>(image) + 1];
+           ++k) {
         const int anchor = mirror_[static_cast<std::size_t>(tether_anchor_[k])];
         const Scalar tether = tether_length_[k];
         tether_particle_.push_back(i);
@@ -711,7 +715,8 @@ void ClothModel<Scalar>::build_tethers(const std::vector<std::array<int, 2>>& ed
       first[static_cast<std::size_t>(i) + 1] = tether_length_.size();
       continue;
     }
-    for (std::size_t g = 0; g < gripped_.size(); ++g) candidates[g] = {distance[g][static_cast<std::size_t>(i)], static_cast<int>(g)};
+    for (std::size_t g = 0; g < gripped_.size(); ++g)
+      candidates[g] = {distance[g][static_cast<std::size_t>(i)], static_cast<int>(g)};
     const auto keep = std::min(static_cast<std::size_t>(per_particle), candidates.size());
     std::partial_sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(keep), candidates.end());
     // Anchors tied with the last one kept are kept too (to 1e-9 relative), so that a mesh's
@@ -927,7 +932,8 @@ void step(const ClothModel<Scalar>& model, ClothData<Scalar>& data, const Iso3<S
         };
         for (std::size_t c = 0; c < capsule_total; ++c) {
           const auto& box = data.capsule_boxes_[c];
-          if (p.x() < box[0] || p.y() < box[1] || p.z() < box[2] || p.x() > box[3] || p.y() > box[4] || p.z() > box[5]) {
+          if (p.x() < box[0] || p.y() < box[1] || p.z() < box[2] || p.x() > box[3] || p.y() > box[4] ||
+              p.z() > box[5]) {
             continue;
           }
           V3 normal;

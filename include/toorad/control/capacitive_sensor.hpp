@@ -15,21 +15,22 @@ namespace toorad {
 
 /// The raw-capacitance ↔ distance model and the sensor's usable range.
 struct CapacitiveModel {
-  double gain_m = 1.101;        ///< numerator of the distance model [m·count]
-  double offset = 6.187;        ///< added to the baseline-subtracted reading [count]
-  double clamp = -3.5;          ///< lowest baseline-subtracted reading [count]
-  double baseline = 0;          ///< raw reading with no arm near [count]
-  double range_m = 0.10;        ///< readings farther than this are invalid [m]
-  double noise_counts = 0.05;   ///< standard deviation of the raw reading's noise [count]
+  double gain_m = 1.101;       ///< numerator of the distance model [m·count]
+  double offset = 6.187;       ///< added to the baseline-subtracted reading [count]
+  double clamp = -3.5;         ///< lowest baseline-subtracted reading [count]
+  double baseline = 0;         ///< raw reading with no arm near [count]
+  double range_m = 0.10;       ///< readings farther than this are invalid [m]
+  double noise_counts = 0.05;  ///< standard deviation of the raw reading's noise [count]
 
   /// @throws InvalidArgument naming the field unless every value is finite, gain_m, range_m > 0,
   ///         noise_counts ≥ 0, and offset + clamp > 0 (so every distance is finite).
   void validate() const {
     TOORAD_CHECK(std::isfinite(gain_m) && gain_m > 0, "CapacitiveModel.gain_m = ", gain_m, ": must be finite and > 0");
-    TOORAD_CHECK(std::isfinite(offset) && std::isfinite(clamp) && offset + clamp > 0, "CapacitiveModel.offset + clamp = ",
-                 offset + clamp, ": must be finite and > 0");
+    TOORAD_CHECK(std::isfinite(offset) && std::isfinite(clamp) && offset + clamp > 0,
+                 "CapacitiveModel.offset + clamp = ", offset + clamp, ": must be finite and > 0");
     TOORAD_CHECK(std::isfinite(baseline), "CapacitiveModel.baseline = ", baseline, ": must be finite");
-    TOORAD_CHECK(std::isfinite(range_m) && range_m > 0, "CapacitiveModel.range_m = ", range_m, ": must be finite and > 0");
+    TOORAD_CHECK(std::isfinite(range_m) && range_m > 0, "CapacitiveModel.range_m = ", range_m,
+                 ": must be finite and > 0");
     TOORAD_CHECK(std::isfinite(noise_counts) && noise_counts >= 0, "CapacitiveModel.noise_counts = ", noise_counts,
                  ": must be finite and >= 0");
   }

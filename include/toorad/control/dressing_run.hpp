@@ -28,8 +28,8 @@ struct RunOptions {
   void validate() const {
     TOORAD_CHECK(std::isfinite(max_duration_s) && max_duration_s > 0 && max_duration_s < 1e6,
                  "RunOptions.max_duration_s = ", max_duration_s, ": must be finite, > 0 and < 1e6");
-    TOORAD_CHECK(ticks_after_stop >= 0 && ticks_after_stop <= 100000, "RunOptions.ticks_after_stop = ", ticks_after_stop,
-                 ": must be in [0, 100000]");
+    TOORAD_CHECK(ticks_after_stop >= 0 && ticks_after_stop <= 100000,
+                 "RunOptions.ticks_after_stop = ", ticks_after_stop, ": must be in [0, 100000]");
   }
 };
 
@@ -43,12 +43,12 @@ struct TickRecord {
   bool stale = false;
   bool stopped_this_tick = false;
   bool capacitive_valid = false;
-  double capacitive_m = kNaN;     ///< reading (NaN if invalid)
+  double capacitive_m = kNaN;  ///< reading (NaN if invalid)
   bool ft_valid = false;
-  double force_n = kNaN;          ///< |F| read (NaN if invalid)
-  double true_distance_m = 0;     ///< electrode → arm surface, ground truth
-  double true_force_n = 0;        ///< |F| on the tool, ground truth
-  double command_norm = 0;        ///< max |joint velocity| commanded [rad/s]
+  double force_n = kNaN;                         ///< |F| read (NaN if invalid)
+  double true_distance_m = 0;                    ///< electrode → arm surface, ground truth
+  double true_force_n = 0;                       ///< |F| on the tool, ground truth
+  double command_norm = 0;                       ///< max |joint velocity| commanded [rad/s]
   Vec<double, 3> p_WS = Vec<double, 3>::Zero();  ///< electrode in W (ground truth)
 };
 
@@ -56,21 +56,21 @@ struct TickRecord {
 struct SubtaskReport {
   bool success = false;
   StopReason stop_reason = StopReason::None;
-  double duration_s = 0;            ///< start → end
-  double trigger_s = kNaN;          ///< when the start trigger fired (NaN if never)
-  double tracking_s = 0;            ///< trigger → end
-  double peak_force_n = 0;          ///< largest valid |F| read
-  double peak_true_force_n = 0;     ///< largest |F| on the tool (ground truth)
+  double duration_s = 0;         ///< start → end
+  double trigger_s = kNaN;       ///< when the start trigger fired (NaN if never)
+  double tracking_s = 0;         ///< trigger → end
+  double peak_force_n = 0;       ///< largest valid |F| read
+  double peak_true_force_n = 0;  ///< largest |F| on the tool (ground truth)
   /// Longest run of consecutive ticks with the ground-truth |F| above the executor's force limit
   /// (the ticks watched after the end included).
   int max_consecutive_ticks_over_limit = 0;
-  double min_distance_m = kNaN;     ///< smallest / largest valid capacitive reading while tracking
+  double min_distance_m = kNaN;  ///< smallest / largest valid capacitive reading while tracking
   double max_distance_m = kNaN;
   double min_true_distance_m = kNaN;  ///< electrode → arm surface while tracking (ground truth)
   int ticks = 0;
   int goals_reached = 0;
   int goal_count = 0;
-  double path_m = 0;                ///< electrode path length
+  double path_m = 0;  ///< electrode path length
 };
 
 /// Runs the subtask the mock's scenario and the executor's goals describe: configures and
@@ -118,7 +118,8 @@ inline SubtaskReport run_subtask(MockPr2& mock, DressingExecutor& executor, cons
     record.read_ok = read == ReturnType::Ok;
     ExecutorTick tick;
     if (read != ReturnType::Ok) {
-      const bool was_running = executor.phase() == ExecutorPhase::WaitingForTrigger || executor.phase() == ExecutorPhase::Tracking;
+      const bool was_running =
+          executor.phase() == ExecutorPhase::WaitingForTrigger || executor.phase() == ExecutorPhase::Tracking;
       executor.stop(StopReason::HardwareError);
       command.arm_velocity.setZero();
       tick.phase = executor.phase();
@@ -170,11 +171,16 @@ inline SubtaskReport run_subtask(MockPr2& mock, DressingExecutor& executor, cons
     if (record.ft_valid) report.peak_force_n = std::max(report.peak_force_n, record.force_n);
     if (!std::isnan(report.trigger_s)) {
       if (record.capacitive_valid) {
-        report.min_distance_m = std::isnan(report.min_distance_m) ? record.capacitive_m : std::min(report.min_distance_m, record.capacitive_m);
-        report.max_distance_m = std::isnan(report.max_distance_m) ? record.capacitive_m : std::max(report.max_distance_m, record.capacitive_m);
+        report.min_distance_m = std::isnan(report.min_distance_m)
+                                    ? record.capacitive_m
+                                    : std::min(report.min_distance_m, record.capacitive_m);
+        report.max_distance_m = std::isnan(report.max_distance_m)
+                                    ? record.capacitive_m
+                                    : std::max(report.max_distance_m, record.capacitive_m);
       }
-      report.min_true_distance_m = std::isnan(report.min_true_distance_m) ? truth.distance_m
-                                                                          : std::min(report.min_true_distance_m, truth.distance_m);
+      report.min_true_distance_m = std::isnan(report.min_true_distance_m)
+                                       ? truth.distance_m
+                                       : std::min(report.min_true_distance_m, truth.distance_m);
     }
     if (executor.phase() == ExecutorPhase::Done || executor.phase() == ExecutorPhase::Stopped) end_tick = k;
   }

@@ -18,8 +18,8 @@
 ///     at upper-arm rolls near the current one (the arm's redundancy): of the solutions that move no
 ///     joint far, the one farthest from the joint limits wins (see choose_ik); a step out of reach is
 ///     retried as its planar part alone, then its distance part alone. The joint velocities reach
-///     the solution in one nominal period, scaled down together to the joint speed limit. A goal is reached at a planar error below 2 cm and
-///     5°; the last goal ends the subtask with success.
+///     the solution in one nominal period, scaled down together to the joint speed limit. A goal is reached at a planar
+///     error below 2 cm and 5°; the last goal ends the subtask with success.
 ///  Never blind: with the capacitive reading invalid the arm holds (no planar motion, no approach)
 ///  and, after capacitive_timeout_ticks, stops. After a latched stop the command is zero until
 ///  reset(), which re-anchors to the measured pose (no old reference is replayed) and waits for a
@@ -39,30 +39,40 @@ namespace toorad {
 
 /// Why the executor stopped.
 enum class StopReason {
-  None,                  ///< still running (or waiting)
-  Completed,             ///< the final goal was reached
-  ForceLimit,            ///< |F| above the force limit
-  ForceSensorInvalid,    ///< the F/T reading was invalid (dropout, NaN) or saturated
-  EmergencyStop,         ///< the run-stop was pressed
-  StaleData,             ///< feedback did not advance for more than max_stale_ticks
-  CapacitiveLost,        ///< no valid capacitive reading for capacitive_timeout_ticks while tracking
-  IkFailure,             ///< no IK solution for max_ik_failures consecutive ticks
-  HardwareError,         ///< read() or write() returned Error (communication failure)
-  Timeout,               ///< the subtask's time budget ran out (the runner's)
+  None,                ///< still running (or waiting)
+  Completed,           ///< the final goal was reached
+  ForceLimit,          ///< |F| above the force limit
+  ForceSensorInvalid,  ///< the F/T reading was invalid (dropout, NaN) or saturated
+  EmergencyStop,       ///< the run-stop was pressed
+  StaleData,           ///< feedback did not advance for more than max_stale_ticks
+  CapacitiveLost,      ///< no valid capacitive reading for capacitive_timeout_ticks while tracking
+  IkFailure,           ///< no IK solution for max_ik_failures consecutive ticks
+  HardwareError,       ///< read() or write() returned Error (communication failure)
+  Timeout,             ///< the subtask's time budget ran out (the runner's)
 };
 
 constexpr const char* to_string(StopReason r) noexcept {
   switch (r) {
-    case StopReason::None: return "none";
-    case StopReason::Completed: return "completed";
-    case StopReason::ForceLimit: return "force_limit";
-    case StopReason::ForceSensorInvalid: return "force_sensor_invalid";
-    case StopReason::EmergencyStop: return "emergency_stop";
-    case StopReason::StaleData: return "stale_data";
-    case StopReason::CapacitiveLost: return "capacitive_lost";
-    case StopReason::IkFailure: return "ik_failure";
-    case StopReason::HardwareError: return "hardware_error";
-    case StopReason::Timeout: return "timeout";
+    case StopReason::None:
+      return "none";
+    case StopReason::Completed:
+      return "completed";
+    case StopReason::ForceLimit:
+      return "force_limit";
+    case StopReason::ForceSensorInvalid:
+      return "force_sensor_invalid";
+    case StopReason::EmergencyStop:
+      return "emergency_stop";
+    case StopReason::StaleData:
+      return "stale_data";
+    case StopReason::CapacitiveLost:
+      return "capacitive_lost";
+    case StopReason::IkFailure:
+      return "ik_failure";
+    case StopReason::HardwareError:
+      return "hardware_error";
+    case StopReason::Timeout:
+      return "timeout";
   }
   return "?";
 }
@@ -72,35 +82,40 @@ enum class ExecutorPhase { Idle, WaitingForTrigger, Tracking, Stopped, Done };
 
 constexpr const char* to_string(ExecutorPhase p) noexcept {
   switch (p) {
-    case ExecutorPhase::Idle: return "idle";
-    case ExecutorPhase::WaitingForTrigger: return "waiting";
-    case ExecutorPhase::Tracking: return "tracking";
-    case ExecutorPhase::Stopped: return "stopped";
-    case ExecutorPhase::Done: return "done";
+    case ExecutorPhase::Idle:
+      return "idle";
+    case ExecutorPhase::WaitingForTrigger:
+      return "waiting";
+    case ExecutorPhase::Tracking:
+      return "tracking";
+    case ExecutorPhase::Stopped:
+      return "stopped";
+    case ExecutorPhase::Done:
+      return "done";
   }
   return "?";
 }
 
 /// The controller's parameters (defaults: the authors' executor and the safety limits).
 struct ExecutorOptions {
-  double rate_hz = 20;                     ///< nominal control rate
-  double kp = 0.14, kd = 0.1;              ///< PD gains on the planar error
-  double max_step_m = 0.04;                ///< the planar error's norm is capped here [m]
-  double orientation_gain = 0.5;           ///< orientation step = kp × this × error angle
-  double distance_target_m = 0.05;         ///< capacitive distance held along G's z [m]
+  double rate_hz = 20;              ///< nominal control rate
+  double kp = 0.14, kd = 0.1;       ///< PD gains on the planar error
+  double max_step_m = 0.04;         ///< the planar error's norm is capped here [m]
+  double orientation_gain = 0.5;    ///< orientation step = kp × this × error angle
+  double distance_target_m = 0.05;  ///< capacitive distance held along G's z [m]
   double distance_dead_band_m = 0.005;
-  double distance_gain = 0.5;              ///< fraction of the distance error corrected per tick
-  double min_distance_error_m = -0.05;     ///< closer-than-target errors are clamped here [m]
-  double trigger_distance_m = 0.05;        ///< motion starts when the reading is this close [m]
-  double force_limit_n = 15;               ///< stop when |F| exceeds this [N]
-  int max_stale_ticks = 2;                 ///< stop when data is stale for more ticks than this
-  int capacitive_timeout_ticks = 40;       ///< stop after this many ticks without a valid reading
-  int max_ik_failures = 40;                ///< stop after this many consecutive IK failures
-  double goal_tolerance_m = 0.02;          ///< planar error to count a goal as reached [m]
+  double distance_gain = 0.5;           ///< fraction of the distance error corrected per tick
+  double min_distance_error_m = -0.05;  ///< closer-than-target errors are clamped here [m]
+  double trigger_distance_m = 0.05;     ///< motion starts when the reading is this close [m]
+  double force_limit_n = 15;            ///< stop when |F| exceeds this [N]
+  int max_stale_ticks = 2;              ///< stop when data is stale for more ticks than this
+  int capacitive_timeout_ticks = 40;    ///< stop after this many ticks without a valid reading
+  int max_ik_failures = 40;             ///< stop after this many consecutive IK failures
+  double goal_tolerance_m = 0.02;       ///< planar error to count a goal as reached [m]
   double goal_tolerance_rad = 5 * M_PI / 180;
   double joint_speed_limit = 20 * M_PI / 180;  ///< per joint [rad/s] (the authors' ≤ 20°/s)
-  double max_joint_step = 0.5;             ///< IK solutions farther than this from the current joints are refused [rad]
-  double ik_free_step = 0.1;               ///< the fallback IK sweep's upper-arm roll step [rad]
+  double max_joint_step = 0.5;  ///< IK solutions farther than this from the current joints are refused [rad]
+  double ik_free_step = 0.1;    ///< the fallback IK sweep's upper-arm roll step [rad]
 
   /// @throws InvalidArgument naming the field unless every value is finite and in range.
   void validate() const {
@@ -134,11 +149,11 @@ struct ExecutorTick {
   ExecutorPhase phase = ExecutorPhase::Idle;  ///< after the tick
   StopReason stop = StopReason::None;         ///< the latched reason (None while running)
   bool stopped_this_tick = false;
-  bool stale = false;                         ///< the data of this tick was stale
+  bool stale = false;  ///< the data of this tick was stale
   bool ik_failed = false;
-  int goal = 0;                               ///< the goal being tracked after the tick
-  double planar_error_m = kNaN;               ///< to the goal, before the step
-  double force_n = kNaN;                      ///< |F| read (NaN if invalid)
+  int goal = 0;                                    ///< the goal being tracked after the tick
+  double planar_error_m = kNaN;                    ///< to the goal, before the step
+  double force_n = kNaN;                           ///< |F| read (NaN if invalid)
   Vec<double, 3> step_G = Vec<double, 3>::Zero();  ///< commanded Cartesian step in G [m]
 };
 
@@ -165,10 +180,11 @@ class DressingExecutor {
     const std::size_t n = goals_B.size();
     TOORAD_CHECK(n >= 1 && n <= static_cast<std::size_t>(kMaxGoals), "DressingExecutor::start: ", n,
                  " goals, expected 1 to ", kMaxGoals);
-    TOORAD_CHECK(planned_joints.empty() || planned_joints.size() == n, "DressingExecutor::start: ",
-                 planned_joints.size(), " planned joint vectors for ", n, " goals");
+    TOORAD_CHECK(planned_joints.empty() || planned_joints.size() == n,
+                 "DressingExecutor::start: ", planned_joints.size(), " planned joint vectors for ", n, " goals");
     for (std::size_t i = 0; i < planned_joints.size(); ++i) {
-      TOORAD_CHECK(planned_joints[i].allFinite(), "DressingExecutor::start: planned joints of goal ", i, " are not finite");
+      TOORAD_CHECK(planned_joints[i].allFinite(), "DressingExecutor::start: planned joints of goal ", i,
+                   " are not finite");
       planned_roll_[i] = planned_joints[i][2];
     }
     has_plan_ = !planned_joints.empty();
@@ -258,9 +274,9 @@ class DressingExecutor {
     const CapacitiveReading& cap = state.capacitive;
     const bool cap_ok = cap.valid && std::isfinite(cap.distance_m);
     if (phase_ == ExecutorPhase::WaitingForTrigger) {
-      const double trigger = resuming_ ? std::max(options_.trigger_distance_m,
-                                                  options_.distance_target_m + options_.distance_dead_band_m)
-                                       : options_.trigger_distance_m;
+      const double trigger =
+          resuming_ ? std::max(options_.trigger_distance_m, options_.distance_target_m + options_.distance_dead_band_m)
+                    : options_.trigger_distance_m;
       if (!(cap_ok && cap.distance_m <= trigger)) return finish(tick);
       phase_ = ExecutorPhase::Tracking;
       resuming_ = false;
@@ -306,8 +322,8 @@ class DressingExecutor {
     if (std::abs(distance_error) <= options_.distance_dead_band_m) distance_error = 0;
     distance_error = std::max(distance_error, options_.min_distance_error_m);
     // Too far: approach along −z (toward the arm); too close: back off twice as fast.
-    step.z() = distance_error > 0 ? -options_.distance_gain * distance_error
-                                  : -2 * options_.distance_gain * distance_error;
+    step.z() =
+        distance_error > 0 ? -options_.distance_gain * distance_error : -2 * options_.distance_gain * distance_error;
     const double turn = options_.kp * options_.orientation_gain * angle;
     Iso3<double> X_target = X_BG;
     if (angle > 1e-12) X_target.linear() = R_BG * Eigen::AngleAxisd(turn, rotation_error.axis()).toRotationMatrix();

@@ -14,33 +14,44 @@ namespace toorad {
 
 /// What goes wrong (magnitude's meaning in brackets).
 enum class FaultKind {
-  CapacitiveDropout,   ///< readings invalid (NaN) [unused]
-  CapacitiveNoise,     ///< extra Gaussian noise on the distance [m, standard deviation]
-  CapacitiveBias,      ///< distance offset [m]
-  CapacitiveStuck,     ///< the reading freezes at its value and stamp at start_s [unused]
-  FtSpike,             ///< an added force along the tool's −z [N]
-  FtDropout,           ///< F/T readings invalid (NaN) [unused]
-  FtSaturation,        ///< channels clamp at ± magnitude and the sensor flags saturation [N]
-  MissedTicks,         ///< read() returns the previous sample (feedback frozen) [unused]
-  Jitter,              ///< each cycle's period is off by up to ± magnitude [s] (the runner applies it)
-  EmergencyStop,       ///< the run-stop is pressed from start_s on [unused]
-  CommunicationFailure ///< read() and write() return Error from start_s on [unused]
+  CapacitiveDropout,    ///< readings invalid (NaN) [unused]
+  CapacitiveNoise,      ///< extra Gaussian noise on the distance [m, standard deviation]
+  CapacitiveBias,       ///< distance offset [m]
+  CapacitiveStuck,      ///< the reading freezes at its value and stamp at start_s [unused]
+  FtSpike,              ///< an added force along the tool's −z [N]
+  FtDropout,            ///< F/T readings invalid (NaN) [unused]
+  FtSaturation,         ///< channels clamp at ± magnitude and the sensor flags saturation [N]
+  MissedTicks,          ///< read() returns the previous sample (feedback frozen) [unused]
+  Jitter,               ///< each cycle's period is off by up to ± magnitude [s] (the runner applies it)
+  EmergencyStop,        ///< the run-stop is pressed from start_s on [unused]
+  CommunicationFailure  ///< read() and write() return Error from start_s on [unused]
 };
 inline constexpr int kFaultKindCount = 11;
 
 constexpr const char* to_string(FaultKind k) noexcept {
   switch (k) {
-    case FaultKind::CapacitiveDropout: return "capacitive_dropout";
-    case FaultKind::CapacitiveNoise: return "capacitive_noise";
-    case FaultKind::CapacitiveBias: return "capacitive_bias";
-    case FaultKind::CapacitiveStuck: return "capacitive_stuck";
-    case FaultKind::FtSpike: return "ft_spike";
-    case FaultKind::FtDropout: return "ft_dropout";
-    case FaultKind::FtSaturation: return "ft_saturation";
-    case FaultKind::MissedTicks: return "missed_ticks";
-    case FaultKind::Jitter: return "jitter";
-    case FaultKind::EmergencyStop: return "emergency_stop";
-    case FaultKind::CommunicationFailure: return "communication_failure";
+    case FaultKind::CapacitiveDropout:
+      return "capacitive_dropout";
+    case FaultKind::CapacitiveNoise:
+      return "capacitive_noise";
+    case FaultKind::CapacitiveBias:
+      return "capacitive_bias";
+    case FaultKind::CapacitiveStuck:
+      return "capacitive_stuck";
+    case FaultKind::FtSpike:
+      return "ft_spike";
+    case FaultKind::FtDropout:
+      return "ft_dropout";
+    case FaultKind::FtSaturation:
+      return "ft_saturation";
+    case FaultKind::MissedTicks:
+      return "missed_ticks";
+    case FaultKind::Jitter:
+      return "jitter";
+    case FaultKind::EmergencyStop:
+      return "emergency_stop";
+    case FaultKind::CommunicationFailure:
+      return "communication_failure";
   }
   return "?";
 }
@@ -75,14 +86,16 @@ class FaultPlan {
   FaultPlan& add(const Fault& f) {
     const std::string name = std::string("fault ") + to_string(f.kind);
     TOORAD_CHECK(count_ < kCapacity, "FaultPlan: more than ", kCapacity, " faults");
-    TOORAD_CHECK(std::isfinite(f.start_s) && f.start_s >= 0, name, ".start_s = ", f.start_s, ": must be finite and >= 0");
-    TOORAD_CHECK(!std::isnan(f.end_s) && f.end_s > f.start_s, name, ".end_s = ", f.end_s, ": must be > start_s = ",
-                 f.start_s);
+    TOORAD_CHECK(std::isfinite(f.start_s) && f.start_s >= 0, name, ".start_s = ", f.start_s,
+                 ": must be finite and >= 0");
+    TOORAD_CHECK(!std::isnan(f.end_s) && f.end_s > f.start_s, name, ".end_s = ", f.end_s,
+                 ": must be > start_s = ", f.start_s);
     TOORAD_CHECK(std::isfinite(f.magnitude), name, ".magnitude = ", f.magnitude, ": must be finite");
-    const bool positive = f.kind == FaultKind::CapacitiveNoise || f.kind == FaultKind::FtSaturation ||
-                          f.kind == FaultKind::Jitter;
+    const bool positive =
+        f.kind == FaultKind::CapacitiveNoise || f.kind == FaultKind::FtSaturation || f.kind == FaultKind::Jitter;
     TOORAD_CHECK(!positive || f.magnitude > 0, name, ".magnitude = ", f.magnitude, ": must be > 0");
-    TOORAD_CHECK(f.kind != FaultKind::FtSpike || f.magnitude >= 0, name, ".magnitude = ", f.magnitude, ": must be >= 0");
+    TOORAD_CHECK(f.kind != FaultKind::FtSpike || f.magnitude >= 0, name, ".magnitude = ", f.magnitude,
+                 ": must be >= 0");
     TOORAD_CHECK(f.kind != FaultKind::Jitter || f.magnitude < 0.025, name, ".magnitude = ", f.magnitude,
                  ": must be < 0.025 s (half the 20 Hz period)");
     faults_[static_cast<std::size_t>(count_++)] = f;

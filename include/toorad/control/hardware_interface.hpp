@@ -41,10 +41,14 @@ constexpr const char* to_string(ReturnType r) noexcept {
 }
 constexpr const char* to_string(LifecycleState s) noexcept {
   switch (s) {
-    case LifecycleState::Unconfigured: return "unconfigured";
-    case LifecycleState::Inactive: return "inactive";
-    case LifecycleState::Active: return "active";
-    case LifecycleState::Finalized: return "finalized";
+    case LifecycleState::Unconfigured:
+      return "unconfigured";
+    case LifecycleState::Inactive:
+      return "inactive";
+    case LifecycleState::Active:
+      return "active";
+    case LifecycleState::Finalized:
+      return "finalized";
   }
   return "?";
 }
@@ -90,13 +94,13 @@ struct Wrench {
 /// What read() fills (the state interfaces). Joint order: torso lift, then the right arm's seven
 /// joints (shoulder pan … wrist roll), as robot/pr2_model.hpp.
 struct State {
-  Time stamp;                     ///< when the joint states were sampled
-  std::uint64_t sequence = 0;     ///< increments with every fresh sample; unchanged when feedback froze
+  Time stamp;                  ///< when the joint states were sampled
+  std::uint64_t sequence = 0;  ///< increments with every fresh sample; unchanged when feedback froze
   Vec<double, 8> position = Vec<double, 8>::Constant(kNaN);  ///< [m, rad]
   Vec<double, 8> velocity = Vec<double, 8>::Constant(kNaN);  ///< [m/s, rad/s]
   CapacitiveReading capacitive;
   Wrench ft;
-  bool emergency_stop = false;    ///< the run-stop is pressed
+  bool emergency_stop = false;  ///< the run-stop is pressed
 };
 
 /// What write() consumes (the command interfaces): the right arm's joint velocities [rad/s]; the
@@ -106,18 +110,37 @@ struct Command {
 };
 
 /// ros2_control interface names of State's fields, in the order of pack_state().
-inline constexpr std::array<const char*, 31> kStateInterfaces = {
-    "torso_lift_joint/position",       "r_shoulder_pan_joint/position",   "r_shoulder_lift_joint/position",
-    "r_upper_arm_roll_joint/position", "r_elbow_flex_joint/position",     "r_forearm_roll_joint/position",
-    "r_wrist_flex_joint/position",     "r_wrist_roll_joint/position",     "torso_lift_joint/velocity",
-    "r_shoulder_pan_joint/velocity",   "r_shoulder_lift_joint/velocity",  "r_upper_arm_roll_joint/velocity",
-    "r_elbow_flex_joint/velocity",     "r_forearm_roll_joint/velocity",   "r_wrist_flex_joint/velocity",
-    "r_wrist_roll_joint/velocity",     "gripper_capacitive/distance",     "gripper_capacitive/valid",
-    "ft_sensor/force.x",               "ft_sensor/force.y",               "ft_sensor/force.z",
-    "ft_sensor/torque.x",              "ft_sensor/torque.y",              "ft_sensor/torque.z",
-    "ft_sensor/valid",                 "ft_sensor/saturated",             "safety/emergency_stop",
-    "state/sequence",                  "state/stamp_ns",                  "gripper_capacitive/stamp_ns",
-    "ft_sensor/stamp_ns"};
+inline constexpr std::array<const char*, 31> kStateInterfaces = {"torso_lift_joint/position",
+                                                                 "r_shoulder_pan_joint/position",
+                                                                 "r_shoulder_lift_joint/position",
+                                                                 "r_upper_arm_roll_joint/position",
+                                                                 "r_elbow_flex_joint/position",
+                                                                 "r_forearm_roll_joint/position",
+                                                                 "r_wrist_flex_joint/position",
+                                                                 "r_wrist_roll_joint/position",
+                                                                 "torso_lift_joint/velocity",
+                                                                 "r_shoulder_pan_joint/velocity",
+                                                                 "r_shoulder_lift_joint/velocity",
+                                                                 "r_upper_arm_roll_joint/velocity",
+                                                                 "r_elbow_flex_joint/velocity",
+                                                                 "r_forearm_roll_joint/velocity",
+                                                                 "r_wrist_flex_joint/velocity",
+                                                                 "r_wrist_roll_joint/velocity",
+                                                                 "gripper_capacitive/distance",
+                                                                 "gripper_capacitive/valid",
+                                                                 "ft_sensor/force.x",
+                                                                 "ft_sensor/force.y",
+                                                                 "ft_sensor/force.z",
+                                                                 "ft_sensor/torque.x",
+                                                                 "ft_sensor/torque.y",
+                                                                 "ft_sensor/torque.z",
+                                                                 "ft_sensor/valid",
+                                                                 "ft_sensor/saturated",
+                                                                 "safety/emergency_stop",
+                                                                 "state/sequence",
+                                                                 "state/stamp_ns",
+                                                                 "gripper_capacitive/stamp_ns",
+                                                                 "ft_sensor/stamp_ns"};
 
 /// ros2_control interface names of Command's fields, in the order of pack_command().
 inline constexpr std::array<const char*, 7> kCommandInterfaces = {

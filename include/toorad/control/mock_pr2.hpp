@@ -38,13 +38,13 @@ struct MockPr2Config {
   /// The capacitive electrode and the point where the gown is held, in r_gripper_tool_frame G [m]
   /// (the sleeve tool frame's origin, TrajectoryPolicy::p_GT).
   Vec<double, 3> p_GS = Vec<double, 3>(0.0303, 0, -0.03875);
-  double tool_radius_m = 0.02;           ///< the tool touches the arm when the electrode is this close [m]
-  double contact_stiffness = 800;        ///< tool–arm contact spring [N/m]
-  double drag_base_n = 0.8;              ///< the sleeve's drag when it starts moving [N]
-  double drag_per_metre_n = 3.0;         ///< drag growth with the path travelled [N/m]
-  double drag_full_speed = 0.05;         ///< drag is full at or above this tool speed [m/s]
-  double ft_noise_n = 0.05;              ///< F/T noise per force channel (standard deviation) [N]
-  double ft_range_n = 130;               ///< the F/T's range per force channel [N]
+  double tool_radius_m = 0.02;     ///< the tool touches the arm when the electrode is this close [m]
+  double contact_stiffness = 800;  ///< tool–arm contact spring [N/m]
+  double drag_base_n = 0.8;        ///< the sleeve's drag when it starts moving [N]
+  double drag_per_metre_n = 3.0;   ///< drag growth with the path travelled [N/m]
+  double drag_full_speed = 0.05;   ///< drag is full at or above this tool speed [m/s]
+  double ft_noise_n = 0.05;        ///< F/T noise per force channel (standard deviation) [N]
+  double ft_range_n = 130;         ///< the F/T's range per force channel [N]
 
   /// @throws InvalidArgument naming the field unless every value is finite and physically valid.
   void validate() const {
@@ -64,10 +64,10 @@ struct MockPr2Config {
 /// One subtask's set-up: where the robot stands, how its arm starts, how the person holds and moves
 /// the dressed arm, and what goes wrong.
 struct MockScenario {
-  RobotConfig<double> robot = RobotConfig<double>(0, 0, 0, 0.1);    ///< (x, y, θ, spine) in W
-  Vec<double, 7> arm = Vec<double, 7>::Zero();                      ///< initial right-arm joints [rad]
-  Side side = Side::Left;                                           ///< the person's dressed arm
-  ArmConfig<double> a = ArmConfig<double>::Zero();                  ///< how the person holds it
+  RobotConfig<double> robot = RobotConfig<double>(0, 0, 0, 0.1);  ///< (x, y, θ, spine) in W
+  Vec<double, 7> arm = Vec<double, 7>::Zero();                    ///< initial right-arm joints [rad]
+  Side side = Side::Left;                                         ///< the person's dressed arm
+  ArmConfig<double> a = ArmConfig<double>::Zero();                ///< how the person holds it
   PersonMotionOptions motion;
   std::uint64_t motion_seed = 1;
   std::uint64_t sensor_seed = 1;  ///< the capacitive and F/T noise streams
@@ -83,15 +83,15 @@ struct MockScenario {
 /// What the mock knows and read() may hide (the latest read()).
 struct MockTruth {
   Time time;
-  Vec<double, 8> q = Vec<double, 8>::Zero();           ///< torso and right-arm joints
-  Iso3<double> X_WG = Iso3<double>::Identity();        ///< gripper tool frame in W
-  Vec<double, 3> p_WS = Vec<double, 3>::Zero();       ///< the electrode in W
-  double distance_m = 0;                               ///< electrode → nearest arm surface (signed) [m]
-  Vec<double, 3> force_W = Vec<double, 3>::Zero();    ///< force on the tool [N]
-  double force_n = 0;                                  ///< its norm
-  double contact_force_n = 0;                          ///< the contact spring's part
-  double path_travelled_m = 0;                         ///< electrode path length since activation
-  TaperedCapsule<double> arm[3];                       ///< upper arm, forearm, hand in W
+  Vec<double, 8> q = Vec<double, 8>::Zero();        ///< torso and right-arm joints
+  Iso3<double> X_WG = Iso3<double>::Identity();     ///< gripper tool frame in W
+  Vec<double, 3> p_WS = Vec<double, 3>::Zero();     ///< the electrode in W
+  double distance_m = 0;                            ///< electrode → nearest arm surface (signed) [m]
+  Vec<double, 3> force_W = Vec<double, 3>::Zero();  ///< force on the tool [N]
+  double force_n = 0;                               ///< its norm
+  double contact_force_n = 0;                       ///< the contact spring's part
+  double path_travelled_m = 0;                      ///< electrode path length since activation
+  TaperedCapsule<double> arm[3];                    ///< upper arm, forearm, hand in W
 };
 
 /// The mock robot (see the file comment).
@@ -112,16 +112,17 @@ class MockPr2 final : public SystemInterface {
     const Vec<double, 8> q = pr2_full_config(s.robot[3], s.arm);
     TOORAD_CHECK(q.allFinite(), "MockScenario.arm: must be finite");
     for (int i = 0; i < 8; ++i)
-      TOORAD_CHECK(robot_.continuous()[static_cast<std::size_t>(i)] ||
-                       (q[i] >= robot_.lower(Pr2LimitSet::Hard)[i] - 1e-9 && q[i] <= robot_.upper(Pr2LimitSet::Hard)[i] + 1e-9),
-                   "MockScenario: joint ", i, " (", robot_.chain().joint(i).name, ") = ", q[i], " is outside [",
-                   robot_.lower(Pr2LimitSet::Hard)[i], ", ", robot_.upper(Pr2LimitSet::Hard)[i], "]");
+      TOORAD_CHECK(
+          robot_.continuous()[static_cast<std::size_t>(i)] ||
+              (q[i] >= robot_.lower(Pr2LimitSet::Hard)[i] - 1e-9 && q[i] <= robot_.upper(Pr2LimitSet::Hard)[i] + 1e-9),
+          "MockScenario: joint ", i, " (", robot_.chain().joint(i).name, ") = ", q[i], " is outside [",
+          robot_.lower(Pr2LimitSet::Hard)[i], ", ", robot_.upper(Pr2LimitSet::Hard)[i], "]");
     TOORAD_CHECK(s.a.allFinite(), "MockScenario.a: must be finite");
     s.motion.validate();
-    TOORAD_CHECK(std::isfinite(s.present_distance_m) && s.present_distance_m >= 0, "MockScenario.present_distance_m = ",
-                 s.present_distance_m, ": must be finite and >= 0");
-    TOORAD_CHECK(std::isfinite(s.present_start_s) && s.present_start_s >= 0, "MockScenario.present_start_s = ",
-                 s.present_start_s, ": must be finite and >= 0");
+    TOORAD_CHECK(std::isfinite(s.present_distance_m) && s.present_distance_m >= 0,
+                 "MockScenario.present_distance_m = ", s.present_distance_m, ": must be finite and >= 0");
+    TOORAD_CHECK(std::isfinite(s.present_start_s) && s.present_start_s >= 0,
+                 "MockScenario.present_start_s = ", s.present_start_s, ": must be finite and >= 0");
     TOORAD_CHECK(std::isfinite(s.present_duration_s) && s.present_duration_s >= 0,
                  "MockScenario.present_duration_s = ", s.present_duration_s, ": must be finite and >= 0");
     scenario_ = s;
@@ -231,8 +232,8 @@ class MockPr2 final : public SystemInterface {
   /// The planned arm turned about the shoulder by the rotation vector w [rad].
   void arm_rotated(const Vec<double, 3>& w, TaperedCapsule<double> (&arm)[3]) const noexcept {
     const double angle = w.norm();
-    const Mat<double, 3, 3> R = angle > 1e-15 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix()
-                                              : Mat<double, 3, 3>::Identity();
+    const Mat<double, 3, 3> R =
+        angle > 1e-15 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix() : Mat<double, 3, 3>::Identity();
     const Vec<double, 3>& o = planned_pose_.shoulder;
     const TaperedCapsule<double>* parts[3] = {&planned_pose_.upper_arm, &planned_pose_.forearm, &planned_pose_.hand};
     for (int k = 0; k < 3; ++k) {
@@ -243,7 +244,8 @@ class MockPr2 final : public SystemInterface {
   }
 
   Vec<double, 3> present_rotation_vector(double t) const noexcept {
-    if (scenario_.present_duration_s <= 0) return t >= scenario_.present_start_s ? present_rotation_ : Vec<double, 3>::Zero();
+    if (scenario_.present_duration_s <= 0)
+      return t >= scenario_.present_start_s ? present_rotation_ : Vec<double, 3>::Zero();
     const double s = std::clamp((t - scenario_.present_start_s) / scenario_.present_duration_s, 0.0, 1.0);
     return present_rotation_ * (s * s * (3 - 2 * s));
   }
@@ -313,8 +315,8 @@ class MockPr2 final : public SystemInterface {
     Vec<double, 3> n = Vec<double, 3>::UnitZ();
     truth_.distance_m = arm_distance(truth_.arm, truth_.p_WS, n);
     const double penetration = config_.tool_radius_m - truth_.distance_m;
-    const Vec<double, 3> contact = penetration > 0 ? Vec<double, 3>(config_.contact_stiffness * penetration * n)
-                                                   : Vec<double, 3>::Zero();
+    const Vec<double, 3> contact =
+        penetration > 0 ? Vec<double, 3>(config_.contact_stiffness * penetration * n) : Vec<double, 3>::Zero();
     Vec<double, 3> drag = Vec<double, 3>::Zero();
     const Vec<double, 3> step = truth_.p_WS - previous_p_WS_;
     previous_p_WS_ = truth_.p_WS;
@@ -324,7 +326,8 @@ class MockPr2 final : public SystemInterface {
       truth_.path_travelled_m += moved;
       if (moved > 1e-9) {
         const double speed_fraction = std::min(1.0, moved / dt / config_.drag_full_speed);
-        drag = -step / moved * (speed_fraction * (config_.drag_base_n + config_.drag_per_metre_n * truth_.path_travelled_m));
+        drag = -step / moved *
+               (speed_fraction * (config_.drag_base_n + config_.drag_per_metre_n * truth_.path_travelled_m));
       }
     }
     truth_.contact_force_n = contact.norm();

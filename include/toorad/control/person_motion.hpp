@@ -20,11 +20,16 @@ enum class PersonMotionKind { Still, Drift, Tremor, Jerks, Step };
 
 constexpr const char* to_string(PersonMotionKind k) noexcept {
   switch (k) {
-    case PersonMotionKind::Still: return "still";
-    case PersonMotionKind::Drift: return "drift";
-    case PersonMotionKind::Tremor: return "tremor";
-    case PersonMotionKind::Jerks: return "jerks";
-    case PersonMotionKind::Step: return "step";
+    case PersonMotionKind::Still:
+      return "still";
+    case PersonMotionKind::Drift:
+      return "drift";
+    case PersonMotionKind::Tremor:
+      return "tremor";
+    case PersonMotionKind::Jerks:
+      return "jerks";
+    case PersonMotionKind::Step:
+      return "step";
   }
   return "?";
 }
@@ -44,14 +49,14 @@ struct PersonMotionOptions {
   double drift_amplitude_rad = 3.0 * M_PI / 180;  ///< slow sway, each horizontal axis
   double drift_period_s = 12;
   double tremor_amplitude_rad = 0.5 * M_PI / 180;
-  double tremor_frequency_hz = 5;                 ///< physiological/essential tremor: 4–12 Hz
-  double jerk_rate_hz = 0.25;                     ///< mean rate of involuntary jerks (Poisson)
-  double jerk_amplitude_rad = 6.0 * M_PI / 180;   ///< peak of a jerk (uniform in [½, 1] × this)
-  double jerk_duration_s = 0.4;                   ///< out and back
-  double step_time_s = 5;                         ///< when the arm moves to a different pose
+  double tremor_frequency_hz = 5;                ///< physiological/essential tremor: 4–12 Hz
+  double jerk_rate_hz = 0.25;                    ///< mean rate of involuntary jerks (Poisson)
+  double jerk_amplitude_rad = 6.0 * M_PI / 180;  ///< peak of a jerk (uniform in [½, 1] × this)
+  double jerk_duration_s = 0.4;                  ///< out and back
+  double step_time_s = 5;                        ///< when the arm moves to a different pose
   double step_amplitude_rad = 5.0 * M_PI / 180;
   double step_duration_s = 0.5;
-  double horizon_s = 300;                         ///< jerks are drawn up to this time
+  double horizon_s = 300;  ///< jerks are drawn up to this time
 
   /// @throws InvalidArgument naming the field unless every value is finite and ≥ 0, and the
   ///         periods, durations and the horizon are > 0.
@@ -90,8 +95,9 @@ class PersonMotion {
       for (;;) {
         t += -std::log(1 - rng.uniform()) / options.jerk_rate_hz;
         if (t >= options.horizon_s) break;
-        TOORAD_CHECK(jerk_count_ < kMaxJerks, "PersonMotionOptions: jerk_rate_hz * horizon_s = ",
-                     options.jerk_rate_hz * options.horizon_s, " draws more than ", kMaxJerks, " jerks");
+        TOORAD_CHECK(jerk_count_ < kMaxJerks,
+                     "PersonMotionOptions: jerk_rate_hz * horizon_s = ", options.jerk_rate_hz * options.horizon_s,
+                     " draws more than ", kMaxJerks, " jerks");
         Jerk& j = jerks_[static_cast<std::size_t>(jerk_count_++)];
         j.start_s = t;
         j.axis = random_unit(rng) * options.jerk_amplitude_rad * rng.uniform(0.5, 1);
@@ -107,7 +113,8 @@ class PersonMotion {
     const PersonMotionOptions& o = options_;
     Vec<double, 3> w = Vec<double, 3>::Zero();
     switch (o.kind) {
-      case PersonMotionKind::Still: break;
+      case PersonMotionKind::Still:
+        break;
       case PersonMotionKind::Drift: {
         const double u = 2 * M_PI * t / o.drift_period_s;
         w.x() = o.drift_amplitude_rad * std::sin(u + phase_[0]);

@@ -72,8 +72,8 @@ void check_nonnegative(const char* owner, const char* field, Scalar value) {
 
 }  // namespace toorad
 
-#define TOORAD_CHECK(cond, ...)                                          \
-  do {                                                                   \
+#define TOORAD_CHECK(cond, ...)                                         \
+  do {                                                                  \
     if (!(cond)) ::toorad::detail::raise_invalid_argument(__VA_ARGS__); \
   } while (false)
 

@@ -26,7 +26,10 @@ class JacobiEigenSolver {
 
   /// @param n the matrix size (must equal N when N is fixed).
   explicit JacobiEigenSolver(Eigen::Index n = (N == Eigen::Dynamic ? 0 : N))
-      : vectors_(MatN::Identity(n, n)), values_(VecN::Zero(n)), rotated_(MatN::Zero(n, n)), product_(MatN::Zero(n, n)) {}
+      : vectors_(MatN::Identity(n, n)),
+        values_(VecN::Zero(n)),
+        rotated_(MatN::Zero(n, n)),
+        product_(MatN::Zero(n, n)) {}
 
   /// Decomposes the symmetric matrix A, starting from the eigenvectors of the previous call (or the
   /// identity before the first call, or after reset_basis()). Only A's values are read, both

@@ -53,8 +53,8 @@ inline constexpr int kArmCheckCount = 7;
 
 /// Snake-case name of a check.
 constexpr const char* to_string(ArmCheck c) noexcept {
-  constexpr const char* kNames[] = {"none", "range_of_motion", "self_collision", "wheelchair",
-                                    "tool_path", "stretch", "sleeve_map"};
+  constexpr const char* kNames[] = {"none",      "range_of_motion", "self_collision", "wheelchair",
+                                    "tool_path", "stretch",         "sleeve_map"};
   const int i = static_cast<int>(c);
   return i >= 0 && i < kArmCheckCount ? kNames[i] : "unknown";
 }
@@ -63,8 +63,8 @@ constexpr const char* to_string(ArmCheck c) noexcept {
 /// that check is off).
 template <class Scalar>
 struct ArmFeasibilityContext {
-  const HumanModel<Scalar>* human = nullptr;     ///< required
-  const RangeOfMotion<Scalar>* rom = nullptr;    ///< required: the dressed arm's
+  const HumanModel<Scalar>* human = nullptr;   ///< required
+  const RangeOfMotion<Scalar>* rom = nullptr;  ///< required: the dressed arm's
   const Wheelchair<Scalar>* wheelchair = nullptr;
   const RadiusNeighborsClassifier<Scalar, 4>* sleeve_map = nullptr;  ///< labels: int(SleeveOutcome)
   std::optional<Vec<Scalar, 3>> stretch_anchor;  ///< the dressed shoulder's top, if one arm is dressed
@@ -73,9 +73,9 @@ struct ArmFeasibilityContext {
 /// Settings of the checks.
 template <class Scalar>
 struct ArmFeasibilityOptions {
-  Scalar tool_clearance = Scalar(0.015);  ///< the tool path's smallest distance to the arm [m]
-  int success_label = 0;                  ///< the sleeve map's success class (int(SleeveOutcome::Success))
-  EmptyBall empty_ball = EmptyBall::Pass; ///< a configuration with no labelled neighbor (the authors: passes)
+  Scalar tool_clearance = Scalar(0.015);   ///< the tool path's smallest distance to the arm [m]
+  int success_label = 0;                   ///< the sleeve map's success class (int(SleeveOutcome::Success))
+  EmptyBall empty_ball = EmptyBall::Pass;  ///< a configuration with no labelled neighbor (the authors: passes)
   StretchLimits<Scalar> stretch;
   TrajectoryPolicy<Scalar> policy;
 };
@@ -167,9 +167,7 @@ struct ArmGrid {
   Scalar step = 0;
   std::array<int, 4> counts{};
   /// Total number of grid points.
-  std::int64_t size() const noexcept {
-    return std::int64_t(counts[0]) * counts[1] * counts[2] * counts[3];
-  }
+  std::int64_t size() const noexcept { return std::int64_t(counts[0]) * counts[1] * counts[2] * counts[3]; }
   /// Grid point of flat index i (axis 3 fastest).
   ArmConfig<Scalar> point(std::int64_t i) const noexcept {
     ArmConfig<Scalar> a;
@@ -206,9 +204,9 @@ ArmGrid<Scalar> make_arm_grid(const ArmConfig<Scalar>& lower, const ArmConfig<Sc
 /// The feasible configurations of a grid search, in grid order.
 template <class Scalar>
 struct FeasibleSet {
-  Eigen::Matrix<Scalar, 4, Eigen::Dynamic> configs;  ///< 4 × n [rad]
-  std::vector<Scalar> coarse_cost;                   ///< per config: C_t + 5·C_s
-  std::int64_t evaluated = 0;                        ///< grid points checked
+  Eigen::Matrix<Scalar, 4, Eigen::Dynamic> configs;     ///< 4 × n [rad]
+  std::vector<Scalar> coarse_cost;                      ///< per config: C_t + 5·C_s
+  std::int64_t evaluated = 0;                           ///< grid points checked
   std::array<std::int64_t, kArmCheckCount> rejected{};  ///< per check that failed (index 0: none)
   /// Number of feasible configurations.
   int size() const noexcept { return static_cast<int>(configs.cols()); }
@@ -260,7 +258,8 @@ FeasibleSet<Scalar> feasible_grid(const ArmFeasibilityContext<Scalar>& ctx, Side
       }
     });
     for (Block& block : results) {
-      for (int c = 0; c < kArmCheckCount; ++c) set.rejected[static_cast<std::size_t>(c)] += block.rejected[static_cast<std::size_t>(c)];
+      for (int c = 0; c < kArmCheckCount; ++c)
+        set.rejected[static_cast<std::size_t>(c)] += block.rejected[static_cast<std::size_t>(c)];
       feasible_count += static_cast<std::int64_t>(block.cost.size());
       all_points.push_back(std::move(block.points));
       all_costs.push_back(std::move(block.cost));
@@ -283,9 +282,9 @@ FeasibleSet<Scalar> feasible_grid(const ArmFeasibilityContext<Scalar>& ctx, Side
 
 /// Settings of the seeds drawn from a feasible set.
 struct SeedOptions {
-  int k = 3;                 ///< clusters = CMA-ES starts (the paper: 3)
-  int max_points = 50000;    ///< K-means on at most this many points: every ⌈n / max_points⌉-th
-  KmeansOptions kmeans;      ///< n_init, iterations, seed
+  int k = 3;               ///< clusters = CMA-ES starts (the paper: 3)
+  int max_points = 50000;  ///< K-means on at most this many points: every ⌈n / max_points⌉-th
+  KmeansOptions kmeans;    ///< n_init, iterations, seed
 };
 
 /// The CMA-ES starts of the paper: K-means centres of the feasible set, each replaced by the

@@ -67,7 +67,11 @@ class SubtaskEvaluator {
   SubtaskEvaluator(const Pr2Model<Scalar>& robot, const DressingScene<Scalar>& scene,
                    const RobotSearchOptions<Scalar>& search, const GoalSampling& sampling,
                    const ObjectiveWeights<Scalar>& weights = ObjectiveWeights<Scalar>{})
-      : robot_(&robot), scene_(scene), search_(robot, search, max_goals(sampling)), sampling_(sampling), weights_(weights) {
+      : robot_(&robot),
+        scene_(scene),
+        search_(robot, search, max_goals(sampling)),
+        sampling_(sampling),
+        weights_(weights) {
     validate_goal_sampling(sampling);
     tool_goals_.reserve(static_cast<std::size_t>(max_goals(sampling)));
     robot_goals_.reserve(static_cast<std::size_t>(max_goals(sampling)));

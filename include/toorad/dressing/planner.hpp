@@ -56,11 +56,11 @@ struct PlannerBudget {
   double grid_step = 2.5 * M_PI / 180;  ///< [rad]
   SeedOptions seeds;                    ///< K = 3
   int arm_population = 20;
-  int arm_iterations = 50;               ///< per seed
-  double arm_sigma = 10 * M_PI / 180;    ///< per joint [rad]
+  int arm_iterations = 50;             ///< per seed
+  double arm_sigma = 10 * M_PI / 180;  ///< per joint [rad]
   double arm_c_mean = 0.5;
   std::uint64_t arm_seed = 1234;
-  RobotSearchOptions<double> search;     ///< the low level (8 goals)
+  RobotSearchOptions<double> search;  ///< the low level (8 goals)
   GoalSampling sampling = GoalSampling::optimizing();
   RobotSearchOptions<double> refinement = refinement_search();  ///< seeds replaced by the best c_r
   GoalSampling refinement_sampling = GoalSampling::refinement();
@@ -91,17 +91,17 @@ struct PlannerBudget {
 
 /// @throws InvalidArgument naming the field.
 inline void validate_planner_budget(const PlannerBudget& b) {
-  TOORAD_CHECK(std::isfinite(b.grid_step) && b.grid_step >= 0.1 * M_PI / 180, "PlannerBudget.grid_step = ",
-               b.grid_step, ": must be finite and >= 0.1 degrees");
+  TOORAD_CHECK(std::isfinite(b.grid_step) && b.grid_step >= 0.1 * M_PI / 180, "PlannerBudget.grid_step = ", b.grid_step,
+               ": must be finite and >= 0.1 degrees");
   TOORAD_CHECK(b.seeds.k >= 1, "PlannerBudget.seeds.k = ", b.seeds.k, ": must be >= 1");
-  TOORAD_CHECK(b.arm_population >= 2 && b.arm_population <= 1000, "PlannerBudget.arm_population = ",
-               b.arm_population, ": must be in [2, 1000]");
-  TOORAD_CHECK(b.arm_iterations >= 1 && b.arm_iterations <= 100000, "PlannerBudget.arm_iterations = ",
-               b.arm_iterations, ": must be in [1, 100000]");
+  TOORAD_CHECK(b.arm_population >= 2 && b.arm_population <= 1000, "PlannerBudget.arm_population = ", b.arm_population,
+               ": must be in [2, 1000]");
+  TOORAD_CHECK(b.arm_iterations >= 1 && b.arm_iterations <= 100000, "PlannerBudget.arm_iterations = ", b.arm_iterations,
+               ": must be in [1, 100000]");
   TOORAD_CHECK(std::isfinite(b.arm_sigma) && b.arm_sigma > 0, "PlannerBudget.arm_sigma = ", b.arm_sigma,
                ": must be finite and > 0");
-  TOORAD_CHECK(std::isfinite(b.arm_c_mean) && b.arm_c_mean > 0 && b.arm_c_mean <= 1, "PlannerBudget.arm_c_mean = ",
-               b.arm_c_mean, ": must be in (0, 1]");
+  TOORAD_CHECK(std::isfinite(b.arm_c_mean) && b.arm_c_mean > 0 && b.arm_c_mean <= 1,
+               "PlannerBudget.arm_c_mean = ", b.arm_c_mean, ": must be in (0, 1]");
   validate_robot_search(b.search);
   validate_robot_search(b.refinement);
   validate_goal_sampling(b.sampling);
@@ -114,7 +114,7 @@ struct PlannerProblem {
   RangeOfMotion<double> left_rom, right_rom;
   std::optional<Wheelchair<double>> wheelchair;
   std::vector<Side> dress = {Side::Left, Side::Right};  ///< arms the robot dresses
-  std::vector<std::vector<Subtask>> sequences;           ///< candidate sequences
+  std::vector<std::vector<Subtask>> sequences;          ///< candidate sequences
   /// Sleeve maps per subtask kind (index int(SubtaskKind)); null = no map check for that kind.
   std::array<const RadiusNeighborsClassifier<double, 4>*, 3> sleeve_maps{};
   Pr2Model<double> robot;
@@ -127,8 +127,8 @@ struct PlannerProblem {
 struct SubtaskPlan {
   Subtask subtask;
   std::optional<Vec<double, 3>> stretch_anchor;  ///< the dressed shoulder's top, if any
-  bool complete = false;         ///< feasible and every refined goal reached
-  std::string reason;            ///< why not, when not complete
+  bool complete = false;                         ///< feasible and every refined goal reached
+  std::string reason;                            ///< why not, when not complete
   // Grid and seeds.
   std::int64_t grid_points = 0;
   int grid_feasible = 0;
@@ -141,10 +141,10 @@ struct SubtaskPlan {
   // Refinement (20 goals) at best.a.
   RobotSearchResult<double> refined;
   double objective = -std::numeric_limits<double>::infinity();  ///< F with the refined R_r
-  std::vector<Iso3<double>> tool_goals;    ///< the refined goals of the sleeve's tool frame, in W
-  std::vector<RobotGoal<double>> gripper_goals;  ///< …of the PR2's r_gripper_tool_frame, in W
-  std::vector<Vec<double, 7>> joint_path;  ///< the arm's joints at each reached goal
-  std::vector<double> path_values;         ///< JLWKI at each reached goal
+  std::vector<Iso3<double>> tool_goals;                         ///< the refined goals of the sleeve's tool frame, in W
+  std::vector<RobotGoal<double>> gripper_goals;                 ///< …of the PR2's r_gripper_tool_frame, in W
+  std::vector<Vec<double, 7>> joint_path;                       ///< the arm's joints at each reached goal
+  std::vector<double> path_values;                              ///< JLWKI at each reached goal
   double seconds_grid = 0, seconds_optimize = 0, seconds_refine = 0;
 };
 
@@ -161,9 +161,9 @@ struct SequencePlan {
 struct Plan {
   std::string budget;
   std::uint64_t seed = 0;
-  std::vector<SubtaskPlan> subtasks;   ///< every distinct subtask planned
-  std::vector<SequencePlan> sequences; ///< every candidate, in the problem's order
-  int best = -1;                       ///< the chosen sequence (−1: none feasible)
+  std::vector<SubtaskPlan> subtasks;    ///< every distinct subtask planned
+  std::vector<SequencePlan> sequences;  ///< every candidate, in the problem's order
+  int best = -1;                        ///< the chosen sequence (−1: none feasible)
   double seconds = 0;
   bool feasible() const noexcept { return best >= 0; }
 };
@@ -214,7 +214,8 @@ inline SubtaskPlan plan_subtask(const PlannerProblem& p, const Subtask& subtask,
   plan.grid_rejected = set.rejected;
   plan.seconds_grid = detail::seconds_since(t0);
   if (set.size() == 0) {
-    plan.reason = "no feasible arm configuration among the " + std::to_string(set.evaluated) + " grid points (rejected:";
+    plan.reason =
+        "no feasible arm configuration among the " + std::to_string(set.evaluated) + " grid points (rejected:";
     for (int c = 1; c < kArmCheckCount; ++c)
       if (set.rejected[static_cast<std::size_t>(c)] > 0)
         plan.reason += " " + std::string(to_string(static_cast<ArmCheck>(c))) + " " +
@@ -229,7 +230,8 @@ inline SubtaskPlan plan_subtask(const PlannerProblem& p, const Subtask& subtask,
   const DressingScene<double> scene(p.human, p.wheelchair);
   std::vector<std::unique_ptr<SubtaskEvaluator<double>>> evaluators;
   for (int k = 0; k < budget.arm_population; ++k)
-    evaluators.push_back(std::make_unique<SubtaskEvaluator<double>>(p.robot, scene, budget.search, budget.sampling, p.weights));
+    evaluators.push_back(
+        std::make_unique<SubtaskEvaluator<double>>(p.robot, scene, budget.search, budget.sampling, p.weights));
   CmaesOptions<double> arm;
   arm.sigma0 = budget.arm_sigma;
   arm.lambda = budget.arm_population;
@@ -253,8 +255,8 @@ inline SubtaskPlan plan_subtask(const PlannerProblem& p, const Subtask& subtask,
     while (es.status() == CmaesStatus::Running) {
       const auto& population = es.ask();
       parallel_for(pool, results.size(), [&](std::size_t k) {
-        results[k] = evaluators[k]->evaluate(ctx, subtask.side, subtask.kind, population.col(static_cast<Eigen::Index>(k)),
-                                             p.checks);
+        results[k] = evaluators[k]->evaluate(ctx, subtask.side, subtask.kind,
+                                             population.col(static_cast<Eigen::Index>(k)), p.checks);
       });
       for (std::size_t k = 0; k < results.size(); ++k) {
         fitness[static_cast<Eigen::Index>(k)] = results[k].cost;
@@ -327,8 +329,8 @@ inline Plan plan_dressing(const PlannerProblem& p, const PlannerBudget& budget, 
     sp.feasible = true;
     for (std::size_t k = 0; k < sequence.size(); ++k) {
       const std::optional<Vec<double, 3>> anchor = stretch_anchor_for(p, sequence, k);
-      const auto key = std::make_tuple(static_cast<int>(sequence[k].side), static_cast<int>(sequence[k].kind),
-                                       anchor.has_value());
+      const auto key =
+          std::make_tuple(static_cast<int>(sequence[k].side), static_cast<int>(sequence[k].kind), anchor.has_value());
       auto it = index.find(key);
       if (it == index.end()) {
         plan.subtasks.push_back(plan_subtask(p, sequence[k], anchor, budget, pool, progress));
@@ -342,10 +344,12 @@ inline Plan plan_dressing(const PlannerProblem& p, const PlannerBudget& budget, 
       }
       sum += sub.objective;
     }
-    if (sp.feasible) sp.score = -p.psi * static_cast<double>(sequence.size()) + sum / static_cast<double>(sequence.size());
+    if (sp.feasible)
+      sp.score = -p.psi * static_cast<double>(sequence.size()) + sum / static_cast<double>(sequence.size());
     plan.sequences.push_back(sp);
     const int s = static_cast<int>(plan.sequences.size()) - 1;
-    if (sp.feasible && (plan.best < 0 || sp.score > plan.sequences[static_cast<std::size_t>(plan.best)].score)) plan.best = s;
+    if (sp.feasible && (plan.best < 0 || sp.score > plan.sequences[static_cast<std::size_t>(plan.best)].score))
+      plan.best = s;
   }
   plan.seconds = detail::seconds_since(t0);
   return plan;

@@ -71,9 +71,9 @@ constexpr const char* to_string(GoalOutcome o) noexcept {
 /// Settings of the robot score (defaults: TOORAD's).
 template <class Scalar>
 struct RobotReachOptions {
-  Scalar free_step = Scalar(0.1);                   ///< IK upper-arm-roll step [rad]
+  Scalar free_step = Scalar(0.1);                     ///< IK upper-arm-roll step [rad]
   Scalar max_joint_step = Scalar(40.0 * M_PI / 180);  ///< edge threshold [rad]
-  Scalar margin = 0;                                ///< collision margin [m]
+  Scalar margin = 0;                                  ///< collision margin [m]
   Vec<Scalar, 3> gown_box_size = Vec<Scalar, 3>(Scalar(0.08), Scalar(0.12), Scalar(0.30));  ///< full size [m]
   Scalar gown_box_drop = Scalar(0.15);  ///< its centre below the tool point [m]; z up, x = horizontal tool x
   Scalar phi = Scalar(0.5);             ///< JLWKI φ
@@ -140,9 +140,9 @@ class RobotReachWorkspace {
 
  private:
   template <class S>
-  friend RobotReachScore<S> robot_reach_score(const Pr2Model<S>&, const std::vector<RobotGoal<S>>&, const RobotConfig<S>&,
-                                              const RobotEnvironment<S>&, RobotReachWorkspace<S>&,
-                                              const RobotReachOptions<S>&);
+  friend RobotReachScore<S> robot_reach_score(const Pr2Model<S>&, const std::vector<RobotGoal<S>>&,
+                                              const RobotConfig<S>&, const RobotEnvironment<S>&,
+                                              RobotReachWorkspace<S>&, const RobotReachOptions<S>&);
   std::size_t slot(int g) const noexcept { return static_cast<std::size_t>(g) * Pr2IkSolutions<Scalar>::kCapacity; }
 
   int max_goals_;
@@ -225,7 +225,8 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
   q[0] = z;
   pr2_forward_kinematics(model, q, data);
   int first_arm = 0;
-  while (first_arm < Model::kPrimitives && model.primitives()[static_cast<std::size_t>(first_arm)].link <= 0) ++first_arm;
+  while (first_arm < Model::kPrimitives && model.primitives()[static_cast<std::size_t>(first_arm)].link <= 0)
+    ++first_arm;
   pose_pr2_primitives(model, X_WB, data, posed, 0, first_arm);
   if (env.obstacles) {
     for (int i = 0; i < first_arm; ++i) {
@@ -248,7 +249,8 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
   }
   const Vec<Scalar, 7> lower = model.lower().template tail<7>(), upper = model.upper().template tail<7>();
   std::array<bool, 7> continuous{};
-  for (int i = 0; i < 7; ++i) continuous[static_cast<std::size_t>(i)] = model.continuous()[static_cast<std::size_t>(i) + 1];
+  for (int i = 0; i < 7; ++i)
+    continuous[static_cast<std::size_t>(i)] = model.continuous()[static_cast<std::size_t>(i) + 1];
   const Scalar log_phi = std::log(options.phi);  // options and the model's limits are validated
   int layers = 0;
   for (int g = 0; g < n; ++g) {
@@ -274,11 +276,12 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
     ws.near_chain_.clear();
     ws.near_chain_body_.clear();
     if (!gown_blocked) {
-      const Vec<Scalar, 3> wrist_W = X_WB * Vec<Scalar, 3>(X_BG.translation() - Model::kToolOffset * X_BG.linear().col(0));
+      const Vec<Scalar, 3> wrist_W =
+          X_WB * Vec<Scalar, 3>(X_BG.translation() - Model::kToolOffset * X_BG.linear().col(0));
       const BoundingSphere<Scalar> chain{(pan_W + wrist_W) / 2,
                                          (Model::kArmReach - Model::kToolOffset) / 2 + model.chain_bound_radius()};
       if (env.obstacles) ws.near_chain_.add_near(*env.obstacles, chain, options.margin);
-      ws.near_chain_body_ = ws.near_chain_;  // within its reserved capacity: no allocation
+      ws.near_chain_body_ = ws.near_chain_;           // within its reserved capacity: no allocation
       for (int j = 0; j < Model::kPrimitives; ++j) {  // ids after the world's
         const CollisionShape<Scalar>& body = posed.shapes[static_cast<std::size_t>(j)];
         if (pr2_primitive_is_body(model, j) && !spheres_apart(body.bound, chain, options.margin))
@@ -316,7 +319,8 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
       if (k == 0) {
         pose_pr2_primitives(model, X_WB, frames, posed, first_arm, Model::kPrimitives);
         for (int i = first_arm; rigid_parts_clear && i < Model::kPrimitives; ++i)
-          if (model.primitives()[static_cast<std::size_t>(i)].tool_rigid && primitive_collides(i)) rigid_parts_clear = false;
+          if (model.primitives()[static_cast<std::size_t>(i)].tool_rigid && primitive_collides(i))
+            rigid_parts_clear = false;
       }
       if (!rigid_parts_clear) return;
       for (int i = first_arm; i < Model::kPrimitives; ++i) {
@@ -350,7 +354,8 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
       [&](int l, int i) { return ws.value_[ws.slot(l) + static_cast<std::size_t>(i)]; },
       [&](int l, int i, int j) {
         const auto& a = ws.ik_[static_cast<std::size_t>(l)][ws.valid_[ws.slot(l) + static_cast<std::size_t>(i)]];
-        const auto& b = ws.ik_[static_cast<std::size_t>(l) + 1][ws.valid_[ws.slot(l + 1) + static_cast<std::size_t>(j)]];
+        const auto& b =
+            ws.ik_[static_cast<std::size_t>(l) + 1][ws.valid_[ws.slot(l + 1) + static_cast<std::size_t>(j)]];
         return joint_step_within(a, b, continuous, static_cast<double>(options.max_joint_step));
       },
       ws.graph_);

@@ -63,8 +63,8 @@ template <class Scalar>
 struct RobotSearchResult {
   RobotConfig<Scalar> config = RobotConfig<Scalar>::Zero();
   RobotReachScore<Scalar> score;
-  Scalar value = 0;     ///< R_r = α·R_reach + β·R_manip of `config` (0 if no goal was reached)
-  Scalar penalty = 0;   ///< the minimized value at `config` (see the file comment)
+  Scalar value = 0;    ///< R_r = α·R_reach + β·R_manip of `config` (0 if no goal was reached)
+  Scalar penalty = 0;  ///< the minimized value at `config` (see the file comment)
   std::int64_t evaluations = 0;
 };
 
@@ -109,7 +109,8 @@ void validate_robot_search(const RobotSearchOptions<Scalar>& o) {
                  ": must be finite and > 0");
   TOORAD_CHECK(std::isfinite(o.xy_bound) && o.xy_bound > 0, "RobotSearchOptions.xy_bound = ", o.xy_bound,
                ": must be finite and > 0");
-  TOORAD_CHECK(std::isfinite(o.alpha) && o.alpha >= 0, "RobotSearchOptions.alpha = ", o.alpha, ": must be finite and >= 0");
+  TOORAD_CHECK(std::isfinite(o.alpha) && o.alpha >= 0, "RobotSearchOptions.alpha = ", o.alpha,
+               ": must be finite and >= 0");
   TOORAD_CHECK(std::isfinite(o.beta) && o.beta >= 0, "RobotSearchOptions.beta = ", o.beta, ": must be finite and >= 0");
   TOORAD_CHECK(std::isfinite(o.c_mean) && o.c_mean > 0 && o.c_mean <= 1, "RobotSearchOptions.c_mean = ", o.c_mean,
                ": must be in (0, 1]");

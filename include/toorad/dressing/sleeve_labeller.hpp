@@ -33,7 +33,15 @@ namespace toorad {
 
 /// A configuration's label: a cloth-trial outcome (the first three, equal to SleeveOutcome's
 /// values) or the geometric check that ruled it out.
-enum class ConfigurationLabel : std::uint8_t { Success, Caught, Missed, RangeOfMotion, SelfCollision, Wheelchair, ToolPath };
+enum class ConfigurationLabel : std::uint8_t {
+  Success,
+  Caught,
+  Missed,
+  RangeOfMotion,
+  SelfCollision,
+  Wheelchair,
+  ToolPath
+};
 
 /// Number of ConfigurationLabel values.
 inline constexpr int kConfigurationLabelCount = 7;
@@ -109,7 +117,7 @@ class SleeveLabeller {
     SubtaskPath<Scalar> path;
     const ArmFeasibility<Scalar> f = check_arm_configuration(context(), side_, kind_, a, checks_, &pose, &path);
     if (!f.feasible) {
-      out.label = f.failed == ArmCheck::RangeOfMotion ? ConfigurationLabel::RangeOfMotion
+      out.label = f.failed == ArmCheck::RangeOfMotion   ? ConfigurationLabel::RangeOfMotion
                   : f.failed == ArmCheck::SelfCollision ? ConfigurationLabel::SelfCollision
                   : f.failed == ArmCheck::Wheelchair    ? ConfigurationLabel::Wheelchair
                                                         : ConfigurationLabel::ToolPath;

@@ -35,10 +35,10 @@ void validate_stretch_limits(const StretchLimits<Scalar>& s) {
 /// The stretch of one subtask's goals.
 template <class Scalar>
 struct Stretch {
-  Scalar excess = 0;         ///< max over goals of (distance − allowable), ≥ 0 [m]: C_s when feasible
-  Scalar max_distance = 0;   ///< the farthest goal from the anchor [m]
-  int farthest_goal = -1;    ///< its index (−1 for no goals)
-  bool feasible = true;      ///< excess ≤ soft_band
+  Scalar excess = 0;        ///< max over goals of (distance − allowable), ≥ 0 [m]: C_s when feasible
+  Scalar max_distance = 0;  ///< the farthest goal from the anchor [m]
+  int farthest_goal = -1;   ///< its index (−1 for no goals)
+  bool feasible = true;     ///< excess ≤ soft_band
 };
 
 /// The stretch of `n` tool poses in W against `anchor` (p_W of the dressed shoulder's top: the last

@@ -37,11 +37,11 @@ namespace toorad {
 /// The policy's offsets (defaults: the paper's) and the sleeve grasp.
 template <class Scalar>
 struct TrajectoryPolicy {
-  Scalar height = Scalar(0.1);                 ///< waypoints above the limb axis [m]
-  Scalar start_beyond_fist_tip = 0;            ///< start this far past the fist's tip [m]
-  Scalar forearm_end_offset = Scalar(-0.03);   ///< along the forearm from the elbow [m]
-  Scalar upper_arm_end_offset = Scalar(-0.05); ///< along the upper arm from the shoulder [m]
-  Scalar shoulder_top_height = Scalar(0.1);    ///< final waypoint above the shoulder joint [m]
+  Scalar height = Scalar(0.1);                  ///< waypoints above the limb axis [m]
+  Scalar start_beyond_fist_tip = 0;             ///< start this far past the fist's tip [m]
+  Scalar forearm_end_offset = Scalar(-0.03);    ///< along the forearm from the elbow [m]
+  Scalar upper_arm_end_offset = Scalar(-0.05);  ///< along the upper arm from the shoulder [m]
+  Scalar shoulder_top_height = Scalar(0.1);     ///< final waypoint above the shoulder joint [m]
   /// The tool frame's origin in the PR2's r_gripper_tool_frame G [m]; T is G turned by +90° about
   /// G's z for the person's right arm (tool x = gripper y) and by −90° for the left (the authors'
   /// gripper_B_tool, toorad-facts §3.3).
@@ -79,24 +79,24 @@ struct SubtaskPath {
 template <class Scalar>
 void validate_trajectory_policy(const TrajectoryPolicy<Scalar>& p) {
   TOORAD_CHECK(std::isfinite(p.height), "TrajectoryPolicy.height = ", p.height, ": must be finite");
-  TOORAD_CHECK(std::isfinite(p.start_beyond_fist_tip), "TrajectoryPolicy.start_beyond_fist_tip = ",
-               p.start_beyond_fist_tip, ": must be finite");
+  TOORAD_CHECK(std::isfinite(p.start_beyond_fist_tip),
+               "TrajectoryPolicy.start_beyond_fist_tip = ", p.start_beyond_fist_tip, ": must be finite");
   TOORAD_CHECK(std::isfinite(p.forearm_end_offset), "TrajectoryPolicy.forearm_end_offset = ", p.forearm_end_offset,
                ": must be finite");
-  TOORAD_CHECK(std::isfinite(p.upper_arm_end_offset), "TrajectoryPolicy.upper_arm_end_offset = ",
-               p.upper_arm_end_offset, ": must be finite");
-  TOORAD_CHECK(std::isfinite(p.shoulder_top_height), "TrajectoryPolicy.shoulder_top_height = ",
-               p.shoulder_top_height, ": must be finite");
+  TOORAD_CHECK(std::isfinite(p.upper_arm_end_offset),
+               "TrajectoryPolicy.upper_arm_end_offset = ", p.upper_arm_end_offset, ": must be finite");
+  TOORAD_CHECK(std::isfinite(p.shoulder_top_height), "TrajectoryPolicy.shoulder_top_height = ", p.shoulder_top_height,
+               ": must be finite");
   TOORAD_CHECK(p.p_GT.allFinite(), "TrajectoryPolicy.p_GT = (", p.p_GT.x(), ", ", p.p_GT.y(), ", ", p.p_GT.z(),
                "): must be finite");
 }
 
 /// @throws InvalidArgument if a count is below 1 or above 100.
 inline void validate_goal_sampling(const GoalSampling& s) {
-  TOORAD_CHECK(s.per_limb_segment >= 1 && s.per_limb_segment <= 100, "GoalSampling.per_limb_segment = ",
-               s.per_limb_segment, ": must be in [1, 100]");
-  TOORAD_CHECK(s.per_shoulder_segment >= 1 && s.per_shoulder_segment <= 100, "GoalSampling.per_shoulder_segment = ",
-               s.per_shoulder_segment, ": must be in [1, 100]");
+  TOORAD_CHECK(s.per_limb_segment >= 1 && s.per_limb_segment <= 100,
+               "GoalSampling.per_limb_segment = ", s.per_limb_segment, ": must be in [1, 100]");
+  TOORAD_CHECK(s.per_shoulder_segment >= 1 && s.per_shoulder_segment <= 100,
+               "GoalSampling.per_shoulder_segment = ", s.per_shoulder_segment, ": must be in [1, 100]");
 }
 
 namespace detail {
@@ -114,7 +114,8 @@ Iso3<Scalar> limb_waypoint(const Iso3<Scalar>& X_WL, Scalar dx, Scalar height) n
 /// Upright tool pose at p whose x is the horizontal part of `toward` (of `fallback` if `toward` is
 /// within 1e-6 of vertical).
 template <class Scalar>
-Iso3<Scalar> upright_pose(const Vec<Scalar, 3>& p, const Vec<Scalar, 3>& toward, const Vec<Scalar, 3>& fallback) noexcept {
+Iso3<Scalar> upright_pose(const Vec<Scalar, 3>& p, const Vec<Scalar, 3>& toward,
+                          const Vec<Scalar, 3>& fallback) noexcept {
   Vec<Scalar, 3> x(toward.x(), toward.y(), 0);
   if (x.norm() < Scalar(1e-6)) x = Vec<Scalar, 3>(fallback.x(), fallback.y(), 0);
   x.normalize();
@@ -138,9 +139,9 @@ SubtaskPath<Scalar> subtask_path(const ArmPose<Scalar>& pose, SubtaskKind kind,
       detail::limb_waypoint(pose.X_WH, pose.hand.r1 + policy.start_beyond_fist_tip, policy.height);
   const Iso3<Scalar> forearm_end = detail::limb_waypoint(pose.X_WF, policy.forearm_end_offset, policy.height);
   const Iso3<Scalar> upper_end = detail::limb_waypoint(pose.X_WU, policy.upper_arm_end_offset, policy.height);
-  const Iso3<Scalar> top = detail::upright_pose(
-      Vec<Scalar, 3>(pose.shoulder + policy.shoulder_top_height * Vec<Scalar, 3>::UnitZ()),
-      Vec<Scalar, 3>(upper_end.linear().col(0)), Vec<Scalar, 3>(upper_end.linear().col(2)));
+  const Iso3<Scalar> top =
+      detail::upright_pose(Vec<Scalar, 3>(pose.shoulder + policy.shoulder_top_height * Vec<Scalar, 3>::UnitZ()),
+                           Vec<Scalar, 3>(upper_end.linear().col(0)), Vec<Scalar, 3>(upper_end.linear().col(2)));
   SubtaskPath<Scalar> path;
   path.kind = kind;
   path.side = pose.side;

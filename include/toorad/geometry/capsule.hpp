@@ -80,7 +80,8 @@ Vec<Scalar, 3> any_perpendicular(const Vec<Scalar, 3>& u) noexcept {
 }
 
 template <class Scalar>
-Scalar ball_signed_distance(const Vec<Scalar, 3>& c, Scalar r, const Vec<Scalar, 3>& p, Vec<Scalar, 3>* gradient) noexcept {
+Scalar ball_signed_distance(const Vec<Scalar, 3>& c, Scalar r, const Vec<Scalar, 3>& p,
+                            Vec<Scalar, 3>* gradient) noexcept {
   const Vec<Scalar, 3> w = p - c;
   const Scalar d = w.norm();
   if (gradient) *gradient = d > 0 ? Vec<Scalar, 3>(w / d) : Vec<Scalar, 3>::UnitZ();
@@ -113,8 +114,8 @@ struct PreparedCapsule {
   TaperedCapsule<Scalar> capsule;
   Vec<Scalar, 3> axis_unit = Vec<Scalar, 3>::UnitX();  ///< (p1 − p0)/|p1 − p0| (unused if ball)
   Scalar length = 0;                                   ///< |p1 − p0| [m]
-  Scalar sin_a = 0;  ///< (r0 − r1)/length: the tangent line's normal in the meridian section is
-  Scalar cos_a = 1;  ///< (sin a, cos a)
+  Scalar sin_a = 0;     ///< (r0 − r1)/length: the tangent line's normal in the meridian section is
+  Scalar cos_a = 1;     ///< (sin a, cos a)
   bool is_ball = true;  ///< one ball contains the other (|r0 − r1| ≥ length, incl. zero length)
 
   PreparedCapsule() = default;
@@ -221,7 +222,8 @@ Scalar capsule_capsule_distance(const TaperedCapsule<Scalar>& a, const TaperedCa
       static_cast<void>(detail::capsule_pair_value_slope(a, b, si, d));
       return d;
     };
-    const Scalar tolerance = 16 * std::numeric_limits<Scalar>::epsilon() * ((a.p1 - a.p0).norm() + std::abs(a.r1 - a.r0));
+    const Scalar tolerance =
+        16 * std::numeric_limits<Scalar>::epsilon() * ((a.p1 - a.p0).norm() + std::abs(a.r1 - a.r0));
     s = minimize_convex_on_unit_interval(slope, tolerance);
     t = detail::best_capsule_parameter(b, a.center(s));
   }

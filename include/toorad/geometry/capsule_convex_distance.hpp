@@ -39,14 +39,15 @@ TOORAD_ALWAYS_INLINE Scalar capsule_sdf_value_slope(const TaperedCapsule<Scalar>
 /// @param s_out optional: the minimizing s.
 /// Allocation: none. Complexity: ≤ 100 sdf evaluations, typically under 10.
 template <class Scalar, class Sdf>
-Scalar capsule_convex_distance(const TaperedCapsule<Scalar>& capsule, const Sdf& sdf, Scalar* s_out = nullptr) noexcept {
+Scalar capsule_convex_distance(const TaperedCapsule<Scalar>& capsule, const Sdf& sdf,
+                               Scalar* s_out = nullptr) noexcept {
   auto slope = [&](Scalar s) {
     Scalar d = 0;
     static_cast<void>(detail::capsule_sdf_value_slope(capsule, sdf, s, d));
     return d;
   };
-  const Scalar tolerance =
-      16 * std::numeric_limits<Scalar>::epsilon() * ((capsule.p1 - capsule.p0).norm() + std::abs(capsule.r1 - capsule.r0));
+  const Scalar tolerance = 16 * std::numeric_limits<Scalar>::epsilon() *
+                           ((capsule.p1 - capsule.p0).norm() + std::abs(capsule.r1 - capsule.r0));
   const Scalar s = minimize_convex_on_unit_interval(slope, tolerance);
   if (s_out) *s_out = s;
   return sdf(capsule.center(s), static_cast<Vec<Scalar, 3>*>(nullptr)) - capsule.radius(s);

@@ -76,7 +76,8 @@ bool shapes_within_narrow(const CollisionShape<Scalar>& a, const CollisionShape<
   // evaluation; the sphere's contents are at least SDF(centre) − radius away).
   auto solid_clear_of_sphere = [margin](const CollisionShape<Scalar>& solid, const BoundingSphere<Scalar>& sphere) {
     if (solid.kind == Kind::Box) return box_signed_distance(solid.box, sphere.center) - sphere.radius >= margin;
-    if (solid.kind == Kind::Cylinder) return cylinder_signed_distance(solid.cylinder, sphere.center) - sphere.radius >= margin;
+    if (solid.kind == Kind::Cylinder)
+      return cylinder_signed_distance(solid.cylinder, sphere.center) - sphere.radius >= margin;
     return false;
   };
   if (solid_clear_of_sphere(a, b.bound) || solid_clear_of_sphere(b, a.bound)) return false;
@@ -84,9 +85,12 @@ bool shapes_within_narrow(const CollisionShape<Scalar>& a, const CollisionShape<
     const CollisionShape<Scalar>& cap = a.kind == Kind::Capsule ? a : b;
     const CollisionShape<Scalar>& other = a.kind == Kind::Capsule ? b : a;
     switch (other.kind) {
-      case Kind::Capsule: return capsules_within(cap.capsule, other.capsule, margin);
-      case Kind::Box: return detail::capsule_within(cap.capsule, other.box, margin);
-      case Kind::Cylinder: return detail::capsule_within(cap.capsule, other.cylinder, margin);
+      case Kind::Capsule:
+        return capsules_within(cap.capsule, other.capsule, margin);
+      case Kind::Box:
+        return detail::capsule_within(cap.capsule, other.box, margin);
+      case Kind::Cylinder:
+        return detail::capsule_within(cap.capsule, other.cylinder, margin);
     }
   }
   // GJK reports an overlap as distance 0 (not negative): test the flag too.
@@ -149,10 +153,12 @@ class CollisionWorld {
 /// Index of the first obstacle of `world` closer than `margin` to `shape`, or −1.
 /// Allocation: none. Complexity: O(obstacles), most rejected by bounding spheres.
 template <class Scalar>
-int first_collision(const CollisionWorld<Scalar>& world, const CollisionShape<Scalar>& shape, Scalar margin = 0) noexcept {
+int first_collision(const CollisionWorld<Scalar>& world, const CollisionShape<Scalar>& shape,
+                    Scalar margin = 0) noexcept {
   for (int i = 0; i < world.size(); ++i) {
     const BoundingSphere<Scalar> bound{world.bound_center(i), world.bound_radius(i)};  // contiguous copy: broad phase
-    if (!spheres_apart(bound, shape.bound, margin) && detail::shapes_within_narrow(world.shape(i), shape, margin)) return i;
+    if (!spheres_apart(bound, shape.bound, margin) && detail::shapes_within_narrow(world.shape(i), shape, margin))
+      return i;
   }
   return -1;
 }

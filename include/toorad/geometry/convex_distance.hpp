@@ -60,8 +60,8 @@ Vec<Scalar, 3> support_point(const TaperedCapsule<Scalar>& c, const Vec<Scalar, 
 /// Result of convex_distance.
 template <class Scalar>
 struct ConvexDistance {
-  Scalar distance = 0;        ///< ≥ 0; 0 when the shapes overlap
-  bool overlapping = false;   ///< the origin was enclosed (or reached) by the simplex
+  Scalar distance = 0;       ///< ≥ 0; 0 when the shapes overlap
+  bool overlapping = false;  ///< the origin was enclosed (or reached) by the simplex
   int iterations = 0;
 };
 
@@ -143,7 +143,8 @@ Vec<Scalar, 3> gjk_tetrahedron(GjkSimplex<Scalar>& s) noexcept {
   Vec<Scalar, 3> closest = Vec<Scalar, 3>::Zero();
   GjkSimplex<Scalar> best_simplex;
   bool outside_any = false;
-  const Scalar scale = (s.p[1] - s.p[0]).squaredNorm() + (s.p[2] - s.p[0]).squaredNorm() + (s.p[3] - s.p[0]).squaredNorm();
+  const Scalar scale =
+      (s.p[1] - s.p[0]).squaredNorm() + (s.p[2] - s.p[0]).squaredNorm() + (s.p[3] - s.p[0]).squaredNorm();
   for (const auto& f : faces) {
     const Vec<Scalar, 3>& a = s.p[static_cast<std::size_t>(f[0])];
     const Vec<Scalar, 3> n = (s.p[static_cast<std::size_t>(f[1])] - a).cross(s.p[static_cast<std::size_t>(f[2])] - a);
@@ -154,8 +155,8 @@ Vec<Scalar, 3> gjk_tetrahedron(GjkSimplex<Scalar>& s) noexcept {
     if (!(flat || side_origin * side_other < 0)) continue;
     outside_any = true;
     GjkSimplex<Scalar> face;
-    face.p = {s.p[static_cast<std::size_t>(f[0])], s.p[static_cast<std::size_t>(f[1])], s.p[static_cast<std::size_t>(f[2])],
-              Vec<Scalar, 3>::Zero()};
+    face.p = {s.p[static_cast<std::size_t>(f[0])], s.p[static_cast<std::size_t>(f[1])],
+              s.p[static_cast<std::size_t>(f[2])], Vec<Scalar, 3>::Zero()};
     face.size = 3;
     const Vec<Scalar, 3> q = gjk_triangle(face);
     if (q.squaredNorm() < best) {
@@ -188,7 +189,8 @@ ConvexDistance<Scalar> convex_distance(const ShapeA& a, const ShapeB& b, Scalar 
   ConvexDistance<Scalar> out;
   detail::GjkSimplex<Scalar> s;
   // Start from one point of A − B, kept in the simplex so that |v| never increases.
-  Vec<Scalar, 3> v = support_point(a, Vec<Scalar, 3>::UnitX().eval()) - support_point(b, Vec<Scalar, 3>(-Vec<Scalar, 3>::UnitX()));
+  Vec<Scalar, 3> v =
+      support_point(a, Vec<Scalar, 3>::UnitX().eval()) - support_point(b, Vec<Scalar, 3>(-Vec<Scalar, 3>::UnitX()));
   s.p[0] = v;
   s.size = 1;
   const Scalar tiny = std::numeric_limits<Scalar>::epsilon() * std::numeric_limits<Scalar>::epsilon();
@@ -203,14 +205,21 @@ ConvexDistance<Scalar> convex_distance(const ShapeA& a, const ShapeB& b, Scalar 
     const Vec<Scalar, 3> w = support_point(a, Vec<Scalar, 3>(-v)) - support_point(b, v);
     if (vv - v.dot(w) <= tolerance * std::sqrt(vv)) break;  // |v| − distance ≤ tolerance
     bool repeated = false;
-    for (int i = 0; i < s.size; ++i) repeated |= (s.p[static_cast<std::size_t>(i)] - w).squaredNorm() <= tiny * (1 + vv);
+    for (int i = 0; i < s.size; ++i)
+      repeated |= (s.p[static_cast<std::size_t>(i)] - w).squaredNorm() <= tiny * (1 + vv);
     if (repeated) break;
     s.p[static_cast<std::size_t>(s.size++)] = w;
     Vec<Scalar, 3> next;
     switch (s.size) {
-      case 2: next = detail::gjk_segment(s); break;
-      case 3: next = detail::gjk_triangle(s); break;
-      default: next = detail::gjk_tetrahedron(s); break;
+      case 2:
+        next = detail::gjk_segment(s);
+        break;
+      case 3:
+        next = detail::gjk_triangle(s);
+        break;
+      default:
+        next = detail::gjk_tetrahedron(s);
+        break;
     }
     if (s.size == 4) {
       out.overlapping = true;

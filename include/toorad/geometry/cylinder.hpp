@@ -43,9 +43,9 @@ Scalar cylinder_signed_distance(const Cylinder<Scalar>& c, const Vec<Scalar, 3>&
   const Scalar rho = radial.norm();
   const Vec<Scalar, 3> radial_unit = rho > 0 ? Vec<Scalar, 3>(radial / rho) : Vec<Scalar, 3>(c.axis.unitOrthogonal());
   const Vec<Scalar, 3> axial_unit = z >= 0 ? c.axis : Vec<Scalar, 3>(-c.axis);
-  const Scalar dr = rho - c.radius;            // radial excess
+  const Scalar dr = rho - c.radius;              // radial excess
   const Scalar dz = std::abs(z) - c.length / 2;  // axial excess
-  if (dr > 0 && dz > 0) {  // beyond the rim
+  if (dr > 0 && dz > 0) {                        // beyond the rim
     const Scalar d = std::hypot(dr, dz);
     if (gradient) *gradient = (dr * radial_unit + dz * axial_unit) / d;
     return d;

@@ -34,7 +34,8 @@ Scalar closest_segment_parameter(const Vec<Scalar, 3>& p, const Vec<Scalar, 3>& 
 /// Allocation: none. Complexity: O(1).
 template <class Scalar>
 SegmentClosestPoints<Scalar> closest_points_segment_segment(const Vec<Scalar, 3>& p0, const Vec<Scalar, 3>& p1,
-                                                           const Vec<Scalar, 3>& q0, const Vec<Scalar, 3>& q1) noexcept {
+                                                            const Vec<Scalar, 3>& q0,
+                                                            const Vec<Scalar, 3>& q1) noexcept {
   const Vec<Scalar, 3> d1 = p1 - p0;
   const Vec<Scalar, 3> d2 = q1 - q0;
   const Vec<Scalar, 3> r = p0 - q0;

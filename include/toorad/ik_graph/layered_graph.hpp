@@ -108,7 +108,9 @@ LayeredPathSummary best_layered_path(int layer_count, SizeFn&& layer_size, Value
   ws.offsets_.push_back(nodes);
   ws.best_.resize(nodes, kUnreached);
   ws.parent_.resize(nodes, -1);
-  auto count = [&](int l) { return static_cast<int>(ws.offsets_[static_cast<std::size_t>(l) + 1] - ws.offsets_[static_cast<std::size_t>(l)]); };
+  auto count = [&](int l) {
+    return static_cast<int>(ws.offsets_[static_cast<std::size_t>(l) + 1] - ws.offsets_[static_cast<std::size_t>(l)]);
+  };
   auto at = [&](int l, int i) { return ws.offsets_[static_cast<std::size_t>(l)] + static_cast<std::size_t>(i); };
 
   int depth = 0;
@@ -166,7 +168,8 @@ template <class Scalar, class EdgeFn>
 LayeredPath best_layered_path(const std::vector<std::vector<Scalar>>& values, EdgeFn&& edge,
                               LayeredGraphWorkspace<Scalar>& ws) {
   const LayeredPathSummary s = best_layered_path(
-      static_cast<int>(values.size()), [&](int l) { return static_cast<int>(values[static_cast<std::size_t>(l)].size()); },
+      static_cast<int>(values.size()),
+      [&](int l) { return static_cast<int>(values[static_cast<std::size_t>(l)].size()); },
       [&](int l, int i) { return values[static_cast<std::size_t>(l)][static_cast<std::size_t>(i)]; }, edge, ws);
   return LayeredPath{s.complete, s.depth, ws.path(), s.total};
 }

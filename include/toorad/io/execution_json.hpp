@@ -93,7 +93,8 @@ inline nlohmann::ordered_json number_or_null(double v) {
 /// The report (see the file comment); overall: success if every subtask succeeded, the first
 /// failed subtask's stop reason, durations summed, extremes over all subtasks.
 /// Allocation: the document. Complexity: O(subtasks).
-inline nlohmann::ordered_json write_execution_report(const std::vector<ExecutedSubtask>& runs, const ExecutionInfo& info) {
+inline nlohmann::ordered_json write_execution_report(const std::vector<ExecutedSubtask>& runs,
+                                                     const ExecutionInfo& info) {
   using nlohmann::ordered_json;
   bool success = !runs.empty();
   std::string stop_reason = runs.empty() ? "no_subtasks" : to_string(StopReason::Completed);
@@ -156,8 +157,8 @@ inline void write_trace_csv(std::ostream& out, const Subtask& subtask, const std
   };
   out << std::setprecision(9);
   for (const TickRecord& r : trace) {
-    out << to_string(subtask) << ',' << r.t_s << ',' << to_string(r.phase) << ',' << r.goal << ','
-        << to_string(r.stop) << ',' << (r.stale ? 1 : 0) << ',' << (r.capacitive_valid ? 1 : 0) << ',';
+    out << to_string(subtask) << ',' << r.t_s << ',' << to_string(r.phase) << ',' << r.goal << ',' << to_string(r.stop)
+        << ',' << (r.stale ? 1 : 0) << ',' << (r.capacitive_valid ? 1 : 0) << ',';
     number(r.capacitive_m);
     out << ',' << (r.ft_valid ? 1 : 0) << ',';
     number(r.force_n);

@@ -3,10 +3,11 @@
 /// The feasibility dataset: arm configurations labelled by cloth trials (dressing/
 /// sleeve_labeller.hpp), as a versioned CSV that says what produced it.
 ///
-/// Format 1:
+/// Format 1 (the second line is one line in the file; it is wrapped here):
 /// ```
 /// # toorad feasibility dataset
-/// # format=1 profile=50th-percentile model_hash=3f2a… side=left subtask=all samples=2000 seed=1 sampler=latin_hypercube toorad=0.1.0
+/// # format=1 profile=50th-percentile model_hash=3f2a… side=left subtask=all samples=2000 seed=1
+///   sampler=latin_hypercube toorad=0.1.0
 /// index,a0_rad,a1_rad,a2_rad,a3_rad,label,peak_force_n,force_cost
 /// 0,0.123…,…,success,0.71,0
 /// ```
@@ -43,10 +44,10 @@ struct FeasibilityDatasetHeader {
   std::string model_hash;  ///< model_hash() of the profile
   Side side = Side::Left;
   SubtaskKind kind = SubtaskKind::WholeArm;
-  int samples = 0;          ///< size of the sample the indices refer to
-  std::uint64_t seed = 0;   ///< its seed
+  int samples = 0;         ///< size of the sample the indices refer to
+  std::uint64_t seed = 0;  ///< its seed
   std::string sampler = "latin_hypercube";
-  std::string toorad;       ///< version that wrote it
+  std::string toorad;  ///< version that wrote it
   bool operator==(const FeasibilityDatasetHeader& o) const {
     return format == o.format && profile == o.profile && model_hash == o.model_hash && side == o.side &&
            kind == o.kind && samples == o.samples && seed == o.seed && sampler == o.sampler && toorad == o.toorad;
@@ -148,7 +149,8 @@ inline FeasibilityDataset parse_feasibility_dataset(const std::string& text, con
     while (fields >> field) {
       const std::size_t eq = field.find('=');
       if (eq == std::string::npos) fail("header field '" + field + "' is not key=value");
-      if (!kv.emplace(field.substr(0, eq), field.substr(eq + 1)).second) fail("header key '" + field.substr(0, eq) + "' twice");
+      if (!kv.emplace(field.substr(0, eq), field.substr(eq + 1)).second)
+        fail("header key '" + field.substr(0, eq) + "' twice");
     }
     const char* keys[] = {"format", "profile", "model_hash", "side", "subtask", "samples", "seed", "sampler", "toorad"};
     for (const char* k : keys)
@@ -175,7 +177,8 @@ inline FeasibilityDataset parse_feasibility_dataset(const std::string& text, con
     char* end = nullptr;
     errno = 0;
     d.header.seed = std::strtoull(kv["seed"].c_str(), &end, 10);
-    if (kv["seed"].empty() || kv["seed"][0] == '-' || errno != 0 || *end != '\0') fail("seed=" + kv["seed"] + ": must be an unsigned integer");
+    if (kv["seed"].empty() || kv["seed"][0] == '-' || errno != 0 || *end != '\0')
+      fail("seed=" + kv["seed"] + ": must be an unsigned integer");
     d.header.sampler = kv["sampler"];
     d.header.toorad = kv["toorad"];
   }
@@ -200,7 +203,9 @@ inline FeasibilityDataset parse_feasibility_dataset(const std::string& text, con
       if (!detail::parse_double(cells[static_cast<std::size_t>(k) + 1], row.a[k]))
         fail(std::string(names[k]) + " '" + cells[static_cast<std::size_t>(k) + 1] + "' is not a finite number");
     const auto label = parse_configuration_label(cells[5]);
-    if (!label) fail("label '" + cells[5] + "' is not one of success, caught, missed, range_of_motion, self_collision, wheelchair, tool_path");
+    if (!label)
+      fail("label '" + cells[5] +
+           "' is not one of success, caught, missed, range_of_motion, self_collision, wheelchair, tool_path");
     row.label = *label;
     if (!detail::parse_double(cells[6], row.peak_force)) fail("peak_force_n '" + cells[6] + "' is not a finite number");
     if (!detail::parse_double(cells[7], row.force_cost)) fail("force_cost '" + cells[7] + "' is not a finite number");
@@ -243,7 +248,7 @@ inline FeasibilityDataset merge_feasibility_datasets(const std::vector<Feasibili
 /// its simulated rows, labelled int(SleeveOutcome); the authors' radius is 7.5°.
 /// @throws InvalidArgument if the dataset has no simulated row or radius ≤ 0.
 inline RadiusNeighborsClassifier<double, 4> make_sleeve_map(const FeasibilityDataset& d,
-                                                           double radius = 7.5 * M_PI / 180) {
+                                                            double radius = 7.5 * M_PI / 180) {
   std::vector<int> labels;
   for (const auto& entry : d.rows)
     if (simulated(entry.second.label)) labels.push_back(static_cast<int>(entry.second.label));

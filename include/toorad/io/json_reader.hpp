@@ -40,7 +40,9 @@ class JsonReader {
  public:
   JsonReader(const nlohmann::json& node, std::string path, const char* document)
       : node_(node), path_(std::move(path)), document_(document) {}
-  [[noreturn]] void fail(const std::string& what) const { throw InvalidArgument(std::string(document_) + ": " + path_ + ": " + what); }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InvalidArgument(std::string(document_) + ": " + path_ + ": " + what);
+  }
   JsonReader at(const std::string& key) const {
     if (!node_.is_object()) fail("must be an object");
     const auto it = node_.find(key);
@@ -48,11 +50,14 @@ class JsonReader {
     return JsonReader(*it, path_.empty() ? key : path_ + "." + key, document_);
   }
   bool has(const std::string& key) const { return node_.is_object() && node_.find(key) != node_.end(); }
-  JsonReader element(std::size_t i) const { return JsonReader(node_.at(i), path_ + "[" + std::to_string(i) + "]", document_); }
+  JsonReader element(std::size_t i) const {
+    return JsonReader(node_.at(i), path_ + "[" + std::to_string(i) + "]", document_);
+  }
   std::size_t array(std::size_t min, std::size_t max) const {
     if (!node_.is_array()) fail("must be an array");
     if (node_.size() < min || node_.size() > max)
-      fail("has " + std::to_string(node_.size()) + " elements, expected " + std::to_string(min) + " to " + std::to_string(max));
+      fail("has " + std::to_string(node_.size()) + " elements, expected " + std::to_string(min) + " to " +
+           std::to_string(max));
     return node_.size();
   }
   double number() const {
@@ -79,7 +84,8 @@ class JsonReader {
   Iso3<double> pose() const {
     const Vec<double, 3> p = at("p_m").vec<3>();
     const Vec<double, 4> q = at("q_wxyz").vec<4>();
-    if (std::abs(q.norm() - 1) > 1e-6) at("q_wxyz").fail("is not a unit quaternion (norm " + std::to_string(q.norm()) + ")");
+    if (std::abs(q.norm() - 1) > 1e-6)
+      at("q_wxyz").fail("is not a unit quaternion (norm " + std::to_string(q.norm()) + ")");
     Iso3<double> X = Iso3<double>::Identity();
     X.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
     X.translation() = p;

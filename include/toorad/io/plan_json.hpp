@@ -128,13 +128,15 @@ inline nlohmann::ordered_json write_plan(const Plan& plan, const PlanFileInfo& i
           {"r_manip_optimizing", s.best.robot.score.manipulability},
           {"objective_optimizing", s.best.objective}};
       ordered_json rejected;
-      for (int k = 1; k < kArmCheckCount; ++k) rejected[to_string(static_cast<ArmCheck>(k))] = s.grid_rejected[static_cast<std::size_t>(k)];
+      for (int k = 1; k < kArmCheckCount; ++k)
+        rejected[to_string(static_cast<ArmCheck>(k))] = s.grid_rejected[static_cast<std::size_t>(k)];
       t["grid"] = ordered_json{{"points", s.grid_points}, {"feasible", s.grid_feasible}, {"rejected", rejected}};
       ordered_json seeds = ordered_json::array();
       for (const ArmConfig<double>& a : s.seeds) seeds.push_back(detail::vector_json(ArmConfig<double>(a * kDeg)));
       t["seeds_deg"] = seeds;
       t["evaluations"] = ordered_json{{"arm", s.arm_evaluations}, {"robot", s.robot_evaluations}};
-      t["seconds"] = ordered_json{{"grid", s.seconds_grid}, {"optimize", s.seconds_optimize}, {"refine", s.seconds_refine}};
+      t["seconds"] =
+          ordered_json{{"grid", s.seconds_grid}, {"optimize", s.seconds_optimize}, {"refine", s.seconds_refine}};
       subtasks.push_back(t);
     }
   }
@@ -151,7 +153,6 @@ struct PlanFile {
   std::vector<Subtask> sequence;
   std::vector<PlannedSubtask> subtasks;
 };
-
 
 /// Reads and validates plan.json text: the format version, the types, sizes and finiteness of
 /// every field the executor uses, unit quaternions, one 7-vector per goal in a feasible plan, and
@@ -178,10 +179,13 @@ inline PlanFile parse_plan(const std::string& text) {
     const detail::JsonReader s = subs.element(i);
     PlannedSubtask t;
     t.subtask = s.at("name").subtask();
-    if (t.subtask != f.sequence[i]) s.at("name").fail("is " + to_string(t.subtask) + " but sequence[" + std::to_string(i) + "] is " + to_string(f.sequence[i]));
+    if (t.subtask != f.sequence[i])
+      s.at("name").fail("is " + to_string(t.subtask) + " but sequence[" + std::to_string(i) + "] is " +
+                        to_string(f.sequence[i]));
     t.a = s.at("arm_angles_rad").vec<4>();
     const detail::JsonReader r = s.at("robot");
-    t.robot = RobotConfig<double>(r.at("x_m").number(), r.at("y_m").number(), r.at("theta_rad").number(), r.at("spine_m").number());
+    t.robot = RobotConfig<double>(r.at("x_m").number(), r.at("y_m").number(), r.at("theta_rad").number(),
+                                  r.at("spine_m").number());
     const detail::JsonReader goals = s.at("goals");
     const std::size_t g = goals.array(1, 100);
     for (std::size_t k = 0; k < g; ++k) t.gripper_W.push_back(goals.element(k).at("gripper_W").pose());

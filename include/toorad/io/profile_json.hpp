@@ -55,7 +55,7 @@ struct Profile {
   RangeOfMotion<double> left_rom;
   RangeOfMotion<double> right_rom;
   std::vector<Side> dress = {Side::Left, Side::Right};  ///< arms the robot dresses, in order
-  std::vector<std::vector<Subtask>> subtask_sequences;   ///< candidates for the planner's top level
+  std::vector<std::vector<Subtask>> subtask_sequences;  ///< candidates for the planner's top level
   std::optional<WheelchairDimensions<double>> wheelchair = WheelchairDimensions<double>{};
 
   const RangeOfMotion<double>& rom(Side side) const noexcept { return side == Side::Left ? left_rom : right_rom; }
@@ -106,7 +106,8 @@ class ProfileReader {
     if (!node_.is_string()) fail("expected a string, got " + type_name(node_));
     const std::string s = node_.get<std::string>();
     if (s.empty()) fail("must not be empty");
-    if (s.size() > max_length) fail("is " + std::to_string(s.size()) + " characters long, at most " + std::to_string(max_length) + " allowed");
+    if (s.size() > max_length)
+      fail("is " + std::to_string(s.size()) + " characters long, at most " + std::to_string(max_length) + " allowed");
     return s;
   }
   const json& array(std::size_t min_size, std::size_t max_size) const {
@@ -116,7 +117,9 @@ class ProfileReader {
            std::to_string(max_size));
     return node_;
   }
-  ProfileReader element(std::size_t i) const { return ProfileReader(node_.at(i), path_ + "[" + std::to_string(i) + "]"); }
+  ProfileReader element(std::size_t i) const {
+    return ProfileReader(node_.at(i), path_ + "[" + std::to_string(i) + "]");
+  }
   /// A 3-vector [x, y, z] with each entry in [lo, hi].
   Vec<double, 3> vector3(double lo, double hi) const {
     array(3, 3);
@@ -171,7 +174,8 @@ inline void read_rom(const ProfileReader& r, RangeOfMotion<double>& rom) {
     range.optional_number("min", lo, -360, 360);
     range.optional_number("max", hi, -360, 360);
     if (hi < lo) {  // blame the key the profile gave (max if both)
-      if (range.has("max")) range.at("max").fail(ProfileReader::format(hi) + " is below min " + ProfileReader::format(lo));
+      if (range.has("max"))
+        range.at("max").fail(ProfileReader::format(hi) + " is below min " + ProfileReader::format(lo));
       range.at("min").fail(ProfileReader::format(lo) + " is above max " + ProfileReader::format(hi));
     }
     rom.lower[i] = lo * kDegToRad;
@@ -205,8 +209,9 @@ inline void read_rom(const ProfileReader& r, RangeOfMotion<double>& rom) {
       point.elbow_min_rad = p.at("elbow_min_deg").number(0, 180) * kDegToRad;
       point.elbow_max_rad = p.at("elbow_max_deg").number(0, 180) * kDegToRad;
       if (point.elbow_max_rad < point.elbow_min_rad)
-        p.at("elbow_max_deg").fail(ProfileReader::format(point.elbow_max_rad / kDegToRad) + " is below elbow_min_deg " +
-                                   ProfileReader::format(point.elbow_min_rad / kDegToRad));
+        p.at("elbow_max_deg")
+            .fail(ProfileReader::format(point.elbow_max_rad / kDegToRad) + " is below elbow_min_deg " +
+                  ProfileReader::format(point.elbow_min_rad / kDegToRad));
       if (k > 0 && !(point.upper_arm_elevation_rad > rom.elbow_coupling.back().upper_arm_elevation_rad))
         p.at("upper_arm_elevation_deg").fail("elevations must increase along the table");
       rom.elbow_coupling.push_back(point);
@@ -231,11 +236,11 @@ inline void read_arm(const ProfileReader& r, ArmMeasurements<double>& a, RangeOf
 }
 
 inline void read_body(const ProfileReader& r, BodyMeasurements<double>& m) {
-  r.expect_object({"shoulder_half_width_m", "shoulder_height_m", "shoulder_forward_m", "shoulder_above_pelvis_m",
-                   "pelvis_radius_m", "waist_height_m", "waist_forward_m", "waist_radius_m", "chest_height_m",
-                   "chest_radius_m", "neck_height_m", "neck_radius_m", "head_top_height_m", "head_radius_m",
-                   "hip_half_width_m", "thigh_length_m", "thigh_proximal_radius_m", "thigh_distal_radius_m",
-                   "shin_length_m", "shin_distal_radius_m"});
+  r.expect_object({"shoulder_half_width_m",   "shoulder_height_m",     "shoulder_forward_m", "shoulder_above_pelvis_m",
+                   "pelvis_radius_m",         "waist_height_m",        "waist_forward_m",    "waist_radius_m",
+                   "chest_height_m",          "chest_radius_m",        "neck_height_m",      "neck_radius_m",
+                   "head_top_height_m",       "head_radius_m",         "hip_half_width_m",   "thigh_length_m",
+                   "thigh_proximal_radius_m", "thigh_distal_radius_m", "shin_length_m",      "shin_distal_radius_m"});
   r.optional_number("shoulder_half_width_m", m.shoulder_half_width_m, 0, 1, true);
   r.optional_number("shoulder_height_m", m.shoulder_height_m, 0, 3, true);
   r.optional_number("shoulder_forward_m", m.shoulder_forward_m, -2, 2);
@@ -290,7 +295,8 @@ inline void check_sequence(const ProfileReader& r, const std::vector<Subtask>& s
     if (!dressed) continue;
     const bool split = whole == 0 && forearm >= 0 && upper >= 0 && count == 2;
     if (!(whole == 1 && count == 1) && !split)
-      r.fail("must dress the " + arm + " arm exactly once: " + arm + "_all, or " + arm + "_forearm then " + arm + "_upper_arm");
+      r.fail("must dress the " + arm + " arm exactly once: " + arm + "_all, or " + arm + "_forearm then " + arm +
+             "_upper_arm");
     if (split && upper < forearm) r.fail(arm + "_upper_arm comes before " + arm + "_forearm");
   }
 }
@@ -428,8 +434,8 @@ inline Profile load_profile(const std::string& path) {
 /// The canonical JSON of a profile: every field written (defaults included), in a fixed order;
 /// angles in degrees rounded to 12 significant digits, so write(read(write(p))) == write(p).
 inline nlohmann::ordered_json write_profile(const Profile& p) {
-  using nlohmann::ordered_json;
   using detail::canonical_degrees;
+  using nlohmann::ordered_json;
   auto vec3 = [](const Vec<double, 3>& v) { return ordered_json::array({v.x(), v.y(), v.z()}); };
   auto arm = [&](const ArmMeasurements<double>& a, const RangeOfMotion<double>& rom) {
     ordered_json j;
@@ -446,7 +452,8 @@ inline nlohmann::ordered_json write_profile(const Profile& p) {
     const char* names[] = {"a0_deg", "a1_deg", "a2_deg", "a3_deg"};
     for (int i = 0; i < 4; ++i)
       r[names[i]] = ordered_json{{"min", canonical_degrees(rom.lower[i])}, {"max", canonical_degrees(rom.upper[i])}};
-    if (rom.max_upper_arm_elevation_rad) r["max_upper_arm_elevation_deg"] = canonical_degrees(*rom.max_upper_arm_elevation_rad);
+    if (rom.max_upper_arm_elevation_rad)
+      r["max_upper_arm_elevation_deg"] = canonical_degrees(*rom.max_upper_arm_elevation_rad);
     if (rom.forearm_elevation_tolerance_rad)
       r["forearm_elevation_tolerance_deg"] = canonical_degrees(*rom.forearm_elevation_tolerance_rad);
     if (rom.min_elbow_flexion_rad) r["min_elbow_flexion_deg"] = canonical_degrees(*rom.min_elbow_flexion_rad);
@@ -503,11 +510,16 @@ inline nlohmann::ordered_json write_profile(const Profile& p) {
     j["wheelchair"] = false;
   } else {
     const WheelchairDimensions<double>& d = *p.wheelchair;
-    j["wheelchair"] = ordered_json{{"seat_center_m", vec3(d.seat_center_m)},       {"seat_size_m", vec3(d.seat_size_m)},
-                                   {"backrest_center_m", vec3(d.backrest_center_m)}, {"backrest_size_m", vec3(d.backrest_size_m)},
-                                   {"armrest_center_m", vec3(d.armrest_center_m)}, {"armrest_size_m", vec3(d.armrest_size_m)},
-                                   {"caster_center_m", vec3(d.caster_center_m)},   {"caster_size_m", vec3(d.caster_size_m)},
-                                   {"wheel_center_m", vec3(d.wheel_center_m)},     {"wheel_radius_m", d.wheel_radius_m},
+    j["wheelchair"] = ordered_json{{"seat_center_m", vec3(d.seat_center_m)},
+                                   {"seat_size_m", vec3(d.seat_size_m)},
+                                   {"backrest_center_m", vec3(d.backrest_center_m)},
+                                   {"backrest_size_m", vec3(d.backrest_size_m)},
+                                   {"armrest_center_m", vec3(d.armrest_center_m)},
+                                   {"armrest_size_m", vec3(d.armrest_size_m)},
+                                   {"caster_center_m", vec3(d.caster_center_m)},
+                                   {"caster_size_m", vec3(d.caster_size_m)},
+                                   {"wheel_center_m", vec3(d.wheel_center_m)},
+                                   {"wheel_radius_m", d.wheel_radius_m},
                                    {"wheel_width_m", d.wheel_width_m}};
   }
   return j;

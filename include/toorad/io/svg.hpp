@@ -41,9 +41,12 @@ enum class SvgView : int { Front, Side, Top };
 /// "front" / "side" / "top".
 constexpr const char* to_string(SvgView view) noexcept {
   switch (view) {
-    case SvgView::Front: return "front";
-    case SvgView::Side: return "side";
-    case SvgView::Top: return "top";
+    case SvgView::Front:
+      return "front";
+    case SvgView::Side:
+      return "side";
+    case SvgView::Top:
+      return "top";
   }
   return "unknown";
 }
@@ -166,12 +169,12 @@ class SvgScene {
 
 /// Layout of the rendered picture.
 struct SvgOptions {
-  double pixels_per_meter = 320;               ///< one scale for every view, > 0
-  double margin_px = 36;                       ///< space around each view, >= 0
-  double label_column_px = 130;                ///< callout columns left and right of the front view, >= 0
+  double pixels_per_meter = 320;                   ///< one scale for every view, > 0
+  double margin_px = 36;                           ///< space around each view, >= 0
+  double label_column_px = 130;                    ///< callout columns left and right of the front view, >= 0
   std::array<bool, 3> views = {true, true, true};  ///< front, side, top; at least one
-  bool labels = true;                          ///< callouts in the front view (every view has a tooltip)
-  bool floor = true;                           ///< the floor line (z = 0) in the front and side views
+  bool labels = true;                              ///< callouts in the front view (every view has a tooltip)
+  bool floor = true;                               ///< the floor line (z = 0) in the front and side views
 };
 
 namespace detail {
@@ -179,17 +182,23 @@ namespace detail {
 /// Screen-independent projection: (u, v) with v up, and the depth toward the viewer.
 inline Vec<double, 2> svg_project(SvgView view, const Vec<double, 3>& p) noexcept {
   switch (view) {
-    case SvgView::Front: return {p.y(), p.z()};
-    case SvgView::Side: return {p.x(), p.z()};
-    case SvgView::Top: return {p.y(), -p.x()};
+    case SvgView::Front:
+      return {p.y(), p.z()};
+    case SvgView::Side:
+      return {p.x(), p.z()};
+    case SvgView::Top:
+      return {p.y(), -p.x()};
   }
   return {0, 0};
 }
 inline double svg_depth(SvgView view, const Vec<double, 3>& p) noexcept {
   switch (view) {
-    case SvgView::Front: return p.x();
-    case SvgView::Side: return -p.y();
-    case SvgView::Top: return p.z();
+    case SvgView::Front:
+      return p.x();
+    case SvgView::Side:
+      return -p.y();
+    case SvgView::Top:
+      return p.z();
   }
   return 0;
 }
@@ -212,7 +221,8 @@ inline bool circle_hull_tangents(const Vec<double, 2>& c0, double r0, const Vec<
 
 /// Convex hull (counter-clockwise in (u, v), no collinear points) of a point set; Andrew's monotone chain.
 inline std::vector<Vec<double, 2>> convex_hull_2d(std::vector<Vec<double, 2>> p) {
-  std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  std::sort(p.begin(), p.end(),
+            [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
   if (p.size() < 3) return p;
   auto cross = [](const Vec<double, 2>& o, const Vec<double, 2>& a, const Vec<double, 2>& b) {
     return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
@@ -234,7 +244,8 @@ inline std::vector<Vec<double, 2>> convex_hull_2d(std::vector<Vec<double, 2>> p)
 /// The double-precision copies of shapes that SvgScene stores (the picture layer works in double).
 template <class Scalar>
 TaperedCapsule<double> svg_double(const TaperedCapsule<Scalar>& c) {
-  return {c.p0.template cast<double>(), c.p1.template cast<double>(), static_cast<double>(c.r0), static_cast<double>(c.r1)};
+  return {c.p0.template cast<double>(), c.p1.template cast<double>(), static_cast<double>(c.r0),
+          static_cast<double>(c.r1)};
 }
 template <class Scalar>
 OrientedBox<double> svg_double(const OrientedBox<Scalar>& b) {
@@ -260,12 +271,23 @@ inline void svg_number(std::string& out, double value) {
 inline void svg_text(std::string& out, std::string_view text) {
   for (char ch : text) {
     switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += ch;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += ch;
     }
   }
 }
@@ -274,14 +296,40 @@ inline void svg_text(std::string& out, std::string_view text) {
 class SvgWriter {
  public:
   std::string& str() noexcept { return s_; }
-  SvgWriter& raw(std::string_view text) { s_ += text; return *this; }
-  SvgWriter& num(double v) { svg_number(s_, v); return *this; }
-  SvgWriter& text(std::string_view t) { svg_text(s_, t); return *this; }
-  SvgWriter& attr(std::string_view name, double v) { s_ += ' '; s_ += name; s_ += "=\""; num(v); s_ += '"'; return *this; }
-  SvgWriter& attr(std::string_view name, std::string_view v) {
-    s_ += ' '; s_ += name; s_ += "=\""; text(v); s_ += '"'; return *this;
+  SvgWriter& raw(std::string_view text) {
+    s_ += text;
+    return *this;
   }
-  SvgWriter& point(const Vec<double, 2>& p) { num(p.x()); s_ += ','; num(p.y()); return *this; }
+  SvgWriter& num(double v) {
+    svg_number(s_, v);
+    return *this;
+  }
+  SvgWriter& text(std::string_view t) {
+    svg_text(s_, t);
+    return *this;
+  }
+  SvgWriter& attr(std::string_view name, double v) {
+    s_ += ' ';
+    s_ += name;
+    s_ += "=\"";
+    num(v);
+    s_ += '"';
+    return *this;
+  }
+  SvgWriter& attr(std::string_view name, std::string_view v) {
+    s_ += ' ';
+    s_ += name;
+    s_ += "=\"";
+    text(v);
+    s_ += '"';
+    return *this;
+  }
+  SvgWriter& point(const Vec<double, 2>& p) {
+    num(p.x());
+    s_ += ',';
+    num(p.y());
+    return *this;
+  }
 
  private:
   std::string s_;
@@ -347,9 +395,9 @@ inline void svg_style(SvgWriter& w, const SvgStyle& st, bool filled) {
 /// @throws InvalidArgument naming the bad SvgOptions field.
 /// Allocation: yes (returns the document). Complexity: O(views × (shapes·log shapes + points·log points)).
 inline std::string render_svg(const SvgScene& scene, const SvgOptions& options = {}) {
-  TOORAD_CHECK(std::isfinite(options.pixels_per_meter) && options.pixels_per_meter > 0 &&
-                   options.pixels_per_meter <= 1e5,
-               "SvgOptions.pixels_per_meter = ", options.pixels_per_meter, ": must be finite, > 0 and <= 100000");
+  TOORAD_CHECK(
+      std::isfinite(options.pixels_per_meter) && options.pixels_per_meter > 0 && options.pixels_per_meter <= 1e5,
+      "SvgOptions.pixels_per_meter = ", options.pixels_per_meter, ": must be finite, > 0 and <= 100000");
   TOORAD_CHECK(std::isfinite(options.margin_px) && options.margin_px >= 0 && options.margin_px <= 1e4,
                "SvgOptions.margin_px = ", options.margin_px, ": must be finite, >= 0 and <= 10000");
   TOORAD_CHECK(std::isfinite(options.label_column_px) && options.label_column_px >= 0 && options.label_column_px <= 1e4,
@@ -399,7 +447,12 @@ inline std::string render_svg(const SvgScene& scene, const SvgOptions& options =
 
   SvgWriter w;
   w.raw("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\"")
-      .attr("width", width).attr("height", height).raw(" viewBox=\"0 0 ").num(width).raw(" ").num(height)
+      .attr("width", width)
+      .attr("height", height)
+      .raw(" viewBox=\"0 0 ")
+      .num(width)
+      .raw(" ")
+      .num(height)
       .raw("\" font-family=\"DejaVu Sans, Arial, sans-serif\">\n");
   w.raw("<title>").text(scene.title().empty() ? "toorad scene" : scene.title()).raw("</title>\n");
   w.raw("<rect x=\"0\" y=\"0\"").attr("width", width).attr("height", height).raw(" fill=\"white\"/>\n");
@@ -411,12 +464,20 @@ inline std::string render_svg(const SvgScene& scene, const SvgOptions& options =
     auto screen = [&](const V2& uv) { return V2(panel.inner_x0 + (uv.x() - lo.x()) * s, top + (hi_v - uv.y()) * s); };
     const SvgView view = panel.view;
     w.raw("<g").attr("data-view", to_string(view)).raw(">\n");
-    w.raw("<text").attr("x", panel.x0 + margin).attr("y", kTitleHeight + 14).raw(" font-size=\"12\" fill=\"#555\">")
-        .text(kViewCaption[static_cast<int>(view)]).raw("</text>\n");
+    w.raw("<text")
+        .attr("x", panel.x0 + margin)
+        .attr("y", kTitleHeight + 14)
+        .raw(" font-size=\"12\" fill=\"#555\">")
+        .text(kViewCaption[static_cast<int>(view)])
+        .raw("</text>\n");
     if (options.floor && view != SvgView::Top) {
       const double y = screen(V2(0, 0)).y();
-      w.raw("<line").attr("x1", panel.x0 + margin / 2).attr("y1", y).attr("x2", panel.x0 + panel.width - margin / 2)
-          .attr("y2", y).raw(" stroke=\"#8c7b6b\" stroke-width=\"1.5\" stroke-dasharray=\"6 3\" data-part=\"floor\"/>\n");
+      w.raw("<line")
+          .attr("x1", panel.x0 + margin / 2)
+          .attr("y1", y)
+          .attr("x2", panel.x0 + panel.width - margin / 2)
+          .attr("y2", y)
+          .raw(" stroke=\"#8c7b6b\" stroke-width=\"1.5\" stroke-dasharray=\"6 3\" data-part=\"floor\"/>\n");
     }
     // Painter's order: far to near by centre depth, polylines (trajectories) on top; stable for ties.
     std::vector<std::size_t> order(scene.shapes().size());
@@ -434,7 +495,11 @@ inline std::string render_svg(const SvgScene& scene, const SvgOptions& options =
         detail::svg_style(w, shape.style, shape.kind != SvgShape::Kind::Polyline);
       };
       auto close = [&](const char* element) {
-        w.raw("><title>").text(shape.label.empty() ? shape.name : shape.label).raw("</title></").raw(element).raw(">\n");
+        w.raw("><title>")
+            .text(shape.label.empty() ? shape.name : shape.label)
+            .raw("</title></")
+            .raw(element)
+            .raw(">\n");
       };
       switch (shape.kind) {
         case SvgShape::Kind::Capsule: {
@@ -453,9 +518,25 @@ inline std::string render_svg(const SvgScene& scene, const SvgOptions& options =
           // Arc on disc 1 runs from +φ to −φ through the axis direction, on disc 0 through its
           // opposite: both in the negative-angle sense (sweep 0); large when that disc is bigger.
           open("path");
-          w.raw(" d=\"M").point(t[0]).raw(" L").point(t[1]).raw(" A").num(r1).raw(",").num(r1)
-              .raw(r1 > r0 ? " 0 1 0 " : " 0 0 0 ").point(t[2]).raw(" L").point(t[3]).raw(" A").num(r0).raw(",")
-              .num(r0).raw(r0 > r1 ? " 0 1 0 " : " 0 0 0 ").point(t[0]).raw(" Z\"");
+          w.raw(" d=\"M")
+              .point(t[0])
+              .raw(" L")
+              .point(t[1])
+              .raw(" A")
+              .num(r1)
+              .raw(",")
+              .num(r1)
+              .raw(r1 > r0 ? " 0 1 0 " : " 0 0 0 ")
+              .point(t[2])
+              .raw(" L")
+              .point(t[3])
+              .raw(" A")
+              .num(r0)
+              .raw(",")
+              .num(r0)
+              .raw(r0 > r1 ? " 0 1 0 " : " 0 0 0 ")
+              .point(t[0])
+              .raw(" Z\"");
           close("path");
           break;
         }
@@ -481,8 +562,12 @@ inline std::string render_svg(const SvgScene& scene, const SvgOptions& options =
           close("polyline");
           for (const auto& p : shape.points) {
             const V2 q = screen(detail::svg_project(view, p));
-            w.raw("<circle").attr("cx", q.x()).attr("cy", q.y()).attr("r", 1.5 * shape.style.stroke_width_px)
-                .attr("fill", shape.style.stroke).raw("/>");
+            w.raw("<circle")
+                .attr("cx", q.x())
+                .attr("cy", q.y())
+                .attr("r", 1.5 * shape.style.stroke_width_px)
+                .attr("fill", shape.style.stroke)
+                .raw("/>");
           }
           w.raw("</g>\n");
           break;
@@ -492,7 +577,11 @@ inline std::string render_svg(const SvgScene& scene, const SvgOptions& options =
     if (options.labels && view == SvgView::Front) {
       // Callouts: labels in two columns beside the view (by which half their part projects into),
       // in the vertical order of their parts, spread to at least kLabelSpacing apart.
-      struct Callout { V2 anchor; double y; const std::string* label; };
+      struct Callout {
+        V2 anchor;
+        double y;
+        const std::string* label;
+      };
       std::array<std::vector<Callout>, 2> columns;
       const double mid = panel.inner_x0 + (panel.extent.hi.x() - lo.x()) * s / 2;
       for (const SvgShape& shape : scene.shapes()) {
@@ -502,30 +591,54 @@ inline std::string render_svg(const SvgScene& scene, const SvgOptions& options =
       }
       for (int side = 0; side < 2; ++side) {
         std::vector<Callout>& col = columns[static_cast<std::size_t>(side)];
-        std::stable_sort(col.begin(), col.end(), [](const Callout& a, const Callout& b) { return a.anchor.y() < b.anchor.y(); });
+        std::stable_sort(col.begin(), col.end(),
+                         [](const Callout& a, const Callout& b) { return a.anchor.y() < b.anchor.y(); });
         for (std::size_t i = 1; i < col.size(); ++i) col[i].y = std::max(col[i].y, col[i - 1].y + kLabelSpacing);
         const double bottom = views_bottom - 4;
         if (!col.empty() && col.back().y > bottom) {
           col.back().y = bottom;
           for (std::size_t i = col.size() - 1; i-- > 0;) col[i].y = std::min(col[i].y, col[i + 1].y - kLabelSpacing);
         }
-        const double text_x = side == 0 ? panel.inner_x0 - margin / 2 : panel.x0 + panel.width - options.label_column_px - margin / 2;
+        const double text_x =
+            side == 0 ? panel.inner_x0 - margin / 2 : panel.x0 + panel.width - options.label_column_px - margin / 2;
         const double elbow_x = side == 0 ? text_x + 4 : text_x - 4;
         for (const Callout& c : col) {
-          w.raw("<polyline points=\"").point(c.anchor).raw(" ").point(V2(elbow_x, c.y))
+          w.raw("<polyline points=\"")
+              .point(c.anchor)
+              .raw(" ")
+              .point(V2(elbow_x, c.y))
               .raw("\" fill=\"none\" stroke=\"#7f8c8d\" stroke-width=\"0.7\"/>");
           w.raw("<circle").attr("cx", c.anchor.x()).attr("cy", c.anchor.y()).raw(" r=\"1.8\" fill=\"#7f8c8d\"/>");
-          w.raw("<text").attr("x", side == 0 ? text_x : text_x + 2).attr("y", c.y + 4)
-              .attr("text-anchor", side == 0 ? "end" : "start").raw(" font-size=\"11\">").text(*c.label).raw("</text>\n");
+          w.raw("<text")
+              .attr("x", side == 0 ? text_x : text_x + 2)
+              .attr("y", c.y + 4)
+              .attr("text-anchor", side == 0 ? "end" : "start")
+              .raw(" font-size=\"11\">")
+              .text(*c.label)
+              .raw("</text>\n");
         }
       }
     }
     // Scale bar, bottom left of the view.
     const double bx = panel.x0 + margin, by = views_bottom + 12;
-    w.raw("<g data-part=\"scale_bar\" stroke=\"black\" stroke-width=\"1.5\"><line").attr("x1", bx).attr("y1", by)
-        .attr("x2", bx + bar_m * s).attr("y2", by).raw("/><line").attr("x1", bx).attr("y1", by - 4).attr("x2", bx)
-        .attr("y2", by + 4).raw("/><line").attr("x1", bx + bar_m * s).attr("y1", by - 4).attr("x2", bx + bar_m * s)
-        .attr("y2", by + 4).raw("/><text stroke=\"none\"").attr("x", bx + bar_m * s + 6).attr("y", by + 4)
+    w.raw("<g data-part=\"scale_bar\" stroke=\"black\" stroke-width=\"1.5\"><line")
+        .attr("x1", bx)
+        .attr("y1", by)
+        .attr("x2", bx + bar_m * s)
+        .attr("y2", by)
+        .raw("/><line")
+        .attr("x1", bx)
+        .attr("y1", by - 4)
+        .attr("x2", bx)
+        .attr("y2", by + 4)
+        .raw("/><line")
+        .attr("x1", bx + bar_m * s)
+        .attr("y1", by - 4)
+        .attr("x2", bx + bar_m * s)
+        .attr("y2", by + 4)
+        .raw("/><text stroke=\"none\"")
+        .attr("x", bx + bar_m * s + 6)
+        .attr("y", by + 4)
         .raw(" font-size=\"11\">");
     char bar_text[32];
     const auto bar_end = std::to_chars(bar_text, bar_text + sizeof(bar_text), bar_m);

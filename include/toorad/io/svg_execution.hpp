@@ -32,29 +32,57 @@ struct ExecutionPlotOptions {
 };
 
 namespace detail {
-inline void execution_panel(SvgWriter& w, double x0, double y0, double width, double height, double t_max,
-                            double v_max, const char* title, const std::vector<TickRecord>& trace,
+inline void execution_panel(SvgWriter& w, double x0, double y0, double width, double height, double t_max, double v_max,
+                            const char* title, const std::vector<TickRecord>& trace,
                             double (*reading)(const TickRecord&), double (*truth)(const TickRecord&), double line,
                             const char* unit, double unit_scale, const SubtaskReport& report) {
   auto X = [&](double t) { return x0 + width * t / t_max; };
   auto Y = [&](double v) { return y0 + height * (1 - std::clamp(v, 0.0, v_max) / v_max); };
-  w.raw("<rect").attr("x", x0).attr("y", y0).attr("width", width).attr("height", height)
-      .attr("fill", "#fafafa").attr("stroke", "#999").raw("/>\n");
+  w.raw("<rect")
+      .attr("x", x0)
+      .attr("y", y0)
+      .attr("width", width)
+      .attr("height", height)
+      .attr("fill", "#fafafa")
+      .attr("stroke", "#999")
+      .raw("/>\n");
   w.raw("<text").attr("x", x0).attr("y", y0 - 4).attr("font-size", 11.0).raw(">").text(title).raw("</text>\n");
   for (int k = 0; k <= 4; ++k) {
     const double v = v_max * k / 4;
     w.raw("<text").attr("x", x0 - 4).attr("y", Y(v) + 3).attr("font-size", 9.0).attr("text-anchor", "end").raw(">");
     w.num(v * unit_scale).raw(" ").text(unit).raw("</text>\n");
   }
-  w.raw("<text").attr("x", x0 + width).attr("y", y0 + height + 12).attr("font-size", 9.0).attr("text-anchor", "end").raw(">");
+  w.raw("<text")
+      .attr("x", x0 + width)
+      .attr("y", y0 + height + 12)
+      .attr("font-size", 9.0)
+      .attr("text-anchor", "end")
+      .raw(">");
   w.num(t_max).raw(" s</text>\n");
-  w.raw("<line").attr("x1", x0).attr("y1", Y(line)).attr("x2", x0 + width).attr("y2", Y(line))
-      .attr("stroke", "#555").attr("stroke-dasharray", "4 3").raw("/>\n");
+  w.raw("<line")
+      .attr("x1", x0)
+      .attr("y1", Y(line))
+      .attr("x2", x0 + width)
+      .attr("y2", Y(line))
+      .attr("stroke", "#555")
+      .attr("stroke-dasharray", "4 3")
+      .raw("/>\n");
   if (std::isfinite(report.trigger_s))
-    w.raw("<line").attr("x1", X(report.trigger_s)).attr("y1", y0).attr("x2", X(report.trigger_s)).attr("y2", y0 + height)
-        .attr("stroke", "#2a7").attr("stroke-dasharray", "2 2").raw("/>\n");
-  w.raw("<line").attr("x1", X(report.duration_s)).attr("y1", y0).attr("x2", X(report.duration_s)).attr("y2", y0 + height)
-      .attr("stroke", report.success ? "#2a7" : "#c33").raw("/>\n");
+    w.raw("<line")
+        .attr("x1", X(report.trigger_s))
+        .attr("y1", y0)
+        .attr("x2", X(report.trigger_s))
+        .attr("y2", y0 + height)
+        .attr("stroke", "#2a7")
+        .attr("stroke-dasharray", "2 2")
+        .raw("/>\n");
+  w.raw("<line")
+      .attr("x1", X(report.duration_s))
+      .attr("y1", y0)
+      .attr("x2", X(report.duration_s))
+      .attr("y2", y0 + height)
+      .attr("stroke", report.success ? "#2a7" : "#c33")
+      .raw("/>\n");
   // Polylines, broken where a value is missing (an invalid reading).
   auto series = [&](double (*value)(const TickRecord&), const char* colour, double stroke_width) {
     bool open = false;
@@ -66,7 +94,11 @@ inline void execution_panel(SvgWriter& w, double x0, double y0, double width, do
         continue;
       }
       if (!open) {
-        w.raw("<polyline").attr("fill", "none").attr("stroke", colour).attr("stroke-width", stroke_width).raw(" points=\"");
+        w.raw("<polyline")
+            .attr("fill", "none")
+            .attr("stroke", colour)
+            .attr("stroke-width", stroke_width)
+            .raw(" points=\"");
         open = true;
       } else {
         w.raw(" ");
@@ -83,12 +115,19 @@ inline void execution_panel(SvgWriter& w, double x0, double y0, double width, do
 /// The plot (see the file comment): one row per subtask, distance left, force right.
 /// @throws InvalidArgument if a row has no trace.
 /// Allocation: the text. Complexity: O(ticks).
-inline std::string execution_plot_svg(const std::vector<ExecutionPlotRow>& rows, const ExecutionPlotOptions& options = {}) {
+inline std::string execution_plot_svg(const std::vector<ExecutionPlotRow>& rows,
+                                      const ExecutionPlotOptions& options = {}) {
   constexpr double kWidth = 960, kRow = 190, kPanelW = 400, kPanelH = 140, kLeft = 60, kGap = 80, kTop = 40;
   detail::SvgWriter w;
-  w.raw("<svg xmlns=\"http://www.w3.org/2000/svg\"").attr("width", kWidth).attr("height", kTop + kRow * static_cast<double>(rows.size()) + 20)
-      .attr("font-family", "sans-serif").raw(">\n");
-  w.raw("<text").attr("x", kLeft).attr("y", 18.0).attr("font-size", 13.0)
+  w.raw("<svg xmlns=\"http://www.w3.org/2000/svg\"")
+      .attr("width", kWidth)
+      .attr("height", kTop + kRow * static_cast<double>(rows.size()) + 20)
+      .attr("font-family", "sans-serif")
+      .raw(">\n");
+  w.raw("<text")
+      .attr("x", kLeft)
+      .attr("y", 18.0)
+      .attr("font-size", 13.0)
       .raw(">Mock PR2 run. Blue: reading, grey: ground truth; dashed: target, limit; green: trigger, end</text>\n");
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const ExecutionPlotRow& row = rows[i];

@@ -80,7 +80,8 @@ void add_wheelchair(SvgScene& scene, const Wheelchair<Scalar>& chair, const SvgP
     if (i < Wheelchair<Scalar>::kBoxCount) {
       scene.add_box(detail::svg_double(chair.box(i)), name, label, style.wheelchair);
     } else {
-      scene.add_cylinder(detail::svg_double(chair.wheel(i - Wheelchair<Scalar>::kBoxCount)), name, label, style.wheelchair);
+      scene.add_cylinder(detail::svg_double(chair.wheel(i - Wheelchair<Scalar>::kBoxCount)), name, label,
+                         style.wheelchair);
     }
   }
 }

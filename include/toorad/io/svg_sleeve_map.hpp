@@ -80,15 +80,17 @@ inline std::string sleeve_map_svg(const std::vector<SleeveMapCell>& cells, doubl
   detail::svg_text(out, title);
   out += "</text>\n";
   for (const SleeveMapCell& c : cells) {
-    const char* fill = c.outcome == SleeveOutcome::Success ? "#2e9d45" : c.outcome == SleeveOutcome::Caught ? "#f2c744" : "#d8433a";
+    const char* fill = c.outcome == SleeveOutcome::Success  ? "#2e9d45"
+                       : c.outcome == SleeveOutcome::Caught ? "#f2c744"
+                                                            : "#d8433a";
     const double x = px(c.y_m) - cell_y_m * scale / 2, y = py(c.z_m) - cell_z_m * scale / 2;
     add("<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"%s\" stroke=\"white\" stroke-width=\"1\">"
         "<title>Y %.3f m, Z %.3f m: %s%s</title></rect>\n",
         x, y, cell_y_m * scale, cell_z_m * scale, fill, c.y_m, c.z_m, to_string(c.outcome),
         c.tool_arm_collision ? ", tool-arm collision" : "");
     if (c.tool_arm_collision) {
-      add("<path d=\"M%.1f %.1fL%.1f %.1fM%.1f %.1fL%.1f %.1f\" stroke=\"black\" stroke-width=\"1.5\"/>\n", x + 3, y + 3,
-          x + cell_y_m * scale - 3, y + cell_z_m * scale - 3, x + cell_y_m * scale - 3, y + 3, x + 3,
+      add("<path d=\"M%.1f %.1fL%.1f %.1fM%.1f %.1fL%.1f %.1f\" stroke=\"black\" stroke-width=\"1.5\"/>\n", x + 3,
+          y + 3, x + cell_y_m * scale - 3, y + cell_z_m * scale - 3, x + cell_y_m * scale - 3, y + 3, x + 3,
           y + cell_z_m * scale - 3);
     }
   }

@@ -73,8 +73,7 @@ class RadiusNeighborsClassifier {
   static constexpr int kMaxDimension = 16;
   /// Largest number of distinct training labels (predict keeps its votes on the stack).
   static constexpr int kMaxClasses = 1024;
-  static_assert(D == Eigen::Dynamic || (D >= 1 && D <= kMaxDimension),
-                "D must be Eigen::Dynamic or in [1, 16]");
+  static_assert(D == Eigen::Dynamic || (D >= 1 && D <= kMaxDimension), "D must be Eigen::Dynamic or in [1, 16]");
 
   using Point = Vec<Scalar, D>;
   using Points = Eigen::Matrix<Scalar, D, Eigen::Dynamic>;
@@ -105,8 +104,8 @@ class RadiusNeighborsClassifier {
                  " columns: at most ", std::numeric_limits<int>::max());
     TOORAD_CHECK(dim >= 1 && dim <= kMaxDimension, "RadiusNeighborsClassifier::fit: points has ", dim,
                  " rows: the dimension must be in [1, ", kMaxDimension, "]");
-    TOORAD_CHECK(static_cast<Eigen::Index>(labels.size()) == n, "RadiusNeighborsClassifier::fit: labels.size() = ",
-                 labels.size(), " but points has ", n, " columns");
+    TOORAD_CHECK(static_cast<Eigen::Index>(labels.size()) == n,
+                 "RadiusNeighborsClassifier::fit: labels.size() = ", labels.size(), " but points has ", n, " columns");
     for (Eigen::Index j = 0; j < n; ++j) {
       for (Eigen::Index i = 0; i < dim; ++i) {
         TOORAD_CHECK(std::isfinite(points(i, j)), "RadiusNeighborsClassifier::fit: points(", i, ", ", j,
@@ -189,8 +188,8 @@ class RadiusNeighborsClassifier {
   /// Complexity: O(3^D + m + num_classes()).
   void predict_proba(const Point& q, Eigen::Ref<Eigen::Matrix<Scalar, Eigen::Dynamic, 1>> out) const {
     check_query(q, "predict_proba");
-    TOORAD_CHECK(out.size() == num_classes(), "RadiusNeighborsClassifier::predict_proba: out.size() = ",
-                 out.size(), " but there are ", num_classes(), " classes");
+    TOORAD_CHECK(out.size() == num_classes(), "RadiusNeighborsClassifier::predict_proba: out.size() = ", out.size(),
+                 " but there are ", num_classes(), " classes");
     if (!class_votes(q, out.data())) raise_no_neighbor(q, "predict_proba");
   }
 
@@ -479,10 +478,10 @@ class RadiusNeighborsClassifier {
   int cells_[kArrayDim] = {};
   std::size_t stride_[kArrayDim] = {};
   std::size_t num_cells_ = 0;
-  std::vector<int> cell_start_;      // num_cells_ + 1 offsets into the sorted arrays
-  Points sorted_points_;             // training points in cell order
-  std::vector<int> sorted_index_;    // training index of each sorted point
-  std::vector<int> sorted_class_;    // class index (into classes_) of each sorted point
+  std::vector<int> cell_start_;    // num_cells_ + 1 offsets into the sorted arrays
+  Points sorted_points_;           // training points in cell order
+  std::vector<int> sorted_index_;  // training index of each sorted point
+  std::vector<int> sorted_class_;  // class index (into classes_) of each sorted point
 };
 
 }  // namespace toorad

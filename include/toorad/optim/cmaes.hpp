@@ -24,10 +24,10 @@
 #include <vector>
 
 #include "toorad/core/check.hpp"
-#include "toorad/core/symmetric_eigen_solver.hpp"
 #include "toorad/core/parallel.hpp"
 #include "toorad/core/progress.hpp"
 #include "toorad/core/random.hpp"
+#include "toorad/core/symmetric_eigen_solver.hpp"
 #include "toorad/core/types.hpp"
 #include "toorad/optim/cmaes_parameters.hpp"
 
@@ -56,52 +56,68 @@ enum class CmaesStatus {
 /// The criterion's name as pycma spells it ("ftarget", "tolfun", …; "running" for Running).
 constexpr const char* to_string(CmaesStatus status) noexcept {
   switch (status) {
-    case CmaesStatus::Running: return "running";
-    case CmaesStatus::FTarget: return "ftarget";
-    case CmaesStatus::MaxEvaluations: return "maxfevals";
-    case CmaesStatus::MaxIterations: return "maxiter";
-    case CmaesStatus::TolFun: return "tolfun";
-    case CmaesStatus::TolHistFun: return "tolfunhist";
-    case CmaesStatus::TolX: return "tolx";
-    case CmaesStatus::TolUpSigma: return "tolupsigma";
-    case CmaesStatus::TolFacUpX: return "tolfacupx";
-    case CmaesStatus::Stagnation: return "tolstagnation";
-    case CmaesStatus::ConditionCov: return "conditioncov";
-    case CmaesStatus::NoEffectAxis: return "noeffectaxis";
-    case CmaesStatus::NoEffectCoord: return "noeffectcoord";
-    case CmaesStatus::FlatFitness: return "tolflatfitness";
-    case CmaesStatus::NanFitness: return "nanfitness";
-    case CmaesStatus::InvalidTell: return "invalidtell";
+    case CmaesStatus::Running:
+      return "running";
+    case CmaesStatus::FTarget:
+      return "ftarget";
+    case CmaesStatus::MaxEvaluations:
+      return "maxfevals";
+    case CmaesStatus::MaxIterations:
+      return "maxiter";
+    case CmaesStatus::TolFun:
+      return "tolfun";
+    case CmaesStatus::TolHistFun:
+      return "tolfunhist";
+    case CmaesStatus::TolX:
+      return "tolx";
+    case CmaesStatus::TolUpSigma:
+      return "tolupsigma";
+    case CmaesStatus::TolFacUpX:
+      return "tolfacupx";
+    case CmaesStatus::Stagnation:
+      return "tolstagnation";
+    case CmaesStatus::ConditionCov:
+      return "conditioncov";
+    case CmaesStatus::NoEffectAxis:
+      return "noeffectaxis";
+    case CmaesStatus::NoEffectCoord:
+      return "noeffectcoord";
+    case CmaesStatus::FlatFitness:
+      return "tolflatfitness";
+    case CmaesStatus::NanFitness:
+      return "nanfitness";
+    case CmaesStatus::InvalidTell:
+      return "invalidtell";
   }
   return "unknown";
 }
 
 /// Restart strategy of cmaes_minimize().
 enum class CmaesRestarts {
-  None,  ///< one run
-  Ipop,  ///< restart with λ multiplied by popsize_factor each time (Auger & Hansen 2005)
-  Bipop, ///< interleave IPOP runs with small-population, small-σ runs (Hansen 2009)
+  None,   ///< one run
+  Ipop,   ///< restart with λ multiplied by popsize_factor each time (Auger & Hansen 2005)
+  Bipop,  ///< interleave IPOP runs with small-population, small-σ runs (Hansen 2009)
 };
 
 /// Options of a CMA-ES run. Defaults are pycma's. A tolerance ≤ 0 turns its criterion off.
 /// Vectors are empty or of size n (the dimension of x0).
 template <class Scalar>
 struct CmaesOptions {
-  Scalar sigma0 = 1;         ///< initial step size (> 0)
-  VecX<Scalar> stds;         ///< per-coordinate multipliers of sigma0 (each > 0); empty = all 1
-  int lambda = 0;            ///< population size; 0 = 4 + ⌊3 ln n⌋
-  int mu = 0;                ///< parents; 0 = ⌊λ/2⌋
-  Scalar c_mean = 1;         ///< learning rate of the mean, in (0, 1] (pycma's CMA_cmean)
-  bool active = true;        ///< active CMA (negative weights for the worst candidates)
-  VecX<Scalar> lower;        ///< lower bounds; −inf entries = unbounded below; empty = none
-  VecX<Scalar> upper;        ///< upper bounds; +inf entries = unbounded above; empty = none
+  Scalar sigma0 = 1;   ///< initial step size (> 0)
+  VecX<Scalar> stds;   ///< per-coordinate multipliers of sigma0 (each > 0); empty = all 1
+  int lambda = 0;      ///< population size; 0 = 4 + ⌊3 ln n⌋
+  int mu = 0;          ///< parents; 0 = ⌊λ/2⌋
+  Scalar c_mean = 1;   ///< learning rate of the mean, in (0, 1] (pycma's CMA_cmean)
+  bool active = true;  ///< active CMA (negative weights for the worst candidates)
+  VecX<Scalar> lower;  ///< lower bounds; −inf entries = unbounded below; empty = none
+  VecX<Scalar> upper;  ///< upper bounds; +inf entries = unbounded above; empty = none
   /// Indices of periodic coordinates (e.g. a heading). Such a coordinate is not bounded but reported
   /// and evaluated in [lower_i, upper_i), which must both be finite; x0_i may lie outside and is
   /// wrapped.
   std::vector<int> periodic;
-  int max_iterations = 0;    ///< per run; 0 = 100 + 150 (n+3)²/√λ
+  int max_iterations = 0;                                                   ///< per run; 0 = 100 + 150 (n+3)²/√λ
   std::int64_t max_evaluations = std::numeric_limits<std::int64_t>::max();  ///< global budget
-  Scalar f_target = -std::numeric_limits<Scalar>::infinity();  ///< stop when best f ≤ f_target
+  Scalar f_target = -std::numeric_limits<Scalar>::infinity();               ///< stop when best f ≤ f_target
   Scalar tol_fun = Scalar(1e-11);
   Scalar tol_hist_fun = Scalar(1e-12);
   Scalar tol_x = Scalar(1e-11);
@@ -113,14 +129,14 @@ struct CmaesOptions {
   Scalar tol_condition = Scalar(1e14);
   Scalar tol_up_sigma = Scalar(1e20);
   Scalar tol_fac_up_x = Scalar(1e3);
-  int tol_flat_fitness = 1;  ///< consecutive flat iterations tolerated; < 0 = off
-  bool tol_no_effect = true; ///< NoEffectAxis / NoEffectCoord criteria
+  int tol_flat_fitness = 1;   ///< consecutive flat iterations tolerated; < 0 = off
+  bool tol_no_effect = true;  ///< NoEffectAxis / NoEffectCoord criteria
   /// Upper limit on every coordinate's standard deviation σ√C_ii (σ is reduced to respect it).
   Scalar max_std = std::numeric_limits<Scalar>::infinity();
-  std::uint64_t seed = 1;    ///< every random draw of the run derives from it
+  std::uint64_t seed = 1;  ///< every random draw of the run derives from it
   CmaesRestarts restarts = CmaesRestarts::None;
-  int max_restarts = 9;      ///< restarts after the first run
-  int popsize_factor = 2;    ///< λ multiplier per IPOP (large-regime) restart, ≥ 2
+  int max_restarts = 9;    ///< restarts after the first run
+  int popsize_factor = 2;  ///< λ multiplier per IPOP (large-regime) restart, ≥ 2
   /// Start each restart from a point drawn uniformly in the bounds (all must be finite) instead of x0.
   bool restart_from_random_x0 = false;
   /// Called once per iteration by cmaes_minimize (stage "cmaes", done = iterations so far of the
@@ -132,15 +148,15 @@ struct CmaesOptions {
 /// wrapped.
 template <class Scalar, int N>
 struct CmaesResult {
-  Vec<Scalar, N> x;          ///< best evaluated point (over all runs)
+  Vec<Scalar, N> x;                                     ///< best evaluated point (over all runs)
   Scalar f = std::numeric_limits<Scalar>::quiet_NaN();  ///< its objective value
-  Vec<Scalar, N> mean;       ///< final mean of the last run
-  Scalar sigma = 0;          ///< final step size of the last run
-  std::int64_t evaluations = 0;      ///< objective calls, all runs
-  std::int64_t nan_evaluations = 0;  ///< of which returned NaN
-  int iterations = 0;        ///< iterations, all runs
-  int restarts = 0;          ///< restarts performed
-  CmaesStatus status = CmaesStatus::Running;  ///< why the last run stopped
+  Vec<Scalar, N> mean;                                  ///< final mean of the last run
+  Scalar sigma = 0;                                     ///< final step size of the last run
+  std::int64_t evaluations = 0;                         ///< objective calls, all runs
+  std::int64_t nan_evaluations = 0;                     ///< of which returned NaN
+  int iterations = 0;                                   ///< iterations, all runs
+  int restarts = 0;                                     ///< restarts performed
+  CmaesStatus status = CmaesStatus::Running;            ///< why the last run stopped
 };
 
 namespace detail {
@@ -206,12 +222,14 @@ class Cmaes {
     stream_ = run.stream;
     max_evaluations_ = run.max_evaluations;
     constexpr double kIntMax = std::numeric_limits<int>::max();
-    max_iterations_ = options.max_iterations != 0
-                          ? options.max_iterations
-                          : static_cast<int>(std::min(kIntMax, 100.0 + 150.0 * (n_ + 3.0) * (n_ + 3.0) / std::sqrt(double(lambda))));
-    const int stagnation = options.tol_stagnation != 0
-                               ? options.tol_stagnation
-                               : static_cast<int>(std::min(kIntMax, 100.0 + 100.0 * std::pow(double(n_), 1.5) / lambda));
+    max_iterations_ =
+        options.max_iterations != 0
+            ? options.max_iterations
+            : static_cast<int>(std::min(kIntMax, 100.0 + 150.0 * (n_ + 3.0) * (n_ + 3.0) / std::sqrt(double(lambda))));
+    const int stagnation =
+        options.tol_stagnation != 0
+            ? options.tol_stagnation
+            : static_cast<int>(std::min(kIntMax, 100.0 + 100.0 * std::pow(double(n_), 1.5) / lambda));
     // A window longer than the run could never fill: it is capped at max_iterations.
     stagnation_window_ =
         stagnation < 0 ? 0 : std::max(std::min(stagnation, max_iterations_), 2 * kStagnationMedianCount);
@@ -227,7 +245,8 @@ class Cmaes {
       const bool has_lower = std::isfinite(lower_[i]);
       const bool has_upper = std::isfinite(upper_[i]);
       kind_[i] = has_lower ? (has_upper ? kBoth : kLowerOnly) : (has_upper ? kUpperOnly : kFree);
-      const Scalar half_range = has_lower && has_upper ? (upper_[i] - lower_[i]) / 2 : std::numeric_limits<Scalar>::infinity();
+      const Scalar half_range =
+          has_lower && has_upper ? (upper_[i] - lower_[i]) / 2 : std::numeric_limits<Scalar>::infinity();
       if (has_lower) margin_lower_[i] = std::min(half_range, (1 + std::abs(lower_[i])) / 20);
       if (has_upper) margin_upper_[i] = std::min(half_range, (1 + std::abs(upper_[i])) / 20);
     }
@@ -342,7 +361,8 @@ class Cmaes {
       if (!na && fitness_[a] != fitness_[b]) return fitness_[a] < fitness_[b];
       return a < b;
     });
-    for (int k = 0; k < lambda; ++k) sorted_f_[static_cast<std::size_t>(k)] = fitness_[order_[static_cast<std::size_t>(k)]];
+    for (int k = 0; k < lambda; ++k)
+      sorted_f_[static_cast<std::size_t>(k)] = fitness_[order_[static_cast<std::size_t>(k)]];
     const int best_k = order_[0];
     if (std::isnan(best_f_) || sorted_f_[0] < best_f_) {
       best_f_ = sorted_f_[0];
@@ -424,16 +444,17 @@ class Cmaes {
     for (Eigen::Index i = 0; i < n; ++i) {
       const Scalar lo = o.lower.size() ? o.lower[i] : -std::numeric_limits<Scalar>::infinity();
       const Scalar hi = o.upper.size() ? o.upper[i] : std::numeric_limits<Scalar>::infinity();
-      TOORAD_CHECK(!std::isnan(lo) && lo != std::numeric_limits<Scalar>::infinity(), "CmaesOptions.lower[", i, "] = ",
-                   lo, ": must be finite or -inf");
-      TOORAD_CHECK(!std::isnan(hi) && hi != -std::numeric_limits<Scalar>::infinity(), "CmaesOptions.upper[", i, "] = ",
-                   hi, ": must be finite or +inf");
+      TOORAD_CHECK(!std::isnan(lo) && lo != std::numeric_limits<Scalar>::infinity(), "CmaesOptions.lower[", i,
+                   "] = ", lo, ": must be finite or -inf");
+      TOORAD_CHECK(!std::isnan(hi) && hi != -std::numeric_limits<Scalar>::infinity(), "CmaesOptions.upper[", i,
+                   "] = ", hi, ": must be finite or +inf");
       TOORAD_CHECK(lo < hi, "CmaesOptions.lower[", i, "] = ", lo, " is not below upper[", i, "] = ", hi);
       if (periodic[static_cast<std::size_t>(i)]) {
         TOORAD_CHECK(std::isfinite(lo) && std::isfinite(hi), "CmaesOptions.periodic coordinate ", i,
                      " needs finite lower and upper (its period), got [", lo, ", ", hi, ")");
       } else {
-        TOORAD_CHECK(x0[i] >= lo && x0[i] <= hi, "x0[", i, "] = ", x0[i], " is outside the bounds [", lo, ", ", hi, "]");
+        TOORAD_CHECK(x0[i] >= lo && x0[i] <= hi, "x0[", i, "] = ", x0[i], " is outside the bounds [", lo, ", ", hi,
+                     "]");
       }
     }
     TOORAD_CHECK(o.max_iterations >= 0, "CmaesOptions.max_iterations = ", o.max_iterations,
@@ -472,7 +493,8 @@ class Cmaes {
     auto lower_arc = [&](Scalar y) { return lb + (y - (lb - al)) * (y - (lb - al)) / (4 * al); };
     auto upper_arc = [&](Scalar y) { return ub - (y - (ub + au)) * (y - (ub + au)) / (4 * au); };
     switch (static_cast<Kind>(kind_[i])) {
-      case kFree: return x;
+      case kFree:
+        return x;
       case kPeriodic: {
         const Scalar period = ub - lb;
         Scalar t = x - lb;
@@ -509,8 +531,10 @@ class Cmaes {
     const Scalar al = margin_lower_[i];
     const Scalar au = margin_upper_[i];
     switch (static_cast<Kind>(kind_[i])) {
-      case kFree: return y;
-      case kPeriodic: return to_user(i, y);
+      case kFree:
+        return y;
+      case kPeriodic:
+        return to_user(i, y);
       case kLowerOnly:
       case kUpperOnly:
       case kBoth:
@@ -658,8 +682,9 @@ class Cmaes {
     }
 
     const Scalar worst_now = sorted_f_[static_cast<std::size_t>(valid - 1)];
-    const Scalar range_now = std::isfinite(best_now) && std::isfinite(worst_now) ? worst_now - best_now
-                                                                                 : std::numeric_limits<Scalar>::infinity();
+    const Scalar range_now = std::isfinite(best_now) && std::isfinite(worst_now)
+                                 ? worst_now - best_now
+                                 : std::numeric_limits<Scalar>::infinity();
     if (tol_fun_ > 0 && iteration_ >= 2 && range_now < tol_fun_ && history_range() < tol_fun_)
       return CmaesStatus::TolFun;
     if (tol_hist_fun_ > 0 && hist_count_ >= hist_len_ && history_range() < tol_hist_fun_)
@@ -802,7 +827,8 @@ CmaesResult<Scalar, N> cmaes_minimize(F&& f, const Vec<Scalar, N>& x0, const Cma
       const double u = restart_rng.uniform();
       const double ratio = 0.5 * large_lambda / lambda0;
       run.lambda = std::max(2, static_cast<int>(std::floor(lambda0 * std::pow(ratio, u * u))));
-      run.sigma0 = static_cast<Scalar>(static_cast<double>(options.sigma0) * std::pow(10.0, -2.0 * restart_rng.uniform()));
+      run.sigma0 =
+          static_cast<Scalar>(static_cast<double>(options.sigma0) * std::pow(10.0, -2.0 * restart_rng.uniform()));
       run.max_evaluations = std::max<std::int64_t>(1, std::min(remaining, last_large_evaluations / 2));
     } else {
       large_lambda *= options.popsize_factor;

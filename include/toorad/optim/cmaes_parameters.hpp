@@ -26,10 +26,10 @@ namespace toorad {
 ///   differs by less than 1e-4 relative.
 template <class Scalar>
 struct CmaesParameters {
-  int n = 0;            ///< search-space dimension
-  int lambda = 0;       ///< population size λ
-  int mu = 0;           ///< number of positive weights μ
-  VecX<Scalar> weights; ///< size λ: w_1 ≥ … ≥ w_λ; the first μ positive and summing to 1
+  int n = 0;                ///< search-space dimension
+  int lambda = 0;           ///< population size λ
+  int mu = 0;               ///< number of positive weights μ
+  VecX<Scalar> weights;     ///< size λ: w_1 ≥ … ≥ w_λ; the first μ positive and summing to 1
   Scalar mu_eff = 0;        ///< variance-effective selection mass of the positive weights
   Scalar mu_eff_minus = 0;  ///< the same for the negative weights (0 when there are none)
   Scalar sum_weights = 0;   ///< Σ_{i=1..λ} w_i (= 1 + Σ negative weights)
@@ -58,8 +58,8 @@ CmaesParameters<Scalar> cmaes_parameters(int n, int lambda = 0, int mu = 0, bool
   p.n = n;
   const double dn = n;
   p.lambda = lambda != 0 ? lambda : 4 + static_cast<int>(std::floor(3.0 * std::log(dn)));
-  TOORAD_CHECK(mu >= 0 && mu <= p.lambda, "CmaesOptions.mu = ", mu, ": must be 0 (default lambda/2) or in [1, lambda = ",
-               p.lambda, "]");
+  TOORAD_CHECK(mu >= 0 && mu <= p.lambda, "CmaesOptions.mu = ", mu,
+               ": must be 0 (default lambda/2) or in [1, lambda = ", p.lambda, "]");
   p.mu = mu != 0 ? mu : p.lambda / 2;
   const double dlambda = p.lambda;
 

@@ -37,10 +37,10 @@ namespace toorad {
 
 /// Options of kmeans() (scikit-learn's KMeans defaults).
 struct KmeansOptions {
-  int n_init = 10;           ///< restarts, each seeded by k-means++ (≥ 1)
-  int max_iterations = 300;  ///< Lloyd iterations per restart (≥ 1)
-  double tolerance = 1e-4;   ///< on the summed squared centre shift, relative to the mean variance (≥ 0)
-  std::uint64_t seed = 0;    ///< restart r uses the stream Rng(seed, r)
+  int n_init = 10;             ///< restarts, each seeded by k-means++ (≥ 1)
+  int max_iterations = 300;    ///< Lloyd iterations per restart (≥ 1)
+  double tolerance = 1e-4;     ///< on the summed squared centre shift, relative to the mean variance (≥ 0)
+  std::uint64_t seed = 0;      ///< restart r uses the stream Rng(seed, r)
   ThreadPool* pool = nullptr;  ///< runs restarts in parallel if set; the result does not change
 };
 
@@ -113,8 +113,8 @@ void kmeans_plusplus(const KmeansPoints<Scalar, D>& x, int k, Rng& rng, KmeansPo
 // Labels every point with its nearest centre (lowest index on ties); returns the inertia and
 // writes each point's squared distance to its centre.
 template <class Scalar, int D>
-double kmeans_assign(const KmeansPoints<Scalar, D>& x, const KmeansPoints<Scalar, D>& centers,
-                     std::vector<int>& labels, std::vector<double>& distance) noexcept {
+double kmeans_assign(const KmeansPoints<Scalar, D>& x, const KmeansPoints<Scalar, D>& centers, std::vector<int>& labels,
+                     std::vector<double>& distance) noexcept {
   const Eigen::Index n = x.cols();
   const Eigen::Index k = centers.cols();
   double inertia = 0;
@@ -138,8 +138,8 @@ double kmeans_assign(const KmeansPoints<Scalar, D>& x, const KmeansPoints<Scalar
 // Moves every centre to the mean of its points; empty clusters take the farthest points (from
 // their own centres, the farthest first), as scikit-learn's _relocate_empty_clusters does.
 template <class Scalar, int D>
-void kmeans_update(const KmeansPoints<Scalar, D>& x, const std::vector<int>& labels, const std::vector<double>& distance,
-                   KmeansPoints<Scalar, D>& centers) {
+void kmeans_update(const KmeansPoints<Scalar, D>& x, const std::vector<int>& labels,
+                   const std::vector<double>& distance, KmeansPoints<Scalar, D>& centers) {
   const Eigen::Index n = x.cols();
   const Eigen::Index k = centers.cols();
   Eigen::Matrix<double, D, Eigen::Dynamic> sums = Eigen::Matrix<double, D, Eigen::Dynamic>::Zero(x.rows(), k);
@@ -198,8 +198,8 @@ KmeansResult<Scalar, D> kmeans(const Eigen::Matrix<Scalar, D, Eigen::Dynamic>& p
   TOORAD_CHECK(options.n_init >= 1, "KmeansOptions.n_init = ", options.n_init, ": must be >= 1");
   TOORAD_CHECK(options.max_iterations >= 1, "KmeansOptions.max_iterations = ", options.max_iterations,
                ": must be >= 1");
-  TOORAD_CHECK(std::isfinite(options.tolerance) && options.tolerance >= 0, "KmeansOptions.tolerance = ",
-               options.tolerance, ": must be finite and >= 0");
+  TOORAD_CHECK(std::isfinite(options.tolerance) && options.tolerance >= 0,
+               "KmeansOptions.tolerance = ", options.tolerance, ": must be finite and >= 0");
   for (Eigen::Index j = 0; j < n; ++j) {
     for (Eigen::Index i = 0; i < points.rows(); ++i) {
       TOORAD_CHECK(std::isfinite(points(i, j)), "kmeans: points(", i, ", ", j, ") = ", points(i, j),

@@ -55,8 +55,9 @@ void pose_pr2_primitive(const Pr2Model<Scalar>& model, int i, const Iso3<Scalar>
 /// Poses primitives [first, last) into `out.shapes`.
 /// Allocation: none. Complexity: O(last − first).
 template <class Scalar>
-void pose_pr2_primitives(const Pr2Model<Scalar>& model, const Iso3<Scalar>& X_WB, const SerialChainData<Scalar, 8>& data,
-                         Pr2Shapes<Scalar>& out, int first = 0, int last = Pr2Model<Scalar>::kPrimitives) noexcept {
+void pose_pr2_primitives(const Pr2Model<Scalar>& model, const Iso3<Scalar>& X_WB,
+                         const SerialChainData<Scalar, 8>& data, Pr2Shapes<Scalar>& out, int first = 0,
+                         int last = Pr2Model<Scalar>::kPrimitives) noexcept {
   for (int i = first; i < last; ++i) pose_pr2_primitive(model, i, X_WB, data, out.shapes[static_cast<std::size_t>(i)]);
 }
 
@@ -85,7 +86,8 @@ bool pr2_primitive_hits_body(const Pr2Model<Scalar>& model, const Pr2Shapes<Scal
   if (!pr2_primitive_reaches_body(model, i)) return false;
   for (int j = 0; j < Pr2Model<Scalar>::kPrimitives; ++j) {
     if (!pr2_primitive_is_body(model, j)) continue;
-    if (shapes_within(posed.shapes[static_cast<std::size_t>(i)], posed.shapes[static_cast<std::size_t>(j)], margin)) return true;
+    if (shapes_within(posed.shapes[static_cast<std::size_t>(i)], posed.shapes[static_cast<std::size_t>(j)], margin))
+      return true;
   }
   return false;
 }

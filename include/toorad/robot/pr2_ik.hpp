@@ -43,9 +43,12 @@ enum class Pr2IkStatus {
 /// "ok" / "truncated" / "invalid_input".
 constexpr const char* to_string(Pr2IkStatus s) noexcept {
   switch (s) {
-    case Pr2IkStatus::Ok: return "ok";
-    case Pr2IkStatus::Truncated: return "truncated";
-    case Pr2IkStatus::InvalidInput: return "invalid_input";
+    case Pr2IkStatus::Ok:
+      return "ok";
+    case Pr2IkStatus::Truncated:
+      return "truncated";
+    case Pr2IkStatus::InvalidInput:
+      return "invalid_input";
   }
   return "unknown";
 }
@@ -128,7 +131,7 @@ struct Pr2IkProblem {
   Mat<Scalar, 3, 3> R;  ///< target orientation (pan frame ∥ base_footprint)
   Vec<Scalar, 3> w;     ///< wrist centre relative to the pan joint
   Scalar torso = 0;
-  Iso3<Scalar> X_BT;    ///< the target, for verification
+  Iso3<Scalar> X_BT;  ///< the target, for verification
   Vec<Scalar, 8> lo, hi;
   /// Called with each stored solution's index and verified link frames, if set.
   void (*visit)(void*, int, const SerialChainData<Scalar, 8>&) noexcept = nullptr;

@@ -84,12 +84,15 @@ class Pr2Model {
                  "Pr2Model(Pr2LimitSet::Custom): pass the limits, Pr2Model(lower, upper)");
     // torso, pan, lift, upper-arm roll, elbow, forearm roll (continuous), wrist flex, wrist roll (continuous)
     const Scalar pi = Scalar(M_PI);
-    hard_lower_ << Scalar(0.0), Scalar(-2.2853981634), Scalar(-0.5236), Scalar(-3.9), Scalar(-2.3213), -pi, Scalar(-2.18), -pi;
+    hard_lower_ << Scalar(0.0), Scalar(-2.2853981634), Scalar(-0.5236), Scalar(-3.9), Scalar(-2.3213), -pi,
+        Scalar(-2.18), -pi;
     hard_upper_ << Scalar(0.33), Scalar(0.714601836603), Scalar(1.3963), Scalar(0.8), Scalar(0.0), pi, Scalar(0.0), pi;
-    soft_lower_ << Scalar(0.0115), Scalar(-2.1353981634), Scalar(-0.3536), Scalar(-3.75), Scalar(-2.1213), -pi, Scalar(-2.0), -pi;
-    soft_upper_ << Scalar(0.325), Scalar(0.564601836603), Scalar(1.2963), Scalar(0.65), Scalar(-0.15), pi, Scalar(-0.1), pi;
-    velocity_limit_ << Scalar(0.013), Scalar(2.088), Scalar(2.082), Scalar(3.27), Scalar(3.3), Scalar(3.6), Scalar(3.078),
-        Scalar(3.6);
+    soft_lower_ << Scalar(0.0115), Scalar(-2.1353981634), Scalar(-0.3536), Scalar(-3.75), Scalar(-2.1213), -pi,
+        Scalar(-2.0), -pi;
+    soft_upper_ << Scalar(0.325), Scalar(0.564601836603), Scalar(1.2963), Scalar(0.65), Scalar(-0.15), pi, Scalar(-0.1),
+        pi;
+    velocity_limit_ << Scalar(0.013), Scalar(2.088), Scalar(2.082), Scalar(3.27), Scalar(3.3), Scalar(3.6),
+        Scalar(3.078), Scalar(3.6);
     continuous_ = {false, false, false, false, false, true, false, true};
     primitives_ = make_primitives();
     for (auto& p : primitives_) {
@@ -123,7 +126,8 @@ class Pr2Model {
         const bool on_chain = p.kind == Pr2CollisionPrimitive<Scalar>::Kind::Capsule && p.p0.tail(2).isZero(0) &&
                               p.p1.tail(2).isZero(0) && p.p0.x() >= 0 && p.p1.x() >= 0 &&
                               p.p0.x() <= link_length[p.link] && p.p1.x() <= link_length[p.link];
-        chain_bound_radius_ = on_chain ? std::max(chain_bound_radius_, p.radius) : std::numeric_limits<Scalar>::infinity();
+        chain_bound_radius_ =
+            on_chain ? std::max(chain_bound_radius_, p.radius) : std::numeric_limits<Scalar>::infinity();
       }
     }
     custom_lower_ = hard_lower_;
@@ -167,7 +171,8 @@ class Pr2Model {
   /// True when every non-continuous joint of q is within the selected limits (± tolerance).
   bool within_limits(const Config& q, Scalar tolerance = 0) const noexcept {
     for (int i = 0; i < kJoints; ++i)
-      if (!continuous_[static_cast<std::size_t>(i)] && !(q[i] >= lower()[i] - tolerance && q[i] <= upper()[i] + tolerance))
+      if (!continuous_[static_cast<std::size_t>(i)] &&
+          !(q[i] >= lower()[i] - tolerance && q[i] <= upper()[i] + tolerance))
         return false;
     return true;
   }
@@ -191,15 +196,14 @@ class Pr2Model {
       return X;
     };
     const Vec<Scalar, 3> ex = Vec<Scalar, 3>::UnitX(), ey = Vec<Scalar, 3>::UnitY(), ez = Vec<Scalar, 3>::UnitZ();
-    typename Chain::Joints joints = {
-        J{JointType::Prismatic, at(kTorsoX, 0, kTorsoZ), ez, "torso_lift_joint"},
-        J{JointType::Revolute, at(0, kPanY, 0), ez, "r_shoulder_pan_joint"},
-        J{JointType::Revolute, at(kShoulderOffset, 0, 0), ey, "r_shoulder_lift_joint"},
-        J{JointType::Revolute, at(0, 0, 0), ex, "r_upper_arm_roll_joint"},
-        J{JointType::Revolute, at(kUpperArm, 0, 0), ey, "r_elbow_flex_joint"},
-        J{JointType::Revolute, at(0, 0, 0), ex, "r_forearm_roll_joint"},
-        J{JointType::Revolute, at(kForearm, 0, 0), ey, "r_wrist_flex_joint"},
-        J{JointType::Revolute, at(0, 0, 0), ex, "r_wrist_roll_joint"}};
+    typename Chain::Joints joints = {J{JointType::Prismatic, at(kTorsoX, 0, kTorsoZ), ez, "torso_lift_joint"},
+                                     J{JointType::Revolute, at(0, kPanY, 0), ez, "r_shoulder_pan_joint"},
+                                     J{JointType::Revolute, at(kShoulderOffset, 0, 0), ey, "r_shoulder_lift_joint"},
+                                     J{JointType::Revolute, at(0, 0, 0), ex, "r_upper_arm_roll_joint"},
+                                     J{JointType::Revolute, at(kUpperArm, 0, 0), ey, "r_elbow_flex_joint"},
+                                     J{JointType::Revolute, at(0, 0, 0), ex, "r_forearm_roll_joint"},
+                                     J{JointType::Revolute, at(kForearm, 0, 0), ey, "r_wrist_flex_joint"},
+                                     J{JointType::Revolute, at(0, 0, 0), ex, "r_wrist_roll_joint"}};
     return Chain(joints, at(kToolOffset, 0, 0));
   }
 
@@ -296,7 +300,8 @@ void pr2_sincos(const Vec<Scalar, 8>& q, Vec<Scalar, 8>& c, Vec<Scalar, 8>& s) n
 /// same as forward_kinematics(model.chain(), q, data) in fewer flops (the PR2's structure written
 /// out). Allocation: none. Complexity: 7 sincos and ~200 flops.
 template <class Scalar>
-void pr2_forward_kinematics(const Pr2Model<Scalar>&, const Vec<Scalar, 8>& q, SerialChainData<Scalar, 8>& data) noexcept {
+void pr2_forward_kinematics(const Pr2Model<Scalar>&, const Vec<Scalar, 8>& q,
+                            SerialChainData<Scalar, 8>& data) noexcept {
   Vec<Scalar, 8> c, s;
   detail::pr2_sincos(q, c, s);
   detail::pr2_chain_product(q, c, s, &data, data.R_BT, data.p_BT);

@@ -79,8 +79,8 @@ class SerialChain {
  private:
   static void check_transform(const Iso3<Scalar>& X, const char* what, int i, const char* name) {
     const bool finite = X.matrix().allFinite();
-    const bool rigid = finite && (X.linear().transpose() * X.linear()).isIdentity(Scalar(1e-9)) &&
-                       X.linear().determinant() > 0;
+    const bool rigid =
+        finite && (X.linear().transpose() * X.linear()).isIdentity(Scalar(1e-9)) && X.linear().determinant() > 0;
     if (i >= 0) {
       TOORAD_CHECK(rigid, "SerialChain ", what, i, " (", name, ").origin: must be a finite rigid transform");
     } else {
@@ -98,7 +98,7 @@ template <class Scalar, int N>
 struct SerialChainData {
   std::array<Mat<Scalar, 3, 3>, static_cast<std::size_t>(N)> R_BL{};  ///< link i orientation
   std::array<Vec<Scalar, 3>, static_cast<std::size_t>(N)> p_BL{};     ///< link i origin [m]
-  Mat<Scalar, 3, 3> R_BT = Mat<Scalar, 3, 3>::Identity();            ///< tip orientation
+  Mat<Scalar, 3, 3> R_BT = Mat<Scalar, 3, 3>::Identity();             ///< tip orientation
   Vec<Scalar, 3> p_BT = Vec<Scalar, 3>::Zero();                       ///< tip origin [m]
 
   /// Pose of link i in B.
@@ -130,9 +130,15 @@ TOORAD_ALWAYS_INLINE void rotate_columns(Mat<Scalar, 3, 3>& R, Scalar c, Scalar 
 template <class Scalar>
 void rotate_columns(Mat<Scalar, 3, 3>& R, int k, Scalar c, Scalar s) noexcept {
   switch (k) {
-    case 0: rotate_columns<1, 2>(R, c, s); break;
-    case 1: rotate_columns<2, 0>(R, c, s); break;
-    default: rotate_columns<0, 1>(R, c, s); break;
+    case 0:
+      rotate_columns<1, 2>(R, c, s);
+      break;
+    case 1:
+      rotate_columns<2, 0>(R, c, s);
+      break;
+    default:
+      rotate_columns<0, 1>(R, c, s);
+      break;
   }
 }
 
@@ -160,8 +166,11 @@ void chain_product(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N>& q,
           R = R * (Mat<Scalar, 3, 3>::Identity() + sin_q[i] * K + (1 - cos_q[i]) * K * K);
         }
         break;
-      case JointType::Prismatic: p += (q[i] * R) * j.axis; break;
-      case JointType::Fixed: break;
+      case JointType::Prismatic:
+        p += (q[i] * R) * j.axis;
+        break;
+      case JointType::Fixed:
+        break;
     }
     if (links) {
       links->R_BL[static_cast<std::size_t>(i)] = R;
@@ -173,7 +182,8 @@ void chain_product(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N>& q,
 }
 
 template <class Scalar, int N>
-void chain_sincos(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N>& q, Vec<Scalar, N>& c, Vec<Scalar, N>& s) noexcept {
+void chain_sincos(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N>& q, Vec<Scalar, N>& c,
+                  Vec<Scalar, N>& s) noexcept {
   sincos(q, s, c);  // all at once; the non-revolute entries are then reset
   for (int i = 0; i < N; ++i) {
     if (chain.joint(i).type == JointType::Revolute) continue;
@@ -238,7 +248,9 @@ void geometric_jacobian(const SerialChain<Scalar, N>& chain, const SerialChainDa
         J.template block<3, 1>(0, i) = axis;
         J.template block<3, 1>(3, i).setZero();
         break;
-      case JointType::Fixed: J.col(i).setZero(); break;
+      case JointType::Fixed:
+        J.col(i).setZero();
+        break;
     }
   }
 }
