@@ -7,7 +7,19 @@
 #include <memory>
 #include <vector>
 
-#include <toorad/toorad.hpp>
+#include <toorad/control/dressing_run.hpp>
+#include <toorad/control/executor.hpp>
+#include <toorad/control/hardware_interface.hpp>
+#include <toorad/control/mock_pr2.hpp>
+#include <toorad/control/person_motion.hpp>
+#include <toorad/control/plan_execution.hpp>
+#include <toorad/core/types.hpp>
+#include <toorad/dressing/planned_subtask.hpp>
+#include <toorad/dressing/planner.hpp>
+#include <toorad/dressing/sleeve_labeller.hpp>
+#include <toorad/io/plan_json.hpp>
+#include <toorad/io/planner_problem.hpp>
+#include <toorad/io/profile_json.hpp>
 
 #ifndef TOORAD_TEST_DATA_DIR
 #error "TOORAD_TEST_DATA_DIR must name tests/data"

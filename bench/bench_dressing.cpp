@@ -7,7 +7,22 @@
 #include <cmath>
 #include <vector>
 
-#include <toorad/toorad.hpp>
+#include <toorad/body/arm_kinematics.hpp>
+#include <toorad/body/human_model.hpp>
+#include <toorad/body/range_of_motion.hpp>
+#include <toorad/body/wheelchair.hpp>
+#include <toorad/control/hardware_interface.hpp>
+#include <toorad/core/parallel.hpp>
+#include <toorad/core/random.hpp>
+#include <toorad/dressing/dressing_scene.hpp>
+#include <toorad/dressing/feasibility.hpp>
+#include <toorad/dressing/objective.hpp>
+#include <toorad/dressing/planner.hpp>
+#include <toorad/dressing/subtask.hpp>
+#include <toorad/dressing/trajectory_policy.hpp>
+#include <toorad/io/planner_problem.hpp>
+#include <toorad/io/profile_json.hpp>
+#include <toorad/neighbors/radius_classifier.hpp>
 
 namespace {
 

@@ -1,4 +1,4 @@
-// Fixed-radius neighbor classification on the reference set: 20,000 training points in
+// Fixed-radius neighbor classification on the reference set of docs/performance.md: 20,000 training points in
 // [0, 1]^4 with 3 labels, r = 0.1, 4,096 queries in the same cube.
 //
 //   build/release/bench/bench_neighbors --benchmark_min_time=0.5

@@ -2,14 +2,25 @@
 //
 //   build/release/bench/bench_robot --benchmark_min_time=0.5
 //
-// Peer figures (reference/pr2.md, same machine kind): KDL FK 0.57 µs, KDL Jacobian 1.4 µs, KDL LMA
-// IK ~90 µs per single solution, IKFast ~52 µs per free value and ~2.35 ms per 0.1 rad sweep.
+// KDL's and IKFast's figures on the same machine kind, measured outside this binary, are in
+// docs/performance.md.
 #include <benchmark/benchmark.h>
 
 #include <memory>
 #include <vector>
 
-#include <toorad/toorad.hpp>
+#include <toorad/body/human_model.hpp>
+#include <toorad/body/wheelchair.hpp>
+#include <toorad/control/hardware_interface.hpp>
+#include <toorad/core/random.hpp>
+#include <toorad/core/types.hpp>
+#include <toorad/dexterity/isotropy.hpp>
+#include <toorad/dressing/robot_reach_score.hpp>
+#include <toorad/geometry/collision_world.hpp>
+#include <toorad/ik_graph/layered_graph.hpp>
+#include <toorad/robot/pr2_ik.hpp>
+#include <toorad/robot/pr2_model.hpp>
+#include <toorad/robot/robot_placement.hpp>
 
 namespace {
 

@@ -46,29 +46,44 @@ add_test(NAME "examples: label_configurations exits 2 on a bad shard"
 
 toorad_add_example(toorad_plan)
 target_compile_definitions(toorad_plan PRIVATE TOORAD_FEASIBILITY_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/feasibility")
-# A fast plan takes ~5 s optimized but over ten minutes unoptimized: whole plans run in optimized
-# builds only (release, and asan-ubsan at RelWithDebInfo); the planner's library tests run in all.
-if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
-foreach(_profile IN LISTS _toorad_profiles)
+# Whole plans, then their execution: every shipped profile in optimized builds; in Debug builds (the
+# sanitize preset: asserts, sanitizers, -O1, about 20 times slower) the default profile only, the
+# same checks at a reduced size.
+if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set(_toorad_planned_profiles ${CMAKE_CURRENT_SOURCE_DIR}/data/profiles/50th-percentile.json)
+else()
+  set(_toorad_planned_profiles ${_toorad_profiles})
+endif()
+list(GET _toorad_planned_profiles 0 _toorad_first_profile)
+get_filename_component(_toorad_first_name ${_toorad_first_profile} NAME_WE)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+foreach(_profile IN LISTS _toorad_planned_profiles)
   get_filename_component(_name ${_profile} NAME_WE)
   add_test(NAME "examples: toorad_plan plans ${_name} with the fast budget"
            COMMAND toorad_plan --profile ${_profile} --budget fast --out ${CMAKE_CURRENT_BINARY_DIR}/plan_${_name})
   set_tests_properties("examples: toorad_plan plans ${_name} with the fast budget" PROPERTIES
                        PASS_REGULAR_EXPRESSION "planned in " FIXTURES_SETUP "plan_${_name}")
+  # Plans are deterministic for a seed whatever the compiler and thread count: where a committed
+  # plan exists (tests/data/golden/), the new one must equal it in every value but the wall times.
+  set(_golden ${PROJECT_SOURCE_DIR}/tests/data/golden/plan-${_name}-fast.json)
+  if(EXISTS ${_golden})
+    add_test(NAME "examples: toorad_plan's plan of ${_name} equals the committed one"
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/support/check_same_plan.py
+                     ${_golden} ${CMAKE_CURRENT_BINARY_DIR}/plan_${_name}/plan.json)
+    set_tests_properties("examples: toorad_plan's plan of ${_name} equals the committed one" PROPERTIES
+                         FIXTURES_REQUIRED "plan_${_name}")
+  endif()
 endforeach()
 # plan.json against its JSON Schema (python3-jsonschema, a test-only dependency).
-find_package(Python3 COMPONENTS Interpreter)
-if(Python3_FOUND)
-  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import jsonschema" RESULT_VARIABLE _toorad_no_jsonschema
-                  OUTPUT_QUIET ERROR_QUIET)
-endif()
-if(Python3_FOUND AND NOT _toorad_no_jsonschema)
+execute_process(COMMAND ${Python3_EXECUTABLE} -c "import jsonschema" RESULT_VARIABLE _toorad_no_jsonschema
+                OUTPUT_QUIET ERROR_QUIET)
+if(NOT _toorad_no_jsonschema)
   add_test(NAME "examples: toorad_plan writes plan.json valid against its schema"
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/support/check_plan_schema.py
                    ${CMAKE_CURRENT_SOURCE_DIR}/data/schema/plan.schema.json
-                   ${CMAKE_CURRENT_BINARY_DIR}/plan_50th-percentile/plan.json)
+                   ${CMAKE_CURRENT_BINARY_DIR}/plan_${_toorad_first_name}/plan.json)
   set_tests_properties("examples: toorad_plan writes plan.json valid against its schema" PROPERTIES
-                       FIXTURES_REQUIRED "plan_50th-percentile")
+                       FIXTURES_REQUIRED "plan_${_toorad_first_name}")
 else()
   message(STATUS "toorad: python3-jsonschema not found, plan.json is not checked against its schema")
 endif()
@@ -77,7 +92,6 @@ add_test(NAME "examples: toorad_plan exits 3 when no plan is feasible"
                  "-DARGS=--profile;${PROJECT_SOURCE_DIR}/tests/data/limited-shoulder-heading-windows.json;--out;${CMAKE_CURRENT_BINARY_DIR}/plan_infeasible"
                  -DEXPECTED_CODE=3 "-DEXPECTED_STDERR=no feasible plan"
                  -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
-endif()
 add_test(NAME "examples: toorad_plan exits 2 on a bad profile"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan>
                  "-DARGS=--profile;${PROJECT_SOURCE_DIR}/tests/data/bad-rom-profile.json"
@@ -91,9 +105,8 @@ add_test(NAME "examples: toorad_plan exits 2 on a bad budget"
 toorad_add_example(toorad_execute)
 set(_toorad_fixture_plan ${PROJECT_SOURCE_DIR}/tests/data/plan-50th-percentile-fast.json)
 set(_toorad_check_exit ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
-if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
-# Plan, then execute: every shipped profile's fast plan runs on the mock with a trembling person.
-foreach(_profile IN LISTS _toorad_profiles)
+# Plan, then execute: each planned profile's fast plan runs on the mock with a trembling person.
+foreach(_profile IN LISTS _toorad_planned_profiles)
   get_filename_component(_name ${_profile} NAME_WE)
   add_test(NAME "examples: toorad_execute runs the fast plan of ${_name}"
            COMMAND toorad_execute --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_${_name}/plan.json --profile ${_profile}
@@ -102,7 +115,6 @@ foreach(_profile IN LISTS _toorad_profiles)
   set_tests_properties("examples: toorad_execute runs the fast plan of ${_name}" PROPERTIES
                        PASS_REGULAR_EXPRESSION "all subtasks succeeded" FIXTURES_REQUIRED "plan_${_name}")
 endforeach()
-endif()
 add_test(NAME "examples: toorad_execute exits 1 when the executor stops safely"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_execute>
                  "-DARGS=--plan;${_toorad_fixture_plan};--faults;${CMAKE_CURRENT_SOURCE_DIR}/data/faults/ft-spike.json"

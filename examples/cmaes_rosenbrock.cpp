@@ -10,7 +10,11 @@
 #include <exception>
 #include <string>
 
-#include <toorad/toorad.hpp>
+#include <toorad/core/check.hpp>
+#include <toorad/core/parallel.hpp>
+#include <toorad/core/types.hpp>
+#include <toorad/core/version.hpp>
+#include <toorad/optim/cmaes.hpp>
 
 namespace {
 

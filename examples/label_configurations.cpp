@@ -21,7 +21,18 @@
 #include <string>
 #include <vector>
 
-#include <toorad/toorad.hpp>
+#include <toorad/body/human_model.hpp>
+#include <toorad/body/range_of_motion.hpp>
+#include <toorad/body/wheelchair.hpp>
+#include <toorad/cloth/xpbd_cloth.hpp>
+#include <toorad/core/check.hpp>
+#include <toorad/core/latin_hypercube.hpp>
+#include <toorad/core/parallel.hpp>
+#include <toorad/core/version.hpp>
+#include <toorad/dressing/sleeve_labeller.hpp>
+#include <toorad/dressing/subtask.hpp>
+#include <toorad/io/feasibility_dataset.hpp>
+#include <toorad/io/profile_json.hpp>
 
 #include "cli.hpp"
 

@@ -4,7 +4,7 @@
 //
 //   show_profile [--profile P.json] [--pose a0,a1,a2,a3] [--arm left|right|both] [--out person.svg]
 //
-// --pose is in degrees (DESIGN.md §2: abduction, horizontal adduction, forward flexion, elbow
+// --pose is in degrees (docs/conventions.md: abduction, horizontal adduction, forward flexion, elbow
 // flexion) and applies to --arm (default both; the other arm hangs at rest). Without --profile the
 // built-in 50th-percentile model is drawn. Exit code 0 on success, 2 on a bad argument or profile
 // (the validation message goes to stderr), 1 when the output cannot be written.
@@ -16,7 +16,15 @@
 #include <sstream>
 #include <string>
 
-#include <toorad/toorad.hpp>
+#include <toorad/body/arm_kinematics.hpp>
+#include <toorad/body/human_model.hpp>
+#include <toorad/body/range_of_motion.hpp>
+#include <toorad/body/self_collision.hpp>
+#include <toorad/body/wheelchair.hpp>
+#include <toorad/core/check.hpp>
+#include <toorad/io/profile_json.hpp>
+#include <toorad/io/svg.hpp>
+#include <toorad/io/svg_person.hpp>
 
 #include "cli.hpp"
 

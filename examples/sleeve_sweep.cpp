@@ -22,8 +22,16 @@
 #include <string>
 #include <vector>
 
+#include <toorad/body/measurements.hpp>
+#include <toorad/cloth/sleeve.hpp>
+#include <toorad/cloth/sleeve_outcome.hpp>
+#include <toorad/cloth/sleeve_trial.hpp>
+#include <toorad/cloth/xpbd_cloth.hpp>
+#include <toorad/core/check.hpp>
+#include <toorad/core/parallel.hpp>
+#include <toorad/core/types.hpp>
+#include <toorad/geometry/capsule.hpp>
 #include <toorad/io/svg_sleeve_map.hpp>
-#include <toorad/toorad.hpp>
 
 namespace {
 

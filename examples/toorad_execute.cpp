@@ -16,7 +16,20 @@
 #include <string>
 #include <vector>
 
-#include <toorad/toorad.hpp>
+#include <toorad/control/dressing_run.hpp>
+#include <toorad/control/executor.hpp>
+#include <toorad/control/mock_pr2.hpp>
+#include <toorad/control/person_motion.hpp>
+#include <toorad/control/plan_execution.hpp>
+#include <toorad/core/check.hpp>
+#include <toorad/dressing/planned_subtask.hpp>
+#include <toorad/dressing/planner.hpp>
+#include <toorad/dressing/trajectory_policy.hpp>
+#include <toorad/io/execution_json.hpp>
+#include <toorad/io/plan_json.hpp>
+#include <toorad/io/planner_problem.hpp>
+#include <toorad/io/profile_json.hpp>
+#include <toorad/io/svg_execution.hpp>
 
 #include "cli.hpp"
 

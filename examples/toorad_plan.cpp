@@ -15,7 +15,18 @@
 #include <memory>
 #include <string>
 
-#include <toorad/toorad.hpp>
+#include <toorad/core/check.hpp>
+#include <toorad/core/parallel.hpp>
+#include <toorad/core/progress.hpp>
+#include <toorad/dressing/planner.hpp>
+#include <toorad/dressing/subtask.hpp>
+#include <toorad/io/feasibility_dataset.hpp>
+#include <toorad/io/plan_json.hpp>
+#include <toorad/io/planner_problem.hpp>
+#include <toorad/io/profile_json.hpp>
+#include <toorad/io/svg.hpp>
+#include <toorad/io/svg_plan.hpp>
+#include <toorad/neighbors/radius_classifier.hpp>
 
 #include "cli.hpp"
 

@@ -6,6 +6,13 @@ include(Catch)
 add_library(toorad_test_support OBJECT support/test_main.cpp support/alloc_guard.cpp)
 target_link_libraries(toorad_test_support PUBLIC toorad::toorad Catch2::Catch2)
 target_include_directories(toorad_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Catch2 without a try/catch block per CHECK/REQUIRE: an exception thrown inside an assertion's
+# expression still fails its test case, reported at the case instead of the line. Assertions
+# compile faster (docs/development.md, "Build time").
+target_compile_definitions(toorad_test_support PUBLIC CATCH_CONFIG_FAST_COMPILE)
+# The test main is Catch2's runner, not toorad's code: optimizing it at -O3 or instrumenting it for
+# the sanitizers only costs build time.
+set_source_files_properties(support/test_main.cpp PROPERTIES COMPILE_OPTIONS "-O1;-fno-sanitize=all")
 
 # One executable per module: tests/<module>/test_*.cpp mirrors include/toorad/<module>/.
 # Catch2 reads ',' and '[' in a test name as spec syntax (OR, tag), so catch_discover_tests would
@@ -58,12 +65,16 @@ endif()
 target_compile_definitions(test_io PRIVATE TOORAD_EXAMPLES_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
 
 # Every public header compiles on its own (and twice in one TU: include guards work). The check does
-# not depend on the build type, so the debug and sanitizer presets, which CI builds after release,
-# turn it off (TOORAD_HEADER_CHECK) to save their build time.
+# not depend on the build type: CI runs it once, in the sanitize preset (clang++, whose front end
+# takes about two thirds of g++'s time on these headers; g++ compiles every header too, through
+# the package consumer's umbrella include in the release preset).
 option(TOORAD_HEADER_CHECK "Compile every public header on its own" ON)
 if(TOORAD_HEADER_CHECK)
+  # The module umbrellas (toorad/<module>.hpp) only list headers that are checked here one by one,
+  # and the umbrella of them all, toorad/toorad.hpp, is checked too.
   file(GLOB_RECURSE public_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
-    ${PROJECT_SOURCE_DIR}/include/toorad/*.hpp)
+    ${PROJECT_SOURCE_DIR}/include/toorad/*/*.hpp)
+  list(APPEND public_headers toorad/toorad.hpp)
   set(header_check_sources)
   foreach(header IN LISTS public_headers)
     string(MAKE_C_IDENTIFIER ${header} id)
@@ -75,9 +86,13 @@ if(TOORAD_HEADER_CHECK)
   target_link_libraries(toorad_header_check PRIVATE toorad::toorad toorad_warnings)
 endif()
 
+# Checks of the source tree and the package, which do not depend on the build type; CI runs them in
+# the release preset only (TOORAD_TREE_CHECKS).
+option(TOORAD_TREE_CHECKS "Check the formatting, the references, the README's CI command and the package" ON)
+
 # The installed package works for a separate project: install into the build tree, then configure,
 # build and run tests/consumer against it with find_package(toorad CONFIG REQUIRED).
-if(TOORAD_INSTALL)
+if(TOORAD_TREE_CHECKS AND TOORAD_INSTALL)
   set(install_prefix ${CMAKE_CURRENT_BINARY_DIR}/package-install)
   add_test(NAME "package: clean the install prefix"
     COMMAND ${CMAKE_COMMAND} -E rm -rf ${install_prefix} ${CMAKE_CURRENT_BINARY_DIR}/package-consumer)
@@ -87,7 +102,7 @@ if(TOORAD_INSTALL)
     COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test
       ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${CMAKE_CURRENT_BINARY_DIR}/package-consumer
       --build-generator ${CMAKE_GENERATOR}
-      --build-options -DCMAKE_PREFIX_PATH=${install_prefix} -DCMAKE_BUILD_TYPE=Release
+      --build-options -DCMAKE_PREFIX_PATH=${install_prefix} -DCMAKE_BUILD_TYPE=
         -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER} -DTOORAD_EXPECTED_VERSION=${PROJECT_VERSION}
         -DTOORAD_SOURCE_DIR=${PROJECT_SOURCE_DIR}
       --test-command toorad_consumer)
@@ -97,22 +112,44 @@ if(TOORAD_INSTALL)
     FIXTURES_REQUIRED toorad_installed RUN_SERIAL TRUE)
 endif()
 
-# The README's test command is what CI runs (.ci/run), verbatim.
-add_test(NAME "docs: .ci/run runs the README test command verbatim"
-  COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md -DCI_RUN=${PROJECT_SOURCE_DIR}/.ci/run
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_ci_command.cmake)
+if(TOORAD_TREE_CHECKS)
+  # The README's test command is what CI runs (.ci/run), verbatim.
+  add_test(NAME "docs: .ci/run runs the README test command verbatim"
+    COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md -DCI_RUN=${PROJECT_SOURCE_DIR}/.ci/run
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_ci_command.cmake)
 
-# libFuzzer on the profile parser, when clang++ is available (libFuzzer is clang's): built with
-# clang directly, whatever compiler builds the rest, and run for a fixed number of inputs from a
+  # Every citation can be followed from a clone: no document outside the repository is named, and
+  # every Markdown link and *.md name resolves. The second test feeds the check a file that breaks
+  # both rules and expects it to fail.
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME "docs: every reference resolves inside the repository"
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/support/check_references.py ${PROJECT_SOURCE_DIR})
+  add_test(NAME "docs: the reference check rejects an outside reference"
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/support/check_references.py ${PROJECT_SOURCE_DIR}
+      ${CMAKE_CURRENT_SOURCE_DIR}/support/references_fixture/bad_references.md)
+  set_tests_properties("docs: the reference check rejects an outside reference" PROPERTIES
+    PASS_REGULAR_EXPRESSION "3 reference\\(s\\) that a clone cannot follow")
+
+  # Every C++ file is formatted by .clang-format (clang-format 14, Debian 12's).
+  find_program(TOORAD_CLANG_FORMAT NAMES clang-format-14 clang-format REQUIRED)
+  file(GLOB_RECURSE toorad_cxx_sources CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/include/*.hpp ${PROJECT_SOURCE_DIR}/tests/*.hpp ${PROJECT_SOURCE_DIR}/tests/*.cpp
+    ${PROJECT_SOURCE_DIR}/examples/*.hpp ${PROJECT_SOURCE_DIR}/examples/*.cpp ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+  add_test(NAME "format: every C++ file is clang-formatted"
+    COMMAND ${TOORAD_CLANG_FORMAT} --dry-run --Werror ${toorad_cxx_sources})
+endif()
+
+# libFuzzer on the profile parser (TOORAD_BUILD_FUZZERS, on in the sanitize preset): built with
+# clang++ directly, whatever compiler builds the rest, and run for a fixed number of inputs from a
 # fixed seed, so the test is bounded and repeatable. New inputs go to the build tree; the committed
 # seed corpus (tests/fuzz/corpus) is only read.
-find_program(TOORAD_CLANGXX NAMES clang++ clang++-14)
-option(TOORAD_BUILD_FUZZERS "Build and run the libFuzzer targets (needs clang++)" ON)
-if(TOORAD_BUILD_FUZZERS AND TOORAD_CLANGXX)
+option(TOORAD_BUILD_FUZZERS "Build and run the libFuzzer targets (needs clang++)" OFF)
+if(TOORAD_BUILD_FUZZERS)
+  find_program(TOORAD_CLANGXX NAMES clang++ clang++-14 REQUIRED)
   set(fuzz_binary ${CMAKE_CURRENT_BINARY_DIR}/fuzz/fuzz_profile)
   file(GLOB_RECURSE toorad_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/toorad/*.hpp)
   add_custom_command(OUTPUT ${fuzz_binary}
-    COMMAND ${TOORAD_CLANGXX} -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined
+    COMMAND ${TOORAD_CLANGXX} -std=c++17 -g1 -O1 -fsanitize=fuzzer,address,undefined
       -I${PROJECT_SOURCE_DIR}/include
       "-isystem$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,;-isystem>"
       ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_profile.cpp -o ${fuzz_binary}
@@ -124,6 +161,4 @@ if(TOORAD_BUILD_FUZZERS AND TOORAD_CLANGXX)
   add_test(NAME "io: profile parser survives 20000 fuzzed inputs"
     COMMAND ${fuzz_binary} -seed=1 -runs=20000 -max_len=4096 -timeout=10
       ${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
-else()
-  message(STATUS "toorad: clang++ not found (or TOORAD_BUILD_FUZZERS=OFF): the profile fuzzer is not built")
 endif()

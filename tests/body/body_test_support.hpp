@@ -23,8 +23,8 @@ inline const ArmConfig<double> kArmForward(0, 0, deg(90), 0);
 
 /// A configuration drawn uniformly from slightly more than the default range-of-motion box.
 inline ArmConfig<double> random_arm_config(Rng& rng) {
-  return ArmConfig<double>(rng.uniform(-0.1, 1.75), rng.uniform(-0.2, 1.75), rng.uniform(-0.2, 1.75),
-                           rng.uniform(0, 2.36));
+  return ArmConfig<double>{rng.uniform(-0.1, 1.75), rng.uniform(-0.2, 1.75), rng.uniform(-0.2, 1.75),
+                           rng.uniform(0, 2.36)};
 }
 
 }  // namespace toorad::test

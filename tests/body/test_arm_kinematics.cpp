@@ -65,7 +65,7 @@ TEST_CASE("body: left and right arms are mirror images for the same configuratio
   const Eigen::Vector3d mirror(1, -1, 1);
   Rng rng(5);
   for (int trial = 0; trial < 500; ++trial) {
-    const A a(rng.uniform(-0.2, 1.8), rng.uniform(-0.2, 1.8), rng.uniform(-0.2, 1.8), rng.uniform(0, 2.4));
+    const A a{rng.uniform(-0.2, 1.8), rng.uniform(-0.2, 1.8), rng.uniform(-0.2, 1.8), rng.uniform(0, 2.4)};
     ArmPose<double> l, r;
     arm_forward_kinematics(model, Side::Left, a, l);
     arm_forward_kinematics(model, Side::Right, a, r);
@@ -84,8 +84,8 @@ TEST_CASE("body: left and right arms are mirror images for the same configuratio
 TEST_CASE("body: limb frames are right-handed with x along the limb and y horizontal", "[body][property]") {
   Rng rng(6);
   for (int trial = 0; trial < 500; ++trial) {
-    const V3 origin(rng.normal(), rng.normal(), rng.normal());
-    const V3 dir(rng.normal(), rng.normal(), rng.normal());
+    const V3 origin{rng.normal(), rng.normal(), rng.normal()};
+    const V3 dir{rng.normal(), rng.normal(), rng.normal()};
     const Iso3<double> X = limb_frame(origin, dir);
     const Eigen::Matrix3d R = X.linear();
     REQUIRE((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() < 1e-12);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -46,7 +47,7 @@ TEST_CASE("body: torque cost stays in the unit interval over the range of motion
   Rng rng(8);
   double highest = 0;
   for (int trial = 0; trial < 5000; ++trial) {
-    const A a(rng.uniform(-0.1, 1.8), rng.uniform(-0.2, 1.8), rng.uniform(-0.2, 1.8), rng.uniform(0, 2.4));
+    const A a{rng.uniform(-0.1, 1.8), rng.uniform(-0.2, 1.8), rng.uniform(-0.2, 1.8), rng.uniform(0, 2.4)};
     for (Side side : {Side::Left, Side::Right}) {
       const double c = torque_cost(model, pose_of(model, side, a));
       REQUIRE(c >= 0);
@@ -116,7 +117,8 @@ TEST_CASE("body: bad measurements are rejected naming the field", "[body]") {
       {"BodyMeasurements.right.upper_arm_length_m = nan", [](auto& m) { m.right.upper_arm_length_m = std::nan(""); }},
       {"BodyMeasurements.left.fist_radius_m = 0", [](auto& m) { m.left.fist_radius_m = 0; }},
       {"BodyMeasurements.right.hand_proximal_radius_m = 0.7", [](auto& m) { m.right.hand_proximal_radius_m = 0.7; }},
-      {"BodyMeasurements.shoulder_half_width_m = inf", [](auto& m) { m.shoulder_half_width_m = INFINITY; }},
+      {"BodyMeasurements.shoulder_half_width_m = inf",
+       [](auto& m) { m.shoulder_half_width_m = std::numeric_limits<double>::infinity(); }},
       {"BodyMeasurements.shoulder_height_m = 0.3: must exceed shoulder_above_pelvis_m = 0.361",
        [](auto& m) { m.shoulder_height_m = 0.3; }},
       {"BodyMeasurements.shoulder_forward_m = 5", [](auto& m) { m.shoulder_forward_m = 5; }},

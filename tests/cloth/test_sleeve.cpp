@@ -1,14 +1,21 @@
 // The sleeve: its mesh, the outcome signals and rule on constructed cases, and the end-to-end trial
-// properties of ../shared/reference/cloth.md §4 T8 (a)–(c) plus determinism. The grid properties
-// (symmetry, refinement, Fig. 3) are measured by examples/sleeve_sweep and reported in the README.
+// properties T8 (a)–(d) of docs/validation.md plus determinism. The grid properties (symmetry,
+// refinement, Fig. 3) are measured by examples/sleeve_sweep and reported in docs/fidelity.md.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <vector>
 
-#include <toorad/toorad.hpp>
+#include <toorad/cloth/sleeve.hpp>
+#include <toorad/cloth/sleeve_outcome.hpp>
+#include <toorad/cloth/sleeve_trial.hpp>
+#include <toorad/cloth/xpbd_cloth.hpp>
+#include <toorad/core/parallel.hpp>
+#include <toorad/core/types.hpp>
+#include <toorad/geometry/capsule.hpp>
 
 #include "support/invalid_argument.hpp"
 
@@ -128,7 +135,8 @@ TEST_CASE("sleeve: bad parameters are named", "[cloth][sleeve][validation]") {
   CHECK(contains(message([](auto& p) { p.around = 7; }), "SleeveParameters.around = 7"));
   CHECK(contains(message([](auto& p) { p.rings = 1; }), "SleeveParameters.rings = 1"));
   CHECK(contains(message([](auto& p) { p.length = -0.4; }), "SleeveParameters.length = -0.4"));
-  CHECK(contains(message([](auto& p) { p.cuff_perimeter = NAN; }), "SleeveParameters.cuff_perimeter = nan"));
+  CHECK(contains(message([](auto& p) { p.cuff_perimeter = std::numeric_limits<double>::quiet_NaN(); }),
+                 "SleeveParameters.cuff_perimeter = nan"));
   CHECK(contains(message([](auto& p) { p.jaw_width = 0; }), "SleeveParameters.jaw_width = 0"));
   CHECK(contains(invalid_argument_message([] { make_sleeve_arm<double>({}); }), "no limbs"));
   CHECK(contains(invalid_argument_message([] {
@@ -148,7 +156,7 @@ TEST_CASE("sleeve: bad parameters are named", "[cloth][sleeve][validation]") {
   CHECK(contains(invalid_argument_message([&] {
                    ClothData<double> data(trial().model);
                    SleeveTrialOptions<double> options;
-                   options.rule.stall_distance = NAN;
+                   options.rule.stall_distance = std::numeric_limits<double>::quiet_NaN();
                    run_sleeve_trial(trial().model, data, trial().sleeve, arm, straight_pull_path(arm, 0.0, 0.1),
                                     options);
                  }),
@@ -242,10 +250,20 @@ TEST_CASE("sleeve: the paper's best offset succeeds (T8a)", "[cloth][sleeve][tri
   CHECK(result.outcome() == SleeveOutcome::Success);
   CHECK_FALSE(result.tool_arm_collision);
   CHECK(result.verdict.peak_tool_force < 5);
-  // Determinism: the same trial again, frame for frame.
+  // Determinism: the same trial again, frame for frame, field by field and bit for bit (not one
+  // memcmp of the frames: a frame's padding bytes after its bool are indeterminate).
   const auto again = trial().run(0, 0.10);
   REQUIRE(again.frames.size() == result.frames.size());
-  CHECK(std::memcmp(again.frames.data(), result.frames.data(), result.frames.size() * sizeof(result.frames[0])) == 0);
+  const auto same_bits = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  int differing = 0;
+  for (std::size_t i = 0; i < result.frames.size(); ++i) {
+    const SleeveFrame<double>& a = again.frames[i];
+    const SleeveFrame<double>& b = result.frames[i];
+    differing += !(same_bits(a.time, b.time) && same_bits(a.tool_progress, b.tool_progress) &&
+                   same_bits(a.rim_progress, b.rim_progress) && a.encircled == b.encircled &&
+                   same_bits(a.tool_force, b.tool_force) && same_bits(a.arm_force, b.arm_force));
+  }
+  CHECK(differing == 0);
 }
 
 TEST_CASE("sleeve: a far lateral offset misses (T8b)", "[cloth][sleeve][trial]") {
@@ -359,7 +377,7 @@ TEST_CASE("sleeve: outcomes on a 9 x 9 grid are mirror-symmetric and centred 0.1
   REQUIRE(successes > 0);
   centroid_z /= successes;
   INFO("mirror agreement " << agree << "/81, success centroid Z " << centroid_z);
-  // cloth.md asks for ≥ 95 % (77/81). Measured 81/81: the simulations are exact mirror images (see
+  // The goal is ≥ 95 % (77/81). Measured 81/81: the simulations are exact mirror images (see
   // T8d above); only the verdict's sums over the rim run in a different order on the two sides.
   CHECK(agree >= 77);
   CHECK(std::abs(centroid_z - 0.10) <= 0.03);

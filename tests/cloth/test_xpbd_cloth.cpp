@@ -1,4 +1,4 @@
-// Oracles for the XPBD cloth (../shared/reference/cloth.md §4, T1–T7): inextensibility, the
+// Oracles for the XPBD cloth (T1–T7 of docs/validation.md): inextensibility, the
 // catenary, stiffness independent of the substep count, non-penetration after every substep,
 // conservation laws, bitwise determinism, Coulomb friction; plus forces against statics, input
 // validation and the allocation guard.
@@ -7,11 +7,17 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <thread>
 #include <vector>
 
-#include <toorad/toorad.hpp>
+#include <toorad/cloth/cloth_mesh.hpp>
+#include <toorad/cloth/sleeve.hpp>
+#include <toorad/cloth/xpbd_cloth.hpp>
+#include <toorad/core/types.hpp>
+#include <toorad/dressing/stretch.hpp>
+#include <toorad/geometry/capsule.hpp>
 
 #include "support/alloc_guard.hpp"
 #include "support/invalid_argument.hpp"
@@ -456,7 +462,9 @@ TEST_CASE("cloth: the model names bad input", "[cloth][validation]") {
   auto keep_mesh = [](ClothMesh<double>&) {};
   auto keep_parameters = [](ClothParameters<double>&) {};
   auto contains = [](const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; };
-  CHECK(contains(message([](auto& m) { m.positions(1, 4) = NAN; }, keep_parameters), "ClothMesh.positions"));
+  CHECK(
+      contains(message([](auto& m) { m.positions(1, 4) = std::numeric_limits<double>::quiet_NaN(); }, keep_parameters),
+               "ClothMesh.positions"));
   CHECK(contains(message([](auto& m) { m.triangles[2][1] = 9; }, keep_parameters), "ClothMesh.triangles[2][1] = 9"));
   CHECK(contains(message([](auto& m) { m.triangles[0] = {1, 1, 2}; }, keep_parameters), "repeated corner"));
   CHECK(contains(message([](auto& m) { m.mass = -1; }, keep_parameters), "ClothMesh.mass = -1"));
@@ -465,11 +473,12 @@ TEST_CASE("cloth: the model names bad input", "[cloth][validation]") {
   CHECK(contains(message([](auto& m) { m.particle_masses = {1, 2}; }, keep_parameters), "particle_masses: size 2"));
   CHECK(contains(message([](auto& m) { m.edges = {{3, 3}}; }, keep_parameters), "ClothMesh.edges[0] = (3, 3)"));
   CHECK(contains(message(keep_mesh, [](auto& p) { p.substeps = 0; }), "ClothParameters.substeps = 0"));
-  CHECK(contains(message(keep_mesh, [](auto& p) { p.frame_dt = INFINITY; }), "ClothParameters.frame_dt = inf"));
+  CHECK(contains(message(keep_mesh, [](auto& p) { p.frame_dt = std::numeric_limits<double>::infinity(); }),
+                 "ClothParameters.frame_dt = inf"));
   CHECK(contains(message(keep_mesh, [](auto& p) { p.bending_compliance = -1; }),
                  "ClothParameters.bending_compliance = -1"));
   CHECK(contains(message(keep_mesh, [](auto& p) { p.tether_slack = 0.5; }), "ClothParameters.tether_slack = 0.5"));
-  CHECK(contains(message(keep_mesh, [](auto& p) { p.kinetic_friction = NAN; }),
+  CHECK(contains(message(keep_mesh, [](auto& p) { p.kinetic_friction = std::numeric_limits<double>::quiet_NaN(); }),
                  "ClothParameters.kinetic_friction = nan"));
   CHECK(contains(message(keep_mesh, keep_parameters), "no exception"));
 

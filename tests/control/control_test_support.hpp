@@ -4,7 +4,10 @@
 
 #include <cstdint>
 
-#include <toorad/toorad.hpp>
+#include <toorad/dressing/planner.hpp>
+#include <toorad/io/plan_json.hpp>
+#include <toorad/io/planner_problem.hpp>
+#include <toorad/io/profile_json.hpp>
 
 #ifndef TOORAD_TEST_DATA_DIR
 #error "TOORAD_TEST_DATA_DIR must name tests/data"

@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include <toorad/toorad.hpp>
+#include <toorad/control/capacitive_sensor.hpp>
 
 #include "support/invalid_argument.hpp"
 

@@ -3,7 +3,17 @@
 #include <memory>
 #include <vector>
 
-#include <toorad/toorad.hpp>
+#include <toorad/cloth/xpbd_cloth.hpp>
+#include <toorad/control/dressing_run.hpp>
+#include <toorad/control/executor.hpp>
+#include <toorad/control/fault_plan.hpp>
+#include <toorad/control/hardware_interface.hpp>
+#include <toorad/control/mock_pr2.hpp>
+#include <toorad/control/person_motion.hpp>
+#include <toorad/control/plan_execution.hpp>
+#include <toorad/core/types.hpp>
+#include <toorad/dressing/planned_subtask.hpp>
+#include <toorad/dressing/trajectory_policy.hpp>
 
 #include "control/control_test_support.hpp"
 #include "support/alloc_guard.hpp"

@@ -3,7 +3,12 @@
 #include <cmath>
 #include <vector>
 
-#include <toorad/toorad.hpp>
+#include <toorad/cloth/xpbd_cloth.hpp>
+#include <toorad/control/executor.hpp>
+#include <toorad/control/hardware_interface.hpp>
+#include <toorad/control/plan_execution.hpp>
+#include <toorad/core/types.hpp>
+#include <toorad/dressing/planned_subtask.hpp>
 
 #include "control/control_test_support.hpp"
 #include "support/invalid_argument.hpp"

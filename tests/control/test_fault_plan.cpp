@@ -2,7 +2,7 @@
 
 #include <limits>
 
-#include <toorad/toorad.hpp>
+#include <toorad/control/fault_plan.hpp>
 
 #include "support/invalid_argument.hpp"
 

@@ -3,7 +3,9 @@
 #include <set>
 #include <string>
 
-#include <toorad/toorad.hpp>
+#include <toorad/control/hardware_interface.hpp>
+#include <toorad/core/types.hpp>
+#include <toorad/robot/pr2_model.hpp>
 
 using namespace toorad;
 

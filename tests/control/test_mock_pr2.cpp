@@ -2,7 +2,14 @@
 
 #include <cmath>
 
-#include <toorad/toorad.hpp>
+#include <toorad/control/fault_plan.hpp>
+#include <toorad/control/hardware_interface.hpp>
+#include <toorad/control/mock_pr2.hpp>
+#include <toorad/control/person_motion.hpp>
+#include <toorad/control/plan_execution.hpp>
+#include <toorad/core/types.hpp>
+#include <toorad/geometry/capsule.hpp>
+#include <toorad/robot/pr2_model.hpp>
 
 #include "control/control_test_support.hpp"
 #include "support/invalid_argument.hpp"

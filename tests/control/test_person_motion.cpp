@@ -2,7 +2,8 @@
 
 #include <cmath>
 
-#include <toorad/toorad.hpp>
+#include <toorad/control/person_motion.hpp>
+#include <toorad/core/types.hpp>
 
 #include "support/invalid_argument.hpp"
 

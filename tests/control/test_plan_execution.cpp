@@ -5,7 +5,18 @@
 #include <memory>
 #include <vector>
 
-#include <toorad/toorad.hpp>
+#include <toorad/control/dressing_run.hpp>
+#include <toorad/control/executor.hpp>
+#include <toorad/control/fault_plan.hpp>
+#include <toorad/control/mock_pr2.hpp>
+#include <toorad/control/person_motion.hpp>
+#include <toorad/control/plan_execution.hpp>
+#include <toorad/core/random.hpp>
+#include <toorad/core/types.hpp>
+#include <toorad/dressing/planned_subtask.hpp>
+#include <toorad/robot/pr2_ik.hpp>
+#include <toorad/robot/pr2_model.hpp>
+#include <toorad/robot/robot_placement.hpp>
 
 #include "control/control_test_support.hpp"
 #include "support/invalid_argument.hpp"

@@ -31,16 +31,21 @@ TEST_CASE("core: fast_atan2 is within 2 ulp of std::atan2 in every octant and at
         y = radius * std::sin(angle);
         break;
       }
-      case 2:  // independent magnitudes: ratios from 1e-300 to 1e300
-        x = (rng.uniform() < 0.5 ? -1 : 1) * std::pow(10.0, rng.uniform(-150, 150));
-        y = (rng.uniform() < 0.5 ? -1 : 1) * std::pow(10.0, rng.uniform(-150, 150));
+      case 2: {  // independent magnitudes: ratios from 1e-300 to 1e300 (one draw per statement)
+        const double sign_x = rng.uniform() < 0.5 ? -1 : 1;
+        x = sign_x * std::pow(10.0, rng.uniform(-150, 150));
+        const double sign_y = rng.uniform() < 0.5 ? -1 : 1;
+        y = sign_y * std::pow(10.0, rng.uniform(-150, 150));
         break;
-      default:  // near the table's breakpoints t = k/8 and the diagonals
+      }
+      default: {  // near the table's breakpoints t = k/8 and the diagonals
         x = rng.uniform(0.5, 2);
-        y = x * (static_cast<double>(rng.uniform_int(9)) / 8 + rng.uniform(-1e-9, 1e-9));
+        const double breakpoint = static_cast<double>(rng.uniform_int(9)) / 8;
+        y = x * (breakpoint + rng.uniform(-1e-9, 1e-9));
         if (rng.uniform() < 0.5) std::swap(x, y);
         if (rng.uniform() < 0.5) x = -x;
         if (rng.uniform() < 0.5) y = -y;
+      }
     }
     worst = std::max(worst, ulps(toorad::fast_atan2(y, x), std::atan2(y, x)));
   }

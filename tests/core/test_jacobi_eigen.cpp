@@ -13,13 +13,15 @@
 #include "support/alloc_guard.hpp"
 
 namespace {
+// The oracles work at run-time size for every N: one instantiation each of Eigen's QR and
+// eigensolver serves all the sizes tested (fixed-size instantiations of them are slow to compile).
 template <int N>
 Eigen::Matrix<double, N, N> random_symmetric(toorad::Rng& rng, int n, double spread) {
-  Eigen::Matrix<double, N, N> G(n, n);
+  Eigen::MatrixXd G(n, n);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) G(i, j) = rng.normal();
-  const Eigen::Matrix<double, N, N> Q = Eigen::HouseholderQR<Eigen::Matrix<double, N, N>>(G).householderQ();
-  Eigen::Matrix<double, N, 1> d(n);
+  const Eigen::MatrixXd Q = Eigen::HouseholderQR<Eigen::MatrixXd>(G).householderQ();
+  Eigen::VectorXd d(n);
   for (int i = 0; i < n; ++i) d[i] = std::pow(10.0, spread * (rng.uniform() - 0.5));
   return Q * d.asDiagonal() * Q.transpose();
 }
@@ -32,7 +34,7 @@ void check_decomposition(const Eigen::Matrix<double, N, N>& A, toorad::JacobiEig
   const Eigen::Index n = A.rows();
   REQUIRE((V.transpose() * V - Eigen::Matrix<double, N, N>::Identity(n, n)).cwiseAbs().maxCoeff() < 1e-13);
   REQUIRE((V * L.asDiagonal() * V.transpose() - A).cwiseAbs().maxCoeff() < 1e-13 * A.cwiseAbs().maxCoeff());
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> reference(A);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> reference{Eigen::MatrixXd(A)};
   std::vector<double> ours(L.data(), L.data() + n);
   std::sort(ours.begin(), ours.end());
   // Eigen's tridiagonal QL is accurate to ~ε‖A‖ in absolute terms; compare at that level.

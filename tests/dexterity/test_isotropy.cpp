@@ -2,7 +2,10 @@
 
 #include <cmath>
 
-#include <toorad/toorad.hpp>
+#include <toorad/core/random.hpp>
+#include <toorad/core/types.hpp>
+#include <toorad/dexterity/isotropy.hpp>
+#include <toorad/robot/pr2_model.hpp>
 
 #include "support/alloc_guard.hpp"
 
@@ -52,7 +55,7 @@ TEST_CASE("dexterity: isotropy lies between 0 and 1 and is invariant to rotating
     CHECK(iso > 0);
     CHECK(iso <= 1);
     const Mat<double, 3, 3> R =
-        Eigen::AngleAxisd(rng.uniform(-3, 3), Vec<double, 3>(rng.normal(), rng.normal(), rng.normal()).normalized())
+        Eigen::AngleAxisd{rng.uniform(-3, 3), Vec<double, 3>{rng.normal(), rng.normal(), rng.normal()}.normalized()}
             .toRotationMatrix();
     Mat<double, 6, 6> B = Mat<double, 6, 6>::Zero();
     B.topLeftCorner<3, 3>() = R;

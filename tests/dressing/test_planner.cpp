@@ -3,7 +3,28 @@
 #include <cmath>
 #include <vector>
 
-#include <toorad/toorad.hpp>
+#include <toorad/body/arm_kinematics.hpp>
+#include <toorad/body/gravity_torque.hpp>
+#include <toorad/body/human_model.hpp>
+#include <toorad/body/range_of_motion.hpp>
+#include <toorad/body/self_collision.hpp>
+#include <toorad/body/wheelchair.hpp>
+#include <toorad/core/parallel.hpp>
+#include <toorad/core/progress.hpp>
+#include <toorad/core/types.hpp>
+#include <toorad/dressing/dressing_scene.hpp>
+#include <toorad/dressing/feasibility.hpp>
+#include <toorad/dressing/objective.hpp>
+#include <toorad/dressing/planner.hpp>
+#include <toorad/dressing/robot_reach_score.hpp>
+#include <toorad/dressing/robot_search.hpp>
+#include <toorad/dressing/stretch.hpp>
+#include <toorad/dressing/subtask.hpp>
+#include <toorad/dressing/trajectory_policy.hpp>
+#include <toorad/io/planner_problem.hpp>
+#include <toorad/io/profile_json.hpp>
+#include <toorad/optim/cmaes.hpp>
+#include <toorad/robot/robot_placement.hpp>
 
 #include "body/body_test_support.hpp"
 #include "support/invalid_argument.hpp"

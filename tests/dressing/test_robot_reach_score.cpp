@@ -4,7 +4,19 @@
 #include <memory>
 #include <vector>
 
-#include <toorad/toorad.hpp>
+#include <toorad/body/wheelchair.hpp>
+#include <toorad/core/random.hpp>
+#include <toorad/core/types.hpp>
+#include <toorad/dexterity/isotropy.hpp>
+#include <toorad/dressing/robot_reach_score.hpp>
+#include <toorad/geometry/box.hpp>
+#include <toorad/geometry/capsule.hpp>
+#include <toorad/geometry/collision_world.hpp>
+#include <toorad/robot/pr2_collision.hpp>
+#include <toorad/robot/pr2_ik.hpp>
+#include <toorad/robot/pr2_model.hpp>
+#include <toorad/robot/robot_placement.hpp>
+#include <toorad/robot/serial_chain.hpp>
 
 #include "support/alloc_guard.hpp"
 #include "support/person_world.hpp"
@@ -143,18 +155,18 @@ TEST_CASE("dressing: collision filtering equals a brute-force check of every sol
   RobotReachWorkspace<double> ws(6);
   Rng rng(71);
   int partial = 0, goals_checked = 0;
-  for (int trial = 0; trial < 300; ++trial) {
+  for (int trial = 0; trial < 600; ++trial) {
     // The robot 0.6–1.1 m from the person, facing them; goals around the person's left arm.
     const double angle = rng.uniform(-1.2, 1.2), dist = rng.uniform(0.6, 1.1);
-    const RobotConfig<double> c(dist * std::cos(angle), dist * std::sin(angle), angle + M_PI + rng.uniform(-0.5, 0.5),
-                                rng.uniform(0, 0.3));
+    const RobotConfig<double> c{dist * std::cos(angle), dist * std::sin(angle), angle + M_PI + rng.uniform(-0.5, 0.5),
+                                rng.uniform(0, 0.3)};
     std::vector<RobotGoal<double>> goals(6);
     for (int g = 0; g < 6; ++g) {
       goals[static_cast<std::size_t>(g)].X_WG.linear() =
-          Eigen::AngleAxisd(rng.uniform(-M_PI, M_PI), V3(rng.normal(), rng.normal(), rng.normal()).normalized())
+          Eigen::AngleAxisd{rng.uniform(-M_PI, M_PI), V3{rng.normal(), rng.normal(), rng.normal()}.normalized()}
               .toRotationMatrix();
       goals[static_cast<std::size_t>(g)].X_WG.translation() =
-          V3(rng.uniform(0.1, 0.5), rng.uniform(0.0, 0.5), rng.uniform(0.6, 1.1));
+          V3{rng.uniform(0.1, 0.5), rng.uniform(0.0, 0.5), rng.uniform(0.6, 1.1)};
     }
     const RobotReachScore<double> s = robot_reach_score(model, goals, c, env, ws);
     if (s.status != RobotReachStatus::Ok) continue;

@@ -3,7 +3,13 @@
 #include <memory>
 #include <vector>
 
-#include <toorad/toorad.hpp>
+#include <toorad/core/types.hpp>
+#include <toorad/dressing/robot_reach_score.hpp>
+#include <toorad/dressing/robot_search.hpp>
+#include <toorad/geometry/collision_world.hpp>
+#include <toorad/robot/pr2_ik.hpp>
+#include <toorad/robot/pr2_model.hpp>
+#include <toorad/robot/robot_placement.hpp>
 
 #include "support/alloc_guard.hpp"
 #include "support/person_world.hpp"

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include <fcl/geometry/shape/capsule.h>
@@ -79,7 +80,7 @@ double sampled_depth(const TaperedCapsuleD& c, const V3& p) {
   // Dense sampling, then a ternary search in the bracketing interval: the minimum may sit at the
   // kink where both balls support the plane, where sampling alone is only first-order accurate.
   const int n = 20000;
-  double best = INFINITY, best_theta = 0;
+  double best = std::numeric_limits<double>::infinity(), best_theta = 0;
   for (int i = 0; i < n; ++i) {
     const double theta = 2 * M_PI * i / n, value = gap(theta);
     if (value < best) best = value, best_theta = theta;
@@ -155,7 +156,8 @@ TEST_CASE("geometry: tapered capsule signed distance inside matches the support-
   int inside = 0;
   for (int trial = 0; trial < 400 && inside < 60; ++trial) {
     const TaperedCapsuleD c = random_capsule(rng, true);
-    const V3 p = c.center(rng.uniform()) + random_point(rng, 0.1);
+    const V3 center = c.center(rng.uniform());
+    const V3 p = center + random_point(rng, 0.1);
     const double ours = toorad::capsule_signed_distance(c, p);
     if (ours >= 0) continue;
     ++inside;
@@ -232,8 +234,9 @@ TEST_CASE("geometry: capsule construction validates its input", "[geometry]") {
                       Catch::Contains("forearm.p0 = (nan, 0, 0)"));
   REQUIRE_THROWS_WITH(toorad::make_tapered_capsule<double>(V3::Zero(), V3::UnitX(), -0.1, 0.1, "forearm"),
                       Catch::Contains("forearm.r0 = -0.1"));
-  REQUIRE_THROWS_AS(toorad::make_tapered_capsule<double>(V3::Zero(), V3::UnitX(), 0.1, INFINITY),
-                    toorad::InvalidArgument);
+  REQUIRE_THROWS_AS(
+      toorad::make_tapered_capsule<double>(V3::Zero(), V3::UnitX(), 0.1, std::numeric_limits<double>::infinity()),
+      toorad::InvalidArgument);
 }
 
 TEST_CASE("geometry: capsule queries allocate nothing", "[geometry][alloc]") {

@@ -5,12 +5,14 @@
 #include <toorad/core/random.hpp>
 #include <toorad/geometry/collision_world.hpp>
 
+#include "geometry/geometry_test_support.hpp"
+
 using namespace toorad;
 using V3 = Vec<double, 3>;
 
 TEST_CASE("geometry: shapes_within agrees with the exact distances for every pair kind", "[geometry]") {
   Rng rng(67);
-  auto point = [&](double s) { return V3(rng.uniform(-s, s), rng.uniform(-s, s), rng.uniform(-s, s)); };
+  auto point = [&](double s) { return V3{rng.uniform(-s, s), rng.uniform(-s, s), rng.uniform(-s, s)}; };
   auto random_shape = [&](int kind) {
     if (kind == 0) {
       const V3 p = point(0.35);
@@ -19,13 +21,12 @@ TEST_CASE("geometry: shapes_within agrees with the exact distances for every pai
     }
     if (kind == 1) {
       OrientedBox<double> b;
-      b.X_WB.linear() = Eigen::AngleAxisd(rng.uniform(0, 3), V3(point(1).normalized())).toRotationMatrix();
+      b.X_WB.linear() = Eigen::AngleAxisd{rng.uniform(0, 3), V3(point(1).normalized())}.toRotationMatrix();
       b.X_WB.translation() = point(0.35);
-      b.half_size = V3(rng.uniform(0.01, 0.2), rng.uniform(0.01, 0.2), rng.uniform(0.01, 0.2));
+      b.half_size = V3{rng.uniform(0.01, 0.2), rng.uniform(0.01, 0.2), rng.uniform(0.01, 0.2)};
       return CollisionShape<double>::of(b);
     }
-    return CollisionShape<double>::of(
-        make_cylinder(point(0.35), point(1), rng.uniform(0.02, 0.2), rng.uniform(0, 0.3)));
+    return CollisionShape<double>::of(test::random_cylinder(rng, 0.35, 0.02, 0.2, 0, 0.3));
   };
   auto distance = [](const CollisionShape<double>& a, const CollisionShape<double>& b) {
     using K = CollisionShape<double>::Kind;

@@ -19,6 +19,7 @@ using namespace toorad;
 using V3 = Vec<double, 3>;
 using toorad::test::fcl_pose;
 using toorad::test::random_box;
+using toorad::test::random_cylinder;
 using toorad::test::random_point;
 
 namespace {
@@ -85,8 +86,7 @@ TEST_CASE("geometry: GJK agrees with the closed forms for capsules and boxes and
     const TaperedCapsule<double> other{random_point(rng, 0.8), random_point(rng, 0.8), rng.uniform(0, 0.1),
                                        rng.uniform(0, 0.1)};
     const OrientedBox<double> box = random_box(rng, 0.3);
-    const Cylinder<double> cyl =
-        make_cylinder(random_point(rng, 0.3), random_point(rng, 1.0), rng.uniform(0.05, 0.3), rng.uniform(0.01, 0.4));
+    const Cylinder<double> cyl = random_cylinder(rng, 0.3, 0.05, 0.3, 0.01, 0.4);
     const double cap_cap = capsule_capsule_distance(cap, other);
     const double cap_box =
         capsule_convex_distance(cap, [&](const V3& p, V3* g) { return box_signed_distance(box, p, g); });
@@ -114,8 +114,7 @@ TEST_CASE("geometry: GJK box–cylinder distance agrees with FCL", "[geometry][g
   int separated = 0;
   for (int trial = 0; trial < 1000; ++trial) {
     const OrientedBox<double> box = random_box(rng, 0.5);
-    const Cylinder<double> cyl =
-        make_cylinder(random_point(rng, 0.5), random_point(rng, 1.0), rng.uniform(0.05, 0.3), rng.uniform(0.01, 0.4));
+    const Cylinder<double> cyl = random_cylinder(rng, 0.5, 0.05, 0.3, 0.01, 0.4);
     const fcl::Boxd fbox(2 * box.half_size);
     const fcl::Cylinderd fcyl(cyl.radius, cyl.length);
     fcl::DistanceResultd result;
@@ -125,7 +124,7 @@ TEST_CASE("geometry: GJK box–cylinder distance agrees with FCL", "[geometry][g
     INFO("trial " << trial << " fcl " << reference << " gjk " << d.distance);
     if (reference > 1e-4) {
       ++separated;
-      CHECK(d.distance == Approx(reference).margin(1e-5));  // FCL's own GJK accuracy (style.md §2.3)
+      CHECK(d.distance == Approx(reference).margin(1e-5));  // FCL 0.7's own GJK accuracy
     } else if (reference < -1e-4) {
       CHECK(d.distance < 1e-4);
     }
@@ -138,8 +137,7 @@ TEST_CASE("geometry: support points lie on their shape also for directions along
   // noise with an axial component, which once normalized moved the support point off the cylinder.
   Rng rng(59);
   for (int trial = 0; trial < 2000; ++trial) {
-    const Cylinder<double> cyl =
-        make_cylinder(random_point(rng, 0.5), random_point(rng, 1.0), rng.uniform(0.05, 0.3), rng.uniform(0.0, 0.4));
+    const Cylinder<double> cyl = random_cylinder(rng, 0.5, 0.05, 0.3, 0.0, 0.4);
     const double scale = rng.uniform(0.1, 2);
     for (const V3& d :
          {V3(scale * cyl.axis), V3(-scale * cyl.axis), V3(scale * cyl.axis + 1e-17 * random_point(rng, 1)),

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
@@ -19,6 +20,7 @@
 using namespace toorad;
 using V3 = Vec<double, 3>;
 using toorad::test::fcl_pose;
+using toorad::test::random_cylinder;
 using toorad::test::random_point;
 
 namespace {
@@ -53,8 +55,7 @@ TEST_CASE("geometry: box and cylinder signed distances match reference formulas 
   Rng rng(11);
   for (int trial = 0; trial < 2000; ++trial) {
     const OrientedBox<double> box = toorad::test::random_box(rng, 0.3, 0.02);
-    const Cylinder<double> cyl =
-        make_cylinder(random_point(rng, 0.3), random_point(rng, 1.0), rng.uniform(0.02, 0.3), rng.uniform(0.02, 0.5));
+    const Cylinder<double> cyl = random_cylinder(rng, 0.3, 0.02, 0.3, 0.02, 0.5);
     const V3 p = random_point(rng, 0.6);
     V3 gb, gc;
     const double db = box_signed_distance(box, p, &gb), dc = cylinder_signed_distance(cyl, p, &gc);
@@ -77,7 +78,7 @@ TEST_CASE("geometry: capsule-convex distance equals the best ball over dense sam
     const OrientedBox<double> box = toorad::test::random_box(rng, 0.3, 0.02);
     auto sdf = [&](const V3& p, V3* g) { return box_signed_distance(box, p, g); };
     const double ours = capsule_convex_distance(cap, sdf);
-    double sampled = INFINITY;
+    double sampled = std::numeric_limits<double>::infinity();
     for (int i = 0; i <= 20000; ++i) {
       const double s = i / 20000.0;
       sampled = std::min(sampled, box_signed_distance(box, cap.center(s)) - cap.radius(s));
@@ -127,8 +128,7 @@ TEST_CASE("geometry: capsule-convex proximity test agrees with the distance at a
     const TaperedCapsule<double> cap{random_point(rng, 0.6), random_point(rng, 0.6), rng.uniform(0.0, 0.1),
                                      rng.uniform(0.0, 0.1)};
     const OrientedBox<double> box = toorad::test::random_box(rng, 0.3, 0.02);
-    const Cylinder<double> cyl =
-        make_cylinder(random_point(rng, 0.3), random_point(rng, 1.0), rng.uniform(0.02, 0.3), rng.uniform(0.02, 0.5));
+    const Cylinder<double> cyl = random_cylinder(rng, 0.3, 0.02, 0.3, 0.02, 0.5);
     auto box_sdf = [&](const V3& p, V3* g) { return box_signed_distance(box, p, g); };
     auto cyl_sdf = [&](const V3& p, V3* g) { return cylinder_signed_distance(cyl, p, g); };
     const double d_box = capsule_convex_distance(cap, box_sdf), d_cyl = capsule_convex_distance(cap, cyl_sdf);
@@ -157,8 +157,7 @@ TEST_CASE("geometry: capsule-box and capsule-cylinder distances agree with FCL",
     const V3 p0 = random_point(rng, 0.7);
     const TaperedCapsule<double> cap{p0, V3(p0 + random_point(rng, 0.3)), 0.05, 0.05};
     const OrientedBox<double> box = toorad::test::random_box(rng, 0.3, 0.02);
-    const Cylinder<double> cyl =
-        make_cylinder(random_point(rng, 0.3), random_point(rng, 1.0), rng.uniform(0.05, 0.3), rng.uniform(0.05, 0.4));
+    const Cylinder<double> cyl = random_cylinder(rng, 0.3, 0.05, 0.3, 0.05, 0.4);
     const double ours_box =
         capsule_convex_distance(cap, [&](const V3& p, V3* g) { return box_signed_distance(box, p, g); });
     const double ours_cyl =

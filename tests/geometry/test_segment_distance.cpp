@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 
 #include <toorad/core/random.hpp>
 #include <toorad/geometry/segment_distance.hpp>
@@ -13,7 +14,7 @@ using toorad::test::random_point;
 namespace {
 // Brute force: dense grid over (s, t), then a local refinement on a finer grid around the best.
 double brute_force_distance(const V3& p0, const V3& p1, const V3& q0, const V3& q1) {
-  double best = INFINITY, bs = 0, bt = 0;
+  double best = std::numeric_limits<double>::infinity(), bs = 0, bt = 0;
   const int n = 200;
   for (int i = 0; i <= n; ++i)
     for (int j = 0; j <= n; ++j) {

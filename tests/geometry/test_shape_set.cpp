@@ -26,8 +26,9 @@ CollisionShape<double> random_set_shape(Rng& rng, double spread) {
     b.half_size /= 2;
     return CollisionShape<double>::of(b);
   }
-  return CollisionShape<double>::of(
-      make_cylinder(c, test::random_point(rng, 1), rng.uniform(0.01, 0.1), rng.uniform(0, 0.25)));
+  const V3 axis = test::random_point(rng, 1);
+  const double radius = rng.uniform(0.01, 0.1);
+  return CollisionShape<double>::of(make_cylinder(c, axis, radius, rng.uniform(0, 0.25)));
 }
 }  // namespace
 

@@ -4,7 +4,9 @@
 #include <functional>
 #include <vector>
 
-#include <toorad/toorad.hpp>
+#include <toorad/core/random.hpp>
+#include <toorad/core/types.hpp>
+#include <toorad/ik_graph/layered_graph.hpp>
 
 #include "support/alloc_guard.hpp"
 

@@ -5,7 +5,14 @@
 #include <string>
 #include <vector>
 
-#include <toorad/toorad.hpp>
+#include <toorad/body/human_model.hpp>
+#include <toorad/control/dressing_run.hpp>
+#include <toorad/control/executor.hpp>
+#include <toorad/control/fault_plan.hpp>
+#include <toorad/control/hardware_interface.hpp>
+#include <toorad/dressing/subtask.hpp>
+#include <toorad/io/execution_json.hpp>
+#include <toorad/io/svg_execution.hpp>
 
 #include "io/xml_check.hpp"
 #include "support/invalid_argument.hpp"

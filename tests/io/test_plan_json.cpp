@@ -2,7 +2,14 @@
 
 #include <string>
 
-#include <toorad/toorad.hpp>
+#include <toorad/body/human_model.hpp>
+#include <toorad/dressing/planned_subtask.hpp>
+#include <toorad/dressing/planner.hpp>
+#include <toorad/dressing/subtask.hpp>
+#include <toorad/dressing/trajectory_policy.hpp>
+#include <toorad/io/plan_json.hpp>
+#include <toorad/io/planner_problem.hpp>
+#include <toorad/io/profile_json.hpp>
 
 #include "support/invalid_argument.hpp"
 

@@ -142,7 +142,7 @@ TEST_CASE("io: the outline of a tapered capsule touches both discs tangentially"
   Rng rng(11);
   int outlines = 0;
   for (int trial = 0; trial < 2000; ++trial) {
-    const Vec<double, 2> c0(rng.uniform(-1, 1), rng.uniform(-1, 1)), c1(rng.uniform(-1, 1), rng.uniform(-1, 1));
+    const Vec<double, 2> c0{rng.uniform(-1, 1), rng.uniform(-1, 1)}, c1{rng.uniform(-1, 1), rng.uniform(-1, 1)};
     const double r0 = rng.uniform(0, 0.6), r1 = rng.uniform(0, 0.6);
     std::array<Vec<double, 2>, 4> t;
     const double d = (c1 - c0).norm();

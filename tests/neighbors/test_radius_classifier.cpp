@@ -8,7 +8,11 @@
 #include <thread>
 #include <vector>
 
-#include <toorad/toorad.hpp>
+#include <toorad/core/check.hpp>
+#include <toorad/core/parallel.hpp>
+#include <toorad/core/random.hpp>
+#include <toorad/core/types.hpp>
+#include <toorad/neighbors/radius_classifier.hpp>
 
 #include "support/alloc_guard.hpp"
 #include "support/invalid_argument.hpp"
@@ -440,7 +444,7 @@ TEST_CASE("neighbors: queries allocate nothing", "[neighbors][alloc]") {
   {
     test::AllocScope scope;
     for (int t = 0; t < 200; ++t) {
-      const Vec<double, 4> q(rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform());
+      const Vec<double, 4> q{rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()};
       checksum += clf.predict(q);
       clf.predict_proba(q, proba);
       checksum += clf.passes_veto(q, 1, EmptyBall::Pass) ? 1 : 0;
@@ -459,7 +463,7 @@ TEST_CASE("neighbors: concurrent queries give the serial answers", "[neighbors]"
   Rng rng(61);
   const auto clf = uniform_cube_classifier(rng, 3000, 4, 0.15);
   std::vector<Vec<double, 4>> queries(4000);
-  for (auto& q : queries) q = Vec<double, 4>(rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform());
+  for (auto& q : queries) q = Vec<double, 4>{rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()};
   std::vector<int> serial(queries.size()), parallel(queries.size());
   for (std::size_t t = 0; t < queries.size(); ++t) serial[t] = clf.predict(queries[t]);
   ThreadPool pool(4);

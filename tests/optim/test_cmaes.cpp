@@ -1,4 +1,4 @@
-// CMA-ES behaviour against pycma's reference figures (shared/reference/cmaes.md §4.2, T8). Every
+// CMA-ES behaviour against pycma 4.4's figures (docs/validation.md, "CMA-ES"). Every
 // statistical test uses fixed seeds, so it is deterministic; thresholds allow for the spread of the
 // reference distributions, not for flakiness.
 #include <catch2/catch.hpp>
@@ -182,7 +182,7 @@ TEST_CASE("optim: step size grows on a linear function", "[optim][cmaes]") {
   // On a linear function the selected z = C^{-1/2} y do not depend on C, so the stationary
   // ‖p_σ‖ follows from the constants alone: with n = 4, λ = 8, pycma's c_σ, d_σ and weights and the
   // expected order statistics of 8 normals, ‖p_σ‖ ≈ 3.5 and Δ log10 σ ≈ 0.12 per iteration. (The
-  // reference notes quote 0.078 for pycma; see README, "Deviations".)
+  // figure quoted for pycma is 0.078; see docs/optim.md, "Deviations from pycma".)
   CHECK(median(slopes) == Approx(0.12).margin(0.015));
 }
 

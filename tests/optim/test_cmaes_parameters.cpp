@@ -11,7 +11,7 @@ struct PycmaRow {
   int n, lambda, mu;
   double mu_eff, c_sigma, d_sigma, c_c, c1, c_mu, sum_negative;
 };
-// pycma 4.4.0 defaults read from live instances (shared/reference/cmaes.md, table T5).
+// pycma 4.4.0 defaults, read from live pycma instances (`cma.CMAEvolutionStrategy(...).sp`).
 constexpr PycmaRow kPycma[] = {
     {2, 6, 3, 2.02861, 0.57317, 1.57317, 0.62455, 0.154815, 0.085593, -2.20732},
     {4, 8, 4, 2.60018, 0.47918, 1.47918, 0.50000, 0.065167, 0.063977, -2.01860},

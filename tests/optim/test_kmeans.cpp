@@ -6,7 +6,10 @@
 #include <string>
 #include <vector>
 
-#include <toorad/toorad.hpp>
+#include <toorad/core/check.hpp>
+#include <toorad/core/parallel.hpp>
+#include <toorad/core/random.hpp>
+#include <toorad/optim/kmeans.hpp>
 
 #include "support/invalid_argument.hpp"
 
@@ -79,7 +82,7 @@ TEST_CASE("kmeans: tiny sets reach the brute-force optimum", "[kmeans]") {
     const int n = 4 + static_cast<int>(rng.uniform_int(4));  // 4..7 points
     const int k = 2 + static_cast<int>(rng.uniform_int(2));  // 2..3 clusters
     Eigen::MatrixXd x(2, n);
-    for (Eigen::Index j = 0; j < n; ++j) x.col(j) = Eigen::Vector2d(rng.uniform(), rng.uniform());
+    for (Eigen::Index j = 0; j < n; ++j) x.col(j) = Eigen::Vector2d{rng.uniform(), rng.uniform()};
     KmeansOptions options;
     options.seed = static_cast<std::uint64_t>(t);
     const auto r = kmeans(x, k, options);
@@ -122,7 +125,7 @@ TEST_CASE("kmeans: separated blobs give back their centres", "[kmeans]") {
 TEST_CASE("kmeans: deterministic for a seed and for any thread count", "[kmeans]") {
   Rng rng(13);
   Eigen::Matrix<double, 3, Eigen::Dynamic> x(3, 2000);
-  for (Eigen::Index j = 0; j < x.cols(); ++j) x.col(j) = Eigen::Vector3d(rng.uniform(), rng.uniform(), rng.uniform());
+  for (Eigen::Index j = 0; j < x.cols(); ++j) x.col(j) = Eigen::Vector3d{rng.uniform(), rng.uniform(), rng.uniform()};
   KmeansOptions options;
   options.seed = 99;
   options.n_init = 6;

@@ -2,7 +2,15 @@
 
 #include <cmath>
 
-#include <toorad/toorad.hpp>
+#include <toorad/core/random.hpp>
+#include <toorad/core/types.hpp>
+#include <toorad/geometry/box.hpp>
+#include <toorad/geometry/capsule.hpp>
+#include <toorad/geometry/collision_world.hpp>
+#include <toorad/robot/pr2_collision.hpp>
+#include <toorad/robot/pr2_model.hpp>
+#include <toorad/robot/robot_placement.hpp>
+#include <toorad/robot/serial_chain.hpp>
 
 #include "robot/robot_test_support.hpp"
 #include "support/alloc_guard.hpp"
@@ -55,7 +63,7 @@ TEST_CASE("robot: every posed primitive carries the bounding sphere of its posed
   const Pr2Model<double> model;
   Rng rng(7);
   for (int t = 0; t < 50; ++t) {
-    const RobotConfig<double> c(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-M_PI, M_PI), 0.1);
+    const RobotConfig<double> c{rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-M_PI, M_PI), 0.1};
     SerialChainData<double, 8> data;
     forward_kinematics(model.chain(), random_pr2_config(model, rng), data);
     Pr2Shapes<double> posed;

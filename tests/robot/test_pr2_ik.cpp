@@ -3,7 +3,11 @@
 #include <cmath>
 #include <memory>
 
-#include <toorad/toorad.hpp>
+#include <toorad/core/random.hpp>
+#include <toorad/core/types.hpp>
+#include <toorad/robot/pr2_ik.hpp>
+#include <toorad/robot/pr2_model.hpp>
+#include <toorad/robot/serial_chain.hpp>
 
 #include "robot/robot_test_support.hpp"
 #include "support/alloc_guard.hpp"
@@ -66,7 +70,7 @@ TEST_CASE("robot: IK at the true upper-arm roll finds the true configuration", "
       check_solutions(model, *out, X, q[0]);
       two_or_more += n >= 2;
     }
-    // pr2.md §6.2: with the hard limits about 97 % of poses have 1 solution per free value.
+    // As IKFast's PR2 solver: with the hard limits about 97 % of poses have 1 solution per free value.
     if (set == Pr2LimitSet::Hard) CHECK(two_or_more < 3000 * 0.06);
   }
 }
@@ -103,7 +107,7 @@ TEST_CASE("robot: the 0.1 rad sweep finds the true configuration when it passes 
     check_solutions(model, *out, X, q[0]);
     solutions += n;
   }
-  // pr2.md §6.2: about 30 in-limit solutions per pose over the sweep.
+  // As IKFast's PR2 solver: about 30 in-limit solutions per pose over the sweep.
   CHECK(solutions / poses > 20);
   CHECK(solutions / poses < 40);
   // Sweeping the pan instead also finds it when the grid passes through the true pan.

@@ -3,7 +3,10 @@
 #include <cmath>
 #include <string>
 
-#include <toorad/toorad.hpp>
+#include <toorad/core/random.hpp>
+#include <toorad/core/types.hpp>
+#include <toorad/robot/pr2_model.hpp>
+#include <toorad/robot/serial_chain.hpp>
 
 #include "robot/robot_test_support.hpp"
 #include "support/alloc_guard.hpp"
@@ -135,7 +138,7 @@ TEST_CASE("robot: PR2 collision primitives are well formed", "[robot]") {
     }
     arm += p.link >= 1;
   }
-  CHECK(arm == 8);  // 3 capsules, 3 spheres, 2 boxes on the arm (pr2.md §6.5)
+  CHECK(arm == 8);  // 3 capsules, 3 spheres, 2 boxes on the arm (docs/robot.md)
 }
 
 TEST_CASE("robot: a general serial chain with an oblique axis and prismatic and fixed joints", "[robot]") {

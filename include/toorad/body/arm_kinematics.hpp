@@ -14,7 +14,7 @@ namespace toorad {
 
 /// Arm configuration (a0, a1, a2, a3) [rad]: a0 abduction, a1 rotation about the vertical after
 /// abduction (toward the midline), a2 forward flexion, a3 elbow flexion. Upper-arm roll, wrist and
-/// hand are held at 0. The same a gives mirror-image poses of the two arms (DESIGN.md §2).
+/// hand are held at 0. The same a gives mirror-image poses of the two arms (docs/conventions.md).
 template <class Scalar>
 using ArmConfig = Vec<Scalar, 4>;
 

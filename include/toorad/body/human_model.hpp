@@ -63,7 +63,7 @@ constexpr std::array<BodyPart, 3> arm_parts(Side side) noexcept {
              : std::array<BodyPart, 3>{BodyPart::RightUpperArm, BodyPart::RightForearm, BodyPart::RightHand};
 }
 
-/// Immutable capsule model of a seated person in W (DESIGN.md §2), built from measurements.
+/// Immutable capsule model of a seated person in W (docs/conventions.md), built from measurements.
 ///
 /// The rest pose has both arms hanging along −z (arm configuration a = 0). Torso capsules follow
 /// the midline up from the pelvis origin (shoulder_above_pelvis_m below the shoulder joints); the

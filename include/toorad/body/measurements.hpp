@@ -20,7 +20,7 @@ struct ArmMeasurements {
   Scalar fist_radius_m = Scalar(0.042);                ///< fist sphere, also the hand capsule's distal radius
 };
 
-/// The whole seated person. World frame W (DESIGN.md §2): origin on the floor at the wheelchair
+/// The whole seated person. World frame W (docs/conventions.md): origin on the floor at the wheelchair
 /// reference point, +x the way the person faces, +y the person's left, +z up.
 template <class Scalar>
 struct BodyMeasurements {

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// The dressing executor: the authors' 20 Hz Cartesian PD controller (toorad-facts §12) with a
-/// safety supervisor, written as a controller that sees only the hardware interface's State and
+/// The dressing executor: the authors' 20 Hz Cartesian PD controller (the authors' public code, hrl-assistive's
+/// hrl_dressing) with a safety supervisor, written as a controller that sees only the hardware interface's State and
 /// writes a Command, tick by tick, on the caller's clock.
 ///
 /// Each tick, in this order:
@@ -96,7 +96,7 @@ constexpr const char* to_string(ExecutorPhase p) noexcept {
   return "?";
 }
 
-/// The controller's parameters (defaults: the authors' executor and the safety limits).
+/// The controller's parameters (defaults: the authors' executor and toorad's safety limits, docs/control.md).
 struct ExecutorOptions {
   double rate_hz = 20;              ///< nominal control rate
   double kp = 0.14, kd = 0.1;       ///< PD gains on the planar error

@@ -100,7 +100,9 @@ class PersonMotion {
                      " draws more than ", kMaxJerks, " jerks");
         Jerk& j = jerks_[static_cast<std::size_t>(jerk_count_++)];
         j.start_s = t;
-        j.axis = random_unit(rng) * options.jerk_amplitude_rad * rng.uniform(0.5, 1);
+        const double size = rng.uniform(0.5, 1);  // before the axis (see random_unit)
+        const Vec<double, 3> axis = random_unit(rng);
+        j.axis = axis * options.jerk_amplitude_rad * size;
       }
     }
   }
@@ -154,7 +156,14 @@ class PersonMotion {
     Vec<double, 3> axis = Vec<double, 3>::Zero();  ///< rotation vector at the peak [rad]
   };
   static Vec<double, 3> random_unit(Rng& rng) noexcept {
-    Vec<double, 3> v(rng.normal(), rng.normal(), rng.normal());
+    // One statement per draw: the order in which a call's arguments or an operator's operands are
+    // evaluated is unspecified in C++ (g++ and clang++ differ), and the motion must not depend on
+    // the compiler. z, y, x (and a jerk's size before its axis) is the order that every figure of
+    // the docs was drawn in.
+    const double z = rng.normal();
+    const double y = rng.normal();
+    const double x = rng.normal();
+    const Vec<double, 3> v(x, y, z);
     const double n = v.norm();
     return n > 1e-12 ? Vec<double, 3>(v / n) : Vec<double, 3>::UnitX();
   }

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// TOORAD's objective for one subtask at one arm configuration a (DESIGN.md §3):
+/// TOORAD's objective for one subtask at one arm configuration a (docs/dressing.md):
 ///   F = −ζ·C_t − η·C_s + γ·R_r,   R_r = α·R_reach + β·R_manip (the robot search's best),
 /// with ζ = 0.5, η = 5, γ = 1 (α = 10, β = 1 in RobotSearchOptions). The mid level minimizes the
 /// cost J, which is −F for a configuration the person can hold and the robot reaches, and a graded

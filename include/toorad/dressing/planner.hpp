@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The TOORAD planner: the three levels of the method (DESIGN.md §3) over a person's profile.
+/// The TOORAD planner: the three levels of the method (docs/dressing.md) over a person's profile.
 ///
 /// Per distinct subtask (a side, a part, and whether the other arm is already in its sleeve, which
 /// puts the stretch anchor on that shoulder's top):
@@ -71,7 +71,7 @@ struct PlannerBudget {
     o.sigma = RobotConfig<double>(0.05, 0.05, 5 * M_PI / 180, 0.01);
     return o;
   }
-  /// The paper's numbers (DESIGN.md §3).
+  /// The paper's numbers (docs/dressing.md).
   static PlannerBudget paper() { return PlannerBudget{}; }
   /// A quick budget: 5° grid, 6 × 5 arm candidates per seed, 8 × 6 robot candidates per seed, a
   /// 20-iteration refinement.

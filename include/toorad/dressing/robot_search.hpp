@@ -13,8 +13,8 @@
 ///  - no goal reached: 1 + e/(1 + e) ∈ [1, 2), e = how far the first goal lies beyond the arm's
 ///    reach sphere [m] (closer is better).
 /// θ is periodic (searched on a circle, reported in [−π, π)); x, y are bounded; z lies in the
-/// torso lift's range. Per-axis initial steps are the intended σ of the authors' code (toorad-facts
-/// §5: their code never used them).
+/// torso lift's range. Per-axis initial steps are the intended σ of the authors' code (their code set
+/// them but never used them).
 
 #include <algorithm>
 #include <array>
@@ -82,7 +82,7 @@ CmaesOptions<Scalar> robot_cmaes_options(const Pr2Model<Scalar>& model, const Ro
   c.upper << o.xy_bound, o.xy_bound, Scalar(M_PI), model.upper()[0];
   c.periodic = {2};
   c.max_iterations = o.iterations;
-  // The authors' stopping rules (toorad-facts §5); with 20 iterations they rarely act.
+  // The authors' stopping rules; with 20 iterations they rarely act.
   c.tol_fun = Scalar(1e-3);
   c.tol_hist_fun = Scalar(1e-12);
   c.tol_x = Scalar(5e-4);

@@ -3,7 +3,7 @@
 /// The gown's stretch constraint between subtasks: once one arm is in its sleeve, the gown runs from
 /// that shoulder's top across the back to the other sleeve, so every later tool goal must stay
 /// within reach of it — hard limit 0.50 m, with a soft cost on the excess over 0.46 m
-/// (reference/toorad-facts.md §4).
+/// (the authors' numbers).
 
 #include <algorithm>
 #include <cmath>

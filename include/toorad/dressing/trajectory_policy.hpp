@@ -17,7 +17,7 @@
 /// Between waypoints the tool moves on straight segments, position linear and orientation by
 /// slerp, the same path the cloth trial pulls along (cloth/sleeve_trial.hpp, tool_pose_along). The
 /// authors' goals instead kept each segment's start orientation and jumped from the forearm end to
-/// the upper-arm line when the elbow is bent (reference/toorad-facts.md §3.3); toorad does not.
+/// the upper-arm line when the elbow is bent; toorad does not.
 
 #include <algorithm>
 #include <array>
@@ -44,7 +44,7 @@ struct TrajectoryPolicy {
   Scalar shoulder_top_height = Scalar(0.1);     ///< final waypoint above the shoulder joint [m]
   /// The tool frame's origin in the PR2's r_gripper_tool_frame G [m]; T is G turned by +90° about
   /// G's z for the person's right arm (tool x = gripper y) and by −90° for the left (the authors'
-  /// gripper_B_tool, toorad-facts §3.3).
+  /// gripper_B_tool).
   Vec<Scalar, 3> p_GT = Vec<Scalar, 3>(Scalar(0.0303), 0, Scalar(-0.03875));
 };
 

@@ -4,7 +4,7 @@
 /// with front, side and top views, part labels and a scale bar — for people to follow, not for
 /// speed.
 ///
-/// Views (W as in DESIGN.md §2: +x the way the person faces, +y their left, +z up):
+/// Views (W as in docs/conventions.md: +x the way the person faces, +y their left, +z up):
 /// - Front: seen from ahead of the person; screen right = +y (their left), up = +z.
 /// - Side: seen from the person's right; screen right = +x (where they face), up = +z.
 /// - Top: seen from above; screen right = +y, screen down = +x (they face down the page, so the

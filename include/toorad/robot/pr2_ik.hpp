@@ -4,7 +4,7 @@
 /// the model's limits that puts r_gripper_tool_frame at a pose, with one redundant joint swept.
 ///
 /// With the upper-arm roll q3 fixed (the default free joint, as TOORAD's IKFast used it) the arm
-/// solves in closed form (reference: pr2.md §6.3): the wrist centre w = p − d·R·e_x fixes one
+/// solves in closed form (docs/robot.md): the wrist centre w = p − d·R·e_x fixes one
 /// quadratic in cos(q4); each root gives q4 = ±acos, then the lift q2 from a 2×2 linear system, the
 /// pan q1 from two atan2, and the spherical wrist (q5, q6, q7) from an X-Y-X Euler split of
 /// M = (Rz(q1)·Ry(q2)·Rx(q3)·Ry(q4))ᵀ·R — at most 8 solutions per free value. With the pan q1

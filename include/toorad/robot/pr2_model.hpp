@@ -8,6 +8,12 @@
 /// wrist roll) [m, rad]. Every joint origin on the chain has rpy = 0, so all link frames are
 /// parallel at q = 0, where the tool frame is at (0.951, −0.188, 0.790675) in base_footprint with
 /// identity orientation; its x axis points out of the palm between the fingers.
+///
+/// Origin of the numbers (data, BSD-licensed): the PR2's URDF as published in moveit_resources
+/// (`pr2_description/urdf/robot.xml`, commit ef5836dd, package moveit_resources_pr2_description,
+/// BSD), the xacro output of Willow Garage's pr2_description (PR2/pr2_common, BSD); its torso and
+/// arm joints equal pr2_common's xacro sources at 1.13.1. The collision primitives are toorad's
+/// own, chosen to enclose the URDF's collision meshes.
 
 #include <algorithm>
 #include <array>
@@ -62,7 +68,7 @@ class Pr2Model {
   using Chain = SerialChain<Scalar, kJoints>;
   using Config = Vec<Scalar, kJoints>;
 
-  /// Geometry of the arm (pr2_kinematics.md §1) [m].
+  /// Geometry of the arm, from the URDF's joint origins [m].
   static constexpr Scalar kShoulderOffset = Scalar(0.1);  ///< a: pan axis → lift/roll point
   static constexpr Scalar kUpperArm = Scalar(0.4);        ///< L1: lift/roll point → elbow
   static constexpr Scalar kForearm = Scalar(0.321);       ///< L2: elbow → wrist centre
@@ -176,7 +182,7 @@ class Pr2Model {
         return false;
     return true;
   }
-  /// Coarse collision primitives (pr2_kinematics.md §3, conservative against the URDF meshes): the
+  /// Coarse collision primitives (toorad's, conservative against the URDF's meshes): the
   /// base (4 boxes + bellows), the torso (2 boxes), and per arm link capsules, spheres and the
   /// closed-gripper box.
   const std::array<Pr2CollisionPrimitive<Scalar>, kPrimitives>& primitives() const noexcept { return primitives_; }
