@@ -101,6 +101,10 @@ add_test(NAME "examples: toorad_plan exits 2 on a bad budget"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan> "-DARGS=--budget;slow"
                  -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=--budget 'slow': must be paper or fast"
                  -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
+add_test(NAME "examples: toorad_plan exits 2 on a bad view list"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan> "-DARGS=--views;front,front"
+                 -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=--views 'front,front': must name front, side or top"
+                 -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
 
 toorad_add_example(toorad_execute)
 set(_toorad_fixture_plan ${PROJECT_SOURCE_DIR}/tests/data/plan-50th-percentile-fast.json)

@@ -1,12 +1,14 @@
 // The main job: plans robot-assisted dressing for one person.
 //
 //   toorad_plan [--profile P.json] [--budget paper|fast] [--threads N] [--seed S] [--out DIR]
-//               [--maps DIR | --no-maps]
+//               [--maps DIR | --no-maps] [--views front,side,top]
 //
 // Without arguments: the built-in 50th-percentile profile, the `fast` budget, the shipped sleeve
 // maps (examples/data/feasibility/), output in the current directory: plan.json, plan.svg and
-// plan_<subtask>.svg per subtask of the chosen sequence. Prints a short summary. Exit codes: 0 a
-// plan, 2 bad input, 3 no feasible plan (the reason is printed).
+// plan_<subtask>.svg per subtask of the chosen sequence, each with the views --views names (default
+// all three). Prints a short summary. Exit codes: 0 a plan, 2 bad input, 3 no feasible plan (the
+// reason is printed).
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -44,7 +46,28 @@ struct Arguments {
   std::string out = ".";
   std::string maps = TOORAD_FEASIBILITY_DATA_DIR;
   bool use_maps = true;
+  std::array<bool, 3> views = {true, true, true};  ///< front, side, top
 };
+
+/// "front,top" → {true, false, true}; each name once, at least one.
+std::array<bool, 3> parse_views(const std::string& list) {
+  static constexpr const char* kNames[3] = {"front", "side", "top"};
+  std::array<bool, 3> views = {false, false, false};
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t end = list.find(',', start);
+    const std::string name = list.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    int found = -1;
+    for (int v = 0; v < 3; ++v)
+      if (name == kNames[v]) found = v;
+    if (found < 0 || views[static_cast<std::size_t>(found)])
+      throw toorad::InvalidArgument("--views '" + list + "': must name front, side or top, each at most once");
+    views[static_cast<std::size_t>(found)] = true;
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return views;
+}
 
 Arguments parse(int argc, char** argv) {
   Arguments a;
@@ -68,10 +91,12 @@ Arguments parse(int argc, char** argv) {
       a.maps = next();
     } else if (arg == "--no-maps") {
       a.use_maps = false;
+    } else if (arg == "--views") {
+      a.views = parse_views(next());
     } else if (arg == "--help" || arg == "-h") {
       std::printf(
           "usage: toorad_plan [--profile P.json] [--budget paper|fast] [--threads N] [--seed S] [--out DIR]\n"
-          "                   [--maps DIR | --no-maps]\n");
+          "                   [--maps DIR | --no-maps] [--views front,side,top]\n");
       std::exit(0);
     } else {
       throw toorad::InvalidArgument("unknown argument '" + arg + "' (see --help)");
@@ -143,7 +168,8 @@ int main(int argc, char** argv) {
     const toorad::PlanFileInfo info{profile.name, toorad::profile_hash(profile)};
     write_file(args.out + "/plan.json", toorad::write_plan(plan, info).dump(2) + "\n");
     if (plan.feasible()) {
-      const toorad::SvgOptions svg;
+      toorad::SvgOptions svg;
+      svg.views = args.views;
       write_file(args.out + "/plan.svg",
                  toorad::render_svg(toorad::plan_scene(problem.human, problem.wheelchair, problem.robot, plan), svg));
       for (int index : plan.sequences[static_cast<std::size_t>(plan.best)].plans) {

@@ -1,10 +1,10 @@
 #pragma once
 /// @file
-/// The capacitive proximity sensor of the authors' dressing tool (the authors' public code, hrl-assistive's
-/// hrl_dressing): the raw capacitance c falls as the arm comes closer; with baseline b (the mean far-from-the-arm
-/// reading taken when zeroing), x = max(b − c, −3.5) and the distance is d = 1.101 / (x + 6.187) m (the "new slim
-/// tool"). The −3.5 clamp caps d at 1.101 / 2.687 ≈ 0.41 m; the tool is used within about 0.10 m, beyond which a
-/// reading is reported invalid.
+/// The capacitive proximity sensor of the authors' dressing tool (their public code, hrl-assistive's
+/// hrl_dressing package): the raw capacitance c falls as the arm comes closer; with baseline b (the
+/// mean far-from-the-arm reading taken when zeroing), x = max(b − c, −3.5) and the distance is
+/// d = 1.101 / (x + 6.187) m (the "new slim tool"). The −3.5 clamp caps d at 1.101 / 2.687 ≈ 0.41 m;
+/// the tool is used within about 0.10 m, beyond which a reading is reported invalid.
 
 #include <algorithm>
 #include <cmath>

@@ -1,8 +1,9 @@
 #pragma once
 /// @file
-/// The dressing executor: the authors' 20 Hz Cartesian PD controller (the authors' public code, hrl-assistive's
-/// hrl_dressing) with a safety supervisor, written as a controller that sees only the hardware interface's State and
-/// writes a Command, tick by tick, on the caller's clock.
+/// The dressing executor: the authors' 20 Hz Cartesian PD controller (their public code,
+/// hrl-assistive's hrl_dressing package) with a safety supervisor, written as a controller that
+/// sees only the hardware interface's State and writes a Command, tick by tick, on the caller's
+/// clock.
 ///
 /// Each tick, in this order:
 ///  1. Supervisor (latches a stop in the same tick): run-stop pressed; F/T reading invalid or
