@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <toorad/body.hpp>
+#include <toorad/core/constants.hpp>
 #include <toorad/core/random.hpp>
 
 namespace {
@@ -48,7 +49,7 @@ void BM_ConfigurationHotPath(benchmark::State& state) {
   const toorad::HumanModel<double> model;
   const toorad::Wheelchair<double> chair;
   toorad::RangeOfMotion<double> rom;
-  rom.forearm_elevation_tolerance_rad = 30 * M_PI / 180;
+  rom.forearm_elevation_tolerance_rad = 30 * toorad::kPi / 180;
   const auto configs = grid_sample();
   toorad::ArmPose<double> pose;
   std::size_t i = 0, feasible = 0;

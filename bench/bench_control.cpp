@@ -14,11 +14,11 @@
 #include <toorad/control/person_motion.hpp>
 #include <toorad/control/plan_execution.hpp>
 #include <toorad/core/types.hpp>
-#include <toorad/dressing/planned_subtask.hpp>
+#include <toorad/dressing/executable_subtask.hpp>
 #include <toorad/dressing/planner.hpp>
+#include <toorad/dressing/planner_problem.hpp>
 #include <toorad/dressing/sleeve_labeller.hpp>
 #include <toorad/io/plan_json.hpp>
-#include <toorad/io/planner_problem.hpp>
 #include <toorad/io/profile_json.hpp>
 
 #ifndef TOORAD_TEST_DATA_DIR
@@ -28,7 +28,7 @@
 namespace {
 
 struct Rig {
-  toorad::PlanFile plan = toorad::load_plan(TOORAD_TEST_DATA_DIR "/plan-50th-percentile-fast.json");
+  toorad::ExecutablePlan plan = toorad::load_plan(TOORAD_TEST_DATA_DIR "/plan-50th-percentile-fast.json");
   toorad::PlannerProblem problem = toorad::planner_problem(toorad::default_profile());
   toorad::MockPr2 mock{problem.robot, problem.human};
   std::unique_ptr<toorad::DressingExecutor> executor = std::make_unique<toorad::DressingExecutor>(problem.robot);
@@ -62,7 +62,7 @@ BENCHMARK(BM_SubtaskTremor)->Unit(benchmark::kMillisecond);
 // hardware state in the middle of the plan's first subtask.
 void BM_ExecutorTick(benchmark::State& state) {
   Rig rig;
-  const toorad::PlannedSubtask& p = rig.plan.subtasks[0];
+  const toorad::ExecutableSubtask& p = rig.plan.subtasks[0];
   rig.executor->start(toorad::gripper_goals_in_base(p), p.joint_path);
   toorad::State s;
   s.position[0] = p.robot[3];

@@ -10,17 +10,20 @@
 #include <toorad/body/arm_kinematics.hpp>
 #include <toorad/body/human_model.hpp>
 #include <toorad/body/range_of_motion.hpp>
+#include <toorad/body/subtask.hpp>
 #include <toorad/body/wheelchair.hpp>
 #include <toorad/control/hardware_interface.hpp>
+#include <toorad/core/constants.hpp>
 #include <toorad/core/parallel.hpp>
 #include <toorad/core/random.hpp>
+#include <toorad/dressing/arm_feasibility.hpp>
+#include <toorad/dressing/arm_grid.hpp>
+#include <toorad/dressing/arm_seeds.hpp>
 #include <toorad/dressing/dressing_scene.hpp>
-#include <toorad/dressing/feasibility.hpp>
 #include <toorad/dressing/objective.hpp>
 #include <toorad/dressing/planner.hpp>
-#include <toorad/dressing/subtask.hpp>
+#include <toorad/dressing/planner_problem.hpp>
 #include <toorad/dressing/trajectory_policy.hpp>
-#include <toorad/io/planner_problem.hpp>
 #include <toorad/io/profile_json.hpp>
 #include <toorad/neighbors/radius_classifier.hpp>
 
@@ -28,7 +31,7 @@ namespace {
 
 using A = toorad::ArmConfig<double>;
 
-double deg(double d) { return d * M_PI / 180.0; }
+double deg(double d) { return d * toorad::kPi / 180.0; }
 
 // The 50th-percentile left arm with its profile's forearm window, the wheelchair, an anchor at the
 // right shoulder's top, and a sleeve map of 20,000 labelled configurations spread over the box

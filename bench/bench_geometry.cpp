@@ -13,6 +13,7 @@
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/narrowphase/distance.h>
 
+#include <toorad/core/constants.hpp>
 #include <toorad/core/random.hpp>
 #include <toorad/geometry/capsule.hpp>
 #include <toorad/geometry/convex_distance.hpp>
@@ -96,8 +97,9 @@ std::vector<toorad::OrientedBox<double>> make_boxes() {
   toorad::Rng rng(43);
   std::vector<toorad::OrientedBox<double>> boxes(2 * kPairs);
   for (auto& b : boxes) {
-    b.X_WB.linear() = Eigen::AngleAxisd(rng.uniform(0, M_PI), V3(rng.normal(), rng.normal(), rng.normal()).normalized())
-                          .toRotationMatrix();
+    b.X_WB.linear() =
+        Eigen::AngleAxisd(rng.uniform(0, toorad::kPi), V3(rng.normal(), rng.normal(), rng.normal()).normalized())
+            .toRotationMatrix();
     b.X_WB.translation() = V3(rng.uniform(-0.6, 0.6), rng.uniform(-0.6, 0.6), rng.uniform(-0.6, 0.6));
     b.half_size = V3(rng.uniform(0.02, 0.2), rng.uniform(0.02, 0.2), rng.uniform(0.02, 0.2));
   }

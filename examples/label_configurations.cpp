@@ -18,11 +18,13 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <toorad/body/human_model.hpp>
 #include <toorad/body/range_of_motion.hpp>
+#include <toorad/body/subtask.hpp>
 #include <toorad/body/wheelchair.hpp>
 #include <toorad/cloth/xpbd_cloth.hpp>
 #include <toorad/core/check.hpp>
@@ -30,7 +32,6 @@
 #include <toorad/core/parallel.hpp>
 #include <toorad/core/version.hpp>
 #include <toorad/dressing/sleeve_labeller.hpp>
-#include <toorad/dressing/subtask.hpp>
 #include <toorad/io/feasibility_dataset.hpp>
 #include <toorad/io/profile_json.hpp>
 
@@ -63,14 +64,14 @@ Arguments parse(int argc, char** argv) {
       a.profile = next();
     } else if (arg == "--side") {
       const std::string v = next();
-      if (v != "left" && v != "right") throw toorad::InvalidArgument("--side '" + v + "': must be left or right");
-      a.side = v == "left" ? toorad::Side::Left : toorad::Side::Right;
+      const std::optional<toorad::Side> side = toorad::parse_side(v);
+      if (!side) throw toorad::InvalidArgument("--side '" + v + "': must be left or right");
+      a.side = *side;
     } else if (arg == "--subtask") {
       const std::string v = next();
-      if (v == "all") a.kind = toorad::SubtaskKind::WholeArm;
-      else if (v == "forearm") a.kind = toorad::SubtaskKind::Forearm;
-      else if (v == "upper_arm") a.kind = toorad::SubtaskKind::UpperArm;
-      else throw toorad::InvalidArgument("--subtask '" + v + "': must be all, forearm or upper_arm");
+      const std::optional<toorad::SubtaskKind> kind = toorad::parse_subtask_kind(v);
+      if (!kind) throw toorad::InvalidArgument("--subtask '" + v + "': must be all, forearm or upper_arm");
+      a.kind = *kind;
     } else if (arg == "--samples") {
       a.samples = static_cast<int>(parse_integer(arg, next(), 1, 100000000));
     } else if (arg == "--seed") {

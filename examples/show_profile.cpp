@@ -22,9 +22,10 @@
 #include <toorad/body/self_collision.hpp>
 #include <toorad/body/wheelchair.hpp>
 #include <toorad/core/check.hpp>
+#include <toorad/core/constants.hpp>
 #include <toorad/io/profile_json.hpp>
-#include <toorad/io/svg.hpp>
-#include <toorad/io/svg_person.hpp>
+#include <toorad/viz/svg.hpp>
+#include <toorad/viz/svg_person.hpp>
 
 #include "cli.hpp"
 
@@ -90,8 +91,8 @@ std::string assess(const toorad::HumanModel<double>& model, const toorad::Profil
   if (rom.feasible) {
     os << "inside its range of motion";
   } else {
-    os << "outside its range of motion (" << to_string(rom.first_violated) << " by " << rom.violation * 180 / M_PI
-       << " deg)";
+    os << "outside its range of motion (" << to_string(rom.first_violated) << " by "
+       << rom.violation * 180 / toorad::kPi << " deg)";
   }
   const auto self = toorad::check_self_collision(model, pose);
   if (self.colliding)
@@ -127,7 +128,7 @@ int main(int argc, char** argv) {
   std::optional<toorad::Wheelchair<double>> chair;
   if (profile.wheelchair) chair.emplace(*profile.wheelchair);
 
-  const toorad::ArmConfig<double> a = args.pose_deg * (M_PI / 180);
+  const toorad::ArmConfig<double> a = args.pose_deg * (toorad::kPi / 180);
   const toorad::ArmConfig<double> rest = toorad::ArmConfig<double>::Zero();
   toorad::ArmPose<double> left, right;
   toorad::arm_forward_kinematics(model, toorad::Side::Left, args.left ? a : rest, left);

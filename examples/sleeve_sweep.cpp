@@ -28,10 +28,11 @@
 #include <toorad/cloth/sleeve_trial.hpp>
 #include <toorad/cloth/xpbd_cloth.hpp>
 #include <toorad/core/check.hpp>
+#include <toorad/core/constants.hpp>
 #include <toorad/core/parallel.hpp>
 #include <toorad/core/types.hpp>
 #include <toorad/geometry/capsule.hpp>
-#include <toorad/io/svg_sleeve_map.hpp>
+#include <toorad/viz/svg_sleeve_map.hpp>
 
 namespace {
 
@@ -170,7 +171,7 @@ int main(int argc, char** argv) {
   std::atomic<std::size_t> done{0};
   toorad::parallel_for(&pool, trials.size(), [&](std::size_t k) {
     Trial& t = trials[k];
-    const auto arm = forearm_at(t.angle_deg * M_PI / 180);
+    const auto arm = forearm_at(t.angle_deg * toorad::kPi / 180);
     toorad::ClothData<double> data(model);
     const auto result = toorad::run_sleeve_trial(model, data, sleeve, arm, toorad::straight_pull_path(arm, t.y, t.z));
     t.outcome = result.outcome();

@@ -22,14 +22,14 @@
 #include <toorad/control/person_motion.hpp>
 #include <toorad/control/plan_execution.hpp>
 #include <toorad/core/check.hpp>
-#include <toorad/dressing/planned_subtask.hpp>
+#include <toorad/dressing/executable_subtask.hpp>
 #include <toorad/dressing/planner.hpp>
+#include <toorad/dressing/planner_problem.hpp>
 #include <toorad/dressing/trajectory_policy.hpp>
 #include <toorad/io/execution_json.hpp>
 #include <toorad/io/plan_json.hpp>
-#include <toorad/io/planner_problem.hpp>
 #include <toorad/io/profile_json.hpp>
-#include <toorad/io/svg_execution.hpp>
+#include <toorad/viz/svg_execution.hpp>
 
 #include "cli.hpp"
 
@@ -80,7 +80,7 @@ Arguments parse(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   Arguments args;
-  toorad::PlanFile plan;
+  toorad::ExecutablePlan plan;
   toorad::Profile profile;
   toorad::ExecutionSettings settings;
   try {
@@ -116,7 +116,7 @@ int main(int argc, char** argv) {
               args.motion.c_str(), settings.faults.size(), static_cast<unsigned long long>(args.seed));
   try {
     for (std::size_t i = 0; i < plan.subtasks.size(); ++i) {
-      const toorad::PlannedSubtask& s = plan.subtasks[i];
+      const toorad::ExecutableSubtask& s = plan.subtasks[i];
       const toorad::SubtaskReport r = toorad::execute_subtask(mock, *executor, s, static_cast<int>(i), settings,
                                                               keep_traces ? &traces[i] : nullptr);
       runs.push_back({s.subtask, r});

@@ -14,21 +14,20 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <memory>
 #include <string>
 
+#include <toorad/body/subtask.hpp>
 #include <toorad/core/check.hpp>
+#include <toorad/core/constants.hpp>
 #include <toorad/core/parallel.hpp>
 #include <toorad/core/progress.hpp>
 #include <toorad/dressing/planner.hpp>
-#include <toorad/dressing/subtask.hpp>
-#include <toorad/io/feasibility_dataset.hpp>
+#include <toorad/dressing/planner_problem.hpp>
 #include <toorad/io/plan_json.hpp>
-#include <toorad/io/planner_problem.hpp>
 #include <toorad/io/profile_json.hpp>
-#include <toorad/io/svg.hpp>
-#include <toorad/io/svg_plan.hpp>
-#include <toorad/neighbors/radius_classifier.hpp>
+#include <toorad/io/sleeve_maps.hpp>
+#include <toorad/viz/svg.hpp>
+#include <toorad/viz/svg_plan.hpp>
 
 #include "cli.hpp"
 
@@ -117,30 +116,14 @@ int main(int argc, char** argv) {
   Arguments args;
   toorad::Profile profile;
   toorad::PlannerProblem problem;
-  std::array<std::unique_ptr<toorad::RadiusNeighborsClassifier<double, 4>>, 3> maps;
   try {
     args = parse(argc, argv);
     profile = args.profile.empty() ? toorad::default_profile() : toorad::load_profile(args.profile);
     problem = toorad::planner_problem(profile);
     if (args.use_maps) {
-      // The shipped maps were labelled on the 50th-percentile left arm; arm angles are
-      // mirror-symmetric, so they serve both arms of a symmetric model.
-      const std::string hash = toorad::model_hash(profile);
-      for (toorad::SubtaskKind kind :
-           {toorad::SubtaskKind::WholeArm, toorad::SubtaskKind::Forearm, toorad::SubtaskKind::UpperArm}) {
-        const std::string path = args.maps + "/50th-percentile-left-" + toorad::to_string(kind) + ".csv";
-        const toorad::FeasibilityDataset d = toorad::load_feasibility_dataset(path);
-        if (d.header.kind != kind)
-          throw toorad::InvalidArgument("'" + path + "' holds the " + toorad::to_string(d.header.kind) + " subtask");
-        if (d.header.model_hash != hash)
-          std::fprintf(stderr,
-                       "toorad_plan: note: %s was labelled for model %s, this profile's model is %s "
-                       "(label_configurations --profile makes a personalized map)\n",
-                       path.c_str(), d.header.model_hash.c_str(), hash.c_str());
-        maps[static_cast<std::size_t>(kind)] =
-            std::make_unique<toorad::RadiusNeighborsClassifier<double, 4>>(toorad::make_sleeve_map(d));
-        problem.sleeve_maps[static_cast<std::size_t>(kind)] = maps[static_cast<std::size_t>(kind)].get();
-      }
+      const toorad::SleeveMapsResult loaded = toorad::load_sleeve_maps(args.maps, profile);
+      for (const std::string& note : loaded.notes) std::fprintf(stderr, "toorad_plan: note: %s\n", note.c_str());
+      problem.sleeve_maps = loaded.maps;
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "toorad_plan: %s\n", e.what());
@@ -184,7 +167,7 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  constexpr double kDeg = 180 / M_PI;
+  constexpr double kDeg = 180 / toorad::kPi;
   for (const toorad::SequencePlan& s : plan.sequences) {
     std::printf("candidate");
     for (const toorad::Subtask& t : s.subtasks) std::printf(" %s", toorad::to_string(t).c_str());

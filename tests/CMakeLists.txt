@@ -50,6 +50,7 @@ toorad_add_test_module(optim SEPARATE_FILES)
 toorad_add_test_module(geometry)
 toorad_add_test_module(body)
 toorad_add_test_module(io)
+toorad_add_test_module(viz)
 toorad_add_test_module(robot)
 toorad_add_test_module(dexterity)
 toorad_add_test_module(ik_graph)
@@ -129,6 +130,16 @@ if(TOORAD_TREE_CHECKS)
       ${CMAKE_CURRENT_SOURCE_DIR}/support/references_fixture/bad_references.md)
   set_tests_properties("docs: the reference check rejects an outside reference" PROPERTIES
     PASS_REGULAR_EXPRESSION "3 reference\\(s\\) that a clone cannot follow")
+
+  # Every public header includes only its own module and lower layers (docs/architecture.md); the
+  # second test feeds the check a header that breaks the rule and expects it to fail.
+  add_test(NAME "architecture: includes follow the layers"
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/support/check_layers.py ${PROJECT_SOURCE_DIR}/include)
+  add_test(NAME "architecture: the layer check rejects an upward include"
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/support/check_layers.py
+      ${CMAKE_CURRENT_SOURCE_DIR}/support/layers_fixture/include)
+  set_tests_properties("architecture: the layer check rejects an upward include" PROPERTIES
+    PASS_REGULAR_EXPRESSION "2 include\\(s\\) that cross a layer the wrong way")
 
   # Every C++ file is formatted by .clang-format (clang-format 14, Debian 12's).
   find_program(TOORAD_CLANG_FORMAT NAMES clang-format-14 clang-format REQUIRED)

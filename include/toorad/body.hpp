@@ -7,6 +7,8 @@
 #include "toorad/body/gravity_torque.hpp"
 #include "toorad/body/human_model.hpp"
 #include "toorad/body/measurements.hpp"
+#include "toorad/body/profile.hpp"
 #include "toorad/body/range_of_motion.hpp"
 #include "toorad/body/self_collision.hpp"
+#include "toorad/body/subtask.hpp"
 #include "toorad/body/wheelchair.hpp"

@@ -3,14 +3,16 @@
 /// Module umbrella: the dressing method — subtasks, the trajectory policy, the stretch constraint,
 /// the feasibility of a person's arm configuration and the robot score.
 
+#include "toorad/dressing/arm_feasibility.hpp"
+#include "toorad/dressing/arm_grid.hpp"
+#include "toorad/dressing/arm_seeds.hpp"
 #include "toorad/dressing/dressing_scene.hpp"
-#include "toorad/dressing/feasibility.hpp"
+#include "toorad/dressing/executable_subtask.hpp"
 #include "toorad/dressing/objective.hpp"
-#include "toorad/dressing/planned_subtask.hpp"
 #include "toorad/dressing/planner.hpp"
+#include "toorad/dressing/planner_problem.hpp"
 #include "toorad/dressing/robot_reach_score.hpp"
 #include "toorad/dressing/robot_search.hpp"
 #include "toorad/dressing/sleeve_labeller.hpp"
 #include "toorad/dressing/stretch.hpp"
-#include "toorad/dressing/subtask.hpp"
 #include "toorad/dressing/trajectory_policy.hpp"

@@ -17,3 +17,4 @@
 #include "toorad/neighbors.hpp"
 #include "toorad/optim.hpp"
 #include "toorad/robot.hpp"
+#include "toorad/viz.hpp"

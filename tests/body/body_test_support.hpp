@@ -4,11 +4,12 @@
 #include <cmath>
 
 #include <toorad/body/arm_kinematics.hpp>
+#include <toorad/core/constants.hpp>
 #include <toorad/core/random.hpp>
 
 namespace toorad::test {
 
-inline double deg(double d) { return d * M_PI / 180.0; }
+inline double deg(double d) { return d * toorad::kPi / 180.0; }
 
 /// The pose of one arm of `model` (the 50th-percentile default if omitted).
 inline ArmPose<double> pose_of(Side side, const ArmConfig<double>& a,

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <toorad/body/arm_kinematics.hpp>
+#include <toorad/core/constants.hpp>
 #include <toorad/core/random.hpp>
 
 #include "body/body_test_support.hpp"
@@ -106,10 +107,10 @@ TEST_CASE("body: limb frames are right-handed with x along the limb and y horizo
 
 TEST_CASE("body: elevation and outward heading of limb directions", "[body]") {
   REQUIRE(elevation(V3(1, 0, 0)) == Approx(0.0).margin(1e-15));
-  REQUIRE(elevation(V3(1, 0, 1)) == Approx(M_PI / 4));
-  REQUIRE(elevation(V3(0, 0, -2)) == Approx(-M_PI / 2));
-  REQUIRE(outward_heading(Side::Left, V3(1, 1, 0)) == Approx(M_PI / 4));
-  REQUIRE(outward_heading(Side::Right, V3(1, -1, 0)) == Approx(M_PI / 4));
-  REQUIRE(outward_heading(Side::Left, V3(1, -1, 0)) == Approx(-M_PI / 4));
+  REQUIRE(elevation(V3(1, 0, 1)) == Approx(toorad::kPi / 4));
+  REQUIRE(elevation(V3(0, 0, -2)) == Approx(-toorad::kPi / 2));
+  REQUIRE(outward_heading(Side::Left, V3(1, 1, 0)) == Approx(toorad::kPi / 4));
+  REQUIRE(outward_heading(Side::Right, V3(1, -1, 0)) == Approx(toorad::kPi / 4));
+  REQUIRE(outward_heading(Side::Left, V3(1, -1, 0)) == Approx(-toorad::kPi / 4));
   REQUIRE(outward_heading(Side::Left, V3(0, 0, -1)) == 0.0);
 }

@@ -13,6 +13,7 @@
 #include <toorad/cloth/sleeve_outcome.hpp>
 #include <toorad/cloth/sleeve_trial.hpp>
 #include <toorad/cloth/xpbd_cloth.hpp>
+#include <toorad/core/constants.hpp>
 #include <toorad/core/parallel.hpp>
 #include <toorad/core/types.hpp>
 #include <toorad/geometry/capsule.hpp>
@@ -55,7 +56,7 @@ const Trial& trial() {
 std::vector<V3> ring(int n, double r, double x0, double dy = 0, double dz = 0) {
   std::vector<V3> p;
   for (int j = 0; j < n; ++j) {
-    const double phi = 2 * M_PI * j / n;
+    const double phi = 2 * toorad::kPi * j / n;
     p.emplace_back(x0, dy + r * std::sin(phi), dz + r * std::cos(phi));
   }
   return p;
@@ -87,12 +88,12 @@ TEST_CASE("sleeve: the tube has the requested openings and grip", "[cloth][sleev
     return l;
   };
   // A polygon inscribed in the circle: perimeter 2πR·sin(π/n)/(π/n).
-  const double inscribed = std::sin(M_PI / p.around) / (M_PI / p.around);
+  const double inscribed = std::sin(toorad::kPi / p.around) / (toorad::kPi / p.around);
   CHECK(perimeter(sleeve.armhole) == Approx(p.armhole_perimeter * inscribed).epsilon(1e-12));
   CHECK(perimeter(sleeve.cuff) == Approx(p.cuff_perimeter * inscribed).epsilon(1e-12));
   CHECK(sleeve.mesh.positions.row(0).minCoeff() == Approx(-p.length));
   // Gripped: armhole particles within half the jaw (arc) of the top, the top at the tool origin.
-  const double radius = p.armhole_perimeter / (2 * M_PI);
+  const double radius = p.armhole_perimeter / (2 * toorad::kPi);
   for (int i : sleeve.mesh.gripped) {
     const V3 q = sleeve.mesh.positions.col(i);
     CHECK(i < p.around);
@@ -100,7 +101,7 @@ TEST_CASE("sleeve: the tube has the requested openings and grip", "[cloth][sleev
   }
   CHECK(sleeve.mesh.gripped.size() == 10);  // arc 0.16 m at a 0.0152 m spacing: 5 on each side of the top
   // The two particles beside the top, half a step from it on either side of the plane y = 0.
-  const double half_step = M_PI / p.around;
+  const double half_step = toorad::kPi / p.around;
   CHECK(
       (sleeve.mesh.positions.col(0) - V3(0, radius * std::sin(half_step), radius * (std::cos(half_step) - 1))).norm() <
       1e-15);
@@ -198,7 +199,7 @@ TEST_CASE("sleeve: rim encirclement on constructed loops", "[cloth][sleeve]") {
   CHECK(encircles(arm.axis, reversed));  // either orientation
   // A loop tilted 60° from the axis' normal plane still goes round it.
   auto tilted = ring(24, 0.08, 0);
-  for (V3& p : tilted) p = Eigen::AngleAxisd(M_PI / 3, V3::UnitY()) * p + V3(0.15, 0, 0);
+  for (V3& p : tilted) p = Eigen::AngleAxisd(toorad::kPi / 3, V3::UnitY()) * p + V3(0.15, 0, 0);
   CHECK(encircles(arm.axis, tilted));
   // A collapsed loop (two strands on top of each other) encloses nothing.
   std::vector<V3> collapsed;
@@ -268,7 +269,7 @@ TEST_CASE("sleeve: the paper's best offset succeeds (T8a)", "[cloth][sleeve][tri
 
 TEST_CASE("sleeve: a far lateral offset misses (T8b)", "[cloth][sleeve][trial]") {
   // |Y| ≥ r_opening + r_fist + 0.05 m: the opening's radius (0.70 m / 2π) + 0.05 + 0.05.
-  const double y = trial().parameters.armhole_perimeter / (2 * M_PI) + 0.10;
+  const double y = trial().parameters.armhole_perimeter / (2 * toorad::kPi) + 0.10;
   CHECK(trial().run(y, 0.10).outcome() == SleeveOutcome::Missed);
   CHECK(trial().run(-y, 0.10).outcome() == SleeveOutcome::Missed);
 }

@@ -15,6 +15,7 @@
 #include <toorad/cloth/cloth_mesh.hpp>
 #include <toorad/cloth/sleeve.hpp>
 #include <toorad/cloth/xpbd_cloth.hpp>
+#include <toorad/core/constants.hpp>
 #include <toorad/core/types.hpp>
 #include <toorad/dressing/stretch.hpp>
 #include <toorad/geometry/capsule.hpp>
@@ -364,7 +365,7 @@ TEST_CASE("cloth: Coulomb friction on an incline (T7)", "[cloth][oracle]") {
   // Static: tan θ = 0.4 < μ_s = 0.5 holds.
   CHECK(std::abs(slide(std::atan(0.4), 0.5, 0.5, 2)) < 1e-3);
   // Sliding: a = g (sin θ − μ_k cos θ) at θ = 30°, μ = 0.2; s = a t²/2 over 1 s.
-  const double theta = M_PI / 6;
+  const double theta = toorad::kPi / 6;
   const double expected = kG * (std::sin(theta) - 0.2 * std::cos(theta));
   const double measured = 2 * slide(theta, 0.2, 0.2, 1.0);
   INFO("acceleration " << measured << " m/s², expected " << expected);

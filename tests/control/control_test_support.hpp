@@ -5,8 +5,8 @@
 #include <cstdint>
 
 #include <toorad/dressing/planner.hpp>
+#include <toorad/dressing/planner_problem.hpp>
 #include <toorad/io/plan_json.hpp>
-#include <toorad/io/planner_problem.hpp>
 #include <toorad/io/profile_json.hpp>
 
 #ifndef TOORAD_TEST_DATA_DIR
@@ -23,8 +23,8 @@ inline const PlannerProblem& control_problem() {
   return problem;
 }
 
-inline const PlanFile& control_plan() {
-  static const PlanFile plan = load_plan(TOORAD_TEST_DATA_DIR "/plan-50th-percentile-fast.json");
+inline const ExecutablePlan& control_plan() {
+  static const ExecutablePlan plan = load_plan(TOORAD_TEST_DATA_DIR "/plan-50th-percentile-fast.json");
   return plan;
 }
 

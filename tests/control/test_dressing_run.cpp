@@ -12,7 +12,7 @@
 #include <toorad/control/person_motion.hpp>
 #include <toorad/control/plan_execution.hpp>
 #include <toorad/core/types.hpp>
-#include <toorad/dressing/planned_subtask.hpp>
+#include <toorad/dressing/executable_subtask.hpp>
 #include <toorad/dressing/trajectory_policy.hpp>
 
 #include "control/control_test_support.hpp"
@@ -165,7 +165,7 @@ TEST_CASE("control: a run allocates nothing after set-up", "[control][alloc]") {
   ExecutionSettings settings;
   settings.motion.kind = PersonMotionKind::Tremor;
   settings.faults.add({FaultKind::CapacitiveDropout, 3, 3.2}).add({FaultKind::MissedTicks, 5, 5.1});
-  const PlannedSubtask& p = control_plan().subtasks[0];
+  const ExecutableSubtask& p = control_plan().subtasks[0];
   s.mock.set_scenario(mock_scenario(p, 0, settings));
   s.executor->start(gripper_goals_in_base(p), p.joint_path);
   long allocations = -1;
@@ -197,7 +197,7 @@ TEST_CASE("control: after a reset the executor resumes from the measured pose an
   Setup s;
   ExecutionSettings settings;
   settings.faults.add({FaultKind::FtSpike, 4.0, 4.1, 40});
-  const PlannedSubtask& p = control_plan().subtasks[0];
+  const ExecutableSubtask& p = control_plan().subtasks[0];
   s.mock.set_scenario(mock_scenario(p, 0, settings));
   s.executor->start(gripper_goals_in_base(p), p.joint_path);
   REQUIRE(s.mock.on_configure() == CallbackReturn::Success);

@@ -8,7 +8,7 @@
 #include <toorad/control/hardware_interface.hpp>
 #include <toorad/control/plan_execution.hpp>
 #include <toorad/core/types.hpp>
-#include <toorad/dressing/planned_subtask.hpp>
+#include <toorad/dressing/executable_subtask.hpp>
 
 #include "control/control_test_support.hpp"
 #include "support/invalid_argument.hpp"
@@ -27,7 +27,7 @@ struct Feed {
   std::int64_t t = 0;
   // At the plan's goal `at`.
   explicit Feed(std::size_t at = 0) {
-    const PlannedSubtask& p = control_plan().subtasks[0];
+    const ExecutableSubtask& p = control_plan().subtasks[0];
     s.position[0] = p.robot[3];
     s.position.tail<7>() = p.joint_path[at];
     s.velocity.setZero();
@@ -51,7 +51,7 @@ struct Controller {
   Command command;
   explicit Controller(const ExecutorOptions& o = {})
       : executor(std::make_unique<DressingExecutor>(control_problem().robot, o)) {
-    const PlannedSubtask& p = control_plan().subtasks[0];
+    const ExecutableSubtask& p = control_plan().subtasks[0];
     executor->start(gripper_goals_in_base(p), p.joint_path);
   }
   ExecutorTick tick(const State& s) { return executor->update(s.stamp, Duration{kTick}, s, command); }

@@ -7,6 +7,7 @@
 #include <toorad/control/mock_pr2.hpp>
 #include <toorad/control/person_motion.hpp>
 #include <toorad/control/plan_execution.hpp>
+#include <toorad/core/constants.hpp>
 #include <toorad/core/types.hpp>
 #include <toorad/geometry/capsule.hpp>
 #include <toorad/robot/pr2_model.hpp>
@@ -104,7 +105,7 @@ TEST_CASE("control: the mock arm integrates joint velocities under the URDF limi
   rig.tick();
   const Vec<double, 8> q = rig.state.position;
   CHECK(q[4] - q0[4] == Approx(-0.2).margin(1e-12));
-  CHECK(std::remainder(q[5] - q0[5] - 3.6, 2 * M_PI) == Approx(0).margin(1e-9));
+  CHECK(std::remainder(q[5] - q0[5] - 3.6, 2 * toorad::kPi) == Approx(0).margin(1e-9));
   CHECK(q[0] == q0[0]);  // the spine holds
   // The velocity state is what the joints did: the forearm roll at its 3.6 rad/s limit.
   CHECK(rig.state.velocity[4] == Approx(-0.2));
@@ -274,6 +275,6 @@ TEST_CASE("control: the person's motion moves the arm about the shoulder", "[con
   CHECK((a.p1 - shoulder).norm() == Approx((b.p1 - shoulder).norm()).epsilon(1e-12));
   const double angle =
       std::acos(std::clamp((a.p1 - shoulder).normalized().dot((b.p1 - shoulder).normalized()), -1.0, 1.0));
-  CHECK(angle > 0.5 * M_PI / 180);
-  CHECK(angle <= 5 * M_PI / 180 + 1e-9);
+  CHECK(angle > 0.5 * toorad::kPi / 180);
+  CHECK(angle <= 5 * toorad::kPi / 180 + 1e-9);
 }

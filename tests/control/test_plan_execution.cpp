@@ -11,9 +11,10 @@
 #include <toorad/control/mock_pr2.hpp>
 #include <toorad/control/person_motion.hpp>
 #include <toorad/control/plan_execution.hpp>
+#include <toorad/core/constants.hpp>
 #include <toorad/core/random.hpp>
 #include <toorad/core/types.hpp>
-#include <toorad/dressing/planned_subtask.hpp>
+#include <toorad/dressing/executable_subtask.hpp>
 #include <toorad/robot/pr2_ik.hpp>
 #include <toorad/robot/pr2_model.hpp>
 #include <toorad/robot/robot_placement.hpp>
@@ -64,7 +65,7 @@ void check_invariants(const SubtaskReport& r, const std::vector<TickRecord>& tra
 }  // namespace
 
 TEST_CASE("control: the plan's subtasks become mock scenarios", "[control]") {
-  const PlannedSubtask& p = control_plan().subtasks[1];
+  const ExecutableSubtask& p = control_plan().subtasks[1];
   ExecutionSettings settings;
   settings.seed = 5;
   const MockScenario s = mock_scenario(p, 1, settings);
@@ -81,7 +82,7 @@ TEST_CASE("control: the plan's subtasks become mock scenarios", "[control]") {
   const Iso3<double> X_BG0 = pr2_tool_pose(control_problem().robot, pr2_full_config(p.robot[3], p.joint_path[0]));
   CHECK((X_BG0.translation() - goals[0].translation()).norm() < 1e-6);
   CHECK((robot_base_pose(p.robot) * goals.back()).isApprox(p.gripper_W.back(), 1e-12));
-  PlannedSubtask empty = p;
+  ExecutableSubtask empty = p;
   empty.joint_path.clear();
   CHECK(invalid_argument_message([&] { mock_scenario(empty, 0, settings); }).find("no joint path") !=
         std::string::npos);
@@ -164,9 +165,9 @@ TEST_CASE("control: the fault matrix keeps every safety invariant", "[control][f
       } else {
         settings.motion.kind = c == kFaultKindCount ? PersonMotionKind::Jerks : PersonMotionKind::Step;
         settings.motion.jerk_rate_hz = 0.5;
-        settings.motion.jerk_amplitude_rad = 8 * M_PI / 180;
+        settings.motion.jerk_amplitude_rad = 8 * toorad::kPi / 180;
         settings.motion.step_time_s = f.start_s;
-        settings.motion.step_amplitude_rad = rng.uniform(2, 10) * M_PI / 180;
+        settings.motion.step_amplitude_rad = rng.uniform(2, 10) * toorad::kPi / 180;
       }
       const int subtask = static_cast<int>(rng.uniform_int(control_plan().subtasks.size()));
       const SubtaskReport r = execute_subtask(

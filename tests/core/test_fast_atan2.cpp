@@ -4,6 +4,7 @@
 #include <cstring>
 #include <limits>
 
+#include <toorad/core/constants.hpp>
 #include <toorad/core/fast_atan2.hpp>
 #include <toorad/core/random.hpp>
 
@@ -26,7 +27,7 @@ TEST_CASE("core: fast_atan2 is within 2 ulp of std::atan2 in every octant and at
         y = rng.uniform(-1, 1);
         break;
       case 1: {  // every angle, radius 1e-5 … 1e5
-        const double angle = rng.uniform(-M_PI, M_PI), radius = std::pow(10.0, rng.uniform(-5, 5));
+        const double angle = rng.uniform(-toorad::kPi, toorad::kPi), radius = std::pow(10.0, rng.uniform(-5, 5));
         x = radius * std::cos(angle);
         y = radius * std::sin(angle);
         break;
@@ -74,7 +75,7 @@ TEST_CASE("core: fast_atan2 keeps std::atan2's special cases bit for bit", "[cor
   }
   CHECK(std::isnan(toorad::fast_atan2(nan, 1.0)));
   CHECK(std::isnan(toorad::fast_atan2(1.0, nan)));
-  CHECK(toorad::fast_atan2(0.0, -1.0) == M_PI);
-  CHECK(toorad::fast_atan2(-0.0, -1.0) == -M_PI);
-  CHECK(toorad::fast_atan2(1.0, 1.0) == M_PI / 4);
+  CHECK(toorad::fast_atan2(0.0, -1.0) == toorad::kPi);
+  CHECK(toorad::fast_atan2(-0.0, -1.0) == -toorad::kPi);
+  CHECK(toorad::fast_atan2(1.0, 1.0) == toorad::kPi / 4);
 }

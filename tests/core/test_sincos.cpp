@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include <toorad/core/constants.hpp>
 #include <toorad/core/random.hpp>
 #include <toorad/core/sincos.hpp>
 
@@ -30,7 +31,8 @@ TEST_CASE("core: sincos at special values", "[core]") {
   toorad::sincos(0.0, s, c);
   CHECK(s == 0);
   CHECK(c == 1);
-  for (double x : {M_PI / 4, M_PI / 2, M_PI, -M_PI, 3 * M_PI / 2, 2 * M_PI, 1e5, -1e5}) {
+  for (double x :
+       {toorad::kPi / 4, toorad::kPi / 2, toorad::kPi, -toorad::kPi, 3 * toorad::kPi / 2, 2 * toorad::kPi, 1e5, -1e5}) {
     toorad::sincos(x, s, c);
     CHECK(s == Approx(std::sin(x)).margin(1e-15));
     CHECK(c == Approx(std::cos(x)).margin(1e-15));

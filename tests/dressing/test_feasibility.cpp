@@ -8,15 +8,17 @@
 #include <toorad/body/human_model.hpp>
 #include <toorad/body/range_of_motion.hpp>
 #include <toorad/body/self_collision.hpp>
+#include <toorad/body/subtask.hpp>
 #include <toorad/body/wheelchair.hpp>
 #include <toorad/cloth/sleeve_outcome.hpp>
 #include <toorad/core/parallel.hpp>
 #include <toorad/core/progress.hpp>
 #include <toorad/core/random.hpp>
 #include <toorad/core/types.hpp>
-#include <toorad/dressing/feasibility.hpp>
+#include <toorad/dressing/arm_feasibility.hpp>
+#include <toorad/dressing/arm_grid.hpp>
+#include <toorad/dressing/arm_seeds.hpp>
 #include <toorad/dressing/stretch.hpp>
-#include <toorad/dressing/subtask.hpp>
 #include <toorad/dressing/trajectory_policy.hpp>
 #include <toorad/neighbors/radius_classifier.hpp>
 

@@ -1,6 +1,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <toorad/body/arm_kinematics.hpp>
@@ -8,20 +10,23 @@
 #include <toorad/body/human_model.hpp>
 #include <toorad/body/range_of_motion.hpp>
 #include <toorad/body/self_collision.hpp>
+#include <toorad/body/subtask.hpp>
 #include <toorad/body/wheelchair.hpp>
+#include <toorad/core/constants.hpp>
 #include <toorad/core/parallel.hpp>
 #include <toorad/core/progress.hpp>
 #include <toorad/core/types.hpp>
+#include <toorad/dressing/arm_feasibility.hpp>
+#include <toorad/dressing/arm_grid.hpp>
+#include <toorad/dressing/arm_seeds.hpp>
 #include <toorad/dressing/dressing_scene.hpp>
-#include <toorad/dressing/feasibility.hpp>
 #include <toorad/dressing/objective.hpp>
 #include <toorad/dressing/planner.hpp>
+#include <toorad/dressing/planner_problem.hpp>
 #include <toorad/dressing/robot_reach_score.hpp>
 #include <toorad/dressing/robot_search.hpp>
 #include <toorad/dressing/stretch.hpp>
-#include <toorad/dressing/subtask.hpp>
 #include <toorad/dressing/trajectory_policy.hpp>
-#include <toorad/io/planner_problem.hpp>
 #include <toorad/io/profile_json.hpp>
 #include <toorad/optim/cmaes.hpp>
 #include <toorad/robot/robot_placement.hpp>
@@ -99,10 +104,10 @@ TEST_CASE("dressing: robot search penalties are graded where no goal is reached"
   CHECK(in_chair > 3);
   CHECK(in_chair <= 4);
   // Far away: nothing in reach, better closer.
-  const double far =
-      robot_search_penalty(p.robot, goals, RobotConfig<double>(3, 0, M_PI, 0.1), scene.environment(), ws, o, score);
-  const double nearer =
-      robot_search_penalty(p.robot, goals, RobotConfig<double>(2.5, 0, M_PI, 0.1), scene.environment(), ws, o, score);
+  const double far = robot_search_penalty(p.robot, goals, RobotConfig<double>(3, 0, toorad::kPi, 0.1),
+                                          scene.environment(), ws, o, score);
+  const double nearer = robot_search_penalty(p.robot, goals, RobotConfig<double>(2.5, 0, toorad::kPi, 0.1),
+                                             scene.environment(), ws, o, score);
   CHECK(far >= 1);
   CHECK(far < 2);
   CHECK(nearer < far);
@@ -216,6 +221,48 @@ TEST_CASE("dressing: plans are identical for any thread count and repeated runs"
   if (serial.feasible()) CHECK(serial.sequences[0].score == parallel.sequences[0].score);
 }
 
+TEST_CASE("dressing: the planner's levels run one at a time compose into plan_subtask", "[dressing]") {
+  const PlannerProblem p = default_problem();
+  const PlannerBudget budget = tiny_budget();
+  const Subtask subtask{Side::Left, SubtaskKind::Forearm};
+  const SubtaskPlan whole = plan_subtask(p, subtask, std::nullopt, budget);
+  REQUIRE(whole.grid_feasible > 0);
+
+  SubtaskPlan plan;
+  plan.subtask = subtask;
+  const ArmFeasibilityContext<double> ctx = subtask_feasibility_context(p, subtask, std::nullopt);
+  // Level 1–2: every grid point is counted once, feasible or rejected by one check; the seeds are
+  // feasible grid members.
+  REQUIRE(plan_grid_and_seeds(p, ctx, budget, plan));
+  std::int64_t rejected = 0;
+  for (std::int64_t r : plan.grid_rejected) rejected += r;
+  CHECK(plan.grid_points == plan.grid_feasible + rejected);
+  REQUIRE(plan.seeds.size() == static_cast<std::size_t>(budget.seeds.k));
+  for (const A& seed : plan.seeds) CHECK(check_arm_configuration(ctx, subtask.side, subtask.kind, seed).feasible);
+  // Level 3: the best of every evaluation, found by the counted evaluations.
+  const DressingScene<double> scene(p.human, p.wheelchair);
+  REQUIRE(optimize_arm_configuration(p, ctx, scene, budget, plan));
+  CHECK(plan.arm_evaluations == budget.arm_population * budget.arm_iterations * budget.seeds.k);
+  CHECK(plan.best.human.feasible);
+  // Level 4 alone, from the same best, gives plan_subtask's refinement bit for bit.
+  refine_subtask_plan(p, ctx, scene, budget, plan);
+  CHECK((plan.best.a - whole.best.a).norm() == 0);
+  CHECK((plan.refined.config - whole.refined.config).norm() == 0);
+  CHECK(plan.objective == whole.objective);
+  CHECK(plan.complete == whole.complete);
+  CHECK(plan.joint_path.size() == whole.joint_path.size());
+  CHECK(plan.robot_evaluations == whole.robot_evaluations);
+
+  // A level that finds nothing says why and stops the subtask there.
+  PlannerProblem narrow = default_problem();
+  narrow.left_rom.lower = narrow.left_rom.upper = A(deg(10), deg(10), deg(10), deg(10));  // one infeasible point
+  SubtaskPlan none;
+  none.subtask = subtask;
+  CHECK_FALSE(plan_grid_and_seeds(narrow, subtask_feasibility_context(narrow, subtask, std::nullopt), budget, none));
+  CHECK(none.reason.find("no feasible arm configuration among the 1 grid points") == 0);
+  CHECK(plan_subtask(narrow, subtask, std::nullopt, budget).reason == none.reason);
+}
+
 TEST_CASE("dressing: planner input validation names the field", "[dressing]") {
   using toorad::test::invalid_argument_message;
   PlannerBudget b = PlannerBudget::fast();
@@ -226,6 +273,15 @@ TEST_CASE("dressing: planner input validation names the field", "[dressing]") {
   b.search.sigma[2] = 0;
   CHECK(invalid_argument_message([&] { validate_planner_budget(b); }).find("RobotSearchOptions.sigma[2] = 0") !=
         std::string::npos);
+  b = PlannerBudget::fast();
+  b.arm_stopping.max_std = 0;
+  CHECK(invalid_argument_message([&] { validate_planner_budget(b); }).find("PlannerBudget.arm_stopping.max_std = 0") !=
+        std::string::npos);
+  b = PlannerBudget::fast();
+  b.search.stopping.tol_x = -1;
+  CHECK(invalid_argument_message([&] {
+          validate_planner_budget(b);
+        }).find("RobotSearchOptions.stopping.tol_x = -1: must be finite and >= 0") != std::string::npos);
   b = PlannerBudget::fast();
   b.refinement_sampling.per_limb_segment = 0;
   CHECK(invalid_argument_message([&] { validate_planner_budget(b); }).find("GoalSampling.per_limb_segment = 0") !=

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <toorad/body/wheelchair.hpp>
+#include <toorad/core/constants.hpp>
 #include <toorad/core/random.hpp>
 #include <toorad/core/types.hpp>
 #include <toorad/dexterity/isotropy.hpp>
@@ -74,7 +75,7 @@ TEST_CASE("dressing: a reachable motion without obstacles scores a complete path
     const Vec<double, 7>& q = ws.path_config(g);
     const Iso3<double> X_WT = robot_base_pose(scene.c) * pr2_tool_pose(scene.model, pr2_full_config(scene.c[3], q));
     CHECK((X_WT.translation() - scene.goals[static_cast<std::size_t>(g)].X_WG.translation()).norm() < 1e-9);
-    if (g > 0) CHECK(arm_step(ws.path_config(g - 1), q) < 40 * M_PI / 180);
+    if (g > 0) CHECK(arm_step(ws.path_config(g - 1), q) < 40 * toorad::kPi / 180);
     // The value is the JLWKI of the arm columns, recomputed here.
     const Mat<double, 6, 7> J = pr2_jacobian(scene.model, pr2_full_config(scene.c[3], q)).rightCols<7>();
     const std::array<bool, 7> continuous = {false, false, false, false, true, false, true};
@@ -158,12 +159,13 @@ TEST_CASE("dressing: collision filtering equals a brute-force check of every sol
   for (int trial = 0; trial < 600; ++trial) {
     // The robot 0.6–1.1 m from the person, facing them; goals around the person's left arm.
     const double angle = rng.uniform(-1.2, 1.2), dist = rng.uniform(0.6, 1.1);
-    const RobotConfig<double> c{dist * std::cos(angle), dist * std::sin(angle), angle + M_PI + rng.uniform(-0.5, 0.5),
-                                rng.uniform(0, 0.3)};
+    const RobotConfig<double> c{dist * std::cos(angle), dist * std::sin(angle),
+                                angle + toorad::kPi + rng.uniform(-0.5, 0.5), rng.uniform(0, 0.3)};
     std::vector<RobotGoal<double>> goals(6);
     for (int g = 0; g < 6; ++g) {
       goals[static_cast<std::size_t>(g)].X_WG.linear() =
-          Eigen::AngleAxisd{rng.uniform(-M_PI, M_PI), V3{rng.normal(), rng.normal(), rng.normal()}.normalized()}
+          Eigen::AngleAxisd{rng.uniform(-toorad::kPi, toorad::kPi),
+                            V3{rng.normal(), rng.normal(), rng.normal()}.normalized()}
               .toRotationMatrix();
       goals[static_cast<std::size_t>(g)].X_WG.translation() =
           V3{rng.uniform(0.1, 0.5), rng.uniform(0.0, 0.5), rng.uniform(0.6, 1.1)};

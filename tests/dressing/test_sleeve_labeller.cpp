@@ -7,10 +7,10 @@
 #include <toorad/body/human_model.hpp>
 #include <toorad/body/range_of_motion.hpp>
 #include <toorad/body/self_collision.hpp>
+#include <toorad/body/subtask.hpp>
 #include <toorad/body/wheelchair.hpp>
 #include <toorad/cloth/xpbd_cloth.hpp>
 #include <toorad/dressing/sleeve_labeller.hpp>
-#include <toorad/dressing/subtask.hpp>
 
 #include "body/body_test_support.hpp"
 #include "support/invalid_argument.hpp"

@@ -5,10 +5,10 @@
 
 #include <toorad/body/arm_kinematics.hpp>
 #include <toorad/body/human_model.hpp>
+#include <toorad/body/subtask.hpp>
 #include <toorad/core/types.hpp>
 #include <toorad/dressing/robot_reach_score.hpp>
 #include <toorad/dressing/stretch.hpp>
-#include <toorad/dressing/subtask.hpp>
 #include <toorad/dressing/trajectory_policy.hpp>
 
 #include "body/body_test_support.hpp"

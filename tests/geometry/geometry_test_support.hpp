@@ -3,6 +3,7 @@
 #include <fcl/common/types.h>
 #include <Eigen/Geometry>
 
+#include <toorad/core/constants.hpp>
 #include <toorad/core/random.hpp>
 #include <toorad/geometry/box.hpp>
 #include <toorad/geometry/capsule.hpp>
@@ -18,9 +19,9 @@ inline Vec<double, 3> random_point(Rng& rng, double scale) {
 /// A randomly rotated box centred in [−spread, spread]³ with half sizes in [min_half, 0.3].
 inline OrientedBox<double> random_box(Rng& rng, double spread, double min_half = 0.01) {
   OrientedBox<double> box;
-  box.X_WB.linear() =
-      Eigen::AngleAxisd{rng.uniform(0, M_PI), Vec<double, 3>{rng.normal(), rng.normal(), rng.normal()}.normalized()}
-          .toRotationMatrix();
+  box.X_WB.linear() = Eigen::AngleAxisd{rng.uniform(0, toorad::kPi),
+                                        Vec<double, 3>{rng.normal(), rng.normal(), rng.normal()}.normalized()}
+                          .toRotationMatrix();
   box.X_WB.translation() = random_point(rng, spread);
   box.half_size = Vec<double, 3>{rng.uniform(min_half, 0.3), rng.uniform(min_half, 0.3), rng.uniform(min_half, 0.3)};
   return box;

@@ -7,6 +7,7 @@
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/narrowphase/distance.h>
 
+#include <toorad/core/constants.hpp>
 #include <toorad/core/random.hpp>
 #include <toorad/geometry/capsule.hpp>
 
@@ -82,10 +83,10 @@ double sampled_depth(const TaperedCapsuleD& c, const V3& p) {
   const int n = 20000;
   double best = std::numeric_limits<double>::infinity(), best_theta = 0;
   for (int i = 0; i < n; ++i) {
-    const double theta = 2 * M_PI * i / n, value = gap(theta);
+    const double theta = 2 * toorad::kPi * i / n, value = gap(theta);
     if (value < best) best = value, best_theta = theta;
   }
-  double lo = best_theta - 2 * M_PI / n, hi = best_theta + 2 * M_PI / n;
+  double lo = best_theta - 2 * toorad::kPi / n, hi = best_theta + 2 * toorad::kPi / n;
   for (int i = 0; i < 200; ++i) {
     const double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
     (gap(m1) < gap(m2) ? hi : lo) = (gap(m1) < gap(m2) ? m2 : m1);

@@ -4,6 +4,7 @@
 #include <functional>
 #include <vector>
 
+#include <toorad/core/constants.hpp>
 #include <toorad/core/random.hpp>
 #include <toorad/core/types.hpp>
 #include <toorad/ik_graph/layered_graph.hpp>
@@ -157,9 +158,9 @@ TEST_CASE("ik_graph: the joint-step edge rule ignores continuous joints", "[ik_g
   b[4] = 3;  // forearm roll: continuous
   b[6] = -3;
   CHECK(joint_step_within(a, b, continuous));
-  b[2] = 40 * M_PI / 180;  // exactly 40°: not less than the threshold
+  b[2] = 40 * toorad::kPi / 180;  // exactly 40°: not less than the threshold
   CHECK_FALSE(joint_step_within(a, b, continuous));
-  b[2] = 39.9 * M_PI / 180;
+  b[2] = 39.9 * toorad::kPi / 180;
   CHECK(joint_step_within(a, b, continuous));
   CHECK_FALSE(joint_step_within(a, b, continuous, 0.5));
 }

@@ -6,15 +6,13 @@
 #include <vector>
 
 #include <toorad/body/human_model.hpp>
+#include <toorad/body/subtask.hpp>
 #include <toorad/control/dressing_run.hpp>
 #include <toorad/control/executor.hpp>
 #include <toorad/control/fault_plan.hpp>
 #include <toorad/control/hardware_interface.hpp>
-#include <toorad/dressing/subtask.hpp>
 #include <toorad/io/execution_json.hpp>
-#include <toorad/io/svg_execution.hpp>
 
-#include "io/xml_check.hpp"
 #include "support/invalid_argument.hpp"
 
 using namespace toorad;
@@ -40,13 +38,13 @@ TEST_CASE("io: a bad fault file names the field", "[io]") {
   CHECK(message("{").find("faults: not valid JSON") != std::string::npos);
   CHECK(message(R"({"toorad_faults": 2, "faults": []})").find("faults: toorad_faults: only format 1") !=
         std::string::npos);
-  CHECK(message(R"({"toorad_faults": 1})").find("faults: .faults: missing") != std::string::npos);
+  CHECK(message(R"({"toorad_faults": 1})").find("faults: faults: missing") != std::string::npos);
   CHECK(message(R"({"toorad_faults": 1, "faults": [{"kind": "gremlins", "start_s": 1}]})")
             .find("faults[0].kind: fault kind 'gremlins' is not known") != std::string::npos);
   CHECK(message(R"({"toorad_faults": 1, "faults": [{"kind": "ft_spike"}]})").find("faults[0].start_s: missing") !=
         std::string::npos);
   CHECK(message(R"({"toorad_faults": 1, "faults": [{"kind": "ft_spike", "start_s": "soon"}]})")
-            .find("faults[0].start_s: must be a number") != std::string::npos);
+            .find("faults[0].start_s: expected a number, got string") != std::string::npos);
   CHECK(message(R"({"toorad_faults": 1, "faults": [{"kind": "jitter", "start_s": 0, "magnitude": 0.5}]})")
             .find("faults[0]: fault jitter.magnitude = 0.5") != std::string::npos);
   CHECK(message(R"({"toorad_faults": 1, "faults": [{"kind": "ft_dropout", "start_s": 3, "end_s": 1}]})")
@@ -112,32 +110,4 @@ TEST_CASE("io: the trace CSV has one row per tick under its header", "[io]") {
     CHECK(line.rfind("right_forearm,", 0) == 0);
   }
   CHECK(text.find(",0.05,") != std::string::npos);
-}
-
-TEST_CASE("io: the execution plot is well-formed SVG with a line per series", "[io]") {
-  std::vector<TickRecord> trace(40);
-  for (std::size_t k = 0; k < trace.size(); ++k) {
-    TickRecord& r = trace[k];
-    r.t_s = 0.05 * static_cast<double>(k);
-    r.capacitive_valid = k < 10 || k >= 20;  // a dropout breaks the reading's line
-    r.capacitive_m = r.capacitive_valid ? 0.05 : kNaN;
-    r.ft_valid = true;
-    r.force_n = 1.0;
-    r.true_distance_m = 0.05;
-    r.true_force_n = 1.0;
-  }
-  SubtaskReport report;
-  report.success = false;
-  report.stop_reason = StopReason::ForceLimit;
-  report.duration_s = 1.95;
-  report.trigger_s = 0.5;
-  const std::string svg = execution_plot_svg({{{Side::Left, SubtaskKind::Forearm}, &trace, report}});
-  CHECK(toorad_test::xml_well_formedness_error(svg).empty());
-  CHECK(svg.find("left_forearm: stopped (force_limit)") != std::string::npos);
-  std::size_t polylines = 0;
-  for (std::size_t at = svg.find("<polyline"); at != std::string::npos; at = svg.find("<polyline", at + 1)) ++polylines;
-  CHECK(polylines == 5);  // true distance, the reading in two pieces, true and read force
-  CHECK(invalid_argument_message([] {
-          execution_plot_svg({{{Side::Left, SubtaskKind::Forearm}, nullptr, {}}});
-        }).find("row 0 has no trace") != std::string::npos);
 }

@@ -5,11 +5,11 @@
 #include <toorad/body/arm_kinematics.hpp>
 #include <toorad/body/human_model.hpp>
 #include <toorad/body/self_collision.hpp>
+#include <toorad/body/subtask.hpp>
 #include <toorad/cloth/sleeve_outcome.hpp>
 #include <toorad/core/latin_hypercube.hpp>
 #include <toorad/core/version.hpp>
 #include <toorad/dressing/sleeve_labeller.hpp>
-#include <toorad/dressing/subtask.hpp>
 #include <toorad/io/feasibility_dataset.hpp>
 #include <toorad/io/profile_json.hpp>
 #include <toorad/neighbors/radius_classifier.hpp>

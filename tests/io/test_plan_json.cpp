@@ -3,12 +3,13 @@
 #include <string>
 
 #include <toorad/body/human_model.hpp>
-#include <toorad/dressing/planned_subtask.hpp>
+#include <toorad/body/subtask.hpp>
+#include <toorad/core/constants.hpp>
+#include <toorad/dressing/executable_subtask.hpp>
 #include <toorad/dressing/planner.hpp>
-#include <toorad/dressing/subtask.hpp>
+#include <toorad/dressing/planner_problem.hpp>
 #include <toorad/dressing/trajectory_policy.hpp>
 #include <toorad/io/plan_json.hpp>
-#include <toorad/io/planner_problem.hpp>
 #include <toorad/io/profile_json.hpp>
 
 #include "support/invalid_argument.hpp"
@@ -24,7 +25,7 @@ const Plan& small_plan() {
     PlannerProblem p = planner_problem(default_profile());
     p.sequences = {{{Side::Left, SubtaskKind::WholeArm}}};
     PlannerBudget b = PlannerBudget::fast();
-    b.grid_step = 10 * M_PI / 180;
+    b.grid_step = 10 * toorad::kPi / 180;
     b.seeds.k = 1;
     return plan_dressing(p, b);
   }();
@@ -38,7 +39,7 @@ TEST_CASE("io: plan.json reads back what was planned", "[io]") {
   INFO(plan.sequences[0].reason);
   REQUIRE(plan.feasible());
   const std::string text = write_plan(plan, {"50th-percentile", "0123456789abcdef"}).dump(2);
-  const PlanFile f = parse_plan(text);
+  const ExecutablePlan f = parse_plan(text);
   CHECK(f.profile == "50th-percentile");
   CHECK(f.budget == "fast");
   CHECK(f.feasible);
@@ -46,7 +47,7 @@ TEST_CASE("io: plan.json reads back what was planned", "[io]") {
   CHECK(f.sequence[0] == Subtask{Side::Left, SubtaskKind::WholeArm});
   REQUIRE(f.subtasks.size() == 1);
   const SubtaskPlan& s = plan.subtasks[0];
-  const PlannedSubtask& t = f.subtasks[0];
+  const ExecutableSubtask& t = f.subtasks[0];
   CHECK((t.a - s.best.a).norm() < 1e-15);
   CHECK((t.robot - s.refined.config).norm() < 1e-15);
   REQUIRE(t.gripper_W.size() == s.gripper_goals.size());

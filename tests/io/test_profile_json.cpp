@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <string>
@@ -8,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <toorad/body/human_model.hpp>
+#include <toorad/core/constants.hpp>
 #include <toorad/io/profile_json.hpp>
 
 using namespace toorad;
@@ -44,7 +46,7 @@ TEST_CASE("io: every example profile parses and builds a model", "[io]") {
   REQUIRE(one.subtask_sequences.size() == 2);
   const Profile limited = load_profile(profile_path("limited-shoulder"));
   REQUIRE(*limited.left_rom.max_upper_arm_elevation_rad == 0.0);
-  REQUIRE(*limited.right_rom.min_elbow_flexion_rad == Approx(30 * M_PI / 180));
+  REQUIRE(*limited.right_rom.min_elbow_flexion_rad == Approx(30 * toorad::kPi / 180));
 }
 
 TEST_CASE("io: a minimal profile is the 50th-percentile default", "[io]") {
@@ -81,8 +83,8 @@ TEST_CASE("io: malformed profiles are rejected with the JSON path in the message
   };
   const std::vector<Case> cases = {
       {"profile: expected an object, got array", [](json& j) { j = json::array(); }},
-      {"profile: missing required key 'toorad_profile'", [](json& j) { j.erase("toorad_profile"); }},
-      {"profile: missing required key 'name'", [](json& j) { j.erase("name"); }},
+      {"profile: toorad_profile: missing", [](json& j) { j.erase("toorad_profile"); }},
+      {"profile: name: missing", [](json& j) { j.erase("name"); }},
       {"toorad_profile: 2 must be <= 1", [](json& j) { j["toorad_profile"] = 2; }},
       {"toorad_profile: expected a number, got string", [](json& j) { j["toorad_profile"] = "1"; }},
       {"name: must not be empty", [](json& j) { j["name"] = ""; }},
@@ -126,7 +128,7 @@ TEST_CASE("io: malformed profiles are rejected with the JSON path in the message
        [](json& j) {
          j["arms"]["left"]["rom"]["upper_arm_heading_deg"] = {{"min", 50}, {"max", 20}};
        }},
-      {"arms.left.rom.upper_arm_heading_deg: needs both min and max",
+      {"arms.left.rom.upper_arm_heading_deg.max: missing",
        [](json& j) {
          j["arms"]["left"]["rom"]["upper_arm_heading_deg"] = {{"min", 50}};
        }},
@@ -134,7 +136,7 @@ TEST_CASE("io: malformed profiles are rejected with the JSON path in the message
        [](json& j) { j["arms"]["left"]["rom"]["elbow_coupling"].erase(1); }},
       {"arms.left.rom.elbow_coupling[1].upper_arm_elevation_deg: elevations must increase",
        [](json& j) { j["arms"]["left"]["rom"]["elbow_coupling"][1]["upper_arm_elevation_deg"] = -90; }},
-      {"arms.left.rom.elbow_coupling[0]: missing required key 'elbow_max_deg'",
+      {"arms.left.rom.elbow_coupling[0].elbow_max_deg: missing",
        [](json& j) { j["arms"]["left"]["rom"]["elbow_coupling"][0].erase("elbow_max_deg"); }},
       {"arms.left.rom.elbow_coupling[1].elbow_max_deg: 10 is below elbow_min_deg 20",
        [](json& j) { j["arms"]["left"]["rom"]["elbow_coupling"][1]["elbow_max_deg"] = 10; }},
@@ -202,9 +204,14 @@ TEST_CASE("io: text-level failures such as invalid JSON or oversize text or a mi
   REQUIRE_THROWS_WITH(parse_profile(R"({"toorad_profile": 1, "name": "x", "body": {"shoulder_height_m": 1e999}})"),
                       Catch::StartsWith("profile: not valid JSON") && Catch::Contains("1e999"));
   REQUIRE_THROWS_WITH(parse_profile(std::string((1u << 20) + 1, ' ')),
-                      Catch::Contains("larger than the 1 MiB allowed"));
+                      Catch::Contains("larger than the 1048576 bytes allowed"));
   REQUIRE_THROWS_WITH(load_profile("/nonexistent/profile.json"),
                       Catch::Contains("cannot open '/nonexistent/profile.json'"));
+  // A file's errors name the file.
+  const std::string path = (std::filesystem::temp_directory_path() / "toorad-test-array-profile.json").string();
+  std::ofstream(path) << "[1, 2]";
+  REQUIRE_THROWS_WITH(load_profile(path), Catch::StartsWith(path + ": expected an object, got array"));
+  std::filesystem::remove(path);
 }
 
 TEST_CASE("io: extreme but valid numbers survive the canonical round trip", "[io]") {

@@ -7,6 +7,7 @@
 
 #include <Eigen/QR>
 
+#include <toorad/core/constants.hpp>
 #include <toorad/core/random.hpp>
 #include <toorad/optim/cmaes.hpp>
 
@@ -59,7 +60,7 @@ struct Rastrigin {
   template <class V>
   double operator()(const V& x) const {
     double s = 10.0 * double(x.size());
-    for (Eigen::Index i = 0; i < x.size(); ++i) s += x[i] * x[i] - 10 * std::cos(2 * M_PI * x[i]);
+    for (Eigen::Index i = 0; i < x.size(); ++i) s += x[i] * x[i] - 10 * std::cos(2 * toorad::kPi * x[i]);
     return s;
   }
 };

@@ -11,6 +11,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <toorad/core/constants.hpp>
 #include <toorad/core/parallel.hpp>
 #include <toorad/optim/cmaes.hpp>
 
@@ -412,20 +413,20 @@ TEST_CASE("optim: with bounds every evaluated point and every result stays insid
 TEST_CASE("optim: a periodic coordinate is searched on the circle", "[optim][cmaes]") {
   // Heading θ ∈ [−π, π): the optimum θ = 3.0 is closest to the start −3.0 across the seam.
   CmaesOptions<double> o = target_options(0.3, 1e-12, 3);
-  o.lower = Eigen::Vector2d(-M_PI, -1);
-  o.upper = Eigen::Vector2d(M_PI, 1);
+  o.lower = Eigen::Vector2d(-toorad::kPi, -1);
+  o.upper = Eigen::Vector2d(toorad::kPi, 1);
   o.periodic = {0};
   bool wrapped = true;
   auto f = [&](const Vec<double, 2>& x) {
-    wrapped = wrapped && x[0] >= -M_PI && x[0] < M_PI;
+    wrapped = wrapped && x[0] >= -toorad::kPi && x[0] < toorad::kPi;
     return (1 - std::cos(x[0] - 3.0)) + x[1] * x[1];
   };
-  const auto r = cmaes_minimize(f, Vec<double, 2>(-3.0 + 2 * M_PI, 0.5).eval(), o);  // x0 is wrapped too
+  const auto r = cmaes_minimize(f, Vec<double, 2>(-3.0 + 2 * toorad::kPi, 0.5).eval(), o);  // x0 is wrapped too
   REQUIRE(wrapped);
   REQUIRE(r.status == CmaesStatus::FTarget);
   REQUIRE(r.x[0] == Approx(3.0).margin(1e-5));
-  REQUIRE(r.mean[0] >= -M_PI);
-  REQUIRE(r.mean[0] < M_PI);
+  REQUIRE(r.mean[0] >= -toorad::kPi);
+  REQUIRE(r.mean[0] < toorad::kPi);
 }
 
 TEST_CASE("optim: per-coordinate initial standard deviations", "[optim][cmaes]") {
@@ -598,8 +599,8 @@ TEST_CASE("optim: bad CMA-ES input is rejected with a message naming the field",
 TEST_CASE("optim: a fixed-size CMA-ES run allocates nothing after construction", "[optim][cmaes][alloc]") {
   CmaesOptions<double> o = target_options(0.5, 1e-10, 5);
   o.lambda = 20;
-  o.lower = Eigen::Vector4d(-5, -5, -M_PI, 0);
-  o.upper = Eigen::Vector4d(5, 5, M_PI, 0.3);
+  o.lower = Eigen::Vector4d(-5, -5, -toorad::kPi, 0);
+  o.upper = Eigen::Vector4d(5, 5, toorad::kPi, 0.3);
   o.periodic = {2};
   o.stds = Eigen::Vector4d(0.1, 0.1, 0.17, 0.02);
   const Vec<double, 4> x0(0.1, 0.6, 2.0, 0.25);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <toorad/core/constants.hpp>
 #include <toorad/optim/cmaes_parameters.hpp>
 
 using toorad::cmaes_parameters;
@@ -71,9 +72,9 @@ TEST_CASE("optim: zero decay: c1 + c_mu * sum(w) = 0 unless a cap binds", "[opti
 }
 
 TEST_CASE("optim: expected norm of a standard normal vector is exact", "[optim][cmaes]") {
-  REQUIRE(cmaes_parameters<double>(1).chi_n == Approx(std::sqrt(2.0 / M_PI)).epsilon(1e-14));
-  REQUIRE(cmaes_parameters<double>(2).chi_n == Approx(std::sqrt(M_PI / 2.0)).epsilon(1e-14));
-  REQUIRE(cmaes_parameters<double>(3).chi_n == Approx(2.0 * std::sqrt(2.0 / M_PI)).epsilon(1e-14));
+  REQUIRE(cmaes_parameters<double>(1).chi_n == Approx(std::sqrt(2.0 / toorad::kPi)).epsilon(1e-14));
+  REQUIRE(cmaes_parameters<double>(2).chi_n == Approx(std::sqrt(toorad::kPi / 2.0)).epsilon(1e-14));
+  REQUIRE(cmaes_parameters<double>(3).chi_n == Approx(2.0 * std::sqrt(2.0 / toorad::kPi)).epsilon(1e-14));
   // Where the asymptotic series takes over (n > 100) it stays within 1e-7 of the exact value.
   auto exact = [](double n) { return std::sqrt(2.0) * std::exp(std::lgamma((n + 1) / 2) - std::lgamma(n / 2)); };
   REQUIRE(cmaes_parameters<double>(100).chi_n == Approx(exact(100)).epsilon(1e-13));

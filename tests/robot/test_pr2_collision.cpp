@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <toorad/core/constants.hpp>
 #include <toorad/core/random.hpp>
 #include <toorad/core/types.hpp>
 #include <toorad/geometry/box.hpp>
@@ -20,7 +21,7 @@ using toorad::test::random_pr2_config;
 using V3 = Vec<double, 3>;
 
 TEST_CASE("robot: the base pose places base_footprint in W", "[robot]") {
-  const RobotConfig<double> c(0.4, -0.7, M_PI / 2, 0.2);
+  const RobotConfig<double> c(0.4, -0.7, toorad::kPi / 2, 0.2);
   const Iso3<double> X_WB = robot_base_pose(c);
   CHECK((X_WB * V3(1, 0, 0) - V3(0.4, 0.3, 0)).norm() < 1e-15);
   CHECK((X_WB.linear().col(2) - V3::UnitZ()).norm() == 0);
@@ -28,7 +29,7 @@ TEST_CASE("robot: the base pose places base_footprint in W", "[robot]") {
 
 TEST_CASE("robot: PR2 primitives are posed with their links", "[robot]") {
   const Pr2Model<double> model;
-  const RobotConfig<double> c(1.0, 2.0, M_PI, 0.1);
+  const RobotConfig<double> c(1.0, 2.0, toorad::kPi, 0.1);
   const Iso3<double> X_WB = robot_base_pose(c);
   Vec<double, 8> q = Vec<double, 8>::Zero();
   q[0] = c[3];
@@ -63,7 +64,7 @@ TEST_CASE("robot: every posed primitive carries the bounding sphere of its posed
   const Pr2Model<double> model;
   Rng rng(7);
   for (int t = 0; t < 50; ++t) {
-    const RobotConfig<double> c{rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-M_PI, M_PI), 0.1};
+    const RobotConfig<double> c{rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-toorad::kPi, toorad::kPi), 0.1};
     SerialChainData<double, 8> data;
     forward_kinematics(model.chain(), random_pr2_config(model, rng), data);
     Pr2Shapes<double> posed;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <memory>
 
+#include <toorad/core/constants.hpp>
 #include <toorad/core/random.hpp>
 #include <toorad/core/types.hpp>
 #include <toorad/robot/pr2_ik.hpp>
@@ -23,7 +24,7 @@ namespace {
 double arm_distance(const Vec<double, 7>& a, const Vec<double, 7>& b) {
   double d = 0;
   for (int i = 0; i < 7; ++i) {
-    const double diff = (i == 4 || i == 6) ? std::remainder(a[i] - b[i], 2 * M_PI) : a[i] - b[i];
+    const double diff = (i == 4 || i == 6) ? std::remainder(a[i] - b[i], 2 * toorad::kPi) : a[i] - b[i];
     d = std::max(d, std::abs(diff));
   }
   return d;
@@ -44,8 +45,8 @@ void check_solutions(const Pr2Model<double>& model, const Solutions& s, const Is
     CHECK((Y.translation() - X.translation()).norm() <= 1e-9);
     CHECK(rotation_distance(Y.linear(), X.linear()) <= 1e-9);
     CHECK(model.within_limits(q));
-    CHECK(std::abs(s[i][4]) <= M_PI);
-    CHECK(std::abs(s[i][6]) <= M_PI);
+    CHECK(std::abs(s[i][4]) <= toorad::kPi);
+    CHECK(std::abs(s[i][6]) <= toorad::kPi);
   }
 }
 
@@ -169,7 +170,7 @@ TEST_CASE("robot: IK at singular poses", "[robot][ik]") {
     bool found = false;
     for (int i = 0; i < out->size(); ++i) {
       const auto& s = (*out)[i];
-      found |= std::abs(s[5]) < 1e-9 && std::abs(std::remainder(s[4] + s[6] - (q[5] + q[7]), 2 * M_PI)) < 1e-9 &&
+      found |= std::abs(s[5]) < 1e-9 && std::abs(std::remainder(s[4] + s[6] - (q[5] + q[7]), 2 * toorad::kPi)) < 1e-9 &&
                (s.head<4>() - q.segment<4>(1)).cwiseAbs().maxCoeff() < 1e-9;
     }
     CHECK(found);
@@ -188,8 +189,8 @@ TEST_CASE("robot: IK at singular poses", "[robot][ik]") {
   }
   SECTION("wrist centre on the pan axis: the pan is free (limits widened so that the pose is reachable)") {
     Vec<double, 8> lo, hi;
-    lo << 0, -M_PI, -M_PI, -M_PI, -M_PI, -M_PI, -M_PI, -M_PI;
-    hi << 0.33, M_PI, M_PI, M_PI, M_PI, M_PI, M_PI, M_PI;
+    lo << 0, -toorad::kPi, -toorad::kPi, -toorad::kPi, -toorad::kPi, -toorad::kPi, -toorad::kPi, -toorad::kPi;
+    hi << 0.33, toorad::kPi, toorad::kPi, toorad::kPi, toorad::kPi, toorad::kPi, toorad::kPi, toorad::kPi;
     const Pr2Model<double> wide(lo, hi);
     // q3 = 0 keeps the wrist in the x–z plane of the lift frame; choose q2 so that it lands on the pan axis.
     const double L1 = 0.4, L2 = 0.321, a = 0.1, q4 = -2.0;

@@ -4,10 +4,13 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
+#include <string_view>
 #include <utility>
 
 #include "toorad/body/measurements.hpp"
 #include "toorad/core/check.hpp"
+#include "toorad/core/constants.hpp"
 #include "toorad/core/types.hpp"
 #include "toorad/geometry/capsule.hpp"
 
@@ -18,6 +21,13 @@ enum class Side { Left, Right };
 
 /// "left" / "right".
 constexpr const char* to_string(Side side) noexcept { return side == Side::Left ? "left" : "right"; }
+
+/// The side named "left" or "right"; nullopt for any other text.
+constexpr std::optional<Side> parse_side(std::string_view name) noexcept {
+  if (name == "left") return Side::Left;
+  if (name == "right") return Side::Right;
+  return std::nullopt;
+}
 
 /// +1 for the left side, −1 for the right (the sign of the side's y in W).
 constexpr int side_sign(Side side) noexcept { return side == Side::Left ? 1 : -1; }
@@ -106,7 +116,7 @@ class HumanModel {
       set(parts[2], wrist, fist, a.hand_proximal_radius_m, a.fist_radius_m);
       const Vec3 hip = pelvis + Vec3(0, side_sign(side) * m.hip_half_width_m, 0);
       const Vec3 knee = hip + Vec3(m.thigh_length_m, 0, 0);
-      const Scalar tilt = Scalar(10.0 * M_PI / 180.0);
+      const Scalar tilt = Scalar(10.0 * kPi / 180.0);
       const Vec3 ankle = knee + m.shin_length_m * Vec3(-std::sin(tilt), 0, -std::cos(tilt));
       set(side == Side::Left ? BodyPart::LeftThigh : BodyPart::RightThigh, hip, knee, m.thigh_proximal_radius_m,
           m.thigh_distal_radius_m);

@@ -4,6 +4,8 @@
 /// in metres. Defaults are the authors' 50th-percentile male model (Kapusta et al. 2019, their
 /// fullbody_50percentile_capsule model), except where a field says "estimate".
 
+#include "toorad/core/field_bounds.hpp"
+
 namespace toorad {
 
 /// One arm. Segments are tapered capsules from the proximal joint to the distal one.
@@ -19,6 +21,21 @@ struct ArmMeasurements {
   Scalar hand_proximal_radius_m = Scalar(0.0215);      ///< at the wrist
   Scalar fist_radius_m = Scalar(0.042);                ///< fist sphere, also the hand capsule's distal radius
 };
+
+/// The arm's fields with their file keys and bounds (core/field_bounds.hpp): `visit(key, field, bounds)` for each, in
+/// file order. `M` is ArmMeasurements<Scalar> or its const.
+template <class M, class Visitor>
+void visit_arm_fields(M& a, Visitor&& visit) {
+  visit("upper_arm_length_m", a.upper_arm_length_m, FieldBounds{0, 2, true});
+  visit("forearm_length_m", a.forearm_length_m, FieldBounds{0, 2, true});
+  visit("hand_length_m", a.hand_length_m, FieldBounds{0, 2, true});
+  visit("upper_arm_proximal_radius_m", a.upper_arm_proximal_radius_m, FieldBounds{0, 0.499, true});
+  visit("upper_arm_distal_radius_m", a.upper_arm_distal_radius_m, FieldBounds{0, 0.499, true});
+  visit("forearm_proximal_radius_m", a.forearm_proximal_radius_m, FieldBounds{0, 0.499, true});
+  visit("forearm_distal_radius_m", a.forearm_distal_radius_m, FieldBounds{0, 0.499, true});
+  visit("hand_proximal_radius_m", a.hand_proximal_radius_m, FieldBounds{0, 0.499, true});
+  visit("fist_radius_m", a.fist_radius_m, FieldBounds{0, 0.499, true});
+}
 
 /// The whole seated person. World frame W (docs/conventions.md): origin on the floor at the wheelchair
 /// reference point, +x the way the person faces, +y the person's left, +z up.
@@ -51,5 +68,31 @@ struct BodyMeasurements {
   ArmMeasurements<Scalar> left;   ///< the person's left arm (+y side)
   ArmMeasurements<Scalar> right;  ///< the person's right arm (−y side)
 };
+
+/// The body's own fields (not the arms) with their file keys and bounds (core/field_bounds.hpp): `visit(key, field,
+/// bounds)` for each, in file order. `M` is BodyMeasurements<Scalar> or its const.
+template <class M, class Visitor>
+void visit_body_fields(M& m, Visitor&& visit) {
+  visit("shoulder_half_width_m", m.shoulder_half_width_m, FieldBounds{0, 1, true});
+  visit("shoulder_height_m", m.shoulder_height_m, FieldBounds{0, 3, true});
+  visit("shoulder_forward_m", m.shoulder_forward_m, FieldBounds{-2, 2});
+  visit("shoulder_above_pelvis_m", m.shoulder_above_pelvis_m, FieldBounds{0, 2, true});
+  visit("pelvis_radius_m", m.pelvis_radius_m, FieldBounds{0, 0.5, true});
+  visit("waist_height_m", m.waist_height_m, FieldBounds{0, 2, true});
+  visit("waist_forward_m", m.waist_forward_m, FieldBounds{-0.5, 0.5});
+  visit("waist_radius_m", m.waist_radius_m, FieldBounds{0, 0.5, true});
+  visit("chest_height_m", m.chest_height_m, FieldBounds{0, 2, true});
+  visit("chest_radius_m", m.chest_radius_m, FieldBounds{0, 0.5, true});
+  visit("neck_height_m", m.neck_height_m, FieldBounds{0, 2, true});
+  visit("neck_radius_m", m.neck_radius_m, FieldBounds{0, 0.5, true});
+  visit("head_top_height_m", m.head_top_height_m, FieldBounds{0, 2, true});
+  visit("head_radius_m", m.head_radius_m, FieldBounds{0, 0.5, true});
+  visit("hip_half_width_m", m.hip_half_width_m, FieldBounds{0, 1, true});
+  visit("thigh_length_m", m.thigh_length_m, FieldBounds{0, 2, true});
+  visit("thigh_proximal_radius_m", m.thigh_proximal_radius_m, FieldBounds{0, 0.5, true});
+  visit("thigh_distal_radius_m", m.thigh_distal_radius_m, FieldBounds{0, 0.5, true});
+  visit("shin_length_m", m.shin_length_m, FieldBounds{0, 2, true});
+  visit("shin_distal_radius_m", m.shin_distal_radius_m, FieldBounds{0, 0.5, true});
+}
 
 }  // namespace toorad

@@ -12,6 +12,7 @@
 
 #include "toorad/body/arm_kinematics.hpp"
 #include "toorad/core/check.hpp"
+#include "toorad/core/constants.hpp"
 
 namespace toorad {
 
@@ -45,7 +46,7 @@ struct ElbowCouplingPoint {
 /// Range of motion of one arm. Angles in radians; predicates are off when unset/empty.
 template <class Scalar>
 struct RangeOfMotion {
-  static constexpr Scalar deg(double d) noexcept { return static_cast<Scalar>(d * M_PI / 180.0); }
+  static constexpr Scalar deg(double d) noexcept { return static_cast<Scalar>(d * kPi / 180.0); }
   /// Box on (a0, a1, a2, a3); default −5..100°, −10..100°, −10..100°, 0..135° (the authors' box).
   ArmConfig<Scalar> lower = ArmConfig<Scalar>(deg(-5), deg(-10), deg(-10), deg(0));
   ArmConfig<Scalar> upper = ArmConfig<Scalar>(deg(100), deg(100), deg(100), deg(135));
@@ -74,7 +75,7 @@ void validate_range_of_motion(const RangeOfMotion<Scalar>& rom, const char* what
                  ": bounds must be finite, got [", rom.lower[i], ", ", rom.upper[i], "]");
     TOORAD_CHECK(rom.lower[i] <= rom.upper[i], what, ".", kNames[i], ".max: ", rom.upper[i], " is below min ",
                  rom.lower[i]);
-    TOORAD_CHECK(std::abs(rom.lower[i]) <= Scalar(2 * M_PI) && std::abs(rom.upper[i]) <= Scalar(2 * M_PI), what, ".",
+    TOORAD_CHECK(std::abs(rom.lower[i]) <= Scalar(2 * kPi) && std::abs(rom.upper[i]) <= Scalar(2 * kPi), what, ".",
                  kNames[i], ": bounds must lie within ±2π rad, got [", rom.lower[i], ", ", rom.upper[i], "]");
   }
   if (rom.max_upper_arm_elevation_rad)

@@ -9,6 +9,7 @@
 
 #include "toorad/body/arm_kinematics.hpp"
 #include "toorad/body/self_collision.hpp"
+#include "toorad/core/field_bounds.hpp"
 #include "toorad/core/types.hpp"
 #include "toorad/geometry/box.hpp"
 #include "toorad/geometry/capsule_convex_distance.hpp"
@@ -32,6 +33,25 @@ struct WheelchairDimensions {
   Scalar wheel_radius_m = Scalar(0.305);
   Scalar wheel_width_m = Scalar(0.06);
 };
+
+/// The wheelchair's fields with their file keys and bounds (core/field_bounds.hpp):
+/// `visit(key, field, bounds)` for each, in file order; a 3-vector's bounds hold for each entry.
+/// `D` is WheelchairDimensions<Scalar> or its const.
+template <class D, class Visitor>
+void visit_wheelchair_fields(D& d, Visitor&& visit) {
+  constexpr FieldBounds kCenter{-3, 3}, kSize{0, 3};
+  visit("seat_center_m", d.seat_center_m, kCenter);
+  visit("seat_size_m", d.seat_size_m, kSize);
+  visit("backrest_center_m", d.backrest_center_m, kCenter);
+  visit("backrest_size_m", d.backrest_size_m, kSize);
+  visit("armrest_center_m", d.armrest_center_m, kCenter);
+  visit("armrest_size_m", d.armrest_size_m, kSize);
+  visit("caster_center_m", d.caster_center_m, kCenter);
+  visit("caster_size_m", d.caster_size_m, kSize);
+  visit("wheel_center_m", d.wheel_center_m, kCenter);
+  visit("wheel_radius_m", d.wheel_radius_m, FieldBounds{0, 1.5, true});
+  visit("wheel_width_m", d.wheel_width_m, FieldBounds{0, 1, true});
+}
 
 /// The wheelchair's parts.
 enum class WheelchairPart : int {

@@ -33,6 +33,7 @@
 
 #include "toorad/control/hardware_interface.hpp"
 #include "toorad/core/check.hpp"
+#include "toorad/core/constants.hpp"
 #include "toorad/robot/pr2_ik.hpp"
 #include "toorad/robot/pr2_model.hpp"
 
@@ -113,8 +114,8 @@ struct ExecutorOptions {
   int capacitive_timeout_ticks = 40;    ///< stop after this many ticks without a valid reading
   int max_ik_failures = 40;             ///< stop after this many consecutive IK failures
   double goal_tolerance_m = 0.02;       ///< planar error to count a goal as reached [m]
-  double goal_tolerance_rad = 5 * M_PI / 180;
-  double joint_speed_limit = 20 * M_PI / 180;  ///< per joint [rad/s] (the authors' ≤ 20°/s)
+  double goal_tolerance_rad = 5 * kPi / 180;
+  double joint_speed_limit = 20 * kPi / 180;  ///< per joint [rad/s] (the authors' ≤ 20°/s)
   double max_joint_step = 0.5;  ///< IK solutions farther than this from the current joints are refused [rad]
   double ik_free_step = 0.1;    ///< the fallback IK sweep's upper-arm roll step [rad]
 
@@ -379,7 +380,7 @@ class DressingExecutor {
   Vec<double, 7> arm_change(const Vec<double, 7>& solution, const Vec<double, 8>& q) const noexcept {
     Vec<double, 7> dq = solution - q.tail<7>();
     for (int i = 0; i < 7; ++i)
-      if (robot_.continuous()[static_cast<std::size_t>(i + 1)]) dq[i] = std::remainder(dq[i], 2 * M_PI);
+      if (robot_.continuous()[static_cast<std::size_t>(i + 1)]) dq[i] = std::remainder(dq[i], 2 * kPi);
     return dq;
   }
 

@@ -24,6 +24,7 @@
 #include "toorad/control/hardware_interface.hpp"
 #include "toorad/control/person_motion.hpp"
 #include "toorad/core/check.hpp"
+#include "toorad/core/constants.hpp"
 #include "toorad/core/random.hpp"
 #include "toorad/geometry/capsule.hpp"
 #include "toorad/robot/pr2_ik.hpp"
@@ -296,7 +297,7 @@ class MockPr2 final : public SystemInterface {
       const double v_max = robot_.velocity_limit()[i];
       const double v = std::clamp(command_[i - 1], -v_max, v_max);
       if (robot_.continuous()[static_cast<std::size_t>(i)]) {
-        q_[i] = std::remainder(q_[i] + v * dt, 2 * M_PI);
+        q_[i] = std::remainder(q_[i] + v * dt, 2 * kPi);
         velocity_[i] = v;
       } else {
         const double q = std::clamp(q_[i] + v * dt, lo[i], hi[i]);  // a joint stops at its limit

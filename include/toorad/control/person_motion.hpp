@@ -11,6 +11,7 @@
 #include <string>
 
 #include "toorad/core/check.hpp"
+#include "toorad/core/constants.hpp"
 #include "toorad/core/random.hpp"
 #include "toorad/core/types.hpp"
 
@@ -46,15 +47,15 @@ inline PersonMotionKind parse_person_motion_kind(const std::string& s) {
 /// Parameters of each kind (angles of the arm about the shoulder; 1° moves the hand ~1 cm).
 struct PersonMotionOptions {
   PersonMotionKind kind = PersonMotionKind::Still;
-  double drift_amplitude_rad = 3.0 * M_PI / 180;  ///< slow sway, each horizontal axis
+  double drift_amplitude_rad = 3.0 * kPi / 180;  ///< slow sway, each horizontal axis
   double drift_period_s = 12;
-  double tremor_amplitude_rad = 0.5 * M_PI / 180;
-  double tremor_frequency_hz = 5;                ///< physiological/essential tremor: 4–12 Hz
-  double jerk_rate_hz = 0.25;                    ///< mean rate of involuntary jerks (Poisson)
-  double jerk_amplitude_rad = 6.0 * M_PI / 180;  ///< peak of a jerk (uniform in [½, 1] × this)
-  double jerk_duration_s = 0.4;                  ///< out and back
-  double step_time_s = 5;                        ///< when the arm moves to a different pose
-  double step_amplitude_rad = 5.0 * M_PI / 180;
+  double tremor_amplitude_rad = 0.5 * kPi / 180;
+  double tremor_frequency_hz = 5;               ///< physiological/essential tremor: 4–12 Hz
+  double jerk_rate_hz = 0.25;                   ///< mean rate of involuntary jerks (Poisson)
+  double jerk_amplitude_rad = 6.0 * kPi / 180;  ///< peak of a jerk (uniform in [½, 1] × this)
+  double jerk_duration_s = 0.4;                 ///< out and back
+  double step_time_s = 5;                       ///< when the arm moves to a different pose
+  double step_amplitude_rad = 5.0 * kPi / 180;
   double step_duration_s = 0.5;
   double horizon_s = 300;  ///< jerks are drawn up to this time
 
@@ -87,7 +88,7 @@ class PersonMotion {
   PersonMotion(const PersonMotionOptions& options, std::uint64_t seed) : options_(options) {
     options.validate();
     Rng rng(seed, 0x9e750ULL);
-    for (double& phase : phase_) phase = rng.uniform(0, 2 * M_PI);
+    for (double& phase : phase_) phase = rng.uniform(0, 2 * kPi);
     tremor_axis_ = random_unit(rng);
     step_axis_ = random_unit(rng);
     if (options.kind == PersonMotionKind::Jerks && options.jerk_rate_hz > 0) {
@@ -118,21 +119,21 @@ class PersonMotion {
       case PersonMotionKind::Still:
         break;
       case PersonMotionKind::Drift: {
-        const double u = 2 * M_PI * t / o.drift_period_s;
+        const double u = 2 * kPi * t / o.drift_period_s;
         w.x() = o.drift_amplitude_rad * std::sin(u + phase_[0]);
         w.y() = o.drift_amplitude_rad * std::sin(0.73 * u + phase_[1]);
         w.z() = 0.5 * o.drift_amplitude_rad * std::sin(0.41 * u + phase_[2]);
         break;
       }
       case PersonMotionKind::Tremor:
-        w = tremor_axis_ * (o.tremor_amplitude_rad * std::sin(2 * M_PI * o.tremor_frequency_hz * t + phase_[0]));
+        w = tremor_axis_ * (o.tremor_amplitude_rad * std::sin(2 * kPi * o.tremor_frequency_hz * t + phase_[0]));
         break;
       case PersonMotionKind::Jerks:
         for (int i = 0; i < jerk_count_; ++i) {
           const Jerk& j = jerks_[static_cast<std::size_t>(i)];
           const double s = (t - j.start_s) / o.jerk_duration_s;
           if (s > 0 && s < 1) {
-            const double bump = std::sin(M_PI * s);
+            const double bump = std::sin(kPi * s);
             w += j.axis * (bump * bump);
           }
         }

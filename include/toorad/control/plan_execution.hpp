@@ -12,14 +12,14 @@
 #include "toorad/control/mock_pr2.hpp"
 #include "toorad/core/check.hpp"
 #include "toorad/core/random.hpp"
-#include "toorad/dressing/planned_subtask.hpp"
+#include "toorad/dressing/executable_subtask.hpp"
 #include "toorad/robot/robot_placement.hpp"
 
 namespace toorad {
 
 /// The subtask's gripper goals X_BG in base_footprint, for the base the plan parks.
 /// Allocation: the vector. Complexity: O(goals).
-inline std::vector<Iso3<double>> gripper_goals_in_base(const PlannedSubtask& s) {
+inline std::vector<Iso3<double>> gripper_goals_in_base(const ExecutableSubtask& s) {
   const Iso3<double> X_BW = robot_base_pose(s.robot).inverse();
   std::vector<Iso3<double>> goals;
   goals.reserve(s.gripper_W.size());
@@ -44,7 +44,7 @@ inline std::uint64_t subtask_stream_seed(std::uint64_t seed, int index, std::uin
 
 /// The mock's scenario for subtask `index` of a plan.
 /// @throws InvalidArgument if the plan has no joint vector for the first goal.
-inline MockScenario mock_scenario(const PlannedSubtask& s, int index, const ExecutionSettings& settings) {
+inline MockScenario mock_scenario(const ExecutableSubtask& s, int index, const ExecutionSettings& settings) {
   TOORAD_CHECK(!s.joint_path.empty(), "subtask ", to_string(s.subtask), ": the plan has no joint path to start from");
   MockScenario scenario;
   scenario.robot = s.robot;
@@ -61,7 +61,7 @@ inline MockScenario mock_scenario(const PlannedSubtask& s, int index, const Exec
 /// Runs subtask `index` of a plan on `mock` with `executor` (see run_subtask).
 /// @throws InvalidArgument from mock_scenario, MockPr2::set_scenario, DressingExecutor::start or
 ///         run_subtask.
-inline SubtaskReport execute_subtask(MockPr2& mock, DressingExecutor& executor, const PlannedSubtask& s, int index,
+inline SubtaskReport execute_subtask(MockPr2& mock, DressingExecutor& executor, const ExecutableSubtask& s, int index,
                                      const ExecutionSettings& settings, std::vector<TickRecord>* trace = nullptr) {
   mock.set_scenario(mock_scenario(s, index, settings));
   executor.start(gripper_goals_in_base(s), s.joint_path);

@@ -5,7 +5,7 @@
 /// with ζ = 0.5, η = 5, γ = 1 (α = 10, β = 1 in RobotSearchOptions). The mid level minimizes the
 /// cost J, which is −F for a configuration the person can hold and the robot reaches, and a graded
 /// penalty otherwise (never a random one):
-///  - a person's check fails (feasibility.hpp): J = 20 + level + v/(1 + v), v the check's
+///  - a person's check fails (arm_feasibility.hpp): J = 20 + level + v/(1 + v), v the check's
 ///    violation, level 6 for the range of motion down to 1 for the sleeve map (a configuration that
 ///    passes more checks is closer to feasible) — J ∈ [21, 27);
 ///  - the robot reaches no goal: J = 10 + ζ·C_t + η·C_s + p, p ∈ [1, 4] the robot search's graded
@@ -18,11 +18,11 @@
 #include <vector>
 
 #include "toorad/body/arm_kinematics.hpp"
+#include "toorad/body/subtask.hpp"
 #include "toorad/core/check.hpp"
+#include "toorad/dressing/arm_feasibility.hpp"
 #include "toorad/dressing/dressing_scene.hpp"
-#include "toorad/dressing/feasibility.hpp"
 #include "toorad/dressing/robot_search.hpp"
-#include "toorad/dressing/subtask.hpp"
 #include "toorad/dressing/trajectory_policy.hpp"
 #include "toorad/robot/pr2_model.hpp"
 

@@ -5,7 +5,7 @@
 /// Per distinct subtask (a side, a part, and whether the other arm is already in its sleeve, which
 /// puts the stretch anchor on that shoulder's top):
 ///  1. grid: every arm configuration at `grid_step` over the range-of-motion box through the
-///     person's checks (feasibility.hpp, with the subtask's sleeve map) → the feasible set;
+///     person's checks (arm_feasibility.hpp, with the subtask's sleeve map) → the feasible set;
 ///  2. seeds: K-means (K = 3) centres of the feasible set, snapped to feasible members;
 ///  3. mid level: one CMA-ES run over a from each seed (bounded by the box), each candidate scored
 ///     by the objective (objective.hpp), whose low level is a robot search per candidate; the best
@@ -33,18 +33,23 @@
 
 #include "toorad/body/human_model.hpp"
 #include "toorad/body/range_of_motion.hpp"
+#include "toorad/body/subtask.hpp"
 #include "toorad/body/wheelchair.hpp"
 #include "toorad/core/check.hpp"
+#include "toorad/core/constants.hpp"
 #include "toorad/core/parallel.hpp"
 #include "toorad/core/progress.hpp"
+#include "toorad/dressing/arm_feasibility.hpp"
+#include "toorad/dressing/arm_grid.hpp"
+#include "toorad/dressing/arm_seeds.hpp"
 #include "toorad/dressing/dressing_scene.hpp"
-#include "toorad/dressing/feasibility.hpp"
 #include "toorad/dressing/objective.hpp"
 #include "toorad/dressing/robot_search.hpp"
-#include "toorad/dressing/subtask.hpp"
+#include "toorad/dressing/sleeve_maps.hpp"
 #include "toorad/dressing/trajectory_policy.hpp"
 #include "toorad/neighbors/radius_classifier.hpp"
 #include "toorad/optim/cmaes.hpp"
+#include "toorad/optim/run_cmaes.hpp"
 #include "toorad/robot/pr2_model.hpp"
 
 namespace toorad {
@@ -53,14 +58,15 @@ namespace toorad {
 /// one for tests and quick looks. Any field may be overridden.
 struct PlannerBudget {
   std::string name = "paper";
-  double grid_step = 2.5 * M_PI / 180;  ///< [rad]
-  SeedOptions seeds;                    ///< K = 3
+  double grid_step = 2.5 * kPi / 180;  ///< [rad]
+  SeedOptions seeds;                   ///< K = 3
   int arm_population = 20;
-  int arm_iterations = 50;             ///< per seed
-  double arm_sigma = 10 * M_PI / 180;  ///< per joint [rad]
+  int arm_iterations = 50;            ///< per seed
+  double arm_sigma = 10 * kPi / 180;  ///< per joint [rad]
   double arm_c_mean = 0.5;
   std::uint64_t arm_seed = 1234;
-  RobotSearchOptions<double> search;  ///< the low level (8 goals)
+  SearchStopping<double> arm_stopping;  ///< the arm level's CMA-ES stopping rules
+  RobotSearchOptions<double> search;    ///< the low level (8 goals)
   GoalSampling sampling = GoalSampling::optimizing();
   RobotSearchOptions<double> refinement = refinement_search();  ///< seeds replaced by the best c_r
   GoalSampling refinement_sampling = GoalSampling::refinement();
@@ -68,7 +74,7 @@ struct PlannerBudget {
   static RobotSearchOptions<double> refinement_search() {
     RobotSearchOptions<double> o;
     o.iterations = 80;
-    o.sigma = RobotConfig<double>(0.05, 0.05, 5 * M_PI / 180, 0.01);
+    o.sigma = RobotConfig<double>(0.05, 0.05, 5 * kPi / 180, 0.01);
     return o;
   }
   /// The paper's numbers (docs/dressing.md).
@@ -78,7 +84,7 @@ struct PlannerBudget {
   static PlannerBudget fast() {
     PlannerBudget b;
     b.name = "fast";
-    b.grid_step = 5 * M_PI / 180;
+    b.grid_step = 5 * kPi / 180;
     b.arm_population = 6;
     b.arm_iterations = 5;
     b.search.population = 8;
@@ -91,7 +97,7 @@ struct PlannerBudget {
 
 /// @throws InvalidArgument naming the field.
 inline void validate_planner_budget(const PlannerBudget& b) {
-  TOORAD_CHECK(std::isfinite(b.grid_step) && b.grid_step >= 0.1 * M_PI / 180, "PlannerBudget.grid_step = ", b.grid_step,
+  TOORAD_CHECK(std::isfinite(b.grid_step) && b.grid_step >= 0.1 * kPi / 180, "PlannerBudget.grid_step = ", b.grid_step,
                ": must be finite and >= 0.1 degrees");
   TOORAD_CHECK(b.seeds.k >= 1, "PlannerBudget.seeds.k = ", b.seeds.k, ": must be >= 1");
   TOORAD_CHECK(b.arm_population >= 2 && b.arm_population <= 1000, "PlannerBudget.arm_population = ", b.arm_population,
@@ -102,21 +108,21 @@ inline void validate_planner_budget(const PlannerBudget& b) {
                ": must be finite and > 0");
   TOORAD_CHECK(std::isfinite(b.arm_c_mean) && b.arm_c_mean > 0 && b.arm_c_mean <= 1,
                "PlannerBudget.arm_c_mean = ", b.arm_c_mean, ": must be in (0, 1]");
+  validate_search_stopping(b.arm_stopping, "PlannerBudget.arm_stopping");
   validate_robot_search(b.search);
   validate_robot_search(b.refinement);
   validate_goal_sampling(b.sampling);
   validate_goal_sampling(b.refinement_sampling);
 }
 
-/// The person and the world the planner plans for (pointers not owned).
+/// The person and the world the planner plans for.
 struct PlannerProblem {
   HumanModel<double> human;
   RangeOfMotion<double> left_rom, right_rom;
   std::optional<Wheelchair<double>> wheelchair;
   std::vector<Side> dress = {Side::Left, Side::Right};  ///< arms the robot dresses
   std::vector<std::vector<Subtask>> sequences;          ///< candidate sequences
-  /// Sleeve maps per subtask kind (index int(SubtaskKind)); null = no map check for that kind.
-  std::array<const RadiusNeighborsClassifier<double, 4>*, 3> sleeve_maps{};
+  SleeveMaps sleeve_maps;                               ///< per subtask kind; a kind without a map skips the map check
   Pr2Model<double> robot;
   ArmFeasibilityOptions<double> checks;
   ObjectiveWeights<double> weights;
@@ -187,28 +193,31 @@ inline std::optional<Vec<double, 3>> stretch_anchor_for(const PlannerProblem& p,
   return shoulder_top(p.human, other, p.checks.policy);
 }
 
-/// Plans one subtask (steps 1–4 of the file comment).
-/// @throws InvalidArgument for an invalid budget.
-inline SubtaskPlan plan_subtask(const PlannerProblem& p, const Subtask& subtask,
-                                const std::optional<Vec<double, 3>>& anchor, const PlannerBudget& budget,
-                                ThreadPool* pool = nullptr, const ProgressCallback& progress = {}) {
-  validate_planner_budget(budget);
-  SubtaskPlan plan;
-  plan.subtask = subtask;
-  plan.stretch_anchor = anchor;
-  const std::string name = to_string(subtask);
+/// The person's checks for `subtask` of `p` with the stretch anchor `anchor`: the context every
+/// level of plan_subtask evaluates arm configurations in (it points into `p`).
+/// @throws InvalidArgument for an invalid context (validate_arm_feasibility).
+inline ArmFeasibilityContext<double> subtask_feasibility_context(const PlannerProblem& p, const Subtask& subtask,
+                                                                 const std::optional<Vec<double, 3>>& anchor) {
   ArmFeasibilityContext<double> ctx;
   ctx.human = &p.human;
   ctx.rom = subtask.side == Side::Left ? &p.left_rom : &p.right_rom;
   ctx.wheelchair = p.wheelchair ? &*p.wheelchair : nullptr;
-  ctx.sleeve_map = p.sleeve_maps[static_cast<std::size_t>(subtask.kind)];
+  ctx.sleeve_map = p.sleeve_maps.get(subtask.kind);
   ctx.stretch_anchor = anchor;
   validate_arm_feasibility(ctx, p.checks);
+  return ctx;
+}
 
-  // 1–2. Grid and seeds.
-  auto t0 = std::chrono::steady_clock::now();
+/// Steps 1–2 of the file comment for `plan.subtask`: the grid through the person's checks, then
+/// the K-means seeds. Sets the plan's grid counts, seeds and seconds_grid.
+/// @return false, with plan.reason, when no grid point is feasible.
+inline bool plan_grid_and_seeds(const PlannerProblem& p, const ArmFeasibilityContext<double>& ctx,
+                                const PlannerBudget& budget, SubtaskPlan& plan, ThreadPool* pool = nullptr,
+                                const ProgressCallback& progress = {}) {
+  const auto t0 = std::chrono::steady_clock::now();
   const ArmGrid<double> grid = make_arm_grid(ctx.rom->lower, ctx.rom->upper, budget.grid_step);
-  const FeasibleSet<double> set = feasible_grid(ctx, subtask.side, subtask.kind, grid, p.checks, pool, progress);
+  const FeasibleSet<double> set =
+      feasible_grid(ctx, plan.subtask.side, plan.subtask.kind, grid, p.checks, pool, progress);
   plan.grid_points = set.evaluated;
   plan.grid_feasible = set.size();
   plan.grid_rejected = set.rejected;
@@ -221,13 +230,24 @@ inline SubtaskPlan plan_subtask(const PlannerProblem& p, const Subtask& subtask,
         plan.reason += " " + std::string(to_string(static_cast<ArmCheck>(c))) + " " +
                        std::to_string(set.rejected[static_cast<std::size_t>(c)]);
     plan.reason += ")";
-    return plan;
+    return false;
   }
   plan.seeds = feasible_seeds(set, budget.seeds);
+  return true;
+}
 
-  // 3. Mid level: one evaluator per population slot (a pure function of the candidate).
-  t0 = std::chrono::steady_clock::now();
-  const DressingScene<double> scene(p.human, p.wheelchair);
+/// Step 3 of the file comment: one CMA-ES run over a from each of plan.seeds, every candidate
+/// scored by the objective with its own robot search; keeps the best evaluation of all runs in
+/// plan.best and counts the evaluations. Each population slot has its own evaluator, so a
+/// candidate's score is a pure function of the candidate and the result is the same for any
+/// thread count.
+/// @return false, with plan.reason, when no candidate passed the person's checks.
+inline bool optimize_arm_configuration(const PlannerProblem& p, const ArmFeasibilityContext<double>& ctx,
+                                       const DressingScene<double>& scene, const PlannerBudget& budget,
+                                       SubtaskPlan& plan, ThreadPool* pool = nullptr,
+                                       const ProgressCallback& progress = {}) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string name = to_string(plan.subtask);
   std::vector<std::unique_ptr<SubtaskEvaluator<double>>> evaluators;
   for (int k = 0; k < budget.arm_population; ++k)
     evaluators.push_back(
@@ -239,51 +259,55 @@ inline SubtaskPlan plan_subtask(const PlannerProblem& p, const Subtask& subtask,
   arm.lower = ctx.rom->lower;
   arm.upper = ctx.rom->upper;
   arm.max_iterations = budget.arm_iterations;
-  arm.tol_fun = 1e-3;
-  arm.tol_hist_fun = 1e-12;
-  arm.tol_x = 5e-4;
-  arm.tol_stagnation = 100;
-  arm.max_std = 4;
+  budget.arm_stopping.apply(arm);
   std::vector<SubtaskEvaluation<double>> results(static_cast<std::size_t>(budget.arm_population));
+  plan.best = SubtaskEvaluation<double>{};
   plan.best.cost = std::numeric_limits<double>::infinity();
   const std::int64_t total_iterations = static_cast<std::int64_t>(plan.seeds.size()) * budget.arm_iterations;
   std::int64_t iterations_done = 0;
   for (std::size_t s = 0; s < plan.seeds.size(); ++s) {
     arm.seed = budget.arm_seed + s;
     Cmaes<double, 4> es(plan.seeds[s], arm);
-    VecX<double> fitness(budget.arm_population);
-    while (es.status() == CmaesStatus::Running) {
-      const auto& population = es.ask();
-      parallel_for(pool, results.size(), [&](std::size_t k) {
-        results[k] = evaluators[k]->evaluate(ctx, subtask.side, subtask.kind,
-                                             population.col(static_cast<Eigen::Index>(k)), p.checks);
-      });
-      for (std::size_t k = 0; k < results.size(); ++k) {
-        fitness[static_cast<Eigen::Index>(k)] = results[k].cost;
-        ++plan.arm_evaluations;
-        plan.robot_evaluations += results[k].robot.evaluations;
-        if (results[k].cost < plan.best.cost) plan.best = results[k];
-      }
-      es.tell(fitness);
-      ++iterations_done;
-      report_progress(progress, ProgressEvent{"optimize", name, iterations_done, total_iterations, -plan.best.cost,
-                                              detail::seconds_since(t0)});
-    }
+    run_cmaes(
+        es, pool,
+        [&](std::size_t k, const auto& a) {
+          results[k] = evaluators[k]->evaluate(ctx, plan.subtask.side, plan.subtask.kind, a, p.checks);
+          return results[k].cost;
+        },
+        [&](const auto&, const VecX<double>&) {
+          for (const SubtaskEvaluation<double>& r : results) {
+            ++plan.arm_evaluations;
+            plan.robot_evaluations += r.robot.evaluations;
+            if (r.cost < plan.best.cost) plan.best = r;
+          }
+          ++iterations_done;
+          report_progress(progress, ProgressEvent{"optimize", name, iterations_done, total_iterations, -plan.best.cost,
+                                                  detail::seconds_since(t0)});
+        });
     iterations_done = static_cast<std::int64_t>(s + 1) * budget.arm_iterations;
   }
   plan.seconds_optimize = detail::seconds_since(t0);
   if (!plan.best.human.feasible) {
     plan.reason = std::string("the arm search found no configuration passing the person's checks (best failed ") +
                   to_string(plan.best.human.failed) + ")";
-    return plan;
+    return false;
   }
+  return true;
+}
 
-  // 4. Refinement at the best a: finer goals, a robot search from the best configuration.
-  t0 = std::chrono::steady_clock::now();
+/// Step 4 of the file comment: at plan.best.a, the finer goal sampling and one robot search from
+/// plan.best's robot configuration with the refinement's budget; sets the refined score, the
+/// objective, the goals, the joint path and whether the plan is complete (with plan.reason when
+/// not).
+inline void refine_subtask_plan(const PlannerProblem& p, const ArmFeasibilityContext<double>& ctx,
+                                const DressingScene<double>& scene, const PlannerBudget& budget, SubtaskPlan& plan,
+                                const ProgressCallback& progress = {}) {
+  const auto t0 = std::chrono::steady_clock::now();
   RobotSearchOptions<double> refine = budget.refinement;
   refine.seeds = {plan.best.robot.config};
   SubtaskEvaluator<double> fine(p.robot, scene, refine, budget.refinement_sampling, p.weights);
-  const SubtaskEvaluation<double> final_eval = fine.evaluate(ctx, subtask.side, subtask.kind, plan.best.a, p.checks);
+  const SubtaskEvaluation<double> final_eval =
+      fine.evaluate(ctx, plan.subtask.side, plan.subtask.kind, plan.best.a, p.checks);
   plan.refined = final_eval.robot;
   plan.objective = final_eval.objective;
   plan.tool_goals = fine.tool_goals();
@@ -293,6 +317,8 @@ inline SubtaskPlan plan_subtask(const PlannerProblem& p, const Subtask& subtask,
   RobotReachWorkspace<double>& reach = fine.search().reach();
   const RobotReachScore<double> again = robot_reach_score(p.robot, plan.gripper_goals, plan.refined.config,
                                                           fine.scene().environment(), reach, refine.reach);
+  plan.joint_path.clear();
+  plan.path_values.clear();
   for (int g = 0; g < again.depth; ++g) {
     plan.joint_path.push_back(reach.path_config(g));
     plan.path_values.push_back(reach.path_value(g));
@@ -302,7 +328,25 @@ inline SubtaskPlan plan_subtask(const PlannerProblem& p, const Subtask& subtask,
   if (!plan.complete)
     plan.reason = "the refined robot configuration reaches " + std::to_string(again.depth) + " of " +
                   std::to_string(plan.gripper_goals.size()) + " goals";
-  report_progress(progress, ProgressEvent{"refine", name, 1, 1, plan.objective, plan.seconds_refine});
+  report_progress(progress,
+                  ProgressEvent{"refine", to_string(plan.subtask), 1, 1, plan.objective, plan.seconds_refine});
+}
+
+/// Plans one subtask: the levels above in order (steps 1–4 of the file comment), stopping at the
+/// first that finds nothing.
+/// @throws InvalidArgument for an invalid budget or problem.
+inline SubtaskPlan plan_subtask(const PlannerProblem& p, const Subtask& subtask,
+                                const std::optional<Vec<double, 3>>& anchor, const PlannerBudget& budget,
+                                ThreadPool* pool = nullptr, const ProgressCallback& progress = {}) {
+  validate_planner_budget(budget);
+  SubtaskPlan plan;
+  plan.subtask = subtask;
+  plan.stretch_anchor = anchor;
+  const ArmFeasibilityContext<double> ctx = subtask_feasibility_context(p, subtask, anchor);
+  if (!plan_grid_and_seeds(p, ctx, budget, plan, pool, progress)) return plan;
+  const DressingScene<double> scene(p.human, p.wheelchair);
+  if (!optimize_arm_configuration(p, ctx, scene, budget, plan, pool, progress)) return plan;
+  refine_subtask_plan(p, ctx, scene, budget, plan, progress);
   return plan;
 }
 

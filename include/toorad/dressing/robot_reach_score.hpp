@@ -28,8 +28,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "toorad/core/constants.hpp"
 #include "toorad/core/types.hpp"
 #include "toorad/dexterity/isotropy.hpp"
+#include "toorad/dressing/robot_goal.hpp"
 #include "toorad/geometry/collision_world.hpp"
 #include "toorad/geometry/shape_set.hpp"
 #include "toorad/ik_graph/layered_graph.hpp"
@@ -39,15 +41,6 @@
 #include "toorad/robot/robot_placement.hpp"
 
 namespace toorad {
-
-/// One goal pose of the gripper's tool frame in W.
-template <class Scalar>
-struct RobotGoal {
-  Iso3<Scalar> X_WG = Iso3<Scalar>::Identity();
-  /// Test the gown proxy box hanging from the tool against RobotEnvironment::gown_obstacles (the
-  /// authors did so for the first three goals of forearm and whole-arm subtasks).
-  bool check_gown_box = false;
-};
 
 /// What became of a goal in a robot score.
 enum class GoalOutcome : std::uint8_t {
@@ -71,9 +64,9 @@ constexpr const char* to_string(GoalOutcome o) noexcept {
 /// Settings of the robot score (defaults: TOORAD's).
 template <class Scalar>
 struct RobotReachOptions {
-  Scalar free_step = Scalar(0.1);                     ///< IK upper-arm-roll step [rad]
-  Scalar max_joint_step = Scalar(40.0 * M_PI / 180);  ///< edge threshold [rad]
-  Scalar margin = 0;                                  ///< collision margin [m]
+  Scalar free_step = Scalar(0.1);                    ///< IK upper-arm-roll step [rad]
+  Scalar max_joint_step = Scalar(40.0 * kPi / 180);  ///< edge threshold [rad]
+  Scalar margin = 0;                                 ///< collision margin [m]
   Vec<Scalar, 3> gown_box_size = Vec<Scalar, 3>(Scalar(0.08), Scalar(0.12), Scalar(0.30));  ///< full size [m]
   Scalar gown_box_drop = Scalar(0.15);  ///< its centre below the tool point [m]; z up, x = horizontal tool x
   Scalar phi = Scalar(0.5);             ///< JLWKI φ

@@ -24,13 +24,47 @@
 #include <vector>
 
 #include "toorad/core/check.hpp"
+#include "toorad/core/constants.hpp"
 #include "toorad/core/types.hpp"
 #include "toorad/dressing/robot_reach_score.hpp"
 #include "toorad/optim/cmaes.hpp"
+#include "toorad/optim/run_cmaes.hpp"
 #include "toorad/robot/pr2_model.hpp"
 #include "toorad/robot/robot_placement.hpp"
 
 namespace toorad {
+
+/// The CMA-ES stopping rules of TOORAD's two searches, the arm level's and the robot level's (the
+/// authors' settings for both; with the paper's iteration budgets they rarely act). One definition,
+/// held by PlannerBudget::arm_stopping and RobotSearchOptions::stopping.
+template <class Scalar>
+struct SearchStopping {
+  Scalar tol_fun = Scalar(1e-3);        ///< CmaesOptions::tol_fun
+  Scalar tol_hist_fun = Scalar(1e-12);  ///< CmaesOptions::tol_hist_fun
+  Scalar tol_x = Scalar(5e-4);          ///< CmaesOptions::tol_x
+  int tol_stagnation = 100;             ///< CmaesOptions::tol_stagnation
+  Scalar max_std = 4;                   ///< CmaesOptions::max_std
+
+  /// Sets these rules in `c`.
+  void apply(CmaesOptions<Scalar>& c) const noexcept {
+    c.tol_fun = tol_fun;
+    c.tol_hist_fun = tol_hist_fun;
+    c.tol_x = tol_x;
+    c.tol_stagnation = tol_stagnation;
+    c.max_std = max_std;
+  }
+};
+
+/// @throws InvalidArgument naming the field (`owner` prefixes it) unless every tolerance is finite
+///         and >= 0, tol_stagnation >= 0 and max_std > 0.
+template <class Scalar>
+void validate_search_stopping(const SearchStopping<Scalar>& s, const char* owner) {
+  check_nonnegative(owner, "tol_fun", s.tol_fun);
+  check_nonnegative(owner, "tol_hist_fun", s.tol_hist_fun);
+  check_nonnegative(owner, "tol_x", s.tol_x);
+  TOORAD_CHECK(s.tol_stagnation >= 0, owner, ".tol_stagnation = ", s.tol_stagnation, ": must be >= 0");
+  TOORAD_CHECK(s.max_std > 0, owner, ".max_std = ", s.max_std, ": must be > 0");
+}
 
 /// Settings of the robot search (defaults: the `paper` budget's fine stage).
 template <class Scalar>
@@ -40,16 +74,17 @@ struct RobotSearchOptions {
   std::vector<RobotConfig<Scalar>> seeds = default_seeds();
   int population = 20;
   int iterations = 20;  ///< per seed
-  RobotConfig<Scalar> sigma = RobotConfig<Scalar>(Scalar(0.1), Scalar(0.1), Scalar(10 * M_PI / 180), Scalar(0.02));
+  RobotConfig<Scalar> sigma = RobotConfig<Scalar>(Scalar(0.1), Scalar(0.1), Scalar(10 * kPi / 180), Scalar(0.02));
   Scalar xy_bound = Scalar(1.5);  ///< |x|, |y| ≤ this [m]
   Scalar alpha = 10;              ///< weight of R_reach
   Scalar beta = 1;                ///< weight of R_manip
   Scalar c_mean = Scalar(0.5);    ///< the authors' CMA_cmean
   std::uint64_t seed = 12345;     ///< every CMA-ES draw derives from it
+  SearchStopping<Scalar> stopping;
   RobotReachOptions<Scalar> reach;
 
   static std::vector<RobotConfig<Scalar>> default_seeds() {
-    const Scalar d = Scalar(M_PI / 180);
+    const Scalar d = Scalar(kPi / 180);
     return {RobotConfig<Scalar>(Scalar(0.1), Scalar(0.6), 215 * d, Scalar(0.3)),
             RobotConfig<Scalar>(Scalar(0.1), Scalar(-0.6), 35 * d, Scalar(0.3)),
             RobotConfig<Scalar>(Scalar(0.8), Scalar(-0.3), 45 * d, Scalar(0.3)),
@@ -78,23 +113,18 @@ CmaesOptions<Scalar> robot_cmaes_options(const Pr2Model<Scalar>& model, const Ro
   c.c_mean = o.c_mean;
   c.lower = VecX<Scalar>(4);
   c.upper = VecX<Scalar>(4);
-  c.lower << -o.xy_bound, -o.xy_bound, Scalar(-M_PI), model.lower()[0];
-  c.upper << o.xy_bound, o.xy_bound, Scalar(M_PI), model.upper()[0];
+  c.lower << -o.xy_bound, -o.xy_bound, Scalar(-kPi), model.lower()[0];
+  c.upper << o.xy_bound, o.xy_bound, Scalar(kPi), model.upper()[0];
   c.periodic = {2};
   c.max_iterations = o.iterations;
-  // The authors' stopping rules; with 20 iterations they rarely act.
-  c.tol_fun = Scalar(1e-3);
-  c.tol_hist_fun = Scalar(1e-12);
-  c.tol_x = Scalar(5e-4);
-  c.tol_stagnation = 100;
-  c.max_std = 4;
+  o.stopping.apply(c);
   c.seed = o.seed;
   return c;
 }
 }  // namespace detail
 
 /// @throws InvalidArgument naming the field (no seeds, a non-finite seed, population < 2,
-///         iterations < 1, σ not finite and > 0, xy_bound ≤ 0, negative weights, bad reach options).
+///         iterations < 1, σ not finite and > 0, xy_bound ≤ 0, negative weights, bad stopping rules).
 template <class Scalar>
 void validate_robot_search(const RobotSearchOptions<Scalar>& o) {
   TOORAD_CHECK(!o.seeds.empty(), "RobotSearchOptions.seeds is empty");
@@ -114,6 +144,7 @@ void validate_robot_search(const RobotSearchOptions<Scalar>& o) {
   TOORAD_CHECK(std::isfinite(o.beta) && o.beta >= 0, "RobotSearchOptions.beta = ", o.beta, ": must be finite and >= 0");
   TOORAD_CHECK(std::isfinite(o.c_mean) && o.c_mean > 0 && o.c_mean <= 1, "RobotSearchOptions.c_mean = ", o.c_mean,
                ": must be in (0, 1]");
+  validate_search_stopping(o.stopping, "RobotSearchOptions.stopping");
 }
 
 /// What one thread needs to run robot searches: the robot score's buffers and a CMA-ES instance,
@@ -126,7 +157,7 @@ class RobotSearchWorkspace {
       : options_((validate_robot_search(options), options)),
         reach_(max_goals),
         es_(clamp_seed(model, options.seeds.front()), detail::robot_cmaes_options(model, options)),
-        fitness_(options.population) {}
+        scores_(static_cast<std::size_t>(options.population)) {}
 
   const RobotSearchOptions<Scalar>& options() const noexcept { return options_; }
   /// The robot score's buffers (after robot_search: those of the last evaluation, not of the best;
@@ -136,8 +167,8 @@ class RobotSearchWorkspace {
   /// A seed moved into the search box (x, y clamped, θ wrapped, z clamped to the torso's range).
   static RobotConfig<Scalar> clamp_seed(const Pr2Model<Scalar>& model, const RobotConfig<Scalar>& c) noexcept {
     RobotConfig<Scalar> s = c;
-    s[2] = std::remainder(c[2], Scalar(2 * M_PI));
-    if (s[2] >= Scalar(M_PI)) s[2] -= Scalar(2 * M_PI);
+    s[2] = std::remainder(c[2], Scalar(2 * kPi));
+    if (s[2] >= Scalar(kPi)) s[2] -= Scalar(2 * kPi);
     s[3] = std::clamp(c[3], model.lower()[0], model.upper()[0]);
     return s;
   }
@@ -149,7 +180,7 @@ class RobotSearchWorkspace {
   RobotSearchOptions<Scalar> options_;
   RobotReachWorkspace<Scalar> reach_;
   Cmaes<Scalar, 4> es_;
-  VecX<Scalar> fitness_;
+  std::vector<RobotReachScore<Scalar>> scores_;  ///< per population slot, of the current iteration
 };
 
 /// The minimized value of one robot configuration (see the file comment), with its score.
@@ -174,7 +205,8 @@ Scalar robot_search_penalty(const Pr2Model<Scalar>& model, const std::vector<Rob
 }
 
 /// Runs the robot search for `goals` (see the file comment): one CMA-ES run per seed, each
-/// iterations × population evaluations, serially (parallelize over callers, one workspace each).
+/// iterations × population evaluations, serially (the slots share the workspace's buffers;
+/// parallelize over callers, one workspace each).
 /// Deterministic: the same inputs give the same result bit for bit.
 /// Allocation: none once ws has seen an obstacle world of this size. Complexity: seeds ×
 /// iterations × population robot scores.
@@ -184,24 +216,23 @@ RobotSearchResult<Scalar> robot_search(const Pr2Model<Scalar>& model, const std:
   const RobotSearchOptions<Scalar>& o = ws.options_;
   RobotSearchResult<Scalar> best;
   best.penalty = std::numeric_limits<Scalar>::infinity();
-  RobotReachScore<Scalar> score;
   for (const RobotConfig<Scalar>& seed : o.seeds) {
     ws.es_.reset(RobotSearchWorkspace<Scalar>::clamp_seed(model, seed));
-    while (ws.es_.status() == CmaesStatus::Running) {
-      const auto& population = ws.es_.ask();
-      for (int k = 0; k < o.population; ++k) {
-        const RobotConfig<Scalar> c = population.col(k);
-        const Scalar f = robot_search_penalty(model, goals, c, env, ws.reach_, o, score);
-        ws.fitness_[k] = f;
-        ++best.evaluations;
-        if (f < best.penalty) {
-          best.penalty = f;
-          best.config = c;
-          best.score = score;
-        }
-      }
-      ws.es_.tell(ws.fitness_);
-    }
+    run_cmaes(
+        ws.es_, nullptr,
+        [&](std::size_t k, const auto& x) {
+          return robot_search_penalty(model, goals, RobotConfig<Scalar>(x), env, ws.reach_, o, ws.scores_[k]);
+        },
+        [&](const auto& population, const VecX<Scalar>& fitness) {
+          for (Eigen::Index k = 0; k < fitness.size(); ++k) {
+            ++best.evaluations;
+            if (fitness[k] < best.penalty) {
+              best.penalty = fitness[k];
+              best.config = population.col(k);
+              best.score = ws.scores_[static_cast<std::size_t>(k)];
+            }
+          }
+        });
   }
   best.value = best.score.depth > 0 ? o.alpha * best.score.reach + o.beta * best.score.manipulability : Scalar(0);
   return best;

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Labels arm configurations for the sleeve map: a configuration that passes the person's geometric
-/// checks (range of motion, self-collision, wheelchair, tool path; dressing/feasibility.hpp) gets
+/// checks (range of motion, self-collision, wheelchair, tool path; dressing/arm_feasibility.hpp) gets
 /// one cloth trial along its subtask's path (the trajectory policy's waypoints, at the trial's
 /// speed) past the arm's capsules, labelled Success, Caught or Missed; one that fails a check is
 /// labelled by that check without a trial. The sleeve map is then a fixed-radius classifier over
@@ -21,12 +21,12 @@
 #include "toorad/body/arm_kinematics.hpp"
 #include "toorad/body/human_model.hpp"
 #include "toorad/body/range_of_motion.hpp"
+#include "toorad/body/subtask.hpp"
 #include "toorad/body/wheelchair.hpp"
 #include "toorad/cloth/sleeve.hpp"
 #include "toorad/cloth/sleeve_trial.hpp"
 #include "toorad/cloth/xpbd_cloth.hpp"
-#include "toorad/dressing/feasibility.hpp"
-#include "toorad/dressing/subtask.hpp"
+#include "toorad/dressing/arm_feasibility.hpp"
 #include "toorad/dressing/trajectory_policy.hpp"
 
 namespace toorad {

@@ -26,10 +26,10 @@
 #include <vector>
 
 #include "toorad/body/arm_kinematics.hpp"
+#include "toorad/body/subtask.hpp"
 #include "toorad/core/check.hpp"
 #include "toorad/core/types.hpp"
-#include "toorad/dressing/robot_reach_score.hpp"
-#include "toorad/dressing/subtask.hpp"
+#include "toorad/dressing/robot_goal.hpp"
 #include "toorad/geometry/capsule.hpp"
 
 namespace toorad {

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "toorad/core/check.hpp"
+#include "toorad/core/constants.hpp"
 
 namespace toorad {
 
@@ -179,7 +180,7 @@ LayeredPath best_layered_path(const std::vector<std::vector<Scalar>>& values, Ed
 /// Allocation: none. Complexity: O(N).
 template <class Vector, class Mask>
 bool joint_step_within(const Vector& a, const Vector& b, const Mask& continuous,
-                       double threshold = 40.0 * M_PI / 180.0) noexcept {
+                       double threshold = 40.0 * kPi / 180.0) noexcept {
   for (int i = 0; i < static_cast<int>(a.size()); ++i)
     if (!continuous[static_cast<std::size_t>(i)] && !(std::abs(a[i] - b[i]) < threshold)) return false;
   return true;

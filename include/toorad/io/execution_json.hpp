@@ -28,19 +28,20 @@
 
 #include <nlohmann/json.hpp>
 
+#include "toorad/body/subtask.hpp"
 #include "toorad/control/dressing_run.hpp"
 #include "toorad/control/fault_plan.hpp"
 #include "toorad/core/check.hpp"
-#include "toorad/dressing/subtask.hpp"
 #include "toorad/io/json_reader.hpp"
 
 namespace toorad {
 
-/// Reads a fault file (see the file comment).
-/// @throws InvalidArgument starting with "faults: " and the field's JSON path.
-inline FaultPlan parse_fault_plan(const std::string& text) {
-  const nlohmann::json document = detail::parse_json_text(text, "faults");
-  const detail::JsonReader root(document, "", "faults");
+/// Reads a fault file (see the file comment); `document` names the text in messages (the file's
+/// path).
+/// @throws InvalidArgument "<document>: <JSON path>: <what is wrong>".
+inline FaultPlan parse_fault_plan(const std::string& text, const std::string& document = "faults") {
+  const nlohmann::json json = detail::parse_json_text(text, document);
+  const detail::JsonReader root(json, document);
   if (root.at("toorad_faults").number() != 1) root.at("toorad_faults").fail("only format 1 is known");
   const detail::JsonReader list = root.at("faults");
   const std::size_t n = list.array(0, FaultPlan::kCapacity);
@@ -66,9 +67,9 @@ inline FaultPlan parse_fault_plan(const std::string& text) {
   return plan;
 }
 
-/// Reads a fault file from disk (see parse_fault_plan).
+/// Reads a fault file from disk (see parse_fault_plan); messages name the file.
 inline FaultPlan load_fault_plan(const std::string& path) {
-  return parse_fault_plan(detail::read_text_file(path, "faults"));
+  return parse_fault_plan(detail::read_text_file(path, "faults"), path);
 }
 
 /// One executed subtask, for the report.

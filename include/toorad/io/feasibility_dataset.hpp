@@ -26,13 +26,15 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "toorad/body/subtask.hpp"
 #include "toorad/core/check.hpp"
+#include "toorad/core/constants.hpp"
 #include "toorad/dressing/sleeve_labeller.hpp"
-#include "toorad/dressing/subtask.hpp"
 #include "toorad/neighbors/radius_classifier.hpp"
 
 namespace toorad {
@@ -161,16 +163,12 @@ inline FeasibilityDataset parse_feasibility_dataset(const std::string& text, con
     d.header.format = 1;
     d.header.profile = kv["profile"];
     d.header.model_hash = kv["model_hash"];
-    if (kv["side"] == "left") d.header.side = Side::Left;
-    else if (kv["side"] == "right") d.header.side = Side::Right;
-    else fail("side=" + kv["side"] + ": must be left or right");
-    bool kind_ok = false;
-    for (SubtaskKind k : {SubtaskKind::WholeArm, SubtaskKind::Forearm, SubtaskKind::UpperArm})
-      if (kv["subtask"] == to_string(k)) {
-        d.header.kind = k;
-        kind_ok = true;
-      }
-    if (!kind_ok) fail("subtask=" + kv["subtask"] + ": must be all, forearm or upper_arm");
+    const std::optional<Side> side = parse_side(kv["side"]);
+    if (!side) fail("side=" + kv["side"] + ": must be left or right");
+    d.header.side = *side;
+    const std::optional<SubtaskKind> kind = parse_subtask_kind(kv["subtask"]);
+    if (!kind) fail("subtask=" + kv["subtask"] + ": must be all, forearm or upper_arm");
+    d.header.kind = *kind;
     if (!detail::parse_int64(kv["samples"], number) || number < 1 || number > 100000000)
       fail("samples=" + kv["samples"] + ": must be an integer in [1, 1e8]");
     d.header.samples = static_cast<int>(number);
@@ -248,7 +246,7 @@ inline FeasibilityDataset merge_feasibility_datasets(const std::vector<Feasibili
 /// its simulated rows, labelled int(SleeveOutcome); the authors' radius is 7.5°.
 /// @throws InvalidArgument if the dataset has no simulated row or radius ≤ 0.
 inline RadiusNeighborsClassifier<double, 4> make_sleeve_map(const FeasibilityDataset& d,
-                                                            double radius = 7.5 * M_PI / 180) {
+                                                            double radius = 7.5 * kPi / 180) {
   std::vector<int> labels;
   for (const auto& entry : d.rows)
     if (simulated(entry.second.label)) labels.push_back(static_cast<int>(entry.second.label));

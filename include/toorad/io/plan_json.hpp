@@ -25,18 +25,19 @@
 /// the right arm's 7 joints [rad] (shoulder pan … wrist roll) at each goal, the torso at `spine_m`.
 
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "toorad/io/json_reader.hpp"
-
+#include "toorad/body/subtask.hpp"
 #include "toorad/core/check.hpp"
+#include "toorad/core/constants.hpp"
 #include "toorad/core/version.hpp"
-#include "toorad/dressing/planned_subtask.hpp"
+#include "toorad/dressing/executable_subtask.hpp"
 #include "toorad/dressing/planner.hpp"
-#include "toorad/dressing/subtask.hpp"
+#include "toorad/io/json_reader.hpp"
 #include "toorad/robot/robot_placement.hpp"
 
 namespace toorad {
@@ -70,7 +71,7 @@ struct PlanFileInfo {
 /// Allocation: the document. Complexity: O(goals).
 inline nlohmann::ordered_json write_plan(const Plan& plan, const PlanFileInfo& info) {
   using nlohmann::ordered_json;
-  constexpr double kDeg = 180 / M_PI;
+  constexpr double kDeg = 180 / kPi;
   ordered_json j;
   j["toorad_plan"] = 1;
   j["toorad_version"] = kVersion;
@@ -145,40 +146,46 @@ inline nlohmann::ordered_json write_plan(const Plan& plan, const PlanFileInfo& i
   return j;
 }
 
-/// A plan.json read back.
-struct PlanFile {
+/// What executing a plan needs of it, read back from plan.json: the plan's identity (profile, hash,
+/// budget, seed) and the chosen sequence's subtasks. The planner's full answer is a Plan
+/// (dressing/planner.hpp); plan.json holds both, this is the part the executor reads.
+struct ExecutablePlan {
   std::string profile, profile_hash, budget;
   std::uint64_t seed = 0;
   bool feasible = false;
   std::vector<Subtask> sequence;
-  std::vector<PlannedSubtask> subtasks;
+  std::vector<ExecutableSubtask> subtasks;
 };
 
 /// Reads and validates plan.json text: the format version, the types, sizes and finiteness of
 /// every field the executor uses, unit quaternions, one 7-vector per goal in a feasible plan, and
-/// that `subtasks` follows `sequence`.
-/// @throws InvalidArgument starting with "plan: " and the field's JSON path.
-inline PlanFile parse_plan(const std::string& text) {
-  const nlohmann::json document = detail::parse_json_text(text, "plan");
-  const detail::JsonReader root(document, "", "plan");
+/// that `subtasks` follows `sequence`. `document` names the text in messages (the file's path).
+/// @throws InvalidArgument "<document>: <JSON path>: <what is wrong>".
+inline ExecutablePlan parse_plan(const std::string& text, const std::string& document = "plan") {
+  const nlohmann::json json = detail::parse_json_text(text, document);
+  const detail::JsonReader root(json, document);
   if (root.at("toorad_plan").number() != 1) root.at("toorad_plan").fail("only format 1 is known");
-  PlanFile f;
+  auto subtask = [](const detail::JsonReader& r) {
+    const std::string name = r.string();
+    const std::optional<Subtask> s = parse_subtask(name);
+    if (!s) r.fail("'" + name + "' is not a subtask");
+    return *s;
+  };
+  ExecutablePlan f;
   f.profile = root.at("profile").string();
   f.profile_hash = root.at("profile_hash").string();
   f.budget = root.at("budget").string();
-  const double seed = root.at("seed").number();
-  if (seed < 0 || seed != std::floor(seed)) root.at("seed").fail("must be a non-negative integer");
-  f.seed = static_cast<std::uint64_t>(seed);
+  f.seed = root.at("seed").unsigned_integer();
   f.feasible = root.at("feasible").boolean();
   const detail::JsonReader seq = root.at("sequence");
   const std::size_t n = seq.array(f.feasible ? 1 : 0, 16);
-  for (std::size_t i = 0; i < n; ++i) f.sequence.push_back(seq.element(i).subtask());
+  for (std::size_t i = 0; i < n; ++i) f.sequence.push_back(subtask(seq.element(i)));
   const detail::JsonReader subs = root.at("subtasks");
   subs.array(n, n);
   for (std::size_t i = 0; i < n; ++i) {
     const detail::JsonReader s = subs.element(i);
-    PlannedSubtask t;
-    t.subtask = s.at("name").subtask();
+    ExecutableSubtask t;
+    t.subtask = subtask(s.at("name"));
     if (t.subtask != f.sequence[i])
       s.at("name").fail("is " + to_string(t.subtask) + " but sequence[" + std::to_string(i) + "] is " +
                         to_string(f.sequence[i]));
@@ -200,7 +207,9 @@ inline PlanFile parse_plan(const std::string& text) {
   return f;
 }
 
-/// Reads a plan.json file (see parse_plan).
-inline PlanFile load_plan(const std::string& path) { return parse_plan(detail::read_text_file(path, "plan")); }
+/// Reads a plan.json file (see parse_plan); messages name the file.
+inline ExecutablePlan load_plan(const std::string& path) {
+  return parse_plan(detail::read_text_file(path, "plan"), path);
+}
 
 }  // namespace toorad

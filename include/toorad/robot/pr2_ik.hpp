@@ -25,6 +25,7 @@
 #include <memory>
 #include <type_traits>
 
+#include "toorad/core/constants.hpp"
 #include "toorad/core/fast_atan2.hpp"
 #include "toorad/core/sincos.hpp"
 #include "toorad/core/types.hpp"
@@ -92,7 +93,7 @@ namespace detail {
 template <class Scalar>
 bool pr2_fit_limit(Scalar& q, Scalar lo, Scalar hi) noexcept {
   constexpr Scalar kTol = Scalar(1e-12);
-  const Scalar two_pi = Scalar(2 * M_PI);
+  const Scalar two_pi = Scalar(2 * kPi);
   for (Scalar candidate : {q, q - two_pi, q + two_pi}) {
     if (candidate >= lo - kTol && candidate <= hi + kTol) {
       q = std::clamp(candidate, lo, hi);
@@ -105,7 +106,7 @@ bool pr2_fit_limit(Scalar& q, Scalar lo, Scalar hi) noexcept {
 /// (−π, π].
 template <class Scalar>
 Scalar pr2_wrap(Scalar q) noexcept {
-  const Scalar pi = Scalar(M_PI);
+  const Scalar pi = Scalar(kPi);
   q = std::remainder(q, 2 * pi);
   return q <= -pi ? q + 2 * pi : q;
 }
@@ -179,7 +180,7 @@ void pr2_solve_wrist(const Pr2IkProblem<Scalar>& pb, const Vec<Scalar, 4>& q, co
   ca << c[0], c[1], c[2], c[3], 1, 1, 1;
   sa << s[0], s[1], s[2], s[3], 0, 0, 0;
   if (s6_abs < Scalar(1e-12)) {  // wrist straight (q6 = 0) or folded back (q6 = π): only q7 ∓ q5 is known
-    Scalar q6 = M(0, 0) > 0 ? Scalar(0) : Scalar(M_PI);
+    Scalar q6 = M(0, 0) > 0 ? Scalar(0) : Scalar(kPi);
     if (!pr2_fit_limit(q6, pb.lo[6], pb.hi[6])) return;
     arm[4] = 0;  // forearm roll
     arm[5] = q6;
@@ -298,7 +299,7 @@ void pr2_ik_at_pan(const Pr2IkProblem<Scalar>& pb, Scalar q1, Pr2IkSolutions<Sca
       const Scalar s3 = r.y() / (L2 * s4);
       if (!(std::abs(s3) <= 1 + Scalar(1e-9))) continue;
       const Scalar base = std::asin(std::clamp(s3, Scalar(-1), Scalar(1)));
-      rolls = {base, Scalar(M_PI) - base};
+      rolls = {base, Scalar(kPi) - base};
       roll_count = std::abs(std::abs(s3) - 1) < Scalar(1e-15) ? 1 : 2;
     }
     for (int k = 0; k < roll_count; ++k) {

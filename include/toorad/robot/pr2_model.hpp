@@ -21,6 +21,7 @@
 #include <limits>
 
 #include "toorad/core/check.hpp"
+#include "toorad/core/constants.hpp"
 #include "toorad/core/sincos.hpp"
 #include "toorad/core/types.hpp"
 #include "toorad/robot/serial_chain.hpp"
@@ -89,7 +90,7 @@ class Pr2Model {
     TOORAD_CHECK(limits != Pr2LimitSet::Custom,
                  "Pr2Model(Pr2LimitSet::Custom): pass the limits, Pr2Model(lower, upper)");
     // torso, pan, lift, upper-arm roll, elbow, forearm roll (continuous), wrist flex, wrist roll (continuous)
-    const Scalar pi = Scalar(M_PI);
+    const Scalar pi = Scalar(kPi);
     hard_lower_ << Scalar(0.0), Scalar(-2.2853981634), Scalar(-0.5236), Scalar(-3.9), Scalar(-2.3213), -pi,
         Scalar(-2.18), -pi;
     hard_upper_ << Scalar(0.33), Scalar(0.714601836603), Scalar(1.3963), Scalar(0.8), Scalar(0.0), pi, Scalar(0.0), pi;
@@ -149,7 +150,7 @@ class Pr2Model {
     for (int i = 0; i < kJoints; ++i) {
       if (continuous_[static_cast<std::size_t>(i)]) continue;
       TOORAD_CHECK(std::isfinite(lower[i]) && std::isfinite(upper[i]) && lower[i] < upper[i] &&
-                       (i == 0 || upper[i] - lower[i] <= Scalar(2 * M_PI)),
+                       (i == 0 || upper[i] - lower[i] <= Scalar(2 * kPi)),
                    "Pr2Model limits of joint ", i, " (", chain_.joint(i).name, "): [", lower[i], ", ", upper[i],
                    "] must be finite with lower < upper", i == 0 ? "" : " and at most 2*pi wide");
       custom_lower_[i] = lower[i];

@@ -4,10 +4,10 @@
 
 #include <string>
 
-#include "toorad/io/svg.hpp"
 #include "toorad/robot/pr2_collision.hpp"
 #include "toorad/robot/pr2_model.hpp"
 #include "toorad/robot/robot_placement.hpp"
+#include "toorad/viz/svg.hpp"
 
 namespace toorad {
 

@@ -10,19 +10,20 @@
 #include <toorad/body/arm_kinematics.hpp>
 #include <toorad/body/human_model.hpp>
 #include <toorad/body/wheelchair.hpp>
+#include <toorad/core/constants.hpp>
 #include <toorad/core/random.hpp>
-#include <toorad/io/svg.hpp>
-#include <toorad/io/svg_person.hpp>
-#include <toorad/io/svg_robot.hpp>
+#include <toorad/viz/svg.hpp>
+#include <toorad/viz/svg_person.hpp>
+#include <toorad/viz/svg_robot.hpp>
 
-#include "io/xml_check.hpp"
+#include "viz/xml_check.hpp"
 
 using namespace toorad;
 using toorad_test::count_occurrences;
 using toorad_test::xml_well_formedness_error;
 
 namespace {
-constexpr double kDeg = M_PI / 180;
+constexpr double kDeg = toorad::kPi / 180;
 
 std::string person_svg(const ArmConfig<double>& a, bool wheelchair = true) {
   const HumanModel<double> model;
@@ -54,7 +55,7 @@ std::vector<Vec<double, 2>> first_polygon(const std::string& text) {
 }
 }  // namespace
 
-TEST_CASE("io: the well-formedness checker rejects broken XML", "[io][svg]") {
+TEST_CASE("viz: the well-formedness checker rejects broken XML", "[viz]") {
   CHECK(xml_well_formedness_error("<a><b x=\"1\"/>t &amp; &#38;</a>").empty());
   CHECK_FALSE(xml_well_formedness_error("<a><b></a></b>").empty());
   CHECK_FALSE(xml_well_formedness_error("<a x=1/>").empty());
@@ -65,7 +66,7 @@ TEST_CASE("io: the well-formedness checker rejects broken XML", "[io][svg]") {
   CHECK_FALSE(xml_well_formedness_error("<a>").empty());
 }
 
-TEST_CASE("io: the person SVG is well formed and every view holds every body and wheelchair part", "[io][svg]") {
+TEST_CASE("viz: the person SVG is well formed and every view holds every body and wheelchair part", "[viz]") {
   const std::string svg = person_svg(ArmConfig<double>(60 * kDeg, 20 * kDeg, 30 * kDeg, 90 * kDeg));
   INFO(svg.substr(0, 400));
   REQUIRE(xml_well_formedness_error(svg).empty());
@@ -89,11 +90,11 @@ TEST_CASE("io: the person SVG is well formed and every view holds every body and
   CHECK(count_occurrences(svg, "> m</text>") == 0);
 }
 
-TEST_CASE("io: random arm poses always give well-formed SVG", "[io][svg]") {
+TEST_CASE("viz: random arm poses always give well-formed SVG", "[viz]") {
   Rng rng(7);
   for (int trial = 0; trial < 25; ++trial) {
     ArmConfig<double> a;
-    for (int i = 0; i < 4; ++i) a[i] = rng.uniform(-M_PI, M_PI);
+    for (int i = 0; i < 4; ++i) a[i] = rng.uniform(-toorad::kPi, toorad::kPi);
     const std::string svg = person_svg(a, trial % 2 == 0);
     INFO("trial " << trial);
     REQUIRE(xml_well_formedness_error(svg).empty());
@@ -102,7 +103,7 @@ TEST_CASE("io: random arm poses always give well-formed SVG", "[io][svg]") {
   }
 }
 
-TEST_CASE("io: parts are painted far to near in each view", "[io][svg]") {
+TEST_CASE("viz: parts are painted far to near in each view", "[viz]") {
   // Both arms reach straight forward: the forearms are in front of the chest (front view) and the
   // left arm is behind the chest when seen from the right (side view).
   const std::string svg = person_svg(ArmConfig<double>(0, 0, 90 * kDeg, 0), false);
@@ -112,7 +113,7 @@ TEST_CASE("io: parts are painted far to near in each view", "[io][svg]") {
   CHECK(side.find("data-part=\"chest\"") < side.find("data-part=\"right_forearm\""));
 }
 
-TEST_CASE("io: projections are exact for balls and boxes", "[io][svg]") {
+TEST_CASE("viz: projections are exact for balls and boxes", "[viz]") {
   SvgScene scene;
   scene.add_capsule({Vec<double, 3>(0.3, -0.2, 1.0), Vec<double, 3>(0.3, -0.2, 1.0), 0.1, 0.1}, "ball");
   OrientedBox<double> box = make_axis_aligned_box(Vec<double, 3>(1, 1, 1), Vec<double, 3>(0.2, 0.4, 0.6));
@@ -138,7 +139,7 @@ TEST_CASE("io: projections are exact for balls and boxes", "[io][svg]") {
   }
 }
 
-TEST_CASE("io: the outline of a tapered capsule touches both discs tangentially", "[io][svg]") {
+TEST_CASE("viz: the outline of a tapered capsule touches both discs tangentially", "[viz]") {
   Rng rng(11);
   int outlines = 0;
   for (int trial = 0; trial < 2000; ++trial) {
@@ -166,7 +167,7 @@ TEST_CASE("io: the outline of a tapered capsule touches both discs tangentially"
   CHECK(outlines > 1000);
 }
 
-TEST_CASE("io: SVG text is escaped and the output is deterministic", "[io][svg]") {
+TEST_CASE("viz: SVG text is escaped and the output is deterministic", "[viz]") {
   SvgScene scene("a<b & \"c\" 'd'");
   scene.add_capsule({Vec<double, 3>(0, 0, 1), Vec<double, 3>(0, 0.3, 1), 0.05, 0.02}, "arm", "x > y & z");
   scene.add_polyline({Vec<double, 3>(0.5, 0, 1), Vec<double, 3>(0.5, 0.2, 1.1), Vec<double, 3>(0.4, 0.3, 1.2)}, "path",
@@ -186,7 +187,7 @@ TEST_CASE("io: SVG text is escaped and the output is deterministic", "[io][svg]"
   CHECK(count_occurrences(one, "data-view=") == 1);
 }
 
-TEST_CASE("io: bad SVG input names the field and the value", "[io][svg]") {
+TEST_CASE("viz: bad SVG input names the field and the value", "[viz]") {
   SvgScene scene;
   const double nan = std::nan("");
   CHECK_THROWS_WITH(scene.add_capsule({Vec<double, 3>(nan, 0, 0), Vec<double, 3>::Zero(), 0.1, 0.1}, "upper"),
@@ -212,7 +213,7 @@ TEST_CASE("io: bad SVG input names the field and the value", "[io][svg]") {
   CHECK(xml_well_formedness_error(render_svg(SvgScene())).empty());  // an empty scene still renders
 }
 
-TEST_CASE("io: the PR2 is drawn with every collision primitive in every view", "[io][svg]") {
+TEST_CASE("viz: the PR2 is drawn with every collision primitive in every view", "[viz]") {
   const Pr2Model<double> pr2;
   SvgScene scene("robot");
   Vec<double, 7> arm;

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "toorad/core/check.hpp"
+#include "toorad/core/constants.hpp"
 #include "toorad/core/types.hpp"
 #include "toorad/geometry/box.hpp"
 #include "toorad/geometry/capsule.hpp"
@@ -117,7 +118,7 @@ class SvgScene {
     const Vec<double, 3> w = v.axis.cross(u);
     for (double end : {-0.5, 0.5}) {
       for (int k = 0; k < kCylinderRimSamples; ++k) {
-        const double t = 2 * M_PI * k / kCylinderRimSamples;
+        const double t = 2 * kPi * k / kCylinderRimSamples;
         s.points.push_back(v.center + end * v.length * v.axis + v.radius * (std::cos(t) * u + std::sin(t) * w));
       }
     }

@@ -7,7 +7,7 @@
 #include "toorad/body/arm_kinematics.hpp"
 #include "toorad/body/human_model.hpp"
 #include "toorad/body/wheelchair.hpp"
-#include "toorad/io/svg.hpp"
+#include "toorad/viz/svg.hpp"
 
 namespace toorad {
 

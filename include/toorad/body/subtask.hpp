@@ -2,7 +2,9 @@
 /// @file
 /// Dressing subtasks: which arm, and which part of it one pull of the sleeve covers.
 
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include "toorad/body/human_model.hpp"
 
@@ -16,6 +18,13 @@ constexpr const char* to_string(SubtaskKind kind) noexcept {
   return kind == SubtaskKind::WholeArm ? "all" : kind == SubtaskKind::Forearm ? "forearm" : "upper_arm";
 }
 
+/// The kind named "all", "forearm" or "upper_arm"; nullopt for any other text.
+constexpr std::optional<SubtaskKind> parse_subtask_kind(std::string_view name) noexcept {
+  for (SubtaskKind kind : {SubtaskKind::WholeArm, SubtaskKind::Forearm, SubtaskKind::UpperArm})
+    if (name == to_string(kind)) return kind;
+  return std::nullopt;
+}
+
 /// One dressing subtask: a side and a part ("left_all", "right_forearm", "left_upper_arm").
 struct Subtask {
   Side side = Side::Left;
@@ -26,5 +35,15 @@ struct Subtask {
 
 /// "left_all", "right_forearm", … (the profile's spelling).
 inline std::string to_string(const Subtask& s) { return std::string(to_string(s.side)) + "_" + to_string(s.kind); }
+
+/// The subtask named "<left|right>_<all|forearm|upper_arm>"; nullopt for any other text.
+constexpr std::optional<Subtask> parse_subtask(std::string_view name) noexcept {
+  const std::size_t underscore = name.find('_');
+  if (underscore == std::string_view::npos) return std::nullopt;
+  const std::optional<Side> side = parse_side(name.substr(0, underscore));
+  const std::optional<SubtaskKind> kind = parse_subtask_kind(name.substr(underscore + 1));
+  if (!side || !kind) return std::nullopt;
+  return Subtask{*side, *kind};
+}
 
 }  // namespace toorad

@@ -12,17 +12,18 @@
 #include "toorad/body/arm_kinematics.hpp"
 #include "toorad/body/human_model.hpp"
 #include "toorad/body/wheelchair.hpp"
+#include "toorad/core/constants.hpp"
 #include "toorad/dressing/planner.hpp"
-#include "toorad/io/svg.hpp"
-#include "toorad/io/svg_person.hpp"
-#include "toorad/io/svg_robot.hpp"
 #include "toorad/robot/pr2_model.hpp"
+#include "toorad/viz/svg.hpp"
+#include "toorad/viz/svg_person.hpp"
+#include "toorad/viz/svg_robot.hpp"
 
 namespace toorad {
 
 namespace detail {
 inline std::string plan_caption(const SubtaskPlan& s) {
-  constexpr double kDeg = 180 / M_PI;
+  constexpr double kDeg = 180 / kPi;
   char line[320];
   std::snprintf(line, sizeof line,
                 "%s: hold the arm at abduction %.0f°, rotation %.0f°, flexion %.0f°, elbow %.0f° — PR2 base at "

@@ -5,15 +5,15 @@
 #include <string>
 #include <vector>
 
-#include <toorad/io/svg_sleeve_map.hpp>
+#include <toorad/viz/svg_sleeve_map.hpp>
 
-#include "io/xml_check.hpp"
+#include "viz/xml_check.hpp"
 
 using namespace toorad;
 using toorad_test::count_occurrences;
 using toorad_test::xml_well_formedness_error;
 
-TEST_CASE("io: the sleeve map draws every trial and the centroid", "[io][svg]") {
+TEST_CASE("viz: the sleeve map draws every trial and the centroid", "[viz]") {
   std::vector<SleeveMapCell> cells;
   for (int i = -2; i <= 2; ++i) {
     for (int j = 0; j <= 4; ++j) {

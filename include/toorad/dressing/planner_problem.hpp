@@ -5,8 +5,8 @@
 /// those it loaded).
 
 #include "toorad/body/human_model.hpp"
+#include "toorad/body/profile.hpp"
 #include "toorad/dressing/planner.hpp"
-#include "toorad/io/profile_json.hpp"
 
 namespace toorad {
 

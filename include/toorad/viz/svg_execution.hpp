@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "toorad/body/subtask.hpp"
 #include "toorad/control/dressing_run.hpp"
 #include "toorad/core/check.hpp"
-#include "toorad/dressing/subtask.hpp"
-#include "toorad/io/svg.hpp"
+#include "toorad/viz/svg.hpp"
 
 namespace toorad {
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "toorad/cloth/sleeve_outcome.hpp"
-#include "toorad/io/svg.hpp"
+#include "toorad/viz/svg.hpp"
 
 namespace toorad {
 

@@ -1,18 +1,20 @@
 #pragma once
 /// @file
-/// What executing one subtask needs of a plan (io/plan_json.hpp reads it from plan.json).
+/// What executing one subtask needs of a plan: the planner's answer for a subtask is a SubtaskPlan
+/// (dressing/planner.hpp) with every diagnostic; this is the part the executor uses, as
+/// io/plan_json.hpp reads it back from plan.json.
 
 #include <vector>
 
 #include "toorad/body/arm_kinematics.hpp"
+#include "toorad/body/subtask.hpp"
 #include "toorad/core/types.hpp"
-#include "toorad/dressing/subtask.hpp"
 #include "toorad/robot/robot_placement.hpp"
 
 namespace toorad {
 
-/// One planned subtask as the executor sees it.
-struct PlannedSubtask {
+/// One subtask of a plan as the executor sees it.
+struct ExecutableSubtask {
   Subtask subtask;
   ArmConfig<double> a = ArmConfig<double>::Zero();          ///< how the person holds the arm [rad]
   RobotConfig<double> robot = RobotConfig<double>::Zero();  ///< base (x, y, θ) in W and spine height

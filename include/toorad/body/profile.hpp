@@ -1,0 +1,84 @@
+#pragma once
+/// @file
+/// A person's profile: the body measurements, both arms' range of motion, which arms the robot
+/// dresses and in which order, the candidate subtask sequences and the wheelchair. The file format
+/// is in io/profile_json.hpp.
+
+#include <algorithm>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "toorad/body/measurements.hpp"
+#include "toorad/body/range_of_motion.hpp"
+#include "toorad/body/subtask.hpp"
+#include "toorad/body/wheelchair.hpp"
+#include "toorad/core/constants.hpp"
+#include "toorad/core/types.hpp"
+
+namespace toorad {
+
+/// A person's profile (validated when read from a file: io/profile_json.hpp).
+struct Profile {
+  std::string name;
+  BodyMeasurements<double> body;
+  RangeOfMotion<double> left_rom;
+  RangeOfMotion<double> right_rom;
+  std::vector<Side> dress = {Side::Left, Side::Right};  ///< arms the robot dresses, in order
+  std::vector<std::vector<Subtask>> subtask_sequences;  ///< candidates for the planner's top level
+  std::optional<WheelchairDimensions<double>> wheelchair = WheelchairDimensions<double>{};
+
+  const RangeOfMotion<double>& rom(Side side) const noexcept { return side == Side::Left ? left_rom : right_rom; }
+};
+
+/// The two sequences a profile gets when it names none: each dressed arm whole, in `dress` order,
+/// and each dressed arm as forearm then upper arm.
+inline std::vector<std::vector<Subtask>> default_subtask_sequences(const std::vector<Side>& dress) {
+  std::vector<Subtask> whole, split;
+  for (Side side : dress) {
+    whole.push_back({side, SubtaskKind::WholeArm});
+    split.push_back({side, SubtaskKind::Forearm});
+    split.push_back({side, SubtaskKind::UpperArm});
+  }
+  return {whole, split};
+}
+
+/// Why `sequence` is not a valid subtask sequence for the arms in `dress`, or "" if it is: it must
+/// dress every arm in `dress` exactly once, whole or as its forearm then its upper arm, and no
+/// other arm.
+inline std::string subtask_sequence_error(const std::vector<Subtask>& sequence, const std::vector<Side>& dress) {
+  for (Side side : {Side::Left, Side::Right}) {
+    int whole = 0, forearm = -1, upper = -1, count = 0;
+    for (std::size_t k = 0; k < sequence.size(); ++k) {
+      if (sequence[k].side != side) continue;
+      ++count;
+      if (sequence[k].kind == SubtaskKind::WholeArm) ++whole;
+      if (sequence[k].kind == SubtaskKind::Forearm) forearm = int(k);
+      if (sequence[k].kind == SubtaskKind::UpperArm) upper = int(k);
+    }
+    const bool dressed = std::find(dress.begin(), dress.end(), side) != dress.end();
+    const std::string arm = to_string(side);
+    if (!dressed && count > 0) return "dresses the " + arm + " arm, which 'dress' does not list";
+    if (!dressed) continue;
+    const bool split = whole == 0 && forearm >= 0 && upper >= 0 && count == 2;
+    if (!(whole == 1 && count == 1) && !split)
+      return "must dress the " + arm + " arm exactly once: " + arm + "_all, or " + arm + "_forearm then " + arm +
+             "_upper_arm";
+    if (split && upper < forearm) return arm + "_upper_arm comes before " + arm + "_forearm";
+  }
+  return "";
+}
+
+/// The built-in profile: the 50th-percentile model with the authors' forearm window (±30° of
+/// horizontal) on both arms, dressing left then right — the same as
+/// examples/data/profiles/50th-percentile.json.
+inline Profile default_profile() {
+  Profile p;
+  p.name = "50th-percentile";
+  p.left_rom.forearm_elevation_tolerance_rad = 30 * kPi / 180;
+  p.right_rom.forearm_elevation_tolerance_rad = 30 * kPi / 180;
+  p.subtask_sequences = default_subtask_sequences(p.dress);
+  return p;
+}
+
+}  // namespace toorad

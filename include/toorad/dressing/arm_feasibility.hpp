@@ -1,0 +1,154 @@
+#pragma once
+/// @file
+/// Is an arm configuration a usable one for a subtask? The person's checks of TOORAD, each graded
+/// (how far from passing) so that an optimizer can be steered back, never a random penalty. The
+/// grid search over them is arm_grid.hpp; the CMA-ES seeds from its feasible set, arm_seeds.hpp.
+///
+/// Checks, in evaluation order (cheap first; the first failure decides):
+///  1. range of motion (the box and the profile's predicates) — violation in rad;
+///  2. self-collision of the dressed arm — penetration [m];
+///  3. arm–wheelchair collision — penetration [m];
+///  4. the tool's path against the arm: clearance below `tool_clearance` — deficit [m];
+///  5. the stretch constraint, when an arm is already dressed — excess beyond the soft band [m]
+///     (exact on the waypoints: the distance to the anchor is convex along each straight segment,
+///     so no sampled goal is farther than the farthest waypoint);
+///  6. the sleeve map (a fixed-radius classifier over cloth trials, TOORAD's veto rule: any
+///     non-success neighbor rejects) — the fraction of non-success neighbors in the ball.
+/// The costs of a feasible configuration: C_t (torque_cost) and C_s (stretch excess ≤ soft band);
+/// coarse cost = C_t + 5·C_s (the authors' grid objective).
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <optional>
+
+#include "toorad/body/arm_kinematics.hpp"
+#include "toorad/body/gravity_torque.hpp"
+#include "toorad/body/human_model.hpp"
+#include "toorad/body/range_of_motion.hpp"
+#include "toorad/body/self_collision.hpp"
+#include "toorad/body/subtask.hpp"
+#include "toorad/body/wheelchair.hpp"
+#include "toorad/core/check.hpp"
+#include "toorad/core/types.hpp"
+#include "toorad/dressing/stretch.hpp"
+#include "toorad/dressing/trajectory_policy.hpp"
+#include "toorad/neighbors/radius_classifier.hpp"
+
+namespace toorad {
+
+/// The check that rejected a configuration (None: feasible).
+enum class ArmCheck : std::uint8_t { None, RangeOfMotion, SelfCollision, Wheelchair, ToolPath, Stretch, SleeveMap };
+
+/// Number of ArmCheck values.
+inline constexpr int kArmCheckCount = 7;
+
+/// Snake-case name of a check.
+constexpr const char* to_string(ArmCheck c) noexcept {
+  constexpr const char* kNames[] = {"none",      "range_of_motion", "self_collision", "wheelchair",
+                                    "tool_path", "stretch",         "sleeve_map"};
+  const int i = static_cast<int>(c);
+  return i >= 0 && i < kArmCheckCount ? kNames[i] : "unknown";
+}
+
+/// What the checks are made against (pointers not owned; null wheelchair / sleeve map / anchor =
+/// that check is off).
+template <class Scalar>
+struct ArmFeasibilityContext {
+  const HumanModel<Scalar>* human = nullptr;   ///< required
+  const RangeOfMotion<Scalar>* rom = nullptr;  ///< required: the dressed arm's
+  const Wheelchair<Scalar>* wheelchair = nullptr;
+  const RadiusNeighborsClassifier<Scalar, 4>* sleeve_map = nullptr;  ///< labels: int(SleeveOutcome)
+  std::optional<Vec<Scalar, 3>> stretch_anchor;  ///< the dressed shoulder's top, if one arm is dressed
+};
+
+/// Settings of the checks.
+template <class Scalar>
+struct ArmFeasibilityOptions {
+  Scalar tool_clearance = Scalar(0.015);   ///< the tool path's smallest distance to the arm [m]
+  int success_label = 0;                   ///< the sleeve map's success class (int(SleeveOutcome::Success))
+  EmptyBall empty_ball = EmptyBall::Pass;  ///< a configuration with no labelled neighbor (the authors: passes)
+  StretchLimits<Scalar> stretch;
+  TrajectoryPolicy<Scalar> policy;
+};
+
+/// Verdict on one configuration.
+template <class Scalar>
+struct ArmFeasibility {
+  bool feasible = false;
+  ArmCheck failed = ArmCheck::None;
+  Scalar violation = 0;       ///< how far the failed check is from passing (units: see the file comment)
+  Scalar torque_cost = 0;     ///< C_t ∈ [0, 1] (set whenever the range-of-motion check passed)
+  Scalar stretch_excess = 0;  ///< C_s [m] (0 without an anchor)
+  /// C_t + 5·C_s, the grid search's cost (meaningful when feasible).
+  Scalar coarse_cost() const noexcept { return torque_cost + 5 * stretch_excess; }
+};
+
+/// @throws InvalidArgument naming the field (human or rom missing, a non-finite anchor, a sleeve
+///         map that is not fitted, bad thresholds).
+template <class Scalar>
+void validate_arm_feasibility(const ArmFeasibilityContext<Scalar>& ctx, const ArmFeasibilityOptions<Scalar>& o) {
+  TOORAD_CHECK(ctx.human != nullptr, "ArmFeasibilityContext.human is null");
+  TOORAD_CHECK(ctx.rom != nullptr, "ArmFeasibilityContext.rom is null");
+  validate_range_of_motion(*ctx.rom, "ArmFeasibilityContext.rom");
+  TOORAD_CHECK(!ctx.sleeve_map || ctx.sleeve_map->fitted(), "ArmFeasibilityContext.sleeve_map is not fitted");
+  TOORAD_CHECK(!ctx.stretch_anchor || ctx.stretch_anchor->allFinite(), "ArmFeasibilityContext.stretch_anchor = (",
+               ctx.stretch_anchor ? ctx.stretch_anchor->x() : 0, ", ", ctx.stretch_anchor ? ctx.stretch_anchor->y() : 0,
+               ", ", ctx.stretch_anchor ? ctx.stretch_anchor->z() : 0, "): must be finite");
+  TOORAD_CHECK(std::isfinite(o.tool_clearance), "ArmFeasibilityOptions.tool_clearance = ", o.tool_clearance,
+               ": must be finite");
+  validate_stretch_limits(o.stretch);
+  validate_trajectory_policy(o.policy);
+}
+
+/// Runs the checks (see the file comment) on configuration a of `side` for subtask `kind`. The
+/// context and options must be valid (validate_arm_feasibility). Optionally returns the pose and
+/// the path it computed.
+/// Allocation: none. Complexity: O(1) plus one classifier query (O(3^4 + ball size)).
+template <class Scalar>
+ArmFeasibility<Scalar> check_arm_configuration(const ArmFeasibilityContext<Scalar>& ctx, Side side, SubtaskKind kind,
+                                               const ArmConfig<Scalar>& a,
+                                               const ArmFeasibilityOptions<Scalar>& options = {},
+                                               ArmPose<Scalar>* pose_out = nullptr,
+                                               SubtaskPath<Scalar>* path_out = nullptr) noexcept {
+  ArmFeasibility<Scalar> out;
+  auto fail = [&](ArmCheck check, Scalar violation) {
+    out.failed = check;
+    out.violation = violation;
+    return out;
+  };
+  ArmPose<Scalar> local_pose;
+  ArmPose<Scalar>& pose = pose_out ? *pose_out : local_pose;
+  arm_forward_kinematics(*ctx.human, side, a, pose);
+  const RomCheck<Scalar> rom = check_range_of_motion(*ctx.rom, a, pose);
+  if (!rom.feasible) return fail(ArmCheck::RangeOfMotion, rom.violation);
+  out.torque_cost = torque_cost(*ctx.human, pose);
+  const SelfCollision<Scalar> self = check_self_collision(*ctx.human, pose);
+  if (self.colliding) return fail(ArmCheck::SelfCollision, self.penetration);
+  if (ctx.wheelchair) {
+    const WheelchairCollision<Scalar> chair = check_wheelchair_collision(*ctx.wheelchair, pose);
+    if (chair.colliding) return fail(ArmCheck::Wheelchair, chair.penetration);
+  }
+  SubtaskPath<Scalar> local_path;
+  SubtaskPath<Scalar>& path = path_out ? *path_out : local_path;
+  path = subtask_path(pose, kind, options.policy);
+  const Scalar clearance = tool_path_clearance(path, pose);
+  if (clearance < options.tool_clearance) return fail(ArmCheck::ToolPath, options.tool_clearance - clearance);
+  if (ctx.stretch_anchor) {
+    const Stretch<Scalar> s = stretch(*ctx.stretch_anchor, path.waypoints.data(), path.count, options.stretch);
+    out.stretch_excess = s.excess;
+    if (!s.feasible) return fail(ArmCheck::Stretch, s.excess - options.stretch.soft_band);
+  }
+  if (ctx.sleeve_map) {
+    const RadiusNeighborsClassifier<Scalar, 4>& map = *ctx.sleeve_map;
+    if (!map.passes_veto(a, options.success_label, options.empty_ball)) {
+      const int ball = map.count_neighbors(a);
+      const int good = map.count_neighbors_with_label(a, options.success_label);
+      return fail(ArmCheck::SleeveMap, ball > 0 ? Scalar(ball - good) / Scalar(ball) : Scalar(1));
+    }
+  }
+  out.feasible = true;
+  return out;
+}
+
+}  // namespace toorad

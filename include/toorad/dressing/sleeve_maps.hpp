@@ -1,0 +1,36 @@
+#pragma once
+/// @file
+/// A person's sleeve maps: per subtask kind, the fixed-radius classifier of the cloth trials'
+/// outcomes over the arm configuration (docs/dressing.md, "Sleeve maps"). Loaded from files by
+/// load_sleeve_maps (io/sleeve_maps.hpp).
+
+#include <array>
+#include <cstddef>
+#include <memory>
+
+#include "toorad/body/subtask.hpp"
+#include "toorad/neighbors/radius_classifier.hpp"
+
+namespace toorad {
+
+/// One sleeve map: the outcome (int(SleeveOutcome)) of a sleeve trial predicted from its 4 arm
+/// angles [rad].
+using SleeveMap = RadiusNeighborsClassifier<double, 4>;
+
+/// The sleeve maps of one person, one per subtask kind or none. A value: copies share the same
+/// immutable maps, which live as long as any copy does.
+class SleeveMaps {
+ public:
+  /// The map for `kind`, or null when there is none (the planner then skips the map check).
+  const SleeveMap* get(SubtaskKind kind) const noexcept { return maps_[index(kind)].get(); }
+  /// Sets (or with null clears) the map for `kind`.
+  void set(SubtaskKind kind, std::shared_ptr<const SleeveMap> map) noexcept { maps_[index(kind)] = std::move(map); }
+  /// Whether no kind has a map.
+  bool empty() const noexcept { return !maps_[0] && !maps_[1] && !maps_[2]; }
+
+ private:
+  static std::size_t index(SubtaskKind kind) noexcept { return static_cast<std::size_t>(kind); }
+  std::array<std::shared_ptr<const SleeveMap>, 3> maps_;
+};
+
+}  // namespace toorad

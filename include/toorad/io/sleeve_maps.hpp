@@ -1,0 +1,67 @@
+#pragma once
+/// @file
+/// Loading a person's sleeve maps from a folder of feasibility datasets (the CSV files that
+/// label_configurations writes, io/feasibility_dataset.hpp).
+///
+/// File names: `<dir>/<profile>-left-<kind>.csv`, kind = all, forearm, upper_arm. Maps are labelled
+/// on the left arm; arm angles are mirror-symmetric, so a map serves both arms of a symmetric
+/// model. When a profile has no map of its own in `dir`, the 50th-percentile profile's map (the
+/// one toorad ships, examples/data/feasibility/) is used, and the result says so. A profile name
+/// with a folder separator or a leading dot never names a file.
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "toorad/body/profile.hpp"
+#include "toorad/body/subtask.hpp"
+#include "toorad/core/check.hpp"
+#include "toorad/dressing/sleeve_maps.hpp"
+#include "toorad/io/feasibility_dataset.hpp"
+#include "toorad/io/profile_json.hpp"
+
+namespace toorad {
+
+/// What load_sleeve_maps found.
+struct SleeveMapsResult {
+  SleeveMaps maps;                 ///< one map per subtask kind
+  std::vector<std::string> files;  ///< the file of each kind, in the order all, forearm, upper_arm
+  /// One line per map labelled for another body model than the profile's (model_hash differs):
+  /// the plan is then made with a map that is not personalized.
+  std::vector<std::string> notes;
+};
+
+/// The name of the shipped maps' profile, used when a profile has no maps of its own.
+inline constexpr const char* kSharedSleeveMapProfile = "50th-percentile";
+
+/// The file of `profile`'s map of `kind` in `dir` (see the file comment).
+inline std::string sleeve_map_file(const std::string& dir, const std::string& profile, SubtaskKind kind) {
+  return dir + "/" + profile + "-left-" + to_string(kind) + ".csv";
+}
+
+/// Loads the three sleeve maps of `profile` from `dir` (see the file comment).
+/// @throws InvalidArgument naming the file if one cannot be read, is malformed, holds another
+///         subtask kind or has no simulated row.
+inline SleeveMapsResult load_sleeve_maps(const std::string& dir, const Profile& profile) {
+  SleeveMapsResult result;
+  const std::string hash = model_hash(profile);
+  for (SubtaskKind kind : {SubtaskKind::WholeArm, SubtaskKind::Forearm, SubtaskKind::UpperArm}) {
+    // A profile's own map only under a plain file name (no folders, no hidden or parent names).
+    const bool plain_name =
+        !profile.name.empty() && profile.name.find_first_of("/\\") == std::string::npos && profile.name[0] != '.';
+    std::string path = sleeve_map_file(dir, plain_name ? profile.name : kSharedSleeveMapProfile, kind);
+    if (!std::filesystem::exists(path)) path = sleeve_map_file(dir, kSharedSleeveMapProfile, kind);
+    const FeasibilityDataset d = load_feasibility_dataset(path);
+    TOORAD_CHECK(d.header.kind == kind, path, ": holds the ", to_string(d.header.kind), " subtask, expected ",
+                 to_string(kind));
+    if (d.header.model_hash != hash)
+      result.notes.push_back(path + " was labelled for model " + d.header.model_hash + ", this profile's model is " +
+                             hash + " (label_configurations --profile makes a personalized map)");
+    result.maps.set(kind, std::make_shared<const SleeveMap>(make_sleeve_map(d)));
+    result.files.push_back(path);
+  }
+  return result;
+}
+
+}  // namespace toorad

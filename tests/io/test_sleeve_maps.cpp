@@ -1,0 +1,75 @@
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <toorad/body/profile.hpp>
+#include <toorad/body/subtask.hpp>
+#include <toorad/dressing/sleeve_maps.hpp>
+#include <toorad/io/feasibility_dataset.hpp>
+#include <toorad/io/sleeve_maps.hpp>
+
+#include "support/invalid_argument.hpp"
+
+using namespace toorad;
+using toorad::test::invalid_argument_message;
+
+namespace {
+const std::string kShippedMaps = std::string(TOORAD_EXAMPLES_DATA_DIR) + "/feasibility";
+constexpr SubtaskKind kKinds[] = {SubtaskKind::WholeArm, SubtaskKind::Forearm, SubtaskKind::UpperArm};
+}  // namespace
+
+TEST_CASE("io: the shipped sleeve maps load for the built-in profile without a note", "[io]") {
+  const SleeveMapsResult loaded = load_sleeve_maps(kShippedMaps, default_profile());
+  CHECK(loaded.notes.empty());
+  REQUIRE(loaded.files.size() == 3);
+  for (SubtaskKind kind : kKinds) {
+    CAPTURE(to_string(kind));
+    REQUIRE(loaded.maps.get(kind) != nullptr);
+    CHECK(loaded.maps.get(kind)->fitted());
+  }
+  // Copies share the maps.
+  const SleeveMaps copy = loaded.maps;
+  CHECK(copy.get(SubtaskKind::Forearm) == loaded.maps.get(SubtaskKind::Forearm));
+}
+
+TEST_CASE("io: a profile without its own maps gets the shared ones with a note per map", "[io]") {
+  Profile p = default_profile();
+  p.name = "someone";
+  p.body.left.forearm_length_m += 0.01;  // another body model
+  const SleeveMapsResult loaded = load_sleeve_maps(kShippedMaps, p);
+  CHECK(loaded.notes.size() == 3);
+  CHECK(loaded.files[1] == sleeve_map_file(kShippedMaps, "50th-percentile", SubtaskKind::Forearm));
+  // A name that is not a plain file name never names a file of its own.
+  p.name = "../feasibility/50th-percentile";
+  CHECK(load_sleeve_maps(kShippedMaps, p).files[0] ==
+        sleeve_map_file(kShippedMaps, "50th-percentile", SubtaskKind::WholeArm));
+}
+
+TEST_CASE("io: a profile's own map is preferred and a wrong one is named", "[io]") {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "toorad-test-sleeve-maps";
+  std::filesystem::create_directories(dir);
+  for (SubtaskKind kind : kKinds)
+    std::filesystem::copy_file(sleeve_map_file(kShippedMaps, "50th-percentile", kind),
+                               sleeve_map_file(dir.string(), "50th-percentile", kind),
+                               std::filesystem::copy_options::overwrite_existing);
+  Profile p = default_profile();
+  p.name = "mine";
+  // "mine"'s forearm file holds the upper-arm subtask: named, not used.
+  std::filesystem::copy_file(sleeve_map_file(kShippedMaps, "50th-percentile", SubtaskKind::UpperArm),
+                             sleeve_map_file(dir.string(), "mine", SubtaskKind::Forearm),
+                             std::filesystem::copy_options::overwrite_existing);
+  const std::string message = invalid_argument_message([&] { load_sleeve_maps(dir.string(), p); });
+  CHECK(message.find(sleeve_map_file(dir.string(), "mine", SubtaskKind::Forearm) +
+                     ": holds the upper_arm subtask, expected forearm") != std::string::npos);
+  std::filesystem::remove(sleeve_map_file(dir.string(), "mine", SubtaskKind::Forearm));
+  std::filesystem::copy_file(sleeve_map_file(kShippedMaps, "50th-percentile", SubtaskKind::Forearm),
+                             sleeve_map_file(dir.string(), "mine", SubtaskKind::Forearm));
+  const SleeveMapsResult loaded = load_sleeve_maps(dir.string(), p);
+  CHECK(loaded.files[1] == sleeve_map_file(dir.string(), "mine", SubtaskKind::Forearm));
+  CHECK(loaded.files[0] == sleeve_map_file(dir.string(), "50th-percentile", SubtaskKind::WholeArm));
+  CHECK(invalid_argument_message([&] { load_sleeve_maps((dir / "missing").string(), p); }).find("cannot open") !=
+        std::string::npos);
+  std::filesystem::remove_all(dir);
+}
