@@ -14,7 +14,7 @@
 #include <toorad/control/person_motion.hpp>
 #include <toorad/control/plan_execution.hpp>
 #include <toorad/core/types.hpp>
-#include <toorad/dressing/executable_subtask.hpp>
+#include <toorad/dressing/executable_plan.hpp>
 #include <toorad/dressing/planner.hpp>
 #include <toorad/dressing/planner_problem.hpp>
 #include <toorad/dressing/sleeve_labeller.hpp>

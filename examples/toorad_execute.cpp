@@ -22,7 +22,7 @@
 #include <toorad/control/person_motion.hpp>
 #include <toorad/control/plan_execution.hpp>
 #include <toorad/core/check.hpp>
-#include <toorad/dressing/executable_subtask.hpp>
+#include <toorad/dressing/executable_plan.hpp>
 #include <toorad/dressing/planner.hpp>
 #include <toorad/dressing/planner_problem.hpp>
 #include <toorad/dressing/trajectory_policy.hpp>
@@ -104,42 +104,39 @@ int main(int argc, char** argv) {
   const toorad::PlannerProblem problem = toorad::planner_problem(profile);
   toorad::MockPr2 mock(problem.robot, problem.human);
   auto executor = std::make_unique<toorad::DressingExecutor>(problem.robot);
-  std::vector<toorad::ExecutedSubtask> runs;
+  std::vector<std::vector<toorad::TickRecord>> traces;
   const bool keep_traces = !args.trace.empty() || !args.plot.empty();
-  std::vector<std::vector<toorad::TickRecord>> traces(plan.subtasks.size());
-  std::ofstream trace_out;
-  if (!args.trace.empty()) {
-    trace_out.open(args.trace, std::ios::binary | std::ios::trunc);
-    trace_out << toorad::kTraceCsvHeader << '\n';
-  }
   std::printf("toorad_execute: %s (%s), motion %s, %d fault(s), seed %llu\n", args.plan.c_str(), plan.profile.c_str(),
               args.motion.c_str(), settings.faults.size(), static_cast<unsigned long long>(args.seed));
   try {
-    for (std::size_t i = 0; i < plan.subtasks.size(); ++i) {
-      const toorad::ExecutableSubtask& s = plan.subtasks[i];
-      const toorad::SubtaskReport r = toorad::execute_subtask(mock, *executor, s, static_cast<int>(i), settings,
-                                                              keep_traces ? &traces[i] : nullptr);
-      runs.push_back({s.subtask, r});
+    const toorad::ExecutionReport report =
+        toorad::execute_plan(plan, mock, *executor, settings, keep_traces ? &traces : nullptr);
+    for (const toorad::ExecutedSubtask& run : report.subtasks) {
+      const toorad::SubtaskReport& r = run.report;
       char distance[64] = "-";
       if (std::isfinite(r.min_distance_m))
         std::snprintf(distance, sizeof distance, "%.1f-%.1f cm", r.min_distance_m * 100, r.max_distance_m * 100);
       std::printf("  %-16s %-8s %-22s %5.1f s (tracking %5.1f s)  goals %d/%d  peak %5.2f N  distance %s\n",
-                  toorad::to_string(s.subtask).c_str(), r.success ? "success" : "stopped",
+                  toorad::to_string(run.subtask).c_str(), r.success ? "success" : "stopped",
                   toorad::to_string(r.stop_reason), r.duration_s, r.tracking_s, r.goals_reached, r.goal_count,
                   r.peak_force_n, distance);
-      if (trace_out.is_open()) toorad::write_trace_csv(trace_out, s.subtask, traces[i]);
     }
-    const toorad::ExecutionInfo info{plan.profile, args.motion, args.seed};
-    const nlohmann::ordered_json report = toorad::write_execution_report(runs, info);
     if (!args.report.empty()) {
       std::ofstream out(args.report, std::ios::binary | std::ios::trunc);
-      out << report.dump(2) << '\n';
+      out << toorad::write_execution_report(report, {plan.profile, args.motion, args.seed}).dump(2) << '\n';
       if (!out.good()) throw std::runtime_error("cannot write '" + args.report + "'");
     }
-    if (trace_out.is_open() && !trace_out.good()) throw std::runtime_error("cannot write '" + args.trace + "'");
+    if (!args.trace.empty()) {
+      std::ofstream out(args.trace, std::ios::binary | std::ios::trunc);
+      out << toorad::kTraceCsvHeader << '\n';
+      for (std::size_t i = 0; i < report.subtasks.size(); ++i)
+        toorad::write_trace_csv(out, report.subtasks[i].subtask, traces[i]);
+      if (!out.good()) throw std::runtime_error("cannot write '" + args.trace + "'");
+    }
     if (!args.plot.empty()) {
       std::vector<toorad::ExecutionPlotRow> rows;
-      for (std::size_t i = 0; i < runs.size(); ++i) rows.push_back({runs[i].subtask, &traces[i], runs[i].report});
+      for (std::size_t i = 0; i < report.subtasks.size(); ++i)
+        rows.push_back({report.subtasks[i].subtask, &traces[i], report.subtasks[i].report});
       toorad::ExecutionPlotOptions plot;
       plot.distance_target_m = executor->options().distance_target_m;
       plot.force_limit_n = executor->options().force_limit_n;
@@ -147,9 +144,9 @@ int main(int argc, char** argv) {
       out << toorad::execution_plot_svg(rows, plot);
       if (!out.good()) throw std::runtime_error("cannot write '" + args.plot + "'");
     }
-    std::printf("%s: %s\n", report["success"].get<bool>() ? "all subtasks succeeded" : "stopped",
-                report["stop_reason"].get<std::string>().c_str());
-    return report["success"].get<bool>() ? 0 : 1;
+    std::printf("%s: %s\n", report.success ? "all subtasks succeeded" : "stopped",
+                toorad::to_string(report.stop_reason));
+    return report.success ? 0 : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "toorad_execute: %s\n", e.what());
     return 2;

@@ -7,7 +7,7 @@
 #include "toorad/dressing/arm_grid.hpp"
 #include "toorad/dressing/arm_seeds.hpp"
 #include "toorad/dressing/dressing_scene.hpp"
-#include "toorad/dressing/executable_subtask.hpp"
+#include "toorad/dressing/executable_plan.hpp"
 #include "toorad/dressing/objective.hpp"
 #include "toorad/dressing/planner.hpp"
 #include "toorad/dressing/planner_problem.hpp"

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -7,12 +8,13 @@
 #include <toorad/control/dressing_run.hpp>
 #include <toorad/control/executor.hpp>
 #include <toorad/control/fault_plan.hpp>
+#include <toorad/control/hardware_component.hpp>
 #include <toorad/control/hardware_interface.hpp>
 #include <toorad/control/mock_pr2.hpp>
 #include <toorad/control/person_motion.hpp>
 #include <toorad/control/plan_execution.hpp>
 #include <toorad/core/types.hpp>
-#include <toorad/dressing/executable_subtask.hpp>
+#include <toorad/dressing/executable_plan.hpp>
 #include <toorad/dressing/trajectory_policy.hpp>
 
 #include "control/control_test_support.hpp"
@@ -108,15 +110,19 @@ TEST_CASE("control: a stop before the trigger leaves the run untriggered", "[con
   CHECK(r.duration_s == Approx(0.2));
 }
 
-TEST_CASE("control: a communication failure stops the run and sends the mock to on_error", "[control]") {
+TEST_CASE("control: a communication failure stops the run and sends the hardware to error", "[control]") {
   Setup s;
   ExecutionSettings settings;
   settings.faults.add({FaultKind::CommunicationFailure, 5.0});
-  const SubtaskReport r = s.run(settings);
+  const ExecutableSubtask& p = control_plan().subtasks[0];
+  s.mock.set_scenario(mock_scenario(p, 0, settings));
+  s.executor->start(gripper_goals_in_base(p), p.joint_path);
+  HardwareComponent hardware(s.mock);
+  const SubtaskReport r = run_subtask(hardware, *s.executor, settings.run, &s.trace, &s.mock);
   CHECK(r.stop_reason == StopReason::HardwareError);
   CHECK(s.trace.back().t_s == Approx(5.0));
   CHECK_FALSE(s.trace.back().read_ok);
-  CHECK(s.mock.lifecycle() == LifecycleState::Unconfigured);
+  CHECK(hardware.state() == LifecycleState::Unconfigured);
   // It can be set up again.
   const SubtaskReport again = s.run(ExecutionSettings{});
   CHECK(again.success);
@@ -172,12 +178,34 @@ TEST_CASE("control: a run allocates nothing after set-up", "[control][alloc]") {
   SubtaskReport r;
   {
     toorad::test::AllocScope scope;
-    r = run_subtask(s.mock, *s.executor, settings.run, nullptr);
+    HardwareComponent hardware(s.mock);
+    r = run_subtask(hardware, *s.executor, settings.run, nullptr, &s.mock);
     allocations = scope.count();
   }
   CHECK(allocations == 0);
   CHECK(r.ticks > 100);
   CHECK(r.success);
+}
+
+TEST_CASE("control: the loop runs any hardware and without ground truth reports only what it read", "[control]") {
+  Setup s;
+  const SubtaskReport with_truth = s.run(ExecutionSettings{});
+  const ExecutableSubtask& p = control_plan().subtasks[0];
+  s.mock.set_scenario(mock_scenario(p, 0, ExecutionSettings{}));
+  s.executor->start(gripper_goals_in_base(p), p.joint_path);
+  HardwareComponent hardware(s.mock);
+  RunOptions run;
+  run.seed = detail::subtask_stream_seed(ExecutionSettings{}.seed, 0, 101);  // execute_subtask's clock stream
+  const SubtaskReport blind = run_subtask(hardware, *s.executor, run, &s.trace);
+  // The same run, judged from the readings only.
+  CHECK(blind.success == with_truth.success);
+  CHECK(blind.ticks == with_truth.ticks);
+  CHECK(blind.peak_force_n == with_truth.peak_force_n);
+  CHECK(std::isnan(blind.peak_true_force_n));
+  CHECK(std::isnan(blind.min_true_distance_m));
+  CHECK(std::isnan(blind.path_m));
+  CHECK(std::isnan(s.trace.back().true_force_n));
+  CHECK(hardware.state() == LifecycleState::Unconfigured);
 }
 
 TEST_CASE("control: bad run options name their field", "[control]") {
@@ -188,8 +216,9 @@ TEST_CASE("control: bad run options name their field", "[control]") {
   o.ticks_after_stop = -2;
   CHECK(invalid_argument_message([&] { o.validate(); }).find("ticks_after_stop = -2") != std::string::npos);
   Setup s;
+  HardwareComponent hardware(s.mock);
   CHECK(invalid_argument_message([&] {
-          run_subtask(s.mock, *s.executor, RunOptions{});
+          run_subtask(hardware, *s.executor, RunOptions{});
         }).find("start() the executor first") != std::string::npos);
 }
 
@@ -200,8 +229,9 @@ TEST_CASE("control: after a reset the executor resumes from the measured pose an
   const ExecutableSubtask& p = control_plan().subtasks[0];
   s.mock.set_scenario(mock_scenario(p, 0, settings));
   s.executor->start(gripper_goals_in_base(p), p.joint_path);
-  REQUIRE(s.mock.on_configure() == CallbackReturn::Success);
-  REQUIRE(s.mock.on_activate() == CallbackReturn::Success);
+  HardwareComponent hardware(s.mock);
+  REQUIRE(hardware.configure() == CallbackReturn::Success);
+  REQUIRE(hardware.activate() == CallbackReturn::Success);
   State state;
   Command command;
   int goal_at_stop = -1;

@@ -8,7 +8,7 @@
 #include <toorad/control/hardware_interface.hpp>
 #include <toorad/control/plan_execution.hpp>
 #include <toorad/core/types.hpp>
-#include <toorad/dressing/executable_subtask.hpp>
+#include <toorad/dressing/executable_plan.hpp>
 
 #include "control/control_test_support.hpp"
 #include "support/invalid_argument.hpp"

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <toorad/control/fault_plan.hpp>
+#include <toorad/control/hardware_component.hpp>
 #include <toorad/control/hardware_interface.hpp>
 #include <toorad/control/mock_pr2.hpp>
 #include <toorad/control/person_motion.hpp>
@@ -31,16 +32,17 @@ MockScenario plan_scenario() {
 
 struct Rig {
   MockPr2 mock{control_problem().robot, control_problem().human};
+  HardwareComponent hardware{mock};
   State state;
   std::int64_t t = 0;
   explicit Rig(const MockScenario& s) {
     mock.set_scenario(s);
-    REQUIRE(mock.on_configure() == CallbackReturn::Success);
-    REQUIRE(mock.on_activate() == CallbackReturn::Success);
+    REQUIRE(hardware.configure() == CallbackReturn::Success);
+    REQUIRE(hardware.activate() == CallbackReturn::Success);
   }
   ReturnType tick(const Command& c = Command{}) {
-    const ReturnType r = mock.read(Time{t}, Duration{t == 0 ? 0 : kTick}, state);
-    if (r == ReturnType::Ok) mock.write(Time{t}, Duration{kTick}, c);
+    const ReturnType r = hardware.read(Time{t}, Duration{t == 0 ? 0 : kTick}, state);
+    if (r == ReturnType::Ok) hardware.write(Time{t}, Duration{kTick}, c);
     t += kTick;
     return r;
   }
@@ -52,26 +54,59 @@ struct Rig {
 
 }  // namespace
 
-TEST_CASE("control: the mock follows the ros2_control lifecycle", "[control]") {
+TEST_CASE("control: the mock follows the ros2_control lifecycle of its hardware component", "[control]") {
   MockPr2 mock(control_problem().robot, control_problem().human);
+  HardwareComponent hardware(mock);
   State s;
-  CHECK(mock.read(Time{0}, Duration{0}, s) == ReturnType::Error);  // not configured
+  CHECK(hardware.state() == LifecycleState::Unconfigured);
+  CHECK(hardware.read(Time{0}, Duration{0}, s) == ReturnType::Error);  // not configured
   mock.set_scenario(plan_scenario());
-  CHECK(mock.on_activate() == CallbackReturn::Failure);  // configure first
-  REQUIRE(mock.on_configure() == CallbackReturn::Success);
-  CHECK(mock.lifecycle() == LifecycleState::Inactive);
-  CHECK(mock.read(Time{0}, Duration{0}, s) == ReturnType::Ok);              // states can be read when inactive
-  CHECK(mock.write(Time{0}, Duration{0}, Command{}) == ReturnType::Error);  // but commands are refused
-  REQUIRE(mock.on_activate() == CallbackReturn::Success);
-  CHECK(mock.write(Time{0}, Duration{0}, Command{}) == ReturnType::Ok);
+  CHECK(hardware.activate() == CallbackReturn::Failure);  // configure first
+  CHECK(hardware.error() == CallbackReturn::Failure);     // nothing to recover from
+  REQUIRE(hardware.configure() == CallbackReturn::Success);
+  CHECK(hardware.state() == LifecycleState::Inactive);
+  CHECK(hardware.read(Time{0}, Duration{0}, s) == ReturnType::Ok);              // states can be read when inactive
+  CHECK(hardware.write(Time{0}, Duration{0}, Command{}) == ReturnType::Error);  // but commands are refused
+  CHECK(mock.write(Time{0}, Duration{0}, Command{}) == ReturnType::Error);      // by the mock too: not powered
+  REQUIRE(hardware.activate() == CallbackReturn::Success);
+  CHECK(hardware.write(Time{0}, Duration{0}, Command{}) == ReturnType::Ok);
   CHECK(invalid_argument_message([&] { mock.set_scenario(plan_scenario()); }).find("deactivate first") !=
         std::string::npos);
-  CHECK(mock.read(Time{-1}, Duration{0}, s) == ReturnType::Error);  // time runs backwards
+  CHECK(hardware.read(Time{-1}, Duration{0}, s) == ReturnType::Error);  // time runs backwards
   Command bad;
   bad.arm_velocity[2] = std::nan("");
-  CHECK(mock.write(Time{0}, Duration{0}, bad) == ReturnType::Error);
-  REQUIRE(mock.on_deactivate() == CallbackReturn::Success);
-  CHECK(mock.lifecycle() == LifecycleState::Inactive);
+  CHECK(hardware.write(Time{0}, Duration{0}, bad) == ReturnType::Error);
+  REQUIRE(hardware.deactivate() == CallbackReturn::Success);
+  CHECK(hardware.state() == LifecycleState::Inactive);
+  CHECK(hardware.configure() == CallbackReturn::Failure);  // clean up first
+  REQUIRE(hardware.cleanup() == CallbackReturn::Success);
+  CHECK(hardware.state() == LifecycleState::Unconfigured);
+}
+
+TEST_CASE("control: a failed callback keeps the state and a failed error handler finalizes", "[control]") {
+  struct Flaky final : SystemInterface {
+    CallbackReturn configure_result = CallbackReturn::Failure;
+    CallbackReturn error_result = CallbackReturn::Error;
+    int calls = 0;
+    CallbackReturn on_configure() override {
+      ++calls;
+      return configure_result;
+    }
+    CallbackReturn on_error() override { return error_result; }
+    ReturnType read(Time, Duration, State&) noexcept override { return ReturnType::Error; }
+    ReturnType write(Time, Duration, const Command&) noexcept override { return ReturnType::Ok; }
+  } flaky;
+  HardwareComponent hardware(flaky);
+  CHECK(hardware.configure() == CallbackReturn::Failure);
+  CHECK(hardware.state() == LifecycleState::Unconfigured);
+  CHECK(hardware.deactivate() == CallbackReturn::Failure);  // not a transition of this state:
+  CHECK(flaky.calls == 1);                                  // the implementation is not called
+  flaky.configure_result = CallbackReturn::Success;
+  REQUIRE(hardware.configure() == CallbackReturn::Success);
+  CHECK(hardware.write(Time{0}, Duration{0}, Command{}) == ReturnType::Error);  // inactive: refused
+  CHECK(hardware.error() == CallbackReturn::Error);
+  CHECK(hardware.state() == LifecycleState::Finalized);
+  CHECK(hardware.configure() == CallbackReturn::Failure);  // finalized is final
 }
 
 TEST_CASE("control: a bad scenario names its field", "[control]") {
@@ -244,8 +279,8 @@ TEST_CASE("control: every sensor fault shows in read() only in its window", "[co
     clean.run_to(4.5);
     if (c.kind == FaultKind::CommunicationFailure) {
       CHECK(rig.tick() == ReturnType::Error);  // it lasts until the component is reconfigured
-      CHECK(rig.mock.on_error() == CallbackReturn::Success);
-      CHECK(rig.mock.lifecycle() == LifecycleState::Unconfigured);
+      CHECK(rig.hardware.error() == CallbackReturn::Success);
+      CHECK(rig.hardware.state() == LifecycleState::Unconfigured);
     } else {
       // After the window everything reads as without the fault (the noise streams are not shifted).
       CHECK(rig.state.capacitive.distance_m == clean.state.capacitive.distance_m);

@@ -14,7 +14,7 @@
 #include <toorad/core/constants.hpp>
 #include <toorad/core/random.hpp>
 #include <toorad/core/types.hpp>
-#include <toorad/dressing/executable_subtask.hpp>
+#include <toorad/dressing/executable_plan.hpp>
 #include <toorad/robot/pr2_ik.hpp>
 #include <toorad/robot/pr2_model.hpp>
 #include <toorad/robot/robot_placement.hpp>
@@ -107,6 +107,36 @@ TEST_CASE("control: a gently moving person is dressed along the whole plan", "[c
       }
     }
   }
+}
+
+TEST_CASE("control: executing a plan runs every subtask and sums them up", "[control]") {
+  MockPr2 mock(control_problem().robot, control_problem().human);
+  auto executor = std::make_unique<DressingExecutor>(control_problem().robot);
+  ExecutionSettings settings;
+  settings.motion.kind = PersonMotionKind::Tremor;
+  std::vector<std::vector<TickRecord>> traces;
+  const ExecutionReport report = execute_plan(control_plan(), mock, *executor, settings, &traces);
+  REQUIRE(report.subtasks.size() == control_plan().subtasks.size());
+  REQUIRE(traces.size() == report.subtasks.size());
+  double duration = 0;
+  for (std::size_t i = 0; i < report.subtasks.size(); ++i) {
+    // Each subtask as execute_subtask runs it alone.
+    const SubtaskReport alone =
+        execute_subtask(mock, *executor, control_plan().subtasks[i], static_cast<int>(i), settings);
+    CHECK(report.subtasks[i].subtask == control_plan().subtasks[i].subtask);
+    CHECK(report.subtasks[i].report.duration_s == alone.duration_s);
+    CHECK(report.subtasks[i].report.peak_force_n == alone.peak_force_n);
+    CHECK(static_cast<int>(traces[i].size()) == alone.ticks);
+    duration += alone.duration_s;
+  }
+  CHECK(report.success);
+  CHECK(report.stop_reason == StopReason::Completed);
+  CHECK(report.duration_s == duration);
+  ExecutablePlan infeasible = control_plan();
+  infeasible.feasible = false;
+  CHECK(toorad::test::invalid_argument_message([&] {
+          execute_plan(infeasible, mock, *executor, settings);
+        }).find("holds no feasible plan") != std::string::npos);
 }
 
 TEST_CASE("control: the fault matrix keeps every safety invariant", "[control][faults]") {

@@ -11,6 +11,7 @@
 #include <toorad/control/executor.hpp>
 #include <toorad/control/fault_plan.hpp>
 #include <toorad/control/hardware_interface.hpp>
+#include <toorad/control/plan_execution.hpp>
 #include <toorad/io/execution_json.hpp>
 
 #include "support/invalid_argument.hpp"
@@ -75,7 +76,7 @@ TEST_CASE("io: the execution report sums the subtasks", "[io]") {
   b.trigger_s = kNaN;
   const std::vector<ExecutedSubtask> runs = {{{Side::Left, SubtaskKind::WholeArm}, a},
                                              {{Side::Right, SubtaskKind::WholeArm}, b}};
-  const nlohmann::ordered_json j = write_execution_report(runs, {"50th-percentile", "tremor", 7});
+  const nlohmann::ordered_json j = write_execution_report(summarize_execution(runs), {"50th-percentile", "tremor", 7});
   CHECK(j["toorad_execution"] == 1);
   CHECK(j["success"] == false);
   CHECK(j["stop_reason"] == "force_limit");
@@ -88,8 +89,11 @@ TEST_CASE("io: the execution report sums the subtasks", "[io]") {
   CHECK(j["subtasks"][0]["name"] == "left_all");
   CHECK(j["subtasks"][0]["success"] == true);
   CHECK(j["subtasks"][1]["trigger_s"].is_null());
-  CHECK(write_execution_report({runs[0]}, {})["stop_reason"] == "completed");
-  CHECK(write_execution_report({}, {})["success"] == false);
+  CHECK(write_execution_report(summarize_execution({runs[0]}), {})["stop_reason"] == "completed");
+  const nlohmann::ordered_json none = write_execution_report(summarize_execution({}), {});
+  CHECK(none["success"] == false);
+  CHECK(none["stop_reason"] == "no_subtasks");
+  CHECK(none["min_distance_m"].is_null());
 }
 
 TEST_CASE("io: the trace CSV has one row per tick under its header", "[io]") {

@@ -5,7 +5,7 @@
 #include <toorad/body/human_model.hpp>
 #include <toorad/body/subtask.hpp>
 #include <toorad/core/constants.hpp>
-#include <toorad/dressing/executable_subtask.hpp>
+#include <toorad/dressing/executable_plan.hpp>
 #include <toorad/dressing/planner.hpp>
 #include <toorad/dressing/planner_problem.hpp>
 #include <toorad/dressing/trajectory_policy.hpp>

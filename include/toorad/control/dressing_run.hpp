@@ -1,9 +1,10 @@
 #pragma once
 /// @file
-/// Runs one subtask of a plan on the mock PR2: the control loop of ros2_control's controller
-/// manager on a simulated clock (read → executor → write, at the nominal rate, with the fault
-/// plan's jitter on the period), a per-tick trace, and a report that judges the run with the
-/// mock's ground truth.
+/// Runs one subtask of a plan on any hardware: the control loop of ros2_control's controller
+/// manager on a simulated clock (read → executor → write, at the nominal rate, with a clock fault
+/// plan's jitter on the period) over a HardwareComponent, a per-tick trace, and a report; a
+/// simulation's ground truth (GroundTruthSource, e.g. the mock PR2's) judges the run where the
+/// controller could not see.
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +12,9 @@
 #include <vector>
 
 #include "toorad/control/executor.hpp"
-#include "toorad/control/mock_pr2.hpp"
+#include "toorad/control/fault_plan.hpp"
+#include "toorad/control/hardware_component.hpp"
+#include "toorad/control/hardware_interface.hpp"
 #include "toorad/core/check.hpp"
 #include "toorad/core/random.hpp"
 
@@ -22,6 +25,9 @@ struct RunOptions {
   double max_duration_s = 120;  ///< the subtask stops with Timeout after this [s]
   int ticks_after_stop = 0;     ///< keep ticking this long after a stop (to watch the hold)
   std::uint64_t seed = 1;       ///< the jitter stream
+  /// The simulated clock's faults: Jitter moves each tick's time (other kinds are the hardware's
+  /// and are ignored here).
+  FaultPlan clock_faults;
 
   /// @throws InvalidArgument naming the field unless 0 < max_duration_s < 1e6 and
   ///         0 ≤ ticks_after_stop ≤ 100000.
@@ -45,11 +51,11 @@ struct TickRecord {
   bool capacitive_valid = false;
   double capacitive_m = kNaN;  ///< reading (NaN if invalid)
   bool ft_valid = false;
-  double force_n = kNaN;                         ///< |F| read (NaN if invalid)
-  double true_distance_m = 0;                    ///< electrode → arm surface, ground truth
-  double true_force_n = 0;                       ///< |F| on the tool, ground truth
-  double command_norm = 0;                       ///< max |joint velocity| commanded [rad/s]
-  Vec<double, 3> p_WS = Vec<double, 3>::Zero();  ///< electrode in W (ground truth)
+  double force_n = kNaN;                                 ///< |F| read (NaN if invalid)
+  double true_distance_m = kNaN;                         ///< electrode → arm surface, ground truth (NaN: none)
+  double true_force_n = kNaN;                            ///< |F| on the tool, ground truth (NaN: none)
+  double command_norm = 0;                               ///< max |joint velocity| commanded [rad/s]
+  Vec<double, 3> p_WS = Vec<double, 3>::Constant(kNaN);  ///< electrode in W (ground truth; NaN: none)
 };
 
 /// The outcome of one subtask.
@@ -60,9 +66,9 @@ struct SubtaskReport {
   double trigger_s = kNaN;       ///< when the start trigger fired (NaN if never)
   double tracking_s = 0;         ///< trigger → end
   double peak_force_n = 0;       ///< largest valid |F| read
-  double peak_true_force_n = 0;  ///< largest |F| on the tool (ground truth)
-  /// Longest run of consecutive ticks with the ground-truth |F| above the executor's force limit
-  /// (the ticks watched after the end included).
+  double peak_true_force_n = 0;  ///< largest |F| on the tool (ground truth; NaN without one)
+  /// Longest run of consecutive ticks with |F| above the executor's force limit (the ticks watched
+  /// after the end included): the ground truth's |F|, or without one the valid readings'.
   int max_consecutive_ticks_over_limit = 0;
   double min_distance_m = kNaN;  ///< smallest / largest valid capacitive reading while tracking
   double max_distance_m = kNaN;
@@ -70,22 +76,24 @@ struct SubtaskReport {
   int ticks = 0;
   int goals_reached = 0;
   int goal_count = 0;
-  double path_m = 0;  ///< electrode path length
+  double path_m = 0;  ///< electrode path length (ground truth; NaN without one)
 };
 
-/// Runs the subtask the mock's scenario and the executor's goals describe: configures and
-/// activates the mock, ticks at the executor's rate until it stops, succeeds or runs out of time,
-/// then deactivates it. `trace` (if given) gets one record per tick; its capacity is reserved
-/// before the loop, so the loop itself never allocates.
-/// @throws InvalidArgument from RunOptions::validate, or if the executor has no goals or the mock
-///         refuses to configure or activate.
-inline SubtaskReport run_subtask(MockPr2& mock, DressingExecutor& executor, const RunOptions& options,
-                                 std::vector<TickRecord>* trace = nullptr) {
+/// Runs the subtask the executor's goals describe on `hardware` (unconfigured, set up for the
+/// subtask): configures and activates it, ticks at the executor's rate until the executor stops,
+/// succeeds or runs out of time, then deactivates and cleans it up (or, after a read or write
+/// error, sends it to error()), so it ends unconfigured unless its error handling failed.
+/// `truth`, if given, is asked for the ground truth after every write. `trace` (if given) gets one
+/// record per tick; its capacity is reserved before the loop, so the loop itself never allocates.
+/// @throws InvalidArgument from RunOptions::validate, or if the executor has no goals or the
+///         hardware refuses to configure or activate.
+inline SubtaskReport run_subtask(HardwareComponent& hardware, DressingExecutor& executor, const RunOptions& options,
+                                 std::vector<TickRecord>* trace = nullptr, const GroundTruthSource* truth = nullptr) {
   options.validate();
   TOORAD_CHECK(executor.phase() == ExecutorPhase::WaitingForTrigger, "run_subtask: start() the executor first");
-  TOORAD_CHECK(mock.on_configure() == CallbackReturn::Success, "run_subtask: the mock did not configure (",
-               to_string(mock.lifecycle()), ")");
-  TOORAD_CHECK(mock.on_activate() == CallbackReturn::Success, "run_subtask: the mock did not activate");
+  TOORAD_CHECK(hardware.configure() == CallbackReturn::Success, "run_subtask: the hardware did not configure (",
+               to_string(hardware.state()), ")");
+  TOORAD_CHECK(hardware.activate() == CallbackReturn::Success, "run_subtask: the hardware did not activate");
   const double rate = executor.options().rate_hz;
   const std::int64_t nominal_ns = static_cast<std::int64_t>(std::llround(1e9 / rate));
   const std::int64_t max_ticks = static_cast<std::int64_t>(std::ceil(options.max_duration_s * rate));
@@ -93,7 +101,7 @@ inline SubtaskReport run_subtask(MockPr2& mock, DressingExecutor& executor, cons
     trace->clear();
     trace->reserve(static_cast<std::size_t>(max_ticks + 1 + options.ticks_after_stop));
   }
-  const FaultPlan& faults = mock.scenario().faults;
+  const FaultPlan& faults = options.clock_faults;
   const double limit = executor.options().force_limit_n;
   Rng jitter_rng(options.seed, 3);
   SubtaskReport report;
@@ -114,7 +122,7 @@ inline SubtaskReport run_subtask(MockPr2& mock, DressingExecutor& executor, cons
     previous = now;
     TickRecord record;
     record.t_s = now.seconds();
-    const ReturnType read = mock.read(now, period, state);
+    const ReturnType read = hardware.read(now, period, state);
     record.read_ok = read == ReturnType::Ok;
     ExecutorTick tick;
     if (read != ReturnType::Ok) {
@@ -140,12 +148,12 @@ inline SubtaskReport run_subtask(MockPr2& mock, DressingExecutor& executor, cons
       tick.phase = executor.phase();
       tick.stop = executor.stop_reason();
     }
-    if (read != ReturnType::Ok || mock.write(now, period, command) != ReturnType::Ok) {
+    if (read != ReturnType::Ok || hardware.write(now, period, command) != ReturnType::Ok) {
       hardware_error = true;
       executor.stop(StopReason::HardwareError);
     }
 
-    const MockTruth& truth = mock.truth();
+    const GroundTruth g = truth ? truth->ground_truth() : GroundTruth{};
     record.phase = tick.phase;
     record.stop = tick.stop;
     record.goal = tick.goal;
@@ -155,19 +163,20 @@ inline SubtaskReport run_subtask(MockPr2& mock, DressingExecutor& executor, cons
     record.capacitive_m = record.capacitive_valid ? state.capacitive.distance_m : kNaN;
     record.ft_valid = read == ReturnType::Ok && state.ft.valid;
     record.force_n = record.ft_valid ? state.ft.force.norm() : kNaN;
-    record.true_distance_m = truth.distance_m;
-    record.true_force_n = truth.force_n;
+    record.true_distance_m = g.distance_m;
+    record.true_force_n = g.force_n;
     record.command_norm = command.arm_velocity.cwiseAbs().maxCoeff();
-    record.p_WS = truth.p_WS;
+    record.p_WS = g.p_WS;
     if (trace) trace->push_back(record);
 
     // The ticks after the end only watch the hold: they count toward the force limit, not the rest.
-    over = truth.force_n > limit ? over + 1 : 0;
+    const double judged_force_n = truth ? g.force_n : record.ft_valid ? record.force_n : 0.0;
+    over = judged_force_n > limit ? over + 1 : 0;
     report.max_consecutive_ticks_over_limit = std::max(report.max_consecutive_ticks_over_limit, over);
     if (end_tick >= 0) continue;
     ++report.ticks;
     report.duration_s = record.t_s;
-    report.peak_true_force_n = std::max(report.peak_true_force_n, truth.force_n);
+    if (truth) report.peak_true_force_n = std::max(report.peak_true_force_n, g.force_n);
     if (record.ft_valid) report.peak_force_n = std::max(report.peak_force_n, record.force_n);
     if (!std::isnan(report.trigger_s)) {
       if (record.capacitive_valid) {
@@ -178,9 +187,9 @@ inline SubtaskReport run_subtask(MockPr2& mock, DressingExecutor& executor, cons
                                     ? record.capacitive_m
                                     : std::max(report.max_distance_m, record.capacitive_m);
       }
-      report.min_true_distance_m = std::isnan(report.min_true_distance_m)
-                                       ? truth.distance_m
-                                       : std::min(report.min_true_distance_m, truth.distance_m);
+      if (truth)
+        report.min_true_distance_m =
+            std::isnan(report.min_true_distance_m) ? g.distance_m : std::min(report.min_true_distance_m, g.distance_m);
     }
     if (executor.phase() == ExecutorPhase::Done || executor.phase() == ExecutorPhase::Stopped) end_tick = k;
   }
@@ -188,11 +197,13 @@ inline SubtaskReport run_subtask(MockPr2& mock, DressingExecutor& executor, cons
   report.stop_reason = executor.stop_reason();
   report.goals_reached = executor.goal() + (report.success ? 1 : 0);
   report.tracking_s = std::isnan(report.trigger_s) ? 0 : report.duration_s - report.trigger_s;
-  report.path_m = mock.truth().path_travelled_m;
+  report.path_m = truth ? truth->ground_truth().path_travelled_m : kNaN;
+  if (!truth) report.peak_true_force_n = kNaN;
   if (hardware_error) {
-    mock.on_error();  // as ros2_control does after a read/write Error
+    hardware.error();  // as ros2_control does after a read/write Error
   } else {
-    mock.on_deactivate();
+    hardware.deactivate();
+    hardware.cleanup();
   }
   return report;
 }

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// A ros2_control-shaped hardware interface in plain C++17 (no ROS types): the lifecycle callbacks
-/// on_configure / on_activate / on_deactivate / on_error, the cyclic read(time, period, State&) and
+/// on_configure / on_activate / on_deactivate / on_cleanup / on_error, the cyclic read(time, period, State&) and
 /// write(time, period, const Command&), and the return codes, with the names and meaning of
 /// hardware_interface::SystemInterface. State and Command are fixed-size typed structs instead of
 /// string-keyed handles; kStateInterfaces / kCommandInterfaces name every field as the ros2_control
@@ -178,7 +178,9 @@ inline std::array<double, kCommandInterfaces.size()> pack_command(const Command&
 
 /// The hardware side of a control loop (== hardware_interface::SystemInterface). Implementations
 /// allocate in on_configure() at the latest; read() and write() never allocate. The default
-/// callbacks succeed.
+/// callbacks succeed. The lifecycle state itself is kept by HardwareComponent
+/// (control/hardware_component.hpp), which calls these callbacks on its transitions and read() /
+/// write() only in the states that allow them.
 class SystemInterface {
  public:
   virtual ~SystemInterface() = default;
@@ -188,12 +190,30 @@ class SystemInterface {
   virtual CallbackReturn on_activate() { return CallbackReturn::Success; }
   /// Active → Inactive: commands are no longer accepted.
   virtual CallbackReturn on_deactivate() { return CallbackReturn::Success; }
+  /// Inactive → Unconfigured: ready to be configured again (e.g. for the next subtask).
+  virtual CallbackReturn on_cleanup() { return CallbackReturn::Success; }
   /// After an Error: Success goes back to Unconfigured, anything else ends in Finalized.
   virtual CallbackReturn on_error() { return CallbackReturn::Success; }
   /// Samples the hardware at `time`; `period` is the time since the previous read.
   virtual ReturnType read(Time time, Duration period, State& out) noexcept = 0;
   /// Sends a command at `time`.
   virtual ReturnType write(Time time, Duration period, const Command& command) noexcept = 0;
+};
+
+/// What a simulation knows beyond what read() reports, for traces and reports (a mock's ground
+/// truth; real hardware has none). Values of the latest read().
+struct GroundTruth {
+  double distance_m = kNaN;                              ///< sensor → nearest arm surface [m]
+  double force_n = kNaN;                                 ///< |F| on the tool [N]
+  Vec<double, 3> p_WS = Vec<double, 3>::Constant(kNaN);  ///< the sensor in W [m]
+  double path_travelled_m = kNaN;                        ///< the sensor's path since activation [m]
+};
+
+/// A simulation's ground truth (see GroundTruth).
+class GroundTruthSource {
+ public:
+  virtual ~GroundTruthSource() = default;
+  virtual GroundTruth ground_truth() const noexcept = 0;
 };
 
 }  // namespace toorad

@@ -7,12 +7,14 @@
 /// capsule surface, with noise), a 6-axis force-torque sensor (a contact spring between the tool and
 /// the arm capsules plus the sleeve's drag), the person's dressed arm moving per a PersonMotion, and
 /// a seeded FaultPlan applied to what read() reports. The ground truth of every cycle is kept apart
-/// (truth()) so that tests and reports can judge what the controller could not see.
+/// (truth(), and the GroundTruthSource interface a run reports from) so that tests and reports
+/// can judge what the controller could not see.
 ///
-/// Lifecycle: set_scenario() while unconfigured or inactive; on_configure() poses the person and
-/// prepares everything (the only step that may allocate — nothing does); on_activate() accepts
-/// commands; read() advances the simulation to `time` under the last command. Time 0 is the
-/// scenario's start.
+/// Lifecycle (driven by a HardwareComponent, control/hardware_component.hpp): set_scenario() while
+/// not active, then on_configure() poses the person and prepares everything (the only step that
+/// may allocate — nothing does); on_activate() powers the arm, which then accepts commands;
+/// read() advances the simulation to `time` under the last command. Time 0 is the scenario's
+/// start.
 
 #include <algorithm>
 #include <cmath>
@@ -96,7 +98,7 @@ struct MockTruth {
 };
 
 /// The mock robot (see the file comment).
-class MockPr2 final : public SystemInterface {
+class MockPr2 final : public SystemInterface, public GroundTruthSource {
  public:
   /// @throws InvalidArgument from MockPr2Config::validate.
   MockPr2(const Pr2Model<double>& robot, const HumanModel<double>& human, const MockPr2Config& config = {})
@@ -108,7 +110,7 @@ class MockPr2 final : public SystemInterface {
   /// @throws InvalidArgument if the mock is active, or naming the field: a non-finite robot
   ///         configuration, a spine or joint outside the model's limits, a bad motion or present time.
   void set_scenario(const MockScenario& s) {
-    TOORAD_CHECK(lifecycle_ != LifecycleState::Active, "MockPr2::set_scenario: deactivate first");
+    TOORAD_CHECK(!powered_, "MockPr2::set_scenario: deactivate first");
     TOORAD_CHECK(s.robot.allFinite(), "MockScenario.robot: must be finite");
     const Vec<double, 8> q = pr2_full_config(s.robot[3], s.arm);
     TOORAD_CHECK(q.allFinite(), "MockScenario.arm: must be finite");
@@ -128,16 +130,16 @@ class MockPr2 final : public SystemInterface {
                  "MockScenario.present_duration_s = ", s.present_duration_s, ": must be finite and >= 0");
     scenario_ = s;
     motion_ = PersonMotion(s.motion, s.motion_seed);
-    lifecycle_ = LifecycleState::Unconfigured;
   }
 
-  LifecycleState lifecycle() const noexcept { return lifecycle_; }
   const MockScenario& scenario() const noexcept { return scenario_; }
   const MockTruth& truth() const noexcept { return truth_; }
+  GroundTruth ground_truth() const noexcept override {
+    return GroundTruth{truth_.distance_m, truth_.force_n, truth_.p_WS, truth_.path_travelled_m};
+  }
   const Pr2Model<double>& robot() const noexcept { return robot_; }
 
   CallbackReturn on_configure() override {
-    if (lifecycle_ != LifecycleState::Unconfigured) return CallbackReturn::Failure;
     X_WB_ = robot_base_pose(scenario_.robot);
     q_ = pr2_full_config(scenario_.robot[3], scenario_.arm);
     command_.setZero();
@@ -155,32 +157,28 @@ class MockPr2 final : public SystemInterface {
     update_truth(Time{0}, Duration{0});
     previous_p_WS_ = truth_.p_WS;
     last_state_ = State{};
-    lifecycle_ = LifecycleState::Inactive;
     return CallbackReturn::Success;
   }
+  /// Powers the arm: commands are accepted and integrated.
   CallbackReturn on_activate() override {
-    if (lifecycle_ != LifecycleState::Inactive) return CallbackReturn::Failure;
-    lifecycle_ = LifecycleState::Active;
+    powered_ = true;
     return CallbackReturn::Success;
   }
   CallbackReturn on_deactivate() override {
-    if (lifecycle_ != LifecycleState::Active) return CallbackReturn::Failure;
     command_.setZero();
-    lifecycle_ = LifecycleState::Inactive;
+    powered_ = false;
     return CallbackReturn::Success;
   }
   CallbackReturn on_error() override {
     command_.setZero();
-    lifecycle_ = LifecycleState::Unconfigured;
+    powered_ = false;
     return CallbackReturn::Success;
   }
 
   /// Advances the simulation to `time` under the last command, then reports the sensors as the
-  /// fault plan corrupts them. Error when not configured, when time runs backwards, or on a
-  /// communication failure.
+  /// fault plan corrupts them. Error when time runs backwards or on a communication failure.
   /// Allocation: none. Complexity: O(faults + jerks).
   ReturnType read(Time time, Duration period, State& out) noexcept override {
-    if (lifecycle_ != LifecycleState::Inactive && lifecycle_ != LifecycleState::Active) return ReturnType::Error;
     if (time < last_time_) return ReturnType::Error;
     const double t = time.seconds();
     if (comm_failed_ || scenario_.faults.active(FaultKind::CommunicationFailure, t)) {
@@ -209,11 +207,12 @@ class MockPr2 final : public SystemInterface {
     return ReturnType::Ok;
   }
 
-  /// Takes joint velocities (applied until the next read). Error when not active, on a
-  /// communication failure, or for a non-finite command (which is not applied).
+  /// Takes joint velocities (applied until the next read). Error when the arm is not powered
+  /// (not activated), on a communication failure, or for a non-finite command (which is not
+  /// applied).
   /// Allocation: none. Complexity: O(faults).
   ReturnType write(Time time, Duration, const Command& command) noexcept override {
-    if (lifecycle_ != LifecycleState::Active) return ReturnType::Error;
+    if (!powered_) return ReturnType::Error;
     if (comm_failed_ || scenario_.faults.active(FaultKind::CommunicationFailure, time.seconds())) {
       comm_failed_ = true;
       return ReturnType::Error;
@@ -290,7 +289,7 @@ class MockPr2 final : public SystemInterface {
     const double dt = static_cast<double>(time.ns - last_time_.ns) * 1e-9;
     last_time_ = time;
     velocity_.setZero();
-    if (lifecycle_ != LifecycleState::Active || dt <= 0) return;
+    if (!powered_ || dt <= 0) return;
     const Vec<double, 8>& lo = robot_.lower(Pr2LimitSet::Hard);
     const Vec<double, 8>& hi = robot_.upper(Pr2LimitSet::Hard);
     for (int i = 1; i < 8; ++i) {
@@ -322,7 +321,7 @@ class MockPr2 final : public SystemInterface {
     const Vec<double, 3> step = truth_.p_WS - previous_p_WS_;
     previous_p_WS_ = truth_.p_WS;
     const double dt = period.seconds();
-    if (lifecycle_ == LifecycleState::Active && dt > 0) {
+    if (powered_ && dt > 0) {
       const double moved = step.norm();
       truth_.path_travelled_m += moved;
       if (moved > 1e-9) {
@@ -389,7 +388,7 @@ class MockPr2 final : public SystemInterface {
   MockPr2Config config_;
   MockScenario scenario_;
   PersonMotion motion_{PersonMotionOptions{}, 1};
-  LifecycleState lifecycle_ = LifecycleState::Unconfigured;
+  bool powered_ = false;  ///< between on_activate and on_deactivate / on_error
   Iso3<double> X_WB_ = Iso3<double>::Identity();
   Vec<double, 8> q_ = Vec<double, 8>::Zero();
   Vec<double, 7> command_ = Vec<double, 7>::Zero();

@@ -1,18 +1,24 @@
 #pragma once
 /// @file
-/// From a planned subtask to a run on the mock PR2: the goals in base_footprint, the mock's
-/// scenario (the plan's base, spine, first joint vector and arm configuration, the person's motion
-/// and the faults), and execute_subtask() that runs it.
+/// From a plan to runs on the mock PR2: the goals in base_footprint, the mock's scenario (the
+/// plan's base, spine, first joint vector and arm configuration, the person's motion and the
+/// faults), execute_subtask() that runs one subtask, and execute_plan() that runs them all and
+/// sums them up in an ExecutionReport.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <limits>
+#include <utility>
 #include <vector>
 
 #include "toorad/control/dressing_run.hpp"
 #include "toorad/control/executor.hpp"
+#include "toorad/control/hardware_component.hpp"
 #include "toorad/control/mock_pr2.hpp"
 #include "toorad/core/check.hpp"
 #include "toorad/core/random.hpp"
-#include "toorad/dressing/executable_subtask.hpp"
+#include "toorad/dressing/executable_plan.hpp"
 #include "toorad/robot/robot_placement.hpp"
 
 namespace toorad {
@@ -67,7 +73,71 @@ inline SubtaskReport execute_subtask(MockPr2& mock, DressingExecutor& executor, 
   executor.start(gripper_goals_in_base(s), s.joint_path);
   RunOptions run = settings.run;
   run.seed = detail::subtask_stream_seed(settings.seed, index, 101);
-  return run_subtask(mock, executor, run, trace);
+  run.clock_faults = settings.faults;
+  HardwareComponent hardware(mock);
+  return run_subtask(hardware, executor, run, trace, &mock);
+}
+
+/// One executed subtask.
+struct ExecutedSubtask {
+  Subtask subtask;
+  SubtaskReport report;
+};
+
+/// The outcome of a whole plan's execution: every subtask's report, and the run as a whole.
+struct ExecutionReport {
+  std::vector<ExecutedSubtask> subtasks;
+  bool success = false;                       ///< every subtask succeeded (false when there are none)
+  StopReason stop_reason = StopReason::None;  ///< the first failed subtask's, Completed on success
+  double duration_s = 0;                      ///< summed over the subtasks
+  double peak_force_n = 0;                    ///< largest valid |F| read in any subtask
+  int max_consecutive_ticks_over_limit = 0;   ///< the largest of any subtask
+  double min_distance_m = kNaN;               ///< smallest / largest valid capacitive reading while
+  double max_distance_m = kNaN;               ///< tracking, over every subtask (NaN: none)
+};
+
+/// The report of `subtasks` run in order (see ExecutionReport).
+/// Allocation: the copy of `subtasks`. Complexity: O(subtasks).
+inline ExecutionReport summarize_execution(std::vector<ExecutedSubtask> subtasks) {
+  ExecutionReport out;
+  out.success = !subtasks.empty();
+  out.stop_reason = subtasks.empty() ? StopReason::None : StopReason::Completed;
+  double min_d = std::numeric_limits<double>::infinity(), max_d = -std::numeric_limits<double>::infinity();
+  for (const ExecutedSubtask& run : subtasks) {
+    const SubtaskReport& r = run.report;
+    if (!r.success && out.success) out.stop_reason = r.stop_reason;
+    out.success = out.success && r.success;
+    out.duration_s += r.duration_s;
+    out.peak_force_n = std::max(out.peak_force_n, r.peak_force_n);
+    out.max_consecutive_ticks_over_limit =
+        std::max(out.max_consecutive_ticks_over_limit, r.max_consecutive_ticks_over_limit);
+    if (std::isfinite(r.min_distance_m)) min_d = std::min(min_d, r.min_distance_m);
+    if (std::isfinite(r.max_distance_m)) max_d = std::max(max_d, r.max_distance_m);
+  }
+  out.min_distance_m = std::isfinite(min_d) ? min_d : kNaN;
+  out.max_distance_m = std::isfinite(max_d) ? max_d : kNaN;
+  out.subtasks = std::move(subtasks);
+  return out;
+}
+
+/// Executes every subtask of `plan` in order on `mock` with `executor` (execute_subtask with the
+/// subtask's index), each to its end whatever the previous one did, as the person would be
+/// dressed arm after arm. `traces`, if given, gets one trace per subtask.
+/// @throws InvalidArgument if the plan is not feasible or has no subtasks, or from
+///         execute_subtask.
+inline ExecutionReport execute_plan(const ExecutablePlan& plan, MockPr2& mock, DressingExecutor& executor,
+                                    const ExecutionSettings& settings,
+                                    std::vector<std::vector<TickRecord>>* traces = nullptr) {
+  TOORAD_CHECK(plan.feasible && !plan.subtasks.empty(), "execute_plan: the plan (", plan.profile,
+               ") holds no feasible plan: nothing to execute");
+  if (traces) traces->assign(plan.subtasks.size(), {});
+  std::vector<ExecutedSubtask> runs;
+  for (std::size_t i = 0; i < plan.subtasks.size(); ++i) {
+    const ExecutableSubtask& s = plan.subtasks[i];
+    runs.push_back({s.subtask, execute_subtask(mock, executor, s, static_cast<int>(i), settings,
+                                               traces ? &(*traces)[i] : nullptr)});
+  }
+  return summarize_execution(std::move(runs));
 }
 
 }  // namespace toorad

@@ -31,6 +31,7 @@
 #include "toorad/body/subtask.hpp"
 #include "toorad/control/dressing_run.hpp"
 #include "toorad/control/fault_plan.hpp"
+#include "toorad/control/plan_execution.hpp"
 #include "toorad/core/check.hpp"
 #include "toorad/io/json_reader.hpp"
 
@@ -72,12 +73,6 @@ inline FaultPlan load_fault_plan(const std::string& path) {
   return parse_fault_plan(detail::read_text_file(path, "faults"), path);
 }
 
-/// One executed subtask, for the report.
-struct ExecutedSubtask {
-  Subtask subtask;
-  SubtaskReport report;
-};
-
 /// What the report records besides the runs.
 struct ExecutionInfo {
   std::string plan_profile;  ///< the plan's profile name
@@ -91,27 +86,14 @@ inline nlohmann::ordered_json number_or_null(double v) {
 }
 }  // namespace detail
 
-/// The report (see the file comment); overall: success if every subtask succeeded, the first
-/// failed subtask's stop reason, durations summed, extremes over all subtasks.
+/// The report's JSON (see the file comment): `report` as it is, with `info`; a run without
+/// subtasks has the stop reason "no_subtasks".
 /// Allocation: the document. Complexity: O(subtasks).
-inline nlohmann::ordered_json write_execution_report(const std::vector<ExecutedSubtask>& runs,
-                                                     const ExecutionInfo& info) {
+inline nlohmann::ordered_json write_execution_report(const ExecutionReport& report, const ExecutionInfo& info) {
   using nlohmann::ordered_json;
-  bool success = !runs.empty();
-  std::string stop_reason = runs.empty() ? "no_subtasks" : to_string(StopReason::Completed);
-  double duration = 0, peak = 0;
-  int over = 0;
-  double min_d = std::numeric_limits<double>::infinity(), max_d = -std::numeric_limits<double>::infinity();
   ordered_json subtasks = ordered_json::array();
-  for (const ExecutedSubtask& run : runs) {
+  for (const ExecutedSubtask& run : report.subtasks) {
     const SubtaskReport& r = run.report;
-    if (!r.success && success) stop_reason = to_string(r.stop_reason);
-    success = success && r.success;
-    duration += r.duration_s;
-    peak = std::max(peak, r.peak_force_n);
-    over = std::max(over, r.max_consecutive_ticks_over_limit);
-    if (std::isfinite(r.min_distance_m)) min_d = std::min(min_d, r.min_distance_m);
-    if (std::isfinite(r.max_distance_m)) max_d = std::max(max_d, r.max_distance_m);
     subtasks.push_back(ordered_json{{"name", to_string(run.subtask)},
                                     {"success", r.success},
                                     {"stop_reason", to_string(r.stop_reason)},
@@ -119,7 +101,7 @@ inline nlohmann::ordered_json write_execution_report(const std::vector<ExecutedS
                                     {"trigger_s", detail::number_or_null(r.trigger_s)},
                                     {"tracking_s", r.tracking_s},
                                     {"peak_force_n", r.peak_force_n},
-                                    {"peak_true_force_n", r.peak_true_force_n},
+                                    {"peak_true_force_n", detail::number_or_null(r.peak_true_force_n)},
                                     {"max_consecutive_ticks_over_limit", r.max_consecutive_ticks_over_limit},
                                     {"min_distance_m", detail::number_or_null(r.min_distance_m)},
                                     {"max_distance_m", detail::number_or_null(r.max_distance_m)},
@@ -127,20 +109,20 @@ inline nlohmann::ordered_json write_execution_report(const std::vector<ExecutedS
                                     {"goals_reached", r.goals_reached},
                                     {"goal_count", r.goal_count},
                                     {"ticks", r.ticks},
-                                    {"path_m", r.path_m}});
+                                    {"path_m", detail::number_or_null(r.path_m)}});
   }
   ordered_json j;
   j["toorad_execution"] = 1;
   j["plan_profile"] = info.plan_profile;
   j["motion"] = info.motion;
   j["seed"] = info.seed;
-  j["success"] = success;
-  j["stop_reason"] = stop_reason;
-  j["duration_s"] = duration;
-  j["peak_force_n"] = peak;
-  j["max_consecutive_ticks_over_limit"] = over;
-  j["min_distance_m"] = detail::number_or_null(min_d);
-  j["max_distance_m"] = detail::number_or_null(max_d);
+  j["success"] = report.success;
+  j["stop_reason"] = report.subtasks.empty() ? "no_subtasks" : to_string(report.stop_reason);
+  j["duration_s"] = report.duration_s;
+  j["peak_force_n"] = report.peak_force_n;
+  j["max_consecutive_ticks_over_limit"] = report.max_consecutive_ticks_over_limit;
+  j["min_distance_m"] = detail::number_or_null(report.min_distance_m);
+  j["max_distance_m"] = detail::number_or_null(report.max_distance_m);
   j["subtasks"] = subtasks;
   return j;
 }

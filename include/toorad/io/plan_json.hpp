@@ -35,7 +35,7 @@
 #include "toorad/core/check.hpp"
 #include "toorad/core/constants.hpp"
 #include "toorad/core/version.hpp"
-#include "toorad/dressing/executable_subtask.hpp"
+#include "toorad/dressing/executable_plan.hpp"
 #include "toorad/dressing/planner.hpp"
 #include "toorad/io/json_reader.hpp"
 #include "toorad/robot/robot_placement.hpp"
@@ -145,17 +145,6 @@ inline nlohmann::ordered_json write_plan(const Plan& plan, const PlanFileInfo& i
   j["seconds"] = ordered_json{{"total", plan.seconds}};
   return j;
 }
-
-/// What executing a plan needs of it, read back from plan.json: the plan's identity (profile, hash,
-/// budget, seed) and the chosen sequence's subtasks. The planner's full answer is a Plan
-/// (dressing/planner.hpp); plan.json holds both, this is the part the executor reads.
-struct ExecutablePlan {
-  std::string profile, profile_hash, budget;
-  std::uint64_t seed = 0;
-  bool feasible = false;
-  std::vector<Subtask> sequence;
-  std::vector<ExecutableSubtask> subtasks;
-};
 
 /// Reads and validates plan.json text: the format version, the types, sizes and finiteness of
 /// every field the executor uses, unit quaternions, one 7-vector per goal in a feasible plan, and
