@@ -28,7 +28,7 @@ std::vector<toorad::ArmPose<double>> grid_poses(const toorad::HumanModel<double>
   const auto configs = grid_sample();
   std::vector<toorad::ArmPose<double>> poses(configs.size());
   for (std::size_t k = 0; k < configs.size(); ++k)
-    toorad::arm_forward_kinematics(model, toorad::Side::Left, configs[k], poses[k]);
+    toorad::arm_forward_kinematics(model, poses[k], toorad::Side::Left, configs[k]);
   return poses;
 }
 
@@ -38,7 +38,7 @@ void BM_ArmForwardKinematics(benchmark::State& state) {
   toorad::ArmPose<double> pose;
   std::size_t i = 0;
   for (auto _ : state) {
-    toorad::arm_forward_kinematics(model, toorad::Side::Left, configs[i], pose);
+    toorad::arm_forward_kinematics(model, pose, toorad::Side::Left, configs[i]);
     benchmark::DoNotOptimize(pose.fist);
     i = (i + 1) % configs.size();
   }
@@ -55,7 +55,7 @@ void BM_ConfigurationHotPath(benchmark::State& state) {
   std::size_t i = 0, feasible = 0;
   for (auto _ : state) {
     const A& a = configs[i];
-    toorad::arm_forward_kinematics(model, toorad::Side::Left, a, pose, toorad::ArmPoseContent::Collision);
+    toorad::arm_forward_kinematics(model, pose, toorad::Side::Left, a, toorad::ArmPoseContent::Collision);
     const auto collision = toorad::check_self_collision(model, pose, 0.0, toorad::ContactDetail::FirstContact);
     const auto seat = toorad::check_wheelchair_collision(chair, pose, 0.0, toorad::ContactDetail::FirstContact);
     const auto range = toorad::check_range_of_motion(rom, a, pose);

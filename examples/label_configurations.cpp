@@ -15,7 +15,6 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <optional>
@@ -133,22 +132,7 @@ int label(const Arguments& args) {
   header.seed = args.seed;
   header.toorad = toorad::kVersion;
 
-  // Resume: keep what a matching file already holds (dropping a line cut off mid-write).
-  std::vector<bool> done(static_cast<std::size_t>(args.samples), false);
-  if (std::filesystem::exists(args.out)) {
-    std::size_t complete = 0;
-    const toorad::FeasibilityDataset existing = toorad::load_feasibility_dataset(args.out, true, &complete);
-    if (existing.header != header)
-      throw toorad::InvalidArgument("'" + args.out + "' was written for '" +
-                                    toorad::feasibility_dataset_header_line(existing.header) + "', not for '" +
-                                    toorad::feasibility_dataset_header_line(header) + "'");
-    if (complete < std::filesystem::file_size(args.out)) std::filesystem::resize_file(args.out, complete);
-    for (const auto& entry : existing.rows) done[static_cast<std::size_t>(entry.first)] = true;
-  } else {
-    std::ofstream out(args.out, std::ios::binary);
-    out << toorad::feasibility_dataset_header(header);
-    if (!out.good()) throw std::runtime_error("cannot write '" + args.out + "'");
-  }
+  const std::vector<bool> done = toorad::prepare_feasibility_dataset(args.out, header);  // resume
   std::vector<int> todo;
   for (int i = args.shard; i < args.samples; i += args.num_shards)
     if (!done[static_cast<std::size_t>(i)]) todo.push_back(i);

@@ -131,8 +131,8 @@ int main(int argc, char** argv) {
   const toorad::ArmConfig<double> a = args.pose_deg * (toorad::kPi / 180);
   const toorad::ArmConfig<double> rest = toorad::ArmConfig<double>::Zero();
   toorad::ArmPose<double> left, right;
-  toorad::arm_forward_kinematics(model, toorad::Side::Left, args.left ? a : rest, left);
-  toorad::arm_forward_kinematics(model, toorad::Side::Right, args.right ? a : rest, right);
+  toorad::arm_forward_kinematics(model, left, toorad::Side::Left, args.left ? a : rest);
+  toorad::arm_forward_kinematics(model, right, toorad::Side::Right, args.right ? a : rest);
 
   std::ostringstream pose_text;
   pose_text << "pose (deg) a0 " << args.pose_deg[0] << ", a1 " << args.pose_deg[1] << ", a2 " << args.pose_deg[2]

@@ -11,7 +11,6 @@
 // DIR/sweep_angle_<deg>.svg map per angle, and prints each angle's success count and centroid.
 // Options take "--name=value" or "--name value". Exit code 0 on success, 2 on a bad argument, 1 when
 // an output cannot be written.
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -22,34 +21,17 @@
 #include <string>
 #include <vector>
 
-#include <toorad/body/measurements.hpp>
-#include <toorad/cloth/sleeve.hpp>
 #include <toorad/cloth/sleeve_outcome.hpp>
-#include <toorad/cloth/sleeve_trial.hpp>
-#include <toorad/cloth/xpbd_cloth.hpp>
 #include <toorad/core/check.hpp>
-#include <toorad/core/constants.hpp>
 #include <toorad/core/parallel.hpp>
-#include <toorad/core/types.hpp>
-#include <toorad/geometry/capsule.hpp>
+#include <toorad/dressing/sleeve_sweep.hpp>
 #include <toorad/viz/svg_sleeve_map.hpp>
 
 namespace {
 
 struct Range {
   double min, max, step;
-  /// min + i·step up to max. When the steps end on max, the upper half counts down from max, so
-  /// that a range symmetric about 0 gives exactly opposite values (the mirror cells of a sweep).
-  std::vector<double> values() const {
-    std::vector<double> v;
-    const double steps = (max - min) / step;
-    const int count = static_cast<int>(std::floor(steps + 1e-9)) + 1;
-    const bool ends_on_max = std::abs(steps - (count - 1)) <= 1e-9 * std::max(1.0, steps);
-    for (int i = 0; i < count; ++i) {
-      v.push_back(ends_on_max && 2 * i > count - 1 ? max - (count - 1 - i) * step : min + i * step);
-    }
-    return v;
-  }
+  std::vector<double> values() const { return toorad::symmetric_range(min, max, step); }
 };
 
 struct Arguments {
@@ -128,17 +110,6 @@ Arguments parse(int argc, char** argv) {
   return a;
 }
 
-/// The 50th-percentile forearm and hand, elbow at the origin, raised by `angle` from horizontal.
-toorad::SleeveArm<double> forearm_at(double angle_rad) {
-  const toorad::ArmMeasurements<double> m;
-  const toorad::Vec<double, 3> d(std::cos(angle_rad), 0, std::sin(angle_rad));
-  const toorad::Vec<double, 3> elbow = toorad::Vec<double, 3>::Zero();
-  const toorad::Vec<double, 3> wrist = elbow + m.forearm_length_m * d, fist = wrist + m.hand_length_m * d;
-  return toorad::make_sleeve_arm<double>(
-      {toorad::make_tapered_capsule<double>(elbow, wrist, m.forearm_proximal_radius_m, m.forearm_distal_radius_m),
-       toorad::make_tapered_capsule<double>(wrist, fist, m.hand_proximal_radius_m, m.fist_radius_m)});
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -149,37 +120,16 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "sleeve_sweep: %s\n", e.what());
     return 2;
   }
-  const toorad::SleeveParameters<double> parameters;
-  const auto sleeve = toorad::make_sleeve(parameters);
-  const toorad::ClothModel<double> model(sleeve.mesh, parameters.cloth);
   const std::vector<double> ys = args.y.values(), zs = args.z.values();
-  struct Trial {
-    double angle_deg, y, z;
-    toorad::SleeveOutcome outcome = toorad::SleeveOutcome::Missed;
-    bool collision = false;
-    double peak_force = 0;
-  };
-  std::vector<Trial> trials;
-  for (double angle : args.angles_deg)
-    for (double y : ys)
-      for (double z : zs) trials.push_back({angle, y, z});
-
+  const std::size_t total = args.angles_deg.size() * ys.size() * zs.size();
   toorad::ThreadPool pool(args.threads);
-  std::fprintf(stderr, "sleeve_sweep: %zu trials (%zu angles x %zu x %zu) on %d threads\n", trials.size(),
+  std::fprintf(stderr, "sleeve_sweep: %zu trials (%zu angles x %zu x %zu) on %d threads\n", total,
                args.angles_deg.size(), ys.size(), zs.size(), pool.size());
   const auto start = std::chrono::steady_clock::now();
-  std::atomic<std::size_t> done{0};
-  toorad::parallel_for(&pool, trials.size(), [&](std::size_t k) {
-    Trial& t = trials[k];
-    const auto arm = forearm_at(t.angle_deg * toorad::kPi / 180);
-    toorad::ClothData<double> data(model);
-    const auto result = toorad::run_sleeve_trial(model, data, sleeve, arm, toorad::straight_pull_path(arm, t.y, t.z));
-    t.outcome = result.outcome();
-    t.collision = result.tool_arm_collision;
-    t.peak_force = result.verdict.peak_tool_force;
-    const std::size_t n = ++done;
-    if (n % 50 == 0 || n == trials.size()) std::fprintf(stderr, "\r  %zu/%zu", n, trials.size());
-  });
+  const std::vector<toorad::SleeveSweepTrial> trials =
+      toorad::run_sleeve_sweep(args.angles_deg, ys, zs, &pool, [total](std::size_t n) {
+        if (n % 50 == 0 || n == total) std::fprintf(stderr, "\r  %zu/%zu", n, total);
+      });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::fprintf(stderr, "\n");
 
@@ -192,16 +142,16 @@ int main(int argc, char** argv) {
   }
   csv << "angle_deg,y_m,z_m,outcome,tool_arm_collision,peak_force_n\n";
   char line[160];
-  for (const Trial& t : trials) {
-    std::snprintf(line, sizeof(line), "%g,%.4f,%.4f,%s,%d,%.3f\n", t.angle_deg, t.y, t.z, to_string(t.outcome),
-                  t.collision ? 1 : 0, t.peak_force);
+  for (const toorad::SleeveSweepTrial& t : trials) {
+    std::snprintf(line, sizeof(line), "%g,%.4f,%.4f,%s,%d,%.3f\n", t.angle_deg, t.y_m, t.z_m, to_string(t.outcome),
+                  t.tool_arm_collision ? 1 : 0, t.peak_force_n);
     csv << line;
   }
   std::printf("%-9s %-11s %-18s %s\n", "angle", "success", "centroid (Y, Z) m", "same outcome at -Y");
   for (double angle : args.angles_deg) {
     std::vector<toorad::SleeveMapCell> cells;
-    for (const Trial& t : trials)
-      if (t.angle_deg == angle) cells.push_back({t.y, t.z, t.outcome, t.collision});
+    for (const toorad::SleeveSweepTrial& t : trials)
+      if (t.angle_deg == angle) cells.push_back({t.y_m, t.z_m, t.outcome, t.tool_arm_collision});
     const auto centroid = toorad::sleeve_success_centroid(cells);
     int successes = 0, mirrored = 0, agree = 0;
     for (const auto& c : cells) {

@@ -7,6 +7,7 @@
 #include "toorad/control/dressing_run.hpp"
 #include "toorad/control/executor.hpp"
 #include "toorad/control/fault_plan.hpp"
+#include "toorad/control/hardware_component.hpp"
 #include "toorad/control/hardware_interface.hpp"
 #include "toorad/control/mock_pr2.hpp"
 #include "toorad/control/person_motion.hpp"

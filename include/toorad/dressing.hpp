@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// Module umbrella: the dressing method — subtasks, the trajectory policy, the stretch constraint,
-/// the feasibility of a person's arm configuration and the robot score.
+/// Module umbrella: the dressing method — the trajectory policy, the stretch constraint, the
+/// person's checks and the grid search, the sleeve maps, the robot score and the planner.
 
 #include "toorad/dressing/arm_feasibility.hpp"
 #include "toorad/dressing/arm_grid.hpp"
@@ -11,8 +11,11 @@
 #include "toorad/dressing/objective.hpp"
 #include "toorad/dressing/planner.hpp"
 #include "toorad/dressing/planner_problem.hpp"
+#include "toorad/dressing/robot_goal.hpp"
 #include "toorad/dressing/robot_reach_score.hpp"
 #include "toorad/dressing/robot_search.hpp"
 #include "toorad/dressing/sleeve_labeller.hpp"
+#include "toorad/dressing/sleeve_maps.hpp"
+#include "toorad/dressing/sleeve_sweep.hpp"
 #include "toorad/dressing/stretch.hpp"
 #include "toorad/dressing/trajectory_policy.hpp"

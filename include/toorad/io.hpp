@@ -8,3 +8,4 @@
 #include "toorad/io/json_reader.hpp"
 #include "toorad/io/plan_json.hpp"
 #include "toorad/io/profile_json.hpp"
+#include "toorad/io/sleeve_maps.hpp"

@@ -15,7 +15,7 @@ inline double deg(double d) { return d * toorad::kPi / 180.0; }
 inline ArmPose<double> pose_of(Side side, const ArmConfig<double>& a,
                                const HumanModel<double>& model = HumanModel<double>{}) {
   ArmPose<double> pose;
-  arm_forward_kinematics(model, side, a, pose);
+  arm_forward_kinematics(model, pose, side, a);
   return pose;
 }
 

@@ -23,7 +23,7 @@ void require_near(const V3& a, const V3& b, double tol = 1e-12) {
 TEST_CASE("body: rest pose matches the authors' 50th-percentile model", "[body]") {
   const HumanModel<double> model;
   ArmPose<double> pose;
-  arm_forward_kinematics(model, Side::Left, A::Zero().eval(), pose);
+  arm_forward_kinematics(model, pose, Side::Left, A::Zero().eval());
   // Shoulder joint 0.179 m from the midline; elbow, wrist, fist 0.082, −0.175, −0.249 m relative to
   // the pelvis origin (0.361 m below the shoulder), as in the authors' skeleton.
   const double pelvis_z = 0.95 - 0.361;
@@ -43,20 +43,20 @@ TEST_CASE("body: each arm angle moves the arm the way its name says", "[body]") 
   ArmPose<double> l, r;
   const V3 sl = model.shoulder(Side::Left), sr = model.shoulder(Side::Right);
   // a0 = 90°: abducted, straight out to the side
-  arm_forward_kinematics(model, Side::Left, A(deg(90), 0, 0, 0), l);
-  arm_forward_kinematics(model, Side::Right, A(deg(90), 0, 0, 0), r);
+  arm_forward_kinematics(model, l, Side::Left, A(deg(90), 0, 0, 0));
+  arm_forward_kinematics(model, r, Side::Right, A(deg(90), 0, 0, 0));
   require_near(l.elbow, sl + V3(0, 0.279, 0));
   require_near(r.elbow, sr + V3(0, -0.279, 0));
   // a2 = 90°: flexed, straight forward
-  arm_forward_kinematics(model, Side::Left, A(0, 0, deg(90), 0), l);
+  arm_forward_kinematics(model, l, Side::Left, A(0, 0, deg(90), 0));
   require_near(l.elbow, sl + V3(0.279, 0, 0));
   // a2 = 90° then a1 = 90°: the forward arm swings toward the midline (−y for the left arm)
-  arm_forward_kinematics(model, Side::Left, A(0, deg(90), deg(90), 0), l);
+  arm_forward_kinematics(model, l, Side::Left, A(0, deg(90), deg(90), 0));
   require_near(l.elbow, sl + V3(0, -0.279, 0));
-  arm_forward_kinematics(model, Side::Right, A(0, deg(90), deg(90), 0), r);
+  arm_forward_kinematics(model, r, Side::Right, A(0, deg(90), deg(90), 0));
   require_near(r.elbow, sr + V3(0, 0.279, 0));
   // a3 = 90° with the upper arm hanging: forearm forward
-  arm_forward_kinematics(model, Side::Left, A(0, 0, 0, deg(90)), l);
+  arm_forward_kinematics(model, l, Side::Left, A(0, 0, 0, deg(90)));
   require_near(l.wrist, l.elbow + V3(0.257, 0, 0));
   require_near(l.fist, l.wrist + V3(0.074, 0, 0));
 }
@@ -68,8 +68,8 @@ TEST_CASE("body: left and right arms are mirror images for the same configuratio
   for (int trial = 0; trial < 500; ++trial) {
     const A a{rng.uniform(-0.2, 1.8), rng.uniform(-0.2, 1.8), rng.uniform(-0.2, 1.8), rng.uniform(0, 2.4)};
     ArmPose<double> l, r;
-    arm_forward_kinematics(model, Side::Left, a, l);
-    arm_forward_kinematics(model, Side::Right, a, r);
+    arm_forward_kinematics(model, l, Side::Left, a);
+    arm_forward_kinematics(model, r, Side::Right, a);
     require_near(r.elbow, mirror.cwiseProduct(l.elbow));
     require_near(r.wrist, mirror.cwiseProduct(l.wrist));
     require_near(r.fist, mirror.cwiseProduct(l.fist));

@@ -110,7 +110,7 @@ TEST_CASE("body: the per-configuration hot path allocates nothing", "[body][allo
     ArmPose<double> pose;
     for (int i = 0; i < 200; ++i) {
       const A a(deg(i % 100), deg((i * 7) % 100), deg((i * 13) % 100), deg((i * 3) % 135));
-      arm_forward_kinematics(model, Side::Left, a, pose);
+      arm_forward_kinematics(model, pose, Side::Left, a);
       sink += check_self_collision(model, pose).penetration + check_range_of_motion(rom, a, pose).violation +
               torque_cost(model, pose);
     }

@@ -24,12 +24,13 @@ TEST_CASE("control: the capacitive model is the authors' formula", "[control]") 
 TEST_CASE("control: a bad capacitive model names its field", "[control]") {
   CapacitiveModel m;
   m.offset = 3.0;  // offset + clamp = -0.5: infinite distances
-  CHECK(invalid_argument_message([&] { m.validate(); }).find("CapacitiveModel.offset + clamp = -0.5") !=
+  CHECK(invalid_argument_message([&] { validate_capacitive_model(m); }).find("CapacitiveModel.offset + clamp = -0.5") !=
         std::string::npos);
   m = CapacitiveModel{};
   m.range_m = 0;
-  CHECK(invalid_argument_message([&] { m.validate(); }).find("CapacitiveModel.range_m = 0") != std::string::npos);
+  CHECK(invalid_argument_message([&] { validate_capacitive_model(m); }).find("CapacitiveModel.range_m = 0") !=
+        std::string::npos);
   m = CapacitiveModel{};
   m.noise_counts = -1;
-  CHECK(invalid_argument_message([&] { m.validate(); }).find("noise_counts = -1") != std::string::npos);
+  CHECK(invalid_argument_message([&] { validate_capacitive_model(m); }).find("noise_counts = -1") != std::string::npos);
 }

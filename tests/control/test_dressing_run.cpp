@@ -211,10 +211,11 @@ TEST_CASE("control: the loop runs any hardware and without ground truth reports 
 TEST_CASE("control: bad run options name their field", "[control]") {
   RunOptions o;
   o.max_duration_s = 0;
-  CHECK(invalid_argument_message([&] { o.validate(); }).find("RunOptions.max_duration_s = 0") != std::string::npos);
+  CHECK(invalid_argument_message([&] { validate_run_options(o); }).find("RunOptions.max_duration_s = 0") !=
+        std::string::npos);
   o = RunOptions{};
   o.ticks_after_stop = -2;
-  CHECK(invalid_argument_message([&] { o.validate(); }).find("ticks_after_stop = -2") != std::string::npos);
+  CHECK(invalid_argument_message([&] { validate_run_options(o); }).find("ticks_after_stop = -2") != std::string::npos);
   Setup s;
   HardwareComponent hardware(s.mock);
   CHECK(invalid_argument_message([&] {

@@ -237,10 +237,11 @@ TEST_CASE("control: bad executor options and goals name their field", "[control]
         }).find("ExecutorOptions.kp = -1") != std::string::npos);
   o = ExecutorOptions{};
   o.rate_hz = 0;
-  CHECK(invalid_argument_message([&] { o.validate(); }).find("rate_hz = 0") != std::string::npos);
+  CHECK(invalid_argument_message([&] { validate_executor_options(o); }).find("rate_hz = 0") != std::string::npos);
   o = ExecutorOptions{};
   o.max_stale_ticks = -1;
-  CHECK(invalid_argument_message([&] { o.validate(); }).find("max_stale_ticks = -1") != std::string::npos);
+  CHECK(invalid_argument_message([&] { validate_executor_options(o); }).find("max_stale_ticks = -1") !=
+        std::string::npos);
   auto executor = std::make_unique<DressingExecutor>(control_problem().robot);
   const std::vector<Iso3<double>> none;
   CHECK(invalid_argument_message([&] { executor->start(none); }).find("0 goals") != std::string::npos);

@@ -90,7 +90,8 @@ TEST_CASE("control: bad person motion options name their field", "[control]") {
   CHECK(invalid_argument_message([&] { PersonMotion(o, 1); }).find("tremor_frequency_hz = 0") != std::string::npos);
   o = PersonMotionOptions{};
   o.jerk_amplitude_rad = std::nan("");
-  CHECK(invalid_argument_message([&] { o.validate(); }).find("jerk_amplitude_rad") != std::string::npos);
+  CHECK(invalid_argument_message([&] { validate_person_motion_options(o); }).find("jerk_amplitude_rad") !=
+        std::string::npos);
   o = of(PersonMotionKind::Jerks);
   o.jerk_rate_hz = 100;
   CHECK(invalid_argument_message([&] { PersonMotion(o, 1); }).find("more than 256 jerks") != std::string::npos);

@@ -89,7 +89,7 @@ TEST_CASE("dressing: each check fails with a graded violation", "[dressing]") {
     s.ctx.stretch_anchor = shoulder_top(s.human, Side::Right);
     const ArmFeasibility<double> f = check_arm_configuration(s.ctx, Side::Left, SubtaskKind::WholeArm, kArmForward);
     ArmPose<double> pose;
-    arm_forward_kinematics(s.human, Side::Left, kArmForward, pose);
+    arm_forward_kinematics(s.human, pose, Side::Left, kArmForward);
     const SubtaskPath<double> path = subtask_path(pose, SubtaskKind::WholeArm);
     const double far = (path.waypoints[0].translation() - *s.ctx.stretch_anchor).norm();
     REQUIRE(far > 0.50);  // the start past the fist is beyond the hard limit

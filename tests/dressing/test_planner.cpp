@@ -90,7 +90,7 @@ TEST_CASE("dressing: robot search penalties are graded where no goal is reached"
   RobotSearchOptions<double> o;
   RobotReachWorkspace<double> ws(8);
   ArmPose<double> pose;
-  arm_forward_kinematics(p.human, Side::Left, kArmForward, pose);
+  arm_forward_kinematics(p.human, pose, Side::Left, kArmForward);
   std::vector<Iso3<double>> tool;
   std::vector<RobotGoal<double>> goals;
   const SubtaskPath<double> path = subtask_path(pose, SubtaskKind::WholeArm);
@@ -312,7 +312,7 @@ TEST_CASE("dressing: the scene moves the dressed arm in place", "[dressing]") {
   CHECK(scene.obstacles().size() == kBodyPartCount + Wheelchair<double>::kBoxCount + 2);
   CHECK(scene.gown_obstacles().size() == Wheelchair<double>::kBoxCount + 2);
   ArmPose<double> pose;
-  arm_forward_kinematics(p.human, Side::Left, kArmForward, pose);
+  arm_forward_kinematics(p.human, pose, Side::Left, kArmForward);
   scene.pose_arm(pose);
   const int forearm = static_cast<int>(arm_parts(Side::Left)[1]);
   CHECK((scene.obstacles().shape(forearm).capsule.p1 - pose.wrist).norm() == 0);

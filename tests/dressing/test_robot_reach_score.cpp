@@ -180,7 +180,7 @@ TEST_CASE("dressing: collision filtering equals a brute-force check of every sol
       int brute = 0;
       for (int k = 0; k < ik.size(); ++k) {
         SerialChainData<double, 8> data;
-        forward_kinematics(model.chain(), pr2_full_config(c[3], ik[k]), data);
+        forward_kinematics(model.chain(), data, pr2_full_config(c[3], ik[k]));
         Pr2Shapes<double> posed;
         pose_pr2_primitives(model, X_WB, data, posed);
         bool free = !pr2_self_collision(model, posed);

@@ -1,6 +1,10 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <string>
+#include <vector>
 
 #include <toorad/body/arm_kinematics.hpp>
 #include <toorad/body/human_model.hpp>
@@ -117,6 +121,27 @@ TEST_CASE("io: merging shards checks headers and agreeing rows", "[io]") {
   CHECK(invalid_argument_message([&] {
           merge_feasibility_datasets({all, conflict});
         }).find("index 2 differs") != std::string::npos);
+}
+
+TEST_CASE("io: a dataset file is prepared for appending and resumes where it stopped", "[io]") {
+  const FeasibilityDataset d = small_dataset();
+  const std::string path = (std::filesystem::temp_directory_path() / "toorad-test-prepare.csv").string();
+  std::filesystem::remove(path);
+  std::vector<bool> done = prepare_feasibility_dataset(path, d.header);  // new: the header only
+  CHECK(std::count(done.begin(), done.end(), true) == 0);
+  CHECK(load_feasibility_dataset(path).rows.empty());
+  std::string text = feasibility_dataset_text(d);
+  text += "9,0.1,0.2";  // a row cut off mid-write
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
+  done = prepare_feasibility_dataset(path, d.header);
+  for (const auto& entry : d.rows) CHECK(done[static_cast<std::size_t>(entry.first)]);
+  CHECK(std::count(done.begin(), done.end(), true) == static_cast<long>(d.rows.size()));
+  CHECK(feasibility_dataset_text(load_feasibility_dataset(path)) == feasibility_dataset_text(d));  // cut line gone
+  FeasibilityDatasetHeader other = d.header;
+  other.seed += 1;
+  CHECK(invalid_argument_message([&] { prepare_feasibility_dataset(path, other); }).find("was written for") !=
+        std::string::npos);
+  std::filesystem::remove(path);
 }
 
 TEST_CASE("io: the sleeve map is trained on the simulated rows only", "[io]") {

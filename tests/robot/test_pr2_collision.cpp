@@ -34,7 +34,7 @@ TEST_CASE("robot: PR2 primitives are posed with their links", "[robot]") {
   Vec<double, 8> q = Vec<double, 8>::Zero();
   q[0] = c[3];
   SerialChainData<double, 8> data;
-  forward_kinematics(model.chain(), q, data);
+  forward_kinematics(model.chain(), data, q);
   Pr2Shapes<double> posed;
   pose_pr2_primitives(model, X_WB, data, posed);
   // At q = 0 the upper arm runs along base x from the lift joint (0.1 in front of the pan axis).
@@ -66,7 +66,7 @@ TEST_CASE("robot: every posed primitive carries the bounding sphere of its posed
   for (int t = 0; t < 50; ++t) {
     const RobotConfig<double> c{rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-toorad::kPi, toorad::kPi), 0.1};
     SerialChainData<double, 8> data;
-    forward_kinematics(model.chain(), random_pr2_config(model, rng), data);
+    forward_kinematics(model.chain(), data, random_pr2_config(model, rng));
     Pr2Shapes<double> posed;
     pose_pr2_primitives(model, robot_base_pose(c), data, posed);
     for (const CollisionShape<double>& s : posed.shapes) {
@@ -102,7 +102,7 @@ TEST_CASE("robot: the shoulder and chain spheres hold their links' primitives in
   for (int t = 0; t < 2000; ++t) {
     const Vec<double, 8> q = random_pr2_config(model, rng);
     SerialChainData<double, 8> data;
-    forward_kinematics(model.chain(), q, data);
+    forward_kinematics(model.chain(), data, q);
     Pr2Shapes<double> posed;
     pose_pr2_primitives(model, Iso3<double>::Identity(), data, posed);  // W = B
     const V3 pan = Model::pan_origin(q[0]);
@@ -134,18 +134,18 @@ TEST_CASE("robot: PR2 self-collision flags arms folded into the body and not the
   SerialChainData<double, 8> data;
   Pr2Shapes<double> posed;
   Vec<double, 8> q = Vec<double, 8>::Zero();
-  forward_kinematics(model.chain(), q, data);
+  forward_kinematics(model.chain(), data, q);
   pose_pr2_primitives(model, Iso3<double>::Identity(), data, posed);
   CHECK_FALSE(pr2_self_collision(model, posed));
   // Forearm folded back with the upper arm pointing down: the elbow and forearm sweep the torso column.
   q << 0.0, -0.3, 1.39, 0.0, -2.3, 0.0, -1.0, 0.0;
-  forward_kinematics(model.chain(), q, data);
+  forward_kinematics(model.chain(), data, q);
   pose_pr2_primitives(model, Iso3<double>::Identity(), data, posed);
   CHECK(pr2_self_collision(model, posed));
   Rng rng(61);
   int colliding = 0;
   for (int trial = 0; trial < 2000; ++trial) {
-    forward_kinematics(model.chain(), random_pr2_config(model, rng), data);
+    forward_kinematics(model.chain(), data, random_pr2_config(model, rng));
     pose_pr2_primitives(model, Iso3<double>::Identity(), data, posed);
     colliding += pr2_self_collision(model, posed);
   }

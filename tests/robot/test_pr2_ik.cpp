@@ -140,7 +140,7 @@ TEST_CASE("robot: the IK visitor sees every solution once with its verified link
           in_order = in_order && i == visits++;
           // The frames are those of solution i (stored before the call).
           SerialChainData<double, 8> fk;
-          pr2_forward_kinematics(model, pr2_full_config(q[0], (*out)[i]), fk);
+          pr2_forward_kinematics(model, fk, pr2_full_config(q[0], (*out)[i]));
           for (std::size_t l = 0; l < 8; ++l) {
             worst = std::max(worst, (frames.R_BL[l] - fk.R_BL[l]).cwiseAbs().maxCoeff());
             worst = std::max(worst, (frames.p_BL[l] - fk.p_BL[l]).cwiseAbs().maxCoeff());

@@ -43,8 +43,8 @@ TEST_CASE("robot: the PR2's written-out kinematics equal the generic chain's lin
     Vec<double, 8> q = random_pr2_config(model, rng);
     if (trial % 3 == 0) q.tail<7>() *= 3;
     SerialChainData<double, 8> fast, generic;
-    pr2_forward_kinematics(model, q, fast);
-    forward_kinematics(model.chain(), q, generic);
+    pr2_forward_kinematics(model, fast, q);
+    forward_kinematics(model.chain(), generic, q);
     INFO("trial " << trial);
     for (int i = 0; i < 8; ++i) {
       CHECK((fast.R_BL[static_cast<std::size_t>(i)] - generic.R_BL[static_cast<std::size_t>(i)]).cwiseAbs().maxCoeff() <
@@ -158,7 +158,7 @@ TEST_CASE("robot: a general serial chain with an oblique axis and prismatic and 
   for (int trial = 0; trial < 200; ++trial) {
     Vec<double, 4> q;
     for (int i = 0; i < 4; ++i) q[i] = rng.uniform(-3, 3);
-    forward_kinematics(chain, q, data);
+    forward_kinematics(chain, data, q);
     const Iso3<double> naive = o1 * Eigen::AngleAxisd(q[0], oblique.normalized()) * o2 *
                                Eigen::Translation3d(q[1] * Vec<double, 3>::UnitY()) * o3 * o1 *
                                Eigen::AngleAxisd(q[3], Vec<double, 3>::UnitZ()) * o3;
@@ -172,8 +172,8 @@ TEST_CASE("robot: a general serial chain with an oblique axis and prismatic and 
       qp[i] += h;
       qm[i] -= h;
       SerialChainData<double, 4> dp, dm;
-      forward_kinematics(chain, qp, dp);
-      forward_kinematics(chain, qm, dm);
+      forward_kinematics(chain, dp, qp);
+      forward_kinematics(chain, dm, qm);
       const Eigen::AngleAxisd dR(dp.R_BT * dm.R_BT.transpose());
       CHECK((Jq.block<3, 1>(0, i) - (dp.p_BT - dm.p_BT) / (2 * h)).norm() < 1e-8);
       CHECK((Jq.block<3, 1>(3, i) - dR.axis() * dR.angle() / (2 * h)).norm() < 1e-8);
@@ -199,9 +199,9 @@ TEST_CASE("robot: PR2 forward kinematics and Jacobian allocate nothing", "[robot
     for (int i = 0; i < 100; ++i) {
       sink += pr2_tool_pose(model, q).translation().x();
       sink += pr2_jacobian(model, q)(2, 3);
-      pr2_forward_kinematics(model, q, data);
+      pr2_forward_kinematics(model, data, q);
       sink += data.p_BL[4].z();
-      forward_kinematics(model.chain(), q, data);  // the generic chain (its own sincos of every joint)
+      forward_kinematics(model.chain(), data, q);  // the generic chain (its own sincos of every joint)
       sink += data.p_BT.y();
     }
     count = scope.count();

@@ -2,7 +2,7 @@
 
 A module may include its own headers and those of the modules in lower layers, never a module of
 its own layer or of a higher one. A module umbrella (include/toorad/<module>.hpp) includes only its
-own module; include/toorad/toorad.hpp includes every umbrella.
+own module, and every header of it; include/toorad/toorad.hpp includes every umbrella.
 
 usage: python3 check_layers.py INCLUDE_DIR
 """
@@ -47,9 +47,15 @@ def problems(include_dir):
         elif name.endswith(".hpp") and name != "toorad.hpp":
             module = name[:-4]
             with open(path, encoding="utf-8") as text:
-                for used, sep in INCLUDE.findall(text.read()):
-                    if used != module or sep != "/":
-                        yield f"include/toorad/{name}: the {module} umbrella includes toorad/{used}"
+                umbrella = text.read()
+            for used, sep in INCLUDE.findall(umbrella):
+                if used != module or sep != "/":
+                    yield f"include/toorad/{name}: the {module} umbrella includes toorad/{used}"
+            folder = os.path.join(top, module)
+            if os.path.isdir(folder):
+                for header in sorted(f for f in os.listdir(folder) if f.endswith(".hpp")):
+                    if f"toorad/{module}/{header}" not in umbrella:
+                        yield f"include/toorad/{name}: the {module} umbrella does not include toorad/{module}/{header}"
 
 
 def main():

@@ -207,8 +207,8 @@ TEST_CASE("viz: bad SVG input names the field and the value", "[viz]") {
   options.views = {false, false, false};
   CHECK_THROWS_WITH(render_svg(scene, options), Catch::Contains("SvgOptions.views"));
   ArmPose<double> left, right;
-  arm_forward_kinematics(HumanModel<double>(), Side::Left, ArmConfig<double>::Zero().eval(), left);
-  arm_forward_kinematics(HumanModel<double>(), Side::Right, ArmConfig<double>::Zero().eval(), right);
+  arm_forward_kinematics(HumanModel<double>(), left, Side::Left, ArmConfig<double>::Zero().eval());
+  arm_forward_kinematics(HumanModel<double>(), right, Side::Right, ArmConfig<double>::Zero().eval());
   CHECK_THROWS_WITH(add_person(scene, HumanModel<double>(), right, left), Catch::Contains("`left` pose is a right"));
   CHECK(xml_well_formedness_error(render_svg(SvgScene())).empty());  // an empty scene still renders
 }

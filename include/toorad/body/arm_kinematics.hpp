@@ -79,8 +79,8 @@ enum class ArmPoseContent {
 ///        and torque checks need).
 /// Allocation: none. Complexity: O(1).
 template <class Scalar>
-void arm_forward_kinematics(const HumanModel<Scalar>& model, Side side, const ArmConfig<Scalar>& a,
-                            ArmPose<Scalar>& pose, ArmPoseContent content = ArmPoseContent::Full) noexcept {
+void arm_forward_kinematics(const HumanModel<Scalar>& model, ArmPose<Scalar>& pose, Side side,
+                            const ArmConfig<Scalar>& a, ArmPoseContent content = ArmPoseContent::Full) noexcept {
   const ArmMeasurements<Scalar>& m = model.arm(side);
   const Mat<Scalar, 3, 3> R = upper_arm_rotation(side, a);
   const Vec<Scalar, 3> down = -Vec<Scalar, 3>::UnitZ();

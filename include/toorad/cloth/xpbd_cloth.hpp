@@ -42,11 +42,13 @@
 #include <iterator>
 #include <limits>
 #include <numeric>
-#include <queue>
 #include <utility>
 #include <vector>
 
 #include "toorad/cloth/cloth_mesh.hpp"
+#include "toorad/cloth/constraint_colouring.hpp"
+#include "toorad/cloth/mesh_geodesics.hpp"
+#include "toorad/cloth/mirror_pairing.hpp"
 #include "toorad/core/check.hpp"
 #include "toorad/core/types.hpp"
 #include "toorad/geometry/capsule.hpp"
@@ -299,111 +301,6 @@ Scalar mean_edge_strain(const ClothModel<Scalar>& model, const ClothData<Scalar>
 
 namespace detail {
 
-/// Greedy colouring of constraints (each a set of K particles; gripped particles do not conflict
-/// since they never move): in index order, constraint j and its partner (its mirror image,
-/// partner[j]; partner empty = each its own) get the smallest colour not used by any constraint
-/// sharing a free particle with either. Returns the colour per constraint and the number of
-/// colours. A constraint and its partner must share no free particle (the model checks).
-template <std::size_t K>
-std::pair<std::vector<int>, int> greedy_colours(const std::vector<std::array<int, K>>& sets, int particles,
-                                                const std::vector<bool>& gripped,
-                                                const std::vector<std::size_t>& partner) {
-  std::vector<int> colour(sets.size(), -1);
-  std::size_t words = 1;
-  std::vector<std::uint64_t> used(static_cast<std::size_t>(particles) * words, 0);
-  int colours = 0;
-  for (std::size_t j = 0; j < sets.size(); ++j) {
-    if (colour[j] >= 0) continue;  // coloured with its partner
-    const std::array<std::size_t, 2> group = {j, partner.empty() ? j : partner[j]};
-    int chosen = -1;
-    while (chosen < 0) {
-      for (std::size_t w = 0; w < words && chosen < 0; ++w) {
-        std::uint64_t taken = 0;
-        for (std::size_t member : group) {
-          for (int p : sets[member]) {
-            if (!gripped[static_cast<std::size_t>(p)]) taken |= used[static_cast<std::size_t>(p) * words + w];
-          }
-        }
-        if (~taken != 0) {
-          int bit = 0;
-          while ((taken >> bit) & 1U) ++bit;
-          chosen = static_cast<int>(w) * 64 + bit;
-        }
-      }
-      if (chosen < 0) {  // every colour so far is taken: widen the masks
-        std::vector<std::uint64_t> wider(static_cast<std::size_t>(particles) * words * 2, 0);
-        for (std::size_t p = 0; p < static_cast<std::size_t>(particles); ++p) {
-          std::copy_n(used.begin() + static_cast<std::ptrdiff_t>(p * words), words,
-                      wider.begin() + static_cast<std::ptrdiff_t>(p * words * 2));
-        }
-        used.swap(wider);
-        words *= 2;
-      }
-    }
-    colours = std::max(colours, chosen + 1);
-    const auto word = static_cast<std::size_t>(chosen / 64);
-    const std::uint64_t bit = std::uint64_t(1) << (chosen % 64);
-    for (std::size_t member : group) {
-      colour[member] = chosen;
-      for (int p : sets[member]) used[static_cast<std::size_t>(p) * words + word] |= bit;
-    }
-  }
-  return {std::move(colour), colours};
-}
-
-/// Constraint order: all-free constraints first, then those touching a gripped particle; by colour
-/// within each group; by index within a colour.
-template <std::size_t K>
-std::vector<std::size_t> colour_order(const std::vector<std::array<int, K>>& sets, const std::vector<int>& colour,
-                                      const std::vector<bool>& gripped, std::size_t& free_count) {
-  std::vector<char> anchored(sets.size(), 0);
-  for (std::size_t j = 0; j < sets.size(); ++j) {
-    for (int p : sets[j]) anchored[j] = static_cast<char>(anchored[j] | (gripped[static_cast<std::size_t>(p)] ? 1 : 0));
-  }
-  std::vector<std::size_t> order(sets.size());
-  std::iota(order.begin(), order.end(), std::size_t(0));
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t l, std::size_t r) {
-    if (anchored[l] != anchored[r]) return anchored[l] < anchored[r];
-    return colour[l] < colour[r];
-  });
-  free_count = static_cast<std::size_t>(std::count(anchored.begin(), anchored.end(), 0));
-  return order;
-}
-
-/// The mirror image of every constraint: partner[j] is the constraint on the images of sets[j]'s
-/// first two particles (the key: sets are sorted by it, lowest first). Empty without a mirror.
-/// @throws InvalidArgument if an image is not among the sets or shares a free particle with the
-///         original (`what` names the kind of constraint).
-template <std::size_t K>
-std::vector<std::size_t> mirror_partners(const std::vector<std::array<int, K>>& sets, const std::vector<int>& mirror,
-                                         const std::vector<bool>& gripped, const char* what) {
-  std::vector<std::size_t> partner;
-  if (mirror.empty()) return partner;
-  auto key_less = [](const std::array<int, K>& l, const std::array<int, K>& r) {
-    return l[0] != r[0] ? l[0] < r[0] : l[1] < r[1];
-  };
-  for (const auto& set : sets) {
-    const int a = mirror[static_cast<std::size_t>(set[0])], b = mirror[static_cast<std::size_t>(set[1])];
-    std::array<int, K> key{};
-    key[0] = std::min(a, b);
-    key[1] = std::max(a, b);
-    const auto found = std::lower_bound(sets.begin(), sets.end(), key, key_less);
-    TOORAD_CHECK(found != sets.end() && (*found)[0] == key[0] && (*found)[1] == key[1], "ClothMesh.mirror: the ", what,
-                 " of edge (", set[0], ", ", set[1], ") maps to edge (", key[0], ", ", key[1],
-                 "), which has none: the mesh is not mirror-symmetric");
-    const std::size_t image = static_cast<std::size_t>(found - sets.begin());
-    partner.push_back(image);
-    if (image == partner.size() - 1) continue;  // its own image
-    for (int p : set) {
-      const bool shared = std::find(found->begin(), found->end(), p) != found->end();
-      TOORAD_CHECK(!shared || gripped[static_cast<std::size_t>(p)], "ClothMesh.mirror: the ", what, " of edge (",
-                   set[0], ", ", set[1], ") and its image share the free particle ", p,
-                   ": they cannot be solved in one colour");
-    }
-  }
-  return partner;
-}
-
 template <class Scalar>
 Scalar cotangent(const Vec<Scalar, 3>& a, const Vec<Scalar, 3>& b) noexcept {
   return a.dot(b) / a.cross(b).norm();
@@ -651,50 +548,9 @@ template <class Scalar>
 void ClothModel<Scalar>::build_tethers(const std::vector<std::array<int, 2>>& edges) {
   const int per_particle = parameters_.tethers_per_particle;
   if (per_particle == 0 || gripped_.empty()) return;
-  // Adjacency (CSR) of the mesh edges, lengths at rest.
-  std::vector<int> start(static_cast<std::size_t>(n_) + 1, 0), next;
-  std::vector<Scalar> length;
-  for (const auto& e : edges) {
-    ++start[static_cast<std::size_t>(e[0]) + 1];
-    ++start[static_cast<std::size_t>(e[1]) + 1];
-  }
-  std::partial_sum(start.begin(), start.end(), start.begin());
-  next.resize(static_cast<std::size_t>(start.back()));
-  length.resize(next.size());
-  std::vector<int> fill(start.begin(), start.end() - 1);
-  for (const auto& e : edges) {
-    const Scalar l = (rest_.col(e[0]) - rest_.col(e[1])).norm();
-    for (int side = 0; side < 2; ++side) {
-      const int u = e[static_cast<std::size_t>(side)], v = e[static_cast<std::size_t>(1 - side)];
-      const auto slot = static_cast<std::size_t>(fill[static_cast<std::size_t>(u)]++);
-      next[slot] = v;
-      length[slot] = l;
-    }
-  }
   // Geodesic (shortest edge path) distance from every gripped particle.
+  const std::vector<std::vector<Scalar>> distance = edge_geodesic_distances(rest_, edges, gripped_);
   const Scalar infinity = std::numeric_limits<Scalar>::infinity();
-  std::vector<std::vector<Scalar>> distance(gripped_.size(),
-                                            std::vector<Scalar>(static_cast<std::size_t>(n_), infinity));
-  using Item = std::pair<Scalar, int>;
-  for (std::size_t g = 0; g < gripped_.size(); ++g) {
-    std::vector<Scalar>& d = distance[g];
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-    d[static_cast<std::size_t>(gripped_[g])] = 0;
-    queue.push({Scalar(0), gripped_[g]});
-    while (!queue.empty()) {
-      const auto [du, u] = queue.top();
-      queue.pop();
-      if (du > d[static_cast<std::size_t>(u)]) continue;
-      for (int s = start[static_cast<std::size_t>(u)]; s < start[static_cast<std::size_t>(u) + 1]; ++s) {
-        const int v = next[static_cast<std::size_t>(s)];
-        const Scalar dv = du + length[static_cast<std::size_t>(s)];
-        if (dv < d[static_cast<std::size_t>(v)]) {
-          d[static_cast<std::size_t>(v)] = dv;
-          queue.push({dv, v});
-        }
-      }
-    }
-  }
   std::vector<std::pair<Scalar, int>> candidates(gripped_.size());
   std::vector<std::size_t> first(static_cast<std::size_t>(n_) + 1,
                                  0);  // particle i's tethers: [first[i], first[i + 1])

@@ -21,20 +21,21 @@ struct CapacitiveModel {
   double baseline = 0;         ///< raw reading with no arm near [count]
   double range_m = 0.10;       ///< readings farther than this are invalid [m]
   double noise_counts = 0.05;  ///< standard deviation of the raw reading's noise [count]
-
-  /// @throws InvalidArgument naming the field unless every value is finite, gain_m, range_m > 0,
-  ///         noise_counts ≥ 0, and offset + clamp > 0 (so every distance is finite).
-  void validate() const {
-    TOORAD_CHECK(std::isfinite(gain_m) && gain_m > 0, "CapacitiveModel.gain_m = ", gain_m, ": must be finite and > 0");
-    TOORAD_CHECK(std::isfinite(offset) && std::isfinite(clamp) && offset + clamp > 0,
-                 "CapacitiveModel.offset + clamp = ", offset + clamp, ": must be finite and > 0");
-    TOORAD_CHECK(std::isfinite(baseline), "CapacitiveModel.baseline = ", baseline, ": must be finite");
-    TOORAD_CHECK(std::isfinite(range_m) && range_m > 0, "CapacitiveModel.range_m = ", range_m,
-                 ": must be finite and > 0");
-    TOORAD_CHECK(std::isfinite(noise_counts) && noise_counts >= 0, "CapacitiveModel.noise_counts = ", noise_counts,
-                 ": must be finite and >= 0");
-  }
 };
+
+/// @throws InvalidArgument naming the field unless every value is finite, gain_m, range_m > 0,
+///         noise_counts ≥ 0, and offset + clamp > 0 (so every distance is finite).
+inline void validate_capacitive_model(const CapacitiveModel& o) {
+  TOORAD_CHECK(std::isfinite(o.gain_m) && o.gain_m > 0, "CapacitiveModel.gain_m = ", o.gain_m,
+               ": must be finite and > 0");
+  TOORAD_CHECK(std::isfinite(o.offset) && std::isfinite(o.clamp) && o.offset + o.clamp > 0,
+               "CapacitiveModel.offset + clamp = ", o.offset + o.clamp, ": must be finite and > 0");
+  TOORAD_CHECK(std::isfinite(o.baseline), "CapacitiveModel.baseline = ", o.baseline, ": must be finite");
+  TOORAD_CHECK(std::isfinite(o.range_m) && o.range_m > 0, "CapacitiveModel.range_m = ", o.range_m,
+               ": must be finite and > 0");
+  TOORAD_CHECK(std::isfinite(o.noise_counts) && o.noise_counts >= 0, "CapacitiveModel.noise_counts = ", o.noise_counts,
+               ": must be finite and >= 0");
+}
 
 /// Distance [m] for a raw reading (the authors' formula). Allocation: none. Complexity: O(1).
 inline double capacitive_distance(const CapacitiveModel& m, double raw) noexcept {

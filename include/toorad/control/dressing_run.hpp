@@ -28,16 +28,16 @@ struct RunOptions {
   /// The simulated clock's faults: Jitter moves each tick's time (other kinds are the hardware's
   /// and are ignored here).
   FaultPlan clock_faults;
-
-  /// @throws InvalidArgument naming the field unless 0 < max_duration_s < 1e6 and
-  ///         0 ≤ ticks_after_stop ≤ 100000.
-  void validate() const {
-    TOORAD_CHECK(std::isfinite(max_duration_s) && max_duration_s > 0 && max_duration_s < 1e6,
-                 "RunOptions.max_duration_s = ", max_duration_s, ": must be finite, > 0 and < 1e6");
-    TOORAD_CHECK(ticks_after_stop >= 0 && ticks_after_stop <= 100000,
-                 "RunOptions.ticks_after_stop = ", ticks_after_stop, ": must be in [0, 100000]");
-  }
 };
+
+/// @throws InvalidArgument naming the field unless 0 < max_duration_s < 1e6 and
+///         0 ≤ ticks_after_stop ≤ 100000.
+inline void validate_run_options(const RunOptions& o) {
+  TOORAD_CHECK(std::isfinite(o.max_duration_s) && o.max_duration_s > 0 && o.max_duration_s < 1e6,
+               "RunOptions.max_duration_s = ", o.max_duration_s, ": must be finite, > 0 and < 1e6");
+  TOORAD_CHECK(o.ticks_after_stop >= 0 && o.ticks_after_stop <= 100000,
+               "RunOptions.ticks_after_stop = ", o.ticks_after_stop, ": must be in [0, 100000]");
+}
 
 /// One tick of a run.
 struct TickRecord {
@@ -85,11 +85,11 @@ struct SubtaskReport {
 /// error, sends it to error()), so it ends unconfigured unless its error handling failed.
 /// `truth`, if given, is asked for the ground truth after every write. `trace` (if given) gets one
 /// record per tick; its capacity is reserved before the loop, so the loop itself never allocates.
-/// @throws InvalidArgument from RunOptions::validate, or if the executor has no goals or the
+/// @throws InvalidArgument from validate_run_options, or if the executor has no goals or the
 ///         hardware refuses to configure or activate.
 inline SubtaskReport run_subtask(HardwareComponent& hardware, DressingExecutor& executor, const RunOptions& options,
                                  std::vector<TickRecord>* trace = nullptr, const GroundTruthSource* truth = nullptr) {
-  options.validate();
+  validate_run_options(options);
   TOORAD_CHECK(executor.phase() == ExecutorPhase::WaitingForTrigger, "run_subtask: start() the executor first");
   TOORAD_CHECK(hardware.configure() == CallbackReturn::Success, "run_subtask: the hardware did not configure (",
                to_string(hardware.state()), ")");

@@ -118,33 +118,33 @@ struct ExecutorOptions {
   double joint_speed_limit = 20 * kPi / 180;  ///< per joint [rad/s] (the authors' ≤ 20°/s)
   double max_joint_step = 0.5;  ///< IK solutions farther than this from the current joints are refused [rad]
   double ik_free_step = 0.1;    ///< the fallback IK sweep's upper-arm roll step [rad]
-
-  /// @throws InvalidArgument naming the field unless every value is finite and in range.
-  void validate() const {
-    const char* owner = "ExecutorOptions";
-    check_positive(owner, "rate_hz", rate_hz);
-    check_positive(owner, "max_step_m", max_step_m);
-    check_positive(owner, "distance_target_m", distance_target_m);
-    check_positive(owner, "trigger_distance_m", trigger_distance_m);
-    check_positive(owner, "force_limit_n", force_limit_n);
-    check_positive(owner, "goal_tolerance_m", goal_tolerance_m);
-    check_positive(owner, "goal_tolerance_rad", goal_tolerance_rad);
-    check_positive(owner, "joint_speed_limit", joint_speed_limit);
-    check_positive(owner, "max_joint_step", max_joint_step);
-    check_positive(owner, "ik_free_step", ik_free_step);
-    check_nonnegative(owner, "kp", kp);
-    check_nonnegative(owner, "kd", kd);
-    check_nonnegative(owner, "orientation_gain", orientation_gain);
-    check_nonnegative(owner, "distance_dead_band_m", distance_dead_band_m);
-    check_nonnegative(owner, "distance_gain", distance_gain);
-    TOORAD_CHECK(std::isfinite(min_distance_error_m) && min_distance_error_m < 0,
-                 "ExecutorOptions.min_distance_error_m = ", min_distance_error_m, ": must be finite and < 0");
-    TOORAD_CHECK(max_stale_ticks >= 0, "ExecutorOptions.max_stale_ticks = ", max_stale_ticks, ": must be >= 0");
-    TOORAD_CHECK(capacitive_timeout_ticks >= 1, "ExecutorOptions.capacitive_timeout_ticks = ", capacitive_timeout_ticks,
-                 ": must be >= 1");
-    TOORAD_CHECK(max_ik_failures >= 1, "ExecutorOptions.max_ik_failures = ", max_ik_failures, ": must be >= 1");
-  }
 };
+
+/// @throws InvalidArgument naming the field unless every value is finite and in range.
+inline void validate_executor_options(const ExecutorOptions& o) {
+  const char* owner = "ExecutorOptions";
+  check_positive(owner, "rate_hz", o.rate_hz);
+  check_positive(owner, "max_step_m", o.max_step_m);
+  check_positive(owner, "distance_target_m", o.distance_target_m);
+  check_positive(owner, "trigger_distance_m", o.trigger_distance_m);
+  check_positive(owner, "force_limit_n", o.force_limit_n);
+  check_positive(owner, "goal_tolerance_m", o.goal_tolerance_m);
+  check_positive(owner, "goal_tolerance_rad", o.goal_tolerance_rad);
+  check_positive(owner, "joint_speed_limit", o.joint_speed_limit);
+  check_positive(owner, "max_joint_step", o.max_joint_step);
+  check_positive(owner, "ik_free_step", o.ik_free_step);
+  check_nonnegative(owner, "kp", o.kp);
+  check_nonnegative(owner, "kd", o.kd);
+  check_nonnegative(owner, "orientation_gain", o.orientation_gain);
+  check_nonnegative(owner, "distance_dead_band_m", o.distance_dead_band_m);
+  check_nonnegative(owner, "distance_gain", o.distance_gain);
+  TOORAD_CHECK(std::isfinite(o.min_distance_error_m) && o.min_distance_error_m < 0,
+               "ExecutorOptions.min_distance_error_m = ", o.min_distance_error_m, ": must be finite and < 0");
+  TOORAD_CHECK(o.max_stale_ticks >= 0, "ExecutorOptions.max_stale_ticks = ", o.max_stale_ticks, ": must be >= 0");
+  TOORAD_CHECK(o.capacitive_timeout_ticks >= 1,
+               "ExecutorOptions.capacitive_timeout_ticks = ", o.capacitive_timeout_ticks, ": must be >= 1");
+  TOORAD_CHECK(o.max_ik_failures >= 1, "ExecutorOptions.max_ik_failures = ", o.max_ik_failures, ": must be >= 1");
+}
 
 /// What one tick did (for traces and tests).
 struct ExecutorTick {
@@ -164,10 +164,10 @@ class DressingExecutor {
  public:
   static constexpr int kMaxGoals = 128;
 
-  /// @throws InvalidArgument from ExecutorOptions::validate.
+  /// @throws InvalidArgument from validate_executor_options.
   explicit DressingExecutor(const Pr2Model<double>& robot, const ExecutorOptions& options = {})
       : robot_(robot), options_(options) {
-    options.validate();
+    validate_executor_options(options);
   }
 
   const ExecutorOptions& options() const noexcept { return options_; }

@@ -48,21 +48,21 @@ struct MockPr2Config {
   double drag_full_speed = 0.05;   ///< drag is full at or above this tool speed [m/s]
   double ft_noise_n = 0.05;        ///< F/T noise per force channel (standard deviation) [N]
   double ft_range_n = 130;         ///< the F/T's range per force channel [N]
-
-  /// @throws InvalidArgument naming the field unless every value is finite and physically valid.
-  void validate() const {
-    capacitive.validate();
-    TOORAD_CHECK(p_GS.allFinite(), "MockPr2Config.p_GS: must be finite");
-    const char* owner = "MockPr2Config";
-    check_positive(owner, "tool_radius_m", tool_radius_m);
-    check_positive(owner, "contact_stiffness", contact_stiffness);
-    check_positive(owner, "drag_full_speed", drag_full_speed);
-    check_positive(owner, "ft_range_n", ft_range_n);
-    check_nonnegative(owner, "drag_base_n", drag_base_n);
-    check_nonnegative(owner, "drag_per_metre_n", drag_per_metre_n);
-    check_nonnegative(owner, "ft_noise_n", ft_noise_n);
-  }
 };
+
+/// @throws InvalidArgument naming the field unless every value is finite and physically valid.
+inline void validate_mock_pr2_config(const MockPr2Config& o) {
+  validate_capacitive_model(o.capacitive);
+  TOORAD_CHECK(o.p_GS.allFinite(), "MockPr2Config.p_GS: must be finite");
+  const char* owner = "MockPr2Config";
+  check_positive(owner, "tool_radius_m", o.tool_radius_m);
+  check_positive(owner, "contact_stiffness", o.contact_stiffness);
+  check_positive(owner, "drag_full_speed", o.drag_full_speed);
+  check_positive(owner, "ft_range_n", o.ft_range_n);
+  check_nonnegative(owner, "drag_base_n", o.drag_base_n);
+  check_nonnegative(owner, "drag_per_metre_n", o.drag_per_metre_n);
+  check_nonnegative(owner, "ft_noise_n", o.ft_noise_n);
+}
 
 /// One subtask's set-up: where the robot stands, how its arm starts, how the person holds and moves
 /// the dressed arm, and what goes wrong.
@@ -100,10 +100,10 @@ struct MockTruth {
 /// The mock robot (see the file comment).
 class MockPr2 final : public SystemInterface, public GroundTruthSource {
  public:
-  /// @throws InvalidArgument from MockPr2Config::validate.
+  /// @throws InvalidArgument from validate_mock_pr2_config.
   MockPr2(const Pr2Model<double>& robot, const HumanModel<double>& human, const MockPr2Config& config = {})
       : robot_(robot), human_(human), config_(config) {
-    config.validate();
+    validate_mock_pr2_config(config);
   }
 
   /// Sets up the next subtask (unconfigured or inactive only).
@@ -121,7 +121,7 @@ class MockPr2 final : public SystemInterface, public GroundTruthSource {
           "MockScenario: joint ", i, " (", robot_.chain().joint(i).name, ") = ", q[i], " is outside [",
           robot_.lower(Pr2LimitSet::Hard)[i], ", ", robot_.upper(Pr2LimitSet::Hard)[i], "]");
     TOORAD_CHECK(s.a.allFinite(), "MockScenario.a: must be finite");
-    s.motion.validate();
+    validate_person_motion_options(s.motion);
     TOORAD_CHECK(std::isfinite(s.present_distance_m) && s.present_distance_m >= 0,
                  "MockScenario.present_distance_m = ", s.present_distance_m, ": must be finite and >= 0");
     TOORAD_CHECK(std::isfinite(s.present_start_s) && s.present_start_s >= 0,
@@ -144,7 +144,7 @@ class MockPr2 final : public SystemInterface, public GroundTruthSource {
     q_ = pr2_full_config(scenario_.robot[3], scenario_.arm);
     command_.setZero();
     velocity_.setZero();
-    arm_forward_kinematics(human_, scenario_.side, scenario_.a, planned_pose_, ArmPoseContent::Collision);
+    arm_forward_kinematics(human_, planned_pose_, scenario_.side, scenario_.a, ArmPoseContent::Collision);
     compute_present_rotation();
     rng_capacitive_ = Rng(scenario_.sensor_seed, 1);
     rng_ft_ = Rng(scenario_.sensor_seed, 2);

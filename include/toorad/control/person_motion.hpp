@@ -58,24 +58,24 @@ struct PersonMotionOptions {
   double step_amplitude_rad = 5.0 * kPi / 180;
   double step_duration_s = 0.5;
   double horizon_s = 300;  ///< jerks are drawn up to this time
-
-  /// @throws InvalidArgument naming the field unless every value is finite and ≥ 0, and the
-  ///         periods, durations and the horizon are > 0.
-  void validate() const {
-    const char* owner = "PersonMotionOptions";
-    check_nonnegative(owner, "drift_amplitude_rad", drift_amplitude_rad);
-    check_nonnegative(owner, "tremor_amplitude_rad", tremor_amplitude_rad);
-    check_nonnegative(owner, "jerk_rate_hz", jerk_rate_hz);
-    check_nonnegative(owner, "jerk_amplitude_rad", jerk_amplitude_rad);
-    check_nonnegative(owner, "step_time_s", step_time_s);
-    check_nonnegative(owner, "step_amplitude_rad", step_amplitude_rad);
-    check_positive(owner, "drift_period_s", drift_period_s);
-    check_positive(owner, "tremor_frequency_hz", tremor_frequency_hz);
-    check_positive(owner, "jerk_duration_s", jerk_duration_s);
-    check_positive(owner, "step_duration_s", step_duration_s);
-    check_positive(owner, "horizon_s", horizon_s);
-  }
 };
+
+/// @throws InvalidArgument naming the field unless every value is finite and ≥ 0, and the
+///         periods, durations and the horizon are > 0.
+inline void validate_person_motion_options(const PersonMotionOptions& o) {
+  const char* owner = "PersonMotionOptions";
+  check_nonnegative(owner, "drift_amplitude_rad", o.drift_amplitude_rad);
+  check_nonnegative(owner, "tremor_amplitude_rad", o.tremor_amplitude_rad);
+  check_nonnegative(owner, "jerk_rate_hz", o.jerk_rate_hz);
+  check_nonnegative(owner, "jerk_amplitude_rad", o.jerk_amplitude_rad);
+  check_nonnegative(owner, "step_time_s", o.step_time_s);
+  check_nonnegative(owner, "step_amplitude_rad", o.step_amplitude_rad);
+  check_positive(owner, "drift_period_s", o.drift_period_s);
+  check_positive(owner, "tremor_frequency_hz", o.tremor_frequency_hz);
+  check_positive(owner, "jerk_duration_s", o.jerk_duration_s);
+  check_positive(owner, "step_duration_s", o.step_duration_s);
+  check_positive(owner, "horizon_s", o.horizon_s);
+}
 
 /// The arm's motion about the shoulder as a function of time.
 class PersonMotion {
@@ -83,10 +83,10 @@ class PersonMotion {
   static constexpr int kMaxJerks = 256;
 
   /// Draws the motion's random parts (axes, phases, jerk times) from `seed`.
-  /// @throws InvalidArgument from PersonMotionOptions::validate, or if the jerks drawn up to the
+  /// @throws InvalidArgument from validate_person_motion_options, or if the jerks drawn up to the
   ///         horizon exceed kMaxJerks.
   PersonMotion(const PersonMotionOptions& options, std::uint64_t seed) : options_(options) {
-    options.validate();
+    validate_person_motion_options(options);
     Rng rng(seed, 0x9e750ULL);
     for (double& phase : phase_) phase = rng.uniform(0, 2 * kPi);
     tremor_axis_ = random_unit(rng);

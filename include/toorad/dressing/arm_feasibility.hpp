@@ -119,7 +119,7 @@ ArmFeasibility<Scalar> check_arm_configuration(const ArmFeasibilityContext<Scala
   };
   ArmPose<Scalar> local_pose;
   ArmPose<Scalar>& pose = pose_out ? *pose_out : local_pose;
-  arm_forward_kinematics(*ctx.human, side, a, pose);
+  arm_forward_kinematics(*ctx.human, pose, side, a);
   const RomCheck<Scalar> rom = check_range_of_motion(*ctx.rom, a, pose);
   if (!rom.feasible) return fail(ArmCheck::RangeOfMotion, rom.violation);
   out.torque_cost = torque_cost(*ctx.human, pose);

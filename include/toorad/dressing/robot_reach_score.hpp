@@ -216,7 +216,7 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
   SerialChainData<Scalar, 8> data;
   Vec<Scalar, 8> q = Vec<Scalar, 8>::Zero();
   q[0] = z;
-  pr2_forward_kinematics(model, q, data);
+  pr2_forward_kinematics(model, data, q);
   int first_arm = 0;
   while (first_arm < Model::kPrimitives && model.primitives()[static_cast<std::size_t>(first_arm)].link <= 0)
     ++first_arm;

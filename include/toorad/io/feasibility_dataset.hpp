@@ -23,11 +23,13 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <map>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -240,6 +242,30 @@ inline FeasibilityDataset merge_feasibility_datasets(const std::vector<Feasibili
     }
   }
   return merged;
+}
+
+/// Prepares the file at `path` to receive rows of a dataset with `header` (append-only writing,
+/// for labelling that may be interrupted and resumed): a new file gets the header; an existing one
+/// must have the same header, and a last line cut off mid-write is dropped from it.
+/// @return per index in [0, header.samples), whether the file already holds its row.
+/// @throws InvalidArgument if an existing file is malformed or was written for another header;
+///         std::runtime_error if the file cannot be written.
+inline std::vector<bool> prepare_feasibility_dataset(const std::string& path, const FeasibilityDatasetHeader& header) {
+  std::vector<bool> done(static_cast<std::size_t>(header.samples), false);
+  if (std::filesystem::exists(path)) {
+    std::size_t complete = 0;
+    const FeasibilityDataset existing = load_feasibility_dataset(path, true, &complete);
+    TOORAD_CHECK(existing.header == header, "'", path, "' was written for '",
+                 feasibility_dataset_header_line(existing.header), "', not for '",
+                 feasibility_dataset_header_line(header), "'");
+    if (complete < std::filesystem::file_size(path)) std::filesystem::resize_file(path, complete);
+    for (const auto& entry : existing.rows) done[static_cast<std::size_t>(entry.first)] = true;
+  } else {
+    std::ofstream out(path, std::ios::binary);
+    out << feasibility_dataset_header(header);
+    if (!out.good()) throw std::runtime_error("cannot write '" + path + "'");
+  }
+  return done;
 }
 
 /// The sleeve map of a dataset: a fixed-radius classifier (uniform weights, no outlier label) over

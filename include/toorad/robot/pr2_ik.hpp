@@ -148,7 +148,7 @@ void pr2_push(const Pr2IkProblem<Scalar>& pb, const Vec<Scalar, 7>& arm, const V
   Vec<Scalar, 8> c8, s8;
   c8 << 1, c;
   s8 << 0, s;
-  pr2_forward_kinematics(*pb.model, pr2_full_config(pb.torso, arm), c8, s8, data);
+  pr2_forward_kinematics(*pb.model, data, pr2_full_config(pb.torso, arm), c8, s8);
   const Scalar position_error = (data.p_BT - pb.X_BT.translation()).norm();
   const Scalar rotation_error = (data.R_BT - pb.X_BT.linear()).cwiseAbs().maxCoeff();
   if (!(position_error <= Scalar(1e-9) && rotation_error <= Scalar(1e-9))) {

@@ -304,11 +304,11 @@ void pr2_sincos(const Vec<Scalar, 8>& q, Vec<Scalar, 8>& c, Vec<Scalar, 8>& s) n
 }  // namespace detail
 
 /// Forward kinematics of the PR2 chain: every link frame and the tool frame in base_footprint, the
-/// same as forward_kinematics(model.chain(), q, data) in fewer flops (the PR2's structure written
+/// same as forward_kinematics(model.chain(), data, q) in fewer flops (the PR2's structure written
 /// out). Allocation: none. Complexity: 7 sincos and ~200 flops.
 template <class Scalar>
-void pr2_forward_kinematics(const Pr2Model<Scalar>&, const Vec<Scalar, 8>& q,
-                            SerialChainData<Scalar, 8>& data) noexcept {
+void pr2_forward_kinematics(const Pr2Model<Scalar>&, SerialChainData<Scalar, 8>& data,
+                            const Vec<Scalar, 8>& q) noexcept {
   Vec<Scalar, 8> c, s;
   detail::pr2_sincos(q, c, s);
   detail::pr2_chain_product(q, c, s, &data, data.R_BT, data.p_BT);
@@ -318,8 +318,8 @@ void pr2_forward_kinematics(const Pr2Model<Scalar>&, const Vec<Scalar, 8>& q,
 /// have them, such as the closed-form IK verifying its solutions. Allocation: none.
 /// Complexity: ~200 flops, no trigonometry.
 template <class Scalar>
-void pr2_forward_kinematics(const Pr2Model<Scalar>&, const Vec<Scalar, 8>& q, const Vec<Scalar, 8>& cos_q,
-                            const Vec<Scalar, 8>& sin_q, SerialChainData<Scalar, 8>& data) noexcept {
+void pr2_forward_kinematics(const Pr2Model<Scalar>&, SerialChainData<Scalar, 8>& data, const Vec<Scalar, 8>& q,
+                            const Vec<Scalar, 8>& cos_q, const Vec<Scalar, 8>& sin_q) noexcept {
   detail::pr2_chain_product(q, cos_q, sin_q, &data, data.R_BT, data.p_BT);
 }
 
@@ -345,7 +345,7 @@ Iso3<Scalar> pr2_tool_pose(const Pr2Model<Scalar>&, const Vec<Scalar, 8>& q) noe
 template <class Scalar>
 Mat<Scalar, 6, 8> pr2_jacobian(const Pr2Model<Scalar>& model, const Vec<Scalar, 8>& q) noexcept {
   SerialChainData<Scalar, 8> data;
-  pr2_forward_kinematics(model, q, data);
+  pr2_forward_kinematics(model, data, q);
   Mat<Scalar, 6, 8> J;
   geometric_jacobian(model.chain(), data, J);
   return J;

@@ -198,8 +198,8 @@ void chain_sincos(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N>& q, 
 /// as closed-form IK verifying its solutions.
 /// Allocation: none. Complexity: O(N), no trigonometry.
 template <class Scalar, int N>
-void forward_kinematics(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N>& q, const Vec<Scalar, N>& cos_q,
-                        const Vec<Scalar, N>& sin_q, SerialChainData<Scalar, N>& data) noexcept {
+void forward_kinematics(const SerialChain<Scalar, N>& chain, SerialChainData<Scalar, N>& data, const Vec<Scalar, N>& q,
+                        const Vec<Scalar, N>& cos_q, const Vec<Scalar, N>& sin_q) noexcept {
   detail::chain_product(chain, q, cos_q, sin_q, &data, data.R_BT, data.p_BT);
 }
 
@@ -207,8 +207,8 @@ void forward_kinematics(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N
 /// joints; metres for prismatic, radians for revolute).
 /// Allocation: none. Complexity: O(N), one sincos per revolute joint.
 template <class Scalar, int N>
-void forward_kinematics(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N>& q,
-                        SerialChainData<Scalar, N>& data) noexcept {
+void forward_kinematics(const SerialChain<Scalar, N>& chain, SerialChainData<Scalar, N>& data,
+                        const Vec<Scalar, N>& q) noexcept {
   Vec<Scalar, N> c, s;
   detail::chain_sincos(chain, q, c, s);
   detail::chain_product(chain, q, c, s, &data, data.R_BT, data.p_BT);
@@ -229,7 +229,7 @@ Iso3<Scalar> tip_pose(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N>&
   return X;
 }
 
-/// Geometric Jacobian of the tip after forward_kinematics(chain, q, data): rows 0–2 the linear
+/// Geometric Jacobian of the tip after forward_kinematics(chain, data, q): rows 0–2 the linear
 /// velocity of the tip origin, rows 3–5 the angular velocity, both in B (KDL's convention);
 /// column i is zero for a fixed joint.
 /// Allocation: none. Complexity: O(N).

@@ -61,8 +61,8 @@ template <class Scalar>
 void add_person(SvgScene& scene, const HumanModel<Scalar>& model, const ArmConfig<Scalar>& a_left,
                 const ArmConfig<Scalar>& a_right, const SvgPersonStyle& style = {}) {
   ArmPose<Scalar> left, right;
-  arm_forward_kinematics(model, Side::Left, a_left, left, ArmPoseContent::Collision);
-  arm_forward_kinematics(model, Side::Right, a_right, right, ArmPoseContent::Collision);
+  arm_forward_kinematics(model, left, Side::Left, a_left, ArmPoseContent::Collision);
+  arm_forward_kinematics(model, right, Side::Right, a_right, ArmPoseContent::Collision);
   add_person(scene, model, left, right, style);
 }
 

@@ -24,7 +24,7 @@ void add_pr2(SvgScene& scene, const Pr2Model<Scalar>& model, const RobotConfig<S
   Vec<Scalar, 8> q;
   q << c[3], arm;
   SerialChainData<Scalar, 8> data;
-  forward_kinematics(model.chain(), q, data);
+  forward_kinematics(model.chain(), data, q);
   Pr2Shapes<Scalar> posed;
   pose_pr2_primitives(model, robot_base_pose(c), data, posed);
   for (int i = 0; i < Pr2Model<Scalar>::kPrimitives; ++i) {
