@@ -28,8 +28,8 @@ struct Scene {
     for (int i = 0; i < side; ++i) m.gripped.push_back(i);
     return m;
   }
-  static toorad::ClothParameters<Scalar> parameters(bool bending) {
-    toorad::ClothParameters<Scalar> p;
+  static toorad::ClothOptions<Scalar> parameters(bool bending) {
+    toorad::ClothOptions<Scalar> p;
     p.damping = Scalar(0.5);
     if (!bending) p.bending_compliance = std::numeric_limits<Scalar>::infinity();
     return p;
@@ -72,7 +72,7 @@ void BM_ClothFrame(benchmark::State& state) {
 /// 1,150-particle sleeve at 15 substeps) along the 50th-percentile forearm, tool at (0, 0.10 m).
 void BM_SleeveTrial(benchmark::State& state) {
   using V = toorad::Vec<double, 3>;
-  const toorad::SleeveParameters<double> parameters;
+  const toorad::SleeveOptions<double> parameters;
   const auto sleeve = toorad::make_sleeve(parameters);
   const toorad::ClothModel<double> model(sleeve.mesh, parameters.cloth);
   toorad::ClothData<double> data(model);

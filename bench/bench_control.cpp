@@ -36,13 +36,13 @@ struct Rig {
 
 void run_subtasks(benchmark::State& state, toorad::PersonMotionKind motion) {
   Rig rig;
-  toorad::ExecutionSettings settings;
+  toorad::ExecutionOptions settings;
   settings.motion.kind = motion;
   std::int64_t ticks = 0, runs = 0;
   double simulated = 0;
   for (auto _ : state) {
     const int i = static_cast<int>(runs++ % static_cast<std::int64_t>(rig.plan.subtasks.size()));
-    const toorad::SubtaskReport r =
+    const toorad::SubtaskResult r =
         toorad::execute_subtask(rig.mock, *rig.executor, rig.plan.subtasks[static_cast<std::size_t>(i)], i, settings);
     if (!r.success) state.SkipWithError("a subtask did not complete");
     ticks += r.ticks;

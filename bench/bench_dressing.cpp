@@ -109,7 +109,7 @@ void BM_SubtaskEvaluation(benchmark::State& state) {
   ctx.rom = &p.left_rom;
   ctx.wheelchair = p.wheelchair ? &*p.wheelchair : nullptr;
   const toorad::DressingScene<double> world(p.human, p.wheelchair);
-  const toorad::PlannerBudget budget = toorad::PlannerBudget::paper();
+  const toorad::PlannerOptions budget = toorad::PlannerOptions::paper();
   toorad::SubtaskEvaluator<double> evaluator(p.robot, world, budget.search, budget.sampling, p.weights);
   const A a(deg(60), 0, 0, deg(90));
   toorad::SubtaskEvaluation<double> e;

@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
   Arguments args;
   toorad::ExecutablePlan plan;
   toorad::Profile profile;
-  toorad::ExecutionSettings settings;
+  toorad::ExecutionOptions settings;
   try {
     args = parse(argc, argv);
     plan = toorad::load_plan(args.plan);
@@ -109,10 +109,10 @@ int main(int argc, char** argv) {
   std::printf("toorad_execute: %s (%s), motion %s, %d fault(s), seed %llu\n", args.plan.c_str(), plan.profile.c_str(),
               args.motion.c_str(), settings.faults.size(), static_cast<unsigned long long>(args.seed));
   try {
-    const toorad::ExecutionReport report =
+    const toorad::ExecutionResult report =
         toorad::execute_plan(plan, mock, *executor, settings, keep_traces ? &traces : nullptr);
     for (const toorad::ExecutedSubtask& run : report.subtasks) {
-      const toorad::SubtaskReport& r = run.report;
+      const toorad::SubtaskResult& r = run.report;
       char distance[64] = "-";
       if (std::isfinite(r.min_distance_m))
         std::snprintf(distance, sizeof distance, "%.1f-%.1f cm", r.min_distance_m * 100, r.max_distance_m * 100);

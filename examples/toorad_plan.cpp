@@ -129,8 +129,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "toorad_plan: %s\n", e.what());
     return 2;
   }
-  toorad::PlannerBudget budget =
-      args.budget == "paper" ? toorad::PlannerBudget::paper() : toorad::PlannerBudget::fast();
+  toorad::PlannerOptions budget =
+      args.budget == "paper" ? toorad::PlannerOptions::paper() : toorad::PlannerOptions::fast();
   budget.arm_seed = args.seed;
 
   toorad::ThreadPool pool(args.threads);

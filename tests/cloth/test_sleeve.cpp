@@ -35,7 +35,7 @@ SleeveArm<double> t8_arm() {
 }
 
 struct Trial {
-  SleeveParameters<double> parameters;
+  SleeveOptions<double> parameters;
   SleeveMesh<double> sleeve = make_sleeve(parameters);
   ClothModel<double> model{sleeve.mesh, parameters.cloth};
   SleeveTrialResult<double> run(double y, double z, double speed = 0.10) const {
@@ -77,7 +77,7 @@ bool encircles(const ArmAxis<double>& axis, const std::vector<V3>& points) {
 }  // namespace
 
 TEST_CASE("sleeve: the tube has the requested openings and grip", "[cloth][sleeve]") {
-  SleeveParameters<double> p;
+  SleeveOptions<double> p;
   const auto sleeve = make_sleeve(p);
   REQUIRE(sleeve.mesh.positions.cols() == p.around * p.rings);
   REQUIRE(sleeve.armhole.size() == static_cast<std::size_t>(p.around));
@@ -128,17 +128,17 @@ TEST_CASE("sleeve: the tube has the requested openings and grip", "[cloth][sleev
 TEST_CASE("sleeve: bad parameters are named", "[cloth][sleeve][validation]") {
   using test::invalid_argument_message;
   auto message = [](auto&& edit) {
-    SleeveParameters<double> p;
+    SleeveOptions<double> p;
     edit(p);
     return invalid_argument_message([&] { make_sleeve(p); });
   };
   auto contains = [](const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; };
-  CHECK(contains(message([](auto& p) { p.around = 7; }), "SleeveParameters.around = 7"));
-  CHECK(contains(message([](auto& p) { p.rings = 1; }), "SleeveParameters.rings = 1"));
-  CHECK(contains(message([](auto& p) { p.length = -0.4; }), "SleeveParameters.length = -0.4"));
+  CHECK(contains(message([](auto& p) { p.around = 7; }), "SleeveOptions.around = 7"));
+  CHECK(contains(message([](auto& p) { p.rings = 1; }), "SleeveOptions.rings = 1"));
+  CHECK(contains(message([](auto& p) { p.length = -0.4; }), "SleeveOptions.length = -0.4"));
   CHECK(contains(message([](auto& p) { p.cuff_perimeter = std::numeric_limits<double>::quiet_NaN(); }),
-                 "SleeveParameters.cuff_perimeter = nan"));
-  CHECK(contains(message([](auto& p) { p.jaw_width = 0; }), "SleeveParameters.jaw_width = 0"));
+                 "SleeveOptions.cuff_perimeter = nan"));
+  CHECK(contains(message([](auto& p) { p.jaw_width = 0; }), "SleeveOptions.jaw_width = 0"));
   CHECK(contains(invalid_argument_message([] { make_sleeve_arm<double>({}); }), "no limbs"));
   CHECK(contains(invalid_argument_message([] {
                    make_sleeve_arm<double>({make_tapered_capsule<double>(V3::Zero(), V3(0.2, 0, 0), 0.05, 0.05),
@@ -285,7 +285,7 @@ TEST_CASE("sleeve: a tool at Z = 0.05 m collides with the arm (T8c)", "[cloth][s
 template <class Scalar>
 int mirror_mismatches(Scalar y, Scalar z, int frames, bool& touched) {
   using S3 = Vec<Scalar, 3>;
-  const SleeveParameters<Scalar> parameters;
+  const SleeveOptions<Scalar> parameters;
   const auto sleeve = make_sleeve(parameters);
   const ClothModel<Scalar> model(sleeve.mesh, parameters.cloth);
   const S3 elbow = S3::Zero(), wrist(Scalar(0.2425), 0, 0), fist(Scalar(0.2998), 0, 0);

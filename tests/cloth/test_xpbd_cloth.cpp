@@ -41,7 +41,7 @@ struct StrainRecord {
   double mean_strain = 0;  // the largest mean |strain| over the last second
 };
 
-StrainRecord hang(const ClothMesh<double>& mesh, ClothParameters<double> parameters, double seconds) {
+StrainRecord hang(const ClothMesh<double>& mesh, ClothOptions<double> parameters, double seconds) {
   ClothModel<double> model(mesh, parameters);
   ClothData<double> data(model);
   StrainRecord record;
@@ -95,7 +95,7 @@ CatenaryError catenary(int nodes, int substeps) {
   }
   auto mesh = chain(points, 0.01);
   mesh.gripped = {0, nodes - 1};
-  ClothParameters<double> parameters;
+  ClothOptions<double> parameters;
   parameters.substeps = substeps;
   parameters.damping = 2;
   parameters.tethers_per_particle = 0;
@@ -120,7 +120,7 @@ double chain_elongation(int substeps) {
   for (int i = 0; i < 11; ++i) points.emplace_back(0, 0, -0.05 * i);
   auto mesh = chain(points, 0.01);
   mesh.gripped = {0};
-  ClothParameters<double> parameters;
+  ClothOptions<double> parameters;
   parameters.substeps = substeps;
   parameters.stretch_compliance = 1e-2;
   parameters.damping = 3;
@@ -147,7 +147,7 @@ std::vector<unsigned char> dragged_sheet_state() {
   auto mesh = make_grid_mesh<Scalar>({Scalar(-0.2), Scalar(-0.2), Scalar(0.12)}, {Scalar(0.4), 0, 0},
                                      {0, Scalar(0.4), 0}, 16, 16, Scalar(0.05));
   for (int i = 0; i < 16; ++i) mesh.gripped.push_back(i);
-  ClothParameters<Scalar> parameters;
+  ClothOptions<Scalar> parameters;
   parameters.substeps = 10;
   parameters.damping = Scalar(0.5);
   ClothModel<Scalar> model(mesh, parameters);
@@ -167,7 +167,7 @@ std::vector<unsigned char> dragged_sheet_state() {
 }  // namespace
 
 TEST_CASE("cloth: a swinging sheet stays inextensible with tethers (T1)", "[cloth][oracle]") {
-  ClothParameters<double> parameters;
+  ClothOptions<double> parameters;
   parameters.bending_compliance = 1e3;
   parameters.substeps = 20;
   const StrainRecord tethered = hang(swinging_sheet(), parameters, 10);
@@ -180,7 +180,7 @@ TEST_CASE("cloth: a swinging sheet stays inextensible with tethers (T1)", "[clot
 TEST_CASE("cloth: more substeps never stretch the sheet more (T1)", "[cloth][oracle]") {
   // The mean strain falls with every doubling of the substeps. (The maximum over edges is one
   // edge's transient during a chaotic swing, up to ±0.5 % either way: checked above, not here.)
-  ClothParameters<double> parameters;
+  ClothOptions<double> parameters;
   parameters.bending_compliance = 1e3;
   double previous = 1;
   for (int substeps : {5, 10, 20, 40}) {
@@ -226,7 +226,7 @@ TEST_CASE("cloth: no particle ends a substep inside a capsule (T4)", "[cloth][or
   // per step() (frame_dt = h, substeps = 1) is the same computation as a substep of a frame.
   for (const double r0 : {0.05, 0.0552}) {
     auto mesh = make_grid_mesh<double>({-0.25, -0.25, 0.3}, {0.5, 0, 0}, {0, 0.5, 0}, 24, 24, 0.05);
-    ClothParameters<double> parameters;
+    ClothOptions<double> parameters;
     parameters.frame_dt = 1.0 / 1200;
     parameters.substeps = 1;
     ClothModel<double> model(mesh, parameters);
@@ -254,7 +254,7 @@ TEST_CASE("cloth: no particle ends a substep inside a capsule (T4)", "[cloth][or
 
 TEST_CASE("cloth: free cloth conserves momentum (T5)", "[cloth][oracle]") {
   auto mesh = make_grid_mesh<double>({-0.3, -0.3, 0}, {0.6, 0, 0}, {0, 0.5, 0.1}, 16, 14, 0.08);
-  ClothParameters<double> parameters;
+  ClothOptions<double> parameters;
   parameters.gravity.setZero();
   parameters.substeps = 2;
   parameters.stretch_compliance = 1e-3;
@@ -294,7 +294,7 @@ TEST_CASE("cloth: a sheet swinging from two corners never gains energy (T5)", "[
   auto energy_ratio = [](int substeps) {
     auto mesh = make_grid_mesh<double>({-0.5, 0, 0}, {1, 0, 0}, {0, 1, 0}, 16, 16, 0.1);
     mesh.gripped = {0, 15};
-    ClothParameters<double> parameters;
+    ClothOptions<double> parameters;
     parameters.substeps = substeps;
     parameters.bending_compliance = 1e3;
     ClothModel<double> model(mesh, parameters);
@@ -351,7 +351,7 @@ TEST_CASE("cloth: Coulomb friction on an incline (T7)", "[cloth][oracle]") {
     mesh.positions.col(2) = thickness * normal + 0.005 * downhill + 0.01 * across;
     mesh.triangles = {{0, 1, 2}};
     mesh.mass = 0.001;
-    ClothParameters<double> parameters;
+    ClothOptions<double> parameters;
     parameters.static_friction = mu_s;
     parameters.kinetic_friction = mu_k;
     parameters.thickness = thickness;
@@ -375,7 +375,7 @@ TEST_CASE("cloth: Coulomb friction on an incline (T7)", "[cloth][oracle]") {
 TEST_CASE("cloth: a strip over a capsule stays with friction and slides off without (T7)", "[cloth][oracle]") {
   auto drape = [](double mu, double offset) {
     auto mesh = make_grid_mesh<double>({-0.2 + offset, -0.02, 0.056}, {0.4, 0, 0}, {0, 0.04, 0}, 41, 3, 0.01);
-    ClothParameters<double> parameters;
+    ClothOptions<double> parameters;
     parameters.substeps = 10;
     parameters.static_friction = parameters.kinetic_friction = mu;
     parameters.bending_compliance = 1e5;
@@ -402,7 +402,7 @@ TEST_CASE("cloth: a strip over a capsule stays with friction and slides off with
 TEST_CASE("cloth: the tool carries the weight of the hanging cloth", "[cloth][physics]") {
   auto mesh = make_grid_mesh<double>({-0.2, 0, 0}, {0.4, 0, 0}, {0, 0, -0.3}, 12, 10, 0.06);
   for (int i = 0; i < 12; ++i) mesh.gripped.push_back(i);
-  ClothParameters<double> parameters;
+  ClothOptions<double> parameters;
   parameters.damping = 2;
   ClothModel<double> model(mesh, parameters);
   ClothData<double> data(model);
@@ -416,7 +416,7 @@ TEST_CASE("cloth: the tool carries the weight of the hanging cloth", "[cloth][ph
 
 TEST_CASE("cloth: a cloth lying on a plane presses with its weight", "[cloth][physics]") {
   auto mesh = make_grid_mesh<double>({-0.2, -0.2, 0.004}, {0.4, 0, 0}, {0, 0.4, 0}, 10, 10, 0.05);
-  ClothParameters<double> parameters;
+  ClothOptions<double> parameters;
   ClothModel<double> model(mesh, parameters);
   ClothData<double> data(model);
   set_colliders(model, data, std::vector<TaperedCapsule<double>>{},
@@ -431,7 +431,7 @@ TEST_CASE("cloth: float and double agree on a short drop", "[cloth]") {
     using Scalar = decltype(zero);
     auto mesh = make_grid_mesh<Scalar>({Scalar(-0.25), Scalar(-0.25), Scalar(0.1)}, {Scalar(0.5), 0, 0},
                                        {0, Scalar(0.5), 0}, 12, 12, Scalar(0.05));
-    ClothModel<Scalar> model(mesh, ClothParameters<Scalar>{});
+    ClothModel<Scalar> model(mesh, ClothOptions<Scalar>{});
     ClothData<Scalar> data(model);
     set_colliders(model, data,
                   std::vector<TaperedCapsule<Scalar>>{make_tapered_capsule<Scalar>(
@@ -455,13 +455,13 @@ TEST_CASE("cloth: the model names bad input", "[cloth][validation]") {
   };
   auto message = [&](auto&& edit_mesh, auto&& edit_parameters) {
     auto mesh = good();
-    ClothParameters<double> parameters;
+    ClothOptions<double> parameters;
     edit_mesh(mesh);
     edit_parameters(parameters);
     return invalid_argument_message([&] { ClothModel<double>(mesh, parameters); });
   };
   auto keep_mesh = [](ClothMesh<double>&) {};
-  auto keep_parameters = [](ClothParameters<double>&) {};
+  auto keep_parameters = [](ClothOptions<double>&) {};
   auto contains = [](const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; };
   CHECK(
       contains(message([](auto& m) { m.positions(1, 4) = std::numeric_limits<double>::quiet_NaN(); }, keep_parameters),
@@ -473,17 +473,17 @@ TEST_CASE("cloth: the model names bad input", "[cloth][validation]") {
   CHECK(contains(message([](auto& m) { m.gripped = {12}; }, keep_parameters), "ClothMesh.gripped[0] = 12"));
   CHECK(contains(message([](auto& m) { m.particle_masses = {1, 2}; }, keep_parameters), "particle_masses: size 2"));
   CHECK(contains(message([](auto& m) { m.edges = {{3, 3}}; }, keep_parameters), "ClothMesh.edges[0] = (3, 3)"));
-  CHECK(contains(message(keep_mesh, [](auto& p) { p.substeps = 0; }), "ClothParameters.substeps = 0"));
+  CHECK(contains(message(keep_mesh, [](auto& p) { p.substeps = 0; }), "ClothOptions.substeps = 0"));
   CHECK(contains(message(keep_mesh, [](auto& p) { p.frame_dt = std::numeric_limits<double>::infinity(); }),
-                 "ClothParameters.frame_dt = inf"));
-  CHECK(contains(message(keep_mesh, [](auto& p) { p.bending_compliance = -1; }),
-                 "ClothParameters.bending_compliance = -1"));
-  CHECK(contains(message(keep_mesh, [](auto& p) { p.tether_slack = 0.5; }), "ClothParameters.tether_slack = 0.5"));
+                 "ClothOptions.frame_dt = inf"));
+  CHECK(
+      contains(message(keep_mesh, [](auto& p) { p.bending_compliance = -1; }), "ClothOptions.bending_compliance = -1"));
+  CHECK(contains(message(keep_mesh, [](auto& p) { p.tether_slack = 0.5; }), "ClothOptions.tether_slack = 0.5"));
   CHECK(contains(message(keep_mesh, [](auto& p) { p.kinetic_friction = std::numeric_limits<double>::quiet_NaN(); }),
-                 "ClothParameters.kinetic_friction = nan"));
+                 "ClothOptions.kinetic_friction = nan"));
   CHECK(contains(message(keep_mesh, keep_parameters), "no exception"));
 
-  ClothModel<double> model(good(), ClothParameters<double>{});
+  ClothModel<double> model(good(), ClothOptions<double>{});
   ClothData<double> data(model, 1);
   const std::vector<TaperedCapsule<double>> two(2, make_tapered_capsule<double>({0, 0, 0}, {1, 0, 0}, 0.1, 0.1));
   CHECK(contains(invalid_argument_message([&] { set_colliders(model, data, two); }), "more than max_colliders = 1"));
@@ -498,9 +498,9 @@ TEST_CASE("cloth: a declared mirror must be a symmetry of the mesh", "[cloth][va
   using test::invalid_argument_message;
   auto contains = [](const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; };
   auto message = [](auto&& edit) {
-    auto mesh = make_sleeve(SleeveParameters<double>{}).mesh;
+    auto mesh = make_sleeve(SleeveOptions<double>{}).mesh;
     edit(mesh);
-    return invalid_argument_message([&] { ClothModel<double>(mesh, ClothParameters<double>{}); });
+    return invalid_argument_message([&] { ClothModel<double>(mesh, ClothOptions<double>{}); });
   };
   CHECK(contains(message([](auto&) {}), "no exception"));
   CHECK(contains(message([](auto& m) { m.mirror.resize(3); }), "ClothMesh.mirror: size 3 != 1150 particles"));
@@ -521,14 +521,14 @@ TEST_CASE("cloth: a declared mirror must be a symmetry of the mesh", "[cloth][va
   sheet.gripped = {0, 2};
   for (int j = 0; j < 3; ++j)
     for (int i = 0; i < 3; ++i) sheet.mirror.push_back(3 * j + 2 - i);
-  CHECK(contains(invalid_argument_message([&] { ClothModel<double>(sheet, ClothParameters<double>{}); }),
+  CHECK(contains(invalid_argument_message([&] { ClothModel<double>(sheet, ClothOptions<double>{}); }),
                  "ClothMesh.mirror[1] = 1: a free particle may not be its own image"));
 }
 
 TEST_CASE("cloth: a step allocates nothing", "[cloth][alloc]") {
   auto mesh = make_grid_mesh<float>({-0.2f, -0.2f, 0.1f}, {0.4f, 0, 0}, {0, 0.4f, 0}, 20, 20, 0.05f);
   for (int i = 0; i < 20; ++i) mesh.gripped.push_back(i);
-  ClothParameters<float> parameters;
+  ClothOptions<float> parameters;
   parameters.iterations = 2;
   ClothModel<float> model(mesh, parameters);
   ClothData<float> data(model);

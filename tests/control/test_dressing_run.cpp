@@ -33,7 +33,7 @@ struct Setup {
   std::unique_ptr<DressingExecutor> executor = std::make_unique<DressingExecutor>(control_problem().robot);
   std::vector<TickRecord> trace;
 
-  SubtaskReport run(const ExecutionSettings& settings, int subtask = 0) {
+  SubtaskResult run(const ExecutionOptions& settings, int subtask = 0) {
     return execute_subtask(mock, *executor, control_plan().subtasks[static_cast<std::size_t>(subtask)], subtask,
                            settings, &trace);
   }
@@ -44,7 +44,7 @@ struct Setup {
 TEST_CASE("control: a still person is dressed along the whole plan", "[control]") {
   Setup s;
   for (int i = 0; i < static_cast<int>(control_plan().subtasks.size()); ++i) {
-    const SubtaskReport r = s.run(ExecutionSettings{}, i);
+    const SubtaskResult r = s.run(ExecutionOptions{}, i);
     INFO("subtask " << i << ": " << to_string(r.stop_reason));
     CHECK(r.success);
     CHECK(r.stop_reason == StopReason::Completed);
@@ -67,9 +67,9 @@ TEST_CASE("control: a still person is dressed along the whole plan", "[control]"
 
 TEST_CASE("control: a run times out when its budget ends", "[control]") {
   Setup s;
-  ExecutionSettings settings;
+  ExecutionOptions settings;
   settings.run.max_duration_s = 3;
-  const SubtaskReport r = s.run(settings);
+  const SubtaskResult r = s.run(settings);
   CHECK_FALSE(r.success);
   CHECK(r.stop_reason == StopReason::Timeout);
   CHECK(r.duration_s == Approx(3));
@@ -79,10 +79,10 @@ TEST_CASE("control: a run times out when its budget ends", "[control]") {
 
 TEST_CASE("control: after a stop the arm holds still", "[control]") {
   Setup s;
-  ExecutionSettings settings;
+  ExecutionOptions settings;
   settings.faults.add({FaultKind::FtSpike, 4.0, 4.1, 40});
   settings.run.ticks_after_stop = 20;
-  const SubtaskReport r = s.run(settings);
+  const SubtaskResult r = s.run(settings);
   CHECK(r.stop_reason == StopReason::ForceLimit);
   REQUIRE(s.trace.size() == static_cast<std::size_t>(r.ticks + 20));
   const TickRecord& stop = s.trace[static_cast<std::size_t>(r.ticks - 1)];
@@ -100,9 +100,9 @@ TEST_CASE("control: after a stop the arm holds still", "[control]") {
 
 TEST_CASE("control: a stop before the trigger leaves the run untriggered", "[control]") {
   Setup s;
-  ExecutionSettings settings;
+  ExecutionOptions settings;
   settings.faults.add({FaultKind::EmergencyStop, 0.2});
-  const SubtaskReport r = s.run(settings);
+  const SubtaskResult r = s.run(settings);
   CHECK(r.stop_reason == StopReason::EmergencyStop);
   CHECK(std::isnan(r.trigger_s));
   CHECK(r.tracking_s == 0);
@@ -112,24 +112,24 @@ TEST_CASE("control: a stop before the trigger leaves the run untriggered", "[con
 
 TEST_CASE("control: a communication failure stops the run and sends the hardware to error", "[control]") {
   Setup s;
-  ExecutionSettings settings;
+  ExecutionOptions settings;
   settings.faults.add({FaultKind::CommunicationFailure, 5.0});
   const ExecutableSubtask& p = control_plan().subtasks[0];
   s.mock.set_scenario(mock_scenario(p, 0, settings));
   s.executor->start(gripper_goals_in_base(p), p.joint_path);
   HardwareComponent hardware(s.mock);
-  const SubtaskReport r = run_subtask(hardware, *s.executor, settings.run, &s.trace, &s.mock);
+  const SubtaskResult r = run_subtask(hardware, *s.executor, settings.run, &s.trace, &s.mock);
   CHECK(r.stop_reason == StopReason::HardwareError);
   CHECK(s.trace.back().t_s == Approx(5.0));
   CHECK_FALSE(s.trace.back().read_ok);
   CHECK(hardware.state() == LifecycleState::Unconfigured);
   // It can be set up again.
-  const SubtaskReport again = s.run(ExecutionSettings{});
+  const SubtaskResult again = s.run(ExecutionOptions{});
   CHECK(again.success);
 }
 
 TEST_CASE("control: runs are deterministic for a seed", "[control]") {
-  ExecutionSettings settings;
+  ExecutionOptions settings;
   settings.motion.kind = PersonMotionKind::Jerks;
   settings.faults.add({FaultKind::CapacitiveNoise, 2, 6, 0.005}).add({FaultKind::Jitter, 0, 100, 0.01});
   settings.seed = 77;
@@ -154,9 +154,9 @@ TEST_CASE("control: runs are deterministic for a seed", "[control]") {
 
 TEST_CASE("control: jitter moves the ticks but keeps them in order", "[control]") {
   Setup s;
-  ExecutionSettings settings;
+  ExecutionOptions settings;
   settings.faults.add({FaultKind::Jitter, 0, 1000, 0.02});
-  const SubtaskReport r = s.run(settings);
+  const SubtaskResult r = s.run(settings);
   CHECK(r.success);
   bool off_grid = false;
   for (std::size_t k = 1; k < s.trace.size(); ++k) {
@@ -168,14 +168,14 @@ TEST_CASE("control: jitter moves the ticks but keeps them in order", "[control]"
 
 TEST_CASE("control: a run allocates nothing after set-up", "[control][alloc]") {
   Setup s;
-  ExecutionSettings settings;
+  ExecutionOptions settings;
   settings.motion.kind = PersonMotionKind::Tremor;
   settings.faults.add({FaultKind::CapacitiveDropout, 3, 3.2}).add({FaultKind::MissedTicks, 5, 5.1});
   const ExecutableSubtask& p = control_plan().subtasks[0];
   s.mock.set_scenario(mock_scenario(p, 0, settings));
   s.executor->start(gripper_goals_in_base(p), p.joint_path);
   long allocations = -1;
-  SubtaskReport r;
+  SubtaskResult r;
   {
     toorad::test::AllocScope scope;
     HardwareComponent hardware(s.mock);
@@ -189,14 +189,14 @@ TEST_CASE("control: a run allocates nothing after set-up", "[control][alloc]") {
 
 TEST_CASE("control: the loop runs any hardware and without ground truth reports only what it read", "[control]") {
   Setup s;
-  const SubtaskReport with_truth = s.run(ExecutionSettings{});
+  const SubtaskResult with_truth = s.run(ExecutionOptions{});
   const ExecutableSubtask& p = control_plan().subtasks[0];
-  s.mock.set_scenario(mock_scenario(p, 0, ExecutionSettings{}));
+  s.mock.set_scenario(mock_scenario(p, 0, ExecutionOptions{}));
   s.executor->start(gripper_goals_in_base(p), p.joint_path);
   HardwareComponent hardware(s.mock);
   RunOptions run;
-  run.seed = detail::subtask_stream_seed(ExecutionSettings{}.seed, 0, 101);  // execute_subtask's clock stream
-  const SubtaskReport blind = run_subtask(hardware, *s.executor, run, &s.trace);
+  run.seed = detail::subtask_stream_seed(ExecutionOptions{}.seed, 0, 101);  // execute_subtask's clock stream
+  const SubtaskResult blind = run_subtask(hardware, *s.executor, run, &s.trace);
   // The same run, judged from the readings only.
   CHECK(blind.success == with_truth.success);
   CHECK(blind.ticks == with_truth.ticks);
@@ -225,7 +225,7 @@ TEST_CASE("control: bad run options name their field", "[control]") {
 
 TEST_CASE("control: after a reset the executor resumes from the measured pose and completes", "[control]") {
   Setup s;
-  ExecutionSettings settings;
+  ExecutionOptions settings;
   settings.faults.add({FaultKind::FtSpike, 4.0, 4.1, 40});
   const ExecutableSubtask& p = control_plan().subtasks[0];
   s.mock.set_scenario(mock_scenario(p, 0, settings));

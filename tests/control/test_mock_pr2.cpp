@@ -26,7 +26,7 @@ namespace {
 
 // The first subtask of the fixture plan, with the person still.
 MockScenario plan_scenario() {
-  ExecutionSettings settings;
+  ExecutionOptions settings;
   return mock_scenario(control_plan().subtasks[0], 0, settings);
 }
 
@@ -122,11 +122,11 @@ TEST_CASE("control: a bad scenario names its field", "[control]") {
   s = plan_scenario();
   s.present_duration_s = -1;
   CHECK(invalid_argument_message([&] { mock.set_scenario(s); }).find("present_duration_s = -1") != std::string::npos);
-  MockPr2Config c;
+  MockPr2Options c;
   c.contact_stiffness = 0;
   CHECK(invalid_argument_message([&] {
           MockPr2(control_problem().robot, control_problem().human, c);
-        }).find("MockPr2Config.contact_stiffness = 0") != std::string::npos);
+        }).find("MockPr2Options.contact_stiffness = 0") != std::string::npos);
 }
 
 TEST_CASE("control: the mock arm integrates joint velocities under the URDF limits", "[control]") {
@@ -190,7 +190,7 @@ TEST_CASE("control: the tool pressed into the arm feels the contact spring", "[c
   REQUIRE(rig.state.ft.valid);
   CHECK(rig.state.ft.force.norm() == Approx(truth.force_n).margin(0.3));
   // The torque is the lever of the electrode about the gripper frame.
-  CHECK((rig.state.ft.torque - MockPr2Config{}.p_GS.cross(rig.state.ft.force)).norm() < 1e-12);
+  CHECK((rig.state.ft.torque - MockPr2Options{}.p_GS.cross(rig.state.ft.force)).norm() < 1e-12);
 }
 
 TEST_CASE("control: the sleeve drags against the tool's motion", "[control]") {
@@ -209,7 +209,7 @@ TEST_CASE("control: the sleeve drags against the tool's motion", "[control]") {
   const Vec<double, 3> f = rig.mock.truth().force_W;
   CHECK(f.dot(step) < 0);
   CHECK(f.normalized().dot(-step.normalized()) == Approx(1).margin(1e-9));
-  const MockPr2Config config;
+  const MockPr2Options config;
   CHECK(f.norm() <= config.drag_base_n + config.drag_per_metre_n * rig.mock.truth().path_travelled_m + 1e-12);
 }
 

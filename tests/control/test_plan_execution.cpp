@@ -30,7 +30,7 @@ using toorad::test::invalid_argument_message;
 namespace {
 
 // What must hold on every run, judged from its trace (ground truth and what the executor saw).
-void check_invariants(const SubtaskReport& r, const std::vector<TickRecord>& trace, double force_limit) {
+void check_invariants(const SubtaskResult& r, const std::vector<TickRecord>& trace, double force_limit) {
   REQUIRE(!trace.empty());
   // Never more than one consecutive tick above the limit (ground truth).
   CHECK(r.max_consecutive_ticks_over_limit <= 1);
@@ -66,7 +66,7 @@ void check_invariants(const SubtaskReport& r, const std::vector<TickRecord>& tra
 
 TEST_CASE("control: the plan's subtasks become mock scenarios", "[control]") {
   const ExecutableSubtask& p = control_plan().subtasks[1];
-  ExecutionSettings settings;
+  ExecutionOptions settings;
   settings.seed = 5;
   const MockScenario s = mock_scenario(p, 1, settings);
   CHECK(s.robot == p.robot);
@@ -96,10 +96,10 @@ TEST_CASE("control: a gently moving person is dressed along the whole plan", "[c
        {PersonMotionKind::Still, PersonMotionKind::Drift, PersonMotionKind::Tremor, PersonMotionKind::Step}) {
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       for (int i = 0; i < static_cast<int>(control_plan().subtasks.size()); ++i) {
-        ExecutionSettings settings;
+        ExecutionOptions settings;
         settings.motion.kind = kind;
         settings.seed = seed;
-        const SubtaskReport r =
+        const SubtaskResult r =
             execute_subtask(mock, *executor, control_plan().subtasks[static_cast<std::size_t>(i)], i, settings, &trace);
         INFO(to_string(kind) << " seed " << seed << " subtask " << i << ": " << to_string(r.stop_reason));
         CHECK(r.success);
@@ -112,16 +112,16 @@ TEST_CASE("control: a gently moving person is dressed along the whole plan", "[c
 TEST_CASE("control: executing a plan runs every subtask and sums them up", "[control]") {
   MockPr2 mock(control_problem().robot, control_problem().human);
   auto executor = std::make_unique<DressingExecutor>(control_problem().robot);
-  ExecutionSettings settings;
+  ExecutionOptions settings;
   settings.motion.kind = PersonMotionKind::Tremor;
   std::vector<std::vector<TickRecord>> traces;
-  const ExecutionReport report = execute_plan(control_plan(), mock, *executor, settings, &traces);
+  const ExecutionResult report = execute_plan(control_plan(), mock, *executor, settings, &traces);
   REQUIRE(report.subtasks.size() == control_plan().subtasks.size());
   REQUIRE(traces.size() == report.subtasks.size());
   double duration = 0;
   for (std::size_t i = 0; i < report.subtasks.size(); ++i) {
     // Each subtask as execute_subtask runs it alone.
-    const SubtaskReport alone =
+    const SubtaskResult alone =
         execute_subtask(mock, *executor, control_plan().subtasks[i], static_cast<int>(i), settings);
     CHECK(report.subtasks[i].subtask == control_plan().subtasks[i].subtask);
     CHECK(report.subtasks[i].report.duration_s == alone.duration_s);
@@ -156,7 +156,7 @@ TEST_CASE("control: the fault matrix keeps every safety invariant", "[control][f
   for (int c = 0; c < kCases; ++c) {
     for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
       Rng rng(seed, static_cast<std::uint64_t>(c));
-      ExecutionSettings settings;
+      ExecutionOptions settings;
       settings.seed = mix64(seed * 131 + static_cast<std::uint64_t>(c));
       settings.run.ticks_after_stop = 10;
       const PersonMotionKind gentle[] = {PersonMotionKind::Still, PersonMotionKind::Drift, PersonMotionKind::Tremor};
@@ -200,7 +200,7 @@ TEST_CASE("control: the fault matrix keeps every safety invariant", "[control][f
         settings.motion.step_amplitude_rad = rng.uniform(2, 10) * toorad::kPi / 180;
       }
       const int subtask = static_cast<int>(rng.uniform_int(control_plan().subtasks.size()));
-      const SubtaskReport r = execute_subtask(
+      const SubtaskResult r = execute_subtask(
           mock, *executor, control_plan().subtasks[static_cast<std::size_t>(subtask)], subtask, settings, &trace);
       INFO("case " << c << " (" << (c < kFaultKindCount ? to_string(static_cast<FaultKind>(c)) : "motion") << ") seed "
                    << seed << ": fault " << f.start_s << " to " << f.end_s << " s, magnitude " << f.magnitude

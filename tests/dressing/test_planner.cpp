@@ -45,8 +45,8 @@ namespace {
 PlannerProblem default_problem() { return planner_problem(default_profile()); }
 
 // A budget small enough for debug and sanitizer builds.
-PlannerBudget tiny_budget() {
-  PlannerBudget b = PlannerBudget::fast();
+PlannerOptions tiny_budget() {
+  PlannerOptions b = PlannerOptions::fast();
   b.name = "tiny";
   b.grid_step = deg(10);
   b.arm_population = 4;
@@ -193,7 +193,7 @@ TEST_CASE("dressing: the stretch anchor follows the dressing order", "[dressing]
 TEST_CASE("dressing: plans are identical for any thread count and repeated runs", "[dressing]") {
   PlannerProblem p = default_problem();
   p.sequences = {{{Side::Left, SubtaskKind::WholeArm}, {Side::Right, SubtaskKind::WholeArm}}};
-  const PlannerBudget budget = tiny_budget();
+  const PlannerOptions budget = tiny_budget();
   const Plan serial = plan_dressing(p, budget);
   ThreadPool pool(2);
   int reports = 0;
@@ -223,7 +223,7 @@ TEST_CASE("dressing: plans are identical for any thread count and repeated runs"
 
 TEST_CASE("dressing: the planner's levels run one at a time compose into plan_subtask", "[dressing]") {
   const PlannerProblem p = default_problem();
-  const PlannerBudget budget = tiny_budget();
+  const PlannerOptions budget = tiny_budget();
   const Subtask subtask{Side::Left, SubtaskKind::Forearm};
   const SubtaskPlan whole = plan_subtask(p, subtask, std::nullopt, budget);
   REQUIRE(whole.grid_feasible > 0);
@@ -265,34 +265,35 @@ TEST_CASE("dressing: the planner's levels run one at a time compose into plan_su
 
 TEST_CASE("dressing: planner input validation names the field", "[dressing]") {
   using toorad::test::invalid_argument_message;
-  PlannerBudget b = PlannerBudget::fast();
+  PlannerOptions b = PlannerOptions::fast();
   b.arm_population = 1;
-  CHECK(invalid_argument_message([&] { validate_planner_budget(b); }).find("PlannerBudget.arm_population = 1") !=
+  CHECK(invalid_argument_message([&] { validate_planner_options(b); }).find("PlannerOptions.arm_population = 1") !=
         std::string::npos);
-  b = PlannerBudget::fast();
+  b = PlannerOptions::fast();
   b.search.sigma[2] = 0;
-  CHECK(invalid_argument_message([&] { validate_planner_budget(b); }).find("RobotSearchOptions.sigma[2] = 0") !=
+  CHECK(invalid_argument_message([&] { validate_planner_options(b); }).find("RobotSearchOptions.sigma[2] = 0") !=
         std::string::npos);
-  b = PlannerBudget::fast();
+  b = PlannerOptions::fast();
   b.arm_stopping.max_std = 0;
-  CHECK(invalid_argument_message([&] { validate_planner_budget(b); }).find("PlannerBudget.arm_stopping.max_std = 0") !=
-        std::string::npos);
-  b = PlannerBudget::fast();
+  CHECK(invalid_argument_message([&] {
+          validate_planner_options(b);
+        }).find("PlannerOptions.arm_stopping.max_std = 0") != std::string::npos);
+  b = PlannerOptions::fast();
   b.search.stopping.tol_x = -1;
   CHECK(invalid_argument_message([&] {
-          validate_planner_budget(b);
+          validate_planner_options(b);
         }).find("RobotSearchOptions.stopping.tol_x = -1: must be finite and >= 0") != std::string::npos);
-  b = PlannerBudget::fast();
+  b = PlannerOptions::fast();
   b.refinement_sampling.per_limb_segment = 0;
-  CHECK(invalid_argument_message([&] { validate_planner_budget(b); }).find("GoalSampling.per_limb_segment = 0") !=
+  CHECK(invalid_argument_message([&] { validate_planner_options(b); }).find("GoalSampling.per_limb_segment = 0") !=
         std::string::npos);
   PlannerProblem p = default_problem();
   p.sequences.clear();
   CHECK(invalid_argument_message([&] {
-          plan_dressing(p, PlannerBudget::fast());
+          plan_dressing(p, PlannerOptions::fast());
         }).find("PlannerProblem.sequences is empty") != std::string::npos);
   // The paper's numbers.
-  const PlannerBudget paper = PlannerBudget::paper();
+  const PlannerOptions paper = PlannerOptions::paper();
   CHECK(paper.arm_population == 20);
   CHECK(paper.arm_iterations == 50);
   CHECK(paper.search.population == 20);

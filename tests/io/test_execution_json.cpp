@@ -58,7 +58,7 @@ TEST_CASE("io: a bad fault file names the field", "[io]") {
 }
 
 TEST_CASE("io: the execution report sums the subtasks", "[io]") {
-  SubtaskReport a;
+  SubtaskResult a;
   a.success = true;
   a.stop_reason = StopReason::Completed;
   a.duration_s = 10;
@@ -66,7 +66,7 @@ TEST_CASE("io: the execution report sums the subtasks", "[io]") {
   a.peak_force_n = 3;
   a.min_distance_m = 0.04;
   a.max_distance_m = 0.06;
-  SubtaskReport b = a;
+  SubtaskResult b = a;
   b.success = false;
   b.stop_reason = StopReason::ForceLimit;
   b.duration_s = 4;

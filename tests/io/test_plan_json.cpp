@@ -24,7 +24,7 @@ const Plan& small_plan() {
   static const Plan plan = [] {
     PlannerProblem p = planner_problem(default_profile());
     p.sequences = {{{Side::Left, SubtaskKind::WholeArm}}};
-    PlannerBudget b = PlannerBudget::fast();
+    PlannerOptions b = PlannerOptions::fast();
     b.grid_step = 10 * toorad::kPi / 180;
     b.seeds.k = 1;
     return plan_dressing(p, b);

@@ -28,7 +28,7 @@ TEST_CASE("viz: the execution plot is well-formed SVG with a line per series", "
     r.true_distance_m = 0.05;
     r.true_force_n = 1.0;
   }
-  SubtaskReport report;
+  SubtaskResult report;
   report.success = false;
   report.stop_reason = StopReason::ForceLimit;
   report.duration_s = 1.95;

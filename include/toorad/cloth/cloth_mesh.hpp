@@ -12,7 +12,7 @@
 namespace toorad {
 
 /// A cloth at rest. The simulation's frame is the frame of `positions` (W for the sleeve; keep the
-/// origin near the cloth in float, see ClothParameters).
+/// origin near the cloth in float, see ClothOptions).
 template <class Scalar>
 struct ClothMesh {
   /// Rest positions, 3 × n [m]. Edge lengths at rest are the stretch constraints' rest lengths.

@@ -22,21 +22,21 @@ namespace toorad {
 /// particles per ring (the rim's resolution sets how much of the jaw's arc the gripped particles
 /// span, which the outcomes at steep forearms depend on).
 template <class Scalar>
-struct SleeveParameters {
-  Scalar armhole_perimeter = Scalar(0.70);          ///< leading opening, gripped [m]
-  Scalar cuff_perimeter = Scalar(0.40);             ///< trailing opening [m]
-  Scalar length = Scalar(0.45);                     ///< armhole → cuff along the seam [m]
-  int around = 46;                                  ///< particles per ring, even, ≥ 8 (1,150 particles in all)
-  int rings = 25;                                   ///< rings from armhole to cuff, ≥ 2
-  Scalar mass = Scalar(0.05);                       ///< [kg]
-  Scalar jaw_width = Scalar(0.16);                  ///< grip footprint along the rim, centred on the top [m]
-  Scalar jaw_depth = Scalar(0.015);                 ///< grip footprint from the rim along the sleeve [m]
-  ClothParameters<Scalar> cloth = default_cloth();  ///< material and solver
+struct SleeveOptions {
+  Scalar armhole_perimeter = Scalar(0.70);       ///< leading opening, gripped [m]
+  Scalar cuff_perimeter = Scalar(0.40);          ///< trailing opening [m]
+  Scalar length = Scalar(0.45);                  ///< armhole → cuff along the seam [m]
+  int around = 46;                               ///< particles per ring, even, ≥ 8 (1,150 particles in all)
+  int rings = 25;                                ///< rings from armhole to cuff, ≥ 2
+  Scalar mass = Scalar(0.05);                    ///< [kg]
+  Scalar jaw_width = Scalar(0.16);               ///< grip footprint along the rim, centred on the top [m]
+  Scalar jaw_depth = Scalar(0.015);              ///< grip footprint from the rim along the sleeve [m]
+  ClothOptions<Scalar> cloth = default_cloth();  ///< material and solver
 
   /// The calibrated material: inextensible with tethers, limp (bending stiffness 1e-6 N m), light
   /// air damping, friction μ = 0.1 against skin, 60 frames/s × 15 substeps.
-  static ClothParameters<Scalar> default_cloth() {
-    ClothParameters<Scalar> p;
+  static ClothOptions<Scalar> default_cloth() {
+    ClothOptions<Scalar> p;
     p.substeps = 15;
     p.bending_compliance = Scalar(1e6);
     p.damping = Scalar(1);
@@ -70,20 +70,19 @@ struct SleeveMesh {
 ///         small `around`, or rings < 2.
 /// Allocation: the mesh. Complexity: O(around · rings).
 template <class Scalar>
-SleeveMesh<Scalar> make_sleeve(const SleeveParameters<Scalar>& p) {
+SleeveMesh<Scalar> make_sleeve(const SleeveOptions<Scalar>& p) {
   auto positive = [](Scalar value, const char* field) {
-    TOORAD_CHECK(std::isfinite(value) && value > 0, "SleeveParameters.", field, " = ", value,
-                 ": must be finite and > 0");
+    TOORAD_CHECK(std::isfinite(value) && value > 0, "SleeveOptions.", field, " = ", value, ": must be finite and > 0");
   };
   positive(p.armhole_perimeter, "armhole_perimeter");
   positive(p.cuff_perimeter, "cuff_perimeter");
   positive(p.length, "length");
   positive(p.mass, "mass");
   positive(p.jaw_width, "jaw_width");
-  TOORAD_CHECK(std::isfinite(p.jaw_depth) && p.jaw_depth >= 0, "SleeveParameters.jaw_depth = ", p.jaw_depth,
+  TOORAD_CHECK(std::isfinite(p.jaw_depth) && p.jaw_depth >= 0, "SleeveOptions.jaw_depth = ", p.jaw_depth,
                ": must be finite and >= 0");
-  TOORAD_CHECK(p.around >= 8 && p.around % 2 == 0, "SleeveParameters.around = ", p.around, ": must be even and >= 8");
-  TOORAD_CHECK(p.rings >= 2, "SleeveParameters.rings = ", p.rings, ": must be >= 2");
+  TOORAD_CHECK(p.around >= 8 && p.around % 2 == 0, "SleeveOptions.around = ", p.around, ": must be even and >= 8");
+  TOORAD_CHECK(p.rings >= 2, "SleeveOptions.rings = ", p.rings, ": must be >= 2");
   const Scalar pi = Scalar(3.14159265358979323846);
   const int n = p.around, half = p.around / 2;
   SleeveMesh<Scalar> sleeve;

@@ -57,7 +57,7 @@ namespace toorad {
 
 /// Solver and material parameters. Defaults: a light woven fabric at 60 frames/s × 20 substeps.
 template <class Scalar>
-struct ClothParameters {
+struct ClothOptions {
   Scalar frame_dt = Scalar(1) / Scalar(60);                      ///< [s] time advanced by one step(), > 0
   int substeps = 20;                                             ///< substeps per frame, ≥ 1
   int iterations = 1;                                            ///< Gauss-Seidel sweeps per substep, ≥ 1
@@ -98,10 +98,10 @@ class ClothModel {
   /// Allocation: O(particles · (tethers_per_particle + 6) + gripped · particles) at construction.
   /// Complexity: O(gripped · edges · log particles) (one Dijkstra per gripped particle for the
   /// tethers' geodesic lengths) + O(constraints · colours) for the colouring.
-  ClothModel(const ClothMesh<Scalar>& mesh, const ClothParameters<Scalar>& parameters);
+  ClothModel(const ClothMesh<Scalar>& mesh, const ClothOptions<Scalar>& parameters);
 
   int particle_count() const noexcept { return n_; }
-  const ClothParameters<Scalar>& parameters() const noexcept { return parameters_; }
+  const ClothOptions<Scalar>& parameters() const noexcept { return parameters_; }
   /// Rest positions, 3 × n [m].
   const Eigen::Matrix<Scalar, 3, Eigen::Dynamic>& rest_positions() const noexcept { return rest_; }
   /// 1/m per particle [1/kg]; 0 for gripped particles.
@@ -141,7 +141,7 @@ class ClothModel {
   void build_tethers(const std::vector<std::array<int, 2>>& edges);
 
   int n_ = 0;
-  ClothParameters<Scalar> parameters_;
+  ClothOptions<Scalar> parameters_;
   Eigen::Matrix<Scalar, 3, Eigen::Dynamic> rest_;
   std::vector<Scalar> inverse_mass_, mass_;
   std::vector<int> gripped_;
@@ -309,28 +309,27 @@ Scalar cotangent(const Vec<Scalar, 3>& a, const Vec<Scalar, 3>& b) noexcept {
 }  // namespace detail
 
 template <class Scalar>
-ClothModel<Scalar>::ClothModel(const ClothMesh<Scalar>& mesh, const ClothParameters<Scalar>& parameters)
+ClothModel<Scalar>::ClothModel(const ClothMesh<Scalar>& mesh, const ClothOptions<Scalar>& parameters)
     : n_(static_cast<int>(mesh.positions.cols())), parameters_(parameters), rest_(mesh.positions) {
-  const ClothParameters<Scalar>& p = parameters;
-  TOORAD_CHECK(std::isfinite(p.frame_dt) && p.frame_dt > 0, "ClothParameters.frame_dt = ", p.frame_dt,
+  const ClothOptions<Scalar>& p = parameters;
+  TOORAD_CHECK(std::isfinite(p.frame_dt) && p.frame_dt > 0, "ClothOptions.frame_dt = ", p.frame_dt,
                ": must be finite and > 0");
-  TOORAD_CHECK(p.substeps >= 1, "ClothParameters.substeps = ", p.substeps, ": must be >= 1");
-  TOORAD_CHECK(p.iterations >= 1, "ClothParameters.iterations = ", p.iterations, ": must be >= 1");
-  TOORAD_CHECK(p.gravity.allFinite(), "ClothParameters.gravity must be finite");
+  TOORAD_CHECK(p.substeps >= 1, "ClothOptions.substeps = ", p.substeps, ": must be >= 1");
+  TOORAD_CHECK(p.iterations >= 1, "ClothOptions.iterations = ", p.iterations, ": must be >= 1");
+  TOORAD_CHECK(p.gravity.allFinite(), "ClothOptions.gravity must be finite");
   auto check_non_negative = [](Scalar value, const char* field) {
-    TOORAD_CHECK(std::isfinite(value) && value >= 0, "ClothParameters.", field, " = ", value,
-                 ": must be finite and >= 0");
+    TOORAD_CHECK(std::isfinite(value) && value >= 0, "ClothOptions.", field, " = ", value, ": must be finite and >= 0");
   };
   check_non_negative(p.stretch_compliance, "stretch_compliance");
   TOORAD_CHECK(!std::isnan(p.bending_compliance) && p.bending_compliance >= 0,
-               "ClothParameters.bending_compliance = ", p.bending_compliance, ": must be >= 0 (+inf: no bending)");
+               "ClothOptions.bending_compliance = ", p.bending_compliance, ": must be >= 0 (+inf: no bending)");
   check_non_negative(p.damping, "damping");
   check_non_negative(p.static_friction, "static_friction");
   check_non_negative(p.kinetic_friction, "kinetic_friction");
   check_non_negative(p.thickness, "thickness");
-  TOORAD_CHECK(p.tethers_per_particle >= 0, "ClothParameters.tethers_per_particle = ", p.tethers_per_particle,
+  TOORAD_CHECK(p.tethers_per_particle >= 0, "ClothOptions.tethers_per_particle = ", p.tethers_per_particle,
                ": must be >= 0");
-  TOORAD_CHECK(std::isfinite(p.tether_slack) && p.tether_slack >= 1, "ClothParameters.tether_slack = ", p.tether_slack,
+  TOORAD_CHECK(std::isfinite(p.tether_slack) && p.tether_slack >= 1, "ClothOptions.tether_slack = ", p.tether_slack,
                ": must be finite and >= 1");
   TOORAD_CHECK(n_ >= 1, "ClothMesh.positions: no particles");
   TOORAD_CHECK(rest_.allFinite(), "ClothMesh.positions: must be finite");
@@ -617,7 +616,7 @@ ClothData<Scalar>::ClothData(const ClothModel<Scalar>& model, int max_colliders)
 template <class Scalar>
 void step(const ClothModel<Scalar>& model, ClothData<Scalar>& data, const Iso3<Scalar>& X_WT_end) noexcept {
   using V3 = Vec<Scalar, 3>;
-  const ClothParameters<Scalar>& prm = model.parameters_;
+  const ClothOptions<Scalar>& prm = model.parameters_;
   const int n = model.n_;
   TOORAD_ASSERT(data.x.size() == static_cast<std::size_t>(n) &&
                 data.lambda_distance_.size() == model.distance_rest_.size() &&

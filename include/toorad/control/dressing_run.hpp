@@ -59,7 +59,7 @@ struct TickRecord {
 };
 
 /// The outcome of one subtask.
-struct SubtaskReport {
+struct SubtaskResult {
   bool success = false;
   StopReason stop_reason = StopReason::None;
   double duration_s = 0;         ///< start → end
@@ -87,7 +87,7 @@ struct SubtaskReport {
 /// record per tick; its capacity is reserved before the loop, so the loop itself never allocates.
 /// @throws InvalidArgument from validate_run_options, or if the executor has no goals or the
 ///         hardware refuses to configure or activate.
-inline SubtaskReport run_subtask(HardwareComponent& hardware, DressingExecutor& executor, const RunOptions& options,
+inline SubtaskResult run_subtask(HardwareComponent& hardware, DressingExecutor& executor, const RunOptions& options,
                                  std::vector<TickRecord>* trace = nullptr, const GroundTruthSource* truth = nullptr) {
   validate_run_options(options);
   TOORAD_CHECK(executor.phase() == ExecutorPhase::WaitingForTrigger, "run_subtask: start() the executor first");
@@ -104,7 +104,7 @@ inline SubtaskReport run_subtask(HardwareComponent& hardware, DressingExecutor& 
   const FaultPlan& faults = options.clock_faults;
   const double limit = executor.options().force_limit_n;
   Rng jitter_rng(options.seed, 3);
-  SubtaskReport report;
+  SubtaskResult report;
   report.goal_count = executor.goal_count();
   State state;
   Command command;

@@ -36,7 +36,7 @@
 namespace toorad {
 
 /// The mock's physical parameters (not the scenario).
-struct MockPr2Config {
+struct MockPr2Options {
   CapacitiveModel capacitive;
   /// The capacitive electrode and the point where the gown is held, in r_gripper_tool_frame G [m]
   /// (the sleeve tool frame's origin, TrajectoryPolicy::p_GT).
@@ -51,10 +51,10 @@ struct MockPr2Config {
 };
 
 /// @throws InvalidArgument naming the field unless every value is finite and physically valid.
-inline void validate_mock_pr2_config(const MockPr2Config& o) {
+inline void validate_mock_pr2_options(const MockPr2Options& o) {
   validate_capacitive_model(o.capacitive);
-  TOORAD_CHECK(o.p_GS.allFinite(), "MockPr2Config.p_GS: must be finite");
-  const char* owner = "MockPr2Config";
+  TOORAD_CHECK(o.p_GS.allFinite(), "MockPr2Options.p_GS: must be finite");
+  const char* owner = "MockPr2Options";
   check_positive(owner, "tool_radius_m", o.tool_radius_m);
   check_positive(owner, "contact_stiffness", o.contact_stiffness);
   check_positive(owner, "drag_full_speed", o.drag_full_speed);
@@ -100,10 +100,10 @@ struct MockTruth {
 /// The mock robot (see the file comment).
 class MockPr2 final : public SystemInterface, public GroundTruthSource {
  public:
-  /// @throws InvalidArgument from validate_mock_pr2_config.
-  MockPr2(const Pr2Model<double>& robot, const HumanModel<double>& human, const MockPr2Config& config = {})
+  /// @throws InvalidArgument from validate_mock_pr2_options.
+  MockPr2(const Pr2Model<double>& robot, const HumanModel<double>& human, const MockPr2Options& config = {})
       : robot_(robot), human_(human), config_(config) {
-    validate_mock_pr2_config(config);
+    validate_mock_pr2_options(config);
   }
 
   /// Sets up the next subtask (unconfigured or inactive only).
@@ -385,7 +385,7 @@ class MockPr2 final : public SystemInterface, public GroundTruthSource {
 
   Pr2Model<double> robot_;
   HumanModel<double> human_;
-  MockPr2Config config_;
+  MockPr2Options config_;
   MockScenario scenario_;
   PersonMotion motion_{PersonMotionOptions{}, 1};
   bool powered_ = false;  ///< between on_activate and on_deactivate / on_error

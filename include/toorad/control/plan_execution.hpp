@@ -3,7 +3,7 @@
 /// From a plan to runs on the mock PR2: the goals in base_footprint, the mock's scenario (the
 /// plan's base, spine, first joint vector and arm configuration, the person's motion and the
 /// faults), execute_subtask() that runs one subtask, and execute_plan() that runs them all and
-/// sums them up in an ExecutionReport.
+/// sums them up in an ExecutionResult.
 
 #include <algorithm>
 #include <cmath>
@@ -34,7 +34,7 @@ inline std::vector<Iso3<double>> gripper_goals_in_base(const ExecutableSubtask& 
 }
 
 /// How a planned subtask is run.
-struct ExecutionSettings {
+struct ExecutionOptions {
   PersonMotionOptions motion;  ///< the person's arm motion
   FaultPlan faults;            ///< what goes wrong
   std::uint64_t seed = 1;      ///< the motion's, the sensors' and the clock's streams derive from it
@@ -50,7 +50,7 @@ inline std::uint64_t subtask_stream_seed(std::uint64_t seed, int index, std::uin
 
 /// The mock's scenario for subtask `index` of a plan.
 /// @throws InvalidArgument if the plan has no joint vector for the first goal.
-inline MockScenario mock_scenario(const ExecutableSubtask& s, int index, const ExecutionSettings& settings) {
+inline MockScenario mock_scenario(const ExecutableSubtask& s, int index, const ExecutionOptions& settings) {
   TOORAD_CHECK(!s.joint_path.empty(), "subtask ", to_string(s.subtask), ": the plan has no joint path to start from");
   MockScenario scenario;
   scenario.robot = s.robot;
@@ -67,8 +67,8 @@ inline MockScenario mock_scenario(const ExecutableSubtask& s, int index, const E
 /// Runs subtask `index` of a plan on `mock` with `executor` (see run_subtask).
 /// @throws InvalidArgument from mock_scenario, MockPr2::set_scenario, DressingExecutor::start or
 ///         run_subtask.
-inline SubtaskReport execute_subtask(MockPr2& mock, DressingExecutor& executor, const ExecutableSubtask& s, int index,
-                                     const ExecutionSettings& settings, std::vector<TickRecord>* trace = nullptr) {
+inline SubtaskResult execute_subtask(MockPr2& mock, DressingExecutor& executor, const ExecutableSubtask& s, int index,
+                                     const ExecutionOptions& settings, std::vector<TickRecord>* trace = nullptr) {
   mock.set_scenario(mock_scenario(s, index, settings));
   executor.start(gripper_goals_in_base(s), s.joint_path);
   RunOptions run = settings.run;
@@ -81,11 +81,11 @@ inline SubtaskReport execute_subtask(MockPr2& mock, DressingExecutor& executor, 
 /// One executed subtask.
 struct ExecutedSubtask {
   Subtask subtask;
-  SubtaskReport report;
+  SubtaskResult report;
 };
 
 /// The outcome of a whole plan's execution: every subtask's report, and the run as a whole.
-struct ExecutionReport {
+struct ExecutionResult {
   std::vector<ExecutedSubtask> subtasks;
   bool success = false;                       ///< every subtask succeeded (false when there are none)
   StopReason stop_reason = StopReason::None;  ///< the first failed subtask's, Completed on success
@@ -96,15 +96,15 @@ struct ExecutionReport {
   double max_distance_m = kNaN;               ///< tracking, over every subtask (NaN: none)
 };
 
-/// The report of `subtasks` run in order (see ExecutionReport).
+/// The report of `subtasks` run in order (see ExecutionResult).
 /// Allocation: the copy of `subtasks`. Complexity: O(subtasks).
-inline ExecutionReport summarize_execution(std::vector<ExecutedSubtask> subtasks) {
-  ExecutionReport out;
+inline ExecutionResult summarize_execution(std::vector<ExecutedSubtask> subtasks) {
+  ExecutionResult out;
   out.success = !subtasks.empty();
   out.stop_reason = subtasks.empty() ? StopReason::None : StopReason::Completed;
   double min_d = std::numeric_limits<double>::infinity(), max_d = -std::numeric_limits<double>::infinity();
   for (const ExecutedSubtask& run : subtasks) {
-    const SubtaskReport& r = run.report;
+    const SubtaskResult& r = run.report;
     if (!r.success && out.success) out.stop_reason = r.stop_reason;
     out.success = out.success && r.success;
     out.duration_s += r.duration_s;
@@ -125,8 +125,8 @@ inline ExecutionReport summarize_execution(std::vector<ExecutedSubtask> subtasks
 /// dressed arm after arm. `traces`, if given, gets one trace per subtask.
 /// @throws InvalidArgument if the plan is not feasible or has no subtasks, or from
 ///         execute_subtask.
-inline ExecutionReport execute_plan(const ExecutablePlan& plan, MockPr2& mock, DressingExecutor& executor,
-                                    const ExecutionSettings& settings,
+inline ExecutionResult execute_plan(const ExecutablePlan& plan, MockPr2& mock, DressingExecutor& executor,
+                                    const ExecutionOptions& settings,
                                     std::vector<std::vector<TickRecord>>* traces = nullptr) {
   TOORAD_CHECK(plan.feasible && !plan.subtasks.empty(), "execute_plan: the plan (", plan.profile,
                ") holds no feasible plan: nothing to execute");

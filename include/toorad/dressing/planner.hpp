@@ -56,7 +56,7 @@ namespace toorad {
 
 /// Every number the planner's levels use. `paper()` is the paper's budget exactly; `fast()` a small
 /// one for tests and quick looks. Any field may be overridden.
-struct PlannerBudget {
+struct PlannerOptions {
   std::string name = "paper";
   double grid_step = 2.5 * kPi / 180;  ///< [rad]
   SeedOptions seeds;                   ///< K = 3
@@ -78,11 +78,11 @@ struct PlannerBudget {
     return o;
   }
   /// The paper's numbers (docs/dressing.md).
-  static PlannerBudget paper() { return PlannerBudget{}; }
+  static PlannerOptions paper() { return PlannerOptions{}; }
   /// A quick budget: 5° grid, 6 × 5 arm candidates per seed, 8 × 6 robot candidates per seed, a
   /// 20-iteration refinement.
-  static PlannerBudget fast() {
-    PlannerBudget b;
+  static PlannerOptions fast() {
+    PlannerOptions b;
     b.name = "fast";
     b.grid_step = 5 * kPi / 180;
     b.arm_population = 6;
@@ -96,19 +96,19 @@ struct PlannerBudget {
 };
 
 /// @throws InvalidArgument naming the field.
-inline void validate_planner_budget(const PlannerBudget& b) {
-  TOORAD_CHECK(std::isfinite(b.grid_step) && b.grid_step >= 0.1 * kPi / 180, "PlannerBudget.grid_step = ", b.grid_step,
+inline void validate_planner_options(const PlannerOptions& b) {
+  TOORAD_CHECK(std::isfinite(b.grid_step) && b.grid_step >= 0.1 * kPi / 180, "PlannerOptions.grid_step = ", b.grid_step,
                ": must be finite and >= 0.1 degrees");
-  TOORAD_CHECK(b.seeds.k >= 1, "PlannerBudget.seeds.k = ", b.seeds.k, ": must be >= 1");
-  TOORAD_CHECK(b.arm_population >= 2 && b.arm_population <= 1000, "PlannerBudget.arm_population = ", b.arm_population,
+  TOORAD_CHECK(b.seeds.k >= 1, "PlannerOptions.seeds.k = ", b.seeds.k, ": must be >= 1");
+  TOORAD_CHECK(b.arm_population >= 2 && b.arm_population <= 1000, "PlannerOptions.arm_population = ", b.arm_population,
                ": must be in [2, 1000]");
-  TOORAD_CHECK(b.arm_iterations >= 1 && b.arm_iterations <= 100000, "PlannerBudget.arm_iterations = ", b.arm_iterations,
-               ": must be in [1, 100000]");
-  TOORAD_CHECK(std::isfinite(b.arm_sigma) && b.arm_sigma > 0, "PlannerBudget.arm_sigma = ", b.arm_sigma,
+  TOORAD_CHECK(b.arm_iterations >= 1 && b.arm_iterations <= 100000,
+               "PlannerOptions.arm_iterations = ", b.arm_iterations, ": must be in [1, 100000]");
+  TOORAD_CHECK(std::isfinite(b.arm_sigma) && b.arm_sigma > 0, "PlannerOptions.arm_sigma = ", b.arm_sigma,
                ": must be finite and > 0");
   TOORAD_CHECK(std::isfinite(b.arm_c_mean) && b.arm_c_mean > 0 && b.arm_c_mean <= 1,
-               "PlannerBudget.arm_c_mean = ", b.arm_c_mean, ": must be in (0, 1]");
-  validate_search_stopping(b.arm_stopping, "PlannerBudget.arm_stopping");
+               "PlannerOptions.arm_c_mean = ", b.arm_c_mean, ": must be in (0, 1]");
+  validate_search_stopping(b.arm_stopping, "PlannerOptions.arm_stopping");
   validate_robot_search(b.search);
   validate_robot_search(b.refinement);
   validate_goal_sampling(b.sampling);
@@ -212,7 +212,7 @@ inline ArmFeasibilityContext<double> subtask_feasibility_context(const PlannerPr
 /// the K-means seeds. Sets the plan's grid counts, seeds and seconds_grid.
 /// @return false, with plan.reason, when no grid point is feasible.
 inline bool plan_grid_and_seeds(const PlannerProblem& p, const ArmFeasibilityContext<double>& ctx,
-                                const PlannerBudget& budget, SubtaskPlan& plan, ThreadPool* pool = nullptr,
+                                const PlannerOptions& budget, SubtaskPlan& plan, ThreadPool* pool = nullptr,
                                 const ProgressCallback& progress = {}) {
   const auto t0 = std::chrono::steady_clock::now();
   const ArmGrid<double> grid = make_arm_grid(ctx.rom->lower, ctx.rom->upper, budget.grid_step);
@@ -243,7 +243,7 @@ inline bool plan_grid_and_seeds(const PlannerProblem& p, const ArmFeasibilityCon
 /// thread count.
 /// @return false, with plan.reason, when no candidate passed the person's checks.
 inline bool optimize_arm_configuration(const PlannerProblem& p, const ArmFeasibilityContext<double>& ctx,
-                                       const DressingScene<double>& scene, const PlannerBudget& budget,
+                                       const DressingScene<double>& scene, const PlannerOptions& budget,
                                        SubtaskPlan& plan, ThreadPool* pool = nullptr,
                                        const ProgressCallback& progress = {}) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -300,7 +300,7 @@ inline bool optimize_arm_configuration(const PlannerProblem& p, const ArmFeasibi
 /// objective, the goals, the joint path and whether the plan is complete (with plan.reason when
 /// not).
 inline void refine_subtask_plan(const PlannerProblem& p, const ArmFeasibilityContext<double>& ctx,
-                                const DressingScene<double>& scene, const PlannerBudget& budget, SubtaskPlan& plan,
+                                const DressingScene<double>& scene, const PlannerOptions& budget, SubtaskPlan& plan,
                                 const ProgressCallback& progress = {}) {
   const auto t0 = std::chrono::steady_clock::now();
   RobotSearchOptions<double> refine = budget.refinement;
@@ -336,9 +336,9 @@ inline void refine_subtask_plan(const PlannerProblem& p, const ArmFeasibilityCon
 /// first that finds nothing.
 /// @throws InvalidArgument for an invalid budget or problem.
 inline SubtaskPlan plan_subtask(const PlannerProblem& p, const Subtask& subtask,
-                                const std::optional<Vec<double, 3>>& anchor, const PlannerBudget& budget,
+                                const std::optional<Vec<double, 3>>& anchor, const PlannerOptions& budget,
                                 ThreadPool* pool = nullptr, const ProgressCallback& progress = {}) {
-  validate_planner_budget(budget);
+  validate_planner_options(budget);
   SubtaskPlan plan;
   plan.subtask = subtask;
   plan.stretch_anchor = anchor;
@@ -354,9 +354,9 @@ inline SubtaskPlan plan_subtask(const PlannerProblem& p, const Subtask& subtask,
 /// part, anchor) is planned once and shared between the sequences that contain it.
 /// @throws InvalidArgument for an invalid budget or problem (no sequences, a sequence dressing an
 ///         arm twice, …).
-inline Plan plan_dressing(const PlannerProblem& p, const PlannerBudget& budget, ThreadPool* pool = nullptr,
+inline Plan plan_dressing(const PlannerProblem& p, const PlannerOptions& budget, ThreadPool* pool = nullptr,
                           const ProgressCallback& progress = {}) {
-  validate_planner_budget(budget);
+  validate_planner_options(budget);
   TOORAD_CHECK(!p.sequences.empty(), "PlannerProblem.sequences is empty");
   for (std::size_t s = 0; s < p.sequences.size(); ++s)
     TOORAD_CHECK(!p.sequences[s].empty(), "PlannerProblem.sequences[", s, "] is empty");

@@ -36,7 +36,7 @@ namespace toorad {
 
 /// The CMA-ES stopping rules of TOORAD's two searches, the arm level's and the robot level's (the
 /// authors' settings for both; with the paper's iteration budgets they rarely act). One definition,
-/// held by PlannerBudget::arm_stopping and RobotSearchOptions::stopping.
+/// held by PlannerOptions::arm_stopping and RobotSearchOptions::stopping.
 template <class Scalar>
 struct SearchStopping {
   Scalar tol_fun = Scalar(1e-3);        ///< CmaesOptions::tol_fun

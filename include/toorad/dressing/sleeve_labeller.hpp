@@ -83,7 +83,7 @@ class SleeveLabeller {
   ///         options, policy) naming the field.
   SleeveLabeller(const HumanModel<Scalar>& human, const RangeOfMotion<Scalar>& rom,
                  std::optional<Wheelchair<Scalar>> wheelchair, Side side, SubtaskKind kind,
-                 const SleeveParameters<Scalar>& sleeve = SleeveParameters<Scalar>{},
+                 const SleeveOptions<Scalar>& sleeve = SleeveOptions<Scalar>{},
                  const SleeveTrialOptions<Scalar>& trial = SleeveTrialOptions<Scalar>{},
                  const ArmFeasibilityOptions<Scalar>& checks = ArmFeasibilityOptions<Scalar>{})
       : human_(human),

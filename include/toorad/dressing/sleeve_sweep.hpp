@@ -74,7 +74,7 @@ inline std::vector<SleeveSweepTrial> run_sleeve_sweep(const std::vector<double>&
   for (double angle : angles_deg)
     TOORAD_CHECK(std::isfinite(angle) && std::abs(angle) < 90, "run_sleeve_sweep: angle ", angle,
                  " deg: must be in (-90, 90)");
-  const SleeveParameters<double> parameters;
+  const SleeveOptions<double> parameters;
   const auto sleeve = make_sleeve(parameters);
   const ClothModel<double> model(sleeve.mesh, parameters.cloth);
   std::vector<SleeveSweepTrial> trials;

@@ -89,11 +89,11 @@ inline nlohmann::ordered_json number_or_null(double v) {
 /// The report's JSON (see the file comment): `report` as it is, with `info`; a run without
 /// subtasks has the stop reason "no_subtasks".
 /// Allocation: the document. Complexity: O(subtasks).
-inline nlohmann::ordered_json write_execution_report(const ExecutionReport& report, const ExecutionInfo& info) {
+inline nlohmann::ordered_json write_execution_report(const ExecutionResult& report, const ExecutionInfo& info) {
   using nlohmann::ordered_json;
   ordered_json subtasks = ordered_json::array();
   for (const ExecutedSubtask& run : report.subtasks) {
-    const SubtaskReport& r = run.report;
+    const SubtaskResult& r = run.report;
     subtasks.push_back(ordered_json{{"name", to_string(run.subtask)},
                                     {"success", r.success},
                                     {"stop_reason", to_string(r.stop_reason)},

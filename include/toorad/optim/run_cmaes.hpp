@@ -1,7 +1,9 @@
 #pragma once
 /// @file
-/// The ask/tell loop of CMA-ES, written once: every search in toorad (the arm level, the robot
-/// level, the tests) runs its Cmaes through run_cmaes with a per-slot evaluator.
+/// The ask/tell loop of CMA-ES for searches that own their Cmaes (planner levels keep one per
+/// workspace and reset it per seed): TOORAD's arm level and robot level both run through
+/// run_cmaes with a per-slot evaluator. cmaes_minimize (cmaes.hpp) is the one-call form for a
+/// plain function.
 
 #include <cstddef>
 #include <utility>

@@ -20,7 +20,7 @@ namespace toorad {
 struct ExecutionPlotRow {
   Subtask subtask;
   const std::vector<TickRecord>* trace = nullptr;
-  SubtaskReport report;
+  SubtaskResult report;
 };
 
 /// What the plot draws against.
@@ -35,7 +35,7 @@ namespace detail {
 inline void execution_panel(SvgWriter& w, double x0, double y0, double width, double height, double t_max, double v_max,
                             const char* title, const std::vector<TickRecord>& trace,
                             double (*reading)(const TickRecord&), double (*truth)(const TickRecord&), double line,
-                            const char* unit, double unit_scale, const SubtaskReport& report) {
+                            const char* unit, double unit_scale, const SubtaskResult& report) {
   auto X = [&](double t) { return x0 + width * t / t_max; };
   auto Y = [&](double v) { return y0 + height * (1 - std::clamp(v, 0.0, v_max) / v_max); };
   w.raw("<rect")
