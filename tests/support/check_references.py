@@ -13,7 +13,9 @@ import os
 import re
 import sys
 
-FORBIDDEN = ("shared/", "toorad-facts", "reference notes", "the issue", "issue's")
+# Phrases (regular expressions) that point at documents kept outside the repository: the shared
+# folder, a "*-facts" sheet, notes of a reference, the issue tracker.
+FORBIDDEN = tuple(re.compile(p) for p in (r"shared/", r"\b\w+-facts\b", r"reference notes", r"the issue", r"issue's"))
 SCANNED_DIRS = ("include", "tests", "examples", "bench", "docs", "cmake", ".ci")
 TEXT_SUFFIXES = (".hpp", ".cpp", ".h", ".py", ".cmake", ".txt", ".md", ".json", ".in", "")
 SKIPPED_DIRS = ("tests/fuzz/corpus", "tests/support/references_fixture", "examples/data/feasibility",
@@ -56,8 +58,9 @@ def problems_in(root, path):
             in_code = not in_code
         if os.path.basename(path) != "check_references.py":
             for phrase in FORBIDDEN:
-                if phrase in line:
-                    yield f"{rel}:{number}: '{phrase}' points at a document outside the repository"
+                found = phrase.search(line)
+                if found:
+                    yield f"{rel}:{number}: '{found.group(0)}' points at a document outside the repository"
         text = URL.sub(" ", line)
         for target in LINK.findall(text) if path.endswith(".md") and not in_code else ():
             if not exists(root, folder, target):

@@ -16,7 +16,7 @@ namespace toorad {
 
 /// Sleeve geometry, grip and material. Lengths in metres. Nobody published the PhysX sleeve's
 /// numbers: the starting values were the authors' "opening is 28 cm long" (a 0.56 m perimeter);
-/// the defaults below are those calibrated against the paper's Fig. 3 (docs/cloth.md, "The
+/// the defaults below are those calibrated against the paper's Fig. 3 (docs/cloth-simulation.md, "The
 /// sleeve"): a 0.70 m armhole held over 0.16 m of its rim (the gripped arc keeps the top of the
 /// opening spread, as the gown's own weight does on the real rig), limp fabric, low friction, 46
 /// particles per ring (the rim's resolution sets how much of the jaw's arc the gripped particles

@@ -2,7 +2,7 @@
 /// @file
 /// Did the sleeve go on? The signals read from a sleeve simulation every frame (does the opening
 /// encircle the arm, how far along the arm has it come compared with the tool) and the rule that
-/// turns a run of them into Success, Caught or Missed (the paper's three outcomes, Fig. 3; docs/cloth.md).
+/// turns a run of them into Success, Caught or Missed (the paper's three outcomes, Fig. 3; docs/cloth-simulation.md).
 
 #include <algorithm>
 #include <cmath>
