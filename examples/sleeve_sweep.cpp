@@ -29,15 +29,16 @@
 
 namespace {
 
+/// A sweep axis: its step and its values (toorad::symmetric_range).
 struct Range {
-  double min, max, step;
-  std::vector<double> values() const { return toorad::symmetric_range(min, max, step); }
+  double step;
+  std::vector<double> values;
 };
 
 struct Arguments {
   std::vector<double> angles_deg = {-40, -30, -20, -10, 0, 10, 20, 30, 40};
-  Range y{-0.2, 0.2, 0.025};
-  Range z{0.0, 0.3, 0.025};
+  Range y{0.025, toorad::symmetric_range(-0.2, 0.2, 0.025)};
+  Range z{0.025, toorad::symmetric_range(0.0, 0.3, 0.025)};
   int threads = 0;
   std::string out;
 };
@@ -54,11 +55,13 @@ Range parse_range(const std::string& text, const std::string& option) {
   const auto a = text.find(':'), b = text.find(':', a == std::string::npos ? a : a + 1);
   if (a == std::string::npos || b == std::string::npos)
     throw toorad::InvalidArgument(option + " '" + text + "': expected MIN:MAX:STEP");
-  const Range r{parse_number(text.substr(0, a), option), parse_number(text.substr(a + 1, b - a - 1), option),
-                parse_number(text.substr(b + 1), option)};
-  if (!(r.step > 0) || r.max < r.min || (r.max - r.min) / r.step > 1000)
-    throw toorad::InvalidArgument(option + " '" + text + "': needs STEP > 0, MAX >= MIN and at most 1001 values");
-  return r;
+  const double min = parse_number(text.substr(0, a), option), max = parse_number(text.substr(a + 1, b - a - 1), option),
+               step = parse_number(text.substr(b + 1), option);
+  try {
+    return Range{step, toorad::symmetric_range(min, max, step)};
+  } catch (const toorad::InvalidArgument& e) {
+    throw toorad::InvalidArgument(option + " '" + text + "': " + e.what());
+  }
 }
 
 Arguments parse(int argc, char** argv) {
@@ -120,7 +123,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "sleeve_sweep: %s\n", e.what());
     return 2;
   }
-  const std::vector<double> ys = args.y.values(), zs = args.z.values();
+  const std::vector<double>& ys = args.y.values;
+  const std::vector<double>& zs = args.z.values;
   const std::size_t total = args.angles_deg.size() * ys.size() * zs.size();
   toorad::ThreadPool pool(args.threads);
   std::fprintf(stderr, "sleeve_sweep: %zu trials (%zu angles x %zu x %zu) on %d threads\n", total,

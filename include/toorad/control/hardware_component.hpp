@@ -23,7 +23,6 @@ class HardwareComponent {
   explicit HardwareComponent(SystemInterface& hardware) noexcept : hardware_(&hardware) {}
 
   LifecycleState state() const noexcept { return state_; }
-  SystemInterface& hardware() const noexcept { return *hardware_; }
 
   CallbackReturn configure() {
     return transition(LifecycleState::Unconfigured, LifecycleState::Inactive, &SystemInterface::on_configure);

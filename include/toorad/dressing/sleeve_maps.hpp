@@ -25,8 +25,6 @@ class SleeveMaps {
   const SleeveMap* get(SubtaskKind kind) const noexcept { return maps_[index(kind)].get(); }
   /// Sets (or with null clears) the map for `kind`.
   void set(SubtaskKind kind, std::shared_ptr<const SleeveMap> map) noexcept { maps_[index(kind)] = std::move(map); }
-  /// Whether no kind has a map.
-  bool empty() const noexcept { return !maps_[0] && !maps_[1] && !maps_[2]; }
 
  private:
   static std::size_t index(SubtaskKind kind) noexcept { return static_cast<std::size_t>(kind); }

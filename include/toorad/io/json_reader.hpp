@@ -96,16 +96,14 @@ class JsonReader {
     throw InvalidArgument(document_ + ": " + (path_.empty() ? std::string() : path_ + ": ") + what);
   }
   const json& node() const noexcept { return node_; }
-  const std::string& path() const noexcept { return path_; }
 
   /// The node must be an object whose keys are all in `allowed`.
   void expect_object(std::initializer_list<std::string_view> allowed) const {
-    expect_object();
-    for (const auto& item : node_.items()) {
-      bool known = false;
-      for (std::string_view key : allowed) known = known || item.key() == key;
-      if (!known) child(item.value(), child_path(item.key())).fail("unknown key");
-    }
+    expect_keys([&](const std::string& key) {
+      for (std::string_view k : allowed)
+        if (key == k) return true;
+      return false;
+    });
   }
   /// The node must be an object.
   void expect_object() const {
@@ -187,13 +185,12 @@ class JsonReader {
   template <class Object, class VisitFields>
   void read_fields(Object& object, VisitFields&& visit_fields,
                    std::initializer_list<std::string_view> extra_keys = {}) const {
-    expect_object();
-    for (const auto& item : node_.items()) {
+    expect_keys([&](const std::string& key) {
       bool known = false;
-      for (std::string_view key : extra_keys) known = known || item.key() == key;
-      visit_fields(object, [&](std::string_view key, const auto&, FieldBounds) { known = known || item.key() == key; });
-      if (!known) child(item.value(), child_path(item.key())).fail("unknown key");
-    }
+      for (std::string_view k : extra_keys) known = known || key == k;
+      visit_fields(object, [&](std::string_view k, const auto&, FieldBounds) { known = known || key == k; });
+      return known;
+    });
     visit_fields(object, [&](std::string_view key, auto& field, FieldBounds bounds) {
       if (!has(key)) return;
       using Field = std::decay_t<decltype(field)>;
@@ -212,6 +209,13 @@ class JsonReader {
     return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
   }
   std::string type_name() const { return node_.is_null() ? "null" : node_.type_name(); }
+  /// The node must be an object, and `known(key)` true for each of its keys ("unknown key").
+  template <class Known>
+  void expect_keys(Known&& known) const {
+    expect_object();
+    for (const auto& item : node_.items())
+      if (!known(item.key())) child(item.value(), child_path(item.key())).fail("unknown key");
+  }
 
   const json& node_;
   std::string path_;

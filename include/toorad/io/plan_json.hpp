@@ -25,7 +25,6 @@
 /// the right arm's 7 joints [rad] (shoulder pan … wrist roll) at each goal, the torso at `spine_m`.
 
 #include <cmath>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +37,7 @@
 #include "toorad/dressing/executable_plan.hpp"
 #include "toorad/dressing/planner.hpp"
 #include "toorad/io/json_reader.hpp"
+#include "toorad/io/profile_json.hpp"
 #include "toorad/robot/robot_placement.hpp"
 
 namespace toorad {
@@ -154,12 +154,6 @@ inline ExecutablePlan parse_plan(const std::string& text, const std::string& doc
   const nlohmann::json json = detail::parse_json_text(text, document);
   const detail::JsonReader root(json, document);
   if (root.at("toorad_plan").number() != 1) root.at("toorad_plan").fail("only format 1 is known");
-  auto subtask = [](const detail::JsonReader& r) {
-    const std::string name = r.string();
-    const std::optional<Subtask> s = parse_subtask(name);
-    if (!s) r.fail("'" + name + "' is not a subtask");
-    return *s;
-  };
   ExecutablePlan f;
   f.profile = root.at("profile").string();
   f.profile_hash = root.at("profile_hash").string();
@@ -168,13 +162,13 @@ inline ExecutablePlan parse_plan(const std::string& text, const std::string& doc
   f.feasible = root.at("feasible").boolean();
   const detail::JsonReader seq = root.at("sequence");
   const std::size_t n = seq.array(f.feasible ? 1 : 0, 16);
-  for (std::size_t i = 0; i < n; ++i) f.sequence.push_back(subtask(seq.element(i)));
+  for (std::size_t i = 0; i < n; ++i) f.sequence.push_back(detail::read_subtask(seq.element(i)));
   const detail::JsonReader subs = root.at("subtasks");
   subs.array(n, n);
   for (std::size_t i = 0; i < n; ++i) {
     const detail::JsonReader s = subs.element(i);
     ExecutableSubtask t;
-    t.subtask = subtask(s.at("name"));
+    t.subtask = detail::read_subtask(s.at("name"));
     if (t.subtask != f.sequence[i])
       s.at("name").fail("is " + to_string(t.subtask) + " but sequence[" + std::to_string(i) + "] is " +
                         to_string(f.sequence[i]));

@@ -123,6 +123,7 @@ inline void read_arm(const JsonReader& r, ArmMeasurements<double>& a, RangeOfMot
   if (r.has("rom")) read_rom(r.at("rom"), rom);
 }
 
+/// A side's name ("left" or "right"), for every file that names one.
 inline Side read_side(const JsonReader& r) {
   const std::string s = r.string(16);
   const std::optional<Side> side = parse_side(s);
@@ -130,6 +131,7 @@ inline Side read_side(const JsonReader& r) {
   return *side;
 }
 
+/// A subtask's name ("left_all", …), for every file that names one (profiles and plans).
 inline Subtask read_subtask(const JsonReader& r) {
   const std::string s = r.string(32);
   const std::optional<Subtask> subtask = parse_subtask(s);
