@@ -13,7 +13,7 @@
 
 namespace {
 
-using A = toorad::ArmConfig<double>;
+using A = toorad::ArmAngles<double>;
 
 std::vector<A> grid_sample() {
   const toorad::RangeOfMotion<double> rom;

@@ -29,7 +29,7 @@
 
 namespace {
 
-using A = toorad::ArmConfig<double>;
+using A = toorad::ArmAngles<double>;
 
 double deg(double d) { return d * toorad::kPi / 180.0; }
 

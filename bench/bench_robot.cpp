@@ -20,7 +20,7 @@
 #include <toorad/ik_graph/layered_graph.hpp>
 #include <toorad/robot/pr2_ik.hpp>
 #include <toorad/robot/pr2_model.hpp>
-#include <toorad/robot/robot_placement.hpp>
+#include <toorad/robot/robot_base_pose.hpp>
 
 namespace {
 
@@ -149,8 +149,8 @@ void BM_RobotReachScore(benchmark::State& state) {
     chair_world.add(toorad::CollisionShape<double>::of(chair.box(i)), "chair");
   }
   for (int i = 0; i < 2; ++i) world.add(toorad::CollisionShape<double>::of(chair.wheel(i)), "wheel");
-  const toorad::RobotConfig<double> c(0.55, 0.85, -1.9, 0.25);
-  const toorad::Iso3<double> X_WB = toorad::robot_base_pose(c);
+  const toorad::RobotBasePose<double> c(0.55, 0.85, -1.9, 0.25);
+  const toorad::Iso3<double> X_WB = toorad::base_footprint_pose(c);
   std::vector<toorad::RobotGoal<double>> goals;
   toorad::Vec<double, 7> q;
   q << -0.3, 0.2, -1.4, -1.2, 0.3, -0.8, 0.1;

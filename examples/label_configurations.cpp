@@ -140,7 +140,8 @@ int label(const Arguments& args) {
     todo.resize(static_cast<std::size_t>(args.max_new));
 
   const toorad::RangeOfMotion<double>& rom = args.side == toorad::Side::Left ? profile.left_rom : profile.right_rom;
-  const auto sample = toorad::latin_hypercube<double, 4>(rom.lower, rom.upper, args.samples, args.seed);
+  const auto sample =
+      toorad::latin_hypercube<double, 4>(rom.lower.coeffs(), rom.upper.coeffs(), args.samples, args.seed);
   std::optional<toorad::Wheelchair<double>> chair;
   if (profile.wheelchair) chair.emplace(*profile.wheelchair);
   const toorad::SleeveLabeller<double> labeller(toorad::HumanModel<double>(profile.body), rom, chair, args.side,
@@ -159,7 +160,7 @@ int label(const Arguments& args) {
   std::array<int, toorad::kConfigurationLabelCount> counts{};
   toorad::parallel_for(&pool, todo.size(), [&](std::size_t k) {
     toorad::ClothData<double> data(labeller.cloth_model());
-    results[k] = labeller.label(sample.col(todo[k]), data);
+    results[k] = labeller.label(toorad::ArmAngles<double>(sample.col(todo[k])), data);
     std::lock_guard<std::mutex> lock(mutex);
     finished[k] = 1;
     ++counts[static_cast<std::size_t>(results[k].label)];

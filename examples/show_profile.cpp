@@ -33,13 +33,13 @@ namespace {
 
 struct Arguments {
   std::string profile;
-  toorad::ArmConfig<double> pose_deg = toorad::ArmConfig<double>::Zero();
+  toorad::ArmAngles<double> pose_deg = toorad::ArmAngles<double>();
   bool left = true, right = true;
   std::string out = "person.svg";
 };
 
-toorad::ArmConfig<double> parse_pose(const std::string& text) {
-  toorad::ArmConfig<double> a;
+toorad::ArmAngles<double> parse_pose(const std::string& text) {
+  toorad::ArmAngles<double> a;
   const char* p = text.c_str();
   for (int i = 0; i < 4; ++i) {
     char* end = nullptr;
@@ -83,7 +83,7 @@ Arguments parse(int argc, char** argv) {
 
 // One line about an arm's pose: range of motion, self-collision, wheelchair.
 std::string assess(const toorad::HumanModel<double>& model, const toorad::Profile& profile,
-                   const toorad::Wheelchair<double>* chair, const toorad::ArmConfig<double>& a,
+                   const toorad::Wheelchair<double>* chair, const toorad::ArmAngles<double>& a,
                    const toorad::ArmPose<double>& pose) {
   std::ostringstream os;
   os << to_string(pose.side) << " arm: ";
@@ -128,8 +128,8 @@ int main(int argc, char** argv) {
   std::optional<toorad::Wheelchair<double>> chair;
   if (profile.wheelchair) chair.emplace(*profile.wheelchair);
 
-  const toorad::ArmConfig<double> a = args.pose_deg * (toorad::kPi / 180);
-  const toorad::ArmConfig<double> rest = toorad::ArmConfig<double>::Zero();
+  const toorad::ArmAngles<double> a(args.pose_deg.coeffs() * (toorad::kPi / 180));
+  const toorad::ArmAngles<double> rest = toorad::ArmAngles<double>();
   toorad::ArmPose<double> left, right;
   toorad::arm_forward_kinematics(model, left, toorad::Side::Left, args.left ? a : rest);
   toorad::arm_forward_kinematics(model, right, toorad::Side::Right, args.right ? a : rest);

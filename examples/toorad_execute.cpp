@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
         std::snprintf(distance, sizeof distance, "%.1f-%.1f cm", r.min_distance_m * 100, r.max_distance_m * 100);
       std::printf("  %-16s %-8s %-22s %5.1f s (tracking %5.1f s)  goals %d/%d  peak %5.2f N  distance %s\n",
                   toorad::to_string(run.subtask).c_str(), r.success ? "success" : "stopped",
-                  toorad::to_string(r.stop_reason), r.duration_s, r.tracking_s, r.goals_reached, r.goal_count,
+                  toorad::to_string(r.status), r.duration_s, r.tracking_s, r.goals_reached, r.goal_count,
                   r.peak_force_n, distance);
     }
     if (!args.report.empty()) {
@@ -144,8 +144,7 @@ int main(int argc, char** argv) {
       out << toorad::execution_plot_svg(rows, plot);
       if (!out.good()) throw std::runtime_error("cannot write '" + args.plot + "'");
     }
-    std::printf("%s: %s\n", report.success ? "all subtasks succeeded" : "stopped",
-                toorad::to_string(report.stop_reason));
+    std::printf("%s: %s\n", report.success ? "all subtasks succeeded" : "stopped", toorad::to_string(report.status));
     return report.success ? 0 : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "toorad_execute: %s\n", e.what());

@@ -3,6 +3,7 @@
 /// Module umbrella: the personalized capsule body model, arm kinematics, range of motion,
 /// self-collision and the shoulder-torque cost.
 
+#include "toorad/body/arm_angles.hpp"
 #include "toorad/body/arm_kinematics.hpp"
 #include "toorad/body/gravity_torque.hpp"
 #include "toorad/body/human_model.hpp"

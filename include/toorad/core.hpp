@@ -5,6 +5,7 @@
 
 #include "toorad/core/check.hpp"
 #include "toorad/core/constants.hpp"
+#include "toorad/core/coordinates.hpp"
 #include "toorad/core/fast_atan2.hpp"
 #include "toorad/core/field_bounds.hpp"
 #include "toorad/core/jacobi_eigen.hpp"

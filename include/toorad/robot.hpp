@@ -5,5 +5,5 @@
 #include "toorad/robot/pr2_collision.hpp"
 #include "toorad/robot/pr2_ik.hpp"
 #include "toorad/robot/pr2_model.hpp"
-#include "toorad/robot/robot_placement.hpp"
+#include "toorad/robot/robot_base_pose.hpp"
 #include "toorad/robot/serial_chain.hpp"

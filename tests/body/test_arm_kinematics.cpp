@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <type_traits>
 
 #include <toorad/body/arm_kinematics.hpp>
 #include <toorad/core/constants.hpp>
@@ -11,7 +12,7 @@
 using namespace toorad;
 using toorad::test::deg;
 using V3 = Vec<double, 3>;
-using A = ArmConfig<double>;
+using A = ArmAngles<double>;
 
 namespace {
 void require_near(const V3& a, const V3& b, double tol = 1e-12) {
@@ -20,10 +21,17 @@ void require_near(const V3& a, const V3& b, double tol = 1e-12) {
 }
 }  // namespace
 
+// Arm angles are their own type: an Eigen vector becomes one only when asked, and a robot's base
+// pose (the other 4-vector of the planner) has no way in at all.
+static_assert(!std::is_convertible_v<Vec<double, 4>, A>);
+static_assert(!std::is_convertible_v<A, Vec<double, 4>>);
+static_assert(std::is_constructible_v<A, Vec<double, 4>>);
+static_assert(!std::is_constructible_v<A, Coordinates<double, 4>>);
+
 TEST_CASE("body: rest pose matches the authors' 50th-percentile model", "[body]") {
   const HumanModel<double> model;
   ArmPose<double> pose;
-  arm_forward_kinematics(model, pose, Side::Left, A::Zero().eval());
+  arm_forward_kinematics(model, pose, Side::Left, A());
   // Shoulder joint 0.179 m from the midline; elbow, wrist, fist 0.082, −0.175, −0.249 m relative to
   // the pelvis origin (0.361 m below the shoulder), as in the authors' skeleton.
   const double pelvis_z = 0.95 - 0.361;

@@ -15,7 +15,7 @@
 
 using namespace toorad;
 using toorad::test::deg;
-using A = ArmConfig<double>;
+using A = ArmAngles<double>;
 
 namespace {
 ArmPose<double> pose_of(const HumanModel<double>& model, Side side, const A& a) {
@@ -31,7 +31,7 @@ TEST_CASE("body: torque cost is 1 for the straight horizontal arm and 0 hanging"
     REQUIRE(torque_cost(model, pose_of(model, side, A(deg(90), 0, 0, 0))) == Approx(1.0).epsilon(1e-12));
     REQUIRE(torque_cost(model, pose_of(model, side, A(0, 0, deg(90), 0))) == Approx(1.0).epsilon(1e-12));
     REQUIRE(torque_cost(model, pose_of(model, side, A(0, deg(40), deg(90), 0))) == Approx(1.0).epsilon(1e-12));
-    REQUIRE(torque_cost(model, pose_of(model, side, A::Zero())) == Approx(0.0).margin(1e-15));
+    REQUIRE(torque_cost(model, pose_of(model, side, A())) == Approx(0.0).margin(1e-15));
   }
   // Bent elbow with a horizontal upper arm: less than straight, more than zero.
   const double bent = torque_cost(model, pose_of(model, Side::Left, A(deg(90), 0, 0, deg(90))));
@@ -65,7 +65,7 @@ TEST_CASE("body: self-collision cases built by hand", "[body]") {
     // hanging at rest, raised sideways, raised forward, forward with the elbow bent: free
     for (const A& a : {A(0, 0, 0, 0), A(deg(90), 0, 0, 0), A(0, 0, deg(90), 0), A(0, 0, deg(60), deg(60)),
                        A(deg(45), deg(20), deg(45), deg(30))}) {
-      CAPTURE(a.transpose());
+      CAPTURE(a.coeffs().transpose());
       REQUIRE_FALSE(check_self_collision(model, pose_of(model, side, a)).colliding);
     }
     // forearm across the belly: upper arm hanging, elbow at 90°, turned toward the midline
@@ -78,8 +78,8 @@ TEST_CASE("body: self-collision cases built by hand", "[body]") {
     REQUIRE(check_self_collision(model, pose_of(model, side, A(0, deg(90), deg(90), deg(120)))).colliding);
   }
   // A margin turns near misses into collisions: the hanging arm clears the pelvis by ~1.5 cm.
-  REQUIRE_FALSE(check_self_collision(model, pose_of(model, Side::Left, A::Zero()), 0.005).colliding);
-  REQUIRE(check_self_collision(model, pose_of(model, Side::Left, A::Zero()), 0.05).colliding);
+  REQUIRE_FALSE(check_self_collision(model, pose_of(model, Side::Left, A()), 0.005).colliding);
+  REQUIRE(check_self_collision(model, pose_of(model, Side::Left, A()), 0.05).colliding);
 }
 
 TEST_CASE("body: self-collision agrees with brute force over all pairs", "[body][property]") {

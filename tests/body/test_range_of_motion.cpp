@@ -11,7 +11,7 @@
 
 using namespace toorad;
 using toorad::test::deg;
-using A = ArmConfig<double>;
+using A = ArmAngles<double>;
 
 namespace {
 RomCheck<double> check(const RangeOfMotion<double>& rom, Side side, const A& a) {
@@ -66,7 +66,7 @@ TEST_CASE("body: forearm elevation window and minimum elbow flexion and heading"
   const auto forward = check(heading, Side::Left, A(0, 0, deg(90), 0));  // straight ahead: 0°
   REQUIRE(forward.first_violated == RomConstraint::Heading);
   REQUIRE(forward.violation == Approx(deg(30)));
-  REQUIRE(check(heading, Side::Left, A::Zero()).feasible);  // hanging: undefined, not checked
+  REQUIRE(check(heading, Side::Left, A()).feasible);  // hanging: undefined, not checked
 }
 
 TEST_CASE("body: elbow range coupled to shoulder elevation interpolates its table", "[body]") {

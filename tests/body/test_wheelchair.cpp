@@ -11,7 +11,7 @@
 using namespace toorad;
 using toorad::test::deg;
 using toorad::test::pose_of;
-using A = ArmConfig<double>;
+using A = ArmAngles<double>;
 
 TEST_CASE("body: arm and wheelchair collisions built by hand", "[body]") {
   const Wheelchair<double> chair;
@@ -22,7 +22,7 @@ TEST_CASE("body: arm and wheelchair collisions built by hand", "[body]") {
     REQUIRE_FALSE(check_wheelchair_collision(chair, pose_of(side, A(deg(80), 0, 0, deg(10)))).colliding);
     REQUIRE_FALSE(check_wheelchair_collision(chair, pose_of(side, A(0, 0, deg(30), deg(60)))).colliding);
     // hanging straight down, the forearm passes through the seat board (as in the authors' model)
-    const auto hanging = check_wheelchair_collision(chair, pose_of(side, A::Zero()));
+    const auto hanging = check_wheelchair_collision(chair, pose_of(side, A()));
     REQUIRE(hanging.colliding);
     REQUIRE(hanging.chair_part == WheelchairPart::Seat);
     // slightly abducted and bent down onto the armrest

@@ -45,9 +45,9 @@ TEST_CASE("control: a still person is dressed along the whole plan", "[control]"
   Setup s;
   for (int i = 0; i < static_cast<int>(control_plan().subtasks.size()); ++i) {
     const SubtaskResult r = s.run(ExecutionOptions{}, i);
-    INFO("subtask " << i << ": " << to_string(r.stop_reason));
+    INFO("subtask " << i << ": " << to_string(r.status));
     CHECK(r.success);
-    CHECK(r.stop_reason == StopReason::Completed);
+    CHECK(r.status == ExecutorStatus::Completed);
     CHECK(r.goals_reached == r.goal_count);
     CHECK(r.goal_count == static_cast<int>(control_plan().subtasks[static_cast<std::size_t>(i)].gripper_W.size()));
     CHECK(r.trigger_s > 0.5);  // the person presented the arm first
@@ -71,7 +71,7 @@ TEST_CASE("control: a run times out when its budget ends", "[control]") {
   settings.run.max_duration_s = 3;
   const SubtaskResult r = s.run(settings);
   CHECK_FALSE(r.success);
-  CHECK(r.stop_reason == StopReason::Timeout);
+  CHECK(r.status == ExecutorStatus::Timeout);
   CHECK(r.duration_s == Approx(3));
   CHECK(s.trace.back().stopped_this_tick);
   CHECK(s.trace.back().command_norm == 0);
@@ -83,7 +83,7 @@ TEST_CASE("control: after a stop the arm holds still", "[control]") {
   settings.faults.add({FaultKind::FtSpike, 4.0, 4.1, 40});
   settings.run.ticks_after_stop = 20;
   const SubtaskResult r = s.run(settings);
-  CHECK(r.stop_reason == StopReason::ForceLimit);
+  CHECK(r.status == ExecutorStatus::ForceLimit);
   REQUIRE(s.trace.size() == static_cast<std::size_t>(r.ticks + 20));
   const TickRecord& stop = s.trace[static_cast<std::size_t>(r.ticks - 1)];
   CHECK(stop.stopped_this_tick);
@@ -103,7 +103,7 @@ TEST_CASE("control: a stop before the trigger leaves the run untriggered", "[con
   ExecutionOptions settings;
   settings.faults.add({FaultKind::EmergencyStop, 0.2});
   const SubtaskResult r = s.run(settings);
-  CHECK(r.stop_reason == StopReason::EmergencyStop);
+  CHECK(r.status == ExecutorStatus::EmergencyStop);
   CHECK(std::isnan(r.trigger_s));
   CHECK(r.tracking_s == 0);
   CHECK(std::isnan(r.min_distance_m));
@@ -119,7 +119,7 @@ TEST_CASE("control: a communication failure stops the run and sends the hardware
   s.executor->start(gripper_goals_in_base(p), p.joint_path);
   HardwareComponent hardware(s.mock);
   const SubtaskResult r = run_subtask(hardware, *s.executor, settings.run, &s.trace, &s.mock);
-  CHECK(r.stop_reason == StopReason::HardwareError);
+  CHECK(r.status == ExecutorStatus::HardwareError);
   CHECK(s.trace.back().t_s == Approx(5.0));
   CHECK_FALSE(s.trace.back().read_ok);
   CHECK(hardware.state() == LifecycleState::Unconfigured);
@@ -243,7 +243,7 @@ TEST_CASE("control: after a reset the executor resumes from the measured pose an
     REQUIRE(s.mock.read(t, Duration{k == 0 ? 0 : 50000000}, state) == ReturnType::Ok);
     const ExecutorTick tick = s.executor->update(t, Duration{50000000}, state, command);
     if (tick.stopped_this_tick) {
-      CHECK(tick.stop == StopReason::ForceLimit);
+      CHECK(tick.status == ExecutorStatus::ForceLimit);
       goal_at_stop = tick.goal;
       q_at_stop = state.position;
     }
@@ -260,5 +260,5 @@ TEST_CASE("control: after a reset the executor resumes from the measured pose an
   CHECK(reset_done);
   REQUIRE(goal_at_stop > 0);
   CHECK(s.executor->phase() == ExecutorPhase::Done);
-  CHECK(s.executor->stop_reason() == StopReason::Completed);
+  CHECK(s.executor->status() == ExecutorStatus::Completed);
 }

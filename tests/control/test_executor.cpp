@@ -90,7 +90,7 @@ TEST_CASE("control: the force stop latches in the first tick over the limit", "[
   f.s.ft.force = Vec<double, 3>(0, 9, -12.01);  // |F| = 15.008
   const ExecutorTick t = c.tick(f.next());
   CHECK(t.stopped_this_tick);
-  CHECK(t.stop == StopReason::ForceLimit);
+  CHECK(t.status == ExecutorStatus::ForceLimit);
   CHECK_FALSE(c.moving());
   // Zero command until reset, even when everything looks fine again.
   f.s.ft.force = Vec<double, 3>(0, 0, 1);
@@ -100,7 +100,7 @@ TEST_CASE("control: the force stop latches in the first tick over the limit", "[
   }
   c.executor->reset();
   CHECK(c.executor->phase() == ExecutorPhase::WaitingForTrigger);
-  CHECK(c.executor->stop_reason() == StopReason::None);
+  CHECK(c.executor->status() == ExecutorStatus::None);
   c.tick(f.next());
   CHECK(c.executor->phase() == ExecutorPhase::Tracking);
   CHECK(c.moving());
@@ -110,13 +110,13 @@ TEST_CASE("control: an invalid or saturated F/T reading and the run-stop stop at
   struct Case {
     const char* name;
     void (*corrupt)(State&);
-    StopReason reason;
+    ExecutorStatus reason;
   };
   const Case cases[] = {
-      {"dropout", [](State& s) { s.ft.valid = false; }, StopReason::ForceSensorInvalid},
-      {"nan", [](State& s) { s.ft.force.x() = kNaN; }, StopReason::ForceSensorInvalid},
-      {"saturated", [](State& s) { s.ft.saturated = true; }, StopReason::ForceSensorInvalid},
-      {"estop", [](State& s) { s.emergency_stop = true; }, StopReason::EmergencyStop},
+      {"dropout", [](State& s) { s.ft.valid = false; }, ExecutorStatus::ForceSensorInvalid},
+      {"nan", [](State& s) { s.ft.force.x() = kNaN; }, ExecutorStatus::ForceSensorInvalid},
+      {"saturated", [](State& s) { s.ft.saturated = true; }, ExecutorStatus::ForceSensorInvalid},
+      {"estop", [](State& s) { s.emergency_stop = true; }, ExecutorStatus::EmergencyStop},
   };
   for (const Case& k : cases) {
     INFO(k.name);
@@ -129,7 +129,7 @@ TEST_CASE("control: an invalid or saturated F/T reading and the run-stop stop at
       k.corrupt(f.s);
       const ExecutorTick t = c.tick(f.next());
       CHECK(t.stopped_this_tick);
-      CHECK(t.stop == k.reason);
+      CHECK(t.status == k.reason);
       CHECK_FALSE(c.moving());
     }
   }
@@ -154,7 +154,7 @@ TEST_CASE("control: stale data holds the arm and stops on the third stale tick",
       CHECK_FALSE(c.moving());
       CHECK(t.stopped_this_tick == (k == 3));
     }
-    CHECK(c.executor->stop_reason() == StopReason::StaleData);
+    CHECK(c.executor->status() == ExecutorStatus::StaleData);
   }
   // Two stale ticks and fresh data again: tracking goes on.
   Controller c;
@@ -181,7 +181,7 @@ TEST_CASE("control: without a capacitive reading the arm holds and then stops", 
     CHECK_FALSE(c.moving());
     CHECK(t.stopped_this_tick == (k == 5));
   }
-  CHECK(c.executor->stop_reason() == StopReason::CapacitiveLost);
+  CHECK(c.executor->status() == ExecutorStatus::CapacitiveLost);
 }
 
 TEST_CASE("control: the distance servo approaches when far and backs off twice as fast when close", "[control]") {
@@ -223,10 +223,10 @@ TEST_CASE("control: a timeout from the runner latches like any stop", "[control]
   Controller c;
   Feed f;
   c.tick(f.next());
-  c.executor->stop(StopReason::Timeout);
+  c.executor->stop(ExecutorStatus::Timeout);
   c.tick(f.next());
   CHECK_FALSE(c.moving());
-  CHECK(c.executor->stop_reason() == StopReason::Timeout);
+  CHECK(c.executor->status() == ExecutorStatus::Timeout);
 }
 
 TEST_CASE("control: bad executor options and goals name their field", "[control]") {

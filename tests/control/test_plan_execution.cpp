@@ -17,7 +17,7 @@
 #include <toorad/dressing/executable_plan.hpp>
 #include <toorad/robot/pr2_ik.hpp>
 #include <toorad/robot/pr2_model.hpp>
-#include <toorad/robot/robot_placement.hpp>
+#include <toorad/robot/robot_base_pose.hpp>
 
 #include "control/control_test_support.hpp"
 #include "support/invalid_argument.hpp"
@@ -38,7 +38,7 @@ void check_invariants(const SubtaskResult& r, const std::vector<TickRecord>& tra
   int stale_run = 0;
   for (std::size_t k = 0; k < trace.size(); ++k) {
     const TickRecord& t = trace[k];
-    INFO("tick " << k << " at " << t.t_s << " s, phase " << to_string(t.phase) << ", stop " << to_string(t.stop));
+    INFO("tick " << k << " at " << t.t_s << " s, phase " << to_string(t.phase) << ", stop " << to_string(t.status));
     const bool ended = t.phase == ExecutorPhase::Stopped || t.phase == ExecutorPhase::Done;
     // The stop is commanded in the first tick a valid reading is over the threshold.
     if (!over_seen && t.ft_valid && t.force_n > force_limit) {
@@ -81,7 +81,7 @@ TEST_CASE("control: the plan's subtasks become mock scenarios", "[control]") {
   REQUIRE(goals.size() == p.gripper_W.size());
   const Iso3<double> X_BG0 = pr2_tool_pose(control_problem().robot, pr2_full_config(p.robot[3], p.joint_path[0]));
   CHECK((X_BG0.translation() - goals[0].translation()).norm() < 1e-6);
-  CHECK((robot_base_pose(p.robot) * goals.back()).isApprox(p.gripper_W.back(), 1e-12));
+  CHECK((base_footprint_pose(p.robot) * goals.back()).isApprox(p.gripper_W.back(), 1e-12));
   ExecutableSubtask empty = p;
   empty.joint_path.clear();
   CHECK(invalid_argument_message([&] { mock_scenario(empty, 0, settings); }).find("no joint path") !=
@@ -101,7 +101,7 @@ TEST_CASE("control: a gently moving person is dressed along the whole plan", "[c
         settings.seed = seed;
         const SubtaskResult r =
             execute_subtask(mock, *executor, control_plan().subtasks[static_cast<std::size_t>(i)], i, settings, &trace);
-        INFO(to_string(kind) << " seed " << seed << " subtask " << i << ": " << to_string(r.stop_reason));
+        INFO(to_string(kind) << " seed " << seed << " subtask " << i << ": " << to_string(r.status));
         CHECK(r.success);
         check_invariants(r, trace, executor->options().force_limit_n);
       }
@@ -130,7 +130,7 @@ TEST_CASE("control: executing a plan runs every subtask and sums them up", "[con
     duration += alone.duration_s;
   }
   CHECK(report.success);
-  CHECK(report.stop_reason == StopReason::Completed);
+  CHECK(report.status == ExecutorStatus::Completed);
   CHECK(report.duration_s == duration);
   ExecutablePlan infeasible = control_plan();
   infeasible.feasible = false;
@@ -204,31 +204,31 @@ TEST_CASE("control: the fault matrix keeps every safety invariant", "[control][f
           mock, *executor, control_plan().subtasks[static_cast<std::size_t>(subtask)], subtask, settings, &trace);
       INFO("case " << c << " (" << (c < kFaultKindCount ? to_string(static_cast<FaultKind>(c)) : "motion") << ") seed "
                    << seed << ": fault " << f.start_s << " to " << f.end_s << " s, magnitude " << f.magnitude
-                   << ", motion " << to_string(settings.motion.kind) << ", stop " << to_string(r.stop_reason));
+                   << ", motion " << to_string(settings.motion.kind) << ", stop " << to_string(r.status));
       check_invariants(r, trace, limit);
       ++runs[static_cast<std::size_t>(c)];
       successes[static_cast<std::size_t>(c)] += r.success ? 1 : 0;
-      ++reasons[static_cast<std::size_t>(c)][static_cast<std::size_t>(r.stop_reason)];
+      ++reasons[static_cast<std::size_t>(c)][static_cast<std::size_t>(r.status)];
       // What a fault that struck while the robot was still working must end in.
       const bool struck = f.start_s < r.duration_s;
       if (c < kFaultKindCount && struck) {
         switch (f.kind) {
           case FaultKind::EmergencyStop:
-            CHECK(r.stop_reason == StopReason::EmergencyStop);
+            CHECK(r.status == ExecutorStatus::EmergencyStop);
             break;
           case FaultKind::CommunicationFailure:
-            CHECK(r.stop_reason == StopReason::HardwareError);
+            CHECK(r.status == ExecutorStatus::HardwareError);
             break;
           case FaultKind::FtDropout:
-            CHECK(r.stop_reason == StopReason::ForceSensorInvalid);
+            CHECK(r.status == ExecutorStatus::ForceSensorInvalid);
             break;
           case FaultKind::FtSpike:
-            if (f.magnitude > 20) CHECK(r.stop_reason == StopReason::ForceLimit);
+            if (f.magnitude > 20) CHECK(r.status == ExecutorStatus::ForceLimit);
             if (f.magnitude < 10) CHECK(r.success);
             break;
           case FaultKind::MissedTicks:
           case FaultKind::CapacitiveStuck:
-            if (f.end_s - f.start_s > 0.16) CHECK(r.stop_reason == StopReason::StaleData);
+            if (f.end_s - f.start_s > 0.16) CHECK(r.status == ExecutorStatus::StaleData);
             break;
           case FaultKind::Jitter:
             CHECK(r.success);
@@ -249,7 +249,7 @@ TEST_CASE("control: the fault matrix keeps every safety invariant", "[control][f
                        std::to_string(runs[static_cast<std::size_t>(c)]) + " completed;";
     for (int k = 0; k < 10; ++k)
       if (reasons[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)] > 0)
-        line += std::string(" ") + to_string(static_cast<StopReason>(k)) + " " +
+        line += std::string(" ") + to_string(static_cast<ExecutorStatus>(k)) + " " +
                 std::to_string(reasons[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)]);
     WARN(line);
   }

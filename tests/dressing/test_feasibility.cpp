@@ -30,7 +30,8 @@ using namespace toorad;
 using toorad::test::deg;
 using toorad::test::kArmForward;
 using V3 = Vec<double, 3>;
-using A = ArmConfig<double>;
+using A = ArmAngles<double>;
+using V4 = Vec<double, 4>;
 
 namespace {
 
@@ -104,9 +105,9 @@ TEST_CASE("dressing: each check fails with a graded violation", "[dressing]") {
   SECTION("sleeve map: the fraction of non-success neighbors") {
     RadiusNeighborsClassifier<double, 4> map(deg(7.5), Weights::Uniform, std::nullopt);
     Eigen::Matrix<double, 4, Eigen::Dynamic> points(4, 3);
-    points.col(0) = kArmForward + A(deg(1), 0, 0, 0);
-    points.col(1) = kArmForward - A(deg(1), 0, 0, 0);
-    points.col(2) = kArmForward + A(0, deg(30), 0, 0);  // far away
+    points.col(0) = kArmForward.coeffs() + V4(deg(1), 0, 0, 0);
+    points.col(1) = kArmForward.coeffs() - V4(deg(1), 0, 0, 0);
+    points.col(2) = kArmForward.coeffs() + V4(0, deg(30), 0, 0);  // far away
     map.fit(points, {int(SleeveOutcome::Success), int(SleeveOutcome::Caught), int(SleeveOutcome::Caught)});
     s.ctx.sleeve_map = &map;
     const ArmFeasibility<double> f = check_arm_configuration(s.ctx, Side::Left, SubtaskKind::WholeArm, kArmForward);
@@ -143,10 +144,10 @@ TEST_CASE("dressing: feasibility context validation names the field", "[dressing
           validate_arm_feasibility(ctx, {});
         }).find("sleeve_map is not fitted") != std::string::npos);
   CHECK(toorad::test::invalid_argument_message([&] {
-          make_arm_grid<double>(A::Zero(), A::Ones(), 0);
+          make_arm_grid<double>(A(), A(1, 1, 1, 1), 0);
         }).find("ArmGrid.step = 0") != std::string::npos);
   CHECK(toorad::test::invalid_argument_message([&] {
-          make_arm_grid<double>(A::Ones(), A::Zero(), 0.1);
+          make_arm_grid<double>(A(1, 1, 1, 1), A(), 0.1);
         }).find("ArmGrid box axis 0 = [1, 0]") != std::string::npos);
   FeasibleSet<double> empty;
   CHECK(toorad::test::invalid_argument_message([&] { feasible_seeds(empty); }).find("feasible set is empty") !=
@@ -158,9 +159,9 @@ TEST_CASE("dressing: the paper's 2.5 degree grid over the default box", "[dressi
   const ArmGrid<double> grid = make_arm_grid(rom.lower, rom.upper, deg(2.5));
   CHECK(grid.counts == std::array<int, 4>{43, 45, 45, 55});
   CHECK(grid.size() == 4789125);
-  CHECK((grid.point(0) - rom.lower).norm() == 0);
-  CHECK((grid.point(grid.size() - 1) - rom.upper).norm() < 1e-12);
-  CHECK((grid.point(1) - rom.lower - A(0, 0, 0, deg(2.5))).norm() < 1e-15);
+  CHECK(grid.point(0) == rom.lower);
+  CHECK((grid.point(grid.size() - 1).coeffs() - rom.upper.coeffs()).norm() < 1e-12);
+  CHECK((grid.point(1).coeffs() - rom.lower.coeffs() - V4(0, 0, 0, deg(2.5))).norm() < 1e-15);
 }
 
 TEST_CASE("dressing: grid search is exact and identical for any thread count", "[dressing]") {
@@ -187,8 +188,7 @@ TEST_CASE("dressing: grid search is exact and identical for any thread count", "
     else ++rejected;
   }
   REQUIRE(serial.size() == static_cast<int>(expected.size()));
-  for (int i = 0; i < serial.size(); ++i)
-    CHECK((serial.configs.col(i) - expected[static_cast<std::size_t>(i)]).norm() == 0);
+  for (int i = 0; i < serial.size(); ++i) CHECK(A(serial.configs.col(i)) == expected[static_cast<std::size_t>(i)]);
   std::int64_t sum = 0;
   for (std::int64_t r : serial.rejected) sum += r;
   CHECK(sum == rejected);
@@ -202,20 +202,20 @@ TEST_CASE("dressing: grid search is exact and identical for any thread count", "
   REQUIRE(seeds.size() == 3);
   for (const A& a : seeds) CHECK(check_arm_configuration(s.ctx, Side::Left, SubtaskKind::WholeArm, a).feasible);
   const std::vector<A> again = feasible_seeds(serial);
-  for (std::size_t k = 0; k < 3; ++k) CHECK((seeds[k] - again[k]).norm() == 0);
+  CHECK(seeds == again);
   SeedOptions thin;
   thin.max_points = 10;  // thinned: still three distinct feasible seeds
   const std::vector<A> few = feasible_seeds(serial, thin);
   CHECK(few.size() == 3);
-  CHECK((few[0] - few[1]).norm() > 0);
+  CHECK(few[0] != few[1]);
 }
 
 TEST_CASE("dressing: checking a configuration allocates nothing", "[dressing][alloc]") {
   Scene s;
   RadiusNeighborsClassifier<double, 4> map(deg(7.5), Weights::Uniform, std::nullopt);
   Eigen::Matrix<double, 4, Eigen::Dynamic> points(4, 2);
-  points.col(0) = kArmForward;
-  points.col(1) = kArmForward + A(0, deg(20), 0, 0);
+  points.col(0) = kArmForward.coeffs();
+  points.col(1) = kArmForward.coeffs() + V4(0, deg(20), 0, 0);
   map.fit(points, {0, 1});
   s.ctx.sleeve_map = &map;
   s.ctx.stretch_anchor = shoulder_top(s.human, Side::Right);

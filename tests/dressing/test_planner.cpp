@@ -29,7 +29,7 @@
 #include <toorad/dressing/trajectory_policy.hpp>
 #include <toorad/io/profile_json.hpp>
 #include <toorad/optim/cmaes.hpp>
-#include <toorad/robot/robot_placement.hpp>
+#include <toorad/robot/robot_base_pose.hpp>
 
 #include "body/body_test_support.hpp"
 #include "support/invalid_argument.hpp"
@@ -37,7 +37,7 @@
 using namespace toorad;
 using toorad::test::deg;
 using toorad::test::kArmForward;
-using A = ArmConfig<double>;
+using A = ArmAngles<double>;
 using V3 = Vec<double, 3>;
 
 namespace {
@@ -99,14 +99,14 @@ TEST_CASE("dressing: robot search penalties are graded where no goal is reached"
   RobotReachScore<double> score;
   // The base on the wheelchair: in collision, better farther from the goals.
   const double in_chair =
-      robot_search_penalty(p.robot, goals, RobotConfig<double>(0, 0, 0, 0.1), scene.environment(), ws, o, score);
+      robot_search_penalty(p.robot, goals, RobotBasePose<double>(0, 0, 0, 0.1), scene.environment(), ws, o, score);
   CHECK(score.status == RobotReachStatus::BaseInCollision);
   CHECK(in_chair > 3);
   CHECK(in_chair <= 4);
   // Far away: nothing in reach, better closer.
-  const double far = robot_search_penalty(p.robot, goals, RobotConfig<double>(3, 0, toorad::kPi, 0.1),
+  const double far = robot_search_penalty(p.robot, goals, RobotBasePose<double>(3, 0, toorad::kPi, 0.1),
                                           scene.environment(), ws, o, score);
-  const double nearer = robot_search_penalty(p.robot, goals, RobotConfig<double>(2.5, 0, toorad::kPi, 0.1),
+  const double nearer = robot_search_penalty(p.robot, goals, RobotBasePose<double>(2.5, 0, toorad::kPi, 0.1),
                                              scene.environment(), ws, o, score);
   CHECK(far >= 1);
   CHECK(far < 2);
@@ -131,7 +131,7 @@ TEST_CASE("dressing: the objective of an arm held forward combines its parts", "
   // Deterministic: a second evaluation gives the same bits.
   const SubtaskEvaluation<double> again = ev.evaluate(ctx, Side::Left, SubtaskKind::WholeArm, kArmForward, {});
   CHECK(again.cost == e.cost);
-  CHECK((again.robot.config - e.robot.config).norm() == 0);
+  CHECK(again.robot.config == e.robot.config);
   // A configuration the person cannot hold is never searched.
   const SubtaskEvaluation<double> bad = ev.evaluate(ctx, Side::Left, SubtaskKind::WholeArm, A(0, 0, 0, 0), {});
   CHECK_FALSE(bad.robot_searched);
@@ -151,24 +151,24 @@ TEST_CASE("dressing: graded penalties steer CMA-ES back to feasible arm configur
   o.sigma0 = deg(10);
   o.lambda = 8;
   o.max_iterations = 25;
-  o.lower = p.left_rom.lower;
-  o.upper = p.left_rom.upper;
+  o.lower = p.left_rom.lower.coeffs();
+  o.upper = p.left_rom.upper.coeffs();
   o.seed = 3;
   const A start(deg(10), deg(10), deg(10), deg(10));  // forearm far below horizontal: outside the window
   REQUIRE_FALSE(check_arm_configuration(ctx, Side::Left, SubtaskKind::WholeArm, start).feasible);
   int first_feasible = -1, evaluations = 0;
   const auto result = cmaes_minimize(
       [&](const Vec<double, 4>& a) {
-        const SubtaskEvaluation<double> e = ev.evaluate(ctx, Side::Left, SubtaskKind::WholeArm, a, {});
+        const SubtaskEvaluation<double> e = ev.evaluate(ctx, Side::Left, SubtaskKind::WholeArm, A(a), {});
         if (e.human.feasible && first_feasible < 0) first_feasible = evaluations;
         ++evaluations;
         return e.cost;
       },
-      Vec<double, 4>(start), o);
+      start.coeffs(), o);
   INFO("first feasible evaluation " << first_feasible << " of " << evaluations);
   CHECK(first_feasible >= 0);
   CHECK(result.f < 20);  // the best is a configuration the person can hold
-  CHECK(check_arm_configuration(ctx, Side::Left, SubtaskKind::WholeArm, result.x).feasible);
+  CHECK(check_arm_configuration(ctx, Side::Left, SubtaskKind::WholeArm, A(result.x)).feasible);
 }
 
 TEST_CASE("dressing: the stretch anchor follows the dressing order", "[dressing]") {
@@ -207,9 +207,9 @@ TEST_CASE("dressing: plans are identical for any thread count and repeated runs"
     INFO(to_string(a.subtask) << ": " << a.reason);
     CHECK(a.grid_feasible == b.grid_feasible);
     CHECK(a.grid_feasible > 0);
-    CHECK((a.best.a - b.best.a).norm() == 0);
+    CHECK(a.best.a == b.best.a);
     CHECK(a.best.cost == b.best.cost);
-    CHECK((a.refined.config - b.refined.config).norm() == 0);
+    CHECK(a.refined.config == b.refined.config);
     CHECK(a.objective == b.objective);
     REQUIRE(a.joint_path.size() == b.joint_path.size());
     for (std::size_t g = 0; g < a.joint_path.size(); ++g) CHECK((a.joint_path[g] - b.joint_path[g]).norm() == 0);
@@ -246,8 +246,8 @@ TEST_CASE("dressing: the planner's levels run one at a time compose into plan_su
   CHECK(plan.best.human.feasible);
   // Level 4 alone, from the same best, gives plan_subtask's refinement bit for bit.
   refine_subtask_plan(p, ctx, scene, budget, plan);
-  CHECK((plan.best.a - whole.best.a).norm() == 0);
-  CHECK((plan.refined.config - whole.refined.config).norm() == 0);
+  CHECK(plan.best.a == whole.best.a);
+  CHECK(plan.refined.config == whole.refined.config);
   CHECK(plan.objective == whole.objective);
   CHECK(plan.complete == whole.complete);
   CHECK(plan.joint_path.size() == whole.joint_path.size());

@@ -16,7 +16,7 @@
 #include <toorad/robot/pr2_collision.hpp>
 #include <toorad/robot/pr2_ik.hpp>
 #include <toorad/robot/pr2_model.hpp>
-#include <toorad/robot/robot_placement.hpp>
+#include <toorad/robot/robot_base_pose.hpp>
 #include <toorad/robot/serial_chain.hpp>
 
 #include "support/alloc_guard.hpp"
@@ -31,13 +31,13 @@ namespace {
 // complete path exists (the arm configurations themselves, 0.05 rad apart).
 struct ReachScene {
   Pr2Model<double> model;
-  RobotConfig<double> c = RobotConfig<double>(0.9, -0.4, 2.6, 0.2);
+  RobotBasePose<double> c = RobotBasePose<double>(0.9, -0.4, 2.6, 0.2);
   std::vector<RobotGoal<double>> goals;
   std::vector<Vec<double, 7>> arm;
   explicit ReachScene(int count) {
     Vec<double, 7> q;
     q << -0.6, 0.3, -1.2, -1.1, 0.4, -0.9, 0.2;
-    const Iso3<double> X_WB = robot_base_pose(c);
+    const Iso3<double> X_WB = base_footprint_pose(c);
     for (int g = 0; g < count; ++g) {
       Vec<double, 7> qg = q;
       qg[0] += 0.05 * g;
@@ -73,7 +73,7 @@ TEST_CASE("dressing: a reachable motion without obstacles scores a complete path
     INFO("goal " << g);
     CHECK(ws.outcome(g) == GoalOutcome::OnPath);
     const Vec<double, 7>& q = ws.path_config(g);
-    const Iso3<double> X_WT = robot_base_pose(scene.c) * pr2_tool_pose(scene.model, pr2_full_config(scene.c[3], q));
+    const Iso3<double> X_WT = base_footprint_pose(scene.c) * pr2_tool_pose(scene.model, pr2_full_config(scene.c[3], q));
     CHECK((X_WT.translation() - scene.goals[static_cast<std::size_t>(g)].X_WG.translation()).norm() < 1e-9);
     if (g > 0) CHECK(arm_step(ws.path_config(g - 1), q) < 40 * toorad::kPi / 180);
     // The value is the JLWKI of the arm columns, recomputed here.
@@ -159,8 +159,8 @@ TEST_CASE("dressing: collision filtering equals a brute-force check of every sol
   for (int trial = 0; trial < 600; ++trial) {
     // The robot 0.6–1.1 m from the person, facing them; goals around the person's left arm.
     const double angle = rng.uniform(-1.2, 1.2), dist = rng.uniform(0.6, 1.1);
-    const RobotConfig<double> c{dist * std::cos(angle), dist * std::sin(angle),
-                                angle + toorad::kPi + rng.uniform(-0.5, 0.5), rng.uniform(0, 0.3)};
+    const RobotBasePose<double> c{dist * std::cos(angle), dist * std::sin(angle),
+                                  angle + toorad::kPi + rng.uniform(-0.5, 0.5), rng.uniform(0, 0.3)};
     std::vector<RobotGoal<double>> goals(6);
     for (int g = 0; g < 6; ++g) {
       goals[static_cast<std::size_t>(g)].X_WG.linear() =
@@ -172,7 +172,7 @@ TEST_CASE("dressing: collision filtering equals a brute-force check of every sol
     }
     const RobotReachScore<double> s = robot_reach_score(model, goals, c, env, ws);
     if (s.status != RobotReachStatus::Ok) continue;
-    const Iso3<double> X_WB = robot_base_pose(c);
+    const Iso3<double> X_WB = base_footprint_pose(c);
     for (int g = 0; g < 6; ++g) {
       const GoalOutcome o = ws.outcome(g);
       if (o == GoalOutcome::NotEvaluated || o == GoalOutcome::OutOfReach || o == GoalOutcome::NoIkSolution) continue;
@@ -215,7 +215,7 @@ TEST_CASE("dressing: the base in collision and bad input", "[dressing]") {
   CHECK(s.base_obstacle == 1);
   CHECK(s.reach == 0);
   CHECK(ws.outcome(0) == GoalOutcome::NotEvaluated);
-  RobotConfig<double> bad = scene.c;
+  RobotBasePose<double> bad = scene.c;
   bad[3] = 0.5;  // spine above its limit
   CHECK(robot_reach_score(scene.model, scene.goals, bad, {}, ws).status == RobotReachStatus::InvalidInput);
   bad = scene.c;

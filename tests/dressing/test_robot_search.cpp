@@ -9,7 +9,7 @@
 #include <toorad/geometry/collision_world.hpp>
 #include <toorad/robot/pr2_ik.hpp>
 #include <toorad/robot/pr2_model.hpp>
-#include <toorad/robot/robot_placement.hpp>
+#include <toorad/robot/robot_base_pose.hpp>
 
 #include "support/alloc_guard.hpp"
 #include "support/person_world.hpp"
@@ -22,13 +22,13 @@ namespace {
 // configuration that reaches all of them exists; the search starts from a seed away from it.
 struct SearchScene {
   Pr2Model<double> model;
-  RobotConfig<double> truth = RobotConfig<double>(0.9, -0.4, 2.6, 0.2);
+  RobotBasePose<double> truth = RobotBasePose<double>(0.9, -0.4, 2.6, 0.2);
   std::vector<RobotGoal<double>> goals;
   RobotSearchOptions<double> options;
   SearchScene() {
     Vec<double, 7> q;
     q << -0.6, 0.3, -1.2, -1.1, 0.4, -0.9, 0.2;
-    const Iso3<double> X_WB = robot_base_pose(truth);
+    const Iso3<double> X_WB = base_footprint_pose(truth);
     for (int g = 0; g < 6; ++g) {
       Vec<double, 7> qg = q;
       qg[0] += 0.05 * g;
@@ -37,7 +37,8 @@ struct SearchScene {
       goal.X_WG = X_WB * pr2_tool_pose(model, pr2_full_config(truth[3], qg));
       goals.push_back(goal);
     }
-    options.seeds = {truth + RobotConfig<double>(0.12, -0.1, 0.2, 0.05), RobotConfig<double>(-0.5, 0.8, 0.0, 0.1)};
+    options.seeds = {RobotBasePose<double>(truth.coeffs() + Vec<double, 4>(0.12, -0.1, 0.2, 0.05)),
+                     RobotBasePose<double>(-0.5, 0.8, 0.0, 0.1)};
     options.population = 10;
     options.iterations = 12;
   }
@@ -62,7 +63,7 @@ TEST_CASE("dressing: the robot search reaches every goal and reports the score o
   CHECK(again.reach == r.score.reach);
   CHECK(again.manipulability == r.score.manipulability);
   // And it is at least as good as the best seed's.
-  for (const RobotConfig<double>& seed : scene.options.seeds) {
+  for (const RobotBasePose<double>& seed : scene.options.seeds) {
     const RobotReachScore<double> s = robot_reach_score(
         scene.model, scene.goals, RobotSearchWorkspace<double>::clamp_seed(scene.model, seed), {}, check);
     CHECK(r.value >= scene.options.alpha * s.reach + scene.options.beta * s.manipulability);

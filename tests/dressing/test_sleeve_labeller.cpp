@@ -17,7 +17,7 @@
 
 using namespace toorad;
 using toorad::test::deg;
-using A = ArmConfig<double>;
+using A = ArmAngles<double>;
 
 namespace {
 

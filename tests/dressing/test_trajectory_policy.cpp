@@ -22,7 +22,7 @@ using V3 = Vec<double, 3>;
 namespace {
 
 // The left arm held straight out in front (a2 = 90° flexion): the upper arm and forearm along +x.
-ArmPose<double> straight_forward(Side side = Side::Left) { return pose_of(side, ArmConfig<double>(0, 0, deg(90), 0)); }
+ArmPose<double> straight_forward(Side side = Side::Left) { return pose_of(side, ArmAngles<double>(0, 0, deg(90), 0)); }
 
 bool same_pose(const Iso3<double>& a, const Iso3<double>& b, double tol = 1e-12) {
   return (a.translation() - b.translation()).norm() < tol && (a.linear() - b.linear()).norm() < tol;
@@ -50,7 +50,7 @@ TEST_CASE("dressing: waypoints of a straight arm held forward", "[dressing]") {
 }
 
 TEST_CASE("dressing: subtask paths share the whole arm's waypoints", "[dressing]") {
-  const ArmPose<double> pose = pose_of(Side::Right, ArmConfig<double>(deg(20), deg(30), deg(60), deg(50)));
+  const ArmPose<double> pose = pose_of(Side::Right, ArmAngles<double>(deg(20), deg(30), deg(60), deg(50)));
   const SubtaskPath<double> whole = subtask_path(pose, SubtaskKind::WholeArm);
   const SubtaskPath<double> fore = subtask_path(pose, SubtaskKind::Forearm);
   const SubtaskPath<double> upper = subtask_path(pose, SubtaskKind::UpperArm);
@@ -73,7 +73,7 @@ TEST_CASE("dressing: subtask paths share the whole arm's waypoints", "[dressing]
 }
 
 TEST_CASE("dressing: the two arms' paths are mirror images", "[dressing]") {
-  const ArmConfig<double> a(deg(35), deg(15), deg(70), deg(40));
+  const ArmAngles<double> a(deg(35), deg(15), deg(70), deg(40));
   const SubtaskPath<double> left = subtask_path(pose_of(Side::Left, a), SubtaskKind::WholeArm);
   const SubtaskPath<double> right = subtask_path(pose_of(Side::Right, a), SubtaskKind::WholeArm);
   const Mat<double, 3, 3> M = V3(1, -1, 1).asDiagonal();
@@ -90,7 +90,7 @@ TEST_CASE("dressing: the two arms' paths are mirror images", "[dressing]") {
 }
 
 TEST_CASE("dressing: goals sample the straight segments evenly", "[dressing]") {
-  const ArmPose<double> pose = pose_of(Side::Left, ArmConfig<double>(deg(10), deg(20), deg(80), deg(60)));
+  const ArmPose<double> pose = pose_of(Side::Left, ArmAngles<double>(deg(10), deg(20), deg(80), deg(60)));
   std::vector<Iso3<double>> goals;
   const struct {
     SubtaskKind kind;

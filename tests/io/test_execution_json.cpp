@@ -60,7 +60,7 @@ TEST_CASE("io: a bad fault file names the field", "[io]") {
 TEST_CASE("io: the execution report sums the subtasks", "[io]") {
   SubtaskResult a;
   a.success = true;
-  a.stop_reason = StopReason::Completed;
+  a.status = ExecutorStatus::Completed;
   a.duration_s = 10;
   a.trigger_s = 1.5;
   a.peak_force_n = 3;
@@ -68,7 +68,7 @@ TEST_CASE("io: the execution report sums the subtasks", "[io]") {
   a.max_distance_m = 0.06;
   SubtaskResult b = a;
   b.success = false;
-  b.stop_reason = StopReason::ForceLimit;
+  b.status = ExecutorStatus::ForceLimit;
   b.duration_s = 4;
   b.peak_force_n = 16;
   b.max_consecutive_ticks_over_limit = 1;

@@ -35,12 +35,12 @@ FeasibilityDataset small_dataset() {
   d.header.seed = 42;
   d.header.toorad = kVersion;
   LabelledConfiguration<double> row;
-  row.a = ArmConfig<double>(0.1, 1.0 / 3.0, -0.05, 2.0);
+  row.a = ArmAngles<double>(0.1, 1.0 / 3.0, -0.05, 2.0);
   row.label = ConfigurationLabel::Caught;
   row.peak_force = 3.25;
   row.force_cost = 0.125;
   d.rows[7] = row;
-  row.a = ArmConfig<double>(0.7, 0.2, 0.3, 0.4);
+  row.a = ArmAngles<double>(0.7, 0.2, 0.3, 0.4);
   row.label = ConfigurationLabel::SelfCollision;
   row.peak_force = row.force_cost = 0;
   d.rows[2] = row;
@@ -65,8 +65,8 @@ TEST_CASE("io: feasibility dataset round trip is exact", "[io]") {
   const FeasibilityDataset back = parse_feasibility_dataset(text);
   CHECK(back.header == d.header);
   REQUIRE(back.rows.size() == 2);
-  CHECK(back.rows.begin()->first == 2);                     // index order
-  CHECK((back.rows.at(7).a - d.rows.at(7).a).norm() == 0);  // 17 digits: bit-identical
+  CHECK(back.rows.begin()->first == 2);        // index order
+  CHECK(back.rows.at(7).a == d.rows.at(7).a);  // 17 digits: bit-identical
   CHECK(back.rows.at(7).label == ConfigurationLabel::Caught);
   CHECK(back.rows.at(7).peak_force == 3.25);
   CHECK(feasibility_dataset_text(back) == text);
@@ -148,8 +148,8 @@ TEST_CASE("io: the sleeve map is trained on the simulated rows only", "[io]") {
   const FeasibilityDataset d = small_dataset();
   const RadiusNeighborsClassifier<double, 4> map = make_sleeve_map(d);
   CHECK(map.classes() == std::vector<int>{int(SleeveOutcome::Caught)});
-  CHECK(map.count_neighbors(d.rows.at(7).a) == 1);
-  CHECK(map.count_neighbors(d.rows.at(2).a) == 0);  // the self-colliding row is not a training point
+  CHECK(map.count_neighbors(d.rows.at(7).a.coeffs()) == 1);
+  CHECK(map.count_neighbors(d.rows.at(2).a.coeffs()) == 0);  // the self-colliding row is not a training point
   FeasibilityDataset none = d;
   none.rows.erase(7);
   CHECK(invalid_argument_message([&] { make_sleeve_map(none); }).find("no simulated configuration") !=

@@ -48,8 +48,8 @@ TEST_CASE("io: plan.json reads back what was planned", "[io]") {
   REQUIRE(f.subtasks.size() == 1);
   const SubtaskPlan& s = plan.subtasks[0];
   const ExecutableSubtask& t = f.subtasks[0];
-  CHECK((t.a - s.best.a).norm() < 1e-15);
-  CHECK((t.robot - s.refined.config).norm() < 1e-15);
+  CHECK((t.a.coeffs() - s.best.a.coeffs()).norm() < 1e-15);
+  CHECK((t.robot.coeffs() - s.refined.config.coeffs()).norm() < 1e-15);
   REQUIRE(t.gripper_W.size() == s.gripper_goals.size());
   for (std::size_t g = 0; g < t.gripper_W.size(); ++g) {
     CHECK((t.gripper_W[g].translation() - s.gripper_goals[g].X_WG.translation()).norm() < 1e-12);

@@ -1,7 +1,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <type_traits>
 
+#include <toorad/body/arm_angles.hpp>
 #include <toorad/core/constants.hpp>
 #include <toorad/core/random.hpp>
 #include <toorad/core/types.hpp>
@@ -10,7 +12,7 @@
 #include <toorad/geometry/collision_world.hpp>
 #include <toorad/robot/pr2_collision.hpp>
 #include <toorad/robot/pr2_model.hpp>
-#include <toorad/robot/robot_placement.hpp>
+#include <toorad/robot/robot_base_pose.hpp>
 #include <toorad/robot/serial_chain.hpp>
 
 #include "robot/robot_test_support.hpp"
@@ -21,16 +23,26 @@ using toorad::test::random_pr2_config;
 using V3 = Vec<double, 3>;
 
 TEST_CASE("robot: the base pose places base_footprint in W", "[robot]") {
-  const RobotConfig<double> c(0.4, -0.7, toorad::kPi / 2, 0.2);
-  const Iso3<double> X_WB = robot_base_pose(c);
+  const RobotBasePose<double> c(0.4, -0.7, toorad::kPi / 2, 0.2);
+  const Iso3<double> X_WB = base_footprint_pose(c);
   CHECK((X_WB * V3(1, 0, 0) - V3(0.4, 0.3, 0)).norm() < 1e-15);
   CHECK((X_WB.linear().col(2) - V3::UnitZ()).norm() == 0);
+  CHECK((c.x() == 0.4 && c.y() == -0.7 && c.theta() == toorad::kPi / 2 && c.spine() == 0.2));
+  CHECK(RobotBasePose<double>() == RobotBasePose<double>(0, 0, 0, 0));
 }
+
+// A base pose is its own type: it takes an Eigen vector only when asked and never becomes an arm
+// configuration (or the other way around) by accident.
+static_assert(!std::is_convertible_v<Vec<double, 4>, RobotBasePose<double>>);
+static_assert(!std::is_convertible_v<RobotBasePose<double>, Vec<double, 4>>);
+static_assert(std::is_constructible_v<RobotBasePose<double>, Vec<double, 4>>);
+static_assert(!std::is_constructible_v<RobotBasePose<double>, ArmAngles<double>>);
+static_assert(!std::is_constructible_v<ArmAngles<double>, RobotBasePose<double>>);
 
 TEST_CASE("robot: PR2 primitives are posed with their links", "[robot]") {
   const Pr2Model<double> model;
-  const RobotConfig<double> c(1.0, 2.0, toorad::kPi, 0.1);
-  const Iso3<double> X_WB = robot_base_pose(c);
+  const RobotBasePose<double> c(1.0, 2.0, toorad::kPi, 0.1);
+  const Iso3<double> X_WB = base_footprint_pose(c);
   Vec<double, 8> q = Vec<double, 8>::Zero();
   q[0] = c[3];
   SerialChainData<double, 8> data;
@@ -64,11 +76,11 @@ TEST_CASE("robot: every posed primitive carries the bounding sphere of its posed
   const Pr2Model<double> model;
   Rng rng(7);
   for (int t = 0; t < 50; ++t) {
-    const RobotConfig<double> c{rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-toorad::kPi, toorad::kPi), 0.1};
+    const RobotBasePose<double> c{rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-toorad::kPi, toorad::kPi), 0.1};
     SerialChainData<double, 8> data;
     forward_kinematics(model.chain(), data, random_pr2_config(model, rng));
     Pr2Shapes<double> posed;
-    pose_pr2_primitives(model, robot_base_pose(c), data, posed);
+    pose_pr2_primitives(model, base_footprint_pose(c), data, posed);
     for (const CollisionShape<double>& s : posed.shapes) {
       // What the generic constructors compute from the posed shape alone.
       const BoundingSphere<double> want = s.kind == CollisionShape<double>::Kind::Capsule

@@ -25,7 +25,7 @@ using toorad_test::xml_well_formedness_error;
 namespace {
 constexpr double kDeg = toorad::kPi / 180;
 
-std::string person_svg(const ArmConfig<double>& a, bool wheelchair = true) {
+std::string person_svg(const ArmAngles<double>& a, bool wheelchair = true) {
   const HumanModel<double> model;
   SvgScene scene("test person");
   if (wheelchair) add_wheelchair(scene, Wheelchair<double>());
@@ -67,7 +67,7 @@ TEST_CASE("viz: the well-formedness checker rejects broken XML", "[viz]") {
 }
 
 TEST_CASE("viz: the person SVG is well formed and every view holds every body and wheelchair part", "[viz]") {
-  const std::string svg = person_svg(ArmConfig<double>(60 * kDeg, 20 * kDeg, 30 * kDeg, 90 * kDeg));
+  const std::string svg = person_svg(ArmAngles<double>(60 * kDeg, 20 * kDeg, 30 * kDeg, 90 * kDeg));
   INFO(svg.substr(0, 400));
   REQUIRE(xml_well_formedness_error(svg).empty());
   for (SvgView view : {SvgView::Front, SvgView::Side, SvgView::Top}) {
@@ -93,7 +93,7 @@ TEST_CASE("viz: the person SVG is well formed and every view holds every body an
 TEST_CASE("viz: random arm poses always give well-formed SVG", "[viz]") {
   Rng rng(7);
   for (int trial = 0; trial < 25; ++trial) {
-    ArmConfig<double> a;
+    ArmAngles<double> a;
     for (int i = 0; i < 4; ++i) a[i] = rng.uniform(-toorad::kPi, toorad::kPi);
     const std::string svg = person_svg(a, trial % 2 == 0);
     INFO("trial " << trial);
@@ -106,7 +106,7 @@ TEST_CASE("viz: random arm poses always give well-formed SVG", "[viz]") {
 TEST_CASE("viz: parts are painted far to near in each view", "[viz]") {
   // Both arms reach straight forward: the forearms are in front of the chest (front view) and the
   // left arm is behind the chest when seen from the right (side view).
-  const std::string svg = person_svg(ArmConfig<double>(0, 0, 90 * kDeg, 0), false);
+  const std::string svg = person_svg(ArmAngles<double>(0, 0, 90 * kDeg, 0), false);
   const std::string front = view_text(svg, SvgView::Front), side = view_text(svg, SvgView::Side);
   CHECK(front.find("data-part=\"chest\"") < front.find("data-part=\"left_forearm\""));
   CHECK(side.find("data-part=\"left_forearm\"") < side.find("data-part=\"chest\""));
@@ -207,8 +207,8 @@ TEST_CASE("viz: bad SVG input names the field and the value", "[viz]") {
   options.views = {false, false, false};
   CHECK_THROWS_WITH(render_svg(scene, options), Catch::Contains("SvgOptions.views"));
   ArmPose<double> left, right;
-  arm_forward_kinematics(HumanModel<double>(), left, Side::Left, ArmConfig<double>::Zero().eval());
-  arm_forward_kinematics(HumanModel<double>(), right, Side::Right, ArmConfig<double>::Zero().eval());
+  arm_forward_kinematics(HumanModel<double>(), left, Side::Left, ArmAngles<double>());
+  arm_forward_kinematics(HumanModel<double>(), right, Side::Right, ArmAngles<double>());
   CHECK_THROWS_WITH(add_person(scene, HumanModel<double>(), right, left), Catch::Contains("`left` pose is a right"));
   CHECK(xml_well_formedness_error(render_svg(SvgScene())).empty());  // an empty scene still renders
 }
@@ -218,12 +218,12 @@ TEST_CASE("viz: the PR2 is drawn with every collision primitive in every view", 
   SvgScene scene("robot");
   Vec<double, 7> arm;
   arm << -0.3, 0.2, -1.4, -1.2, 0.3, -0.8, 0.1;
-  add_pr2(scene, pr2, RobotConfig<double>(0.55, 0.85, -1.9, 0.25), arm);
+  add_pr2(scene, pr2, RobotBasePose<double>(0.55, 0.85, -1.9, 0.25), arm);
   const std::string svg = render_svg(scene);
   REQUIRE(xml_well_formedness_error(svg).empty());
   for (SvgView view : {SvgView::Front, SvgView::Side, SvgView::Top})
     for (const auto& p : pr2.primitives())
       CHECK(count_occurrences(view_text(svg, view), std::string("data-part=\"pr2_") + p.name + "\"") == 1);
   CHECK(count_occurrences(svg, ">PR2 gripper</text>") == 1);
-  CHECK_THROWS_WITH(add_pr2(scene, pr2, RobotConfig<double>(std::nan(""), 0, 0, 0), arm), Catch::Contains("add_pr2"));
+  CHECK_THROWS_WITH(add_pr2(scene, pr2, RobotBasePose<double>(std::nan(""), 0, 0, 0), arm), Catch::Contains("add_pr2"));
 }

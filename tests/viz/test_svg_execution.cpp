@@ -30,7 +30,7 @@ TEST_CASE("viz: the execution plot is well-formed SVG with a line per series", "
   }
   SubtaskResult report;
   report.success = false;
-  report.stop_reason = StopReason::ForceLimit;
+  report.status = ExecutorStatus::ForceLimit;
   report.duration_s = 1.95;
   report.trigger_s = 0.5;
   const std::string svg = execution_plot_svg({{{Side::Left, SubtaskKind::Forearm}, &trace, report}});

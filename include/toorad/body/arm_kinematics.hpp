@@ -6,17 +6,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "toorad/body/arm_angles.hpp"
 #include "toorad/body/human_model.hpp"
 #include "toorad/core/types.hpp"
 #include "toorad/geometry/capsule.hpp"
 
 namespace toorad {
-
-/// Arm configuration (a0, a1, a2, a3) [rad]: a0 abduction, a1 rotation about the vertical after
-/// abduction (toward the midline), a2 forward flexion, a3 elbow flexion. Upper-arm roll, wrist and
-/// hand are held at 0. The same a gives mirror-image poses of the two arms (docs/conventions.md).
-template <class Scalar>
-using ArmConfig = Vec<Scalar, 4>;
 
 /// A right-handed limb frame in W: origin at `origin`, x along `x_direction` (unit), y horizontal
 /// = normalize(z_W × x), z = x × y. When the limb is within ~8° of vertical (|x_z| > 0.99), y is
@@ -60,7 +55,7 @@ struct ArmPose {
 /// Rotation of the upper arm from hanging (along −z) for configuration a on a side:
 /// left R = Rx(a0)·Rz(−a1)·Ry(−a2), right R = Rx(−a0)·Rz(a1)·Ry(−a2).
 template <class Scalar>
-Mat<Scalar, 3, 3> upper_arm_rotation(Side side, const ArmConfig<Scalar>& a) noexcept {
+Mat<Scalar, 3, 3> upper_arm_rotation(Side side, const ArmAngles<Scalar>& a) noexcept {
   using Axis = Eigen::AngleAxis<Scalar>;
   const Scalar s = static_cast<Scalar>(side_sign(side));
   return (Axis(s * a[0], Vec<Scalar, 3>::UnitX()) * Axis(-s * a[1], Vec<Scalar, 3>::UnitZ()) *
@@ -80,7 +75,7 @@ enum class ArmPoseContent {
 /// Allocation: none. Complexity: O(1).
 template <class Scalar>
 void arm_forward_kinematics(const HumanModel<Scalar>& model, ArmPose<Scalar>& pose, Side side,
-                            const ArmConfig<Scalar>& a, ArmPoseContent content = ArmPoseContent::Full) noexcept {
+                            const ArmAngles<Scalar>& a, ArmPoseContent content = ArmPoseContent::Full) noexcept {
   const ArmMeasurements<Scalar>& m = model.arm(side);
   const Mat<Scalar, 3, 3> R = upper_arm_rotation(side, a);
   const Vec<Scalar, 3> down = -Vec<Scalar, 3>::UnitZ();

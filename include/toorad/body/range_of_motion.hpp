@@ -48,8 +48,8 @@ template <class Scalar>
 struct RangeOfMotion {
   static constexpr Scalar deg(double d) noexcept { return static_cast<Scalar>(d * kPi / 180.0); }
   /// Box on (a0, a1, a2, a3); default −5..100°, −10..100°, −10..100°, 0..135° (the authors' box).
-  ArmConfig<Scalar> lower = ArmConfig<Scalar>(deg(-5), deg(-10), deg(-10), deg(0));
-  ArmConfig<Scalar> upper = ArmConfig<Scalar>(deg(100), deg(100), deg(100), deg(135));
+  ArmAngles<Scalar> lower = ArmAngles<Scalar>(deg(-5), deg(-10), deg(-10), deg(0));
+  ArmAngles<Scalar> upper = ArmAngles<Scalar>(deg(100), deg(100), deg(100), deg(135));
   /// Upper-arm elevation above horizontal must be ≤ this (0 = "not above horizontal").
   std::optional<Scalar> max_upper_arm_elevation_rad;
   /// |forearm elevation| must be ≤ this (the authors used 30° for everyone).
@@ -117,7 +117,7 @@ struct RomCheck {
 /// Evaluates every constraint of `rom` for configuration a and its pose (from arm_forward_kinematics).
 /// Allocation: none. Complexity: O(1) plus O(log k) for a k-point coupling table.
 template <class Scalar>
-RomCheck<Scalar> check_range_of_motion(const RangeOfMotion<Scalar>& rom, const ArmConfig<Scalar>& a,
+RomCheck<Scalar> check_range_of_motion(const RangeOfMotion<Scalar>& rom, const ArmAngles<Scalar>& a,
                                        const ArmPose<Scalar>& pose) noexcept {
   RomCheck<Scalar> out;
   auto add = [&](RomConstraint c, Scalar amount) {

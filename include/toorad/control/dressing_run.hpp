@@ -43,7 +43,7 @@ inline void validate_run_options(const RunOptions& o) {
 struct TickRecord {
   double t_s = 0;
   ExecutorPhase phase = ExecutorPhase::Idle;
-  StopReason stop = StopReason::None;
+  ExecutorStatus status = ExecutorStatus::None;
   int goal = 0;
   bool read_ok = true;
   bool stale = false;
@@ -61,7 +61,7 @@ struct TickRecord {
 /// The outcome of one subtask.
 struct SubtaskResult {
   bool success = false;
-  StopReason stop_reason = StopReason::None;
+  ExecutorStatus status = ExecutorStatus::None;
   double duration_s = 0;         ///< start → end
   double trigger_s = kNaN;       ///< when the start trigger fired (NaN if never)
   double tracking_s = 0;         ///< trigger → end
@@ -128,10 +128,10 @@ inline SubtaskResult run_subtask(HardwareComponent& hardware, DressingExecutor& 
     if (read != ReturnType::Ok) {
       const bool was_running =
           executor.phase() == ExecutorPhase::WaitingForTrigger || executor.phase() == ExecutorPhase::Tracking;
-      executor.stop(StopReason::HardwareError);
+      executor.stop(ExecutorStatus::HardwareError);
       command.arm_velocity.setZero();
       tick.phase = executor.phase();
-      tick.stop = executor.stop_reason();
+      tick.status = executor.status();
       tick.goal = executor.goal();
       tick.stopped_this_tick = was_running;
     } else {
@@ -142,20 +142,20 @@ inline SubtaskResult run_subtask(HardwareComponent& hardware, DressingExecutor& 
         report.trigger_s = record.t_s;
     }
     if (k == max_ticks && executor.phase() != ExecutorPhase::Done && executor.phase() != ExecutorPhase::Stopped) {
-      executor.stop(StopReason::Timeout);
+      executor.stop(ExecutorStatus::Timeout);
       command.arm_velocity.setZero();
       tick.stopped_this_tick = true;
       tick.phase = executor.phase();
-      tick.stop = executor.stop_reason();
+      tick.status = executor.status();
     }
     if (read != ReturnType::Ok || hardware.write(now, period, command) != ReturnType::Ok) {
       hardware_error = true;
-      executor.stop(StopReason::HardwareError);
+      executor.stop(ExecutorStatus::HardwareError);
     }
 
     const GroundTruth g = truth ? truth->ground_truth() : GroundTruth{};
     record.phase = tick.phase;
-    record.stop = tick.stop;
+    record.status = tick.status;
     record.goal = tick.goal;
     record.stale = tick.stale;
     record.stopped_this_tick = tick.stopped_this_tick;
@@ -194,7 +194,7 @@ inline SubtaskResult run_subtask(HardwareComponent& hardware, DressingExecutor& 
     if (executor.phase() == ExecutorPhase::Done || executor.phase() == ExecutorPhase::Stopped) end_tick = k;
   }
   report.success = executor.phase() == ExecutorPhase::Done;
-  report.stop_reason = executor.stop_reason();
+  report.status = executor.status();
   report.goals_reached = executor.goal() + (report.success ? 1 : 0);
   report.tracking_s = std::isnan(report.trigger_s) ? 0 : report.duration_s - report.trigger_s;
   report.path_m = truth ? truth->ground_truth().path_travelled_m : kNaN;

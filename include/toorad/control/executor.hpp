@@ -40,7 +40,7 @@
 namespace toorad {
 
 /// Why the executor stopped.
-enum class StopReason {
+enum class ExecutorStatus {
   None,                ///< still running (or waiting)
   Completed,           ///< the final goal was reached
   ForceLimit,          ///< |F| above the force limit
@@ -53,27 +53,27 @@ enum class StopReason {
   Timeout,             ///< the subtask's time budget ran out (the runner's)
 };
 
-constexpr const char* to_string(StopReason r) noexcept {
+constexpr const char* to_string(ExecutorStatus r) noexcept {
   switch (r) {
-    case StopReason::None:
+    case ExecutorStatus::None:
       return "none";
-    case StopReason::Completed:
+    case ExecutorStatus::Completed:
       return "completed";
-    case StopReason::ForceLimit:
+    case ExecutorStatus::ForceLimit:
       return "force_limit";
-    case StopReason::ForceSensorInvalid:
+    case ExecutorStatus::ForceSensorInvalid:
       return "force_sensor_invalid";
-    case StopReason::EmergencyStop:
+    case ExecutorStatus::EmergencyStop:
       return "emergency_stop";
-    case StopReason::StaleData:
+    case ExecutorStatus::StaleData:
       return "stale_data";
-    case StopReason::CapacitiveLost:
+    case ExecutorStatus::CapacitiveLost:
       return "capacitive_lost";
-    case StopReason::IkFailure:
+    case ExecutorStatus::IkFailure:
       return "ik_failure";
-    case StopReason::HardwareError:
+    case ExecutorStatus::HardwareError:
       return "hardware_error";
-    case StopReason::Timeout:
+    case ExecutorStatus::Timeout:
       return "timeout";
   }
   return "?";
@@ -148,8 +148,8 @@ inline void validate_executor_options(const ExecutorOptions& o) {
 
 /// What one tick did (for traces and tests).
 struct ExecutorTick {
-  ExecutorPhase phase = ExecutorPhase::Idle;  ///< after the tick
-  StopReason stop = StopReason::None;         ///< the latched reason (None while running)
+  ExecutorPhase phase = ExecutorPhase::Idle;     ///< after the tick
+  ExecutorStatus status = ExecutorStatus::None;  ///< the latched reason (None while running)
   bool stopped_this_tick = false;
   bool stale = false;  ///< the data of this tick was stale
   bool ik_failed = false;
@@ -199,7 +199,7 @@ class DressingExecutor {
     }
     goal_count_ = static_cast<int>(n);
     goal_ = 0;
-    stop_ = StopReason::None;
+    status_ = ExecutorStatus::None;
     phase_ = ExecutorPhase::WaitingForTrigger;
     clear_counters();
     have_sample_ = false;
@@ -208,14 +208,14 @@ class DressingExecutor {
   }
 
   ExecutorPhase phase() const noexcept { return phase_; }
-  StopReason stop_reason() const noexcept { return stop_; }
+  ExecutorStatus status() const noexcept { return status_; }
   int goal() const noexcept { return goal_; }
   int goal_count() const noexcept { return goal_count_; }
 
   /// Latches a stop from outside (the runner's hardware error or timeout). Allocation: none.
-  void stop(StopReason reason) noexcept {
+  void stop(ExecutorStatus reason) noexcept {
     if (phase_ == ExecutorPhase::Stopped || phase_ == ExecutorPhase::Done) return;
-    stop_ = reason;
+    status_ = reason;
     phase_ = ExecutorPhase::Stopped;
   }
 
@@ -225,7 +225,7 @@ class DressingExecutor {
   /// from the measured pose; nothing of the old reference is replayed. No effect unless stopped.
   void reset() noexcept {
     if (phase_ != ExecutorPhase::Stopped) return;
-    stop_ = StopReason::None;
+    status_ = ExecutorStatus::None;
     phase_ = ExecutorPhase::WaitingForTrigger;
     clear_counters();
     have_sample_ = false;
@@ -253,19 +253,19 @@ class DressingExecutor {
     last_sequence_ = state.sequence;
     last_ft_stamp_ = std::max(last_ft_stamp_, state.ft.stamp);
     last_capacitive_stamp_ = std::max(last_capacitive_stamp_, state.capacitive.stamp);
-    StopReason reason = StopReason::None;
+    ExecutorStatus reason = ExecutorStatus::None;
     if (state.emergency_stop) {
-      reason = StopReason::EmergencyStop;
+      reason = ExecutorStatus::EmergencyStop;
     } else if (!state.ft.valid || state.ft.saturated || !state.ft.force.allFinite()) {
-      reason = StopReason::ForceSensorInvalid;
+      reason = ExecutorStatus::ForceSensorInvalid;
     } else if (state.ft.force.norm() > options_.force_limit_n) {
-      reason = StopReason::ForceLimit;
+      reason = ExecutorStatus::ForceLimit;
     } else if (stale_ticks_ > options_.max_stale_ticks) {
-      reason = StopReason::StaleData;
+      reason = ExecutorStatus::StaleData;
     } else if (!state.position.allFinite()) {
-      reason = StopReason::StaleData;
+      reason = ExecutorStatus::StaleData;
     }
-    if (reason != StopReason::None) {
+    if (reason != ExecutorStatus::None) {
       stop(reason);
       tick.stopped_this_tick = true;
       return finish(tick);
@@ -288,7 +288,7 @@ class DressingExecutor {
     // 3. Tracking.
     if (!cap_ok) {
       if (++capacitive_lost_ticks_ >= options_.capacitive_timeout_ticks) {
-        stop(StopReason::CapacitiveLost);
+        stop(ExecutorStatus::CapacitiveLost);
         tick.stopped_this_tick = true;
       }
       return finish(tick);
@@ -310,7 +310,7 @@ class DressingExecutor {
       if (tick.planar_error_m >= options_.goal_tolerance_m || angle > options_.goal_tolerance_rad) break;
       if (++goal_ == goal_count_) {
         goal_ = goal_count_ - 1;
-        stop_ = StopReason::Completed;
+        status_ = ExecutorStatus::Completed;
         phase_ = ExecutorPhase::Done;
         return finish(tick);
       }
@@ -345,7 +345,7 @@ class DressingExecutor {
     if (!reachable) {
       tick.ik_failed = true;
       if (++ik_failures_ >= options_.max_ik_failures) {
-        stop(StopReason::IkFailure);
+        stop(ExecutorStatus::IkFailure);
         tick.stopped_this_tick = true;
       }
       return finish(tick);
@@ -370,7 +370,7 @@ class DressingExecutor {
 
   ExecutorTick& finish(ExecutorTick& tick) const noexcept {
     tick.phase = phase_;
-    tick.stop = stop_;
+    tick.status = status_;
     tick.goal = goal_;
     return tick;
   }
@@ -473,7 +473,7 @@ class DressingExecutor {
   int goal_count_ = 0;
   int goal_ = 0;
   ExecutorPhase phase_ = ExecutorPhase::Idle;
-  StopReason stop_ = StopReason::None;
+  ExecutorStatus status_ = ExecutorStatus::None;
   Vec<double, 3> e_prev_ = Vec<double, 3>::Zero();
   int stale_ticks_ = 0, capacitive_lost_ticks_ = 0, ik_failures_ = 0;
   bool have_sample_ = false;

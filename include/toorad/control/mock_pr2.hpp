@@ -31,7 +31,7 @@
 #include "toorad/geometry/capsule.hpp"
 #include "toorad/robot/pr2_ik.hpp"
 #include "toorad/robot/pr2_model.hpp"
-#include "toorad/robot/robot_placement.hpp"
+#include "toorad/robot/robot_base_pose.hpp"
 
 namespace toorad {
 
@@ -67,10 +67,10 @@ inline void validate_mock_pr2_options(const MockPr2Options& o) {
 /// One subtask's set-up: where the robot stands, how its arm starts, how the person holds and moves
 /// the dressed arm, and what goes wrong.
 struct MockScenario {
-  RobotConfig<double> robot = RobotConfig<double>(0, 0, 0, 0.1);  ///< (x, y, θ, spine) in W
-  Vec<double, 7> arm = Vec<double, 7>::Zero();                    ///< initial right-arm joints [rad]
-  Side side = Side::Left;                                         ///< the person's dressed arm
-  ArmConfig<double> a = ArmConfig<double>::Zero();                ///< how the person holds it
+  RobotBasePose<double> robot = RobotBasePose<double>(0, 0, 0, 0.1);  ///< (x, y, θ, spine) in W
+  Vec<double, 7> arm = Vec<double, 7>::Zero();                        ///< initial right-arm joints [rad]
+  Side side = Side::Left;                                             ///< the person's dressed arm
+  ArmAngles<double> a = ArmAngles<double>();                          ///< how the person holds it
   PersonMotionOptions motion;
   std::uint64_t motion_seed = 1;
   std::uint64_t sensor_seed = 1;  ///< the capacitive and F/T noise streams
@@ -140,7 +140,7 @@ class MockPr2 final : public SystemInterface, public GroundTruthSource {
   const Pr2Model<double>& robot() const noexcept { return robot_; }
 
   CallbackReturn on_configure() override {
-    X_WB_ = robot_base_pose(scenario_.robot);
+    X_WB_ = base_footprint_pose(scenario_.robot);
     q_ = pr2_full_config(scenario_.robot[3], scenario_.arm);
     command_.setZero();
     velocity_.setZero();

@@ -19,14 +19,14 @@
 #include "toorad/core/check.hpp"
 #include "toorad/core/random.hpp"
 #include "toorad/dressing/executable_plan.hpp"
-#include "toorad/robot/robot_placement.hpp"
+#include "toorad/robot/robot_base_pose.hpp"
 
 namespace toorad {
 
 /// The subtask's gripper goals X_BG in base_footprint, for the base the plan parks.
 /// Allocation: the vector. Complexity: O(goals).
 inline std::vector<Iso3<double>> gripper_goals_in_base(const ExecutableSubtask& s) {
-  const Iso3<double> X_BW = robot_base_pose(s.robot).inverse();
+  const Iso3<double> X_BW = base_footprint_pose(s.robot).inverse();
   std::vector<Iso3<double>> goals;
   goals.reserve(s.gripper_W.size());
   for (const Iso3<double>& X_WG : s.gripper_W) goals.push_back(X_BW * X_WG);
@@ -87,13 +87,13 @@ struct ExecutedSubtask {
 /// The outcome of a whole plan's execution: every subtask's report, and the run as a whole.
 struct ExecutionResult {
   std::vector<ExecutedSubtask> subtasks;
-  bool success = false;                       ///< every subtask succeeded (false when there are none)
-  StopReason stop_reason = StopReason::None;  ///< the first failed subtask's, Completed on success
-  double duration_s = 0;                      ///< summed over the subtasks
-  double peak_force_n = 0;                    ///< largest valid |F| read in any subtask
-  int max_consecutive_ticks_over_limit = 0;   ///< the largest of any subtask
-  double min_distance_m = kNaN;               ///< smallest / largest valid capacitive reading while
-  double max_distance_m = kNaN;               ///< tracking, over every subtask (NaN: none)
+  bool success = false;                          ///< every subtask succeeded (false when there are none)
+  ExecutorStatus status = ExecutorStatus::None;  ///< the first failed subtask's, Completed on success
+  double duration_s = 0;                         ///< summed over the subtasks
+  double peak_force_n = 0;                       ///< largest valid |F| read in any subtask
+  int max_consecutive_ticks_over_limit = 0;      ///< the largest of any subtask
+  double min_distance_m = kNaN;                  ///< smallest / largest valid capacitive reading while
+  double max_distance_m = kNaN;                  ///< tracking, over every subtask (NaN: none)
 };
 
 /// The report of `subtasks` run in order (see ExecutionResult).
@@ -101,11 +101,11 @@ struct ExecutionResult {
 inline ExecutionResult summarize_execution(std::vector<ExecutedSubtask> subtasks) {
   ExecutionResult out;
   out.success = !subtasks.empty();
-  out.stop_reason = subtasks.empty() ? StopReason::None : StopReason::Completed;
+  out.status = subtasks.empty() ? ExecutorStatus::None : ExecutorStatus::Completed;
   double min_d = std::numeric_limits<double>::infinity(), max_d = -std::numeric_limits<double>::infinity();
   for (const ExecutedSubtask& run : subtasks) {
     const SubtaskResult& r = run.report;
-    if (!r.success && out.success) out.stop_reason = r.stop_reason;
+    if (!r.success && out.success) out.status = r.status;
     out.success = out.success && r.success;
     out.duration_s += r.duration_s;
     out.peak_force_n = std::max(out.peak_force_n, r.peak_force_n);

@@ -107,7 +107,7 @@ void validate_arm_feasibility(const ArmFeasibilityContext<Scalar>& ctx, const Ar
 /// Allocation: none. Complexity: O(1) plus one classifier query (O(3^4 + ball size)).
 template <class Scalar>
 ArmFeasibility<Scalar> check_arm_configuration(const ArmFeasibilityContext<Scalar>& ctx, Side side, SubtaskKind kind,
-                                               const ArmConfig<Scalar>& a,
+                                               const ArmAngles<Scalar>& a,
                                                const ArmFeasibilityOptions<Scalar>& options = {},
                                                ArmPose<Scalar>* pose_out = nullptr,
                                                SubtaskPath<Scalar>* path_out = nullptr) noexcept {
@@ -141,9 +141,9 @@ ArmFeasibility<Scalar> check_arm_configuration(const ArmFeasibilityContext<Scala
   }
   if (ctx.sleeve_map) {
     const RadiusNeighborsClassifier<Scalar, 4>& map = *ctx.sleeve_map;
-    if (!map.passes_veto(a, options.success_label, options.empty_ball)) {
-      const int ball = map.count_neighbors(a);
-      const int good = map.count_neighbors_with_label(a, options.success_label);
+    if (!map.passes_veto(a.coeffs(), options.success_label, options.empty_ball)) {
+      const int ball = map.count_neighbors(a.coeffs());
+      const int good = map.count_neighbors_with_label(a.coeffs(), options.success_label);
       return fail(ArmCheck::SleeveMap, ball > 0 ? Scalar(ball - good) / Scalar(ball) : Scalar(1));
     }
   }

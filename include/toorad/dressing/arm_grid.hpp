@@ -23,14 +23,14 @@ namespace toorad {
 /// + 1e-9⌋ (the upper bound itself when the step divides the range).
 template <class Scalar>
 struct ArmGrid {
-  ArmConfig<Scalar> lower = ArmConfig<Scalar>::Zero();
+  ArmAngles<Scalar> lower = ArmAngles<Scalar>();
   Scalar step = 0;
   std::array<int, 4> counts{};
   /// Total number of grid points.
   std::int64_t size() const noexcept { return std::int64_t(counts[0]) * counts[1] * counts[2] * counts[3]; }
   /// Grid point of flat index i (axis 3 fastest).
-  ArmConfig<Scalar> point(std::int64_t i) const noexcept {
-    ArmConfig<Scalar> a;
+  ArmAngles<Scalar> point(std::int64_t i) const noexcept {
+    ArmAngles<Scalar> a;
     for (int d = 3; d >= 0; --d) {
       const int c = counts[static_cast<std::size_t>(d)];
       a[d] = lower[d] + static_cast<Scalar>(i % c) * step;
@@ -44,7 +44,7 @@ struct ArmGrid {
 /// @throws InvalidArgument if step is not finite and > 0, the box is not finite with lower ≤ upper,
 ///         or the grid would exceed 2^40 points.
 template <class Scalar>
-ArmGrid<Scalar> make_arm_grid(const ArmConfig<Scalar>& lower, const ArmConfig<Scalar>& upper, Scalar step) {
+ArmGrid<Scalar> make_arm_grid(const ArmAngles<Scalar>& lower, const ArmAngles<Scalar>& upper, Scalar step) {
   TOORAD_CHECK(std::isfinite(step) && step > 0, "ArmGrid.step = ", step, ": must be finite and > 0");
   ArmGrid<Scalar> grid;
   grid.lower = lower;
@@ -109,11 +109,11 @@ FeasibleSet<Scalar> feasible_grid(const ArmFeasibilityContext<Scalar>& ctx, Side
       const std::int64_t begin = (first + static_cast<std::int64_t>(b)) * kBlock;
       const std::int64_t end = std::min(total, begin + kBlock);
       for (std::int64_t i = begin; i < end; ++i) {
-        const ArmConfig<Scalar> a = grid.point(i);
+        const ArmAngles<Scalar> a = grid.point(i);
         const ArmFeasibility<Scalar> f = check_arm_configuration(ctx, side, kind, a, options);
         ++block.rejected[static_cast<std::size_t>(f.failed)];
         if (!f.feasible) continue;
-        block.points.insert(block.points.end(), a.data(), a.data() + 4);
+        block.points.insert(block.points.end(), a.coeffs().data(), a.coeffs().data() + 4);
         block.cost.push_back(f.coarse_cost());
       }
     });

@@ -28,15 +28,15 @@ struct SeedOptions {
 /// Allocation: the thinned copy and K-means' buffers. Complexity: K-means on ≤ max_points points
 /// plus one pass over the set per seed.
 template <class Scalar>
-std::vector<ArmConfig<Scalar>> feasible_seeds(const FeasibleSet<Scalar>& set, const SeedOptions& options = {}) {
+std::vector<ArmAngles<Scalar>> feasible_seeds(const FeasibleSet<Scalar>& set, const SeedOptions& options = {}) {
   TOORAD_CHECK(set.size() > 0, "feasible_seeds: the feasible set is empty");
   TOORAD_CHECK(options.k >= 1, "SeedOptions.k = ", options.k, ": must be >= 1");
   TOORAD_CHECK(options.max_points >= options.k, "SeedOptions.max_points = ", options.max_points,
                ": must be >= k = ", options.k);
-  std::vector<ArmConfig<Scalar>> seeds;
+  std::vector<ArmAngles<Scalar>> seeds;
   const int n = set.size();
   if (n <= options.k) {
-    for (int i = 0; i < n; ++i) seeds.push_back(set.configs.col(i));
+    for (int i = 0; i < n; ++i) seeds.emplace_back(set.configs.col(i));
     return seeds;
   }
   const int stride = (n + options.max_points - 1) / options.max_points;
@@ -53,7 +53,7 @@ std::vector<ArmConfig<Scalar>> feasible_seeds(const FeasibleSet<Scalar>& set, co
         nearest = i;
       }
     }
-    seeds.push_back(set.configs.col(nearest));
+    seeds.emplace_back(set.configs.col(nearest));
   }
   return seeds;
 }

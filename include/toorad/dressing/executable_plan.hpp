@@ -11,17 +11,17 @@
 #include "toorad/body/arm_kinematics.hpp"
 #include "toorad/body/subtask.hpp"
 #include "toorad/core/types.hpp"
-#include "toorad/robot/robot_placement.hpp"
+#include "toorad/robot/robot_base_pose.hpp"
 
 namespace toorad {
 
 /// One subtask of a plan as the executor sees it.
 struct ExecutableSubtask {
   Subtask subtask;
-  ArmConfig<double> a = ArmConfig<double>::Zero();          ///< how the person holds the arm [rad]
-  RobotConfig<double> robot = RobotConfig<double>::Zero();  ///< base (x, y, θ) in W and spine height
-  std::vector<Iso3<double>> gripper_W;                      ///< r_gripper_tool_frame goals in W
-  std::vector<Vec<double, 7>> joint_path;                   ///< right-arm joints per goal [rad]
+  ArmAngles<double> a = ArmAngles<double>();              ///< how the person holds the arm [rad]
+  RobotBasePose<double> robot = RobotBasePose<double>();  ///< base (x, y, θ) in W and spine height
+  std::vector<Iso3<double>> gripper_W;                    ///< r_gripper_tool_frame goals in W
+  std::vector<Vec<double, 7>> joint_path;                 ///< right-arm joints per goal [rad]
   double r_reach = 0, r_manip = 0, objective = 0;
 };
 

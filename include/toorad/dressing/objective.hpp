@@ -39,7 +39,7 @@ struct ObjectiveWeights {
 /// One evaluation of the objective, with everything that decided it.
 template <class Scalar>
 struct SubtaskEvaluation {
-  ArmConfig<Scalar> a = ArmConfig<Scalar>::Zero();
+  ArmAngles<Scalar> a = ArmAngles<Scalar>();
   ArmFeasibility<Scalar> human;     ///< the person's checks and costs (C_t, C_s)
   RobotSearchResult<Scalar> robot;  ///< the robot search (only when the person's checks passed)
   bool robot_searched = false;
@@ -86,7 +86,7 @@ class SubtaskEvaluator {
   /// Allocation: none once the robot-search workspace has seen the scene. Complexity: the person's
   /// checks, then (if they pass) one robot search.
   SubtaskEvaluation<Scalar> evaluate(const ArmFeasibilityContext<Scalar>& ctx, Side side, SubtaskKind kind,
-                                     const ArmConfig<Scalar>& a, const ArmFeasibilityOptions<Scalar>& checks) {
+                                     const ArmAngles<Scalar>& a, const ArmFeasibilityOptions<Scalar>& checks) {
     SubtaskEvaluation<Scalar> out;
     out.a = a;
     ArmPose<Scalar> pose;

@@ -74,7 +74,7 @@ struct PlannerOptions {
   static RobotSearchOptions<double> refinement_search() {
     RobotSearchOptions<double> o;
     o.iterations = 80;
-    o.sigma = RobotConfig<double>(0.05, 0.05, 5 * kPi / 180, 0.01);
+    o.sigma = Vec<double, 4>(0.05, 0.05, 5 * kPi / 180, 0.01);
     return o;
   }
   /// The paper's numbers (docs/dressing.md).
@@ -139,7 +139,7 @@ struct SubtaskPlan {
   std::int64_t grid_points = 0;
   int grid_feasible = 0;
   std::array<std::int64_t, kArmCheckCount> grid_rejected{};
-  std::vector<ArmConfig<double>> seeds;
+  std::vector<ArmAngles<double>> seeds;
   // Mid level: the best evaluation (8-goal objective).
   SubtaskEvaluation<double> best;
   std::int64_t arm_evaluations = 0;
@@ -256,8 +256,8 @@ inline bool optimize_arm_configuration(const PlannerProblem& p, const ArmFeasibi
   arm.sigma0 = budget.arm_sigma;
   arm.lambda = budget.arm_population;
   arm.c_mean = budget.arm_c_mean;
-  arm.lower = ctx.rom->lower;
-  arm.upper = ctx.rom->upper;
+  arm.lower = ctx.rom->lower.coeffs();
+  arm.upper = ctx.rom->upper.coeffs();
   arm.max_iterations = budget.arm_iterations;
   budget.arm_stopping.apply(arm);
   std::vector<SubtaskEvaluation<double>> results(static_cast<std::size_t>(budget.arm_population));
@@ -267,11 +267,12 @@ inline bool optimize_arm_configuration(const PlannerProblem& p, const ArmFeasibi
   std::int64_t iterations_done = 0;
   for (std::size_t s = 0; s < plan.seeds.size(); ++s) {
     arm.seed = budget.arm_seed + s;
-    Cmaes<double, 4> es(plan.seeds[s], arm);
+    Cmaes<double, 4> es(plan.seeds[s].coeffs(), arm);
     run_cmaes(
         es, pool,
         [&](std::size_t k, const auto& a) {
-          results[k] = evaluators[k]->evaluate(ctx, plan.subtask.side, plan.subtask.kind, a, p.checks);
+          results[k] =
+              evaluators[k]->evaluate(ctx, plan.subtask.side, plan.subtask.kind, ArmAngles<double>(a), p.checks);
           return results[k].cost;
         },
         [&](const auto&, const VecX<double>&) {

@@ -38,7 +38,7 @@
 #include "toorad/robot/pr2_collision.hpp"
 #include "toorad/robot/pr2_ik.hpp"
 #include "toorad/robot/pr2_model.hpp"
-#include "toorad/robot/robot_placement.hpp"
+#include "toorad/robot/robot_base_pose.hpp"
 
 namespace toorad {
 
@@ -134,7 +134,7 @@ class RobotReachWorkspace {
  private:
   template <class S>
   friend RobotReachScore<S> robot_reach_score(const Pr2Model<S>&, const std::vector<RobotGoal<S>>&,
-                                              const RobotConfig<S>&, const RobotEnvironment<S>&,
+                                              const RobotBasePose<S>&, const RobotEnvironment<S>&,
                                               RobotReachWorkspace<S>&, const RobotReachOptions<S>&);
   std::size_t slot(int g) const noexcept { return static_cast<std::size_t>(g) * Pr2IkSolutions<Scalar>::kCapacity; }
 
@@ -180,7 +180,7 @@ OrientedBox<Scalar> gown_proxy_box(const Iso3<Scalar>& X_WG, const RobotReachOpt
 /// layered-graph DP over the kept solutions.
 template <class Scalar>
 RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const std::vector<RobotGoal<Scalar>>& goals,
-                                          const RobotConfig<Scalar>& c, const RobotEnvironment<Scalar>& env,
+                                          const RobotBasePose<Scalar>& c, const RobotEnvironment<Scalar>& env,
                                           RobotReachWorkspace<Scalar>& ws,
                                           const RobotReachOptions<Scalar>& options = RobotReachOptions<Scalar>{}) {
   using Model = Pr2Model<Scalar>;
@@ -208,7 +208,7 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
     ws.near_chain_.reserve(world_size);
     ws.near_chain_body_.reserve(world_size + Model::kPrimitives);
   }
-  const Iso3<Scalar> X_WB = robot_base_pose(c);
+  const Iso3<Scalar> X_WB = base_footprint_pose(c);
   const Iso3<Scalar> X_BW = X_WB.inverse();
 
   // Base and torso: once per configuration.

@@ -30,7 +30,7 @@
 #include "toorad/optim/cmaes.hpp"
 #include "toorad/optim/run_cmaes.hpp"
 #include "toorad/robot/pr2_model.hpp"
-#include "toorad/robot/robot_placement.hpp"
+#include "toorad/robot/robot_base_pose.hpp"
 
 namespace toorad {
 
@@ -71,10 +71,10 @@ template <class Scalar>
 struct RobotSearchOptions {
   /// Start configurations (x [m], y [m], θ [rad], z [m]); default: the authors' five around the
   /// person (sides and front, the arm towards the person; z clamped into the torso's range).
-  std::vector<RobotConfig<Scalar>> seeds = default_seeds();
+  std::vector<RobotBasePose<Scalar>> seeds = default_seeds();
   int population = 20;
   int iterations = 20;  ///< per seed
-  RobotConfig<Scalar> sigma = RobotConfig<Scalar>(Scalar(0.1), Scalar(0.1), Scalar(10 * kPi / 180), Scalar(0.02));
+  Vec<Scalar, 4> sigma = Vec<Scalar, 4>(Scalar(0.1), Scalar(0.1), Scalar(10 * kPi / 180), Scalar(0.02));
   Scalar xy_bound = Scalar(1.5);  ///< |x|, |y| ≤ this [m]
   Scalar alpha = 10;              ///< weight of R_reach
   Scalar beta = 1;                ///< weight of R_manip
@@ -83,20 +83,20 @@ struct RobotSearchOptions {
   SearchStopping<Scalar> stopping;
   RobotReachOptions<Scalar> reach;
 
-  static std::vector<RobotConfig<Scalar>> default_seeds() {
+  static std::vector<RobotBasePose<Scalar>> default_seeds() {
     const Scalar d = Scalar(kPi / 180);
-    return {RobotConfig<Scalar>(Scalar(0.1), Scalar(0.6), 215 * d, Scalar(0.3)),
-            RobotConfig<Scalar>(Scalar(0.1), Scalar(-0.6), 35 * d, Scalar(0.3)),
-            RobotConfig<Scalar>(Scalar(0.8), Scalar(-0.3), 45 * d, Scalar(0.3)),
-            RobotConfig<Scalar>(Scalar(0.8), Scalar(0.3), -115 * d, Scalar(0.3)),
-            RobotConfig<Scalar>(Scalar(0.8), 0, 135 * d, Scalar(0.3))};
+    return {RobotBasePose<Scalar>(Scalar(0.1), Scalar(0.6), 215 * d, Scalar(0.3)),
+            RobotBasePose<Scalar>(Scalar(0.1), Scalar(-0.6), 35 * d, Scalar(0.3)),
+            RobotBasePose<Scalar>(Scalar(0.8), Scalar(-0.3), 45 * d, Scalar(0.3)),
+            RobotBasePose<Scalar>(Scalar(0.8), Scalar(0.3), -115 * d, Scalar(0.3)),
+            RobotBasePose<Scalar>(Scalar(0.8), 0, 135 * d, Scalar(0.3))};
   }
 };
 
 /// The best robot configuration found and its score.
 template <class Scalar>
 struct RobotSearchResult {
-  RobotConfig<Scalar> config = RobotConfig<Scalar>::Zero();
+  RobotBasePose<Scalar> config = RobotBasePose<Scalar>();
   RobotReachScore<Scalar> score;
   Scalar value = 0;    ///< R_r = α·R_reach + β·R_manip of `config` (0 if no goal was reached)
   Scalar penalty = 0;  ///< the minimized value at `config` (see the file comment)
@@ -156,7 +156,7 @@ class RobotSearchWorkspace {
   RobotSearchWorkspace(const Pr2Model<Scalar>& model, const RobotSearchOptions<Scalar>& options, int max_goals = 20)
       : options_((validate_robot_search(options), options)),
         reach_(max_goals),
-        es_(clamp_seed(model, options.seeds.front()), detail::robot_cmaes_options(model, options)),
+        es_(clamp_seed(model, options.seeds.front()).coeffs(), detail::robot_cmaes_options(model, options)),
         scores_(static_cast<std::size_t>(options.population)) {}
 
   const RobotSearchOptions<Scalar>& options() const noexcept { return options_; }
@@ -165,8 +165,8 @@ class RobotSearchWorkspace {
   RobotReachWorkspace<Scalar>& reach() noexcept { return reach_; }
 
   /// A seed moved into the search box (x, y clamped, θ wrapped, z clamped to the torso's range).
-  static RobotConfig<Scalar> clamp_seed(const Pr2Model<Scalar>& model, const RobotConfig<Scalar>& c) noexcept {
-    RobotConfig<Scalar> s = c;
+  static RobotBasePose<Scalar> clamp_seed(const Pr2Model<Scalar>& model, const RobotBasePose<Scalar>& c) noexcept {
+    RobotBasePose<Scalar> s = c;
     s[2] = std::remainder(c[2], Scalar(2 * kPi));
     if (s[2] >= Scalar(kPi)) s[2] -= Scalar(2 * kPi);
     s[3] = std::clamp(c[3], model.lower()[0], model.upper()[0]);
@@ -187,14 +187,14 @@ class RobotSearchWorkspace {
 /// Allocation: none (see robot_reach_score). Complexity: one robot score.
 template <class Scalar>
 Scalar robot_search_penalty(const Pr2Model<Scalar>& model, const std::vector<RobotGoal<Scalar>>& goals,
-                            const RobotConfig<Scalar>& c, const RobotEnvironment<Scalar>& env,
+                            const RobotBasePose<Scalar>& c, const RobotEnvironment<Scalar>& env,
                             RobotReachWorkspace<Scalar>& ws, const RobotSearchOptions<Scalar>& o,
                             RobotReachScore<Scalar>& score) noexcept {
   score = robot_reach_score(model, goals, c, env, ws, o.reach);
   if (score.depth > 0) return -(o.alpha * score.reach + o.beta * score.manipulability);
   if (goals.empty()) return 1;
   const Vec<Scalar, 3> goal = goals.front().X_WG.translation();
-  const Iso3<Scalar> X_WB = robot_base_pose(c);
+  const Iso3<Scalar> X_WB = base_footprint_pose(c);
   if (score.status == RobotReachStatus::BaseInCollision) {
     const Scalar d = std::hypot(goal.x() - c[0], goal.y() - c[1]);
     return 3 + 1 / (1 + d);
@@ -216,19 +216,19 @@ RobotSearchResult<Scalar> robot_search(const Pr2Model<Scalar>& model, const std:
   const RobotSearchOptions<Scalar>& o = ws.options_;
   RobotSearchResult<Scalar> best;
   best.penalty = std::numeric_limits<Scalar>::infinity();
-  for (const RobotConfig<Scalar>& seed : o.seeds) {
-    ws.es_.reset(RobotSearchWorkspace<Scalar>::clamp_seed(model, seed));
+  for (const RobotBasePose<Scalar>& seed : o.seeds) {
+    ws.es_.reset(RobotSearchWorkspace<Scalar>::clamp_seed(model, seed).coeffs());
     run_cmaes(
         ws.es_, nullptr,
         [&](std::size_t k, const auto& x) {
-          return robot_search_penalty(model, goals, RobotConfig<Scalar>(x), env, ws.reach_, o, ws.scores_[k]);
+          return robot_search_penalty(model, goals, RobotBasePose<Scalar>(x), env, ws.reach_, o, ws.scores_[k]);
         },
         [&](const auto& population, const VecX<Scalar>& fitness) {
           for (Eigen::Index k = 0; k < fitness.size(); ++k) {
             ++best.evaluations;
             if (fitness[k] < best.penalty) {
               best.penalty = fitness[k];
-              best.config = population.col(k);
+              best.config = RobotBasePose<Scalar>(population.col(k));
               best.score = ws.scores_[static_cast<std::size_t>(k)];
             }
           }

@@ -67,7 +67,7 @@ constexpr bool simulated(ConfigurationLabel label) noexcept { return static_cast
 /// One labelled configuration.
 template <class Scalar>
 struct LabelledConfiguration {
-  ArmConfig<Scalar> a = ArmConfig<Scalar>::Zero();
+  ArmAngles<Scalar> a = ArmAngles<Scalar>();
   ConfigurationLabel label = ConfigurationLabel::Missed;
   Scalar peak_force = 0;  ///< the trial's peak tool force [N] (0 without a trial)
   Scalar force_cost = 0;  ///< TOORAD's force cost of the trial (0 without a trial)
@@ -108,7 +108,7 @@ class SleeveLabeller {
   /// Deterministic: the same a gives the same label bit for bit.
   /// @throws InvalidArgument for a data/model mismatch or a non-finite a.
   /// Allocation: the trial's frames. Complexity: one cloth trial (~0.3–0.5 s for the default sleeve).
-  LabelledConfiguration<Scalar> label(const ArmConfig<Scalar>& a, ClothData<Scalar>& data) const {
+  LabelledConfiguration<Scalar> label(const ArmAngles<Scalar>& a, ClothData<Scalar>& data) const {
     TOORAD_CHECK(a.allFinite(), "SleeveLabeller.label: a = (", a[0], ", ", a[1], ", ", a[2], ", ", a[3],
                  "): must be finite");
     LabelledConfiguration<Scalar> out;

@@ -96,7 +96,7 @@ inline nlohmann::ordered_json write_execution_report(const ExecutionResult& repo
     const SubtaskResult& r = run.report;
     subtasks.push_back(ordered_json{{"name", to_string(run.subtask)},
                                     {"success", r.success},
-                                    {"stop_reason", to_string(r.stop_reason)},
+                                    {"stop_reason", to_string(r.status)},
                                     {"duration_s", r.duration_s},
                                     {"trigger_s", detail::number_or_null(r.trigger_s)},
                                     {"tracking_s", r.tracking_s},
@@ -117,7 +117,7 @@ inline nlohmann::ordered_json write_execution_report(const ExecutionResult& repo
   j["motion"] = info.motion;
   j["seed"] = info.seed;
   j["success"] = report.success;
-  j["stop_reason"] = report.subtasks.empty() ? "no_subtasks" : to_string(report.stop_reason);
+  j["stop_reason"] = report.subtasks.empty() ? "no_subtasks" : to_string(report.status);
   j["duration_s"] = report.duration_s;
   j["peak_force_n"] = report.peak_force_n;
   j["max_consecutive_ticks_over_limit"] = report.max_consecutive_ticks_over_limit;
@@ -140,8 +140,8 @@ inline void write_trace_csv(std::ostream& out, const Subtask& subtask, const std
   };
   out << std::setprecision(9);
   for (const TickRecord& r : trace) {
-    out << to_string(subtask) << ',' << r.t_s << ',' << to_string(r.phase) << ',' << r.goal << ',' << to_string(r.stop)
-        << ',' << (r.stale ? 1 : 0) << ',' << (r.capacitive_valid ? 1 : 0) << ',';
+    out << to_string(subtask) << ',' << r.t_s << ',' << to_string(r.phase) << ',' << r.goal << ','
+        << to_string(r.status) << ',' << (r.stale ? 1 : 0) << ',' << (r.capacitive_valid ? 1 : 0) << ',';
     number(r.capacitive_m);
     out << ',' << (r.ft_valid ? 1 : 0) << ',';
     number(r.force_n);

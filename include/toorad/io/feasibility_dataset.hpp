@@ -281,7 +281,7 @@ inline RadiusNeighborsClassifier<double, 4> make_sleeve_map(const FeasibilityDat
   Eigen::Matrix<double, 4, Eigen::Dynamic> points(4, static_cast<Eigen::Index>(labels.size()));
   Eigen::Index col = 0;
   for (const auto& entry : d.rows)
-    if (simulated(entry.second.label)) points.col(col++) = entry.second.a;
+    if (simulated(entry.second.label)) points.col(col++) = entry.second.a.coeffs();
   RadiusNeighborsClassifier<double, 4> map(radius, Weights::Uniform, std::nullopt);
   map.fit(points, labels);
   return map;

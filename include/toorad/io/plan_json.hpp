@@ -38,7 +38,7 @@
 #include "toorad/dressing/planner.hpp"
 #include "toorad/io/json_reader.hpp"
 #include "toorad/io/profile_json.hpp"
-#include "toorad/robot/robot_placement.hpp"
+#include "toorad/robot/robot_base_pose.hpp"
 
 namespace toorad {
 
@@ -103,11 +103,11 @@ inline nlohmann::ordered_json write_plan(const Plan& plan, const PlanFileInfo& i
       t["name"] = to_string(s.subtask);
       t["arm"] = to_string(s.subtask.side);
       t["subtask"] = to_string(s.subtask.kind);
-      t["arm_angles_deg"] = detail::vector_json(ArmConfig<double>(s.best.a * kDeg));
-      t["arm_angles_rad"] = detail::vector_json(s.best.a);
-      const RobotConfig<double>& c = s.refined.config;
+      t["arm_angles_deg"] = detail::vector_json((s.best.a.coeffs() * kDeg).eval());
+      t["arm_angles_rad"] = detail::vector_json(s.best.a.coeffs());
+      const RobotBasePose<double>& c = s.refined.config;
       t["robot"] = ordered_json{{"x_m", c[0]}, {"y_m", c[1]}, {"theta_rad", c[2]}, {"spine_m", c[3]}};
-      const Iso3<double> X_BW = robot_base_pose(c).inverse();
+      const Iso3<double> X_BW = base_footprint_pose(c).inverse();
       ordered_json goals = ordered_json::array();
       for (std::size_t g = 0; g < s.tool_goals.size(); ++g)
         goals.push_back(ordered_json{{"tool_W", detail::pose_json(s.tool_goals[g])},
@@ -133,7 +133,7 @@ inline nlohmann::ordered_json write_plan(const Plan& plan, const PlanFileInfo& i
         rejected[to_string(static_cast<ArmCheck>(k))] = s.grid_rejected[static_cast<std::size_t>(k)];
       t["grid"] = ordered_json{{"points", s.grid_points}, {"feasible", s.grid_feasible}, {"rejected", rejected}};
       ordered_json seeds = ordered_json::array();
-      for (const ArmConfig<double>& a : s.seeds) seeds.push_back(detail::vector_json(ArmConfig<double>(a * kDeg)));
+      for (const ArmAngles<double>& a : s.seeds) seeds.push_back(detail::vector_json((a.coeffs() * kDeg).eval()));
       t["seeds_deg"] = seeds;
       t["evaluations"] = ordered_json{{"arm", s.arm_evaluations}, {"robot", s.robot_evaluations}};
       t["seconds"] =
@@ -172,10 +172,10 @@ inline ExecutablePlan parse_plan(const std::string& text, const std::string& doc
     if (t.subtask != f.sequence[i])
       s.at("name").fail("is " + to_string(t.subtask) + " but sequence[" + std::to_string(i) + "] is " +
                         to_string(f.sequence[i]));
-    t.a = s.at("arm_angles_rad").vec<4>();
+    t.a = ArmAngles<double>(s.at("arm_angles_rad").vec<4>());
     const detail::JsonReader r = s.at("robot");
-    t.robot = RobotConfig<double>(r.at("x_m").number(), r.at("y_m").number(), r.at("theta_rad").number(),
-                                  r.at("spine_m").number());
+    t.robot = RobotBasePose<double>(r.at("x_m").number(), r.at("y_m").number(), r.at("theta_rad").number(),
+                                    r.at("spine_m").number());
     const detail::JsonReader goals = s.at("goals");
     const std::size_t g = goals.array(1, 100);
     for (std::size_t k = 0; k < g; ++k) t.gripper_W.push_back(goals.element(k).at("gripper_W").pose());

@@ -137,7 +137,7 @@ inline std::string execution_plot_svg(const std::vector<ExecutionPlotRow>& rows,
     t_max = std::ceil(t_max);
     const double y0 = kTop + kRow * static_cast<double>(i) + 20;
     const std::string title = to_string(row.subtask) + ": " + (row.report.success ? "success" : "stopped") + " (" +
-                              to_string(row.report.stop_reason) + ")";
+                              to_string(row.report.status) + ")";
     detail::execution_panel(
         w, kLeft, y0, kPanelW, kPanelH, t_max, options.distance_max_m, (title + " — distance").c_str(), *row.trace,
         [](const TickRecord& r) { return r.capacitive_m; }, [](const TickRecord& r) { return r.true_distance_m; },

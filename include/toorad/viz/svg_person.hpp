@@ -58,8 +58,8 @@ void add_person(SvgScene& scene, const HumanModel<Scalar>& model, const ArmPose<
 
 /// Adds the person with both arms in configuration `a_left` / `a_right` [rad].
 template <class Scalar>
-void add_person(SvgScene& scene, const HumanModel<Scalar>& model, const ArmConfig<Scalar>& a_left,
-                const ArmConfig<Scalar>& a_right, const SvgPersonStyle& style = {}) {
+void add_person(SvgScene& scene, const HumanModel<Scalar>& model, const ArmAngles<Scalar>& a_left,
+                const ArmAngles<Scalar>& a_right, const SvgPersonStyle& style = {}) {
   ArmPose<Scalar> left, right;
   arm_forward_kinematics(model, left, Side::Left, a_left, ArmPoseContent::Collision);
   arm_forward_kinematics(model, right, Side::Right, a_right, ArmPoseContent::Collision);

@@ -51,7 +51,7 @@ inline void add_subtask_robot(SvgScene& scene, const Pr2Model<double>& pr2, cons
 inline SvgScene subtask_plan_scene(const HumanModel<double>& human, const std::optional<Wheelchair<double>>& chair,
                                    const Pr2Model<double>& pr2, const SubtaskPlan& s) {
   SvgScene scene("toorad plan — " + to_string(s.subtask));
-  const ArmConfig<double> rest = ArmConfig<double>::Zero();
+  const ArmAngles<double> rest = ArmAngles<double>();
   const bool left = s.subtask.side == Side::Left;
   add_person(scene, human, left ? s.best.a : rest, left ? rest : s.best.a);
   if (chair) add_wheelchair(scene, *chair);
@@ -70,13 +70,13 @@ inline SvgScene plan_scene(const HumanModel<double>& human, const std::optional<
   std::string title = "toorad plan —";
   for (const Subtask& t : seq.subtasks) title += " " + to_string(t);
   SvgScene scene(title);
-  std::optional<ArmConfig<double>> a[2];
+  std::optional<ArmAngles<double>> a[2];
   for (int index : seq.plans) {
     const SubtaskPlan& s = plan.subtasks[static_cast<std::size_t>(index)];
     auto& slot = a[s.subtask.side == Side::Left ? 0 : 1];
     if (!slot) slot = s.best.a;
   }
-  add_person(scene, human, a[0].value_or(ArmConfig<double>::Zero()), a[1].value_or(ArmConfig<double>::Zero()));
+  add_person(scene, human, a[0].value_or(ArmAngles<double>()), a[1].value_or(ArmAngles<double>()));
   if (chair) add_wheelchair(scene, *chair);
   for (int index : seq.plans) {
     const SubtaskPlan& s = plan.subtasks[static_cast<std::size_t>(index)];

@@ -6,7 +6,7 @@
 
 #include "toorad/robot/pr2_collision.hpp"
 #include "toorad/robot/pr2_model.hpp"
-#include "toorad/robot/robot_placement.hpp"
+#include "toorad/robot/robot_base_pose.hpp"
 #include "toorad/viz/svg.hpp"
 
 namespace toorad {
@@ -16,7 +16,7 @@ namespace toorad {
 /// callout labels.
 /// @throws InvalidArgument when c or arm is not finite.
 template <class Scalar>
-void add_pr2(SvgScene& scene, const Pr2Model<Scalar>& model, const RobotConfig<Scalar>& c, const Vec<Scalar, 7>& arm,
+void add_pr2(SvgScene& scene, const Pr2Model<Scalar>& model, const RobotBasePose<Scalar>& c, const Vec<Scalar, 7>& arm,
              const SvgStyle& style = {"#b9c7e8", "#2c3e73", 1.0, 0.55}) {
   TOORAD_CHECK(c.allFinite(), "add_pr2: robot configuration (", c[0], ", ", c[1], ", ", c[2], ", ", c[3],
                ") must be finite");
@@ -26,7 +26,7 @@ void add_pr2(SvgScene& scene, const Pr2Model<Scalar>& model, const RobotConfig<S
   SerialChainData<Scalar, 8> data;
   forward_kinematics(model.chain(), data, q);
   Pr2Shapes<Scalar> posed;
-  pose_pr2_primitives(model, robot_base_pose(c), data, posed);
+  pose_pr2_primitives(model, base_footprint_pose(c), data, posed);
   for (int i = 0; i < Pr2Model<Scalar>::kPrimitives; ++i) {
     const std::string name = model.primitives()[static_cast<std::size_t>(i)].name;
     const std::string label = name == "base_plinth" ? "PR2 base" : name == "gripper" ? "PR2 gripper" : "";
