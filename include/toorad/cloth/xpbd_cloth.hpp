@@ -84,6 +84,10 @@ struct ClothPlane {
 
 template <class Scalar>
 class ClothData;
+namespace detail {
+template <class Scalar>
+class ClothSubstep;
+}  // namespace detail
 
 /// The immutable part of a cloth simulation: particles' masses, constraints sorted by colour,
 /// tethers, the gripped particles and the parameters.
@@ -130,6 +134,7 @@ class ClothModel {
  private:
   template <class S>
   friend void step(const ClothModel<S>&, ClothData<S>&, const Iso3<S>&) noexcept;
+  friend class detail::ClothSubstep<Scalar>;
 
   // The order in which constraints are solved (see detail::colour_order), their colour count and
   // the number touching no gripped particle.
@@ -195,6 +200,7 @@ class ClothData {
  private:
   template <class S>
   friend void step(const ClothModel<S>&, ClothData<S>&, const Iso3<S>&) noexcept;
+  friend class detail::ClothSubstep<Scalar>;
   template <class S, class C, class P>
   friend void set_colliders(const ClothModel<S>&, ClothData<S>&, const C&, const P&);
 
@@ -607,219 +613,279 @@ ClothData<Scalar>::ClothData(const ClothModel<Scalar>& model, int max_colliders)
   reset(model, *this, model.tool_pose_at_rest());
 }
 
+namespace detail {
+
+/// The five passes of one substep (see the file comment) over one model and one simulation's
+/// state: raw views of the structure-of-arrays storage and the frame's constants, set up once per
+/// step(). Allocation: none. Complexity: per pass, as in step().
+template <class Scalar>
+class ClothSubstep {
+ public:
+  using V3 = Vec<Scalar, 3>;
+
+  ClothSubstep(const ClothModel<Scalar>& model, ClothData<Scalar>& data) noexcept
+      : m_(model),
+        d_(data),
+        h_(model.parameters_.frame_dt / Scalar(model.parameters_.substeps)),
+        inv_h_(1 / h_),
+        alpha_stretch_(model.parameters_.stretch_compliance / (h_ * h_)),
+        alpha_bend_(model.parameters_.bending_compliance / (h_ * h_)),
+        keep_(std::max(Scalar(0), 1 - model.parameters_.damping * h_)),
+        dv_(h_ * model.parameters_.gravity),
+        x_(data.x.data()),
+        y_(data.y.data()),
+        z_(data.z.data()),
+        px_(data.px_.data()),
+        py_(data.py_.data()),
+        pz_(data.pz_.data()),
+        w_(model.inverse_mass_.data()),
+        mass_(model.mass_.data()),
+        distance_a_(model.distance_a_.data()),
+        distance_b_(model.distance_b_.data()),
+        distance_rest_(model.distance_rest_.data()),
+        lambda_distance_(data.lambda_distance_.data()),
+        bending_index_(model.bending_index_.data()),
+        bending_kappa_(model.bending_kappa_.data()),
+        bending_wk2_(model.bending_wk2_.data()),
+        lambda_bending_(data.lambda_bending_.data()) {}
+
+  Scalar h() const noexcept { return h_; }
+
+  /// 1. The gripped particles jump to the tool pose X_WT (their previous positions kept).
+  TOORAD_ALWAYS_INLINE void move_gripped(const Iso3<Scalar>& X_WT) noexcept {
+    for (std::size_t g = 0; g < m_.gripped_.size(); ++g) {
+      const int i = m_.gripped_[g];
+      const V3 p = X_WT * V3(m_.p_TG_.col(static_cast<Eigen::Index>(g)));
+      px_[i] = x_[i];
+      py_[i] = y_[i];
+      pz_[i] = z_[i];
+      x_[i] = p.x();
+      y_[i] = p.y();
+      z_[i] = p.z();
+    }
+  }
+
+  /// 2. Free particles: v += h g, x_prev = x, x += h v.
+  TOORAD_ALWAYS_INLINE void integrate() noexcept {
+    Scalar* vx = d_.vx.data();
+    Scalar* vy = d_.vy.data();
+    Scalar* vz = d_.vz.data();
+    for (int i = 0; i < m_.n_; ++i) {
+      if (w_[i] == 0) continue;
+      vx[i] += dv_.x();
+      vy[i] += dv_.y();
+      vz[i] += dv_.z();
+      px_[i] = x_[i];
+      py_[i] = y_[i];
+      pz_[i] = z_[i];
+      x_[i] += h_ * vx[i];
+      y_[i] += h_ * vy[i];
+      z_[i] += h_ * vz[i];
+    }
+  }
+
+  /// 3. The Gauss-Seidel sweeps over stretch, bending and tethers, multipliers from zero; returns
+  /// Σ Δλ ∇C over the gripped particles (the cloth's pull on the tool times h²).
+  TOORAD_ALWAYS_INLINE V3 solve_constraints() noexcept {
+    std::fill(d_.lambda_distance_.begin(), d_.lambda_distance_.end(), Scalar(0));
+    std::fill(d_.lambda_bending_.begin(), d_.lambda_bending_.end(), Scalar(0));
+    const int n_dist = m_.distance_count(), n_bend = m_.bending_count();
+    V3 force = V3::Zero();
+    for (int it = 0; it < m_.parameters_.iterations; ++it) {
+      for (int j = 0; j < m_.distance_free_; ++j) solve_distance(j);
+      for (int j = m_.distance_free_; j < n_dist; ++j) force += solve_distance(j);
+      for (int j = 0; j < m_.bending_free_; ++j) solve_bending(j);
+      for (int j = m_.bending_free_; j < n_bend; ++j) {
+        const V3 dn = solve_bending(j);
+        for (int k = 0; k < 4; ++k) {
+          const std::size_t slot = static_cast<std::size_t>(4 * j + k);
+          if (w_[bending_index_[slot]] == 0) force += bending_kappa_[slot] * dn;
+        }
+      }
+      solve_tethers(force);
+    }
+    return force;
+  }
+
+  /// 4. Collisions and friction against every collider; accumulates the contact forces (× h²).
+  TOORAD_ALWAYS_INLINE void collide() noexcept {
+    const std::size_t capsule_total = d_.capsules_.size();
+    const Scalar delta = m_.parameters_.thickness;
+    for (int i = 0; i < m_.n_; ++i) {
+      if (w_[i] == 0) continue;
+      V3 p(x_[i], y_[i], z_[i]);
+      const V3 before = p;
+      const V3 start(px_[i], py_[i], pz_[i]);
+      for (std::size_t c = 0; c < capsule_total; ++c) {
+        const auto& box = d_.capsule_boxes_[c];
+        if (p.x() < box[0] || p.y() < box[1] || p.z() < box[2] || p.x() > box[3] || p.y() > box[4] || p.z() > box[5]) {
+          continue;
+        }
+        V3 normal;
+        const Scalar phi = d_.capsules_[c].signed_distance(p, &normal);
+        if (phi < delta) respond(p, start, mass_[i], delta - phi, normal, c);
+      }
+      for (std::size_t c = 0; c < d_.planes_.size(); ++c) {
+        const ClothPlane<Scalar>& plane = d_.planes_[c];
+        const Scalar phi = plane.normal.dot(p) - plane.offset;
+        if (phi < delta) respond(p, start, mass_[i], delta - phi, plane.normal, capsule_total + c);
+      }
+      if (p != before) {
+        x_[i] = p.x();
+        y_[i] = p.y();
+        z_[i] = p.z();
+      }
+    }
+  }
+
+  /// 5. v = (x − x_prev)/h, damped for the free particles.
+  TOORAD_ALWAYS_INLINE void update_velocities() noexcept {
+    Scalar* vx = d_.vx.data();
+    Scalar* vy = d_.vy.data();
+    Scalar* vz = d_.vz.data();
+    for (int i = 0; i < m_.n_; ++i) {
+      const Scalar k = w_[i] == 0 ? inv_h_ : keep_ * inv_h_;
+      vx[i] = (x_[i] - px_[i]) * k;
+      vy[i] = (y_[i] - py_[i]) * k;
+      vz[i] = (z_[i] - pz_[i]) * k;
+    }
+  }
+
+ private:
+  // Stretch constraint j; returns the multiplier increment times the unit direction a − b, the
+  // force direction on b (used for the gripped end).
+  TOORAD_ALWAYS_INLINE V3 solve_distance(int j) noexcept {
+    const int a = distance_a_[j], b = distance_b_[j];
+    const Scalar ex = x_[a] - x_[b], ey = y_[a] - y_[b], ez = z_[a] - z_[b];
+    const Scalar len = std::sqrt(ex * ex + ey * ey + ez * ez);
+    if (!(len > Scalar(1e-9))) return V3::Zero();
+    const Scalar wa = w_[a], wb = w_[b];
+    Scalar& lambda = lambda_distance_[j];
+    const Scalar dlambda = (-(len - distance_rest_[j]) - alpha_stretch_ * lambda) / (wa + wb + alpha_stretch_);
+    lambda += dlambda;
+    const Scalar s = dlambda / len;
+    x_[a] += wa * s * ex;
+    y_[a] += wa * s * ey;
+    z_[a] += wa * s * ez;
+    x_[b] -= wb * s * ex;
+    y_[b] -= wb * s * ey;
+    z_[b] -= wb * s * ez;
+    return V3(-s * ex, -s * ey, -s * ez);  // Δλ ∇_b C
+  }
+
+  // Bending stencil j; returns Δλ n (∇_i C = κ_i n).
+  TOORAD_ALWAYS_INLINE V3 solve_bending(int j) noexcept {
+    const int* idx = bending_index_ + 4 * j;
+    const Scalar* k = bending_kappa_ + 4 * j;
+    // Summed in pairs (edge, opposite corners): the same bits when a mirror swaps the roles of a pair.
+    const int i0 = idx[0], i1 = idx[1], i2 = idx[2], i3 = idx[3];
+    const Scalar ux = (k[0] * x_[i0] + k[1] * x_[i1]) + (k[2] * x_[i2] + k[3] * x_[i3]);
+    const Scalar uy = (k[0] * y_[i0] + k[1] * y_[i1]) + (k[2] * y_[i2] + k[3] * y_[i3]);
+    const Scalar uz = (k[0] * z_[i0] + k[1] * z_[i1]) + (k[2] * z_[i2] + k[3] * z_[i3]);
+    const Scalar c = std::sqrt(ux * ux + uy * uy + uz * uz);
+    if (!(c > Scalar(1e-12))) return V3::Zero();
+    Scalar& lambda = lambda_bending_[j];
+    const Scalar dlambda = (-c - alpha_bend_ * lambda) / (bending_wk2_[j] + alpha_bend_);
+    lambda += dlambda;
+    const Scalar s = dlambda / c;
+    for (int m = 0; m < 4; ++m) {
+      const Scalar f = w_[idx[m]] * k[m] * s;
+      x_[idx[m]] += f * ux;
+      y_[idx[m]] += f * uy;
+      z_[idx[m]] += f * uz;
+    }
+    return V3(s * ux, s * uy, s * uz);
+  }
+
+  // Every tether longer than its limit is pulled back to it (the anchor does not move); adds
+  // Δλ ∇_anchor C to `force`.
+  TOORAD_ALWAYS_INLINE void solve_tethers(V3& force) noexcept {
+    for (int j = 0; j < m_.tether_count(); ++j) {
+      const auto k = static_cast<std::size_t>(j);
+      const int i = m_.tether_particle_[k];
+      const int a = m_.tether_anchor_[k];
+      const Scalar ex = x_[i] - x_[a], ey = y_[i] - y_[a], ez = z_[i] - z_[a];
+      const Scalar len2 = ex * ex + ey * ey + ez * ez;
+      const Scalar limit = m_.tether_length_[k];
+      if (len2 <= limit * limit) continue;
+      const Scalar len = std::sqrt(len2);
+      const Scalar s = limit / len;
+      // C = len − limit, Δλ = −C / w_i, ∇_a C = −(x_i − x_a)/len: Δλ ∇_a C = (x_i − x_a) C m_i / len.
+      force += ((len - limit) * mass_[i] / len) * V3(ex, ey, ez);
+      x_[i] = x_[a] + s * ex;
+      y_[i] = y_[a] + s * ey;
+      z_[i] = z_[a] + s * ez;
+    }
+  }
+
+  // Pushes p (of mass `mass`, at `start` when the substep began) out of a collider by `depth`
+  // along `normal`, then applies Coulomb friction to its slide; records the force on `collider`.
+  TOORAD_ALWAYS_INLINE void respond(V3& p, const V3& start, Scalar mass, Scalar depth, const V3& normal,
+                                    std::size_t collider) noexcept {
+    const V3 entry = p;
+    p += depth * normal;
+    const V3 slide = (p - start) - (p - start).dot(normal) * normal;
+    const Scalar slide_length = slide.norm();
+    if (slide_length < m_.parameters_.static_friction * depth) {
+      p -= slide;
+    } else if (slide_length > 0) {
+      p -= std::min(m_.parameters_.kinetic_friction * depth / slide_length, Scalar(1)) * slide;
+    }
+    d_.contact_forces[collider] -= mass * (p - entry);
+  }
+
+  const ClothModel<Scalar>& m_;
+  ClothData<Scalar>& d_;
+  const Scalar h_, inv_h_, alpha_stretch_, alpha_bend_, keep_;
+  const V3 dv_;
+  Scalar *x_, *y_, *z_, *px_, *py_, *pz_;
+  const Scalar *w_, *mass_;
+  const int *distance_a_, *distance_b_;
+  const Scalar* distance_rest_;
+  Scalar* lambda_distance_;
+  const int* bending_index_;
+  const Scalar *bending_kappa_, *bending_wk2_;
+  Scalar* lambda_bending_;
+};
+
+}  // namespace detail
+
 /// Advances the simulation by one frame (parameters().frame_dt) while the tool moves from
-/// data.X_WT to X_WT_end. See the file comment for the substep. Records data.tool_force and
-/// data.contact_forces (means over the frame's substeps). `data` must have been built from `model`
-/// (asserted in debug builds).
+/// data.X_WT to X_WT_end: `substeps` substeps of the five passes of the file comment
+/// (detail::ClothSubstep). Records data.tool_force and data.contact_forces (means over the frame's
+/// substeps). `data` must have been built from `model` (asserted in debug builds).
 /// Allocation: none. Complexity: O(substeps · iterations · (particles + constraints) + substeps ·
 /// particles · colliders).
 template <class Scalar>
 void step(const ClothModel<Scalar>& model, ClothData<Scalar>& data, const Iso3<Scalar>& X_WT_end) noexcept {
   using V3 = Vec<Scalar, 3>;
-  const ClothOptions<Scalar>& prm = model.parameters_;
-  const int n = model.n_;
-  TOORAD_ASSERT(data.x.size() == static_cast<std::size_t>(n) &&
+  TOORAD_ASSERT(data.x.size() == static_cast<std::size_t>(model.particle_count()) &&
                 data.lambda_distance_.size() == model.distance_rest_.size() &&
                 data.lambda_bending_.size() == model.bending_wk2_.size());
-  const int substeps = prm.substeps;
-  const Scalar h = prm.frame_dt / Scalar(substeps);
-  const Scalar inv_h = 1 / h;
-  const Scalar alpha_stretch = prm.stretch_compliance / (h * h);
-  const Scalar alpha_bend = prm.bending_compliance / (h * h);
-  const Scalar keep = std::max(Scalar(0), 1 - prm.damping * h);
-  const V3 dv = h * prm.gravity;
-  const Scalar delta = prm.thickness;
-  const Scalar mu_s = prm.static_friction, mu_k = prm.kinetic_friction;
-
-  Scalar* x = data.x.data();
-  Scalar* y = data.y.data();
-  Scalar* z = data.z.data();
-  Scalar* vx = data.vx.data();
-  Scalar* vy = data.vy.data();
-  Scalar* vz = data.vz.data();
-  Scalar* px = data.px_.data();
-  Scalar* py = data.py_.data();
-  Scalar* pz = data.pz_.data();
-  const Scalar* w = model.inverse_mass_.data();
-  const Scalar* mass = model.mass_.data();
-
+  const int substeps = model.parameters_.substeps;
+  detail::ClothSubstep<Scalar> pass(model, data);
   const Eigen::Quaternion<Scalar> q0(data.X_WT.rotation()), q1(X_WT_end.rotation());
   const V3 t0 = data.X_WT.translation(), t1 = X_WT_end.translation();
-  V3 tool_force = V3::Zero();
-  const std::size_t capsule_total = data.capsules_.size();
-  const std::size_t collider_total = capsule_total + data.planes_.size();
+  const std::size_t collider_total = data.capsules_.size() + data.planes_.size();
   for (std::size_t c = 0; c < collider_total; ++c) data.contact_forces[c].setZero();
-
-  const int n_dist = model.distance_count();
-  const int n_bend = model.bending_count();
-  const int n_tether = model.tether_count();
-  const int* da = model.distance_a_.data();
-  const int* db = model.distance_b_.data();
-  const Scalar* dl0 = model.distance_rest_.data();
-  Scalar* lam_d = data.lambda_distance_.data();
-  const int* bi = model.bending_index_.data();
-  const Scalar* bk = model.bending_kappa_.data();
-  const Scalar* bw = model.bending_wk2_.data();
-  Scalar* lam_b = data.lambda_bending_.data();
-
-  // Stretch constraint j; returns the multiplier increment times the unit direction a − b, the
-  // force direction on b (used for the gripped end).
-  auto solve_distance = [&](int j) noexcept -> V3 {
-    const int a = da[j], b = db[j];
-    const Scalar ex = x[a] - x[b], ey = y[a] - y[b], ez = z[a] - z[b];
-    const Scalar len = std::sqrt(ex * ex + ey * ey + ez * ez);
-    if (!(len > Scalar(1e-9))) return V3::Zero();
-    const Scalar wa = w[a], wb = w[b];
-    const Scalar dlambda = (-(len - dl0[j]) - alpha_stretch * lam_d[j]) / (wa + wb + alpha_stretch);
-    lam_d[j] += dlambda;
-    const Scalar s = dlambda / len;
-    x[a] += wa * s * ex;
-    y[a] += wa * s * ey;
-    z[a] += wa * s * ez;
-    x[b] -= wb * s * ex;
-    y[b] -= wb * s * ey;
-    z[b] -= wb * s * ez;
-    return V3(-s * ex, -s * ey, -s * ez);  // Δλ ∇_b C
-  };
-  // Bending stencil j; returns Δλ n (∇_i C = κ_i n).
-  auto solve_bending = [&](int j) noexcept -> V3 {
-    const int* idx = bi + 4 * j;
-    const Scalar* k = bk + 4 * j;
-    // Summed in pairs (edge, opposite corners): the same bits when a mirror swaps the roles of a pair.
-    const int i0 = idx[0], i1 = idx[1], i2 = idx[2], i3 = idx[3];
-    const Scalar ux = (k[0] * x[i0] + k[1] * x[i1]) + (k[2] * x[i2] + k[3] * x[i3]);
-    const Scalar uy = (k[0] * y[i0] + k[1] * y[i1]) + (k[2] * y[i2] + k[3] * y[i3]);
-    const Scalar uz = (k[0] * z[i0] + k[1] * z[i1]) + (k[2] * z[i2] + k[3] * z[i3]);
-    const Scalar c = std::sqrt(ux * ux + uy * uy + uz * uz);
-    if (!(c > Scalar(1e-12))) return V3::Zero();
-    const Scalar dlambda = (-c - alpha_bend * lam_b[j]) / (bw[j] + alpha_bend);
-    lam_b[j] += dlambda;
-    const Scalar s = dlambda / c;
-    for (int m = 0; m < 4; ++m) {
-      const Scalar f = w[idx[m]] * k[m] * s;
-      x[idx[m]] += f * ux;
-      y[idx[m]] += f * uy;
-      z[idx[m]] += f * uz;
-    }
-    return V3(s * ux, s * uy, s * uz);
-  };
-
+  V3 tool_force = V3::Zero();
   for (int sub = 1; sub <= substeps; ++sub) {
-    // 1. Gripped particles follow the tool.
+    // The tool pose at the substep's end: position linearly, orientation by slerp.
     const Scalar t = Scalar(sub) / Scalar(substeps);
     Iso3<Scalar> X_WT = Iso3<Scalar>::Identity();
     X_WT.linear() = q0.slerp(t, q1).toRotationMatrix();
     X_WT.translation() = (1 - t) * t0 + t * t1;
-    for (std::size_t g = 0; g < model.gripped_.size(); ++g) {
-      const int i = model.gripped_[g];
-      const V3 p = X_WT * V3(model.p_TG_.col(static_cast<Eigen::Index>(g)));
-      px[i] = x[i];
-      py[i] = y[i];
-      pz[i] = z[i];
-      x[i] = p.x();
-      y[i] = p.y();
-      z[i] = p.z();
-    }
-    // 2. Integrate the free particles.
-    for (int i = 0; i < n; ++i) {
-      if (w[i] == 0) continue;
-      vx[i] += dv.x();
-      vy[i] += dv.y();
-      vz[i] += dv.z();
-      px[i] = x[i];
-      py[i] = y[i];
-      pz[i] = z[i];
-      x[i] += h * vx[i];
-      y[i] += h * vy[i];
-      z[i] += h * vz[i];
-    }
-    // 3. Constraints.
-    std::fill(data.lambda_distance_.begin(), data.lambda_distance_.end(), Scalar(0));
-    std::fill(data.lambda_bending_.begin(), data.lambda_bending_.end(), Scalar(0));
-    V3 sub_force = V3::Zero();
-    for (int it = 0; it < prm.iterations; ++it) {
-      for (int j = 0; j < model.distance_free_; ++j) solve_distance(j);
-      for (int j = model.distance_free_; j < n_dist; ++j) sub_force += solve_distance(j);
-      for (int j = 0; j < model.bending_free_; ++j) solve_bending(j);
-      for (int j = model.bending_free_; j < n_bend; ++j) {
-        const V3 dn = solve_bending(j);
-        for (int m = 0; m < 4; ++m) {
-          const std::size_t slot = static_cast<std::size_t>(4 * j + m);
-          if (w[bi[slot]] == 0) sub_force += bk[slot] * dn;
-        }
-      }
-      for (int j = 0; j < n_tether; ++j) {
-        const int i = model.tether_particle_[static_cast<std::size_t>(j)];
-        const int a = model.tether_anchor_[static_cast<std::size_t>(j)];
-        const Scalar ex = x[i] - x[a], ey = y[i] - y[a], ez = z[i] - z[a];
-        const Scalar len2 = ex * ex + ey * ey + ez * ez;
-        const Scalar limit = model.tether_length_[static_cast<std::size_t>(j)];
-        if (len2 <= limit * limit) continue;
-        const Scalar len = std::sqrt(len2);
-        const Scalar s = limit / len;
-        // C = len − limit, Δλ = −C / w_i, ∇_a C = −(x_i − x_a)/len: Δλ ∇_a C = (x_i − x_a) C m_i / len.
-        sub_force += ((len - limit) * mass[i] / len) * V3(ex, ey, ez);
-        x[i] = x[a] + s * ex;
-        y[i] = y[a] + s * ey;
-        z[i] = z[a] + s * ez;
-      }
-    }
-    tool_force += sub_force;
-    // 4. Collisions and friction, last.
-    if (collider_total != 0) {
-      for (int i = 0; i < n; ++i) {
-        if (w[i] == 0) continue;
-        V3 p(x[i], y[i], z[i]);
-        const V3 before = p;
-        const V3 start(px[i], py[i], pz[i]);
-        auto respond = [&](Scalar phi, const V3& normal, std::size_t collider) noexcept {
-          const V3 entry = p;
-          const Scalar depth = delta - phi;
-          p += depth * normal;
-          const V3 slide = (p - start) - (p - start).dot(normal) * normal;
-          const Scalar slide_length = slide.norm();
-          if (slide_length < mu_s * depth) {
-            p -= slide;
-          } else if (slide_length > 0) {
-            p -= std::min(mu_k * depth / slide_length, Scalar(1)) * slide;
-          }
-          data.contact_forces[collider] -= mass[i] * (p - entry);
-        };
-        for (std::size_t c = 0; c < capsule_total; ++c) {
-          const auto& box = data.capsule_boxes_[c];
-          if (p.x() < box[0] || p.y() < box[1] || p.z() < box[2] || p.x() > box[3] || p.y() > box[4] ||
-              p.z() > box[5]) {
-            continue;
-          }
-          V3 normal;
-          const Scalar phi = data.capsules_[c].signed_distance(p, &normal);
-          if (phi < delta) respond(phi, normal, c);
-        }
-        for (std::size_t c = 0; c < data.planes_.size(); ++c) {
-          const ClothPlane<Scalar>& plane = data.planes_[c];
-          const Scalar phi = plane.normal.dot(p) - plane.offset;
-          if (phi < delta) respond(phi, plane.normal, capsule_total + c);
-        }
-        if (p != before) {
-          x[i] = p.x();
-          y[i] = p.y();
-          z[i] = p.z();
-        }
-      }
-    }
-    // 5. Velocities.
-    for (int i = 0; i < n; ++i) {
-      const Scalar k = w[i] == 0 ? inv_h : keep * inv_h;
-      vx[i] = (x[i] - px[i]) * k;
-      vy[i] = (y[i] - py[i]) * k;
-      vz[i] = (z[i] - pz[i]) * k;
-    }
+    pass.move_gripped(X_WT);
+    pass.integrate();
+    tool_force += pass.solve_constraints();
+    if (collider_total != 0) pass.collide();
+    pass.update_velocities();
   }
-  const Scalar to_force = 1 / (h * h * Scalar(substeps));
+  const Scalar to_force = 1 / (pass.h() * pass.h() * Scalar(substeps));
   data.tool_force = tool_force * to_force;
   for (std::size_t c = 0; c < collider_total; ++c) data.contact_forces[c] *= to_force;
   data.X_WT = X_WT_end;
-  data.time += prm.frame_dt;
+  data.time += model.parameters_.frame_dt;
 }
 
 }  // namespace toorad
