@@ -140,6 +140,19 @@ add_test(NAME "examples: toorad_execute exits 2 on a bad fault file"
                  "-DARGS=--plan;${_toorad_fixture_plan};--faults;${PROJECT_SOURCE_DIR}/tests/data/bad-faults.json"
                  -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=faults[0]: fault ft_spike.end_s = 1: must be > start_s = 2"
                  -P ${_toorad_check_exit})
+# A plan edited by hand is refused before the robot moves (dressing/plan_validation.hpp).
+add_test(NAME "examples: write a plan with a joint far outside its limits"
+         COMMAND ${CMAKE_COMMAND} -DIN=${_toorad_fixture_plan} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/plan-edited.json
+                 "-DMEMBER=subtasks;1;joint_path;5;0" -DVALUE=1e300 -P ${PROJECT_SOURCE_DIR}/tests/support/edit_json.cmake)
+set_tests_properties("examples: write a plan with a joint far outside its limits" PROPERTIES
+                     FIXTURES_SETUP edited_plan)
+add_test(NAME "examples: toorad_execute exits 2 on a plan edited outside the robot's limits"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_execute>
+                 "-DARGS=--plan;${CMAKE_CURRENT_BINARY_DIR}/plan-edited.json" -DEXPECTED_CODE=2
+                 "-DEXPECTED_STDERR=plan-edited.json: subtasks[1].joint_path[5][0]: 1e+300 is outside r_shoulder_pan_joint's limits"
+                 -P ${_toorad_check_exit})
+set_tests_properties("examples: toorad_execute exits 2 on a plan edited outside the robot's limits" PROPERTIES
+                     FIXTURES_REQUIRED edited_plan)
 add_test(NAME "examples: toorad_execute exits 2 when the profile is not the plan's"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_execute>
                  "-DARGS=--plan;${_toorad_fixture_plan};--profile;${CMAKE_CURRENT_SOURCE_DIR}/data/profiles/long-arms.json"

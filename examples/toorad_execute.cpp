@@ -23,6 +23,7 @@
 #include <toorad/control/plan_execution.hpp>
 #include <toorad/core/check.hpp>
 #include <toorad/dressing/executable_plan.hpp>
+#include <toorad/dressing/plan_validation.hpp>
 #include <toorad/dressing/planner.hpp>
 #include <toorad/dressing/planner_problem.hpp>
 #include <toorad/dressing/trajectory_policy.hpp>
@@ -93,6 +94,7 @@ int main(int argc, char** argv) {
                                     "), not '" + profile.name + "' (hash " + hash + "): pass it with --profile");
     if (!plan.feasible || plan.subtasks.empty())
       throw toorad::InvalidArgument("'" + args.plan + "' holds no feasible plan: nothing to execute");
+    toorad::validate_executable_plan(plan, profile, toorad::Pr2Model<double>{}, args.plan);
     settings.motion.kind = toorad::parse_person_motion_kind(args.motion);
     if (!args.faults.empty()) settings.faults = toorad::load_fault_plan(args.faults);
     settings.seed = args.seed;

@@ -55,6 +55,8 @@ toorad_add_test_module(robot)
 toorad_add_test_module(dexterity)
 toorad_add_test_module(ik_graph)
 toorad_add_test_module(dressing)
+target_compile_definitions(test_dressing PRIVATE TOORAD_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                                TOORAD_EXAMPLES_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
 toorad_add_test_module(neighbors)
 toorad_add_test_module(cloth)
 toorad_add_test_module(control)

@@ -9,6 +9,7 @@
 #include "toorad/dressing/dressing_scene.hpp"
 #include "toorad/dressing/executable_plan.hpp"
 #include "toorad/dressing/objective.hpp"
+#include "toorad/dressing/plan_validation.hpp"
 #include "toorad/dressing/planner.hpp"
 #include "toorad/dressing/planner_problem.hpp"
 #include "toorad/dressing/robot_goal.hpp"
