@@ -10,6 +10,7 @@
 
 #include <toorad/body/human_model.hpp>
 #include <toorad/core/constants.hpp>
+#include <toorad/io/execution_json.hpp>
 #include <toorad/io/profile_json.hpp>
 
 using namespace toorad;
@@ -212,6 +213,23 @@ TEST_CASE("io: text-level failures such as invalid JSON or oversize text or a mi
   std::ofstream(path) << "[1, 2]";
   REQUIRE_THROWS_WITH(load_profile(path), Catch::StartsWith(path + ": expected an object, got array"));
   std::filesystem::remove(path);
+}
+
+TEST_CASE("io: a key repeated in one object is refused with its JSON path", "[io]") {
+  // nlohmann alone keeps the last of two equal keys; every toorad reader refuses the second.
+  REQUIRE_THROWS_WITH(parse_profile(R"({"toorad_profile": 1, "name": "x", "name": "y"})"),
+                      Catch::Equals("profile: name: duplicate key (a key may appear once in an object)"));
+  REQUIRE_THROWS_WITH(
+      parse_profile(R"({"toorad_profile": 1, "name": "x", "arms": {"left": {"rom": {}, "rom": {"a1_deg": {}}}}})"),
+      Catch::StartsWith("profile: arms.left.rom: duplicate key"));
+  REQUIRE_THROWS_WITH(parse_profile(R"({"toorad_profile": 1, "name": "x",
+    "subtask_sequences": [["left_all", "right_all"], [{"a": 1, "a": 2}]]})"),
+                      Catch::StartsWith("profile: subtask_sequences[1][0].a: duplicate key"));
+  REQUIRE_THROWS_WITH(parse_fault_plan(R"({"toorad_faults": 1, "faults": [{"kind": "ft_spike", "kind": "jitter"}]})"),
+                      Catch::StartsWith("faults: faults[0].kind: duplicate key"));
+  // Equal keys in different objects, and equal values, are fine.
+  REQUIRE(parse_profile(R"({"toorad_profile": 1, "name": "x", "arms": {"left": {"rom": {}}, "right": {"rom": {}}}})")
+              .name == "x");
 }
 
 TEST_CASE("io: extreme but valid numbers survive the canonical round trip", "[io]") {

@@ -5,12 +5,14 @@
 /// is), the field's JSON path and the value found, e.g.
 /// `plans/p.json: subtasks[1].robot.x_m: expected a number, got string`.
 
+#include <algorithm>
 #include <cfenv>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <initializer_list>
 #include <limits>
 #include <sstream>
@@ -18,6 +20,7 @@
 #include <string_view>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -67,16 +70,84 @@ inline std::string read_text_file(const std::string& path, std::string_view docu
   return text.str();
 }
 
-/// `text` parsed, with floating-point traps held (NonStopFloatingPoint).
-/// @throws InvalidArgument "<document>: not valid JSON: …" (with nlohmann's position), or
-///   "<document>: N bytes is larger than the M bytes allowed".
+/// Follows nlohmann's parser events to know the JSON path of the node being parsed and the keys
+/// already seen in each open object, so that a repeated key is refused (nlohmann alone lets the
+/// last one win, silently).
+class DuplicateKeyGuard {
+ public:
+  using json = nlohmann::json;
+
+  /// The parser callback: throws InvalidArgument "<document>: <path>: duplicate key" for the second
+  /// occurrence of a key in one object; keeps every value.
+  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start:
+        enter_element();
+        open_.push_back({true, -1, {}, {}});
+        break;
+      case json::parse_event_t::array_start:
+        enter_element();
+        open_.push_back({false, -1, {}, {}});
+        break;
+      case json::parse_event_t::key: {
+        Open& o = open_.back();
+        o.key = parsed.get<std::string>();
+        if (std::find(o.keys.begin(), o.keys.end(), o.key) != o.keys.end())
+          throw InvalidArgument(document_ + ": " + path() + ": duplicate key (a key may appear once in an object)");
+        o.keys.push_back(o.key);
+        break;
+      }
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        open_.pop_back();
+        break;
+      case json::parse_event_t::value:
+        enter_element();
+        break;
+    }
+    return true;
+  }
+
+  explicit DuplicateKeyGuard(std::string document) : document_(std::move(document)) {}
+
+ private:
+  struct Open {
+    bool object = false;
+    int index = -1;                 // arrays: the element being parsed
+    std::string key;                // objects: the member being parsed
+    std::vector<std::string> keys;  // objects: the keys seen so far
+  };
+  void enter_element() {
+    if (!open_.empty() && !open_.back().object) ++open_.back().index;
+  }
+  std::string path() const {
+    std::string p;
+    for (const Open& o : open_) {
+      if (o.object) {
+        p += (p.empty() ? "" : ".") + o.key;
+      } else if (o.index >= 0) {
+        p += "[" + std::to_string(o.index) + "]";
+      }
+    }
+    return p;
+  }
+
+  std::string document_;
+  std::vector<Open> open_;
+};
+
+/// `text` parsed, with floating-point traps held (NonStopFloatingPoint) and repeated keys refused.
+/// @throws InvalidArgument "<document>: not valid JSON: …" (with nlohmann's position),
+///   "<document>: <path>: duplicate key …", or "<document>: N bytes is larger than the M bytes
+///   allowed".
 inline nlohmann::json parse_json_text(std::string_view text, const std::string& document,
                                       std::size_t max_bytes = kMaxJsonBytes) {
   TOORAD_CHECK(text.size() <= max_bytes, document, ": ", text.size(), " bytes is larger than the ", max_bytes,
                " bytes allowed");
   try {
     const NonStopFloatingPoint quiet;
-    return nlohmann::json::parse(text.begin(), text.end());
+    DuplicateKeyGuard guard(document);
+    return nlohmann::json::parse(text.begin(), text.end(), std::ref(guard));
   } catch (const nlohmann::json::exception& e) {  // parse errors, number overflow (1e999), …
     throw InvalidArgument(document + ": not valid JSON: " + e.what());
   }
