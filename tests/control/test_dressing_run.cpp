@@ -77,25 +77,98 @@ TEST_CASE("control: a run times out when its budget ends", "[control]") {
   CHECK(s.trace.back().command_norm == 0);
 }
 
-TEST_CASE("control: after a stop the arm holds still", "[control]") {
+TEST_CASE("control: after a force stop the gripper backs away, then holds still", "[control]") {
   Setup s;
+  ExecutionOptions settings;
+  settings.faults.add({FaultKind::FtSpike, 4.0, 4.1, 40});
+  settings.run.ticks_after_stop = 50;
+  const SubtaskResult r = s.run(settings);
+  CHECK(r.status == ExecutorStatus::ForceLimit);
+  REQUIRE(s.trace.size() == static_cast<std::size_t>(r.ticks + 50));
+  const auto stop_tick = static_cast<std::size_t>(r.ticks - 1);
+  const TickRecord& stop = s.trace[stop_tick];
+  CHECK(stop.stopped_this_tick);
+  CHECK(stop.t_s == Approx(4.0));
+  CHECK(stop.command_norm == 0);
+  // Backing away right after the stop, in one run of ticks (2 cm at up to 2 cm/s: at least 20, at
+  // most max_retreat_ticks), along the path it came (so no nearer the arm), then nothing.
+  const ExecutorOptions& o = s.executor->options();
+  CHECK(r.retreat_m == Approx(o.retreat_distance_m));
+  std::size_t end = stop_tick + 1;
+  while (end < s.trace.size() && s.trace[end].retreating) ++end;
+  const std::size_t steps = end - stop_tick - 1;
+  CHECK(steps >= static_cast<std::size_t>(std::lround(o.retreat_distance_m / o.retreat_speed_m_s * o.rate_hz)));
+  CHECK(steps <= static_cast<std::size_t>(s.executor->max_retreat_ticks()));
+  REQUIRE(end + 2 < s.trace.size());
+  for (std::size_t k = stop_tick + 1; k < s.trace.size(); ++k) {
+    CAPTURE(k - stop_tick);
+    CHECK(s.trace[k].retreating == (k < end));
+    CHECK((s.trace[k].command_norm > 0) == (k < end));
+    CHECK_FALSE(s.trace[k].stopped_this_tick);
+    if (k > end) CHECK(s.trace[k].p_WS == s.trace[k - 1].p_WS);  // it holds
+  }
+  const double moved = (s.trace.back().p_WS - stop.p_WS).norm();
+  CHECK(moved == Approx(o.retreat_distance_m).margin(0.004));
+  CHECK(s.trace.back().true_distance_m > stop.true_distance_m - 0.001);
+  // The spike is a sensor fault: the true force stayed low.
+  CHECK(r.peak_force_n > 39);
+  CHECK(r.peak_true_force_n < 5);
+}
+
+TEST_CASE("control: a lost capacitive reading stops the run, and the gripper backs away blind but not nearer",
+          "[control]") {
+  Setup s;
+  ExecutionOptions settings;
+  settings.faults.add({FaultKind::CapacitiveDropout, 4.0, 100, 0});
+  settings.run.ticks_after_stop = 50;
+  const SubtaskResult r = s.run(settings);
+  CHECK(r.status == ExecutorStatus::CapacitiveLost);
+  CHECK(r.retreat_m == Approx(s.executor->options().retreat_distance_m));
+  const TickRecord& stop = s.trace[static_cast<std::size_t>(r.ticks - 1)];
+  CHECK(stop.t_s == Approx(4.0 + 0.05 * (s.executor->options().capacitive_timeout_ticks - 1)).margin(0.06));
+  double nearest = stop.true_distance_m;
+  for (const TickRecord& t : s.trace)
+    if (t.retreating) nearest = std::min(nearest, t.true_distance_m);
+  CHECK(nearest > stop.true_distance_m - 0.001);
+}
+
+TEST_CASE("control: without retreat, after a stop the arm holds still", "[control]") {
+  ExecutorOptions hold;
+  hold.retreat_distance_m = 0;
+  Setup s;
+  s.executor = std::make_unique<DressingExecutor>(control_problem().robot, hold);
   ExecutionOptions settings;
   settings.faults.add({FaultKind::FtSpike, 4.0, 4.1, 40});
   settings.run.ticks_after_stop = 20;
   const SubtaskResult r = s.run(settings);
   CHECK(r.status == ExecutorStatus::ForceLimit);
+  CHECK(r.retreat_m == 0);
   REQUIRE(s.trace.size() == static_cast<std::size_t>(r.ticks + 20));
-  const TickRecord& stop = s.trace[static_cast<std::size_t>(r.ticks - 1)];
-  CHECK(stop.stopped_this_tick);
-  CHECK(stop.t_s == Approx(4.0));
   for (std::size_t k = static_cast<std::size_t>(r.ticks); k < s.trace.size(); ++k) {
     CHECK(s.trace[k].command_norm == 0);
     CHECK(s.trace[k].p_WS == s.trace[static_cast<std::size_t>(r.ticks)].p_WS);  // it does not move
-    CHECK_FALSE(s.trace[k].stopped_this_tick);
   }
-  // The spike is a sensor fault: the true force stayed low.
-  CHECK(r.peak_force_n > 39);
-  CHECK(r.peak_true_force_n < 5);
+}
+
+TEST_CASE("control: the retreat ends when backing away raises the force, or a reading turns bad", "[control]") {
+  // A run-stop or an invalid F/T reading during the retreat ends it at once; so does a force that
+  // rises by more than retreat_force_rise_n.
+  for (int variant = 0; variant < 3; ++variant) {
+    CAPTURE(variant);
+    Setup s;
+    ExecutionOptions settings;
+    settings.faults.add({FaultKind::FtSpike, 4.0, 4.1, 40});
+    if (variant == 0) settings.faults.add({FaultKind::EmergencyStop, 4.3, 100, 0});
+    if (variant == 1) settings.faults.add({FaultKind::FtDropout, 4.3, 100, 0});
+    if (variant == 2) settings.faults.add({FaultKind::FtSpike, 4.3, 100, 3});  // +3 N: raised by backing away
+    settings.run.ticks_after_stop = 30;
+    const SubtaskResult r = s.run(settings);
+    CHECK(r.status == ExecutorStatus::ForceLimit);
+    CHECK(r.retreat_m > 0);
+    CHECK(r.retreat_m < s.executor->options().retreat_distance_m);
+    for (const TickRecord& t : s.trace)
+      if (t.t_s > 4.3 + 1e-9) CHECK_FALSE(t.retreating);
+  }
 }
 
 TEST_CASE("control: a stop before the trigger leaves the run untriggered", "[control]") {
@@ -185,6 +258,28 @@ TEST_CASE("control: a run allocates nothing after set-up", "[control][alloc]") {
   CHECK(allocations == 0);
   CHECK(r.ticks > 100);
   CHECK(r.success);
+  // A force stop and its retreat, traced. The trace's reserve before the loop counts the retreat's
+  // ticks (a push beyond it would have grown the capacity), and a second run into the same trace
+  // allocates nothing at all.
+  std::vector<TickRecord> trace;
+  ExecutionOptions spike;
+  spike.faults.add({FaultKind::FtSpike, 4.0, 4.1, 40});
+  RunOptions run = spike.run;
+  run.ticks_after_stop = 5;
+  for (int pass = 0; pass < 2; ++pass) {
+    s.mock.set_scenario(mock_scenario(p, 0, spike));
+    s.executor->start(gripper_goals_in_base(p), p.joint_path);
+    toorad::test::AllocScope scope;
+    HardwareComponent hardware(s.mock);
+    r = run_subtask(hardware, *s.executor, run, &trace, &s.mock);
+    allocations = scope.count();
+  }
+  const double rate = s.executor->options().rate_hz;
+  CHECK(trace.capacity() == static_cast<std::size_t>(std::ceil(run.max_duration_s * rate)) + 1 +
+                                static_cast<std::size_t>(run.ticks_after_stop + s.executor->max_retreat_ticks()));
+  CHECK(allocations == 0);
+  CHECK(r.status == ExecutorStatus::ForceLimit);
+  CHECK(r.retreat_m > 0);
 }
 
 TEST_CASE("control: the loop runs any hardware and without ground truth reports only what it read", "[control]") {
@@ -237,7 +332,8 @@ TEST_CASE("control: after a reset the executor resumes from the measured pose an
   Command command;
   int goal_at_stop = -1;
   bool reset_done = false;
-  Vec<double, 8> q_at_stop = Vec<double, 8>::Zero();
+  Vec<double, 8> q_held = Vec<double, 8>::Zero();
+  bool held = false;
   for (std::int64_t k = 0; k < 2400 && s.executor->phase() != ExecutorPhase::Done; ++k) {
     const Time t{k * 50000000};
     REQUIRE(s.mock.read(t, Duration{k == 0 ? 0 : 50000000}, state) == ReturnType::Ok);
@@ -245,14 +341,17 @@ TEST_CASE("control: after a reset the executor resumes from the measured pose an
     if (tick.stopped_this_tick) {
       CHECK(tick.status == ExecutorStatus::ForceLimit);
       goal_at_stop = tick.goal;
-      q_at_stop = state.position;
     }
-    if (s.executor->phase() == ExecutorPhase::Stopped) {
+    if (s.executor->phase() == ExecutorPhase::Stopped && !tick.retreating) {
       CHECK(command.arm_velocity.isZero(0));
-      if (t.seconds() >= 5.0) {  // the operator resets a second later
+      if (!held && t.seconds() >= 6.5) {  // the retreat long over
+        q_held = state.position;
+        held = true;
+      }
+      if (t.seconds() >= 7.0) {  // the operator resets three seconds later
         s.executor->reset();
         reset_done = true;
-        CHECK(state.position == q_at_stop);  // the arm held where it stopped
+        CHECK(state.position == q_held);  // the arm held where its retreat ended
       }
     }
     REQUIRE(s.mock.write(t, Duration{50000000}, command) == ReturnType::Ok);

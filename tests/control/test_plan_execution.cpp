@@ -30,11 +30,15 @@ using toorad::test::invalid_argument_message;
 namespace {
 
 // What must hold on every run, judged from its trace (ground truth and what the executor saw).
-void check_invariants(const SubtaskResult& r, const std::vector<TickRecord>& trace, double force_limit) {
+void check_invariants(const SubtaskResult& r, const std::vector<TickRecord>& trace, const ExecutorOptions& options) {
+  const double force_limit = options.force_limit_n;
   REQUIRE(!trace.empty());
   // Never more than one consecutive tick above the limit (ground truth).
   CHECK(r.max_consecutive_ticks_over_limit <= 1);
-  bool triggered = false, stopped = false, over_seen = false;
+  // The retreat is bounded, and only after the stops that call for one.
+  CHECK(r.retreat_m <= options.retreat_distance_m + 1e-12);
+  if (r.retreat_m > 0) CHECK((r.status == ExecutorStatus::ForceLimit || r.status == ExecutorStatus::CapacitiveLost));
+  bool triggered = false, stopped = false, over_seen = false, retreat_over = false;
   int stale_run = 0;
   for (std::size_t k = 0; k < trace.size(); ++k) {
     const TickRecord& t = trace[k];
@@ -46,18 +50,27 @@ void check_invariants(const SubtaskResult& r, const std::vector<TickRecord>& tra
       CHECK(ended);
       CHECK(t.command_norm == 0);
     }
-    // No motion while the capacitive reading is invalid (so never toward the arm blind).
-    if (!t.capacitive_valid) CHECK(t.command_norm == 0);
+    // No motion while the capacitive reading is invalid (so never toward the arm blind), but the
+    // retreat's, which moves away from it.
+    if (!t.capacitive_valid && !t.retreating) CHECK(t.command_norm == 0);
+    // Retreat steps: only after a stop, all in one run, never with an invalid force reading.
+    if (t.retreating) {
+      CHECK(stopped);
+      CHECK_FALSE(retreat_over);
+      CHECK(t.ft_valid);
+    }
+    if (stopped && !t.retreating) retreat_over = true;
     // Stale data: hold; stop by the third stale tick. A failed read stops at once.
     stale_run = t.stale ? stale_run + 1 : 0;
     if (t.stale) CHECK(t.command_norm == 0);
+    if (t.stale) CHECK_FALSE(t.retreating);
     if (stale_run >= 3) CHECK(ended);
     if (!t.read_ok) CHECK(ended);
     // No motion before the trigger.
     if (t.phase == ExecutorPhase::Tracking) triggered = true;
     if (!triggered && !ended) CHECK(t.command_norm == 0);
-    // Zero command after a latched stop (no reset here).
-    if (stopped) CHECK(t.command_norm == 0);
+    // Zero command after a latched stop (no reset here) but for its retreat.
+    if (stopped && !t.retreating) CHECK(t.command_norm == 0);
     stopped = stopped || ended;
   }
 }
@@ -103,7 +116,7 @@ TEST_CASE("control: a gently moving person is dressed along the whole plan", "[c
             execute_subtask(mock, *executor, control_plan().subtasks[static_cast<std::size_t>(i)], i, settings, &trace);
         INFO(to_string(kind) << " seed " << seed << " subtask " << i << ": " << to_string(r.status));
         CHECK(r.success);
-        check_invariants(r, trace, executor->options().force_limit_n);
+        check_invariants(r, trace, executor->options());
       }
     }
   }
@@ -147,11 +160,11 @@ TEST_CASE("control: the fault matrix keeps every safety invariant", "[control][f
 #endif
   MockPr2 mock(control_problem().robot, control_problem().human);
   auto executor = std::make_unique<DressingExecutor>(control_problem().robot);
-  const double limit = executor->options().force_limit_n;
   std::vector<TickRecord> trace;
   // Every fault kind, then the two person motions that are faults of their own (jerks, a step).
   constexpr int kCases = kFaultKindCount + 2;
-  std::array<int, kCases> successes{}, runs{};
+  std::array<int, kCases> successes{}, runs{}, retreats{};
+  std::array<double, kCases> retreat_m{};
   std::array<std::array<int, 10>, kCases> reasons{};
   for (int c = 0; c < kCases; ++c) {
     for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
@@ -205,9 +218,11 @@ TEST_CASE("control: the fault matrix keeps every safety invariant", "[control][f
       INFO("case " << c << " (" << (c < kFaultKindCount ? to_string(static_cast<FaultKind>(c)) : "motion") << ") seed "
                    << seed << ": fault " << f.start_s << " to " << f.end_s << " s, magnitude " << f.magnitude
                    << ", motion " << to_string(settings.motion.kind) << ", stop " << to_string(r.status));
-      check_invariants(r, trace, limit);
+      check_invariants(r, trace, executor->options());
       ++runs[static_cast<std::size_t>(c)];
       successes[static_cast<std::size_t>(c)] += r.success ? 1 : 0;
+      retreats[static_cast<std::size_t>(c)] += r.retreat_m > 0 ? 1 : 0;
+      retreat_m[static_cast<std::size_t>(c)] += r.retreat_m;
       ++reasons[static_cast<std::size_t>(c)][static_cast<std::size_t>(r.status)];
       // What a fault that struck while the robot was still working must end in.
       const bool struck = f.start_s < r.duration_s;
@@ -251,6 +266,10 @@ TEST_CASE("control: the fault matrix keeps every safety invariant", "[control][f
       if (reasons[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)] > 0)
         line += std::string(" ") + to_string(static_cast<ExecutorStatus>(k)) + " " +
                 std::to_string(reasons[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)]);
+    const int n = retreats[static_cast<std::size_t>(c)];
+    if (n > 0)
+      line += "; retreated " + std::to_string(n) + " (mean " +
+              std::to_string(std::lround(1000 * retreat_m[static_cast<std::size_t>(c)] / n)) + " mm)";
     WARN(line);
   }
   CHECK(total == static_cast<int>(kCases * kSeeds));

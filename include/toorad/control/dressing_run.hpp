@@ -48,6 +48,7 @@ struct TickRecord {
   bool read_ok = true;
   bool stale = false;
   bool stopped_this_tick = false;
+  bool retreating = false;  ///< the executor commanded a retreat step (after a stop)
   bool capacitive_valid = false;
   double capacitive_m = kNaN;  ///< reading (NaN if invalid)
   bool ft_valid = false;
@@ -76,11 +77,12 @@ struct SubtaskResult {
   int ticks = 0;
   int goals_reached = 0;
   int goal_count = 0;
-  double path_m = 0;  ///< electrode path length (ground truth; NaN without one)
+  double path_m = 0;     ///< electrode path length (ground truth; NaN without one)
+  double retreat_m = 0;  ///< how far the gripper was commanded to back away after the stop
 };
 
 /// Runs the subtask the executor's goals describe on `hardware` (unconfigured, set up for the
-/// subtask): configures and activates it, ticks at the executor's rate until the executor stops,
+/// subtask): configures and activates it, ticks at the executor's rate until the executor stops (and its retreat ends),
 /// succeeds or runs out of time, then deactivates and cleans it up (or, after a read or write
 /// error, sends it to error()), so it ends unconfigured unless its error handling failed.
 /// `truth`, if given, is asked for the ground truth after every write. `trace` (if given) gets one
@@ -99,7 +101,7 @@ inline SubtaskResult run_subtask(HardwareComponent& hardware, DressingExecutor& 
   const std::int64_t max_ticks = static_cast<std::int64_t>(std::ceil(options.max_duration_s * rate));
   if (trace) {
     trace->clear();
-    trace->reserve(static_cast<std::size_t>(max_ticks + 1 + options.ticks_after_stop));
+    trace->reserve(static_cast<std::size_t>(max_ticks + 1 + options.ticks_after_stop + executor.max_retreat_ticks()));
   }
   const FaultPlan& faults = options.clock_faults;
   const double limit = executor.options().force_limit_n;
@@ -112,7 +114,7 @@ inline SubtaskResult run_subtask(HardwareComponent& hardware, DressingExecutor& 
   int over = 0;
   bool hardware_error = false;
   std::int64_t end_tick = -1;  // the tick the subtask ended in (-1: running)
-  for (std::int64_t k = 0; end_tick < 0 || k <= end_tick + options.ticks_after_stop; ++k) {
+  for (std::int64_t k = 0; end_tick < 0 || k <= end_tick + options.ticks_after_stop || executor.retreating(); ++k) {
     std::int64_t t_ns = k * nominal_ns;
     const double u = jitter_rng.uniform(-1, 1);  // drawn every tick: faults never shift the stream
     if (const Fault* f = faults.active(FaultKind::Jitter, static_cast<double>(t_ns) * 1e-9))
@@ -159,6 +161,7 @@ inline SubtaskResult run_subtask(HardwareComponent& hardware, DressingExecutor& 
     record.goal = tick.goal;
     record.stale = tick.stale;
     record.stopped_this_tick = tick.stopped_this_tick;
+    record.retreating = tick.retreating;
     record.capacitive_valid = read == ReturnType::Ok && state.capacitive.valid;
     record.capacitive_m = record.capacitive_valid ? state.capacitive.distance_m : kNaN;
     record.ft_valid = read == ReturnType::Ok && state.ft.valid;
@@ -198,6 +201,7 @@ inline SubtaskResult run_subtask(HardwareComponent& hardware, DressingExecutor& 
   report.goals_reached = executor.goal() + (report.success ? 1 : 0);
   report.tracking_s = std::isnan(report.trigger_s) ? 0 : report.duration_s - report.trigger_s;
   report.path_m = truth ? truth->ground_truth().path_travelled_m : kNaN;
+  report.retreat_m = executor.retreat_m();
   if (!truth) report.peak_true_force_n = kNaN;
   if (hardware_error) {
     hardware.error();  // as ros2_control does after a read/write Error

@@ -22,9 +22,19 @@
 ///     the solution in one nominal period, scaled down together to the joint speed limit. A goal is reached at a planar
 ///     error below 2 cm and 5°; the last goal ends the subtask with success.
 ///  Never blind: with the capacitive reading invalid the arm holds (no planar motion, no approach)
-///  and, after capacitive_timeout_ticks, stops. After a latched stop the command is zero until
-///  reset(), which re-anchors to the measured pose (no old reference is replayed) and waits for a
-///  valid reading within the servo's band before moving again.
+///  and, after capacitive_timeout_ticks, stops.
+///
+/// Retreat: after a force stop or a lost capacitive reading the gripper backs away, as a careful
+/// caregiver would, before it holds: along the reverse of its last commanded step, with any
+/// component toward the arm (G's −z) removed (straight along +z if it had not moved), orientation
+/// held, by retreat_distance_m at most at retreat_speed_m_s at most, through the same IK and joint
+/// speed limit as tracking. The retreat ends early, and the arm holds, as soon as backing away
+/// raises the force (a valid |F| more than retreat_force_rise_n above the smallest read since the
+/// stop), a reading turns invalid or stale, the run-stop is pressed or the step is out of reach.
+/// Any other stop (run-stop, invalid or stale data, IK failure, hardware error, timeout) holds at
+/// once. After a latched stop and its retreat the command is zero until reset(), which re-anchors
+/// to the measured pose (no old reference is replayed) and waits for a valid reading within the
+/// servo's band before moving again.
 
 #include <array>
 #include <cmath>
@@ -118,6 +128,15 @@ struct ExecutorOptions {
   double joint_speed_limit = 20 * kPi / 180;  ///< per joint [rad/s] (the authors' ≤ 20°/s)
   double max_joint_step = 0.5;  ///< IK solutions farther than this from the current joints are refused [rad]
   double ik_free_step = 0.1;    ///< the fallback IK sweep's upper-arm roll step [rad]
+  /// Retreat after a force or capacitive stop (file comment); 0 disables it. 2 cm: beyond the
+  /// capacitive servo's ±5 mm band and the gripper jaw's reach into the sleeve, small against the
+  /// 5 cm stand-off so the sleeve stays on the arm [m].
+  double retreat_distance_m = 0.02;
+  /// 2 cm/s: a third of the tracking's usual speed, so the 2 cm take a second [m/s].
+  double retreat_speed_m_s = 0.02;
+  /// A rise of |F| above its smallest value since the stop that ends the retreat [N] (the F/T
+  /// noise is ~0.1 N; a caught sleeve pulled further rises faster than 1 N per tick).
+  double retreat_force_rise_n = 1;
 };
 
 /// @throws InvalidArgument naming the field unless every value is finite and in range.
@@ -138,6 +157,11 @@ inline void validate_executor_options(const ExecutorOptions& o) {
   check_nonnegative(owner, "orientation_gain", o.orientation_gain);
   check_nonnegative(owner, "distance_dead_band_m", o.distance_dead_band_m);
   check_nonnegative(owner, "distance_gain", o.distance_gain);
+  check_nonnegative(owner, "retreat_distance_m", o.retreat_distance_m);
+  check_positive(owner, "retreat_speed_m_s", o.retreat_speed_m_s);
+  check_positive(owner, "retreat_force_rise_n", o.retreat_force_rise_n);
+  TOORAD_CHECK(o.retreat_distance_m <= 0.2, "ExecutorOptions.retreat_distance_m = ", o.retreat_distance_m,
+               ": must be <= 0.2");
   TOORAD_CHECK(std::isfinite(o.min_distance_error_m) && o.min_distance_error_m < 0,
                "ExecutorOptions.min_distance_error_m = ", o.min_distance_error_m, ": must be finite and < 0");
   TOORAD_CHECK(o.max_stale_ticks >= 0, "ExecutorOptions.max_stale_ticks = ", o.max_stale_ticks, ": must be >= 0");
@@ -153,6 +177,7 @@ struct ExecutorTick {
   bool stopped_this_tick = false;
   bool stale = false;  ///< the data of this tick was stale
   bool ik_failed = false;
+  bool retreating = false;                         ///< the tick commanded a retreat step
   int goal = 0;                                    ///< the goal being tracked after the tick
   double planar_error_m = kNaN;                    ///< to the goal, before the step
   double force_n = kNaN;                           ///< |F| read (NaN if invalid)
@@ -204,6 +229,7 @@ class DressingExecutor {
     clear_counters();
     have_sample_ = false;
     resuming_ = false;
+    retreat_left_m_ = retreat_done_m_ = 0;
     last_ft_stamp_ = last_capacitive_stamp_ = Time{std::numeric_limits<std::int64_t>::min()};
   }
 
@@ -212,11 +238,26 @@ class DressingExecutor {
   int goal() const noexcept { return goal_; }
   int goal_count() const noexcept { return goal_count_; }
 
-  /// Latches a stop from outside (the runner's hardware error or timeout). Allocation: none.
+  /// Latches a stop from outside (the runner's hardware error or timeout): no retreat, and a
+  /// retreat under way ends. Allocation: none.
   void stop(ExecutorStatus reason) noexcept {
+    retreat_left_m_ = 0;
     if (phase_ == ExecutorPhase::Stopped || phase_ == ExecutorPhase::Done) return;
     status_ = reason;
     phase_ = ExecutorPhase::Stopped;
+  }
+
+  /// Whether a retreat is under way (stopped, still backing away: keep ticking).
+  bool retreating() const noexcept { return phase_ == ExecutorPhase::Stopped && retreat_left_m_ > 0; }
+  /// How far the retreat of this subtask has commanded the gripper [m].
+  double retreat_m() const noexcept { return retreat_done_m_; }
+  /// The most ticks a retreat lasts: twice those at the speed limit (the joint speed limit may
+  /// slow it), plus one.
+  int max_retreat_ticks() const noexcept {
+    if (!(options_.retreat_distance_m > 0)) return 0;
+    return static_cast<int>(
+               std::ceil(2 * options_.retreat_distance_m / options_.retreat_speed_m_s * options_.rate_hz)) +
+           1;
   }
 
   /// Clears a latched stop (the operator's explicit decision): the next ticks wait for a valid
@@ -230,6 +271,7 @@ class DressingExecutor {
     clear_counters();
     have_sample_ = false;
     resuming_ = true;
+    retreat_left_m_ = 0;
   }
 
   /// One control tick: reads `state`, writes `command` (zero unless tracking).
@@ -240,6 +282,7 @@ class DressingExecutor {
     ExecutorTick tick;
     command.arm_velocity.setZero();
     tick.force_n = state.ft.valid ? state.ft.force.norm() : kNaN;
+    if (retreating()) return retreat(state, command, tick);
     if (phase_ == ExecutorPhase::Idle || phase_ == ExecutorPhase::Stopped || phase_ == ExecutorPhase::Done)
       return finish(tick);
 
@@ -267,6 +310,7 @@ class DressingExecutor {
     }
     if (reason != ExecutorStatus::None) {
       stop(reason);
+      if (reason == ExecutorStatus::ForceLimit) begin_retreat(state);
       tick.stopped_this_tick = true;
       return finish(tick);
     }
@@ -289,6 +333,7 @@ class DressingExecutor {
     if (!cap_ok) {
       if (++capacitive_lost_ticks_ >= options_.capacitive_timeout_ticks) {
         stop(ExecutorStatus::CapacitiveLost);
+        begin_retreat(state);
         tick.stopped_this_tick = true;
       }
       return finish(tick);
@@ -357,12 +402,64 @@ class DressingExecutor {
       scale = std::max(scale, std::abs(v[i]) / std::min(options_.joint_speed_limit, robot_.velocity_limit()[i + 1]));
     command.arm_velocity = v / scale;
     tick.step_G = step / scale;
+    last_step_G_ = tick.step_G;
     return finish(tick);
   }
 
  private:
+  /// Arms the retreat after the stop just latched (see the file comment); the force read now is
+  /// the first reference. Nothing happens if retreat is disabled.
+  void begin_retreat(const State& state) noexcept {
+    if (!(options_.retreat_distance_m > 0)) return;
+    Vec<double, 3> d = -last_step_G_;
+    d.z() = std::max(d.z(), 0.0);  // never toward the arm
+    const double n = d.norm();
+    retreat_dir_G_ = n > 1e-9 ? Vec<double, 3>(d / n) : Vec<double, 3>::UnitZ();
+    retreat_left_m_ = options_.retreat_distance_m;
+    retreat_force_min_ = state.ft.valid ? state.ft.force.norm() : std::numeric_limits<double>::infinity();
+    retreat_ticks_left_ = max_retreat_ticks();
+  }
+
+  /// One retreat tick: a step of at most retreat_speed_m_s / rate along the retreat direction, or
+  /// the end of the retreat (the command stays zero) if anything is amiss.
+  ExecutorTick& retreat(const State& state, Command& command, ExecutorTick& tick) noexcept {
+    const bool stale = state.sequence == last_sequence_ || state.ft.stamp <= last_ft_stamp_;
+    last_sequence_ = state.sequence;
+    last_ft_stamp_ = std::max(last_ft_stamp_, state.ft.stamp);
+    last_capacitive_stamp_ = std::max(last_capacitive_stamp_, state.capacitive.stamp);
+    const bool ft_ok = state.ft.valid && !state.ft.saturated && state.ft.force.allFinite();
+    const double force = ft_ok ? state.ft.force.norm() : kNaN;
+    if (state.emergency_stop || !ft_ok || stale || !state.position.allFinite() ||
+        force > retreat_force_min_ + options_.retreat_force_rise_n || --retreat_ticks_left_ < 0) {
+      retreat_left_m_ = 0;
+      return finish(tick);
+    }
+    retreat_force_min_ = std::min(retreat_force_min_, force);
+    const Vec<double, 8>& q = state.position;
+    const Iso3<double> X_BG = pr2_tool_pose(robot_, q);
+    const double length = std::min(options_.retreat_speed_m_s / options_.rate_hz, retreat_left_m_);
+    Iso3<double> X_target = X_BG;
+    X_target.translation() += X_BG.linear() * (length * retreat_dir_G_);
+    Vec<double, 7> q_next;
+    if (!choose_ik(X_target, q, q_next)) {
+      retreat_left_m_ = 0;
+      return finish(tick);
+    }
+    const Vec<double, 7> v = arm_change(q_next, q) * options_.rate_hz;
+    double scale = 1;
+    for (int i = 0; i < 7; ++i)
+      scale = std::max(scale, std::abs(v[i]) / std::min(options_.joint_speed_limit, robot_.velocity_limit()[i + 1]));
+    command.arm_velocity = v / scale;
+    tick.step_G = length / scale * retreat_dir_G_;
+    tick.retreating = true;
+    retreat_left_m_ = std::max(0.0, retreat_left_m_ - length / scale);
+    retreat_done_m_ += length / scale;
+    return finish(tick);
+  }
+
   void clear_counters() noexcept {
     e_prev_.setZero();
+    last_step_G_.setZero();
     stale_ticks_ = 0;
     capacitive_lost_ticks_ = 0;
     ik_failures_ = 0;
@@ -477,7 +574,11 @@ class DressingExecutor {
   Vec<double, 3> e_prev_ = Vec<double, 3>::Zero();
   int stale_ticks_ = 0, capacitive_lost_ticks_ = 0, ik_failures_ = 0;
   bool have_sample_ = false;
-  bool resuming_ = false;  ///< waiting after a reset (see reset())
+  bool resuming_ = false;                                ///< waiting after a reset (see reset())
+  Vec<double, 3> last_step_G_ = Vec<double, 3>::Zero();  ///< the last tracking step commanded, in G [m]
+  Vec<double, 3> retreat_dir_G_ = Vec<double, 3>::UnitZ();
+  double retreat_left_m_ = 0, retreat_done_m_ = 0, retreat_force_min_ = 0;
+  int retreat_ticks_left_ = 0;
   std::uint64_t last_sequence_ = 0;
   Time last_ft_stamp_, last_capacitive_stamp_;
   Pr2IkSolutions<double> solutions_;

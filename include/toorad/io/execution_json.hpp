@@ -16,8 +16,9 @@
 /// "stop_reason", "duration_s", "peak_force_n", "max_consecutive_ticks_over_limit",
 /// "min_distance_m", "max_distance_m", "subtasks": [{"name", the same fields, "trigger_s",
 /// "tracking_s", "goals_reached", "goal_count", "ticks", "path_m", "peak_true_force_n",
-/// "min_true_distance_m"}]}` — distances are the capacitive readings while tracking (null if none);
-/// the force counts are the mock's ground truth.
+/// "min_true_distance_m", "retreat_m"}]}` — distances are the capacitive readings while tracking
+/// (null if none); the force counts are the mock's ground truth; retreat_m is how far the gripper
+/// backed away after its stop. The trace's phase is "retreating" on the ticks of a retreat.
 
 #include <cmath>
 #include <iomanip>
@@ -109,7 +110,8 @@ inline nlohmann::ordered_json write_execution_report(const ExecutionResult& repo
                                     {"goals_reached", r.goals_reached},
                                     {"goal_count", r.goal_count},
                                     {"ticks", r.ticks},
-                                    {"path_m", detail::number_or_null(r.path_m)}});
+                                    {"path_m", detail::number_or_null(r.path_m)},
+                                    {"retreat_m", r.retreat_m}});
   }
   ordered_json j;
   j["toorad_execution"] = 1;
@@ -140,8 +142,9 @@ inline void write_trace_csv(std::ostream& out, const Subtask& subtask, const std
   };
   out << std::setprecision(9);
   for (const TickRecord& r : trace) {
-    out << to_string(subtask) << ',' << r.t_s << ',' << to_string(r.phase) << ',' << r.goal << ','
-        << to_string(r.status) << ',' << (r.stale ? 1 : 0) << ',' << (r.capacitive_valid ? 1 : 0) << ',';
+    out << to_string(subtask) << ',' << r.t_s << ',' << (r.retreating ? "retreating" : to_string(r.phase)) << ','
+        << r.goal << ',' << to_string(r.status) << ',' << (r.stale ? 1 : 0) << ',' << (r.capacitive_valid ? 1 : 0)
+        << ',';
     number(r.capacitive_m);
     out << ',' << (r.ft_valid ? 1 : 0) << ',';
     number(r.force_n);
