@@ -140,6 +140,22 @@ add_test(NAME "examples: toorad_execute exits 2 on a bad fault file"
                  "-DARGS=--plan;${_toorad_fixture_plan};--faults;${PROJECT_SOURCE_DIR}/tests/data/bad-faults.json"
                  -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=faults[0]: fault ft_spike.end_s = 1: must be > start_s = 2"
                  -P ${_toorad_check_exit})
+# Outputs never destroy inputs or leave stale files, and are checked before the work.
+add_test(NAME "examples: toorad_plan exits 2 before planning when --out is a file"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan> "-DARGS=--out;${CMAKE_CURRENT_SOURCE_DIR}/cli.hpp"
+                 -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=cli.hpp': is a file, not a folder" -P ${_toorad_check_exit})
+add_test(NAME "examples: toorad_plan leaves no picture of an earlier plan"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/replan
+                 "-DARGS=--profile;${CMAKE_CURRENT_SOURCE_DIR}/data/profiles/one-arm-assist.json;--out;${CMAKE_CURRENT_BINARY_DIR}/replan"
+                 -P ${PROJECT_SOURCE_DIR}/tests/support/check_no_stale_pictures.cmake)
+add_test(NAME "examples: toorad_execute exits 2 before running when --trace has no folder"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_execute>
+                 "-DARGS=--plan;${_toorad_fixture_plan};--trace;${CMAKE_CURRENT_BINARY_DIR}/no-such-folder/t.csv"
+                 -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=t.csv': its folder does not exist" -P ${_toorad_check_exit})
+add_test(NAME "examples: toorad_execute refuses a repeated flag"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_execute>
+                 "-DARGS=--plan;${_toorad_fixture_plan};--seed;1;--seed;2" -DEXPECTED_CODE=2
+                 "-DEXPECTED_STDERR=--seed: given twice" -P ${_toorad_check_exit})
 # A plan edited by hand is refused before the robot moves (dressing/plan_validation.hpp).
 add_test(NAME "examples: write a plan with a joint far outside its limits"
          COMMAND ${CMAKE_COMMAND} -DIN=${_toorad_fixture_plan} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/plan-edited.json
@@ -152,6 +168,13 @@ add_test(NAME "examples: toorad_execute exits 2 on a plan edited outside the rob
                  "-DEXPECTED_STDERR=plan-edited.json: subtasks[1].joint_path[5][0]: 1e+300 is outside r_shoulder_pan_joint's limits"
                  -P ${_toorad_check_exit})
 set_tests_properties("examples: toorad_execute exits 2 on a plan edited outside the robot's limits" PROPERTIES
+                     FIXTURES_REQUIRED edited_plan)
+add_test(NAME "examples: toorad_execute refuses to write its report over its plan"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_execute>
+                 "-DARGS=--plan;${CMAKE_CURRENT_BINARY_DIR}/plan-edited.json;--report;${CMAKE_CURRENT_BINARY_DIR}/plan-edited.json"
+                 -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=is an input of this run; it would be overwritten"
+                 -P ${_toorad_check_exit})
+set_tests_properties("examples: toorad_execute refuses to write its report over its plan" PROPERTIES
                      FIXTURES_REQUIRED edited_plan)
 add_test(NAME "examples: toorad_execute exits 2 when the profile is not the plan's"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_execute>

@@ -2,7 +2,12 @@
 // Command-line helpers shared by the example programs (not part of the library).
 #include <cerrno>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <toorad/core/check.hpp>
 
@@ -24,6 +29,88 @@ inline long long parse_integer(const std::string& option, const std::string& tex
     throw toorad::InvalidArgument(option + " '" + text + "': must be an integer in [" + std::to_string(lo) + ", " +
                                   std::to_string(hi) + "]");
   return v;
+}
+
+/// Writes `text` to `path` (replacing it). @throws std::runtime_error "cannot write '<path>'".
+inline void write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  if (!out.good()) throw std::runtime_error("cannot write '" + path + "'");
+}
+
+/// Refuses an option given twice (the second would silently win): call it with each argument that
+/// starts with "--". `seen` collects them. @throws InvalidArgument "<option>: given twice".
+inline void refuse_repeat(std::set<std::string>& seen, const std::string& arg) {
+  if (arg.rfind("--", 0) != 0) return;
+  const std::string name = arg.substr(0, arg.find('='));
+  if (!seen.insert(name).second) throw toorad::InvalidArgument(name + ": given twice");
+}
+
+/// The same file, as far as the file system can tell (both need not exist).
+inline bool same_path(const std::string& a, const std::string& b) {
+  std::error_code ea, eb;
+  const auto ca = std::filesystem::weakly_canonical(a, ea), cb = std::filesystem::weakly_canonical(b, eb);
+  return !ea && !eb && ca == cb;
+}
+
+/// Checks, before any work, that the program can write the output file `path` of `option` and
+/// that it names none of the `inputs` (paths given for reading) and none of the `other_outputs`
+/// (empty paths skipped): its folder must exist and take a new file, and `path` must not be a
+/// folder.
+/// @throws InvalidArgument "<option> '<path>': …".
+inline void check_output_file(const std::string& option, const std::string& path,
+                              const std::vector<std::string>& inputs,
+                              const std::vector<std::string>& other_outputs = {}) {
+  namespace fs = std::filesystem;
+  const std::string what = option + " '" + path + "': ";
+  for (const std::string& input : inputs)
+    if (!input.empty() && same_path(path, input))
+      throw toorad::InvalidArgument(what + "is an input of this run; it would be overwritten");
+  for (const std::string& other : other_outputs)
+    if (!other.empty() && same_path(path, other))
+      throw toorad::InvalidArgument(what + "is also another output of this run");
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw toorad::InvalidArgument(what + "is a folder, not a file");
+  const fs::path parent = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+  if (!fs::is_directory(parent, ec)) throw toorad::InvalidArgument(what + "its folder does not exist");
+  const bool existed = fs::exists(path, ec);
+  {
+    std::ofstream probe(path, std::ios::binary | std::ios::app);
+    if (!probe) throw toorad::InvalidArgument(what + "cannot be written");
+  }
+  if (!existed) fs::remove(path, ec);
+}
+
+/// Prepares the output folder `dir` of `option` before any work: creates it if missing, refuses a
+/// path that is a file or cannot take new files, refuses to overwrite an input (any of `inputs`
+/// among `dir`/`outputs`), and removes the files named `<stale_prefix>*<stale_suffix>` left in it
+/// by an earlier run (so that no picture of an old plan stays next to the new one).
+/// @throws InvalidArgument "<option> '<dir>': …".
+inline void prepare_output_dir(const std::string& option, const std::string& dir,
+                               const std::vector<std::string>& outputs, const std::string& stale_prefix,
+                               const std::string& stale_suffix, const std::vector<std::string>& inputs) {
+  namespace fs = std::filesystem;
+  const std::string what = option + " '" + dir + "': ";
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw toorad::InvalidArgument(what + "is a file, not a folder");
+  fs::create_directories(dir, ec);
+  if (ec) throw toorad::InvalidArgument(what + "cannot be created (" + ec.message() + ")");
+  for (const std::string& name : outputs) check_output_file(option, (fs::path(dir) / name).string(), inputs);
+  std::vector<fs::path> stale;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (e.is_regular_file(ec) && name.size() >= stale_prefix.size() + stale_suffix.size() &&
+        name.compare(0, stale_prefix.size(), stale_prefix) == 0 &&
+        name.compare(name.size() - stale_suffix.size(), stale_suffix.size(), stale_suffix) == 0)
+      stale.push_back(e.path());
+  }
+  for (const fs::path& old : stale) {
+    for (const std::string& input : inputs)
+      if (!input.empty() && same_path(old.string(), input))
+        throw toorad::InvalidArgument(what + "holds the input '" + input + "' under an output's name");
+  }
+  for (const fs::path& old : stale) fs::remove(old, ec);
 }
 
 }  // namespace toorad_examples

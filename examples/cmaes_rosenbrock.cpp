@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <set>
 #include <string>
 
 #include <toorad/core/check.hpp>
@@ -15,6 +16,8 @@
 #include <toorad/core/types.hpp>
 #include <toorad/core/version.hpp>
 #include <toorad/optim/cmaes.hpp>
+
+#include "cli.hpp"
 
 namespace {
 
@@ -35,8 +38,10 @@ long parse_integer(const std::string& text, const char* name) {
 
 Arguments parse(int argc, char** argv) {
   Arguments a;
+  std::set<std::string> seen;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
+    toorad_examples::refuse_repeat(seen, arg);
     const auto value = [&](const char* key) { return arg.substr(std::strlen(key)); };
     if (arg == "--quick") {
       a.quick = true;

@@ -18,6 +18,7 @@
 #include <fstream>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -56,8 +57,10 @@ using toorad_examples::parse_integer;
 Arguments parse(int argc, char** argv) {
   Arguments a;
   bool merging = false;
+  std::set<std::string> seen;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
+    toorad_examples::refuse_repeat(seen, arg);
     auto next = [&] { return toorad_examples::option_value(argc, argv, i); };
     if (arg == "--profile") {
       a.profile = next();
@@ -111,9 +114,7 @@ int merge(const Arguments& args) {
   std::vector<toorad::FeasibilityDataset> shards;
   for (const std::string& path : args.merge) shards.push_back(toorad::load_feasibility_dataset(path));
   const toorad::FeasibilityDataset merged = toorad::merge_feasibility_datasets(shards);
-  std::ofstream out(args.out, std::ios::binary | std::ios::trunc);
-  out << toorad::feasibility_dataset_text(merged);
-  if (!out.good()) throw std::runtime_error("cannot write '" + args.out + "'");
+  toorad_examples::write_file(args.out, toorad::feasibility_dataset_text(merged));
   std::printf("merged %zu shards: %zu of %d samples -> %s\n", shards.size(), merged.rows.size(), merged.header.samples,
               args.out.c_str());
   return 0;

@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <exception>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -55,8 +56,10 @@ toorad::ArmAngles<double> parse_pose(const std::string& text) {
 
 Arguments parse(int argc, char** argv) {
   Arguments a;
+  std::set<std::string> seen;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
+    toorad_examples::refuse_repeat(seen, arg);
     auto next = [&] { return toorad_examples::option_value(argc, argv, i); };
     if (arg == "--profile") {
       a.profile = next();

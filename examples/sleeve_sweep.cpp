@@ -18,6 +18,7 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,8 @@
 #include <toorad/core/parallel.hpp>
 #include <toorad/dressing/sleeve_sweep.hpp>
 #include <toorad/viz/svg_sleeve_map.hpp>
+
+#include "cli.hpp"
 
 namespace {
 
@@ -66,8 +69,10 @@ Range parse_range(const std::string& text, const std::string& option) {
 
 Arguments parse(int argc, char** argv) {
   Arguments a;
+  std::set<std::string> seen;
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i], value;
+    toorad_examples::refuse_repeat(seen, arg);
     const auto eq = arg.find('=');
     const bool inline_value = eq != std::string::npos;
     if (inline_value) {

@@ -13,7 +13,9 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <toorad/control/dressing_run.hpp>
@@ -44,8 +46,10 @@ struct Arguments {
 
 Arguments parse(int argc, char** argv) {
   Arguments a;
+  std::set<std::string> seen;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
+    toorad_examples::refuse_repeat(seen, arg);
     auto next = [&] { return toorad_examples::option_value(argc, argv, i); };
     if (arg == "--plan") {
       a.plan = next();
@@ -74,6 +78,16 @@ Arguments parse(int argc, char** argv) {
     }
   }
   if (a.plan.empty()) throw toorad::InvalidArgument("--plan: missing (see --help)");
+  // Every output writable, before the run; none an input or another output.
+  const std::pair<const char*, const std::string*> outputs[] = {
+      {"--report", &a.report}, {"--trace", &a.trace}, {"--plot", &a.plot}};
+  for (const auto& [option, path] : outputs) {
+    if (path->empty()) continue;
+    std::vector<std::string> others;
+    for (const auto& other : outputs)
+      if (other.second != path) others.push_back(*other.second);
+    toorad_examples::check_output_file(option, *path, {a.plan, a.profile, a.faults}, others);
+  }
   return a;
 }
 
@@ -123,11 +137,9 @@ int main(int argc, char** argv) {
                   toorad::to_string(r.status), r.duration_s, r.tracking_s, r.goals_reached, r.goal_count,
                   r.peak_force_n, distance);
     }
-    if (!args.report.empty()) {
-      std::ofstream out(args.report, std::ios::binary | std::ios::trunc);
-      out << toorad::write_execution_report(report, {plan.profile, args.motion, args.seed}).dump(2) << '\n';
-      if (!out.good()) throw std::runtime_error("cannot write '" + args.report + "'");
-    }
+    if (!args.report.empty())
+      toorad_examples::write_file(
+          args.report, toorad::write_execution_report(report, {plan.profile, args.motion, args.seed}).dump(2) + "\n");
     if (!args.trace.empty()) {
       std::ofstream out(args.trace, std::ios::binary | std::ios::trunc);
       out << toorad::kTraceCsvHeader << '\n';
@@ -142,9 +154,7 @@ int main(int argc, char** argv) {
       toorad::ExecutionPlotOptions plot;
       plot.distance_target_m = executor->options().distance_target_m;
       plot.force_limit_n = executor->options().force_limit_n;
-      std::ofstream out(args.plot, std::ios::binary | std::ios::trunc);
-      out << toorad::execution_plot_svg(rows, plot);
-      if (!out.good()) throw std::runtime_error("cannot write '" + args.plot + "'");
+      toorad_examples::write_file(args.plot, toorad::execution_plot_svg(rows, plot));
     }
     std::printf("%s: %s\n", report.success ? "all subtasks succeeded" : "stopped", toorad::to_string(report.status));
     return report.success ? 0 : 1;

@@ -6,15 +6,15 @@
 // Without arguments: the built-in 50th-percentile profile, the `fast` budget, the shipped sleeve
 // maps (examples/data/feasibility/), output in the current directory: plan.json, plan.svg and
 // plan_<subtask>.svg per subtask of the chosen sequence, each with the views --views names (default
-// all three). Prints a short summary. Exit codes: 0 a plan, 2 bad input, 3 no feasible plan (the
-// reason is printed).
+// all three; pictures of an earlier plan in the folder are removed). Prints a short summary. Exit
+// codes: 0 a plan, 2 bad input (an --out that cannot be written is found before planning), 3 no
+// feasible plan (the reason is printed).
 #include <array>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
+#include <set>
 #include <string>
+#include <vector>
 
 #include <toorad/body/subtask.hpp>
 #include <toorad/core/check.hpp>
@@ -36,6 +36,8 @@
 #endif
 
 namespace {
+
+using toorad_examples::write_file;
 
 struct Arguments {
   std::string profile;
@@ -70,8 +72,10 @@ std::array<bool, 3> parse_views(const std::string& list) {
 
 Arguments parse(int argc, char** argv) {
   Arguments a;
+  std::set<std::string> seen;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
+    toorad_examples::refuse_repeat(seen, arg);
     auto next = [&] { return toorad_examples::option_value(argc, argv, i); };
     auto integer = [&](long long lo, long long hi) { return toorad_examples::parse_integer(arg, next(), lo, hi); };
     if (arg == "--profile") {
@@ -104,12 +108,6 @@ Arguments parse(int argc, char** argv) {
   return a;
 }
 
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  if (!out.good()) throw std::runtime_error("cannot write '" + path + "'");
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -125,6 +123,8 @@ int main(int argc, char** argv) {
       for (const std::string& note : loaded.notes) std::fprintf(stderr, "toorad_plan: note: %s\n", note.c_str());
       problem.sleeve_maps = loaded.maps;
     }
+    // The folder takes the new files, overwrites no input, and keeps no picture of an old plan.
+    toorad_examples::prepare_output_dir("--out", args.out, {"plan.json", "plan.svg"}, "plan", ".svg", {args.profile});
   } catch (const std::exception& e) {
     std::fprintf(stderr, "toorad_plan: %s\n", e.what());
     return 2;
@@ -147,7 +147,6 @@ int main(int argc, char** argv) {
   const toorad::Plan plan = toorad::plan_dressing(problem, budget, &pool, progress);
 
   try {
-    std::filesystem::create_directories(args.out);
     const toorad::PlanFileInfo info{profile.name, toorad::profile_hash(profile)};
     write_file(args.out + "/plan.json", toorad::write_plan(plan, info).dump(2) + "\n");
     if (plan.feasible()) {

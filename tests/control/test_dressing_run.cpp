@@ -77,7 +77,7 @@ TEST_CASE("control: a run times out when its budget ends", "[control]") {
   CHECK(s.trace.back().command_norm == 0);
 }
 
-TEST_CASE("control: after a force stop the gripper backs away, then holds still", "[control]") {
+TEST_CASE("control: after a force stop the gripper backs away and then holds still", "[control]") {
   Setup s;
   ExecutionOptions settings;
   settings.faults.add({FaultKind::FtSpike, 4.0, 4.1, 40});
@@ -115,7 +115,7 @@ TEST_CASE("control: after a force stop the gripper backs away, then holds still"
   CHECK(r.peak_true_force_n < 5);
 }
 
-TEST_CASE("control: a lost capacitive reading stops the run, and the gripper backs away blind but not nearer",
+TEST_CASE("control: a lost capacitive reading stops the run and the gripper backs away blind but no nearer",
           "[control]") {
   Setup s;
   ExecutionOptions settings;
@@ -132,7 +132,7 @@ TEST_CASE("control: a lost capacitive reading stops the run, and the gripper bac
   CHECK(nearest > stop.true_distance_m - 0.001);
 }
 
-TEST_CASE("control: without retreat, after a stop the arm holds still", "[control]") {
+TEST_CASE("control: without retreat the arm holds still after a stop", "[control]") {
   ExecutorOptions hold;
   hold.retreat_distance_m = 0;
   Setup s;
@@ -150,7 +150,7 @@ TEST_CASE("control: without retreat, after a stop the arm holds still", "[contro
   }
 }
 
-TEST_CASE("control: the retreat ends when backing away raises the force, or a reading turns bad", "[control]") {
+TEST_CASE("control: the retreat ends when backing away raises the force or a reading turns bad", "[control]") {
   // A run-stop or an invalid F/T reading during the retreat ends it at once; so does a force that
   // rises by more than retreat_force_rise_n.
   for (int variant = 0; variant < 3; ++variant) {
