@@ -18,6 +18,13 @@ foreach(_profile IN LISTS _toorad_profiles)
            COMMAND show_profile --profile ${_profile} --pose 60,20,30,90 --out ${CMAKE_CURRENT_BINARY_DIR}/${_name}.svg)
   set_tests_properties("examples: show_profile draws ${_name}" PROPERTIES PASS_REGULAR_EXPRESSION "wrote ")
 endforeach()
+# One built-in person everywhere: without --profile, show_profile judges with the planner's
+# default (the authors' forearm window included).
+add_test(NAME "examples: show_profile's built-in person is the planner's"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:show_profile>
+                 "-DARGS=--pose;0,0,0,30;--out;${CMAKE_CURRENT_BINARY_DIR}/built-in-person.svg" -DEXPECTED_CODE=0
+                 "-DEXPECTED_STDERR=left arm: outside its range of motion (forearm_elevation"
+                 -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
 add_test(NAME "examples: show_profile exits 2 on a bad profile"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:show_profile>
                  "-DARGS=--profile;${PROJECT_SOURCE_DIR}/tests/data/bad-rom-profile.json;--out;${CMAKE_CURRENT_BINARY_DIR}/bad.svg"

@@ -19,6 +19,7 @@
 
 #include <toorad/body/arm_kinematics.hpp>
 #include <toorad/body/human_model.hpp>
+#include <toorad/body/profile.hpp>
 #include <toorad/body/range_of_motion.hpp>
 #include <toorad/body/self_collision.hpp>
 #include <toorad/body/wheelchair.hpp>
@@ -118,11 +119,7 @@ int main(int argc, char** argv) {
   toorad::Profile profile;
   try {
     args = parse(argc, argv);
-    if (args.profile.empty()) {
-      profile.name = "50th-percentile (built in)";
-    } else {
-      profile = toorad::load_profile(args.profile);
-    }
+    profile = args.profile.empty() ? toorad::default_profile() : toorad::load_profile(args.profile);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "show_profile: %s\n", e.what());
     return 2;
