@@ -151,6 +151,11 @@ add_test(NAME "examples: toorad_execute exits 2 on a bad fault file"
 add_test(NAME "examples: toorad_plan exits 2 before planning when --out is a file"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan> "-DARGS=--out;${CMAKE_CURRENT_SOURCE_DIR}/cli.hpp"
                  -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=cli.hpp': is a file, not a folder" -P ${_toorad_check_exit})
+add_test(NAME "examples: toorad_plan exits 2 before planning a grid too large"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan>
+                 "-DARGS=--profile;${PROJECT_SOURCE_DIR}/tests/data/profile-wide-ranges.json;--no-maps;--out;${CMAKE_CURRENT_BINARY_DIR}/wide"
+                 -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=is a grid of 442050625 points, more than PlannerOptions.max_grid_points"
+                 -P ${_toorad_check_exit})
 add_test(NAME "examples: toorad_plan leaves no picture of an earlier plan"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/replan
                  "-DARGS=--profile;${CMAKE_CURRENT_SOURCE_DIR}/data/profiles/one-arm-assist.json;--out;${CMAKE_CURRENT_BINARY_DIR}/replan"

@@ -1,6 +1,7 @@
 #pragma once
 // Command-line helpers shared by the example programs (not part of the library).
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include <toorad/core/check.hpp>
+#include <toorad/core/progress.hpp>
 
 namespace toorad_examples {
 
@@ -29,6 +31,16 @@ inline long long parse_integer(const std::string& option, const std::string& tex
     throw toorad::InvalidArgument(option + " '" + text + "': must be an integer in [" + std::to_string(lo) + ", " +
                                   std::to_string(hi) + "]");
   return v;
+}
+
+/// Prints a planner progress event on one line of stderr, overwriting the last one.
+inline void print_progress(const toorad::ProgressEvent& e) {
+  const double eta =
+      e.done > 0 ? e.elapsed_seconds / static_cast<double>(e.done) * static_cast<double>(e.total - e.done) : 0;
+  std::fprintf(stderr, "\r  %-16.*s %-14.*s %6lld/%-6lld best %8.3f  %5.1f s (about %.0f s left)   ",
+               static_cast<int>(e.stage.size()), e.stage.data(), static_cast<int>(e.detail.size()), e.detail.data(),
+               static_cast<long long>(e.done), static_cast<long long>(e.total), e.best, e.elapsed_seconds, eta);
+  if (e.stage == "refine") std::fprintf(stderr, "\n");
 }
 
 /// Writes `text` to `path` (replacing it). @throws std::runtime_error "cannot write '<path>'".

@@ -136,15 +136,13 @@ int main(int argc, char** argv) {
   toorad::ThreadPool pool(args.threads);
   std::fprintf(stderr, "toorad_plan: %s, budget %s, %zu candidate sequences, %d threads\n", profile.name.c_str(),
                budget.name.c_str(), problem.sequences.size(), pool.size());
-  const auto progress = [](const toorad::ProgressEvent& e) {
-    const double eta =
-        e.done > 0 ? e.elapsed_seconds / static_cast<double>(e.done) * static_cast<double>(e.total - e.done) : 0;
-    std::fprintf(stderr, "\r  %-16.*s %-14.*s %6lld/%-6lld best %8.3f  %5.1f s (about %.0f s left)   ",
-                 static_cast<int>(e.stage.size()), e.stage.data(), static_cast<int>(e.detail.size()), e.detail.data(),
-                 static_cast<long long>(e.done), static_cast<long long>(e.total), e.best, e.elapsed_seconds, eta);
-    if (e.stage == "refine") std::fprintf(stderr, "\n");
-  };
-  const toorad::Plan plan = toorad::plan_dressing(problem, budget, &pool, progress);
+  toorad::Plan plan;
+  try {
+    plan = toorad::plan_dressing(problem, budget, &pool, toorad_examples::print_progress);
+  } catch (const toorad::InvalidArgument& e) {  // a problem the profile poses (a grid too large)
+    std::fprintf(stderr, "toorad_plan: %s\n", e.what());
+    return 2;
+  }
 
   try {
     const toorad::PlanFileInfo info{profile.name, toorad::profile_hash(profile)};

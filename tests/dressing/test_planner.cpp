@@ -292,6 +292,15 @@ TEST_CASE("dressing: planner input validation names the field", "[dressing]") {
   CHECK(invalid_argument_message([&] {
           plan_dressing(p, PlannerOptions::fast());
         }).find("PlannerProblem.sequences is empty") != std::string::npos);
+  // A box wide enough to hang the grid search is refused before any work, naming the arm and box.
+  PlannerProblem wide = default_problem();
+  wide.right_rom.lower = ArmAngles<double>(deg(-360), deg(-360), deg(-360), deg(-360));
+  wide.right_rom.upper = ArmAngles<double>(deg(360), deg(360), deg(360), deg(360));
+  CHECK(invalid_argument_message([&] { plan_dressing(wide, PlannerOptions::paper()); }) ==
+        "the right arm's range of motion (-360..360, -360..360, -360..360, -360..360 deg) at 2.5 deg is a grid of " +
+            std::to_string(289LL * 289 * 289 * 289) +
+            " points, more than PlannerOptions.max_grid_points = 50000000: narrow the ranges or coarsen the grid");
+  CHECK(planner_arm_grid(default_problem(), Side::Left, PlannerOptions::paper()).size() == 4789125);
   // The paper's numbers.
   const PlannerOptions paper = PlannerOptions::paper();
   CHECK(paper.arm_population == 20);

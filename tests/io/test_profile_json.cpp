@@ -206,6 +206,8 @@ TEST_CASE("io: text-level failures such as invalid JSON or oversize text or a mi
                       Catch::StartsWith("profile: not valid JSON") && Catch::Contains("1e999"));
   REQUIRE_THROWS_WITH(parse_profile(std::string((1u << 20) + 1, ' ')),
                       Catch::Contains("larger than the 1048576 bytes allowed"));
+  // An endless file is refused once it passes the limit, not read to the end.
+  REQUIRE_THROWS_WITH(load_profile("/dev/zero"), Catch::Equals("/dev/zero: more than the 1048576 bytes allowed"));
   REQUIRE_THROWS_WITH(load_profile("/nonexistent/profile.json"),
                       Catch::Contains("cannot open '/nonexistent/profile.json'"));
   // A file's errors name the file.

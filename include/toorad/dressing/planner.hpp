@@ -23,6 +23,8 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <memory>
@@ -59,7 +61,11 @@ namespace toorad {
 struct PlannerOptions {
   std::string name = "paper";
   double grid_step = 2.5 * kPi / 180;  ///< [rad]
-  SeedOptions seeds;                   ///< K = 3
+  /// The most grid points one arm's range-of-motion box may give: 10× the paper's 4.79 M of the
+  /// default box at 2.5° (~30 s of checks per subtask per core). A wider box (a profile's ±360°
+  /// ranges: 442 M points at 2.5°) is refused before any work, naming the box and the step.
+  std::int64_t max_grid_points = 50'000'000;
+  SeedOptions seeds;  ///< K = 3
   int arm_population = 20;
   int arm_iterations = 50;            ///< per seed
   double arm_sigma = 10 * kPi / 180;  ///< per joint [rad]
@@ -99,6 +105,7 @@ struct PlannerOptions {
 inline void validate_planner_options(const PlannerOptions& b) {
   TOORAD_CHECK(std::isfinite(b.grid_step) && b.grid_step >= 0.1 * kPi / 180, "PlannerOptions.grid_step = ", b.grid_step,
                ": must be finite and >= 0.1 degrees");
+  TOORAD_CHECK(b.max_grid_points >= 1, "PlannerOptions.max_grid_points = ", b.max_grid_points, ": must be >= 1");
   TOORAD_CHECK(b.seeds.k >= 1, "PlannerOptions.seeds.k = ", b.seeds.k, ": must be >= 1");
   TOORAD_CHECK(b.arm_population >= 2 && b.arm_population <= 1000, "PlannerOptions.arm_population = ", b.arm_population,
                ": must be in [2, 1000]");
@@ -178,6 +185,11 @@ namespace detail {
 inline double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
+inline std::string degrees_text(double rad) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", rad * 180 / kPi);
+  return text;
+}
 }  // namespace detail
 
 /// The stretch anchor of subtask `index` of `sequence`: the other arm's shoulder top if that arm
@@ -208,6 +220,24 @@ inline ArmFeasibilityContext<double> subtask_feasibility_context(const PlannerPr
   return ctx;
 }
 
+/// The grid of `side`'s range-of-motion box at budget.grid_step.
+/// @throws InvalidArgument if it has more than budget.max_grid_points points, naming the arm, the
+///         box [deg], the step and the count.
+inline ArmGrid<double> planner_arm_grid(const PlannerProblem& p, Side side, const PlannerOptions& budget) {
+  const RangeOfMotion<double>& rom = side == Side::Left ? p.left_rom : p.right_rom;
+  const ArmGrid<double> grid = make_arm_grid(rom.lower, rom.upper, budget.grid_step);
+  if (grid.size() > budget.max_grid_points) {
+    std::string box;
+    for (int d = 0; d < 4; ++d)
+      box += (d ? ", " : "") + detail::degrees_text(rom.lower[d]) + ".." + detail::degrees_text(rom.upper[d]);
+    throw InvalidArgument("the " + std::string(to_string(side)) + " arm's range of motion (" + box + " deg) at " +
+                          detail::degrees_text(budget.grid_step) + " deg is a grid of " + std::to_string(grid.size()) +
+                          " points, more than PlannerOptions.max_grid_points = " +
+                          std::to_string(budget.max_grid_points) + ": narrow the ranges or coarsen the grid");
+  }
+  return grid;
+}
+
 /// Steps 1–2 of the file comment for `plan.subtask`: the grid through the person's checks, then
 /// the K-means seeds. Sets the plan's grid counts, seeds and seconds_grid.
 /// @return false, with plan.reason, when no grid point is feasible.
@@ -215,7 +245,7 @@ inline bool plan_grid_and_seeds(const PlannerProblem& p, const ArmFeasibilityCon
                                 const PlannerOptions& budget, SubtaskPlan& plan, ThreadPool* pool = nullptr,
                                 const ProgressCallback& progress = {}) {
   const auto t0 = std::chrono::steady_clock::now();
-  const ArmGrid<double> grid = make_arm_grid(ctx.rom->lower, ctx.rom->upper, budget.grid_step);
+  const ArmGrid<double> grid = planner_arm_grid(p, plan.subtask.side, budget);
   const FeasibleSet<double> set =
       feasible_grid(ctx, plan.subtask.side, plan.subtask.kind, grid, p.checks, pool, progress);
   plan.grid_points = set.evaluated;
@@ -362,6 +392,8 @@ inline Plan plan_dressing(const PlannerProblem& p, const PlannerOptions& budget,
   for (std::size_t s = 0; s < p.sequences.size(); ++s)
     TOORAD_CHECK(!p.sequences[s].empty(), "PlannerProblem.sequences[", s, "] is empty");
   TOORAD_CHECK(std::isfinite(p.psi) && p.psi >= 0, "PlannerProblem.psi = ", p.psi, ": must be finite and >= 0");
+  for (const std::vector<Subtask>& sequence : p.sequences)  // every grid bounded before any work
+    for (const Subtask& s : sequence) planner_arm_grid(p, s.side, budget);
   const auto t0 = std::chrono::steady_clock::now();
   Plan plan;
   plan.budget = budget.name;

@@ -56,18 +56,22 @@ inline std::string format_number(double v) {
   return buffer;
 }
 
-/// The whole file at `path`.
+/// The whole file at `path`, read in chunks and refused as soon as it passes `max_bytes` (so an
+/// endless stream such as /dev/zero ends in an error, not in exhausted memory).
 /// @throws InvalidArgument "<document>: cannot open '<path>'" if it cannot be read, or
-///   "<path>: N bytes is larger than the M bytes allowed".
+///   "<path>: more than the M bytes allowed".
 inline std::string read_text_file(const std::string& path, std::string_view document,
                                   std::size_t max_bytes = kMaxJsonBytes) {
   std::ifstream in(path, std::ios::binary);
   TOORAD_CHECK(in.good(), document, ": cannot open '", path, "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  TOORAD_CHECK(text.str().size() <= max_bytes, path, ": ", text.str().size(), " bytes is larger than the ", max_bytes,
-               " bytes allowed");
-  return text.str();
+  std::string text;
+  char chunk[65536];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+    TOORAD_CHECK(text.size() <= max_bytes, path, ": more than the ", max_bytes, " bytes allowed");
+  }
+  TOORAD_CHECK(!in.bad(), document, ": cannot read '", path, "'");
+  return text;
 }
 
 /// Follows nlohmann's parser events to know the JSON path of the node being parsed and the keys
