@@ -134,8 +134,8 @@ struct ExecutorOptions {
   double retreat_distance_m = 0.02;
   /// 2 cm/s: a third of the tracking's usual speed, so the 2 cm take a second [m/s].
   double retreat_speed_m_s = 0.02;
-  /// A rise of |F| above its smallest value since the stop that ends the retreat [N] (the F/T
-  /// noise is ~0.1 N; a caught sleeve pulled further rises faster than 1 N per tick).
+  /// A rise of |F| above its smallest value since the stop that ends the retreat [N]: ten times
+  /// the mock's F/T noise (~0.1 N), so a rise this large is the force's, not the noise's.
   double retreat_force_rise_n = 1;
 };
 

@@ -5,7 +5,6 @@
 /// is), the field's JSON path and the value found, e.g.
 /// `plans/p.json: subtasks[1].robot.x_m: expected a number, got string`.
 
-#include <algorithm>
 #include <cfenv>
 #include <cmath>
 #include <cstddef>
@@ -19,6 +18,7 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -96,9 +96,8 @@ class DuplicateKeyGuard {
       case json::parse_event_t::key: {
         Open& o = open_.back();
         o.key = parsed.get<std::string>();
-        if (std::find(o.keys.begin(), o.keys.end(), o.key) != o.keys.end())
+        if (!o.keys.insert(o.key).second)
           throw InvalidArgument(document_ + ": " + path() + ": duplicate key (a key may appear once in an object)");
-        o.keys.push_back(o.key);
         break;
       }
       case json::parse_event_t::object_end:
@@ -117,9 +116,9 @@ class DuplicateKeyGuard {
  private:
   struct Open {
     bool object = false;
-    int index = -1;                 // arrays: the element being parsed
-    std::string key;                // objects: the member being parsed
-    std::vector<std::string> keys;  // objects: the keys seen so far
+    int index = -1;                        // arrays: the element being parsed
+    std::string key;                       // objects: the member being parsed
+    std::unordered_set<std::string> keys;  // objects: the keys seen so far (O(1) each: no quadratic file)
   };
   void enter_element() {
     if (!open_.empty() && !open_.back().object) ++open_.back().index;
