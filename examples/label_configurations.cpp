@@ -124,8 +124,6 @@ int label(const Arguments& args) {
   const toorad::Profile profile = args.profile.empty() ? toorad::default_profile() : toorad::load_profile(args.profile);
   toorad::FeasibilityDatasetHeader header;
   header.profile = profile.name;
-  for (char& c : header.profile)
-    if (c == ' ' || c == '=') c = '_';
   header.model_hash = toorad::model_hash(profile);
   header.side = args.side;
   header.kind = args.kind;

@@ -59,8 +59,9 @@ std::string with_line(std::string text, int line, const std::string& replacement
 TEST_CASE("io: feasibility dataset round trip is exact", "[io]") {
   const FeasibilityDataset d = small_dataset();
   const std::string text = feasibility_dataset_text(d);
-  CHECK(text.rfind("# toorad feasibility dataset\n# format=1 profile=test model_hash=0123456789abcdef side=right "
-                   "subtask=upper_arm samples=10 seed=42 sampler=latin_hypercube toorad=",
+  CHECK(text.rfind("# toorad feasibility dataset\n# {\"toorad_feasibility\":2,\"profile\":\"test\",\"model_hash\":"
+                   "\"0123456789abcdef\",\"side\":\"right\",\"subtask\":\"upper_arm\",\"samples\":10,\"seed\":42,"
+                   "\"sampler\":\"latin_hypercube\",\"toorad\":",
                    0) == 0);
   const FeasibilityDataset back = parse_feasibility_dataset(text);
   CHECK(back.header == d.header);
@@ -72,6 +73,24 @@ TEST_CASE("io: feasibility dataset round trip is exact", "[io]") {
   CHECK(feasibility_dataset_text(back) == text);
 }
 
+TEST_CASE("io: a format-1 dataset still reads and a name with any character round-trips", "[io]") {
+  const FeasibilityDataset d = small_dataset();
+  const std::string text = feasibility_dataset_text(d);
+  const std::size_t end = text.find('\n', 29);
+  const std::string v1 = text.substr(0, 29) +
+                         "# format=1 profile=test model_hash=0123456789abcdef side=right subtask=upper_arm samples=10 "
+                         "seed=42 sampler=latin_hypercube toorad=" +
+                         d.header.toorad + text.substr(end);
+  const FeasibilityDataset old = parse_feasibility_dataset(v1, "old.csv");
+  CHECK(old.header.format == 1);
+  CHECK(old.header == d.header);  // the same fields: resuming or merging it with new files works
+  CHECK(feasibility_dataset_text(old) == text);
+  FeasibilityDataset named = d;
+  named.header.profile = "Ana = María\t\"R\"\n";
+  const FeasibilityDataset back = parse_feasibility_dataset(feasibility_dataset_text(named));
+  CHECK(back.header.profile == named.header.profile);
+}
+
 TEST_CASE("io: malformed feasibility datasets name the line and the problem", "[io]") {
   const std::string text = feasibility_dataset_text(small_dataset());
   auto message = [](const std::string& t) {
@@ -79,12 +98,21 @@ TEST_CASE("io: malformed feasibility datasets name the line and the problem", "[
   };
   CHECK(message(with_line(text, 1, "# something else")).find("d.csv:1: expected '# toorad feasibility dataset'") !=
         std::string::npos);
-  CHECK(message(with_line(text, 2, "# format=2 profile=x")).find("d.csv:2: header has no 'model_hash'") !=
-        std::string::npos);
+  CHECK(message(with_line(text, 2, "# {\"toorad_feasibility\": 2, \"profile\": \"x\"}"))
+            .find("d.csv:2: model_hash: missing") != std::string::npos);
   const std::string header2 = text.substr(29, text.find('\n', 29) - 29);
   std::string bad_side = header2;
-  bad_side.replace(bad_side.find("side=right"), 10, "side=up");
-  CHECK(message(with_line(text, 2, bad_side)).find("d.csv:2: side=up: must be left or right") != std::string::npos);
+  bad_side.replace(bad_side.find("\"right\""), 7, "\"up\"");
+  CHECK(message(with_line(text, 2, bad_side)).find("d.csv:2: side: must be left or right") != std::string::npos);
+  std::string extra = header2;
+  extra.replace(extra.size() - 1, 1, ",\"colour\":\"red\"}");
+  CHECK(message(with_line(text, 2, extra)).find("d.csv:2: colour") != std::string::npos);
+  std::string twice = header2;
+  twice.replace(twice.size() - 1, 1, ",\"seed\":43}");
+  CHECK(message(with_line(text, 2, twice)).find("d.csv:2: seed: duplicate key") != std::string::npos);
+  // Format 1 (key=value) files are still read, and their errors still name the line.
+  CHECK(message(with_line(text, 2, "# format=1 profile=x")).find("d.csv:2: header has no 'model_hash'") !=
+        std::string::npos);
   CHECK(message(with_line(text, 4, "2,0.7,0.2,0.3,0.4,self_collision,0")).find("d.csv:4: 7 columns, expected 8") !=
         std::string::npos);
   CHECK(message(with_line(text, 4, "10,0.7,0.2,0.3,0.4,success,0,0")).find("d.csv:4: index '10' is not in [0, 10)") !=

@@ -3,14 +3,20 @@
 /// The feasibility dataset: arm configurations labelled by cloth trials (dressing/
 /// sleeve_labeller.hpp), as a versioned CSV that says what produced it.
 ///
-/// Format 1 (the second line is one line in the file; it is wrapped here):
+/// Format 2 (the second line is one line in the file; it is wrapped here):
 /// ```
 /// # toorad feasibility dataset
-/// # format=1 profile=50th-percentile model_hash=3f2a… side=left subtask=all samples=2000 seed=1
-///   sampler=latin_hypercube toorad=0.1.0
+/// # {"toorad_feasibility": 2, "profile": "50th-percentile", "model_hash": "3f2a…", "side": "left",
+///   "subtask": "all", "samples": 2000, "seed": 1, "sampler": "latin_hypercube", "toorad": "0.1.0"}
 /// index,a0_rad,a1_rad,a2_rad,a3_rad,label,peak_force_n,force_cost
 /// 0,0.123…,…,success,0.71,0
 /// ```
+/// The header is one JSON object, read by the project's JSON reader (errors name the line and the
+/// key; unknown and repeated keys are refused), so a profile's name may hold any character.
+/// Format 1 files — the same but for a `format=1 profile=… model_hash=… …` key=value header line,
+/// whose values cannot hold spaces — are still read (labelled data is hours of cloth trials); the
+/// writer writes format 2, and resuming or merging treats the two headers as equal when their
+/// fields are.
 /// `index` is the sample's column in latin_hypercube(rom box, samples, seed) — rows may be any
 /// subset of [0, samples) (a shard, or an interrupted run) and appear once each; angles are written
 /// with 17 significant digits (they read back bit-identical); label is a ConfigurationLabel name;
@@ -37,14 +43,15 @@
 #include "toorad/core/check.hpp"
 #include "toorad/core/constants.hpp"
 #include "toorad/dressing/sleeve_labeller.hpp"
+#include "toorad/io/json_reader.hpp"
 #include "toorad/neighbors/radius_classifier.hpp"
 
 namespace toorad {
 
 /// What produced a dataset (its second line).
 struct FeasibilityDatasetHeader {
-  int format = 1;
-  std::string profile;     ///< profile name (no spaces)
+  int format = 2;          ///< as read (1 or 2); written as 2; not part of equality
+  std::string profile;     ///< profile name
   std::string model_hash;  ///< model_hash() of the profile
   Side side = Side::Left;
   SubtaskKind kind = SubtaskKind::WholeArm;
@@ -53,8 +60,8 @@ struct FeasibilityDatasetHeader {
   std::string sampler = "latin_hypercube";
   std::string toorad;  ///< version that wrote it
   bool operator==(const FeasibilityDatasetHeader& o) const {
-    return format == o.format && profile == o.profile && model_hash == o.model_hash && side == o.side &&
-           kind == o.kind && samples == o.samples && seed == o.seed && sampler == o.sampler && toorad == o.toorad;
+    return profile == o.profile && model_hash == o.model_hash && side == o.side && kind == o.kind &&
+           samples == o.samples && seed == o.seed && sampler == o.sampler && toorad == o.toorad;
   }
   bool operator!=(const FeasibilityDatasetHeader& o) const { return !(*this == o); }
 };
@@ -65,13 +72,19 @@ struct FeasibilityDataset {
   std::map<int, LabelledConfiguration<double>> rows;
 };
 
-/// The header's key=value line, without the leading "# " and the newline.
+/// The header's JSON line (format 2), without the leading "# " and the newline. One line whatever
+/// the names hold: JSON escapes control characters.
 inline std::string feasibility_dataset_header_line(const FeasibilityDatasetHeader& h) {
-  std::ostringstream out;
-  out << "format=" << h.format << " profile=" << h.profile << " model_hash=" << h.model_hash
-      << " side=" << to_string(h.side) << " subtask=" << to_string(h.kind) << " samples=" << h.samples
-      << " seed=" << h.seed << " sampler=" << h.sampler << " toorad=" << h.toorad;
-  return out.str();
+  const nlohmann::ordered_json j = {{"toorad_feasibility", 2},
+                                    {"profile", h.profile},
+                                    {"model_hash", h.model_hash},
+                                    {"side", to_string(h.side)},
+                                    {"subtask", to_string(h.kind)},
+                                    {"samples", h.samples},
+                                    {"seed", h.seed},
+                                    {"sampler", h.sampler},
+                                    {"toorad", h.toorad}};
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 /// The three header lines (with newlines).
@@ -109,6 +122,74 @@ inline bool parse_double(const std::string& s, double& out) {
   out = std::strtod(s.c_str(), &end);
   return end == s.c_str() + s.size() && std::isfinite(out);
 }
+/// A format-1 header line (key=value fields) without its "# "; `fail` throws with the line.
+template <class Fail>
+FeasibilityDatasetHeader parse_feasibility_header_v1(const std::string& text, const Fail& fail) {
+  FeasibilityDatasetHeader h;
+  std::istringstream fields(text);
+  std::string field;
+  std::map<std::string, std::string> kv;
+  while (fields >> field) {
+    const std::size_t eq = field.find('=');
+    if (eq == std::string::npos) fail("header field '" + field + "' is not key=value");
+    if (!kv.emplace(field.substr(0, eq), field.substr(eq + 1)).second)
+      fail("header key '" + field.substr(0, eq) + "' twice");
+  }
+  const char* keys[] = {"format", "profile", "model_hash", "side", "subtask", "samples", "seed", "sampler", "toorad"};
+  for (const char* k : keys)
+    if (!kv.count(k)) fail(std::string("header has no '") + k + "'");
+  if (kv.size() != std::size(keys)) fail("header has an unknown key");
+  long long number = 0;
+  if (!detail::parse_int64(kv["format"], number) || number != 1) fail("format=" + kv["format"] + ": only 1 is known");
+  h.format = 1;
+  h.profile = kv["profile"];
+  h.model_hash = kv["model_hash"];
+  const std::optional<Side> side = parse_side(kv["side"]);
+  if (!side) fail("side=" + kv["side"] + ": must be left or right");
+  h.side = *side;
+  const std::optional<SubtaskKind> kind = parse_subtask_kind(kv["subtask"]);
+  if (!kind) fail("subtask=" + kv["subtask"] + ": must be all, forearm or upper_arm");
+  h.kind = *kind;
+  if (!detail::parse_int64(kv["samples"], number) || number < 1 || number > 100000000)
+    fail("samples=" + kv["samples"] + ": must be an integer in [1, 1e8]");
+  h.samples = static_cast<int>(number);
+  char* end = nullptr;
+  errno = 0;
+  h.seed = std::strtoull(kv["seed"].c_str(), &end, 10);
+  if (kv["seed"].empty() || kv["seed"][0] == '-' || errno != 0 || *end != '\0')
+    fail("seed=" + kv["seed"] + ": must be an unsigned integer");
+  h.sampler = kv["sampler"];
+  h.toorad = kv["toorad"];
+  return h;
+}
+
+/// A format-2 header line (one JSON object) without its "# "; `document` names the file and line.
+inline FeasibilityDatasetHeader parse_feasibility_header_json(const std::string& text, const std::string& document) {
+  const nlohmann::json json = parse_json_text(text, document, 1 << 16);
+  const JsonReader root(json, document);
+  root.expect_object(
+      {"toorad_feasibility", "profile", "model_hash", "side", "subtask", "samples", "seed", "sampler", "toorad"});
+  if (root.at("toorad_feasibility").number() != 2) root.at("toorad_feasibility").fail("only format 2 is JSON");
+  FeasibilityDatasetHeader h;
+  h.format = 2;
+  h.profile = root.at("profile").string();
+  h.model_hash = root.at("model_hash").string();
+  const JsonReader side = root.at("side");
+  const std::optional<Side> parsed_side = parse_side(side.string());
+  if (!parsed_side) side.fail("must be left or right");
+  h.side = *parsed_side;
+  const JsonReader subtask = root.at("subtask");
+  const std::optional<SubtaskKind> kind = parse_subtask_kind(subtask.string());
+  if (!kind) subtask.fail("must be all, forearm or upper_arm");
+  h.kind = *kind;
+  const double samples = root.at("samples").number({1, 1e8});
+  if (samples != std::floor(samples)) root.at("samples").fail("must be an integer");
+  h.samples = static_cast<int>(samples);
+  h.seed = root.at("seed").unsigned_integer();
+  h.sampler = root.at("sampler").string();
+  h.toorad = root.at("toorad").string();
+  return h;
+}
 }  // namespace detail
 
 /// Parses a dataset's text. With `allow_partial_last_line`, a last line without its newline (a run
@@ -145,42 +226,11 @@ inline FeasibilityDataset parse_feasibility_dataset(const std::string& text, con
   if (complete_bytes) *complete_bytes = 0;
   std::string line;
   if (!next_line(line) || line != "# toorad feasibility dataset") fail("expected '# toorad feasibility dataset'");
-  if (!next_line(line) || line.rfind("# ", 0) != 0) fail("expected the '# format=1 …' line");
-  {
-    std::istringstream fields(line.substr(2));
-    std::string field;
-    std::map<std::string, std::string> kv;
-    while (fields >> field) {
-      const std::size_t eq = field.find('=');
-      if (eq == std::string::npos) fail("header field '" + field + "' is not key=value");
-      if (!kv.emplace(field.substr(0, eq), field.substr(eq + 1)).second)
-        fail("header key '" + field.substr(0, eq) + "' twice");
-    }
-    const char* keys[] = {"format", "profile", "model_hash", "side", "subtask", "samples", "seed", "sampler", "toorad"};
-    for (const char* k : keys)
-      if (!kv.count(k)) fail(std::string("header has no '") + k + "'");
-    if (kv.size() != std::size(keys)) fail("header has an unknown key");
-    long long number = 0;
-    if (!detail::parse_int64(kv["format"], number) || number != 1) fail("format=" + kv["format"] + ": only 1 is known");
-    d.header.format = 1;
-    d.header.profile = kv["profile"];
-    d.header.model_hash = kv["model_hash"];
-    const std::optional<Side> side = parse_side(kv["side"]);
-    if (!side) fail("side=" + kv["side"] + ": must be left or right");
-    d.header.side = *side;
-    const std::optional<SubtaskKind> kind = parse_subtask_kind(kv["subtask"]);
-    if (!kind) fail("subtask=" + kv["subtask"] + ": must be all, forearm or upper_arm");
-    d.header.kind = *kind;
-    if (!detail::parse_int64(kv["samples"], number) || number < 1 || number > 100000000)
-      fail("samples=" + kv["samples"] + ": must be an integer in [1, 1e8]");
-    d.header.samples = static_cast<int>(number);
-    char* end = nullptr;
-    errno = 0;
-    d.header.seed = std::strtoull(kv["seed"].c_str(), &end, 10);
-    if (kv["seed"].empty() || kv["seed"][0] == '-' || errno != 0 || *end != '\0')
-      fail("seed=" + kv["seed"] + ": must be an unsigned integer");
-    d.header.sampler = kv["sampler"];
-    d.header.toorad = kv["toorad"];
+  if (!next_line(line) || line.rfind("# ", 0) != 0) fail("expected the '# {\"toorad_feasibility\": 2, …}' line");
+  if (line.rfind("# {", 0) == 0) {
+    d.header = detail::parse_feasibility_header_json(line.substr(2), source + ":" + std::to_string(line_number));
+  } else {
+    d.header = detail::parse_feasibility_header_v1(line.substr(2), fail);
   }
   if (!next_line(line) || line != "index,a0_rad,a1_rad,a2_rad,a3_rad,label,peak_force_n,force_cost")
     fail("expected the column line 'index,a0_rad,a1_rad,a2_rad,a3_rad,label,peak_force_n,force_cost'");
