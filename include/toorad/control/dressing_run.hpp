@@ -82,9 +82,10 @@ struct SubtaskResult {
 };
 
 /// Runs the subtask the executor's goals describe on `hardware` (unconfigured, set up for the
-/// subtask): configures and activates it, ticks at the executor's rate until the executor stops (and its retreat ends),
-/// succeeds or runs out of time, then deactivates and cleans it up (or, after a read or write
-/// error, sends it to error()), so it ends unconfigured unless its error handling failed.
+/// subtask): configures and activates it, ticks at the executor's rate until the executor stops
+/// (and its retreat ends), succeeds or runs out of time, then deactivates and cleans it up (or,
+/// after a read or write error, sends it to error()), so it ends unconfigured unless its error
+/// handling failed.
 /// `truth`, if given, is asked for the ground truth after every write. `trace` (if given) gets one
 /// record per tick; its capacity is reserved before the loop, so the loop itself never allocates.
 /// @throws InvalidArgument from validate_run_options, or if the executor has no goals or the
