@@ -287,19 +287,13 @@ class DressingExecutor {
       return finish(tick);
 
     // 1. Supervisor.
-    const bool stale_joints = have_sample_ && state.sequence == last_sequence_;
-    const bool stale_ft = have_sample_ && state.ft.stamp <= last_ft_stamp_;
-    const bool stale_capacitive = have_sample_ && state.capacitive.stamp <= last_capacitive_stamp_;
-    tick.stale = stale_joints || stale_ft || stale_capacitive;
+    const Staleness stale = observe(state);
+    tick.stale = stale.joints || stale.ft || stale.capacitive;
     stale_ticks_ = tick.stale ? stale_ticks_ + 1 : 0;
-    have_sample_ = true;
-    last_sequence_ = state.sequence;
-    last_ft_stamp_ = std::max(last_ft_stamp_, state.ft.stamp);
-    last_capacitive_stamp_ = std::max(last_capacitive_stamp_, state.capacitive.stamp);
     ExecutorStatus reason = ExecutorStatus::None;
     if (state.emergency_stop) {
       reason = ExecutorStatus::EmergencyStop;
-    } else if (!state.ft.valid || state.ft.saturated || !state.ft.force.allFinite()) {
+    } else if (!ft_usable(state.ft)) {
       reason = ExecutorStatus::ForceSensorInvalid;
     } else if (state.ft.force.norm() > options_.force_limit_n) {
       reason = ExecutorStatus::ForceLimit;
@@ -396,12 +390,7 @@ class DressingExecutor {
       return finish(tick);
     }
     ik_failures_ = 0;
-    const Vec<double, 7> v = arm_change(q_next, q) * options_.rate_hz;
-    double scale = 1;
-    for (int i = 0; i < 7; ++i)
-      scale = std::max(scale, std::abs(v[i]) / std::min(options_.joint_speed_limit, robot_.velocity_limit()[i + 1]));
-    command.arm_velocity = v / scale;
-    tick.step_G = step / scale;
+    tick.step_G = step / command_joints(q_next, q, command);
     last_step_G_ = tick.step_G;
     return finish(tick);
   }
@@ -423,13 +412,10 @@ class DressingExecutor {
   /// One retreat tick: a step of at most retreat_speed_m_s / rate along the retreat direction, or
   /// the end of the retreat (the command stays zero) if anything is amiss.
   ExecutorTick& retreat(const State& state, Command& command, ExecutorTick& tick) noexcept {
-    const bool stale = state.sequence == last_sequence_ || state.ft.stamp <= last_ft_stamp_;
-    last_sequence_ = state.sequence;
-    last_ft_stamp_ = std::max(last_ft_stamp_, state.ft.stamp);
-    last_capacitive_stamp_ = std::max(last_capacitive_stamp_, state.capacitive.stamp);
-    const bool ft_ok = state.ft.valid && !state.ft.saturated && state.ft.force.allFinite();
+    const Staleness stale = observe(state);  // the capacitive reading may be the one lost: not needed
+    const bool ft_ok = ft_usable(state.ft);
     const double force = ft_ok ? state.ft.force.norm() : kNaN;
-    if (state.emergency_stop || !ft_ok || stale || !state.position.allFinite() ||
+    if (state.emergency_stop || !ft_ok || stale.joints || stale.ft || !state.position.allFinite() ||
         force > retreat_force_min_ + options_.retreat_force_rise_n || --retreat_ticks_left_ < 0) {
       retreat_left_m_ = 0;
       return finish(tick);
@@ -445,16 +431,42 @@ class DressingExecutor {
       retreat_left_m_ = 0;
       return finish(tick);
     }
-    const Vec<double, 7> v = arm_change(q_next, q) * options_.rate_hz;
-    double scale = 1;
-    for (int i = 0; i < 7; ++i)
-      scale = std::max(scale, std::abs(v[i]) / std::min(options_.joint_speed_limit, robot_.velocity_limit()[i + 1]));
-    command.arm_velocity = v / scale;
+    const double scale = command_joints(q_next, q, command);
     tick.step_G = length / scale * retreat_dir_G_;
     tick.retreating = true;
     retreat_left_m_ = std::max(0.0, retreat_left_m_ - length / scale);
     retreat_done_m_ += length / scale;
     return finish(tick);
+  }
+
+  /// Which feedback did not advance since the last tick (none on the first); records the stamps.
+  struct Staleness {
+    bool joints = false, ft = false, capacitive = false;
+  };
+  Staleness observe(const State& state) noexcept {
+    Staleness s;
+    s.joints = have_sample_ && state.sequence == last_sequence_;
+    s.ft = have_sample_ && state.ft.stamp <= last_ft_stamp_;
+    s.capacitive = have_sample_ && state.capacitive.stamp <= last_capacitive_stamp_;
+    have_sample_ = true;
+    last_sequence_ = state.sequence;
+    last_ft_stamp_ = std::max(last_ft_stamp_, state.ft.stamp);
+    last_capacitive_stamp_ = std::max(last_capacitive_stamp_, state.capacitive.stamp);
+    return s;
+  }
+
+  /// A reading the supervisor may judge the force by: valid, not saturated, finite.
+  static bool ft_usable(const Wrench& ft) noexcept { return ft.valid && !ft.saturated && ft.force.allFinite(); }
+
+  /// Commands the joint velocities that reach q_next from q in one nominal period, scaled down
+  /// together to the joint speed limit; returns the scale (≥ 1) the step was divided by.
+  double command_joints(const Vec<double, 7>& q_next, const Vec<double, 8>& q, Command& command) const noexcept {
+    const Vec<double, 7> v = arm_change(q_next, q) * options_.rate_hz;
+    double scale = 1;
+    for (int i = 0; i < 7; ++i)
+      scale = std::max(scale, std::abs(v[i]) / std::min(options_.joint_speed_limit, robot_.velocity_limit()[i + 1]));
+    command.arm_velocity = v / scale;
+    return scale;
   }
 
   void clear_counters() noexcept {
