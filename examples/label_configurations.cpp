@@ -138,7 +138,7 @@ int label(const Arguments& args) {
   if (args.max_new >= 0 && static_cast<long long>(todo.size()) > args.max_new)
     todo.resize(static_cast<std::size_t>(args.max_new));
 
-  const toorad::RangeOfMotion<double>& rom = args.side == toorad::Side::Left ? profile.left_rom : profile.right_rom;
+  const toorad::RangeOfMotion<double>& rom = profile.rom(args.side);
   const auto sample =
       toorad::latin_hypercube<double, 4>(rom.lower.coeffs(), rom.upper.coeffs(), args.samples, args.seed);
   std::optional<toorad::Wheelchair<double>> chair;

@@ -63,7 +63,7 @@ PlannerOptions tiny_budget() {
 ArmFeasibilityContext<double> context(const PlannerProblem& p, Side side) {
   ArmFeasibilityContext<double> ctx;
   ctx.human = &p.human;
-  ctx.rom = side == Side::Left ? &p.left_rom : &p.right_rom;
+  ctx.rom = &p.rom(side);
   ctx.wheelchair = &*p.wheelchair;
   return ctx;
 }

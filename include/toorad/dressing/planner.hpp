@@ -134,6 +134,8 @@ struct PlannerProblem {
   ArmFeasibilityOptions<double> checks;
   ObjectiveWeights<double> weights;
   double psi = 0.1;  ///< per-subtask cost of a sequence
+
+  const RangeOfMotion<double>& rom(Side side) const noexcept { return side == Side::Left ? left_rom : right_rom; }
 };
 
 /// The plan of one subtask.
@@ -212,7 +214,7 @@ inline ArmFeasibilityContext<double> subtask_feasibility_context(const PlannerPr
                                                                  const std::optional<Vec<double, 3>>& anchor) {
   ArmFeasibilityContext<double> ctx;
   ctx.human = &p.human;
-  ctx.rom = subtask.side == Side::Left ? &p.left_rom : &p.right_rom;
+  ctx.rom = &p.rom(subtask.side);
   ctx.wheelchair = p.wheelchair ? &*p.wheelchair : nullptr;
   ctx.sleeve_map = p.sleeve_maps.get(subtask.kind);
   ctx.stretch_anchor = anchor;
@@ -224,7 +226,7 @@ inline ArmFeasibilityContext<double> subtask_feasibility_context(const PlannerPr
 /// @throws InvalidArgument if it has more than budget.max_grid_points points, naming the arm, the
 ///         box [deg], the step and the count.
 inline ArmGrid<double> planner_arm_grid(const PlannerProblem& p, Side side, const PlannerOptions& budget) {
-  const RangeOfMotion<double>& rom = side == Side::Left ? p.left_rom : p.right_rom;
+  const RangeOfMotion<double>& rom = p.rom(side);
   const ArmGrid<double> grid = make_arm_grid(rom.lower, rom.upper, budget.grid_step);
   if (grid.size() > budget.max_grid_points) {
     std::string box;
