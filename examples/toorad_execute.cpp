@@ -2,12 +2,15 @@
 // and the faults of a fault file, under the 20 Hz dressing executor and its safety supervisor.
 //
 //   toorad_execute --plan plan.json [--profile P.json] [--motion still|drift|tremor|jerks|step]
-//                  [--faults FILE] [--seed S] [--report FILE] [--trace FILE] [--plot FILE]
+//                  [--faults FILE] [--seed S] [--cloth [--sleeve-svg DIR]] [--report FILE]
+//                  [--trace FILE] [--plot FILE]
 //
 // The person is the plan's profile (the built-in 50th-percentile one unless --profile names the
-// profile the plan was made for; its hash must match the plan's). Prints one line per subtask;
-// --report writes the report as JSON, --trace every tick as CSV, --plot distance and force over
-// time as SVG.
+// profile the plan was made for; its hash must match the plan's). --cloth simulates the planner's
+// sleeve in the loop (its force is what the F/T measures; each subtask ends with the sleeve's
+// verdict) and --sleeve-svg draws each subtask's sleeve at its end (DIR/sleeve-<n>-<subtask>.svg).
+// Prints one line per subtask; --report writes the report as JSON, --trace every tick as CSV,
+// --plot distance and force over time as SVG.
 // Exit codes: 0 every subtask succeeded, 1 a subtask stopped safely, 2 bad input.
 #include <cmath>
 #include <cstdio>
@@ -33,14 +36,23 @@
 #include <toorad/io/plan_json.hpp>
 #include <toorad/io/profile_json.hpp>
 #include <toorad/viz/svg_execution.hpp>
+#include <toorad/viz/svg_sleeve_state.hpp>
 
 #include "cli.hpp"
 
 namespace {
 
+std::string sleeve_svg_name(const toorad::ExecutablePlan& plan, std::size_t i) {
+  std::string name = toorad::to_string(plan.subtasks[i].subtask);
+  for (char& c : name)
+    if (c == ' ' || c == '_') c = '-';
+  return "sleeve-" + std::to_string(i + 1) + "-" + name + ".svg";
+}
+
 struct Arguments {
-  std::string plan, profile, faults, report, trace, plot;
+  std::string plan, profile, faults, report, trace, plot, sleeve_svg;
   std::string motion = "still";
+  bool cloth = false;
   std::uint64_t seed = 1;
 };
 
@@ -62,6 +74,10 @@ Arguments parse(int argc, char** argv) {
       a.faults = next();
     } else if (arg == "--seed") {
       a.seed = static_cast<std::uint64_t>(toorad_examples::parse_integer(arg, next(), 0, 1LL << 62));
+    } else if (arg == "--cloth") {
+      a.cloth = true;
+    } else if (arg == "--sleeve-svg") {
+      a.sleeve_svg = next();
     } else if (arg == "--report") {
       a.report = next();
     } else if (arg == "--trace") {
@@ -71,13 +87,15 @@ Arguments parse(int argc, char** argv) {
     } else if (arg == "--help" || arg == "-h") {
       std::printf(
           "usage: toorad_execute --plan plan.json [--profile P.json] [--motion still|drift|tremor|jerks|step]\n"
-          "                      [--faults FILE] [--seed S] [--report FILE] [--trace FILE] [--plot FILE]\n");
+          "                      [--faults FILE] [--seed S] [--cloth [--sleeve-svg DIR]] [--report FILE]\n"
+          "                      [--trace FILE] [--plot FILE]\n");
       std::exit(0);
     } else {
       throw toorad::InvalidArgument("unknown argument '" + arg + "' (see --help)");
     }
   }
   if (a.plan.empty()) throw toorad::InvalidArgument("--plan: missing (see --help)");
+  if (!a.sleeve_svg.empty() && !a.cloth) throw toorad::InvalidArgument("--sleeve-svg: draws the cloth; add --cloth");
   // Every output writable, before the run; none an input or another output.
   const std::pair<const char*, const std::string*> outputs[] = {
       {"--report", &a.report}, {"--trace", &a.trace}, {"--plot", &a.plot}};
@@ -112,13 +130,21 @@ int main(int argc, char** argv) {
     settings.motion.kind = toorad::parse_person_motion_kind(args.motion);
     if (!args.faults.empty()) settings.faults = toorad::load_fault_plan(args.faults);
     settings.seed = args.seed;
+    if (!args.sleeve_svg.empty()) {
+      std::vector<std::string> names;
+      for (std::size_t i = 0; i < plan.subtasks.size(); ++i) names.push_back(sleeve_svg_name(plan, i));
+      toorad_examples::prepare_output_dir("--sleeve-svg", args.sleeve_svg, names, "sleeve-", ".svg",
+                                          {args.plan, args.profile, args.faults, args.report, args.trace, args.plot});
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "toorad_execute: %s\n", e.what());
     return 2;
   }
 
   const toorad::PlannerProblem problem = toorad::planner_problem(profile);
-  toorad::MockPr2 mock(problem.robot, problem.human);
+  toorad::MockPr2Options mock_options;
+  if (args.cloth) mock_options.sleeve = toorad::MockSleeveOptions{};
+  toorad::MockPr2 mock(problem.robot, problem.human, mock_options);
   auto executor = std::make_unique<toorad::DressingExecutor>(problem.robot);
   std::vector<std::vector<toorad::TickRecord>> traces;
   const bool keep_traces = !args.trace.empty() || !args.plot.empty();
@@ -132,11 +158,17 @@ int main(int argc, char** argv) {
       char distance[64] = "-";
       if (std::isfinite(r.min_distance_m))
         std::snprintf(distance, sizeof distance, "%.1f-%.1f cm", r.min_distance_m * 100, r.max_distance_m * 100);
-      std::printf("  %-16s %-8s %-22s %5.1f s (tracking %5.1f s)  goals %d/%d  peak %5.2f N  distance %s\n",
+      std::printf("  %-16s %-8s %-22s %5.1f s (tracking %5.1f s)  goals %d/%d  peak %5.2f N  distance %s%s%s\n",
                   toorad::to_string(run.subtask).c_str(), r.success ? "success" : "stopped",
                   toorad::to_string(r.status), r.duration_s, r.tracking_s, r.goals_reached, r.goal_count,
-                  r.peak_force_n, distance);
+                  r.peak_force_n, distance, run.cloth ? "  sleeve " : "",
+                  run.cloth ? toorad::to_string(run.cloth->verdict.outcome) : "");
     }
+    for (std::size_t i = 0; i < report.subtasks.size() && !args.sleeve_svg.empty(); ++i)
+      toorad_examples::write_file(args.sleeve_svg + "/" + sleeve_svg_name(plan, i),
+                                  toorad::executed_sleeve_svg(problem.human, report.subtasks[i].subtask,
+                                                              mock.sleeve()->sleeve(), *report.subtasks[i].cloth));
+    if (report.arms_dressed) std::printf("sleeves: %d of %d arm(s) dressed\n", *report.arms_dressed, report.arms);
     if (!args.report.empty())
       toorad_examples::write_file(
           args.report, toorad::write_execution_report(report, {plan.profile, args.motion, args.seed}).dump(2) + "\n");

@@ -10,5 +10,6 @@
 #include "toorad/control/hardware_component.hpp"
 #include "toorad/control/hardware_interface.hpp"
 #include "toorad/control/mock_pr2.hpp"
+#include "toorad/control/mock_sleeve.hpp"
 #include "toorad/control/person_motion.hpp"
 #include "toorad/control/plan_execution.hpp"

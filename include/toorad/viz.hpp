@@ -9,3 +9,4 @@
 #include "toorad/viz/svg_plan.hpp"
 #include "toorad/viz/svg_robot.hpp"
 #include "toorad/viz/svg_sleeve_map.hpp"
+#include "toorad/viz/svg_sleeve_state.hpp"

@@ -1,16 +1,19 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <toorad/body/human_model.hpp>
 #include <toorad/body/subtask.hpp>
+#include <toorad/cloth/sleeve_outcome.hpp>
 #include <toorad/control/dressing_run.hpp>
 #include <toorad/control/executor.hpp>
 #include <toorad/control/fault_plan.hpp>
 #include <toorad/control/hardware_interface.hpp>
+#include <toorad/control/mock_sleeve.hpp>
 #include <toorad/control/plan_execution.hpp>
 #include <toorad/io/execution_json.hpp>
 
@@ -74,8 +77,8 @@ TEST_CASE("io: the execution report sums the subtasks", "[io]") {
   b.max_consecutive_ticks_over_limit = 1;
   b.min_distance_m = 0.03;
   b.trigger_s = kNaN;
-  const std::vector<ExecutedSubtask> runs = {{{Side::Left, SubtaskKind::WholeArm}, a},
-                                             {{Side::Right, SubtaskKind::WholeArm}, b}};
+  const std::vector<ExecutedSubtask> runs = {{{Side::Left, SubtaskKind::WholeArm}, a, std::nullopt},
+                                             {{Side::Right, SubtaskKind::WholeArm}, b, std::nullopt}};
   const nlohmann::ordered_json j = write_execution_report(summarize_execution(runs), {"50th-percentile", "tremor", 7});
   CHECK(j["toorad_execution"] == 1);
   CHECK(j["success"] == false);
@@ -94,6 +97,36 @@ TEST_CASE("io: the execution report sums the subtasks", "[io]") {
   CHECK(none["success"] == false);
   CHECK(none["stop_reason"] == "no_subtasks");
   CHECK(none["min_distance_m"].is_null());
+  CHECK_FALSE(j.contains("arms_dressed"));
+  CHECK_FALSE(j["subtasks"][0].contains("cloth"));
+}
+
+TEST_CASE("io: with the cloth in the loop the report says each sleeve's verdict and the arms dressed", "[io][cloth]") {
+  SubtaskResult done;
+  done.success = true;
+  done.status = ExecutorStatus::Completed;
+  MockSleeveState dressed, caught;
+  dressed.verdict.outcome = SleeveOutcome::Success;
+  dressed.verdict.passed_hand = dressed.verdict.encircled_at_hand = dressed.verdict.reached_goal = true;
+  dressed.verdict.final_rim_progress = 0.61;
+  caught.verdict.outcome = SleeveOutcome::Caught;
+  caught.verdict.peak_tool_force = 16;
+  // The left arm in two subtasks, both dressed; the right arm's sleeve caught.
+  const std::vector<ExecutedSubtask> runs = {{{Side::Left, SubtaskKind::Forearm}, done, dressed},
+                                             {{Side::Left, SubtaskKind::UpperArm}, done, dressed},
+                                             {{Side::Right, SubtaskKind::WholeArm}, done, caught}};
+  const nlohmann::ordered_json j = write_execution_report(summarize_execution(runs), {"p", "still", 1});
+  CHECK(j["arms"] == 2);
+  CHECK(j["arms_dressed"] == 1);
+  CHECK(j["subtasks"][0]["cloth"]["outcome"] == "success");
+  CHECK(j["subtasks"][0]["cloth"]["final_rim_progress_m"] == 0.61);
+  CHECK(j["subtasks"][2]["cloth"]["outcome"] == "caught");
+  CHECK(j["subtasks"][2]["cloth"]["peak_tool_force_n"] == 16.0);
+  CHECK(j["subtasks"][2]["cloth"]["reached_goal"] == false);
+  // One subtask without the cloth: no count of dressed arms at all.
+  std::vector<ExecutedSubtask> mixed = runs;
+  mixed[1].cloth.reset();
+  CHECK_FALSE(write_execution_report(summarize_execution(mixed), {}).contains("arms_dressed"));
 }
 
 TEST_CASE("io: the trace CSV has one row per tick under its header", "[io]") {

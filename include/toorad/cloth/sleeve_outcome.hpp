@@ -48,6 +48,15 @@ class ArmAxis {
     }
   }
   const std::vector<Vec<Scalar, 3>>& points() const noexcept { return points_; }
+  /// Makes this axis `rest` moved rigidly by X (points X · p; the arc lengths, which a rigid motion
+  /// keeps, copied). Meant for an arm that moves as a whole: give this axis rest's point count
+  /// first (a copy of rest) and the call never allocates.
+  /// Allocation: none when this axis has rest's point count. Complexity: O(points).
+  void assign_moved(const ArmAxis& rest, const Iso3<Scalar>& X) {
+    points_.resize(rest.points_.size());
+    arc_ = rest.arc_;
+    for (std::size_t i = 0; i < points_.size(); ++i) points_[i] = X * rest.points_[i];
+  }
   /// Arc length of point i [m].
   Scalar arc_length(std::size_t i) const noexcept { return arc_[i]; }
   Scalar length() const noexcept { return arc_.back(); }
@@ -171,6 +180,63 @@ struct SleeveVerdict {
   Scalar force_cost = 0;       ///< TOORAD's: mean over frames of max(0, F − 1 N)/9 N
 };
 
+/// The outcome rule read frame by frame: add() each frame of a pull in time order (the first
+/// gives the settled lag of the opening behind the tool), verdict() at any time decides from the
+/// frames so far — the same decision and the same arithmetic, in the same order, as
+/// classify_sleeve over the same frames. For simulations that run on without storing their frames
+/// (execution with the cloth in the loop, control/mock_sleeve.hpp).
+template <class Scalar>
+class SleeveVerdictAccumulator {
+ public:
+  explicit SleeveVerdictAccumulator(const SleeveOutcomeRule<Scalar>& rule = {}) noexcept : rule_(rule) {}
+
+  /// Allocation: none. Complexity: O(1).
+  void add(const SleeveFrame<Scalar>& f) noexcept {
+    if (frames_ == 0) lag0_ = f.tool_progress - f.rim_progress;
+    ++frames_;
+    if (!v_.passed_hand && f.rim_progress >= rule_.pass_progress) {
+      v_.passed_hand = true;
+      v_.encircled_at_hand = f.encircled;
+    }
+    v_.touched_arm = v_.touched_arm || f.arm_force > 0;
+    v_.max_extra_lag = std::max(v_.max_extra_lag, f.tool_progress - f.rim_progress - lag0_);
+    v_.peak_tool_force = std::max(v_.peak_tool_force, f.tool_force);
+    cost_ += std::max(Scalar(0), f.tool_force - 1) / 9;
+    last_ = f;
+  }
+
+  /// Frames added so far.
+  long frames() const noexcept { return frames_; }
+  const SleeveOutcomeRule<Scalar>& rule() const noexcept { return rule_; }
+
+  /// The decision from the frames so far (classify_sleeve's rule); Missed with no frames.
+  /// Allocation: none. Complexity: O(1).
+  SleeveVerdict<Scalar> verdict() const noexcept {
+    SleeveVerdict<Scalar> v = v_;
+    if (frames_ == 0) return v;
+    v.force_cost = cost_ / Scalar(frames_);
+    v.final_rim_progress = last_.rim_progress;
+    v.final_extra_lag = last_.tool_progress - last_.rim_progress - lag0_;
+    v.reached_goal = v.final_rim_progress >= rule_.goal_progress - rule_.goal_margin;
+    v.stalled = v.final_extra_lag > rule_.stall_distance || v.peak_tool_force > rule_.caught_force;
+    if (!v.passed_hand) {
+      v.outcome = v.touched_arm ? SleeveOutcome::Caught : SleeveOutcome::Missed;
+    } else if (!v.encircled_at_hand) {
+      v.outcome = SleeveOutcome::Missed;
+    } else {
+      v.outcome = v.reached_goal && !v.stalled ? SleeveOutcome::Success : SleeveOutcome::Caught;
+    }
+    return v;
+  }
+
+ private:
+  SleeveOutcomeRule<Scalar> rule_;
+  SleeveVerdict<Scalar> v_;
+  SleeveFrame<Scalar> last_;
+  Scalar lag0_ = 0, cost_ = 0;
+  long frames_ = 0;
+};
+
 /// Classifies a trial from its frames (those of the pull, in time order; the first frame gives the
 /// settled lag of the opening behind the tool):
 ///  - the opening never came past the hand: Caught if the cloth touched the arm, else Missed;
@@ -181,33 +247,9 @@ struct SleeveVerdict {
 template <class Scalar>
 SleeveVerdict<Scalar> classify_sleeve(const std::vector<SleeveFrame<Scalar>>& frames,
                                       const SleeveOutcomeRule<Scalar>& rule) noexcept {
-  SleeveVerdict<Scalar> v;
-  if (frames.empty()) return v;
-  const Scalar lag0 = frames.front().tool_progress - frames.front().rim_progress;
-  Scalar cost = 0;
-  for (const SleeveFrame<Scalar>& f : frames) {
-    if (!v.passed_hand && f.rim_progress >= rule.pass_progress) {
-      v.passed_hand = true;
-      v.encircled_at_hand = f.encircled;
-    }
-    v.touched_arm = v.touched_arm || f.arm_force > 0;
-    v.max_extra_lag = std::max(v.max_extra_lag, f.tool_progress - f.rim_progress - lag0);
-    v.peak_tool_force = std::max(v.peak_tool_force, f.tool_force);
-    cost += std::max(Scalar(0), f.tool_force - 1) / 9;
-  }
-  v.force_cost = cost / Scalar(frames.size());
-  v.final_rim_progress = frames.back().rim_progress;
-  v.final_extra_lag = frames.back().tool_progress - frames.back().rim_progress - lag0;
-  v.reached_goal = v.final_rim_progress >= rule.goal_progress - rule.goal_margin;
-  v.stalled = v.final_extra_lag > rule.stall_distance || v.peak_tool_force > rule.caught_force;
-  if (!v.passed_hand) {
-    v.outcome = v.touched_arm ? SleeveOutcome::Caught : SleeveOutcome::Missed;
-  } else if (!v.encircled_at_hand) {
-    v.outcome = SleeveOutcome::Missed;
-  } else {
-    v.outcome = v.reached_goal && !v.stalled ? SleeveOutcome::Success : SleeveOutcome::Caught;
-  }
-  return v;
+  SleeveVerdictAccumulator<Scalar> accumulator(rule);
+  for (const SleeveFrame<Scalar>& f : frames) accumulator.add(f);
+  return accumulator.verdict();
 }
 
 }  // namespace toorad

@@ -110,6 +110,35 @@ struct SleeveTrialResult {
   SleeveOutcome outcome() const noexcept { return verdict.outcome; }
 };
 
+/// @throws InvalidArgument naming the field unless speed > 0, the times and thresholds ≥ 0, all
+///         finite.
+template <class Scalar>
+void validate_sleeve_trial_options(const SleeveTrialOptions<Scalar>& options) {
+  TOORAD_CHECK(std::isfinite(options.speed) && options.speed > 0, "SleeveTrialOptions.speed = ", options.speed,
+               ": must be finite and > 0");
+  TOORAD_CHECK(std::isfinite(options.settle_time) && options.settle_time >= 0,
+               "SleeveTrialOptions.settle_time = ", options.settle_time, ": must be finite and >= 0");
+  TOORAD_CHECK(std::isfinite(options.hold_time) && options.hold_time >= 0,
+               "SleeveTrialOptions.hold_time = ", options.hold_time, ": must be finite and >= 0");
+  auto non_negative = [](Scalar value, const char* field) {
+    TOORAD_CHECK(std::isfinite(value) && value >= 0, "SleeveTrialOptions.", field, " = ", value,
+                 ": must be finite and >= 0");
+  };
+  non_negative(options.tool_clearance, "tool_clearance");
+  non_negative(options.rule.goal_margin, "rule.goal_margin");
+  non_negative(options.rule.stall_distance, "rule.stall_distance");
+  non_negative(options.rule.caught_force, "rule.caught_force");
+}
+
+/// `rule` with the pass and goal progress of `arm` (what a trial on `arm` is judged by).
+/// Allocation: none. Complexity: O(1).
+template <class Scalar>
+SleeveOutcomeRule<Scalar> arm_outcome_rule(const SleeveArm<Scalar>& arm, SleeveOutcomeRule<Scalar> rule) noexcept {
+  rule.pass_progress = arm.pass_progress;
+  rule.goal_progress = arm.goal_progress;
+  return rule;
+}
+
 /// The tool pose at path length l along straight segments between waypoints (position linear,
 /// orientation by slerp within each segment); clamped to the ends.
 /// Allocation: none. Complexity: O(waypoints).
@@ -133,6 +162,27 @@ Iso3<Scalar> tool_pose_along(const std::vector<Iso3<Scalar>>& waypoints, Scalar 
   return waypoints.front();
 }
 
+/// What the sleeve in `data` shows with the tool at p_WT on an arm along `axis`, at `time` [s]:
+/// the tool's and the armhole centroid's progress along the axis, whether the armhole encircles
+/// it, the cloth's force on the tool and the sum of its forces on the capsules (data's last frame).
+/// Allocation: none. Complexity: O(armhole + axis points + colliders).
+template <class Scalar>
+SleeveFrame<Scalar> read_sleeve_frame(const ArmAxis<Scalar>& axis, const SleeveMesh<Scalar>& sleeve,
+                                      const ClothData<Scalar>& data, const Vec<Scalar, 3>& p_WT, Scalar time) noexcept {
+  SleeveFrame<Scalar> frame;
+  frame.time = time;
+  frame.tool_progress = axis.project(p_WT);
+  Vec<Scalar, 3> rim = Vec<Scalar, 3>::Zero();
+  for (int i : sleeve.armhole) rim += data.position(i);
+  frame.rim_progress = axis.project(rim / Scalar(sleeve.armhole.size()));
+  frame.encircled = rim_encircles(axis, data.x.data(), data.y.data(), data.z.data(), sleeve.armhole);
+  frame.tool_force = data.tool_force.norm();
+  Vec<Scalar, 3> on_arm = Vec<Scalar, 3>::Zero();
+  for (const auto& force : data.contact_forces) on_arm += force;
+  frame.arm_force = on_arm.norm();
+  return frame;
+}
+
 /// Runs one trial: resets `data` with the sleeve under the tool at waypoints[0], settles for
 /// settle_time, pulls along the waypoints at `speed`, holds for hold_time, and classifies.
 /// `model` must have been built from `sleeve.mesh`. Deterministic: the same inputs give the same
@@ -150,20 +200,7 @@ SleeveTrialResult<Scalar> run_sleeve_trial(const ClothModel<Scalar>& model, Clot
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
     TOORAD_CHECK(waypoints[i].matrix().allFinite(), "run_sleeve_trial: waypoints[", i, "] is not finite");
   }
-  TOORAD_CHECK(std::isfinite(options.speed) && options.speed > 0, "SleeveTrialOptions.speed = ", options.speed,
-               ": must be finite and > 0");
-  TOORAD_CHECK(std::isfinite(options.settle_time) && options.settle_time >= 0,
-               "SleeveTrialOptions.settle_time = ", options.settle_time, ": must be finite and >= 0");
-  TOORAD_CHECK(std::isfinite(options.hold_time) && options.hold_time >= 0,
-               "SleeveTrialOptions.hold_time = ", options.hold_time, ": must be finite and >= 0");
-  auto non_negative = [](Scalar value, const char* field) {
-    TOORAD_CHECK(std::isfinite(value) && value >= 0, "SleeveTrialOptions.", field, " = ", value,
-                 ": must be finite and >= 0");
-  };
-  non_negative(options.tool_clearance, "tool_clearance");
-  non_negative(options.rule.goal_margin, "rule.goal_margin");
-  non_negative(options.rule.stall_distance, "rule.stall_distance");
-  non_negative(options.rule.caught_force, "rule.caught_force");
+  validate_sleeve_trial_options(options);
   TOORAD_CHECK(model.particle_count() == sleeve.mesh.positions.cols(), "run_sleeve_trial: the model has ",
                model.particle_count(), " particles, the sleeve ", sleeve.mesh.positions.cols());
   TOORAD_CHECK(arm.axis.points().size() >= 2 && !arm.capsules.empty(),
@@ -187,28 +224,15 @@ SleeveTrialResult<Scalar> run_sleeve_trial(const ClothModel<Scalar>& model, Clot
     const Scalar travelled = std::min(path_length, Scalar(f) * dt * options.speed);
     const Iso3<Scalar> X_WT = tool_pose_along(waypoints, travelled);
     step(model, data, X_WT);
-    SleeveFrame<Scalar> frame;
-    frame.time = Scalar(f) * dt;
     const Vec<Scalar, 3> p_tool = X_WT.translation();
-    frame.tool_progress = arm.axis.project(p_tool);
-    Vec<Scalar, 3> rim = Vec<Scalar, 3>::Zero();
-    for (int i : sleeve.armhole) rim += data.position(i);
-    frame.rim_progress = arm.axis.project(rim / Scalar(sleeve.armhole.size()));
-    frame.encircled = rim_encircles(arm.axis, data.x.data(), data.y.data(), data.z.data(), sleeve.armhole);
-    frame.tool_force = data.tool_force.norm();
-    Vec<Scalar, 3> on_arm = Vec<Scalar, 3>::Zero();
-    for (const auto& force : data.contact_forces) on_arm += force;
-    frame.arm_force = on_arm.norm();
+    const SleeveFrame<Scalar> frame = read_sleeve_frame(arm.axis, sleeve, data, p_tool, Scalar(f) * dt);
     result.frames.push_back(frame);
     for (const auto& c : data.capsules())
       result.min_tool_distance = std::min(result.min_tool_distance, c.signed_distance(p_tool));
     result.max_strain = std::max(result.max_strain, max_edge_strain(model, data));
   }
   result.tool_arm_collision = result.min_tool_distance < options.tool_clearance;
-  SleeveOutcomeRule<Scalar> rule = options.rule;
-  rule.pass_progress = arm.pass_progress;
-  rule.goal_progress = arm.goal_progress;
-  result.verdict = classify_sleeve(result.frames, rule);
+  result.verdict = classify_sleeve(result.frames, arm_outcome_rule(arm, options.rule));
   return result;
 }
 

@@ -57,6 +57,8 @@ struct TickRecord {
   double true_force_n = kNaN;                            ///< |F| on the tool, ground truth (NaN: none)
   double command_norm = 0;                               ///< max |joint velocity| commanded [rad/s]
   Vec<double, 3> p_WS = Vec<double, 3>::Constant(kNaN);  ///< electrode in W (ground truth; NaN: none)
+  double cloth_force_n = kNaN;   ///< |F| of a simulated sleeve on the tool (ground truth; NaN: none)
+  double rim_progress_m = kNaN;  ///< the sleeve's opening along the arm (ground truth; NaN: none)
 };
 
 /// The outcome of one subtask.
@@ -171,6 +173,8 @@ inline SubtaskResult run_subtask(HardwareComponent& hardware, DressingExecutor& 
     record.true_force_n = g.force_n;
     record.command_norm = command.arm_velocity.cwiseAbs().maxCoeff();
     record.p_WS = g.p_WS;
+    record.cloth_force_n = g.cloth_force_n;
+    record.rim_progress_m = g.rim_progress_m;
     if (trace) trace->push_back(record);
 
     // The ticks after the end only watch the hold: they count toward the force limit, not the rest.

@@ -207,6 +207,8 @@ struct GroundTruth {
   double force_n = kNaN;                                 ///< |F| on the tool [N]
   Vec<double, 3> p_WS = Vec<double, 3>::Constant(kNaN);  ///< the sensor in W [m]
   double path_travelled_m = kNaN;                        ///< the sensor's path since activation [m]
+  double cloth_force_n = kNaN;   ///< |F| of a simulated sleeve on the tool (part of force_n; NaN: none) [N]
+  double rim_progress_m = kNaN;  ///< the sleeve's opening along the arm from the fist's tip (NaN: none) [m]
 };
 
 /// A simulation's ground truth (see GroundTruth).

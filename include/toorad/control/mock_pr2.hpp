@@ -5,29 +5,34 @@
 /// joint-velocity commands under the URDF's velocity and position limits, a capacitive proximity
 /// sensor on the gripper (the authors' raw-capacitance model of the distance to the nearest arm
 /// capsule surface, with noise), a 6-axis force-torque sensor (a contact spring between the tool and
-/// the arm capsules plus the sleeve's drag), the person's dressed arm moving per a PersonMotion, and
+/// the arm capsules plus the sleeve: a drag profile, or with MockPr2Options::sleeve the cloth itself
+/// simulated in the loop, control/mock_sleeve.hpp), the person's dressed arm moving per a PersonMotion, and
 /// a seeded FaultPlan applied to what read() reports. The ground truth of every cycle is kept apart
 /// (truth(), and the GroundTruthSource interface a run reports from) so that tests and reports
 /// can judge what the controller could not see.
 ///
 /// Lifecycle (driven by a HardwareComponent, control/hardware_component.hpp): set_scenario() while
 /// not active, then on_configure() poses the person and prepares everything (the only step that
-/// may allocate — nothing does); on_activate() powers the arm, which then accepts commands;
+/// may allocate: the sleeve's arm, with a sleeve in the loop, which also settles there);
+/// on_activate() powers the arm, which then accepts commands;
 /// read() advances the simulation to `time` under the last command. Time 0 is the scenario's
 /// start.
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "toorad/body/arm_kinematics.hpp"
 #include "toorad/body/human_model.hpp"
 #include "toorad/control/capacitive_sensor.hpp"
 #include "toorad/control/fault_plan.hpp"
 #include "toorad/control/hardware_interface.hpp"
+#include "toorad/control/mock_sleeve.hpp"
 #include "toorad/control/person_motion.hpp"
 #include "toorad/core/check.hpp"
 #include "toorad/core/constants.hpp"
 #include "toorad/core/random.hpp"
+#include "toorad/dressing/trajectory_policy.hpp"
 #include "toorad/geometry/capsule.hpp"
 #include "toorad/robot/pr2_ik.hpp"
 #include "toorad/robot/pr2_model.hpp"
@@ -48,6 +53,9 @@ struct MockPr2Options {
   double drag_full_speed = 0.05;   ///< drag is full at or above this tool speed [m/s]
   double ft_noise_n = 0.05;        ///< F/T noise per force channel (standard deviation) [N]
   double ft_range_n = 130;         ///< the F/T's range per force channel [N]
+  /// The sleeve simulated in the loop: its force on the tool replaces the drag profile above
+  /// (control/mock_sleeve.hpp). None: the drag profile.
+  std::optional<MockSleeveOptions> sleeve;
 };
 
 /// @throws InvalidArgument naming the field unless every value is finite and physically valid.
@@ -71,6 +79,7 @@ struct MockScenario {
   Vec<double, 7> arm = Vec<double, 7>::Zero();                        ///< initial right-arm joints [rad]
   Side side = Side::Left;                                             ///< the person's dressed arm
   ArmAngles<double> a = ArmAngles<double>();                          ///< how the person holds it
+  SubtaskKind kind = SubtaskKind::WholeArm;                           ///< what the sleeve is pulled onto
   PersonMotionOptions motion;
   std::uint64_t motion_seed = 1;
   std::uint64_t sensor_seed = 1;  ///< the capacitive and F/T noise streams
@@ -86,24 +95,27 @@ struct MockScenario {
 /// What the mock knows and read() may hide (the latest read()).
 struct MockTruth {
   Time time;
-  Vec<double, 8> q = Vec<double, 8>::Zero();        ///< torso and right-arm joints
-  Iso3<double> X_WG = Iso3<double>::Identity();     ///< gripper tool frame in W
-  Vec<double, 3> p_WS = Vec<double, 3>::Zero();     ///< the electrode in W
-  double distance_m = 0;                            ///< electrode → nearest arm surface (signed) [m]
-  Vec<double, 3> force_W = Vec<double, 3>::Zero();  ///< force on the tool [N]
-  double force_n = 0;                               ///< its norm
-  double contact_force_n = 0;                       ///< the contact spring's part
-  double path_travelled_m = 0;                      ///< electrode path length since activation
-  TaperedCapsule<double> arm[3];                    ///< upper arm, forearm, hand in W
+  Vec<double, 8> q = Vec<double, 8>::Zero();              ///< torso and right-arm joints
+  Iso3<double> X_WG = Iso3<double>::Identity();           ///< gripper tool frame in W
+  Vec<double, 3> p_WS = Vec<double, 3>::Zero();           ///< the electrode in W
+  double distance_m = 0;                                  ///< electrode → nearest arm surface (signed) [m]
+  Vec<double, 3> force_W = Vec<double, 3>::Zero();        ///< force on the tool [N]
+  double force_n = 0;                                     ///< its norm
+  double contact_force_n = 0;                             ///< the contact spring's part
+  double path_travelled_m = 0;                            ///< electrode path length since activation
+  Vec<double, 3> cloth_force_W = Vec<double, 3>::Zero();  ///< the sleeve's part of force_W (with a sleeve) [N]
+  double rim_progress_m = kNaN;   ///< the armhole's progress along the arm (with a sleeve, after a frame) [m]
+  TaperedCapsule<double> arm[3];  ///< upper arm, forearm, hand in W
 };
 
 /// The mock robot (see the file comment).
 class MockPr2 final : public SystemInterface, public GroundTruthSource {
  public:
-  /// @throws InvalidArgument from validate_mock_pr2_options.
+  /// @throws InvalidArgument from validate_mock_pr2_options or the sleeve's construction.
   MockPr2(const Pr2Model<double>& robot, const HumanModel<double>& human, const MockPr2Options& config = {})
       : robot_(robot), human_(human), config_(config) {
     validate_mock_pr2_options(config);
+    if (config.sleeve) sleeve_.emplace(*config.sleeve);
   }
 
   /// Sets up the next subtask (unconfigured or inactive only).
@@ -135,9 +147,22 @@ class MockPr2 final : public SystemInterface, public GroundTruthSource {
   const MockScenario& scenario() const noexcept { return scenario_; }
   const MockTruth& truth() const noexcept { return truth_; }
   GroundTruth ground_truth() const noexcept override {
-    return GroundTruth{truth_.distance_m, truth_.force_n, truth_.p_WS, truth_.path_travelled_m};
+    GroundTruth g{truth_.distance_m, truth_.force_n, truth_.p_WS, truth_.path_travelled_m};
+    if (sleeve_) {
+      g.cloth_force_n = truth_.cloth_force_W.norm();
+      g.rim_progress_m = truth_.rim_progress_m;
+    }
+    return g;
   }
   const Pr2Model<double>& robot() const noexcept { return robot_; }
+  /// The sleeve in the loop (nullptr without one).
+  const MockSleeve* sleeve() const noexcept { return sleeve_ ? &*sleeve_ : nullptr; }
+  /// The sleeve's verdict, particles and arm after the latest read() (nothing without a sleeve).
+  /// Allocation: the positions.
+  std::optional<MockSleeveState> sleeve_state() const {
+    if (!sleeve_) return std::nullopt;
+    return sleeve_->state();
+  }
 
   CallbackReturn on_configure() override {
     X_WB_ = base_footprint_pose(scenario_.robot);
@@ -146,6 +171,12 @@ class MockPr2 final : public SystemInterface, public GroundTruthSource {
     velocity_.setZero();
     arm_forward_kinematics(human_, planned_pose_, scenario_.side, scenario_.a, ArmPoseContent::Collision);
     compute_present_rotation();
+    if (sleeve_) {
+      TrajectoryPolicy<double> grasp;
+      grasp.p_GT = config_.p_GS;
+      X_GT_ = gripper_in_tool(scenario_.side, grasp).inverse();
+      sleeve_->start(planned_pose_, scenario_.kind, X_WB_ * pr2_tool_pose(robot_, q_) * X_GT_);
+    }
     rng_capacitive_ = Rng(scenario_.sensor_seed, 1);
     rng_ft_ = Rng(scenario_.sensor_seed, 2);
     last_time_ = Time{0};
@@ -185,7 +216,10 @@ class MockPr2 final : public SystemInterface, public GroundTruthSource {
       comm_failed_ = true;
       return ReturnType::Error;
     }
+    const Vec<double, 8> q_before = q_;
+    const Time time_before = last_time_;
     integrate(time);
+    advance_sleeve(time_before, q_before, time);
     update_truth(time, period);
     // The sensors are sampled every cycle (so a fault never shifts a noise stream), then the
     // faults decide what is reported.
@@ -225,15 +259,18 @@ class MockPr2 final : public SystemInterface, public GroundTruthSource {
   /// The person's dressed arm (upper arm, forearm, hand) at time t [s].
   /// Allocation: none. Complexity: O(jerks).
   void arm_at(double t, TaperedCapsule<double> (&arm)[3]) const noexcept {
-    arm_rotated(present_rotation_vector(t) + motion_.rotation(t), arm);
+    arm_rotated(arm_rotation(present_rotation_vector(t) + motion_.rotation(t)), arm);
   }
 
  private:
-  /// The planned arm turned about the shoulder by the rotation vector w [rad].
-  void arm_rotated(const Vec<double, 3>& w, TaperedCapsule<double> (&arm)[3]) const noexcept {
+  /// The rotation of rotation vector w [rad].
+  static Mat<double, 3, 3> arm_rotation(const Vec<double, 3>& w) noexcept {
     const double angle = w.norm();
-    const Mat<double, 3, 3> R =
-        angle > 1e-15 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix() : Mat<double, 3, 3>::Identity();
+    return angle > 1e-15 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix() : Mat<double, 3, 3>::Identity();
+  }
+
+  /// The planned arm turned about the shoulder by R.
+  void arm_rotated(const Mat<double, 3, 3>& R, TaperedCapsule<double> (&arm)[3]) const noexcept {
     const Vec<double, 3>& o = planned_pose_.shoulder;
     const TaperedCapsule<double>* parts[3] = {&planned_pose_.upper_arm, &planned_pose_.forearm, &planned_pose_.hand};
     for (int k = 0; k < 3; ++k) {
@@ -273,8 +310,8 @@ class MockPr2 final : public SystemInterface, public GroundTruthSource {
     const Vec<double, 3>& o = planned_pose_.shoulder;
     for (int iteration = 0; iteration < 10; ++iteration) {
       TaperedCapsule<double> arm[3];
-      arm_rotated(present_rotation_, arm);
-      Vec<double, 3> n;
+      arm_rotated(arm_rotation(present_rotation_), arm);
+      Vec<double, 3> n = Vec<double, 3>::UnitZ();
       const double d = arm_distance(arm, p_WS, n);
       const double gap = d - scenario_.present_distance_m;
       if (!(gap > 1e-4)) break;
@@ -282,6 +319,26 @@ class MockPr2 final : public SystemInterface, public GroundTruthSource {
       const Vec<double, 3> axis = r.cross(n);
       if (axis.norm() < 1e-9 || r.norm() < 1e-6) break;
       present_rotation_ += axis.normalized() * (gap / r.norm());
+    }
+  }
+
+  /// The sleeve's cloth frames that end in (before, now]: for each, the joints at its end on the
+  /// last integration step (q_before + velocity · elapsed, as integrate() moved them), the tool
+  /// pose there by forward kinematics, and the arm at that time.
+  void advance_sleeve(Time before, const Vec<double, 8>& q_before, Time now) noexcept {
+    if (!sleeve_) return;
+    const double t0 = before.seconds(), t1 = now.seconds();
+    for (;;) {
+      const double t = static_cast<double>(sleeve_->frames() + 1) * sleeve_->frame_dt();
+      if (t > t1 + 1e-12) break;
+      const Vec<double, 8> q = q_before + velocity_ * std::max(0.0, t - t0);
+      const Mat<double, 3, 3> R = arm_rotation(present_rotation_vector(t) + motion_.rotation(t));
+      TaperedCapsule<double> arm[3];
+      arm_rotated(R, arm);
+      Iso3<double> X_WA = Iso3<double>::Identity();  // the arm's rigid motion about the shoulder
+      X_WA.linear() = R;
+      X_WA.translation() = planned_pose_.shoulder - R * planned_pose_.shoulder;
+      sleeve_->advance(arm, X_WA, X_WB_ * pr2_tool_pose(robot_, q) * X_GT_);
     }
   }
 
@@ -317,21 +374,26 @@ class MockPr2 final : public SystemInterface, public GroundTruthSource {
     const double penetration = config_.tool_radius_m - truth_.distance_m;
     const Vec<double, 3> contact =
         penetration > 0 ? Vec<double, 3>(config_.contact_stiffness * penetration * n) : Vec<double, 3>::Zero();
-    Vec<double, 3> drag = Vec<double, 3>::Zero();
+    Vec<double, 3> sleeve = Vec<double, 3>::Zero();  // the sleeve's pull: the cloth's, or the drag profile
     const Vec<double, 3> step = truth_.p_WS - previous_p_WS_;
     previous_p_WS_ = truth_.p_WS;
     const double dt = period.seconds();
     if (powered_ && dt > 0) {
       const double moved = step.norm();
       truth_.path_travelled_m += moved;
-      if (moved > 1e-9) {
+      if (moved > 1e-9 && !sleeve_) {
         const double speed_fraction = std::min(1.0, moved / dt / config_.drag_full_speed);
-        drag = -step / moved *
-               (speed_fraction * (config_.drag_base_n + config_.drag_per_metre_n * truth_.path_travelled_m));
+        sleeve = -step / moved *
+                 (speed_fraction * (config_.drag_base_n + config_.drag_per_metre_n * truth_.path_travelled_m));
       }
     }
     truth_.contact_force_n = contact.norm();
-    truth_.force_W = contact + drag;
+    if (sleeve_) {
+      truth_.cloth_force_W = sleeve_->tool_force_W();
+      truth_.rim_progress_m = sleeve_->frames() > 0 ? sleeve_->last_frame().rim_progress : kNaN;
+      sleeve = truth_.cloth_force_W;
+    }
+    truth_.force_W = contact + sleeve;
     truth_.force_n = truth_.force_W.norm();
   }
 
@@ -387,6 +449,8 @@ class MockPr2 final : public SystemInterface, public GroundTruthSource {
   HumanModel<double> human_;
   MockPr2Options config_;
   MockScenario scenario_;
+  std::optional<MockSleeve> sleeve_;
+  Iso3<double> X_GT_ = Iso3<double>::Identity();  ///< the sleeve's tool frame in the gripper's
   PersonMotion motion_{PersonMotionOptions{}, 1};
   bool powered_ = false;  ///< between on_activate and on_deactivate / on_error
   Iso3<double> X_WB_ = Iso3<double>::Identity();

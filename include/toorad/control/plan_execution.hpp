@@ -3,12 +3,15 @@
 /// From a plan to runs on the mock PR2: the goals in base_footprint, the mock's scenario (the
 /// plan's base, spine, first joint vector and arm configuration, the person's motion and the
 /// faults), execute_subtask() that runs one subtask, and execute_plan() that runs them all and
-/// sums them up in an ExecutionResult.
+/// sums them up in an ExecutionResult — with the sleeve's verdict per subtask and the arms it
+/// dressed when the mock simulates the cloth in the loop (MockPr2Options::sleeve).
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
+#include <set>
 #include <utility>
 #include <vector>
 
@@ -57,6 +60,7 @@ inline MockScenario mock_scenario(const ExecutableSubtask& s, int index, const E
   scenario.arm = s.joint_path.front();
   scenario.side = s.subtask.side;
   scenario.a = s.a;
+  scenario.kind = s.subtask.kind;
   scenario.motion = settings.motion;
   scenario.motion_seed = detail::subtask_stream_seed(settings.seed, index, 1);
   scenario.sensor_seed = detail::subtask_stream_seed(settings.seed, index, 51);
@@ -64,7 +68,9 @@ inline MockScenario mock_scenario(const ExecutableSubtask& s, int index, const E
   return scenario;
 }
 
-/// Runs subtask `index` of a plan on `mock` with `executor` (see run_subtask).
+/// Runs subtask `index` of a plan on `mock` with `executor` (see run_subtask). With a sleeve in
+/// the loop the run watches at least the sleeve trials' hold time after the end (the tool still, the
+/// cloth settling) before the verdict, as a trial does.
 /// @throws InvalidArgument from mock_scenario, MockPr2::set_scenario, DressingExecutor::start or
 ///         run_subtask.
 inline SubtaskResult execute_subtask(MockPr2& mock, DressingExecutor& executor, const ExecutableSubtask& s, int index,
@@ -74,6 +80,11 @@ inline SubtaskResult execute_subtask(MockPr2& mock, DressingExecutor& executor, 
   RunOptions run = settings.run;
   run.seed = detail::subtask_stream_seed(settings.seed, index, 101);
   run.clock_faults = settings.faults;
+  if (const MockSleeve* sleeve = mock.sleeve())
+    run.ticks_after_stop =
+        std::max(run.ticks_after_stop,
+                 static_cast<int>(
+                     std::min(1e5, std::ceil(sleeve->options().trial.hold_time * executor.options().rate_hz - 1e-9))));
   HardwareComponent hardware(mock);
   return run_subtask(hardware, executor, run, trace, &mock);
 }
@@ -82,6 +93,7 @@ inline SubtaskResult execute_subtask(MockPr2& mock, DressingExecutor& executor, 
 struct ExecutedSubtask {
   Subtask subtask;
   SubtaskResult report;
+  std::optional<MockSleeveState> cloth;  ///< the sleeve at the end (with the cloth in the loop)
 };
 
 /// The outcome of a whole plan's execution: every subtask's report, and the run as a whole.
@@ -94,6 +106,10 @@ struct ExecutionResult {
   int max_consecutive_ticks_over_limit = 0;      ///< the largest of any subtask
   double min_distance_m = kNaN;                  ///< smallest / largest valid capacitive reading while
   double max_distance_m = kNaN;                  ///< tracking, over every subtask (NaN: none)
+  int arms = 0;                                  ///< distinct arms the subtasks dress
+  /// Arms whose every subtask's sleeve ended in Success (only when every subtask ran with the
+  /// cloth in the loop).
+  std::optional<int> arms_dressed;
 };
 
 /// The report of `subtasks` run in order (see ExecutionResult).
@@ -103,7 +119,12 @@ inline ExecutionResult summarize_execution(std::vector<ExecutedSubtask> subtasks
   out.success = !subtasks.empty();
   out.status = subtasks.empty() ? ExecutorStatus::None : ExecutorStatus::Completed;
   double min_d = std::numeric_limits<double>::infinity(), max_d = -std::numeric_limits<double>::infinity();
+  std::set<Side> sides, undressed;
+  bool cloth = !subtasks.empty();
   for (const ExecutedSubtask& run : subtasks) {
+    sides.insert(run.subtask.side);
+    cloth = cloth && run.cloth.has_value();
+    if (!run.cloth || run.cloth->verdict.outcome != SleeveOutcome::Success) undressed.insert(run.subtask.side);
     const SubtaskResult& r = run.report;
     if (!r.success && out.success) out.status = r.status;
     out.success = out.success && r.success;
@@ -116,6 +137,8 @@ inline ExecutionResult summarize_execution(std::vector<ExecutedSubtask> subtasks
   }
   out.min_distance_m = std::isfinite(min_d) ? min_d : kNaN;
   out.max_distance_m = std::isfinite(max_d) ? max_d : kNaN;
+  out.arms = static_cast<int>(sides.size());
+  if (cloth) out.arms_dressed = static_cast<int>(sides.size() - undressed.size());
   out.subtasks = std::move(subtasks);
   return out;
 }
@@ -134,8 +157,9 @@ inline ExecutionResult execute_plan(const ExecutablePlan& plan, MockPr2& mock, D
   std::vector<ExecutedSubtask> runs;
   for (std::size_t i = 0; i < plan.subtasks.size(); ++i) {
     const ExecutableSubtask& s = plan.subtasks[i];
-    runs.push_back({s.subtask, execute_subtask(mock, executor, s, static_cast<int>(i), settings,
-                                               traces ? &(*traces)[i] : nullptr)});
+    const SubtaskResult report =
+        execute_subtask(mock, executor, s, static_cast<int>(i), settings, traces ? &(*traces)[i] : nullptr);
+    runs.push_back({s.subtask, report, mock.sleeve_state()});
   }
   return summarize_execution(std::move(runs));
 }

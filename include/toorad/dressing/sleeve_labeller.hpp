@@ -64,6 +64,17 @@ inline std::optional<ConfigurationLabel> parse_configuration_label(std::string_v
 /// True for the labels a cloth trial gave (the sleeve map's training labels).
 constexpr bool simulated(ConfigurationLabel label) noexcept { return static_cast<int>(label) <= 2; }
 
+/// The arm a subtask's sleeve trial is run on and judged by (see the file comment): the whole posed
+/// arm as colliders, the goal at the elbow for the forearm subtask and at the shoulder otherwise.
+/// @throws InvalidArgument from make_sleeve_arm (a pose that is not a valid arm).
+/// Allocation: the arm. Complexity: O(1).
+template <class Scalar>
+SleeveArm<Scalar> subtask_sleeve_arm(const ArmPose<Scalar>& pose, SubtaskKind kind) {
+  SleeveArm<Scalar> arm = make_sleeve_arm<Scalar>({pose.upper_arm, pose.forearm, pose.hand});
+  if (kind == SubtaskKind::Forearm) arm.goal_progress = arm.axis.arc_length(3);  // the elbow
+  return arm;
+}
+
 /// One labelled configuration.
 template <class Scalar>
 struct LabelledConfiguration {
@@ -123,9 +134,8 @@ class SleeveLabeller {
                                                         : ConfigurationLabel::ToolPath;
       return out;
     }
-    SleeveArm<Scalar> arm = make_sleeve_arm<Scalar>({pose.upper_arm, pose.forearm, pose.hand});
-    if (kind_ == SubtaskKind::Forearm) arm.goal_progress = arm.axis.arc_length(3);  // the elbow
-    const SleeveTrialResult<Scalar> r = run_sleeve_trial(cloth_, data, sleeve_, arm, path.to_vector(), trial_);
+    const SleeveTrialResult<Scalar> r =
+        run_sleeve_trial(cloth_, data, sleeve_, subtask_sleeve_arm(pose, kind_), path.to_vector(), trial_);
     out.label = static_cast<ConfigurationLabel>(r.outcome());
     out.peak_force = r.verdict.peak_tool_force;
     out.force_cost = r.verdict.force_cost;

@@ -18,7 +18,12 @@
 /// "tracking_s", "goals_reached", "goal_count", "ticks", "path_m", "peak_true_force_n",
 /// "min_true_distance_m", "retreat_m"}]}` — distances are the capacitive readings while tracking
 /// (null if none); the force counts are the mock's ground truth; retreat_m is how far the gripper
-/// backed away after its stop. The trace's phase is "retreating" on the ticks of a retreat.
+/// backed away after its stop. With the cloth in the loop, each subtask also has `"cloth":
+/// {"outcome" (success, caught, missed), "passed_hand", "encircled_at_hand", "reached_goal",
+/// "stalled", "touched_arm", "final_rim_progress_m", "max_extra_lag_m", "final_extra_lag_m",
+/// "peak_tool_force_n", "force_cost"}` (the sleeve trials' signals, cloth/sleeve_outcome.hpp), and
+/// the run `"arms"` and `"arms_dressed"`. The trace's phase is "retreating" on the ticks of a
+/// retreat; its cloth_force_n and rim_progress_m are empty without the cloth.
 
 #include <cmath>
 #include <iomanip>
@@ -30,6 +35,7 @@
 #include <nlohmann/json.hpp>
 
 #include "toorad/body/subtask.hpp"
+#include "toorad/cloth/sleeve_outcome.hpp"
 #include "toorad/control/dressing_run.hpp"
 #include "toorad/control/fault_plan.hpp"
 #include "toorad/control/plan_execution.hpp"
@@ -85,6 +91,21 @@ namespace detail {
 inline nlohmann::ordered_json number_or_null(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
 }
+
+/// A sleeve verdict's signals (see the file comment).
+inline nlohmann::ordered_json sleeve_verdict_json(const SleeveVerdict<double>& v) {
+  return nlohmann::ordered_json{{"outcome", to_string(v.outcome)},
+                                {"passed_hand", v.passed_hand},
+                                {"encircled_at_hand", v.encircled_at_hand},
+                                {"reached_goal", v.reached_goal},
+                                {"stalled", v.stalled},
+                                {"touched_arm", v.touched_arm},
+                                {"final_rim_progress_m", v.final_rim_progress},
+                                {"max_extra_lag_m", v.max_extra_lag},
+                                {"final_extra_lag_m", v.final_extra_lag},
+                                {"peak_tool_force_n", v.peak_tool_force},
+                                {"force_cost", v.force_cost}};
+}
 }  // namespace detail
 
 /// The report's JSON (see the file comment): `report` as it is, with `info`; a run without
@@ -112,6 +133,7 @@ inline nlohmann::ordered_json write_execution_report(const ExecutionResult& repo
                                     {"ticks", r.ticks},
                                     {"path_m", detail::number_or_null(r.path_m)},
                                     {"retreat_m", r.retreat_m}});
+    if (run.cloth) subtasks.back()["cloth"] = detail::sleeve_verdict_json(run.cloth->verdict);
   }
   ordered_json j;
   j["toorad_execution"] = 1;
@@ -125,6 +147,10 @@ inline nlohmann::ordered_json write_execution_report(const ExecutionResult& repo
   j["max_consecutive_ticks_over_limit"] = report.max_consecutive_ticks_over_limit;
   j["min_distance_m"] = detail::number_or_null(report.min_distance_m);
   j["max_distance_m"] = detail::number_or_null(report.max_distance_m);
+  if (report.arms_dressed) {
+    j["arms"] = report.arms;
+    j["arms_dressed"] = *report.arms_dressed;
+  }
   j["subtasks"] = subtasks;
   return j;
 }
@@ -132,7 +158,7 @@ inline nlohmann::ordered_json write_execution_report(const ExecutionResult& repo
 /// The CSV header of write_trace_csv.
 inline constexpr const char* kTraceCsvHeader =
     "subtask,t_s,phase,goal,stop_reason,stale,capacitive_valid,capacitive_m,ft_valid,force_n,true_distance_m,"
-    "true_force_n,command_rad_s,x_m,y_m,z_m";
+    "true_force_n,command_rad_s,x_m,y_m,z_m,cloth_force_n,rim_progress_m";
 
 /// Appends a subtask's trace as CSV rows (NaN readings as empty fields).
 /// Allocation: the stream's. Complexity: O(ticks).
@@ -149,7 +175,11 @@ inline void write_trace_csv(std::ostream& out, const Subtask& subtask, const std
     out << ',' << (r.ft_valid ? 1 : 0) << ',';
     number(r.force_n);
     out << ',' << r.true_distance_m << ',' << r.true_force_n << ',' << r.command_norm << ',' << r.p_WS.x() << ','
-        << r.p_WS.y() << ',' << r.p_WS.z() << '\n';
+        << r.p_WS.y() << ',' << r.p_WS.z() << ',';
+    number(r.cloth_force_n);
+    out << ',';
+    number(r.rim_progress_m);
+    out << '\n';
   }
 }
 

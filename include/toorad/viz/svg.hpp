@@ -125,6 +125,18 @@ class SvgScene {
     shapes_.push_back(std::move(s));
   }
 
+  /// Adds a flat patch: drawn in each view as the convex hull of the points' projections (exact for
+  /// a convex planar polygon; a patch of a cloth mesh).
+  /// @throws InvalidArgument naming `name` for fewer than three points or a non-finite point.
+  void add_polygon(const std::vector<Vec<double, 3>>& points, std::string name, std::string label = "",
+                   SvgStyle style = {}) {
+    TOORAD_CHECK(points.size() >= 3, "SvgScene polygon '", name, "': needs at least three points");
+    check_points(name, points);
+    SvgShape s = make(SvgShape::Kind::Polygon, std::move(name), std::move(label), std::move(style));
+    s.points = points;
+    shapes_.push_back(std::move(s));
+  }
+
   /// Adds an open polyline (a trajectory): stroked (style.fill is ignored), with a dot at every vertex.
   /// @throws InvalidArgument naming `name` for fewer than one point or a non-finite point.
   void add_polyline(const std::vector<Vec<double, 3>>& points, std::string name, std::string label = "",
