@@ -1,5 +1,6 @@
 // Execution benchmarks: whole subtasks of the 50th-percentile fast plan on the mock PR2 (still and
-// trembling person), one control tick each counted as an item; the executor's tick on its own.
+// trembling person; and still with the sleeve's cloth in the loop, with its real-time factor), one
+// control tick each counted as an item; the executor's tick on its own.
 // Run:
 //   build/release/bench/bench_control --benchmark_min_time=0.5
 #include <benchmark/benchmark.h>
@@ -7,10 +8,12 @@
 #include <memory>
 #include <vector>
 
+#include <toorad/cloth/sleeve_outcome.hpp>
 #include <toorad/control/dressing_run.hpp>
 #include <toorad/control/executor.hpp>
 #include <toorad/control/hardware_interface.hpp>
 #include <toorad/control/mock_pr2.hpp>
+#include <toorad/control/mock_sleeve.hpp>
 #include <toorad/control/person_motion.hpp>
 #include <toorad/control/plan_execution.hpp>
 #include <toorad/core/types.hpp>
@@ -27,15 +30,22 @@
 
 namespace {
 
+toorad::MockPr2Options mock_options(bool cloth) {
+  toorad::MockPr2Options options;
+  if (cloth) options.sleeve = toorad::MockSleeveOptions{};
+  return options;
+}
+
 struct Rig {
+  explicit Rig(bool cloth = false) : mock(problem.robot, problem.human, mock_options(cloth)) {}
   toorad::ExecutablePlan plan = toorad::load_plan(TOORAD_TEST_DATA_DIR "/plan-50th-percentile-fast.json");
   toorad::PlannerProblem problem = toorad::planner_problem(toorad::default_profile());
-  toorad::MockPr2 mock{problem.robot, problem.human};
+  toorad::MockPr2 mock;
   std::unique_ptr<toorad::DressingExecutor> executor = std::make_unique<toorad::DressingExecutor>(problem.robot);
 };
 
-void run_subtasks(benchmark::State& state, toorad::PersonMotionKind motion) {
-  Rig rig;
+void run_subtasks(benchmark::State& state, toorad::PersonMotionKind motion, bool cloth = false) {
+  Rig rig(cloth);
   toorad::ExecutionOptions settings;
   settings.motion.kind = motion;
   std::int64_t ticks = 0, runs = 0;
@@ -45,11 +55,15 @@ void run_subtasks(benchmark::State& state, toorad::PersonMotionKind motion) {
     const toorad::SubtaskResult r =
         toorad::execute_subtask(rig.mock, *rig.executor, rig.plan.subtasks[static_cast<std::size_t>(i)], i, settings);
     if (!r.success) state.SkipWithError("a subtask did not complete");
+    if (cloth && rig.mock.sleeve()->verdict().outcome != toorad::SleeveOutcome::Success)
+      state.SkipWithError("a sleeve did not go on");
     ticks += r.ticks;
     simulated += r.duration_s;
   }
   state.SetItemsProcessed(ticks);
   state.counters["simulated_s_per_run"] = simulated / static_cast<double>(runs);
+  // Simulated seconds per second of wall time: > 1 is faster than real time.
+  state.counters["real_time_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }
 
 void BM_SubtaskStill(benchmark::State& state) { run_subtasks(state, toorad::PersonMotionKind::Still); }
@@ -57,6 +71,11 @@ BENCHMARK(BM_SubtaskStill)->Unit(benchmark::kMillisecond);
 
 void BM_SubtaskTremor(benchmark::State& state) { run_subtasks(state, toorad::PersonMotionKind::Tremor); }
 BENCHMARK(BM_SubtaskTremor)->Unit(benchmark::kMillisecond);
+
+// With the cloth: every cloth frame (60 per simulated second, 15 substeps of 1,150 particles) and
+// the settling before the subtask (1 s of cloth) are in the time.
+void BM_SubtaskStillCloth(benchmark::State& state) { run_subtasks(state, toorad::PersonMotionKind::Still, true); }
+BENCHMARK(BM_SubtaskStillCloth)->Unit(benchmark::kMillisecond);
 
 // One executor tick while tracking (supervisor, PD step, IK at five upper-arm rolls), on a fixed
 // hardware state in the middle of the plan's first subtask.

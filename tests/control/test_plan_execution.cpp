@@ -2,16 +2,23 @@
 
 #include <array>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
+#include <toorad/cloth/sleeve_outcome.hpp>
 #include <toorad/control/dressing_run.hpp>
 #include <toorad/control/executor.hpp>
 #include <toorad/control/fault_plan.hpp>
 #include <toorad/control/mock_pr2.hpp>
+#include <toorad/control/mock_sleeve.hpp>
 #include <toorad/control/person_motion.hpp>
 #include <toorad/control/plan_execution.hpp>
 #include <toorad/core/constants.hpp>
+#include <toorad/core/parallel.hpp>
 #include <toorad/core/random.hpp>
 #include <toorad/core/types.hpp>
 #include <toorad/dressing/executable_plan.hpp>
@@ -152,125 +159,213 @@ TEST_CASE("control: executing a plan runs every subtask and sums them up", "[con
         }).find("holds no feasible plan") != std::string::npos);
 }
 
-TEST_CASE("control: the fault matrix keeps every safety invariant", "[control][faults]") {
-#ifdef NDEBUG
-  constexpr std::uint64_t kSeeds = 80;
-#else
-  constexpr std::uint64_t kSeeds = 8;  // unoptimized builds: a smaller matrix, the same checks
-#endif
-  MockPr2 mock(control_problem().robot, control_problem().human);
-  auto executor = std::make_unique<DressingExecutor>(control_problem().robot);
+namespace {
+
+// One run of the fault matrix: its case, seed and fault, and what came of it.
+struct MatrixRun {
+  int c = 0;
+  std::uint64_t seed = 0;
+  Fault fault;
+  ExecutionOptions settings;
+  int subtask = 0;
+  SubtaskResult result;
   std::vector<TickRecord> trace;
-  // Every fault kind, then the two person motions that are faults of their own (jerks, a step).
-  constexpr int kCases = kFaultKindCount + 2;
-  std::array<int, kCases> successes{}, runs{}, retreats{};
-  std::array<double, kCases> retreat_m{};
-  std::array<std::array<int, 10>, kCases> reasons{};
-  for (int c = 0; c < kCases; ++c) {
-    for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
-      Rng rng(seed, static_cast<std::uint64_t>(c));
-      ExecutionOptions settings;
-      settings.seed = mix64(seed * 131 + static_cast<std::uint64_t>(c));
-      settings.run.ticks_after_stop = 10;
-      const PersonMotionKind gentle[] = {PersonMotionKind::Still, PersonMotionKind::Drift, PersonMotionKind::Tremor};
-      settings.motion.kind = gentle[rng.uniform_int(3)];
-      Fault f;
-      f.start_s = rng.uniform(1.5, 9.0);
-      f.end_s = f.start_s + rng.uniform(0.05, 1.5);
-      if (c < kFaultKindCount) {
-        f.kind = static_cast<FaultKind>(c);
-        switch (f.kind) {
-          case FaultKind::CapacitiveNoise:
-            f.magnitude = rng.uniform(0.001, 0.02);
-            break;
-          case FaultKind::CapacitiveBias:
-            f.magnitude = rng.uniform(-0.03, 0.03);
-            break;
-          case FaultKind::FtSpike:
-            f.magnitude = rng.uniform(5, 60);
-            break;
-          case FaultKind::FtSaturation:
-            f.magnitude = rng.uniform(0.5, 10);
-            break;
-          case FaultKind::Jitter:
-            f.start_s = 0;
-            f.end_s = 1000;
-            f.magnitude = rng.uniform(0.001, 0.02);
-            break;
-          case FaultKind::EmergencyStop:
-          case FaultKind::CommunicationFailure:
-            f.end_s = std::numeric_limits<double>::infinity();
-            break;
-          default:
-            break;
-        }
-        settings.faults.add(f);
-      } else {
-        settings.motion.kind = c == kFaultKindCount ? PersonMotionKind::Jerks : PersonMotionKind::Step;
-        settings.motion.jerk_rate_hz = 0.5;
-        settings.motion.jerk_amplitude_rad = 8 * toorad::kPi / 180;
-        settings.motion.step_time_s = f.start_s;
-        settings.motion.step_amplitude_rad = rng.uniform(2, 10) * toorad::kPi / 180;
-      }
-      const int subtask = static_cast<int>(rng.uniform_int(control_plan().subtasks.size()));
-      const SubtaskResult r = execute_subtask(
-          mock, *executor, control_plan().subtasks[static_cast<std::size_t>(subtask)], subtask, settings, &trace);
-      INFO("case " << c << " (" << (c < kFaultKindCount ? to_string(static_cast<FaultKind>(c)) : "motion") << ") seed "
-                   << seed << ": fault " << f.start_s << " to " << f.end_s << " s, magnitude " << f.magnitude
-                   << ", motion " << to_string(settings.motion.kind) << ", stop " << to_string(r.status));
-      check_invariants(r, trace, executor->options());
-      ++runs[static_cast<std::size_t>(c)];
-      successes[static_cast<std::size_t>(c)] += r.success ? 1 : 0;
-      retreats[static_cast<std::size_t>(c)] += r.retreat_m > 0 ? 1 : 0;
-      retreat_m[static_cast<std::size_t>(c)] += r.retreat_m;
-      ++reasons[static_cast<std::size_t>(c)][static_cast<std::size_t>(r.status)];
-      // What a fault that struck while the robot was still working must end in.
-      const bool struck = f.start_s < r.duration_s;
-      if (c < kFaultKindCount && struck) {
-        switch (f.kind) {
-          case FaultKind::EmergencyStop:
-            CHECK(r.status == ExecutorStatus::EmergencyStop);
-            break;
-          case FaultKind::CommunicationFailure:
-            CHECK(r.status == ExecutorStatus::HardwareError);
-            break;
-          case FaultKind::FtDropout:
-            CHECK(r.status == ExecutorStatus::ForceSensorInvalid);
-            break;
-          case FaultKind::FtSpike:
-            if (f.magnitude > 20) CHECK(r.status == ExecutorStatus::ForceLimit);
-            if (f.magnitude < 10) CHECK(r.success);
-            break;
-          case FaultKind::MissedTicks:
-          case FaultKind::CapacitiveStuck:
-            if (f.end_s - f.start_s > 0.16) CHECK(r.status == ExecutorStatus::StaleData);
-            break;
-          case FaultKind::Jitter:
-            CHECK(r.success);
-            break;
-          default:
-            break;
-        }
+  std::optional<SleeveVerdict<double>> cloth;
+};
+
+// Every fault kind, then the two person motions that are faults of their own (jerks, a step).
+constexpr int kMatrixCases = kFaultKindCount + 2;
+
+// The case and seed's fault, motion and subtask (drawn from their own stream: the matrix is the
+// same whatever runs it, and wherever).
+MatrixRun matrix_setup(int c, std::uint64_t seed) {
+  MatrixRun run;
+  run.c = c;
+  run.seed = seed;
+  Rng rng(seed, static_cast<std::uint64_t>(c));
+  ExecutionOptions& settings = run.settings;
+  settings.seed = mix64(seed * 131 + static_cast<std::uint64_t>(c));
+  settings.run.ticks_after_stop = 10;
+  const PersonMotionKind gentle[] = {PersonMotionKind::Still, PersonMotionKind::Drift, PersonMotionKind::Tremor};
+  settings.motion.kind = gentle[rng.uniform_int(3)];
+  Fault& f = run.fault;
+  f.start_s = rng.uniform(1.5, 9.0);
+  f.end_s = f.start_s + rng.uniform(0.05, 1.5);
+  if (c < kFaultKindCount) {
+    f.kind = static_cast<FaultKind>(c);
+    switch (f.kind) {
+      case FaultKind::CapacitiveNoise:
+        f.magnitude = rng.uniform(0.001, 0.02);
+        break;
+      case FaultKind::CapacitiveBias:
+        f.magnitude = rng.uniform(-0.03, 0.03);
+        break;
+      case FaultKind::FtSpike:
+        f.magnitude = rng.uniform(5, 60);
+        break;
+      case FaultKind::FtSaturation:
+        f.magnitude = rng.uniform(0.5, 10);
+        break;
+      case FaultKind::Jitter:
+        f.start_s = 0;
+        f.end_s = 1000;
+        f.magnitude = rng.uniform(0.001, 0.02);
+        break;
+      case FaultKind::EmergencyStop:
+      case FaultKind::CommunicationFailure:
+        f.end_s = std::numeric_limits<double>::infinity();
+        break;
+      default:
+        break;
+    }
+    settings.faults.add(f);
+  } else {
+    settings.motion.kind = c == kMatrixCases - 2 ? PersonMotionKind::Jerks : PersonMotionKind::Step;
+    settings.motion.jerk_rate_hz = 0.5;
+    settings.motion.jerk_amplitude_rad = 8 * toorad::kPi / 180;
+    settings.motion.step_time_s = f.start_s;
+    settings.motion.step_amplitude_rad = rng.uniform(2, 10) * toorad::kPi / 180;
+  }
+  run.subtask = static_cast<int>(rng.uniform_int(control_plan().subtasks.size()));
+  return run;
+}
+
+// Every case × seeds 1..seeds on mocks built with `mock_options`, on two threads (each with its
+// own mock and executor; every run is independent, so the results do not depend on the split).
+std::vector<MatrixRun> run_fault_matrix(const MockPr2Options& mock_options, std::uint64_t seeds) {
+  std::vector<MatrixRun> runs;
+  for (int c = 0; c < kMatrixCases; ++c)
+    for (std::uint64_t seed = 1; seed <= seeds; ++seed) runs.push_back(matrix_setup(c, seed));
+  constexpr std::size_t kThreads = 2;
+  ThreadPool pool(static_cast<int>(kThreads));
+  pool.run(kThreads, [&](std::size_t thread) {
+    MockPr2 mock(control_problem().robot, control_problem().human, mock_options);
+    auto executor = std::make_unique<DressingExecutor>(control_problem().robot);
+    for (std::size_t i = thread; i < runs.size(); i += kThreads) {
+      MatrixRun& run = runs[i];
+      run.result = execute_subtask(mock, *executor, control_plan().subtasks[static_cast<std::size_t>(run.subtask)],
+                                   run.subtask, run.settings, &run.trace);
+      if (const auto state = mock.sleeve_state()) run.cloth = state->verdict;
+    }
+  });
+  return runs;
+}
+
+// Checks every run's invariants and what each fault must end in, and prints the table (one line
+// per case: completed runs, stop reasons, retreats, and with the cloth the sleeves' outcomes).
+void check_fault_matrix(const std::vector<MatrixRun>& runs, std::uint64_t seeds) {
+  const ExecutorOptions options;
+  std::array<int, kMatrixCases> successes{}, counts{}, retreats{};
+  std::array<double, kMatrixCases> retreat_m{};
+  std::array<std::array<int, 10>, kMatrixCases> reasons{};
+  std::array<std::array<int, 3>, kMatrixCases> outcomes{};
+  for (const MatrixRun& run : runs) {
+    const SubtaskResult& r = run.result;
+    const Fault& f = run.fault;
+    const auto c = static_cast<std::size_t>(run.c);
+    INFO("case " << run.c << " (" << (run.c < kFaultKindCount ? to_string(f.kind) : "motion") << ") seed " << run.seed
+                 << ": fault " << f.start_s << " to " << f.end_s << " s, magnitude " << f.magnitude << ", motion "
+                 << to_string(run.settings.motion.kind) << ", stop " << to_string(r.status));
+    check_invariants(r, run.trace, options);
+    ++counts[c];
+    successes[c] += r.success ? 1 : 0;
+    retreats[c] += r.retreat_m > 0 ? 1 : 0;
+    retreat_m[c] += r.retreat_m;
+    ++reasons[c][static_cast<std::size_t>(r.status)];
+    if (run.cloth) {
+      const SleeveVerdict<double>& v = *run.cloth;
+      ++outcomes[c][static_cast<std::size_t>(v.outcome)];
+      // A stopped subtask's sleeve is not on: it stopped short of the goal.
+      if (!r.success) CHECK(v.outcome != SleeveOutcome::Success);
+      if (r.success && v.outcome != SleeveOutcome::Success)
+        WARN("case " << run.c << " seed " << run.seed << " (" << to_string(run.settings.motion.kind) << ", subtask "
+                     << run.subtask << ") completed with the sleeve " << to_string(v.outcome) << ": reached goal "
+                     << v.reached_goal << ", final rim " << v.final_rim_progress << " m, final extra lag "
+                     << v.final_extra_lag << " m, peak force " << v.peak_tool_force << " N");
+    }
+    // What a fault that struck while the robot was still working must end in.
+    const bool struck = f.start_s < r.duration_s;
+    if (run.c < kFaultKindCount && struck) {
+      switch (f.kind) {
+        case FaultKind::EmergencyStop:
+          CHECK(r.status == ExecutorStatus::EmergencyStop);
+          break;
+        case FaultKind::CommunicationFailure:
+          CHECK(r.status == ExecutorStatus::HardwareError);
+          break;
+        case FaultKind::FtDropout:
+          CHECK(r.status == ExecutorStatus::ForceSensorInvalid);
+          break;
+        case FaultKind::FtSpike:
+          if (f.magnitude > 20) CHECK(r.status == ExecutorStatus::ForceLimit);
+          if (f.magnitude < 10) CHECK(r.success);
+          break;
+        case FaultKind::MissedTicks:
+        case FaultKind::CapacitiveStuck:
+          if (f.end_s - f.start_s > 0.16) CHECK(r.status == ExecutorStatus::StaleData);
+          break;
+        case FaultKind::Jitter:
+          CHECK(r.success);
+          break;
+        default:
+          break;
       }
     }
   }
   int total = 0;
-  for (int c = 0; c < kCases; ++c) {
-    total += runs[static_cast<std::size_t>(c)];
-    std::string line = std::string(c < kFaultKindCount    ? to_string(static_cast<FaultKind>(c))
-                                   : c == kFaultKindCount ? "jerks"
-                                                          : "step") +
-                       ": " + std::to_string(successes[static_cast<std::size_t>(c)]) + "/" +
-                       std::to_string(runs[static_cast<std::size_t>(c)]) + " completed;";
-    for (int k = 0; k < 10; ++k)
-      if (reasons[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)] > 0)
-        line += std::string(" ") + to_string(static_cast<ExecutorStatus>(k)) + " " +
-                std::to_string(reasons[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)]);
-    const int n = retreats[static_cast<std::size_t>(c)];
-    if (n > 0)
-      line += "; retreated " + std::to_string(n) + " (mean " +
-              std::to_string(std::lround(1000 * retreat_m[static_cast<std::size_t>(c)] / n)) + " mm)";
+  for (std::size_t c = 0; c < static_cast<std::size_t>(kMatrixCases); ++c) {
+    total += counts[c];
+    const int ci = static_cast<int>(c);
+    std::string line = std::string(ci < kFaultKindCount     ? to_string(static_cast<FaultKind>(ci))
+                                   : ci == kMatrixCases - 2 ? "jerks"
+                                                            : "step") +
+                       ": " + std::to_string(successes[c]) + "/" + std::to_string(counts[c]) + " completed;";
+    for (std::size_t k = 0; k < 10; ++k)
+      if (reasons[c][k] > 0)
+        line += std::string(" ") + to_string(static_cast<ExecutorStatus>(k)) + " " + std::to_string(reasons[c][k]);
+    if (retreats[c] > 0)
+      line += "; retreated " + std::to_string(retreats[c]) + " (mean " +
+              std::to_string(std::lround(1000 * retreat_m[c] / retreats[c])) + " mm)";
+    if (outcomes[c][0] + outcomes[c][1] + outcomes[c][2] > 0)
+      line += "; sleeve success " + std::to_string(outcomes[c][0]) + ", caught " + std::to_string(outcomes[c][1]) +
+              ", missed " + std::to_string(outcomes[c][2]);
     WARN(line);
   }
-  CHECK(total == static_cast<int>(kCases * kSeeds));
+  CHECK(total == static_cast<int>(kMatrixCases * seeds));
+}
+
+// Seeds per case: `fallback`, or the environment's TOORAD_FAULT_MATRIX_SEEDS (for measuring the
+// whole matrix; docs/control.md).
+std::uint64_t matrix_seeds(std::uint64_t fallback) {
+  const char* text = std::getenv("TOORAD_FAULT_MATRIX_SEEDS");
+  if (text == nullptr) return fallback;
+  const long long n = std::atoll(text);
+  REQUIRE(n >= 1);
+  REQUIRE(n <= 100000);
+  return static_cast<std::uint64_t>(n);
+}
+
+}  // namespace
+
+TEST_CASE("control: the fault matrix keeps every safety invariant", "[control][faults]") {
+#ifdef NDEBUG
+  const std::uint64_t seeds = matrix_seeds(80);
+#else
+  const std::uint64_t seeds = matrix_seeds(8);  // unoptimized builds: a smaller matrix, the same checks
+#endif
+  check_fault_matrix(run_fault_matrix(MockPr2Options{}, seeds), seeds);
+}
+
+TEST_CASE("control: the fault matrix with the sleeve in the loop keeps every safety invariant",
+          "[control][faults][cloth]") {
+  // The cloth costs ~1 s of a core per run: a few seeds per case here, the whole matrix measured
+  // with TOORAD_FAULT_MATRIX_SEEDS=80 (docs/control.md).
+#ifdef NDEBUG
+  const std::uint64_t seeds = matrix_seeds(2);
+#else
+  const std::uint64_t seeds = matrix_seeds(1);
+#endif
+  MockPr2Options cloth;
+  cloth.sleeve = MockSleeveOptions{};
+  check_fault_matrix(run_fault_matrix(cloth, seeds), seeds);
 }

@@ -53,6 +53,10 @@ TEST_CASE("io: a bad fault file names the field", "[io]") {
             .find("faults[0]: fault jitter.magnitude = 0.5") != std::string::npos);
   CHECK(message(R"({"toorad_faults": 1, "faults": [{"kind": "ft_dropout", "start_s": 3, "end_s": 1}]})")
             .find("end_s = 1: must be > start_s = 3") != std::string::npos);
+  CHECK(message(R"({"toorad_faults": 1, "faults": [], "fault": []})").find("faults: fault: unknown key") !=
+        std::string::npos);
+  CHECK(message(R"({"toorad_faults": 1, "faults": [{"kind": "ft_spike", "start_s": 1, "magnitud": 40}]})")
+            .find("faults[0].magnitud: unknown key") != std::string::npos);
   std::string many = R"({"toorad_faults": 1, "faults": [)";
   for (int i = 0; i < 33; ++i) many += std::string(i ? "," : "") + R"({"kind": "emergency_stop", "start_s": 1})";
   CHECK(message(many + "]}").find("has 33 elements, expected 0 to 32") != std::string::npos);

@@ -86,4 +86,28 @@ TEST_CASE("io: plan.json validation names the field", "[io]") {
   j["sequence"][0] = "left_elbow";
   CHECK(message(j).find("plan: sequence[0]: 'left_elbow' is not a subtask") != std::string::npos);
   CHECK(invalid_argument_message([] { parse_plan("{"); }).find("plan: not valid JSON") != std::string::npos);
+  // A key the format does not have is refused where it is, at every level the reader walks (a
+  // misspelt field would otherwise be ignored and the value meant for it lost).
+  j = good;
+  j["seconds_total"] = 1;
+  CHECK(message(j).find("plan: seconds_total: unknown key") != std::string::npos);
+  j = good;
+  j["subtasks"][0]["arm_angle_rad"] = {0, 0, 0, 0};
+  CHECK(message(j).find("plan: subtasks[0].arm_angle_rad: unknown key") != std::string::npos);
+  j = good;
+  j["subtasks"][0]["robot"]["z_m"] = 0.1;
+  CHECK(message(j).find("plan: subtasks[0].robot.z_m: unknown key") != std::string::npos);
+  j = good;
+  j["subtasks"][0]["goals"][0]["gripper"] = j["subtasks"][0]["goals"][0]["gripper_W"];
+  CHECK(message(j).find("plan: subtasks[0].goals[0].gripper: unknown key") != std::string::npos);
+  j = good;
+  j["subtasks"][0]["goals"][2]["gripper_W"]["q_xyzw"] = {0, 0, 0, 1};
+  CHECK(message(j).find("plan: subtasks[0].goals[2].gripper_W.q_xyzw: unknown key") != std::string::npos);
+  // The fields that repeat a subtask's name agree with it.
+  j = good;
+  j["subtasks"][0]["arm"] = j["subtasks"][0]["arm"] == "left" ? "right" : "left";
+  CHECK(message(j).find("plan: subtasks[0].arm: is '") != std::string::npos);
+  j = good;
+  j["subtasks"][0]["subtask"] = "forearm_and_more";
+  CHECK(message(j).find("plan: subtasks[0].subtask: is 'forearm_and_more' but name is") != std::string::npos);
 }

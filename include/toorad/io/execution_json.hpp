@@ -44,18 +44,20 @@
 
 namespace toorad {
 
-/// Reads a fault file (see the file comment); `document` names the text in messages (the file's
-/// path).
+/// Reads a fault file (see the file comment; a key it does not list is refused); `document` names
+/// the text in messages (the file's path).
 /// @throws InvalidArgument "<document>: <JSON path>: <what is wrong>".
 inline FaultPlan parse_fault_plan(const std::string& text, const std::string& document = "faults") {
   const nlohmann::json json = detail::parse_json_text(text, document);
   const detail::JsonReader root(json, document);
+  root.expect_object({"toorad_faults", "faults"});
   if (root.at("toorad_faults").number() != 1) root.at("toorad_faults").fail("only format 1 is known");
   const detail::JsonReader list = root.at("faults");
   const std::size_t n = list.array(0, FaultPlan::kCapacity);
   FaultPlan plan;
   for (std::size_t i = 0; i < n; ++i) {
     const detail::JsonReader item = list.element(i);
+    item.expect_object({"kind", "start_s", "end_s", "magnitude"});
     Fault f;
     const std::string kind = item.at("kind").string();
     try {

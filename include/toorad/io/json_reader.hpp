@@ -243,6 +243,7 @@ class JsonReader {
   }
   /// A pose {"p_m": [x, y, z], "q_wxyz": [w, x, y, z]} with a unit quaternion (±1e-6).
   Iso3<double> pose() const {
+    expect_object({"p_m", "q_wxyz"});
     const Vec<double, 3> p = at("p_m").vec<3>();
     const Vec<double, 4> q = at("q_wxyz").vec<4>();
     if (std::abs(q.norm() - 1) > 1e-6)

@@ -147,12 +147,16 @@ inline nlohmann::ordered_json write_plan(const Plan& plan, const PlanFileInfo& i
 }
 
 /// Reads and validates plan.json text: the format version, the types, sizes and finiteness of
-/// every field the executor uses, unit quaternions, one 7-vector per goal in a feasible plan, and
-/// that `subtasks` follows `sequence`. `document` names the text in messages (the file's path).
+/// every field the executor uses, unit quaternions, one 7-vector per goal in a feasible plan,
+/// that `subtasks` follows `sequence` (and each subtask's `arm` and `subtask` its `name`), and no
+/// key the format does not have, at the root, in a subtask, its robot, goals and poses.
+/// `document` names the text in messages (the file's path).
 /// @throws InvalidArgument "<document>: <JSON path>: <what is wrong>".
 inline ExecutablePlan parse_plan(const std::string& text, const std::string& document = "plan") {
   const nlohmann::json json = detail::parse_json_text(text, document);
   const detail::JsonReader root(json, document);
+  root.expect_object({"toorad_plan", "toorad_version", "profile", "profile_hash", "budget", "seed", "feasible",
+                      "reason", "sequence", "objective", "candidates", "subtasks", "seconds"});
   if (root.at("toorad_plan").number() != 1) root.at("toorad_plan").fail("only format 1 is known");
   ExecutablePlan f;
   f.profile = root.at("profile").string();
@@ -167,18 +171,30 @@ inline ExecutablePlan parse_plan(const std::string& text, const std::string& doc
   subs.array(n, n);
   for (std::size_t i = 0; i < n; ++i) {
     const detail::JsonReader s = subs.element(i);
+    s.expect_object({"name", "arm", "subtask", "arm_angles_deg", "arm_angles_rad", "robot", "goals", "joint_path",
+                     "jlwki", "r_reach", "r_manip", "objective", "breakdown", "grid", "seeds_deg", "evaluations",
+                     "seconds"});
     ExecutableSubtask t;
     t.subtask = detail::read_subtask(s.at("name"));
     if (t.subtask != f.sequence[i])
       s.at("name").fail("is " + to_string(t.subtask) + " but sequence[" + std::to_string(i) + "] is " +
                         to_string(f.sequence[i]));
+    // The fields that repeat the name must agree with it (a hand edit of one of them is a mistake).
+    if (s.has("arm") && s.at("arm").string() != to_string(t.subtask.side))
+      s.at("arm").fail("is '" + s.at("arm").string() + "' but name is " + to_string(t.subtask));
+    if (s.has("subtask") && s.at("subtask").string() != to_string(t.subtask.kind))
+      s.at("subtask").fail("is '" + s.at("subtask").string() + "' but name is " + to_string(t.subtask));
     t.a = ArmAngles<double>(s.at("arm_angles_rad").vec<4>());
     const detail::JsonReader r = s.at("robot");
+    r.expect_object({"x_m", "y_m", "theta_rad", "spine_m"});
     t.robot = RobotBasePose<double>(r.at("x_m").number(), r.at("y_m").number(), r.at("theta_rad").number(),
                                     r.at("spine_m").number());
     const detail::JsonReader goals = s.at("goals");
     const std::size_t g = goals.array(1, 100);
-    for (std::size_t k = 0; k < g; ++k) t.gripper_W.push_back(goals.element(k).at("gripper_W").pose());
+    for (std::size_t k = 0; k < g; ++k) {
+      goals.element(k).expect_object({"tool_W", "gripper_W", "gripper_B"});
+      t.gripper_W.push_back(goals.element(k).at("gripper_W").pose());
+    }
     const detail::JsonReader path = s.at("joint_path");
     path.array(f.feasible ? g : 0, g);
     for (std::size_t k = 0; k < path.array(0, g); ++k) t.joint_path.push_back(path.element(k).vec<7>());
