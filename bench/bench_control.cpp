@@ -55,7 +55,8 @@ void run_subtasks(benchmark::State& state, toorad::PersonMotionKind motion, bool
     const toorad::SubtaskResult r =
         toorad::execute_subtask(rig.mock, *rig.executor, rig.plan.subtasks[static_cast<std::size_t>(i)], i, settings);
     if (!r.success) state.SkipWithError("a subtask did not complete");
-    if (cloth && rig.mock.sleeve()->verdict().outcome != toorad::SleeveOutcome::Success)
+    const toorad::MockSleeve* sleeve = rig.mock.sleeve();
+    if (sleeve != nullptr && sleeve->verdict().outcome != toorad::SleeveOutcome::Success)
       state.SkipWithError("a sleeve did not go on");
     ticks += r.ticks;
     simulated += r.duration_s;

@@ -42,6 +42,19 @@ add_test(NAME "examples: sleeve_sweep exits 2 on a bad range"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sleeve_sweep> "-DARGS=--y=0.2:-0.2:0.1;--out;x"
                  -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=--y '0.2:-0.2:0.1'" -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
 
+add_test(NAME "examples: sleeve_sweep refuses an angle given twice"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sleeve_sweep> "-DARGS=--angles=0,10,0;--out;x"
+                 -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=--angles: 0,10,0: an angle is given twice"
+                 -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
+add_test(NAME "examples: sleeve_sweep refuses an offset beyond a metre"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sleeve_sweep> "-DARGS=--z=0:3:0.5;--out;x"
+                 -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=--z: 1.500000 m is beyond +-1 m"
+                 -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
+add_test(NAME "examples: sleeve_sweep refuses a sweep of more than 100000 trials"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sleeve_sweep> "-DARGS=--y=-1:1:0.004;--z=-1:1:0.004;--out;x"
+                 -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=the sweep has 2259009 trials, more than 100000"
+                 -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
+
 toorad_add_example(label_configurations)
 add_test(NAME "examples: label_configurations shards and resumes to the same file"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:label_configurations> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/labels
@@ -50,6 +63,25 @@ add_test(NAME "examples: label_configurations exits 2 on a bad shard"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:label_configurations>
                  "-DARGS=--shard;3;--num-shards;2;--out;x.csv" -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=--shard 3: must be below"
                  -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
+add_test(NAME "examples: label_configurations refuses a flag that --merge would ignore"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:label_configurations>
+                 "-DARGS=--merge;a.csv;--samples;5;--out;m.csv" -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=--samples: not with --merge"
+                 -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
+add_test(NAME "examples: label_configurations refuses a sample too large to build"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:label_configurations>
+                 "-DARGS=--samples;100000000;--out;x.csv" -DEXPECTED_CODE=2
+                 "-DEXPECTED_STDERR=--samples '100000000': must be an integer in [1, 1000000]"
+                 -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
+# A second run on one output while the first holds it (flock(1) holds the lock around the run).
+find_program(TOORAD_FLOCK flock)
+if(TOORAD_FLOCK)
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/locked)
+  add_test(NAME "examples: label_configurations refuses an output another run is writing"
+           COMMAND ${CMAKE_COMMAND} -DCOMMAND=${TOORAD_FLOCK}
+                   "-DARGS=${CMAKE_CURRENT_BINARY_DIR}/locked/d.csv.lock;$<TARGET_FILE:label_configurations>;--samples;2;--out;${CMAKE_CURRENT_BINARY_DIR}/locked/d.csv"
+                   -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=another run is writing it"
+                   -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
+endif()
 
 toorad_add_example(toorad_plan)
 target_compile_definitions(toorad_plan PRIVATE TOORAD_FEASIBILITY_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/feasibility")
@@ -156,6 +188,9 @@ add_test(NAME "examples: toorad_plan exits 2 before planning a grid too large"
                  "-DARGS=--profile;${PROJECT_SOURCE_DIR}/tests/data/profile-wide-ranges.json;--no-maps;--out;${CMAKE_CURRENT_BINARY_DIR}/wide"
                  -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=is a grid of 442050625 points, more than PlannerOptions.max_grid_points"
                  -P ${_toorad_check_exit})
+add_test(NAME "examples: toorad_plan refuses maps it was told not to use"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan> "-DARGS=--maps;m;--no-maps"
+                 -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=--maps: not with --no-maps" -P ${_toorad_check_exit})
 add_test(NAME "examples: toorad_plan leaves no picture of an earlier plan"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/replan
                  "-DARGS=--profile;${CMAKE_CURRENT_SOURCE_DIR}/data/profiles/one-arm-assist.json;--out;${CMAKE_CURRENT_BINARY_DIR}/replan"
@@ -164,6 +199,10 @@ add_test(NAME "examples: toorad_execute exits 2 before running when --trace has 
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_execute>
                  "-DARGS=--plan;${_toorad_fixture_plan};--trace;${CMAKE_CURRENT_BINARY_DIR}/no-such-folder/t.csv"
                  -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=t.csv': its folder does not exist" -P ${_toorad_check_exit})
+add_test(NAME "examples: toorad_execute refuses a sleeve picture without the cloth"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_execute>
+                 "-DARGS=--plan;${_toorad_fixture_plan};--sleeve-svg;${CMAKE_CURRENT_BINARY_DIR}/sleeves" -DEXPECTED_CODE=2
+                 "-DEXPECTED_STDERR=--sleeve-svg: draws the cloth; add --cloth" -P ${_toorad_check_exit})
 add_test(NAME "examples: toorad_execute refuses a repeated flag"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_execute>
                  "-DARGS=--plan;${_toorad_fixture_plan};--seed;1;--seed;2" -DEXPECTED_CODE=2

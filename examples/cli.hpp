@@ -1,6 +1,11 @@
 #pragma once
 // Command-line helpers shared by the example programs (not part of the library).
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -31,6 +36,26 @@ inline long long parse_integer(const std::string& option, const std::string& tex
     throw toorad::InvalidArgument(option + " '" + text + "': must be an integer in [" + std::to_string(lo) + ", " +
                                   std::to_string(hi) + "]");
   return v;
+}
+
+/// `text` as a finite number, else InvalidArgument "<option> '<text>': not a finite number".
+inline double parse_finite(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v))
+    throw toorad::InvalidArgument(option + " '" + text + "': not a finite number");
+  return v;
+}
+
+/// `text` as comma-separated finite numbers (at least one; parse_finite's errors).
+inline std::vector<double> parse_number_list(const std::string& option, const std::string& text) {
+  std::vector<double> values;
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = text.find(',', start);
+    values.push_back(parse_finite(option, text.substr(start, comma - start)));
+    if (comma == std::string::npos) return values;
+    start = comma + 1;
+  }
 }
 
 /// Prints a planner progress event on one line of stderr, overwriting the last one.
@@ -124,5 +149,32 @@ inline void prepare_output_dir(const std::string& option, const std::string& dir
   }
   for (const fs::path& old : stale) fs::remove(old, ec);
 }
+
+/// An exclusive lock on `<path>.lock` for the object's lifetime (POSIX flock, released by the
+/// system if the process dies), so that two runs never write one file at once. The lock file is
+/// removed when the lock is let go.
+/// @throws InvalidArgument "<option> '<path>': another run is writing it" when it is held, or
+///         "… cannot create its lock file" when the folder does not take one.
+class FileLock {
+ public:
+  FileLock(const std::string& option, const std::string& path) : path_(path + ".lock") {
+    fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw toorad::InvalidArgument(option + " '" + path + "': cannot create its lock file '" + path_ + "'");
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd_);
+      throw toorad::InvalidArgument(option + " '" + path + "': another run is writing it (it holds '" + path_ + "')");
+    }
+  }
+  FileLock(const FileLock&) = delete;
+  FileLock& operator=(const FileLock&) = delete;
+  ~FileLock() {
+    ::unlink(path_.c_str());
+    ::close(fd_);
+  }
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+};
 
 }  // namespace toorad_examples

@@ -1,17 +1,17 @@
 // Labels arm configurations with cloth trials for the sleeve map (the feasibility dataset):
 //
-//   label_configurations [--profile P.json] [--side left|right] [--subtask all|forearm|upper_arm]
-//                        [--samples N] [--seed S] [--threads T] [--shard K --num-shards S]
-//                        [--max-new M] --out FILE
+//   label_configurations [--profile P.json] [--side left|right] [--subtask all|forearm|upper_arm] [--samples N]
+//                        [--seed S] [--threads T] [--shard K --num-shards S] [--max-new M] --out FILE
 //   label_configurations --merge SHARD... --out FILE
 //
 // The sample is latin_hypercube(the arm's range-of-motion box, N, S); shard K of S labels the
 // indices i with i % S == K. FILE is append-only: if it exists, its header must match and the
 // indices it holds are skipped (resume); rows are written in index order as soon as every earlier
 // row of this run is done, so a run, a resumed run and merged shards give the same bytes.
-// --max-new stops after M new rows (to test resuming). Without --profile: the built-in
-// 50th-percentile profile. Exit codes: 0 done, 2 bad arguments or a file that does not match.
-#include <atomic>
+// --max-new stops after M new rows (to test resuming). Without --profile: the built-in profile.
+// N ≤ 1,000,000 (each shard builds the whole sample). A second run on one FILE is refused (a lock
+// on FILE.lock), never interleaved. Exit codes: 0 done, 2 bad arguments or a file that does not match.
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -75,7 +75,7 @@ Arguments parse(int argc, char** argv) {
       if (!kind) throw toorad::InvalidArgument("--subtask '" + v + "': must be all, forearm or upper_arm");
       a.kind = *kind;
     } else if (arg == "--samples") {
-      a.samples = static_cast<int>(parse_integer(arg, next(), 1, 100000000));
+      a.samples = static_cast<int>(parse_integer(arg, next(), 1, 1000000));
     } else if (arg == "--seed") {
       a.seed = static_cast<std::uint64_t>(parse_integer(arg, next(), 0, (1LL << 62)));
     } else if (arg == "--threads") {
@@ -104,6 +104,8 @@ Arguments parse(int argc, char** argv) {
   }
   if (a.out.empty()) throw toorad::InvalidArgument("--out FILE is required");
   if (merging && a.merge.empty()) throw toorad::InvalidArgument("--merge: no shard files given");
+  for (const std::string& flag : seen)  // a flag --merge would ignore is a mistake, not a no-op
+    if (merging && flag != "--merge" && flag != "--out") throw toorad::InvalidArgument(flag + ": not with --merge");
   if (a.shard >= a.num_shards)
     throw toorad::InvalidArgument("--shard " + std::to_string(a.shard) + ": must be below --num-shards " +
                                   std::to_string(a.num_shards));
@@ -131,6 +133,7 @@ int label(const Arguments& args) {
   header.seed = args.seed;
   header.toorad = toorad::kVersion;
 
+  const toorad_examples::FileLock out_lock("--out", args.out);  // before reading: no second run interleaves rows
   const std::vector<bool> done = toorad::prepare_feasibility_dataset(args.out, header);  // resume
   std::vector<int> todo;
   for (int i = args.shard; i < args.samples; i += args.num_shards)

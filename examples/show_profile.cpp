@@ -8,6 +8,7 @@
 // flexion) and applies to --arm (default both; the other arm hangs at rest). Without --profile the
 // built-in 50th-percentile model is drawn. Exit code 0 on success, 2 on a bad argument or profile
 // (the validation message goes to stderr), 1 when the output cannot be written.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -41,18 +42,15 @@ struct Arguments {
 };
 
 toorad::ArmAngles<double> parse_pose(const std::string& text) {
-  toorad::ArmAngles<double> a;
-  const char* p = text.c_str();
-  for (int i = 0; i < 4; ++i) {
-    char* end = nullptr;
-    a[i] = std::strtod(p, &end);
-    const char expected = i < 3 ? ',' : '\0';
-    if (end == p || *end != expected || !std::isfinite(a[i]) || std::abs(a[i]) > 360)
-      throw toorad::InvalidArgument("--pose '" + text +
-                                    "': expected four finite angles a0,a1,a2,a3 in degrees (|a| <= 360)");
-    p = end + 1;
+  std::vector<double> v;
+  try {
+    v = toorad_examples::parse_number_list("--pose", text);
+  } catch (const toorad::InvalidArgument&) {  // said below, with the whole argument
   }
-  return a;
+  if (v.size() != 4 || !std::all_of(v.begin(), v.end(), [](double x) { return std::abs(x) <= 360; }))
+    throw toorad::InvalidArgument("--pose '" + text +
+                                  "': expected four finite angles a0,a1,a2,a3 in degrees (|a| <= 360)");
+  return toorad::ArmAngles<double>(v[0], v[1], v[2], v[3]);
 }
 
 Arguments parse(int argc, char** argv) {

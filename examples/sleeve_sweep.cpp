@@ -20,6 +20,7 @@
 #include <fstream>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <toorad/cloth/sleeve_outcome.hpp>
@@ -38,6 +39,9 @@ struct Range {
   std::vector<double> values;
 };
 
+constexpr double kMaxOffsetM = 1.0;    // the largest |y| or |z| [m]
+constexpr double kMaxTrials = 100000;  // the largest sweep (each trial ~0.45 s of a core)
+
 struct Arguments {
   std::vector<double> angles_deg = {-40, -30, -20, -10, 0, 10, 20, 30, 40};
   Range y{0.025, toorad::symmetric_range(-0.2, 0.2, 0.025)};
@@ -46,20 +50,13 @@ struct Arguments {
   std::string out;
 };
 
-double parse_number(const std::string& text, const std::string& option) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v))
-    throw toorad::InvalidArgument(option + " '" + text + "': not a finite number");
-  return v;
-}
-
 Range parse_range(const std::string& text, const std::string& option) {
   const auto a = text.find(':'), b = text.find(':', a == std::string::npos ? a : a + 1);
   if (a == std::string::npos || b == std::string::npos)
     throw toorad::InvalidArgument(option + " '" + text + "': expected MIN:MAX:STEP");
-  const double min = parse_number(text.substr(0, a), option), max = parse_number(text.substr(a + 1, b - a - 1), option),
-               step = parse_number(text.substr(b + 1), option);
+  using toorad_examples::parse_finite;
+  const double min = parse_finite(option, text.substr(0, a)), max = parse_finite(option, text.substr(a + 1, b - a - 1)),
+               step = parse_finite(option, text.substr(b + 1));
   try {
     return Range{step, toorad::symmetric_range(min, max, step)};
   } catch (const toorad::InvalidArgument& e) {
@@ -85,24 +82,21 @@ Arguments parse(int argc, char** argv) {
       return argv[++i];
     };
     if (arg == "--angles") {
-      a.angles_deg.clear();
       const std::string list = next();
-      std::size_t start = 0;
-      while (start <= list.size()) {
-        const auto comma = list.find(',', start);
-        const double angle = parse_number(list.substr(start, comma - start), "--angles");
-        if (std::abs(angle) >= 90)
+      a.angles_deg = toorad_examples::parse_number_list("--angles", list);
+      for (std::size_t k = 0; k < a.angles_deg.size(); ++k) {
+        if (std::abs(a.angles_deg[k]) >= 90)
           throw toorad::InvalidArgument("--angles: " + list + ": each angle must be in (-90, 90)");
-        a.angles_deg.push_back(angle);
-        if (comma == std::string::npos) break;
-        start = comma + 1;
+        for (std::size_t j = 0; j < k; ++j)
+          if (a.angles_deg[j] == a.angles_deg[k])
+            throw toorad::InvalidArgument("--angles: " + list + ": an angle is given twice");
       }
     } else if (arg == "--y") {
       a.y = parse_range(next(), "--y");
     } else if (arg == "--z") {
       a.z = parse_range(next(), "--z");
     } else if (arg == "--threads") {
-      const double t = parse_number(next(), "--threads");
+      const double t = toorad_examples::parse_finite("--threads", next());
       if (t < 0 || t > 1024 || t != std::floor(t))
         throw toorad::InvalidArgument("--threads: must be an integer in [0, 1024]");
       a.threads = static_cast<int>(t);
@@ -115,6 +109,15 @@ Arguments parse(int argc, char** argv) {
     }
   }
   if (a.out.empty()) throw toorad::InvalidArgument("--out DIR is required");
+  // Physical bounds: a tool offset beyond 1 m from the forearm's axis never meets the sleeve's arm.
+  for (const auto& [option, range] : {std::pair{"--y", &a.y}, std::pair{"--z", &a.z}})
+    for (double v : range->values)
+      if (std::abs(v) > kMaxOffsetM)
+        throw toorad::InvalidArgument(std::string(option) + ": " + std::to_string(v) + " m is beyond +-1 m");
+  const double trials = static_cast<double>(a.angles_deg.size() * a.y.values.size() * a.z.values.size());
+  if (trials > kMaxTrials)
+    throw toorad::InvalidArgument("the sweep has " + std::to_string(static_cast<long long>(trials)) +
+                                  " trials, more than 100000 (about 6 h on 2 cores); split it by angle");
   return a;
 }
 

@@ -148,7 +148,8 @@ int main(int argc, char** argv) {
   auto executor = std::make_unique<toorad::DressingExecutor>(problem.robot);
   std::vector<std::vector<toorad::TickRecord>> traces;
   const bool keep_traces = !args.trace.empty() || !args.plot.empty();
-  std::printf("toorad_execute: %s (%s), motion %s, %d fault(s), seed %llu\n", args.plan.c_str(), plan.profile.c_str(),
+  std::printf("toorad_execute: %s (%s), motion %s, %d fault(s), seed %llu\n",
+              toorad::detail::printable(args.plan).c_str(), toorad::detail::printable(plan.profile).c_str(),
               args.motion.c_str(), settings.faults.size(), static_cast<unsigned long long>(args.seed));
   try {
     const toorad::ExecutionResult report =

@@ -105,6 +105,7 @@ Arguments parse(int argc, char** argv) {
       throw toorad::InvalidArgument("unknown argument '" + arg + "' (see --help)");
     }
   }
+  if (seen.count("--maps") && !a.use_maps) throw toorad::InvalidArgument("--maps: not with --no-maps");
   return a;
 }
 
@@ -134,8 +135,9 @@ int main(int argc, char** argv) {
   budget.arm_seed = args.seed;
 
   toorad::ThreadPool pool(args.threads);
-  std::fprintf(stderr, "toorad_plan: %s, budget %s, %zu candidate sequences, %d threads\n", profile.name.c_str(),
-               budget.name.c_str(), problem.sequences.size(), pool.size());
+  std::fprintf(stderr, "toorad_plan: %s, budget %s, %zu candidate sequences, %d threads\n",
+               toorad::detail::printable(profile.name).c_str(), budget.name.c_str(), problem.sequences.size(),
+               pool.size());
   toorad::Plan plan;
   try {
     plan = toorad::plan_dressing(problem, budget, &pool, toorad_examples::print_progress);

@@ -152,26 +152,39 @@ if(TOORAD_TREE_CHECKS)
     COMMAND ${TOORAD_CLANG_FORMAT} --dry-run --Werror ${toorad_cxx_sources})
 endif()
 
-# libFuzzer on the profile parser (TOORAD_BUILD_FUZZERS, on in the sanitize preset): built with
-# clang++ directly, whatever compiler builds the rest, and run for a fixed number of inputs from a
-# fixed seed, so the test is bounded and repeatable. New inputs go to the build tree; the committed
-# seed corpus (tests/fuzz/corpus) is only read.
+# libFuzzer on every file reader (TOORAD_BUILD_FUZZERS, on in the sanitize preset): the profile,
+# plan, fault-file and feasibility-dataset parsers, each built with clang++ directly, whatever
+# compiler builds the rest, and run for a fixed number of inputs from a fixed seed, so each test is
+# bounded and repeatable. New inputs go to the build tree; the committed seed corpora
+# (tests/fuzz/corpus-<reader>) are only read. docs/validation.md has the long runs.
 option(TOORAD_BUILD_FUZZERS "Build and run the libFuzzer targets (needs clang++)" OFF)
 if(TOORAD_BUILD_FUZZERS)
   find_program(TOORAD_CLANGXX NAMES clang++ clang++-14 REQUIRED)
-  set(fuzz_binary ${CMAKE_CURRENT_BINARY_DIR}/fuzz/fuzz_profile)
   file(GLOB_RECURSE toorad_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/toorad/*.hpp)
-  add_custom_command(OUTPUT ${fuzz_binary}
-    COMMAND ${TOORAD_CLANGXX} -std=c++17 -g1 -O1 -fsanitize=fuzzer,address,undefined
-      -I${PROJECT_SOURCE_DIR}/include
-      "-isystem$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,;-isystem>"
-      ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_profile.cpp -o ${fuzz_binary}
-    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_profile.cpp ${toorad_headers}
-    COMMAND_EXPAND_LISTS
-    COMMENT "Building the libFuzzer target fuzz_profile with ${TOORAD_CLANGXX}")
-  add_custom_target(toorad_fuzz_profile ALL DEPENDS ${fuzz_binary})
-  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz ${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus)
-  add_test(NAME "io: profile parser survives 20000 fuzzed inputs"
-    COMMAND ${fuzz_binary} -seed=1 -runs=20000 -max_len=4096 -timeout=10
-      ${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+  # reader, what its test calls it, the largest input [bytes]
+  set(toorad_fuzzers
+    "profile|profile parser|4096"
+    "plan|plan reader|8192"
+    "faults|fault-file reader|4096"
+    "dataset|feasibility-dataset reader|8192")
+  foreach(entry IN LISTS toorad_fuzzers)
+    string(REPLACE "|" ";" fields "${entry}")
+    list(GET fields 0 reader)
+    list(GET fields 1 what)
+    list(GET fields 2 max_len)
+    set(fuzz_binary ${CMAKE_CURRENT_BINARY_DIR}/fuzz/fuzz_${reader})
+    add_custom_command(OUTPUT ${fuzz_binary}
+      COMMAND ${TOORAD_CLANGXX} -std=c++17 -g1 -O1 -fsanitize=fuzzer,address,undefined
+        -I${PROJECT_SOURCE_DIR}/include
+        "-isystem$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,;-isystem>"
+        ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_${reader}.cpp -o ${fuzz_binary}
+      DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_${reader}.cpp ${toorad_headers}
+      COMMAND_EXPAND_LISTS
+      COMMENT "Building the libFuzzer target fuzz_${reader} with ${TOORAD_CLANGXX}")
+    add_custom_target(toorad_fuzz_${reader} ALL DEPENDS ${fuzz_binary})
+    file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz ${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus-${reader})
+    add_test(NAME "io: ${what} survives 20000 fuzzed inputs"
+      COMMAND ${fuzz_binary} -seed=1 -runs=20000 -max_len=${max_len} -timeout=10
+        ${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus-${reader} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus-${reader})
+  endforeach()
 endif()

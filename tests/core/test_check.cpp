@@ -32,3 +32,25 @@ TEST_CASE("core: TOORAD_ASSERT accepts true conditions", "[core]") {
   REQUIRE(evaluated == 1);
 #endif
 }
+
+TEST_CASE("core: error messages never carry raw control characters or broken UTF-8", "[core]") {
+  auto message = [](const std::string& value) {
+    try {
+      TOORAD_CHECK(false, "Profile.name = '", value, "': bad");
+    } catch (const toorad::InvalidArgument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no exception");
+  };
+  // A terminal escape, a newline, NUL and DEL are spelt out; so is every byte of broken UTF-8
+  // (a lone continuation byte, an overlong form, a UTF-16 surrogate, a sequence cut short).
+  CHECK(message("\x1b[31mred") == "Profile.name = '\\x1b[31mred': bad");
+  CHECK(message(std::string("a\nb\0c\x7f", 6)) == "Profile.name = 'a\\x0ab\\x00c\\x7f': bad");
+  CHECK(message("\x80") == "Profile.name = '\\x80': bad");
+  CHECK(message("\xc0\xaf") == "Profile.name = '\\xc0\\xaf': bad");
+  CHECK(message("\xed\xa0\x80") == "Profile.name = '\\xed\\xa0\\x80': bad");
+  CHECK(message("\xe2\x82") == "Profile.name = '\\xe2\\x82': bad");
+  // Well-formed UTF-8 stays as it is, and escaping twice changes nothing.
+  CHECK(message("Zoë \xf0\x9d\x84\x9e") == "Profile.name = 'Zoë \xf0\x9d\x84\x9e': bad");
+  CHECK(toorad::InvalidArgument(message("\x1b")).what() == message("\x1b"));
+}

@@ -94,14 +94,17 @@ TEST_CASE("dressing: a hand-edited plan is refused before the robot moves", "[dr
   SECTION("the two arms' subtasks swapped: a right subtask holding a left path") {
     nlohmann::json j = good;
     j["sequence"] = {"right_all", "left_all"};
-    j["subtasks"][0]["name"] = "right_all";
+    j["subtasks"][0]["name"] = "right_all";  // renamed consistently (the reader checks arm against name)
+    j["subtasks"][0]["arm"] = "right";
     j["subtasks"][1]["name"] = "left_all";
+    j["subtasks"][1]["arm"] = "left";
     refused(j, "subtasks[0].");
   }
   SECTION("an arm dressed twice") {
     nlohmann::json j = good;
     j["sequence"] = {"left_all", "left_all"};
     j["subtasks"][1]["name"] = "left_all";
+    j["subtasks"][1]["arm"] = "left";
     refused(j, "sequence: must dress the left arm exactly once");
   }
   SECTION("a plan for two arms, executed for a person who needs one") {

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include <toorad/body/profile.hpp>
@@ -18,6 +19,12 @@ using toorad::test::invalid_argument_message;
 namespace {
 const std::string kShippedMaps = std::string(TOORAD_EXAMPLES_DATA_DIR) + "/feasibility";
 constexpr SubtaskKind kKinds[] = {SubtaskKind::WholeArm, SubtaskKind::Forearm, SubtaskKind::UpperArm};
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  REQUIRE(out.good());
+}
 }  // namespace
 
 TEST_CASE("io: the shipped sleeve maps load for the built-in profile without a note", "[io]") {
@@ -71,5 +78,23 @@ TEST_CASE("io: a profile's own map is preferred and a wrong one is named", "[io]
   CHECK(loaded.files[0] == sleeve_map_file(dir.string(), "50th-percentile", SubtaskKind::WholeArm));
   CHECK(invalid_argument_message([&] { load_sleeve_maps((dir / "missing").string(), p); }).find("cannot open") !=
         std::string::npos);
+  // A map cut at a line end parses as a shorter dataset: refused, not used with holes in it.
+  const std::string forearm = sleeve_map_file(dir.string(), "mine", SubtaskKind::Forearm);
+  FeasibilityDataset d = load_feasibility_dataset(forearm);
+  const std::size_t full = d.rows.size();
+  d.rows.erase(std::prev(d.rows.end()));
+  write_text(forearm, feasibility_dataset_text(d));
+  CHECK(
+      invalid_argument_message([&] {
+        load_sleeve_maps(dir.string(), p);
+      }).find(forearm + ": holds " + std::to_string(full - 1) + " of its sample's " + std::to_string(full) + " rows") !=
+      std::string::npos);
+  // A map labelled on the right arm under a left file name: refused.
+  d = load_feasibility_dataset(sleeve_map_file(kShippedMaps, "50th-percentile", SubtaskKind::Forearm));
+  d.header.side = Side::Right;
+  write_text(forearm, feasibility_dataset_text(d));
+  CHECK(invalid_argument_message([&] {
+          load_sleeve_maps(dir.string(), p);
+        }).find(forearm + ": holds labels of the right arm") != std::string::npos);
   std::filesystem::remove_all(dir);
 }

@@ -18,7 +18,8 @@ import sys
 FORBIDDEN = tuple(re.compile(p) for p in (r"shared/", r"\b\w+-facts\b", r"reference notes", r"the issue", r"issue's"))
 SCANNED_DIRS = ("include", "tests", "examples", "bench", "docs", "cmake", ".ci")
 TEXT_SUFFIXES = (".hpp", ".cpp", ".h", ".py", ".cmake", ".txt", ".md", ".json", ".in", "")
-SKIPPED_DIRS = ("tests/fuzz/corpus", "tests/support/references_fixture", "examples/data/feasibility",
+SKIPPED_DIRS = ("tests/fuzz/corpus-profile", "tests/fuzz/corpus-plan", "tests/fuzz/corpus-faults",
+                "tests/fuzz/corpus-dataset", "tests/support/references_fixture", "examples/data/feasibility",
                 "examples/data/fig3")
 
 LINK = re.compile(r"\]\(([^)\s#]+)[^)]*\)")

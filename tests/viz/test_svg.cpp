@@ -185,6 +185,14 @@ TEST_CASE("viz: SVG text is escaped and the output is deterministic", "[viz]") {
   const std::string one = render_svg(scene, front_only);
   CHECK(xml_well_formedness_error(one).empty());
   CHECK(count_occurrences(one, "data-view=") == 1);
+  // A title from a hostile profile name: control characters and broken UTF-8, which XML 1.0 does
+  // not allow, are spelt out; the document stays well formed.
+  SvgScene hostile(std::string("name\x01\x1b[0m\xff end", 14));
+  hostile.add_capsule({Vec<double, 3>(0, 0, 1), Vec<double, 3>(0, 0.3, 1), 0.05, 0.02}, "arm");
+  const std::string text = render_svg(hostile);
+  CHECK(xml_well_formedness_error(text).empty());
+  CHECK(text.find("name\\x01\\x1b[0m\\xff end") != std::string::npos);
+  CHECK(text.find('\x01') == std::string::npos);
 }
 
 TEST_CASE("viz: bad SVG input names the field and the value", "[viz]") {

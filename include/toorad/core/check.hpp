@@ -24,11 +24,56 @@
 
 namespace toorad {
 
+namespace detail {
+
+/// `text` safe to print: control characters (below U+0020, and DEL) and bytes that are not part of
+/// well-formed UTF-8 become "\\xNN"; printable ASCII and well-formed UTF-8 sequences stay.
+/// Allocation: the result. Complexity: O(text).
+inline std::string printable(const std::string& text) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string out;
+  out.reserve(text.size());
+  auto escape = [&](unsigned char c) {
+    out += "\\x";
+    out += kHex[c >> 4];
+    out += kHex[c & 15];
+  };
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += text[i++];
+      continue;
+    }
+    // The length of a well-formed UTF-8 sequence starting here (0: none).
+    std::size_t n = c >= 0xc2 && c <= 0xdf ? 2 : c >= 0xe0 && c <= 0xef ? 3 : c >= 0xf0 && c <= 0xf4 ? 4 : 0;
+    if (n > text.size() - i) n = 0;
+    for (std::size_t k = 1; k < n; ++k) {
+      const auto d = static_cast<unsigned char>(text[i + k]);
+      const bool second_ok = k != 1 || ((c != 0xe0 || d >= 0xa0) && (c != 0xed || d < 0xa0) &&
+                                        (c != 0xf0 || d >= 0x90) && (c != 0xf4 || d < 0x90));
+      if ((d & 0xc0) != 0x80 || !second_ok) n = 0;
+    }
+    if (n == 0) {
+      escape(c);
+      ++i;
+    } else {
+      out.append(text, i, n);
+      i += n;
+    }
+  }
+  return out;
+}
+
+}  // namespace detail
+
 /// The one exception type toorad throws for bad input. Its message names the offending field and
-/// value, e.g. "CmaesOptions.sigma0 = -1: must be finite and > 0".
+/// value, e.g. "CmaesOptions.sigma0 = -1: must be finite and > 0". The message is made printable
+/// (detail::printable): a value echoed from a hostile file or argument never puts raw control
+/// characters or broken UTF-8 on a terminal or into a log.
 class InvalidArgument : public std::invalid_argument {
  public:
-  using std::invalid_argument::invalid_argument;
+  explicit InvalidArgument(const std::string& what) : std::invalid_argument(detail::printable(what)) {}
+  explicit InvalidArgument(const char* what) : InvalidArgument(std::string(what)) {}
 };
 
 namespace detail {

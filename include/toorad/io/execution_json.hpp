@@ -77,9 +77,10 @@ inline FaultPlan parse_fault_plan(const std::string& text, const std::string& do
   return plan;
 }
 
-/// Reads a fault file from disk (see parse_fault_plan); messages name the file.
+/// Reads a fault file from disk (see parse_fault_plan; at most 1 MiB, far beyond 32 faults);
+/// messages name the file.
 inline FaultPlan load_fault_plan(const std::string& path) {
-  return parse_fault_plan(detail::read_text_file(path, "faults"), path);
+  return parse_fault_plan(detail::read_text_file(path, "faults", std::size_t(1) << 20), path);
 }
 
 /// What the report records besides the runs.

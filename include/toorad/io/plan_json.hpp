@@ -206,9 +206,14 @@ inline ExecutablePlan parse_plan(const std::string& text, const std::string& doc
   return f;
 }
 
+/// The largest plan.json load_plan reads: 40 times a `paper` plan (~100 kB), so that a hostile
+/// file cannot make the reader's document tree take gigabytes.
+inline constexpr std::size_t kMaxPlanBytes = std::size_t(4) << 20;
+
 /// Reads a plan.json file (see parse_plan); messages name the file.
+/// @throws InvalidArgument also for a file larger than kMaxPlanBytes (found while reading).
 inline ExecutablePlan load_plan(const std::string& path) {
-  return parse_plan(detail::read_text_file(path, "plan"), path);
+  return parse_plan(detail::read_text_file(path, "plan", kMaxPlanBytes), path);
 }
 
 }  // namespace toorad

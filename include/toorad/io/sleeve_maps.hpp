@@ -42,7 +42,9 @@ inline std::string sleeve_map_file(const std::string& dir, const std::string& pr
 
 /// Loads the three sleeve maps of `profile` from `dir` (see the file comment).
 /// @throws InvalidArgument naming the file if one cannot be read, is malformed, holds another
-///         subtask kind or has no simulated row.
+///         subtask kind or the right arm's labels (the name says left), is not complete (fewer rows
+///         than its sample: a file cut short — even at a line end — or one shard of several, which
+///         would silently change the plan's scores) or has no simulated row.
 inline SleeveMapsResult load_sleeve_maps(const std::string& dir, const Profile& profile) {
   SleeveMapsResult result;
   const std::string hash = model_hash(profile);
@@ -55,6 +57,12 @@ inline SleeveMapsResult load_sleeve_maps(const std::string& dir, const Profile& 
     const FeasibilityDataset d = load_feasibility_dataset(path);
     TOORAD_CHECK(d.header.kind == kind, path, ": holds the ", to_string(d.header.kind), " subtask, expected ",
                  to_string(kind));
+    TOORAD_CHECK(d.header.side == Side::Left, path, ": holds labels of the ", to_string(d.header.side),
+                 " arm; sleeve maps are labelled on the left arm");
+    TOORAD_CHECK(d.rows.size() == static_cast<std::size_t>(d.header.samples), path, ": holds ", d.rows.size(),
+                 " of its sample's ", d.header.samples,
+                 " rows: a cut or partial file (running label_configurations on it again, or --merge of every "
+                 "shard, completes it)");
     if (d.header.model_hash != hash)
       result.notes.push_back(path + " was labelled for model " + d.header.model_hash + ", this profile's model is " +
                              hash + " (label_configurations --profile makes a personalized map)");

@@ -280,9 +280,10 @@ inline void svg_number(std::string& out, double value) {
   out.append(buffer, r.ptr);
 }
 
-/// Appends text with the five XML special characters escaped.
+/// Appends text with the five XML special characters escaped, and control characters and broken
+/// UTF-8 (which XML does not allow) spelt out as "\\xNN" (core/check.hpp, printable).
 inline void svg_text(std::string& out, std::string_view text) {
-  for (char ch : text) {
+  for (char ch : printable(std::string(text))) {
     switch (ch) {
       case '&':
         out += "&amp;";
