@@ -335,7 +335,7 @@ void check_fault_matrix(const std::vector<MatrixRun>& runs, std::uint64_t seeds)
 }
 
 // Seeds per case: `fallback`, or the environment's TOORAD_FAULT_MATRIX_SEEDS (for measuring the
-// whole matrix; docs/control.md).
+// whole matrix; docs/validation.md).
 std::uint64_t matrix_seeds(std::uint64_t fallback) {
   const char* text = std::getenv("TOORAD_FAULT_MATRIX_SEEDS");
   if (text == nullptr) return fallback;
@@ -356,16 +356,16 @@ TEST_CASE("control: the fault matrix keeps every safety invariant", "[control][f
   check_fault_matrix(run_fault_matrix(MockPr2Options{}, seeds), seeds);
 }
 
+// Optimized builds only: under the sanitizers (-O1, ASan) its 13 runs of cloth take two minutes of a
+// core, while the same cloth-in-the-loop code runs there in the other [cloth] tests.
+#ifdef NDEBUG
 TEST_CASE("control: the fault matrix with the sleeve in the loop keeps every safety invariant",
           "[control][faults][cloth]") {
-  // The cloth costs ~1 s of a core per run: a few seeds per case here, the whole matrix measured
-  // with TOORAD_FAULT_MATRIX_SEEDS=80 (docs/control.md).
-#ifdef NDEBUG
+  // The cloth costs ~1.5 s of a core per run: 2 seeds per case here, the whole matrix measured
+  // with TOORAD_FAULT_MATRIX_SEEDS=80 (docs/validation.md).
   const std::uint64_t seeds = matrix_seeds(2);
-#else
-  const std::uint64_t seeds = matrix_seeds(1);
-#endif
   MockPr2Options cloth;
   cloth.sleeve = MockSleeveOptions{};
   check_fault_matrix(run_fault_matrix(cloth, seeds), seeds);
 }
+#endif
