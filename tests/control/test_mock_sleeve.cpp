@@ -132,6 +132,11 @@ TEST_CASE("control: the sleeve in the loop refuses bad settings by name", "[cont
           MockPr2 mock(control_problem().robot, control_problem().human, options);
         }).find("SleeveTrialOptions.hold_time") != std::string::npos);
   options = with_sleeve();
+  options.sleeve->trial.settle_time = 1e9;  // would simulate for ever before the first tick
+  CHECK(invalid_argument_message([&] {
+          MockPr2 mock(control_problem().robot, control_problem().human, options);
+        }).find("MockSleeveOptions.trial.settle_time = 1e+09: must be <= 60 s") != std::string::npos);
+  options = with_sleeve();
   options.sleeve->sleeve.around = 7;
   CHECK(invalid_argument_message([&] {
           MockPr2 mock(control_problem().robot, control_problem().human, options);

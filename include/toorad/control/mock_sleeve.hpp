@@ -53,10 +53,11 @@ struct MockSleeveState {
 class MockSleeve {
  public:
   /// @throws InvalidArgument naming the field from make_sleeve, the cloth model or
-  ///         validate_sleeve_trial_options.
+  ///         validate_sleeve_trial_options, or for a settle or hold time above 60 s (each
+  ///         subtask would simulate that much cloth before or after it).
   /// Allocation: the mesh, model and one simulation's data. Complexity: the model's construction.
   explicit MockSleeve(const MockSleeveOptions& options = {})
-      : options_((validate_sleeve_trial_options(options.trial), options)),
+      : options_((validate(options.trial), options)),
         sleeve_(make_sleeve(options.sleeve)),
         model_(sleeve_.mesh, options.sleeve.cloth),
         data_(model_, 3) {}
@@ -121,6 +122,13 @@ class MockSleeve {
   const ClothModel<double>& model() const noexcept { return model_; }
 
  private:
+  static void validate(const SleeveTrialOptions<double>& trial) {
+    validate_sleeve_trial_options(trial);
+    TOORAD_CHECK(trial.settle_time <= 60, "MockSleeveOptions.trial.settle_time = ", trial.settle_time,
+                 ": must be <= 60 s");
+    TOORAD_CHECK(trial.hold_time <= 60, "MockSleeveOptions.trial.hold_time = ", trial.hold_time, ": must be <= 60 s");
+  }
+
   MockSleeveOptions options_;
   SleeveMesh<double> sleeve_;
   ClothModel<double> model_;
