@@ -27,6 +27,7 @@
 #include "toorad/cloth/sleeve_outcome.hpp"
 #include "toorad/cloth/sleeve_trial.hpp"
 #include "toorad/cloth/xpbd_cloth.hpp"
+#include "toorad/core/check.hpp"
 #include "toorad/core/types.hpp"
 #include "toorad/dressing/sleeve_labeller.hpp"
 #include "toorad/geometry/capsule.hpp"
