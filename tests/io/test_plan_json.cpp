@@ -103,6 +103,10 @@ TEST_CASE("io: plan.json validation names the field", "[io]") {
   j = good;
   j["subtasks"][0]["goals"][2]["gripper_W"]["q_xyzw"] = {0, 0, 0, 1};
   CHECK(message(j).find("plan: subtasks[0].goals[2].gripper_W.q_xyzw: unknown key") != std::string::npos);
+  // An informational array is bounded by what it describes (one JLWKI value per joint vector).
+  j = good;
+  j["subtasks"][0]["jlwki"].push_back(0.5);
+  CHECK(message(j).find("plan: subtasks[0].jlwki: has ") != std::string::npos);
   // The fields that repeat a subtask's name agree with it.
   j = good;
   j["subtasks"][0]["arm"] = j["subtasks"][0]["arm"] == "left" ? "right" : "left";

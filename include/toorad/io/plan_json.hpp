@@ -148,7 +148,8 @@ inline nlohmann::ordered_json write_plan(const Plan& plan, const PlanFileInfo& i
 
 /// Reads and validates plan.json text: the format version, the types, sizes and finiteness of
 /// every field the executor uses, unit quaternions, one 7-vector per goal in a feasible plan,
-/// that `subtasks` follows `sequence` (and each subtask's `arm` and `subtask` its `name`), and no
+/// that `subtasks` follows `sequence` (and each subtask's `arm` and `subtask` its `name`, and its
+/// `jlwki` has at most one value per joint vector), and no
 /// key the format does not have, at the root, in a subtask, its robot, goals and poses.
 /// `document` names the text in messages (the file's path).
 /// @throws InvalidArgument "<document>: <JSON path>: <what is wrong>".
@@ -198,6 +199,8 @@ inline ExecutablePlan parse_plan(const std::string& text, const std::string& doc
     const detail::JsonReader path = s.at("joint_path");
     path.array(f.feasible ? g : 0, g);
     for (std::size_t k = 0; k < path.array(0, g); ++k) t.joint_path.push_back(path.element(k).vec<7>());
+    // Not read, but bounded like what it describes: one JLWKI value per joint vector.
+    if (s.has("jlwki")) s.at("jlwki").array(0, t.joint_path.size());
     t.r_reach = s.at("r_reach").number();
     t.r_manip = s.at("r_manip").number();
     t.objective = s.at("objective").number();
