@@ -207,7 +207,8 @@ class SleeveVerdictAccumulator {
 
   /// Frames added so far.
   long frames() const noexcept { return frames_; }
-  const SleeveOutcomeRule<Scalar>& rule() const noexcept { return rule_; }
+  /// The last frame added (a default frame before the first).
+  const SleeveFrame<Scalar>& last_frame() const noexcept { return last_; }
 
   /// The decision from the frames so far (classify_sleeve's rule); Missed with no frames.
   /// Allocation: none. Complexity: O(1).

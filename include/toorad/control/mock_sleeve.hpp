@@ -77,8 +77,6 @@ class MockSleeve {
     reset(model_, data_, X_WT);
     const auto settle_frames = static_cast<long>(std::ceil(options_.trial.settle_time / frame_dt()));
     for (long f = 0; f < settle_frames; ++f) step(model_, data_, X_WT);
-    frames_ = 0;
-    frame_ = SleeveFrame<double>{};
   }
 
   /// One cloth frame: the arm at the frame's end (its capsules, and X_WA, its rigid motion from the
@@ -90,21 +88,20 @@ class MockSleeve {
     set_colliders(model_, data_, arm_);
     step(model_, data_, X_WT);
     axis_.assign_moved(planned_axis_, X_WA);
-    ++frames_;
-    frame_ = read_sleeve_frame(axis_, sleeve_, data_, Vec<double, 3>(X_WT.translation()), time());
-    accumulator_.add(frame_);
+    const double t = static_cast<double>(frames() + 1) * frame_dt();
+    accumulator_.add(read_sleeve_frame(axis_, sleeve_, data_, Vec<double, 3>(X_WT.translation()), t));
   }
 
   /// The cloth's frame length [s].
   double frame_dt() const noexcept { return model_.parameters().frame_dt; }
   /// Cloth frames since start().
-  long frames() const noexcept { return frames_; }
+  long frames() const noexcept { return accumulator_.frames(); }
   /// Time since start() [s] (the settling not counted).
-  double time() const noexcept { return static_cast<double>(frames_) * frame_dt(); }
+  double time() const noexcept { return static_cast<double>(frames()) * frame_dt(); }
   /// The force of the cloth on the tool over the last frame, W [N].
   const Vec<double, 3>& tool_force_W() const noexcept { return data_.tool_force; }
   /// The last frame's signals (zero before the first).
-  const SleeveFrame<double>& last_frame() const noexcept { return frame_; }
+  const SleeveFrame<double>& last_frame() const noexcept { return accumulator_.last_frame(); }
   /// The verdict from the frames since start().
   SleeveVerdict<double> verdict() const noexcept { return accumulator_.verdict(); }
   /// The verdict, the particles and the arm now. Allocation: the positions.
@@ -120,7 +117,6 @@ class MockSleeve {
 
   const MockSleeveOptions& options() const noexcept { return options_; }
   const SleeveMesh<double>& sleeve() const noexcept { return sleeve_; }
-  const ClothModel<double>& model() const noexcept { return model_; }
 
  private:
   static void validate(const SleeveTrialOptions<double>& trial) {
@@ -136,9 +132,7 @@ class MockSleeve {
   ClothData<double> data_;
   ArmAxis<double> planned_axis_, axis_;
   std::array<TaperedCapsule<double>, 3> arm_{};
-  SleeveVerdictAccumulator<double> accumulator_;
-  SleeveFrame<double> frame_;
-  long frames_ = 0;
+  SleeveVerdictAccumulator<double> accumulator_;  ///< the frames since start(), judged
 };
 
 }  // namespace toorad
