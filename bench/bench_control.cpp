@@ -37,7 +37,7 @@ toorad::MockPr2Options mock_options(bool cloth) {
 }
 
 struct Rig {
-  explicit Rig(bool cloth = false) : mock(problem.robot, problem.human, mock_options(cloth)) {}
+  explicit Rig(bool cloth = false) : mock(problem.robot, problem.human, problem.wheelchair, mock_options(cloth)) {}
   toorad::ExecutablePlan plan = toorad::load_plan(TOORAD_TEST_DATA_DIR "/plan-50th-percentile-fast.json");
   toorad::PlannerProblem problem = toorad::planner_problem(toorad::default_profile());
   toorad::MockPr2 mock;

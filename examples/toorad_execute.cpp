@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
   const toorad::PlannerProblem problem = toorad::planner_problem(profile);
   toorad::MockPr2Options mock_options;
   if (args.cloth) mock_options.sleeve = toorad::MockSleeveOptions{};
-  toorad::MockPr2 mock(problem.robot, problem.human, mock_options);
+  toorad::MockPr2 mock(problem.robot, problem.human, problem.wheelchair, mock_options);
   auto executor = std::make_unique<toorad::DressingExecutor>(problem.robot);
   std::vector<std::vector<toorad::TickRecord>> traces;
   const bool keep_traces = !args.trace.empty() || !args.plot.empty();
@@ -164,6 +164,9 @@ int main(int argc, char** argv) {
                   toorad::to_string(r.status), r.duration_s, r.tracking_s, r.goals_reached, r.goal_count,
                   r.peak_force_n, distance, run.cloth ? "  sleeve " : "",
                   run.cloth ? toorad::to_string(run.cloth->verdict.outcome) : "");
+      for (const toorad::ExecutorRecovery& a : r.recoveries)
+        std::printf("    IK failure at goal %d (%.2f s): recovered by %s (joints moved %.2f rad)\n", a.goal, a.t_s,
+                    toorad::to_string(a.by), a.joint_change_rad);
     }
     for (std::size_t i = 0; i < report.subtasks.size() && !args.sleeve_svg.empty(); ++i)
       toorad_examples::write_file(args.sleeve_svg + "/" + sleeve_svg_name(plan, i),

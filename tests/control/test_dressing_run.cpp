@@ -29,7 +29,7 @@ using toorad::test::invalid_argument_message;
 namespace {
 
 struct Setup {
-  MockPr2 mock{control_problem().robot, control_problem().human};
+  MockPr2 mock{control_problem().robot, control_problem().human, control_problem().wheelchair};
   std::unique_ptr<DressingExecutor> executor = std::make_unique<DressingExecutor>(control_problem().robot);
   std::vector<TickRecord> trace;
 

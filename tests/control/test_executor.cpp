@@ -242,6 +242,19 @@ TEST_CASE("control: bad executor options and goals name their field", "[control]
   o.max_stale_ticks = -1;
   CHECK(invalid_argument_message([&] { validate_executor_options(o); }).find("max_stale_ticks = -1") !=
         std::string::npos);
+  o = ExecutorOptions{};
+  o.ik_failures_before_recovery = o.max_ik_failures;
+  CHECK(invalid_argument_message([&] {
+          validate_executor_options(o);
+        }).find("ik_failures_before_recovery = 40: must be >= 1 and < max_ik_failures (40)") != std::string::npos);
+  o = ExecutorOptions{};
+  o.max_recovery_joint_step = 4;
+  CHECK(invalid_argument_message([&] { validate_executor_options(o); }).find("max_recovery_joint_step = 4") !=
+        std::string::npos);
+  o = ExecutorOptions{};
+  o.replan_joint_step = kNaN;
+  CHECK(invalid_argument_message([&] { validate_executor_options(o); }).find("replan_joint_step = nan") !=
+        std::string::npos);
   auto executor = std::make_unique<DressingExecutor>(control_problem().robot);
   const std::vector<Iso3<double>> none;
   CHECK(invalid_argument_message([&] { executor->start(none); }).find("0 goals") != std::string::npos);

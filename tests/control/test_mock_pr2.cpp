@@ -1,7 +1,12 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
+#include <string>
 
+#include <toorad/body/human_model.hpp>
+#include <toorad/body/wheelchair.hpp>
 #include <toorad/control/fault_plan.hpp>
 #include <toorad/control/hardware_component.hpp>
 #include <toorad/control/hardware_interface.hpp>
@@ -11,7 +16,10 @@
 #include <toorad/core/constants.hpp>
 #include <toorad/core/types.hpp>
 #include <toorad/geometry/capsule.hpp>
+#include <toorad/geometry/collision_world.hpp>
+#include <toorad/robot/pr2_ik.hpp>
 #include <toorad/robot/pr2_model.hpp>
+#include <toorad/robot/robot_base_pose.hpp>
 
 #include "control/control_test_support.hpp"
 #include "support/invalid_argument.hpp"
@@ -31,7 +39,7 @@ MockScenario plan_scenario() {
 }
 
 struct Rig {
-  MockPr2 mock{control_problem().robot, control_problem().human};
+  MockPr2 mock{control_problem().robot, control_problem().human, control_problem().wheelchair};
   HardwareComponent hardware{mock};
   State state;
   std::int64_t t = 0;
@@ -55,7 +63,7 @@ struct Rig {
 }  // namespace
 
 TEST_CASE("control: the mock follows the ros2_control lifecycle of its hardware component", "[control]") {
-  MockPr2 mock(control_problem().robot, control_problem().human);
+  MockPr2 mock(control_problem().robot, control_problem().human, control_problem().wheelchair);
   HardwareComponent hardware(mock);
   State s;
   CHECK(hardware.state() == LifecycleState::Unconfigured);
@@ -110,7 +118,7 @@ TEST_CASE("control: a failed callback keeps the state and a failed error handler
 }
 
 TEST_CASE("control: a bad scenario names its field", "[control]") {
-  MockPr2 mock(control_problem().robot, control_problem().human);
+  MockPr2 mock(control_problem().robot, control_problem().human, control_problem().wheelchair);
   MockScenario s = plan_scenario();
   s.arm[3] = 0.5;  // elbow flex above its upper limit 0
   CHECK(invalid_argument_message([&] {
@@ -125,7 +133,7 @@ TEST_CASE("control: a bad scenario names its field", "[control]") {
   MockPr2Options c;
   c.contact_stiffness = 0;
   CHECK(invalid_argument_message([&] {
-          MockPr2(control_problem().robot, control_problem().human, c);
+          MockPr2(control_problem().robot, control_problem().human, control_problem().wheelchair, c);
         }).find("MockPr2Options.contact_stiffness = 0") != std::string::npos);
 }
 
@@ -191,6 +199,106 @@ TEST_CASE("control: the tool pressed into the arm feels the contact spring", "[c
   CHECK(rig.state.ft.force.norm() == Approx(truth.force_n).margin(0.3));
   // The torque is the lever of the electrode about the gripper frame.
   CHECK((rig.state.ft.torque - MockPr2Options{}.p_GS.cross(rig.state.ft.force)).norm() < 1e-12);
+}
+
+namespace {
+
+// The plan's second scenario (the higher start) with the base moved (x, y and the spine, then the
+// arm by IK — the gripper turned about W's y if need be — for what the spine cannot lift) so that
+// the electrode starts at p_W, and the person not presenting the arm.
+MockScenario electrode_at(const Vec<double, 3>& p_W) {
+  const Pr2Model<double>& robot = control_problem().robot;
+  ExecutionOptions settings;
+  MockScenario s = mock_scenario(control_plan().subtasks[1], 1, settings);
+  s.present_duration_s = 0;
+  s.present_distance_m = 1;
+  const Vec<double, 3> p_GS = MockPr2Options{}.p_GS;
+  const Iso3<double> X_WB = base_footprint_pose(s.robot);
+  const Iso3<double> X_WG = X_WB * pr2_tool_pose(robot, pr2_full_config(s.robot[3], s.arm));
+  const Vec<double, 3> shift = p_W - X_WG * p_GS;
+  s.robot[0] += shift.x();
+  s.robot[1] += shift.y();
+  const double spine =
+      std::clamp(s.robot[3] + shift.z(), robot.lower(Pr2LimitSet::Hard)[0], robot.upper(Pr2LimitSet::Hard)[0]);
+  const double rest = shift.z() - (spine - s.robot[3]);
+  s.robot[3] = spine;
+  if (std::abs(rest) < 1e-12) return s;
+  const Iso3<double> X_BW = base_footprint_pose(s.robot).inverse();
+  for (const double tilt : {0.0, -0.5, 0.5, -1.0, 1.0, -1.5}) {
+    Iso3<double> X_WG_new = X_WG;
+    X_WG_new.linear() = Eigen::AngleAxisd(tilt, Vec<double, 3>::UnitY()).toRotationMatrix() * X_WG.linear();
+    X_WG_new.translation() = p_W - X_WG_new.linear() * p_GS;
+    Pr2IkSolutions<double> solutions;
+    pr2_arm_ik(robot, X_BW * X_WG_new, spine, 0.05, solutions);
+    if (solutions.size() > 0) {
+      s.arm = solutions[0];
+      return s;
+    }
+  }
+  FAIL("no arm configuration puts the electrode there");
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("control: the sensors see the whole person and the wheelchair", "[control]") {
+  const HumanModel<double>& human = control_problem().human;
+  REQUIRE(control_problem().wheelchair.has_value());
+  const Wheelchair<double>& chair = *control_problem().wheelchair;
+  struct Target {
+    const char* name;
+    CollisionShape<double> shape;
+    Vec<double, 3> point;  // on the surface, with the outward normal below
+    Vec<double, 3> normal;
+  };
+  // A surface point of a vertical capsule at height z, facing u, and its normal.
+  auto capsule_side = [&](BodyPart part, double z, const Vec<double, 3>& u) {
+    const TaperedCapsule<double>& c = human.rest_capsule(part);
+    const double t = (z - c.p0.z()) / (c.p1.z() - c.p0.z());
+    const Vec<double, 3> p = c.p0 + t * (c.p1 - c.p0) + u * (c.r0 + t * (c.r1 - c.r0));
+    Vec<double, 3> n;
+    const double d = capsule_signed_distance(c, p, &n);
+    return Target{to_string(part), CollisionShape<double>::of(c), Vec<double, 3>(p - d * n), n};
+  };
+  const HumanModel<double>::Capsule& chest = human.rest_capsule(BodyPart::Chest);
+  const HumanModel<double>::Capsule& head = human.rest_capsule(BodyPart::Head);
+  const Side other = control_plan().subtasks[1].subtask.side == Side::Left ? Side::Right : Side::Left;
+  const HumanModel<double>::Capsule& other_arm = human.rest_capsule(arm_parts(other)[0]);
+  const WheelchairPart armrest_part = other == Side::Left ? WheelchairPart::LeftArmrest : WheelchairPart::RightArmrest;
+  const OrientedBox<double>& armrest = chair.box(static_cast<int>(armrest_part));
+  const Vec<double, 3> top =
+      armrest.X_WB.translation() + Vec<double, 3>(0.75 * armrest.half_size.x(), 0, armrest.half_size.z());
+  const Target targets[] = {
+      capsule_side(BodyPart::Chest, 0.75 * chest.p0.z() + 0.25 * chest.p1.z(), Vec<double, 3>::UnitX()),
+      capsule_side(BodyPart::Head, (head.p0.z() + head.p1.z()) / 2, Vec<double, 3>::UnitX()),
+      capsule_side(arm_parts(other)[0], (other_arm.p0.z() + other_arm.p1.z()) / 2,
+                   Vec<double, 3>(0, side_sign(other), 0)),
+      {to_string(armrest_part), CollisionShape<double>::of(armrest), top, Vec<double, 3>::UnitZ()},
+  };
+  for (const Target& target : targets) {
+    for (const double gap : {0.03, 0.012}) {
+      INFO(target.name << " at " << gap << " m");
+      Rig rig(electrode_at(target.point + gap * target.normal));
+      rig.run_to(0.5);
+      const MockTruth& truth = rig.mock.truth();
+      CHECK(std::string(truth.nearest) == target.name);
+      CHECK(truth.distance_m == Approx(shape_signed_distance(target.shape, truth.p_WS)).margin(1e-12));
+      CHECK(truth.distance_m == Approx(gap).margin(1e-6));
+      REQUIRE(rig.state.capacitive.valid);
+      CHECK(rig.state.capacitive.distance_m == Approx(gap).margin(0.003));
+      // The contact spring pushes the tool out along the surface's normal once within its radius.
+      const double expected = 800 * std::max(0.0, MockPr2Options{}.tool_radius_m - gap);
+      CHECK(truth.contact_force_n == Approx(expected).margin(1e-6));
+      if (expected > 0) CHECK((truth.force_W - expected * target.normal).norm() < 1e-6);
+    }
+  }
+  // Without a wheelchair the armrest is not there.
+  MockPr2 no_chair(control_problem().robot, human, std::nullopt);
+  no_chair.set_scenario(electrode_at(targets[3].point + 0.012 * targets[3].normal));
+  HardwareComponent hardware(no_chair);
+  REQUIRE(hardware.configure() == CallbackReturn::Success);
+  CHECK(std::string(no_chair.truth().nearest) != targets[3].name);
+  CHECK(no_chair.truth().contact_force_n == 0);
 }
 
 TEST_CASE("control: the sleeve drags against the tool's motion", "[control]") {

@@ -13,6 +13,7 @@
 #include <toorad/control/dressing_run.hpp>
 #include <toorad/control/executor.hpp>
 #include <toorad/control/fault_plan.hpp>
+#include <toorad/control/hardware_component.hpp>
 #include <toorad/control/mock_pr2.hpp>
 #include <toorad/control/mock_sleeve.hpp>
 #include <toorad/control/person_motion.hpp>
@@ -27,6 +28,7 @@
 #include <toorad/robot/robot_base_pose.hpp>
 
 #include "control/control_test_support.hpp"
+#include "support/alloc_guard.hpp"
 #include "support/invalid_argument.hpp"
 
 using namespace toorad;
@@ -74,7 +76,7 @@ void check_invariants(const SubtaskResult& r, const std::vector<TickRecord>& tra
     if (stale_run >= 3) CHECK(ended);
     if (!t.read_ok) CHECK(ended);
     // No motion before the trigger.
-    if (t.phase == ExecutorPhase::Tracking) triggered = true;
+    if (t.phase == ExecutorPhase::Tracking || t.phase == ExecutorPhase::Reconfiguring) triggered = true;
     if (!triggered && !ended) CHECK(t.command_norm == 0);
     // Zero command after a latched stop (no reset here) but for its retreat.
     if (stopped && !t.retreating) CHECK(t.command_norm == 0);
@@ -109,7 +111,7 @@ TEST_CASE("control: the plan's subtasks become mock scenarios", "[control]") {
 }
 
 TEST_CASE("control: a gently moving person is dressed along the whole plan", "[control]") {
-  MockPr2 mock(control_problem().robot, control_problem().human);
+  MockPr2 mock(control_problem().robot, control_problem().human, control_problem().wheelchair);
   auto executor = std::make_unique<DressingExecutor>(control_problem().robot);
   std::vector<TickRecord> trace;
   for (PersonMotionKind kind :
@@ -130,7 +132,7 @@ TEST_CASE("control: a gently moving person is dressed along the whole plan", "[c
 }
 
 TEST_CASE("control: executing a plan runs every subtask and sums them up", "[control]") {
-  MockPr2 mock(control_problem().robot, control_problem().human);
+  MockPr2 mock(control_problem().robot, control_problem().human, control_problem().wheelchair);
   auto executor = std::make_unique<DressingExecutor>(control_problem().robot);
   ExecutionOptions settings;
   settings.motion.kind = PersonMotionKind::Tremor;
@@ -239,7 +241,7 @@ std::vector<MatrixRun> run_fault_matrix(const MockPr2Options& mock_options, std:
   constexpr std::size_t kThreads = 2;
   ThreadPool pool(static_cast<int>(kThreads));
   pool.run(kThreads, [&](std::size_t thread) {
-    MockPr2 mock(control_problem().robot, control_problem().human, mock_options);
+    MockPr2 mock(control_problem().robot, control_problem().human, control_problem().wheelchair, mock_options);
     auto executor = std::make_unique<DressingExecutor>(control_problem().robot);
     for (std::size_t i = thread; i < runs.size(); i += kThreads) {
       MatrixRun& run = runs[i];
@@ -259,6 +261,7 @@ void check_fault_matrix(const std::vector<MatrixRun>& runs, std::uint64_t seeds)
   std::array<double, kMatrixCases> retreat_m{};
   std::array<std::array<int, 10>, kMatrixCases> reasons{};
   std::array<std::array<int, 3>, kMatrixCases> outcomes{};
+  std::array<std::array<int, 3>, kMatrixCases> recoveries{};  // attempts by RecoveryKind
   for (const MatrixRun& run : runs) {
     const SubtaskResult& r = run.result;
     const Fault& f = run.fault;
@@ -271,6 +274,7 @@ void check_fault_matrix(const std::vector<MatrixRun>& runs, std::uint64_t seeds)
     successes[c] += r.success ? 1 : 0;
     retreats[c] += r.retreat_m > 0 ? 1 : 0;
     retreat_m[c] += r.retreat_m;
+    for (const ExecutorRecovery& a : r.recoveries) ++recoveries[c][static_cast<std::size_t>(a.by)];
     ++reasons[c][static_cast<std::size_t>(r.status)];
     if (run.cloth) {
       const SleeveVerdict<double>& v = *run.cloth;
@@ -326,6 +330,9 @@ void check_fault_matrix(const std::vector<MatrixRun>& runs, std::uint64_t seeds)
     if (retreats[c] > 0)
       line += "; retreated " + std::to_string(retreats[c]) + " (mean " +
               std::to_string(std::lround(1000 * retreat_m[c] / retreats[c])) + " mm)";
+    if (recoveries[c][0] + recoveries[c][1] + recoveries[c][2] > 0)
+      line += "; recoveries: ik_solution " + std::to_string(recoveries[c][0]) + ", replan " +
+              std::to_string(recoveries[c][1]) + ", none " + std::to_string(recoveries[c][2]);
     if (outcomes[c][0] + outcomes[c][1] + outcomes[c][2] > 0)
       line += "; sleeve success " + std::to_string(outcomes[c][0]) + ", caught " + std::to_string(outcomes[c][1]) +
               ", missed " + std::to_string(outcomes[c][2]);
@@ -346,6 +353,91 @@ std::uint64_t matrix_seeds(std::uint64_t fallback) {
 }
 
 }  // namespace
+
+TEST_CASE("control: a step that takes a goal out of reach is recovered and never skipped", "[control]") {
+  // The fault matrix's step case whose 7.5° step drives the shoulder pan and lift to their limits
+  // at goal 9 of 20 (an ik_failure stop without recovery).
+  const MatrixRun setup = matrix_setup(kMatrixCases - 1, 11);
+  const ExecutableSubtask& p = control_plan().subtasks[static_cast<std::size_t>(setup.subtask)];
+  MockPr2 mock(control_problem().robot, control_problem().human, control_problem().wheelchair);
+  struct Case {
+    bool solutions, replan;
+    RecoveryKind first;
+  };
+  for (const Case& c : {Case{true, true, RecoveryKind::IkSolution}, Case{false, true, RecoveryKind::Replan},
+                        Case{false, false, RecoveryKind::None}}) {
+    INFO("recover with IK solutions " << c.solutions << ", with a re-plan " << c.replan);
+    ExecutorOptions options;
+    options.recover_with_ik_solutions = c.solutions;
+    options.recover_with_replan = c.replan;
+    auto executor = std::make_unique<DressingExecutor>(control_problem().robot, options);
+    std::vector<TickRecord> trace;
+    const SubtaskResult r = execute_subtask(mock, *executor, p, setup.subtask, setup.settings, &trace);
+    check_invariants(r, trace, options);
+    if (!c.solutions && !c.replan) {
+      CHECK(r.status == ExecutorStatus::IkFailure);
+      CHECK(r.goals_reached < r.goal_count);
+      CHECK(r.recoveries.empty());
+      continue;
+    }
+    CHECK(r.success);
+    CHECK(r.goals_reached == r.goal_count);
+    REQUIRE_FALSE(r.recoveries.empty());
+    CHECK(r.recoveries.front().by == c.first);
+    int previous_goal = -1;
+    for (const ExecutorRecovery& a : r.recoveries) {
+      CHECK(a.by != RecoveryKind::None);
+      CHECK(a.goal >= previous_goal);
+      CHECK(a.joint_change_rad > 0);
+      CHECK(a.joint_change_rad <= options.max_recovery_joint_step + 1e-12);
+      CHECK((a.by == RecoveryKind::Replan) == (a.replanned_goals > 0));
+      previous_goal = a.goal;
+    }
+    // The reconfiguration: at the joint speed limit at most, clear of the person all the way.
+    int reconfiguring = 0;
+    for (const TickRecord& t : trace) {
+      if (t.phase != ExecutorPhase::Reconfiguring) continue;
+      ++reconfiguring;
+      CHECK(t.command_norm <= options.joint_speed_limit + 1e-12);
+      CHECK(t.true_distance_m > MockPr2Options{}.tool_radius_m);
+    }
+    CHECK(reconfiguring > 0);
+  }
+}
+
+TEST_CASE("control: a recovery allocates nothing in the loop", "[control][alloc]") {
+  const MatrixRun setup = matrix_setup(kMatrixCases - 1, 11);
+  const ExecutableSubtask& p = control_plan().subtasks[static_cast<std::size_t>(setup.subtask)];
+  MockPr2 mock(control_problem().robot, control_problem().human, control_problem().wheelchair);
+  ExecutorOptions options;
+  options.recover_with_ik_solutions = false;  // the re-plan: the layered graph's search included
+  auto executor = std::make_unique<DressingExecutor>(control_problem().robot, options);
+  mock.set_scenario(mock_scenario(p, setup.subtask, setup.settings));
+  executor->start(gripper_goals_in_base(p), p.joint_path);
+  RunOptions run = setup.settings.run;
+  run.seed = detail::subtask_stream_seed(setup.settings.seed, setup.subtask, 101);  // execute_subtask's
+  run.clock_faults = setup.settings.faults;
+  long allocations = -1;
+  SubtaskResult r;
+  {
+    toorad::test::AllocScope scope;
+    HardwareComponent hardware(mock);
+    r = run_subtask(hardware, *executor, run, nullptr, &mock);
+    allocations = scope.count();
+  }
+  // What one allocation of the report's list of recoveries (after the loop) counts in this build.
+  long list = -1;
+  {
+    toorad::test::AllocScope scope;
+    std::vector<ExecutorRecovery> recoveries;
+    recoveries.reserve(2);
+    list = scope.count();
+  }
+  CHECK(r.success);
+  REQUIRE_FALSE(r.recoveries.empty());
+  CHECK(r.recoveries.front().by == RecoveryKind::Replan);
+  CHECK(allocations == list);
+}
 
 TEST_CASE("control: the fault matrix keeps every safety invariant", "[control][faults]") {
 #ifdef NDEBUG

@@ -69,3 +69,22 @@ TEST_CASE("geometry: shapes_within agrees with the exact distances for every pai
   CHECK(first_collision(world,
                         CollisionShape<double>::of(TaperedCapsule<double>{V3(3, 3, 3), V3(3, 3, 3), 0.1, 0.1})) == -1);
 }
+
+TEST_CASE("geometry: shape_signed_distance is each kind's own signed distance", "[geometry]") {
+  Rng rng(68);
+  const auto capsule = CollisionShape<double>::of(TaperedCapsule<double>{V3(0, 0, 0), V3(0, 0, 0.4), 0.1, 0.05});
+  const auto box = CollisionShape<double>::of(make_axis_aligned_box(V3(1, 0, 0), V3(0.2, 0.4, 0.6)));
+  const auto cylinder = CollisionShape<double>::of(make_cylinder(V3(0, 1, 0), V3(0, 1, 0), 0.3, 0.05));
+  for (int trial = 0; trial < 200; ++trial) {
+    const V3 p(rng.uniform(-1, 2), rng.uniform(-1, 2), rng.uniform(-1, 1));
+    V3 g, g_own;
+    CHECK(shape_signed_distance(capsule, p, &g) == capsule_signed_distance(capsule.capsule, p, &g_own));
+    CHECK(g == g_own);
+    CHECK(shape_signed_distance(box, p, &g) == box_signed_distance(box.box, p, &g_own));
+    CHECK(g == g_own);
+    CHECK(shape_signed_distance(cylinder, p, &g) == cylinder_signed_distance(cylinder.cylinder, p, &g_own));
+    CHECK(g == g_own);
+  }
+  // Inside is negative: the box's centre is half its smallest size deep.
+  CHECK(shape_signed_distance(box, V3(1, 0, 0)) == Approx(-0.1));
+}

@@ -103,6 +103,27 @@ TEST_CASE("io: the execution report sums the subtasks", "[io]") {
   CHECK(none["min_distance_m"].is_null());
   CHECK_FALSE(j.contains("arms_dressed"));
   CHECK_FALSE(j["subtasks"][0].contains("cloth"));
+  CHECK(j["subtasks"][0]["recoveries"].empty());
+}
+
+TEST_CASE("io: the report lists every recovery from an IK failure", "[io]") {
+  SubtaskResult r;
+  r.success = true;
+  r.status = ExecutorStatus::Completed;
+  r.recoveries = {{8.2, 9, RecoveryKind::IkSolution, 0.61, 0},
+                  {11.5, 12, RecoveryKind::Replan, 0.96, 8},
+                  {12.0, 13, RecoveryKind::None, 0, 0}};
+  const nlohmann::ordered_json j = write_execution_report(
+      summarize_execution({{{Side::Left, SubtaskKind::WholeArm}, r, std::nullopt}}), {"p", "step", 11});
+  const nlohmann::ordered_json& list = j["subtasks"][0]["recoveries"];
+  REQUIRE(list.size() == 3);
+  CHECK(list[0]["t_s"] == 8.2);
+  CHECK(list[0]["goal"] == 9);
+  CHECK(list[0]["recovered_by"] == "ik_solution");
+  CHECK(list[0]["joint_change_rad"] == 0.61);
+  CHECK(list[1]["recovered_by"] == "replan");
+  CHECK(list[1]["replanned_goals"] == 8);
+  CHECK(list[2]["recovered_by"] == "none");
 }
 
 TEST_CASE("io: with the cloth in the loop the report says each sleeve's verdict and the arms dressed", "[io][cloth]") {
@@ -138,6 +159,8 @@ TEST_CASE("io: the trace CSV has one row per tick under its header", "[io]") {
   trace[1].t_s = 0.05;
   trace[1].capacitive_valid = true;
   trace[1].capacitive_m = 0.05;
+  trace[2].nearest = "left_armrest";
+  trace[2].phase = ExecutorPhase::Reconfiguring;
   std::ostringstream out;
   write_trace_csv(out, {Side::Right, SubtaskKind::Forearm}, trace);
   const std::string text = out.str();
@@ -151,4 +174,6 @@ TEST_CASE("io: the trace CSV has one row per tick under its header", "[io]") {
     CHECK(line.rfind("right_forearm,", 0) == 0);
   }
   CHECK(text.find(",0.05,") != std::string::npos);
+  CHECK(text.find(",reconfiguring,") != std::string::npos);
+  CHECK(text.substr(text.size() - 14) == ",left_armrest\n");
 }

@@ -53,12 +53,13 @@ struct TickRecord {
   double capacitive_m = kNaN;  ///< reading (NaN if invalid)
   bool ft_valid = false;
   double force_n = kNaN;                                 ///< |F| read (NaN if invalid)
-  double true_distance_m = kNaN;                         ///< electrode → arm surface, ground truth (NaN: none)
+  double true_distance_m = kNaN;                         ///< electrode → nearest surface, ground truth (NaN: none)
   double true_force_n = kNaN;                            ///< |F| on the tool, ground truth (NaN: none)
   double command_norm = 0;                               ///< max |joint velocity| commanded [rad/s]
   Vec<double, 3> p_WS = Vec<double, 3>::Constant(kNaN);  ///< electrode in W (ground truth; NaN: none)
   double cloth_force_n = kNaN;   ///< |F| of a simulated sleeve on the tool (ground truth; NaN: none)
   double rim_progress_m = kNaN;  ///< the sleeve's opening along the arm (ground truth; NaN: none)
+  const char* nearest = "";      ///< the part of the nearest surface (ground truth; "": none)
 };
 
 /// The outcome of one subtask.
@@ -75,12 +76,13 @@ struct SubtaskResult {
   int max_consecutive_ticks_over_limit = 0;
   double min_distance_m = kNaN;  ///< smallest / largest valid capacitive reading while tracking
   double max_distance_m = kNaN;
-  double min_true_distance_m = kNaN;  ///< electrode → arm surface while tracking (ground truth)
+  double min_true_distance_m = kNaN;  ///< electrode → nearest surface while tracking (ground truth)
   int ticks = 0;
   int goals_reached = 0;
   int goal_count = 0;
-  double path_m = 0;     ///< electrode path length (ground truth; NaN without one)
-  double retreat_m = 0;  ///< how far the gripper was commanded to back away after the stop
+  double path_m = 0;                         ///< electrode path length (ground truth; NaN without one)
+  double retreat_m = 0;                      ///< how far the gripper was commanded to back away after the stop
+  std::vector<ExecutorRecovery> recoveries;  ///< the executor's recovery attempts, in order
 };
 
 /// Runs the subtask the executor's goals describe on `hardware` (unconfigured, set up for the
@@ -131,8 +133,9 @@ inline SubtaskResult run_subtask(HardwareComponent& hardware, DressingExecutor& 
     record.read_ok = read == ReturnType::Ok;
     ExecutorTick tick;
     if (read != ReturnType::Ok) {
-      const bool was_running =
-          executor.phase() == ExecutorPhase::WaitingForTrigger || executor.phase() == ExecutorPhase::Tracking;
+      const bool was_running = executor.phase() == ExecutorPhase::WaitingForTrigger ||
+                               executor.phase() == ExecutorPhase::Tracking ||
+                               executor.phase() == ExecutorPhase::Reconfiguring;
       executor.stop(ExecutorStatus::HardwareError);
       command.arm_velocity.setZero();
       tick.phase = executor.phase();
@@ -175,6 +178,7 @@ inline SubtaskResult run_subtask(HardwareComponent& hardware, DressingExecutor& 
     record.p_WS = g.p_WS;
     record.cloth_force_n = g.cloth_force_n;
     record.rim_progress_m = g.rim_progress_m;
+    record.nearest = g.nearest;
     if (trace) trace->push_back(record);
 
     // The ticks after the end only watch the hold: they count toward the force limit, not the rest.
@@ -207,6 +211,8 @@ inline SubtaskResult run_subtask(HardwareComponent& hardware, DressingExecutor& 
   report.tracking_s = std::isnan(report.trigger_s) ? 0 : report.duration_s - report.trigger_s;
   report.path_m = truth ? truth->ground_truth().path_travelled_m : kNaN;
   report.retreat_m = executor.retreat_m();
+  if (executor.recovery_count() > 0) report.recoveries.reserve(static_cast<std::size_t>(executor.recovery_count()));
+  for (int i = 0; i < executor.recovery_count(); ++i) report.recoveries.push_back(executor.recovery(i));
   if (!truth) report.peak_true_force_n = kNaN;
   if (hardware_error) {
     hardware.error();  // as ros2_control does after a read/write Error

@@ -24,6 +24,27 @@
 ///  Never blind: with the capacitive reading invalid the arm holds (no planar motion, no approach)
 ///  and, after capacitive_timeout_ticks, stops.
 ///
+/// Recovery from an IK failure: when the person's motion takes the current goal out of the arm's
+/// reach from its configuration (a joint at its limit: no step of the tracking has an IK solution
+/// near the current joints), after ik_failures_before_recovery failed ticks the executor looks for
+/// another way to the goal — the goal at the servo's height (its planar position in G, the tool's
+/// current distance along G's z, its orientation):
+///  1. the goal's other IK solutions (the whole upper-arm roll sweep) within
+///     max_recovery_joint_step of the current joints: the nearest one;
+///  2. else (or when that goal fails again) a local re-plan: the layered IK graph of the remaining
+///     goals (up to kReplanLayers) at the servo's height from where the arm is — layer 0's nodes
+///     within max_recovery_joint_step of the current joints, consecutive nodes within
+///     replan_joint_step of each other (TOORAD's path rule), each node valued by its margin to the
+///     joint limits — whose best path gives the first goal's solution and the upper-arm rolls the
+///     tracking then steers to.
+/// Either way the arm moves to the chosen solution in joint space at the joint speed limit
+/// ("reconfiguring"), supervised as tracking is (force, stale data, run-stop; holding while the
+/// capacitive reading is invalid), and aborted if the reading falls below half the distance target
+/// or the move outlasts twice its time at the speed limit; then tracking resumes. Each goal gets
+/// each kind of recovery at most once; every attempt is recorded (recoveries(): when, which goal,
+/// by what, how far the joints moved), including one that found nothing, after which the failure
+/// count goes on to max_ik_failures and the IkFailure stop. No goal is ever skipped.
+///
 /// Retreat: after a force stop or a lost capacitive reading the gripper backs away, as a careful
 /// caregiver would, before it holds: along the reverse of its last commanded step, with any
 /// component toward the arm (G's −z) removed (straight along +z if it had not moved), orientation
@@ -44,6 +65,7 @@
 #include "toorad/control/hardware_interface.hpp"
 #include "toorad/core/check.hpp"
 #include "toorad/core/constants.hpp"
+#include "toorad/ik_graph/layered_graph.hpp"
 #include "toorad/robot/pr2_ik.hpp"
 #include "toorad/robot/pr2_model.hpp"
 
@@ -90,7 +112,7 @@ constexpr const char* to_string(ExecutorStatus r) noexcept {
 }
 
 /// Where the executor is.
-enum class ExecutorPhase { Idle, WaitingForTrigger, Tracking, Stopped, Done };
+enum class ExecutorPhase { Idle, WaitingForTrigger, Tracking, Reconfiguring, Stopped, Done };
 
 constexpr const char* to_string(ExecutorPhase p) noexcept {
   switch (p) {
@@ -100,6 +122,8 @@ constexpr const char* to_string(ExecutorPhase p) noexcept {
       return "waiting";
     case ExecutorPhase::Tracking:
       return "tracking";
+    case ExecutorPhase::Reconfiguring:
+      return "reconfiguring";
     case ExecutorPhase::Stopped:
       return "stopped";
     case ExecutorPhase::Done:
@@ -107,6 +131,35 @@ constexpr const char* to_string(ExecutorPhase p) noexcept {
   }
   return "?";
 }
+
+/// How the executor got past an IK failure (see the file comment).
+enum class RecoveryKind {
+  IkSolution,  ///< another IK solution of the goal near the current joints
+  Replan,      ///< a local re-plan of the remaining goals from the current joints
+  None,        ///< neither found a way: the failure count goes on
+};
+
+/// "ik_solution", "replan" or "none".
+constexpr const char* to_string(RecoveryKind k) noexcept {
+  switch (k) {
+    case RecoveryKind::IkSolution:
+      return "ik_solution";
+    case RecoveryKind::Replan:
+      return "replan";
+    case RecoveryKind::None:
+      return "none";
+  }
+  return "?";
+}
+
+/// One attempt to get past an IK failure.
+struct ExecutorRecovery {
+  double t_s = 0;                        ///< when (the tick's time) [s]
+  int goal = 0;                          ///< the goal the arm could not reach
+  RecoveryKind by = RecoveryKind::None;  ///< what got past it
+  double joint_change_rad = 0;           ///< the largest joint change of the reconfiguration [rad]
+  int replanned_goals = 0;               ///< goals the re-plan's path reaches (Replan only)
+};
 
 /// The controller's parameters (defaults: the authors' executor and toorad's safety limits, docs/control.md).
 struct ExecutorOptions {
@@ -123,7 +176,18 @@ struct ExecutorOptions {
   int max_stale_ticks = 2;              ///< stop when data is stale for more ticks than this
   int capacitive_timeout_ticks = 40;    ///< stop after this many ticks without a valid reading
   int max_ik_failures = 40;             ///< stop after this many consecutive IK failures
-  double goal_tolerance_m = 0.02;       ///< planar error to count a goal as reached [m]
+  /// Recover (file comment) after this many consecutive IK failures: a quarter second, longer
+  /// than the one-tick failures of a step that the next tick's smaller error resolves.
+  int ik_failures_before_recovery = 5;
+  bool recover_with_ik_solutions = true;  ///< recovery 1: the goal's other IK solutions
+  bool recover_with_replan = true;        ///< recovery 2: a local re-plan of the remaining goals
+  /// The largest joint change a recovery's reconfiguration may make: 60°, three seconds at the
+  /// joint speed limit [rad].
+  double max_recovery_joint_step = 60 * kPi / 180;
+  /// The re-plan's rule between the solutions of consecutive goals: TOORAD's 40° on every joint
+  /// but the continuous ones, as the plan's paths were built [rad].
+  double replan_joint_step = 40 * kPi / 180;
+  double goal_tolerance_m = 0.02;  ///< planar error to count a goal as reached [m]
   double goal_tolerance_rad = 5 * kPi / 180;
   double joint_speed_limit = 20 * kPi / 180;  ///< per joint [rad/s] (the authors' ≤ 20°/s)
   double max_joint_step = 0.5;  ///< IK solutions farther than this from the current joints are refused [rad]
@@ -168,6 +232,13 @@ inline void validate_executor_options(const ExecutorOptions& o) {
   TOORAD_CHECK(o.capacitive_timeout_ticks >= 1,
                "ExecutorOptions.capacitive_timeout_ticks = ", o.capacitive_timeout_ticks, ": must be >= 1");
   TOORAD_CHECK(o.max_ik_failures >= 1, "ExecutorOptions.max_ik_failures = ", o.max_ik_failures, ": must be >= 1");
+  TOORAD_CHECK(o.ik_failures_before_recovery >= 1 && o.ik_failures_before_recovery < o.max_ik_failures,
+               "ExecutorOptions.ik_failures_before_recovery = ", o.ik_failures_before_recovery,
+               ": must be >= 1 and < max_ik_failures (", o.max_ik_failures, ")");
+  check_positive(owner, "max_recovery_joint_step", o.max_recovery_joint_step);
+  check_positive(owner, "replan_joint_step", o.replan_joint_step);
+  TOORAD_CHECK(o.max_recovery_joint_step <= kPi,
+               "ExecutorOptions.max_recovery_joint_step = ", o.max_recovery_joint_step, ": must be <= pi");
 }
 
 /// What one tick did (for traces and tests).
@@ -188,11 +259,19 @@ struct ExecutorTick {
 class DressingExecutor {
  public:
   static constexpr int kMaxGoals = 128;
+  /// The local re-plan's horizon (goals) and nodes kept per goal (evenly over the roll sweep).
+  static constexpr int kReplanLayers = 32;
+  static constexpr int kReplanNodes = 256;
 
   /// @throws InvalidArgument from validate_executor_options.
+  /// Allocation: the re-plan's workspace (kReplanLayers × kReplanNodes joint vectors, ~460 KB).
   explicit DressingExecutor(const Pr2Model<double>& robot, const ExecutorOptions& options = {})
       : robot_(robot), options_(options) {
     validate_executor_options(options);
+    replan_nodes_.resize(static_cast<std::size_t>(kReplanLayers * kReplanNodes));
+    replan_ws_.reserve(kReplanLayers, static_cast<std::size_t>(kReplanLayers * kReplanNodes));
+    for (int i = 0; i < 7; ++i)
+      arm_continuous_[static_cast<std::size_t>(i)] = robot_.continuous()[static_cast<std::size_t>(i + 1)];
   }
 
   const ExecutorOptions& options() const noexcept { return options_; }
@@ -230,6 +309,8 @@ class DressingExecutor {
     have_sample_ = false;
     resuming_ = false;
     retreat_left_m_ = retreat_done_m_ = 0;
+    recovery_count_ = 0;
+    ik_solution_goal_ = replan_goal_ = -1;
     last_ft_stamp_ = last_capacitive_stamp_ = Time{std::numeric_limits<std::int64_t>::min()};
   }
 
@@ -251,6 +332,9 @@ class DressingExecutor {
   bool retreating() const noexcept { return phase_ == ExecutorPhase::Stopped && retreat_left_m_ > 0; }
   /// How far the retreat of this subtask has commanded the gripper [m].
   double retreat_m() const noexcept { return retreat_done_m_; }
+  /// The recovery attempts of this subtask, in order (see the file comment).
+  int recovery_count() const noexcept { return recovery_count_; }
+  const ExecutorRecovery& recovery(int i) const noexcept { return recoveries_[static_cast<std::size_t>(i)]; }
   /// The most ticks a retreat lasts: twice those at the speed limit (the joint speed limit may
   /// slow it), plus one.
   int max_retreat_ticks() const noexcept {
@@ -274,11 +358,14 @@ class DressingExecutor {
     retreat_left_m_ = 0;
   }
 
-  /// One control tick: reads `state`, writes `command` (zero unless tracking).
+  /// One control tick: reads `state`, writes `command` (zero unless tracking, reconfiguring or
+  /// retreating).
   /// Allocation: none. Complexity: one FK and the closed-form IK at up to six upper-arm rolls
   /// (≤ 8 solutions each); the ±0.2 rad roll scan and the full sweep (~47 rolls) only when those
-  /// find no solution close to the current joints.
-  ExecutorTick update(Time, Duration, const State& state, Command& command) noexcept {
+  /// find no solution close to the current joints; a recovery adds at most one sweep (recovery 1)
+  /// or kReplanLayers sweeps and the layered graph's search (recovery 2, ~kReplanLayers ×
+  /// kReplanNodes² joint comparisons at most), each at most once per goal.
+  ExecutorTick update(Time now, Duration, const State& state, Command& command) noexcept {
     ExecutorTick tick;
     command.arm_velocity.setZero();
     tick.force_n = state.ft.valid ? state.ft.force.norm() : kNaN;
@@ -336,6 +423,7 @@ class DressingExecutor {
     const Vec<double, 8>& q = state.position;
     const Iso3<double> X_BG = pr2_tool_pose(robot_, q);
     const Mat<double, 3, 3> R_BG = X_BG.linear();
+    if (phase_ == ExecutorPhase::Reconfiguring) return reconfigure(state, X_BG, command, tick);
     Vec<double, 3> e;
     double angle = 0;
     Eigen::AngleAxisd rotation_error;
@@ -355,6 +443,7 @@ class DressingExecutor {
       }
       e_prev_.setZero();
     }
+    const Vec<double, 3> e_goal = e;  // the whole planar error (a recovery aims at the goal itself)
     const double norm = e.norm();
     if (norm > options_.max_step_m) e *= options_.max_step_m / norm;
     Vec<double, 3> step = options_.kp * e + options_.kd * (e - e_prev_);
@@ -370,32 +459,145 @@ class DressingExecutor {
     if (angle > 1e-12) X_target.linear() = R_BG * Eigen::AngleAxisd(turn, rotation_error.axis()).toRotationMatrix();
     // The whole step; if the arm cannot make it (a joint at its limit), the planar part alone,
     // then the distance part alone (the planar part never moves toward the arm; the distance part
-    // exactly as the whole step would).
+    // exactly as the whole step would). A tick that can make only the distance part makes no
+    // progress toward the goal: it counts as an IK failure (a stall ends in a recovery or a stop,
+    // never in the time budget), though the servo's step is still taken.
     const Vec<double, 3> attempts[3] = {step, Vec<double, 3>(step.x(), step.y(), 0), Vec<double, 3>(0, 0, step.z())};
     Vec<double, 7> q_next;
-    bool reachable = false;
-    for (const Vec<double, 3>& attempt : attempts) {
-      X_target.translation() = X_BG.translation() + R_BG * attempt;
-      if ((reachable = choose_ik(X_target, q, q_next))) {
-        step = attempt;
-        break;
-      }
+    int made = -1;  // the attempt made (−1: none)
+    for (int k = 0; k < 3 && made < 0; ++k) {
+      X_target.translation() = X_BG.translation() + R_BG * attempts[k];
+      if (choose_ik(X_target, q, q_next)) made = k;
     }
-    if (!reachable) {
+    if (made == 0 || made == 1) {
+      ik_failures_ = 0;
+    } else {
       tick.ik_failed = true;
-      if (++ik_failures_ >= options_.max_ik_failures) {
+      ++ik_failures_;
+      if (ik_failures_ >= options_.ik_failures_before_recovery && recover(now, X_BG, e_goal, q)) return finish(tick);
+      if (ik_failures_ >= options_.max_ik_failures) {
         stop(ExecutorStatus::IkFailure);
         tick.stopped_this_tick = true;
+        return finish(tick);
       }
-      return finish(tick);
+      if (made < 0) return finish(tick);
     }
-    ik_failures_ = 0;
-    tick.step_G = step / command_joints(q_next, q, command);
+    tick.step_G = attempts[made] / command_joints(q_next, q, command);
     last_step_G_ = tick.step_G;
     return finish(tick);
   }
 
  private:
+  /// The recoveries of the file comment for the current goal, in order, each at most once per
+  /// goal; records the attempt. True when the arm is to reconfigure (phase Reconfiguring).
+  bool recover(Time now, const Iso3<double>& X_BG, const Vec<double, 3>& e_goal, const Vec<double, 8>& q) noexcept {
+    const bool try_solutions = options_.recover_with_ik_solutions && ik_solution_goal_ != goal_;
+    const bool try_replan = options_.recover_with_replan && replan_goal_ != goal_;
+    if (!try_solutions && !try_replan) return false;
+    ExecutorRecovery attempt;
+    attempt.t_s = now.seconds();
+    attempt.goal = goal_;
+    // The goals at the servo's height: shifted along the tool's z as far as the tool now is from
+    // the current goal's plane.
+    const Iso3<double>& goal = goals_[static_cast<std::size_t>(goal_)];
+    const Vec<double, 3> shift_B =
+        X_BG.translation() + X_BG.linear() * e_goal - goal.translation();  // along G's z only
+    Vec<double, 7> target = q.tail<7>();
+    if (try_solutions) {
+      ik_solution_goal_ = goal_;
+      Iso3<double> X = goal;
+      X.translation() += shift_B;
+      solutions_.clear();
+      pr2_arm_ik(robot_, X, q[0], options_.ik_free_step, solutions_);
+      double best = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < solutions_.size(); ++k) {
+        const double step = joint_step(solutions_[k], q);
+        if (step <= options_.max_recovery_joint_step && step < best) {
+          best = step;
+          target = solutions_[k];
+        }
+      }
+      if (best <= options_.max_recovery_joint_step) attempt.by = RecoveryKind::IkSolution;
+    }
+    if (attempt.by == RecoveryKind::None && try_replan) {
+      replan_goal_ = goal_;
+      attempt.replanned_goals = replan(shift_B, q, target);
+      if (attempt.replanned_goals > 0) attempt.by = RecoveryKind::Replan;
+    }
+    if (attempt.by != RecoveryKind::None) {
+      attempt.joint_change_rad = joint_step(target, q);
+      reconfiguration_target_ = target;
+      reconfiguration_ticks_left_ = static_cast<int>(std::ceil(2 * options_.max_recovery_joint_step /
+                                                               options_.joint_speed_limit * options_.rate_hz)) +
+                                    1;
+      phase_ = ExecutorPhase::Reconfiguring;
+    }
+    if (recovery_count_ < static_cast<int>(recoveries_.size()))
+      recoveries_[static_cast<std::size_t>(recovery_count_++)] = attempt;
+    return attempt.by != RecoveryKind::None;
+  }
+
+  /// Recovery 2: the best path of the layered IK graph over the remaining goals (up to
+  /// kReplanLayers) shifted by shift_B, from the current joints (see the file comment). Writes the
+  /// first goal's solution to `first` and steers the tracking to the path's upper-arm rolls;
+  /// returns the goals the path reaches (0: none within reach of the current joints).
+  int replan(const Vec<double, 3>& shift_B, const Vec<double, 8>& q, Vec<double, 7>& first) noexcept {
+    const int layers = std::min(kReplanLayers, goal_count_ - goal_);
+    for (int l = 0; l < layers; ++l) {
+      Iso3<double> X = goals_[static_cast<std::size_t>(goal_ + l)];
+      X.translation() += shift_B;
+      solutions_.clear();
+      pr2_arm_ik(robot_, X, q[0], options_.ik_free_step, solutions_);
+      const int n = solutions_.size();
+      const int stride = (n + kReplanNodes - 1) / kReplanNodes;  // ≥ 1 when n > 0
+      int kept = 0;
+      for (int k = 0; k < n && kept < kReplanNodes; k += stride)
+        replan_nodes_[static_cast<std::size_t>(l * kReplanNodes + kept++)] = solutions_[k];
+      replan_count_[static_cast<std::size_t>(l)] = kept;
+    }
+    auto node = [&](int l, int i) -> const Vec<double, 7>& {
+      return replan_nodes_[static_cast<std::size_t>(l * kReplanNodes + i)];
+    };
+    const double bound = options_.max_recovery_joint_step;
+    const LayeredPathSummary path = best_layered_path(
+        layers, [&](int l) { return replan_count_[static_cast<std::size_t>(l)]; },
+        [&](int l, int i) {
+          if (l == 0 && !(joint_step(node(0, i), q) <= bound)) return kNaN;
+          return std::min(limit_margin(node(l, i)), kComfortMargin);
+        },
+        [&](int l, int i, int j) {
+          return joint_step_within(node(l, i), node(l + 1, j), arm_continuous_, options_.replan_joint_step);
+        },
+        replan_ws_);
+    if (path.depth == 0) return 0;
+    first = node(0, replan_ws_.path()[0]);
+    for (int l = 0; l < path.depth; ++l)
+      planned_roll_[static_cast<std::size_t>(goal_ + l)] = node(l, replan_ws_.path()[static_cast<std::size_t>(l)])[2];
+    has_plan_ = true;
+    return path.depth;
+  }
+
+  /// One reconfiguring tick: a joint-space step toward the recovery's solution at the joint speed
+  /// limit, or back to tracking once there (or when the move must end: the reading below half the
+  /// distance target, or out of time).
+  ExecutorTick& reconfigure(const State& state, const Iso3<double>& X_BG, Command& command,
+                            ExecutorTick& tick) noexcept {
+    const Vec<double, 8>& q = state.position;
+    const Vec<double, 7> dq = arm_change(reconfiguration_target_, q);
+    if (dq.cwiseAbs().maxCoeff() < kReconfiguredRad || state.capacitive.distance_m < 0.5 * options_.distance_target_m ||
+        --reconfiguration_ticks_left_ < 0) {
+      phase_ = ExecutorPhase::Tracking;
+      e_prev_.setZero();
+      return finish(tick);
+    }
+    const Vec<double, 7> q_next = q.tail<7>() + dq;
+    const double scale = command_joints(q_next, q, command);
+    const Vec<double, 8> q_step = pr2_full_config(q[0], Vec<double, 7>(q.tail<7>() + dq / scale));
+    tick.step_G = X_BG.linear().transpose() * (pr2_tool_pose(robot_, q_step).translation() - X_BG.translation());
+    last_step_G_ = tick.step_G;
+    return finish(tick);
+  }
+
   /// Arms the retreat after the stop just latched (see the file comment); the force read now is
   /// the first reference. Nothing happens if retreat is disabled.
   void begin_retreat(const State& state) noexcept {
@@ -572,7 +774,8 @@ class DressingExecutor {
   static constexpr double kRollStep = 0.025;  ///< [rad]: up to ±0.2 rad around the held roll
   /// Margins to the joint limits above this fraction of the range count the same (see choose_ik).
   static constexpr double kComfortMargin = 0.05;
-  static constexpr double kPlanRollWeight = 1;  ///< per roll range of distance from the plan's roll
+  static constexpr double kPlanRollWeight = 1;      ///< per roll range of distance from the plan's roll
+  static constexpr double kReconfiguredRad = 1e-3;  ///< a reconfiguration ends this close to its target [rad]
 
   Pr2Model<double> robot_;
   ExecutorOptions options_;
@@ -594,6 +797,16 @@ class DressingExecutor {
   std::uint64_t last_sequence_ = 0;
   Time last_ft_stamp_, last_capacitive_stamp_;
   Pr2IkSolutions<double> solutions_;
+  std::array<bool, 7> arm_continuous_{};
+  // Recovery (see the file comment).
+  std::array<ExecutorRecovery, 2 * kMaxGoals> recoveries_{};
+  int recovery_count_ = 0;
+  int ik_solution_goal_ = -1, replan_goal_ = -1;  ///< the goal each recovery was last tried for
+  Vec<double, 7> reconfiguration_target_ = Vec<double, 7>::Zero();
+  int reconfiguration_ticks_left_ = 0;
+  std::vector<Vec<double, 7>> replan_nodes_;  ///< layer l's nodes at [l·kReplanNodes, …)
+  std::array<int, kReplanLayers> replan_count_{};
+  LayeredGraphWorkspace<double> replan_ws_;
 };
 
 }  // namespace toorad

@@ -203,12 +203,13 @@ class SystemInterface {
 /// What a simulation knows beyond what read() reports, for traces and reports (a mock's ground
 /// truth; real hardware has none). Values of the latest read().
 struct GroundTruth {
-  double distance_m = kNaN;                              ///< sensor → nearest arm surface [m]
-  double force_n = kNaN;                                 ///< |F| on the tool [N]
+  double distance_m = kNaN;  ///< sensor → nearest surface (the person's or the wheelchair's) [m]
+  double force_n = kNaN;     ///< |F| on the tool [N]
   Vec<double, 3> p_WS = Vec<double, 3>::Constant(kNaN);  ///< the sensor in W [m]
   double path_travelled_m = kNaN;                        ///< the sensor's path since activation [m]
   double cloth_force_n = kNaN;   ///< |F| of a simulated sleeve on the tool (part of force_n; NaN: none) [N]
   double rim_progress_m = kNaN;  ///< the sleeve's opening along the arm from the fist's tip (NaN: none) [m]
+  const char* nearest = "";      ///< the part that nearest surface belongs to ("": not known)
 };
 
 /// A simulation's ground truth (see GroundTruth).

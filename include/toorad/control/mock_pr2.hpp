@@ -3,13 +3,21 @@
 /// A mock PR2 for one dressing subtask, in the role of ros2_control's mock_components, but with
 /// sensor physics and faults: the base and spine where the plan parks them, the right arm integrating
 /// joint-velocity commands under the URDF's velocity and position limits, a capacitive proximity
-/// sensor on the gripper (the authors' raw-capacitance model of the distance to the nearest arm
-/// capsule surface, with noise), a 6-axis force-torque sensor (a contact spring between the tool and
-/// the arm capsules plus the sleeve: a drag profile, or with MockPr2Options::sleeve the cloth itself
-/// simulated in the loop, control/mock_sleeve.hpp), the person's dressed arm moving per a PersonMotion, and
-/// a seeded FaultPlan applied to what read() reports. The ground truth of every cycle is kept apart
-/// (truth(), and the GroundTruthSource interface a run reports from) so that tests and reports
-/// can judge what the controller could not see.
+/// sensor on the gripper (the authors' raw-capacitance model of the distance to the nearest surface,
+/// with noise), a 6-axis force-torque sensor (contact springs between the tool and the person and
+/// between the tool and the wheelchair, plus the sleeve: a drag profile, or with MockPr2Options::sleeve
+/// the cloth itself simulated in the loop, control/mock_sleeve.hpp), the person's dressed arm moving
+/// per a PersonMotion, and a seeded FaultPlan applied to what read() reports.
+///
+/// Whole body: the sensors see every body part of the person — the dressed arm where its motion
+/// puts it, the torso, head, girdles, legs and the other arm at rest, as the planner's scene has
+/// them (dressing/dressing_scene.hpp) — and the wheelchair, if the scene has one. The capacitive
+/// distance is to the nearest of all these surfaces. The person is one body (a union of
+/// capsules: one contact spring on the deepest penetration of the tool's sphere, along that
+/// capsule's normal) and the wheelchair another (its own spring); the tool is a sphere of
+/// tool_radius_m around the electrode (the rest of the robot is the planner's to keep clear). The ground truth of every
+/// cycle is kept apart (truth(), and the GroundTruthSource interface a run reports from) so that tests and reports can
+/// judge what the controller could not see.
 ///
 /// Lifecycle (driven by a HardwareComponent, control/hardware_component.hpp): set_scenario() while
 /// not active, then on_configure() poses the person and prepares everything (the only step that
@@ -19,11 +27,14 @@
 /// start.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "toorad/body/arm_kinematics.hpp"
 #include "toorad/body/human_model.hpp"
+#include "toorad/body/wheelchair.hpp"
 #include "toorad/control/capacitive_sensor.hpp"
 #include "toorad/control/fault_plan.hpp"
 #include "toorad/control/hardware_interface.hpp"
@@ -34,6 +45,7 @@
 #include "toorad/core/random.hpp"
 #include "toorad/dressing/trajectory_policy.hpp"
 #include "toorad/geometry/capsule.hpp"
+#include "toorad/geometry/collision_world.hpp"
 #include "toorad/robot/pr2_ik.hpp"
 #include "toorad/robot/pr2_model.hpp"
 #include "toorad/robot/robot_base_pose.hpp"
@@ -46,8 +58,8 @@ struct MockPr2Options {
   /// The capacitive electrode and the point where the gown is held, in r_gripper_tool_frame G [m]
   /// (the sleeve tool frame's origin, TrajectoryPolicy::p_GT).
   Vec<double, 3> p_GS = Vec<double, 3>(0.0303, 0, -0.03875);
-  double tool_radius_m = 0.02;     ///< the tool touches the arm when the electrode is this close [m]
-  double contact_stiffness = 800;  ///< tool–arm contact spring [N/m]
+  double tool_radius_m = 0.02;     ///< the tool touches a surface when the electrode is this close [m]
+  double contact_stiffness = 800;  ///< tool–person and tool–wheelchair contact springs [N/m]
   double drag_base_n = 0.8;        ///< the sleeve's drag when it starts moving [N]
   double drag_per_metre_n = 3.0;   ///< drag growth with the path travelled [N/m]
   double drag_full_speed = 0.05;   ///< drag is full at or above this tool speed [m/s]
@@ -95,13 +107,16 @@ struct MockScenario {
 /// What the mock knows and read() may hide (the latest read()).
 struct MockTruth {
   Time time;
-  Vec<double, 8> q = Vec<double, 8>::Zero();              ///< torso and right-arm joints
-  Iso3<double> X_WG = Iso3<double>::Identity();           ///< gripper tool frame in W
-  Vec<double, 3> p_WS = Vec<double, 3>::Zero();           ///< the electrode in W
-  double distance_m = 0;                                  ///< electrode → nearest arm surface (signed) [m]
+  Vec<double, 8> q = Vec<double, 8>::Zero();     ///< torso and right-arm joints
+  Iso3<double> X_WG = Iso3<double>::Identity();  ///< gripper tool frame in W
+  Vec<double, 3> p_WS = Vec<double, 3>::Zero();  ///< the electrode in W
+  double distance_m = 0;  ///< electrode → nearest surface of the person or wheelchair (signed) [m]
+  /// The part that surface belongs to: a BodyPart's or a WheelchairPart's name ("left_forearm",
+  /// "chest", "left_armrest", …).
+  const char* nearest = "";
   Vec<double, 3> force_W = Vec<double, 3>::Zero();        ///< force on the tool [N]
   double force_n = 0;                                     ///< its norm
-  double contact_force_n = 0;                             ///< the contact spring's part
+  double contact_force_n = 0;                             ///< the contact springs' part (person and wheelchair)
   double path_travelled_m = 0;                            ///< electrode path length since activation
   Vec<double, 3> cloth_force_W = Vec<double, 3>::Zero();  ///< the sleeve's part of force_W (with a sleeve) [N]
   double rim_progress_m = kNaN;   ///< the armhole's progress along the arm (with a sleeve, after a frame) [m]
@@ -111,11 +126,22 @@ struct MockTruth {
 /// The mock robot (see the file comment).
 class MockPr2 final : public SystemInterface, public GroundTruthSource {
  public:
+  /// The robot, the person and the wheelchair they sit in (none: a person without one).
   /// @throws InvalidArgument from validate_mock_pr2_options or the sleeve's construction.
-  MockPr2(const Pr2Model<double>& robot, const HumanModel<double>& human, const MockPr2Options& config = {})
+  MockPr2(const Pr2Model<double>& robot, const HumanModel<double>& human,
+          const std::optional<Wheelchair<double>>& wheelchair, const MockPr2Options& config = {})
       : robot_(robot), human_(human), config_(config) {
     validate_mock_pr2_options(config);
     if (config.sleeve) sleeve_.emplace(*config.sleeve);
+    if (wheelchair) {
+      for (int i = 0; i < Wheelchair<double>::kBoxCount; ++i)
+        chair_[static_cast<std::size_t>(chair_count_++)] = {CollisionShape<double>::of(wheelchair->box(i)),
+                                                            to_string(static_cast<WheelchairPart>(i))};
+      for (int i = 0; i < 2; ++i)
+        chair_[static_cast<std::size_t>(chair_count_++)] = {
+            CollisionShape<double>::of(wheelchair->wheel(i)),
+            to_string(i == 0 ? WheelchairPart::LeftWheel : WheelchairPart::RightWheel)};
+    }
   }
 
   /// Sets up the next subtask (unconfigured or inactive only).
@@ -148,6 +174,7 @@ class MockPr2 final : public SystemInterface, public GroundTruthSource {
   const MockTruth& truth() const noexcept { return truth_; }
   GroundTruth ground_truth() const noexcept override {
     GroundTruth g{truth_.distance_m, truth_.force_n, truth_.p_WS, truth_.path_travelled_m};
+    g.nearest = truth_.nearest;
     if (sleeve_) {
       g.cloth_force_n = truth_.cloth_force_W.norm();
       g.rim_progress_m = truth_.rim_progress_m;
@@ -170,6 +197,14 @@ class MockPr2 final : public SystemInterface, public GroundTruthSource {
     command_.setZero();
     velocity_.setZero();
     arm_forward_kinematics(human_, planned_pose_, scenario_.side, scenario_.a, ArmPoseContent::Collision);
+    rest_count_ = 0;
+    const auto dressed = arm_parts(scenario_.side);
+    for (int i = 0; i < kBodyPartCount; ++i) {
+      const auto part = static_cast<BodyPart>(i);
+      if (std::find(dressed.begin(), dressed.end(), part) != dressed.end()) continue;
+      rest_[static_cast<std::size_t>(rest_count_++)] = {CollisionShape<double>::of(human_.rest_capsule(part)),
+                                                        to_string(part)};
+    }
     compute_present_rotation();
     if (sleeve_) {
       TrajectoryPolicy<double> grasp;
@@ -287,19 +322,47 @@ class MockPr2 final : public SystemInterface, public GroundTruthSource {
     return present_rotation_ * (s * s * (3 - 2 * s));
   }
 
-  /// Signed distance from p to the nearest of the arm's capsules, with its outward normal.
-  static double arm_distance(const TaperedCapsule<double> (&arm)[3], const Vec<double, 3>& p,
-                             Vec<double, 3>& normal) noexcept {
+  /// Signed distance from p to the nearest of the arm's capsules, with its outward normal and,
+  /// if `index` is given, which capsule (0 upper arm, 1 forearm, 2 hand).
+  static double arm_distance(const TaperedCapsule<double> (&arm)[3], const Vec<double, 3>& p, Vec<double, 3>& normal,
+                             int* index = nullptr) noexcept {
     double best = std::numeric_limits<double>::infinity();
-    for (const TaperedCapsule<double>& c : arm) {
+    for (int k = 0; k < 3; ++k) {
       Vec<double, 3> g;
-      const double d = capsule_signed_distance(c, p, &g);
+      const double d = capsule_signed_distance(arm[k], p, &g);
       if (d < best) {
         best = d;
         normal = g;
+        if (index) *index = k;
       }
     }
     return best;
+  }
+
+  /// A named shape the tool can meet.
+  struct NamedShape {
+    CollisionShape<double> shape;
+    const char* name = "";
+  };
+
+  /// The nearest of shapes[0, count) to p if nearer than `distance`: updates `distance` and
+  /// `normal` and returns its name (nullptr if none is nearer).
+  template <std::size_t N>
+  static const char* nearest_of(const std::array<NamedShape, N>& shapes, int count, const Vec<double, 3>& p,
+                                double& distance, Vec<double, 3>& normal) noexcept {
+    const char* name = nullptr;
+    for (int i = 0; i < count; ++i) {
+      const NamedShape& s = shapes[static_cast<std::size_t>(i)];
+      if ((p - s.shape.bound.center).norm() - s.shape.bound.radius >= distance) continue;  // ≤ its distance
+      Vec<double, 3> g;
+      const double d = shape_signed_distance(s.shape, p, &g);
+      if (d < distance) {
+        distance = d;
+        normal = g;
+        name = s.name;
+      }
+    }
+    return name;
   }
 
   /// The rotation about the shoulder that brings the arm's surface to present_distance_m from the
@@ -369,11 +432,23 @@ class MockPr2 final : public SystemInterface, public GroundTruthSource {
     truth_.X_WG = X_WB_ * pr2_tool_pose(robot_, q_);
     truth_.p_WS = truth_.X_WG * config_.p_GS;
     arm_at(time.seconds(), truth_.arm);
-    Vec<double, 3> n = Vec<double, 3>::UnitZ();
-    truth_.distance_m = arm_distance(truth_.arm, truth_.p_WS, n);
-    const double penetration = config_.tool_radius_m - truth_.distance_m;
-    const Vec<double, 3> contact =
-        penetration > 0 ? Vec<double, 3>(config_.contact_stiffness * penetration * n) : Vec<double, 3>::Zero();
+    // The person (the dressed arm as it moves, every other part at rest) and the wheelchair.
+    Vec<double, 3> n_person = Vec<double, 3>::UnitZ(), n_chair = Vec<double, 3>::UnitZ();
+    int arm_part = 0;
+    double person = arm_distance(truth_.arm, truth_.p_WS, n_person, &arm_part);
+    truth_.nearest = to_string(arm_parts(scenario_.side)[static_cast<std::size_t>(arm_part)]);
+    const char* rest_part = nearest_of(rest_, rest_count_, truth_.p_WS, person, n_person);
+    if (rest_part != nullptr) truth_.nearest = rest_part;
+    double chair = std::numeric_limits<double>::infinity();
+    const char* chair_part = nearest_of(chair_, chair_count_, truth_.p_WS, chair, n_chair);
+    truth_.distance_m = std::min(person, chair);
+    if (chair_part != nullptr && chair < person) truth_.nearest = chair_part;
+    auto spring = [&](double distance, const Vec<double, 3>& normal) {
+      const double penetration = config_.tool_radius_m - distance;
+      return penetration > 0 ? Vec<double, 3>(config_.contact_stiffness * penetration * normal)
+                             : Vec<double, 3>::Zero();
+    };
+    const Vec<double, 3> contact = spring(person, n_person) + spring(chair, n_chair);
     Vec<double, 3> sleeve = Vec<double, 3>::Zero();  // the sleeve's pull: the cloth's, or the drag profile
     const Vec<double, 3> step = truth_.p_WS - previous_p_WS_;
     previous_p_WS_ = truth_.p_WS;
@@ -452,6 +527,10 @@ class MockPr2 final : public SystemInterface, public GroundTruthSource {
   std::optional<MockSleeve> sleeve_;
   Iso3<double> X_GT_ = Iso3<double>::Identity();  ///< the sleeve's tool frame in the gripper's
   PersonMotion motion_{PersonMotionOptions{}, 1};
+  std::array<NamedShape, kBodyPartCount - 3> rest_{};  ///< the person's parts at rest (not the dressed arm)
+  int rest_count_ = 0;
+  std::array<NamedShape, Wheelchair<double>::kBoxCount + 2> chair_{};  ///< the wheelchair's parts
+  int chair_count_ = 0;
   bool powered_ = false;  ///< between on_activate and on_deactivate / on_error
   Iso3<double> X_WB_ = Iso3<double>::Identity();
   Vec<double, 8> q_ = Vec<double, 8>::Zero();

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -108,6 +109,24 @@ bool shapes_within_narrow(const CollisionShape<Scalar>& a, const CollisionShape<
 template <class Scalar>
 bool shapes_within(const CollisionShape<Scalar>& a, const CollisionShape<Scalar>& b, Scalar margin) noexcept {
   return !spheres_apart(a.bound, b.bound, margin) && detail::shapes_within_narrow(a, b, margin);
+}
+
+/// Signed distance from p (in W) to the surface of shape s [m], negative inside, and optionally
+/// its gradient (the unit outward normal there, in W).
+/// Allocation: none. Complexity: O(1).
+template <class Scalar>
+Scalar shape_signed_distance(const CollisionShape<Scalar>& s, const Vec<Scalar, 3>& p,
+                             Vec<Scalar, 3>* gradient = nullptr) noexcept {
+  using Kind = typename CollisionShape<Scalar>::Kind;
+  switch (s.kind) {
+    case Kind::Capsule:
+      return capsule_signed_distance(s.capsule, p, gradient);
+    case Kind::Box:
+      return box_signed_distance(s.box, p, gradient);
+    case Kind::Cylinder:
+      return cylinder_signed_distance(s.cylinder, p, gradient);
+  }
+  return std::numeric_limits<Scalar>::quiet_NaN();
 }
 
 /// A set of named obstacle shapes, built once (adding allocates), queried without allocation.

@@ -16,14 +16,18 @@
 /// "stop_reason", "duration_s", "peak_force_n", "max_consecutive_ticks_over_limit",
 /// "min_distance_m", "max_distance_m", "subtasks": [{"name", the same fields, "trigger_s",
 /// "tracking_s", "goals_reached", "goal_count", "ticks", "path_m", "peak_true_force_n",
-/// "min_true_distance_m", "retreat_m"}]}` — distances are the capacitive readings while tracking
-/// (null if none); the force counts are the mock's ground truth; retreat_m is how far the gripper
-/// backed away after its stop. With the cloth in the loop, each subtask also has `"cloth":
+/// "min_true_distance_m", "retreat_m", "recoveries"}]}` — distances are the capacitive readings
+/// while tracking (null if none); the force counts are the mock's ground truth (distances to the
+/// nearest surface of the person or wheelchair); retreat_m is how far the gripper backed away after
+/// its stop; recoveries lists the executor's attempts to get past an IK failure, in order, each
+/// `{"t_s", "goal", "recovered_by" (ik_solution, replan or none), "joint_change_rad",
+/// "replanned_goals"}` (control/executor.hpp). With the cloth in the loop, each subtask also has `"cloth":
 /// {"outcome" (success, caught, missed), "passed_hand", "encircled_at_hand", "reached_goal",
 /// "stalled", "touched_arm", "final_rim_progress_m", "max_extra_lag_m", "final_extra_lag_m",
 /// "peak_tool_force_n", "force_cost"}` (the sleeve trials' signals, cloth/sleeve_outcome.hpp), and
 /// the run `"arms"` and `"arms_dressed"`. The trace's phase is "retreating" on the ticks of a
-/// retreat; its cloth_force_n and rim_progress_m are empty without the cloth.
+/// retreat and "reconfiguring" on those of a recovery; its cloth_force_n and rim_progress_m are
+/// empty without the cloth.
 
 #include <cmath>
 #include <iomanip>
@@ -119,6 +123,13 @@ inline nlohmann::ordered_json write_execution_report(const ExecutionResult& repo
   ordered_json subtasks = ordered_json::array();
   for (const ExecutedSubtask& run : report.subtasks) {
     const SubtaskResult& r = run.report;
+    ordered_json recoveries = ordered_json::array();
+    for (const ExecutorRecovery& a : r.recoveries)
+      recoveries.push_back(ordered_json{{"t_s", a.t_s},
+                                        {"goal", a.goal},
+                                        {"recovered_by", to_string(a.by)},
+                                        {"joint_change_rad", a.joint_change_rad},
+                                        {"replanned_goals", a.replanned_goals}});
     subtasks.push_back(ordered_json{{"name", to_string(run.subtask)},
                                     {"success", r.success},
                                     {"stop_reason", to_string(r.status)},
@@ -135,7 +146,8 @@ inline nlohmann::ordered_json write_execution_report(const ExecutionResult& repo
                                     {"goal_count", r.goal_count},
                                     {"ticks", r.ticks},
                                     {"path_m", detail::number_or_null(r.path_m)},
-                                    {"retreat_m", r.retreat_m}});
+                                    {"retreat_m", r.retreat_m},
+                                    {"recoveries", recoveries}});
     if (run.cloth) subtasks.back()["cloth"] = detail::sleeve_verdict_json(run.cloth->verdict);
   }
   ordered_json j;
@@ -161,7 +173,7 @@ inline nlohmann::ordered_json write_execution_report(const ExecutionResult& repo
 /// The CSV header of write_trace_csv.
 inline constexpr const char* kTraceCsvHeader =
     "subtask,t_s,phase,goal,stop_reason,stale,capacitive_valid,capacitive_m,ft_valid,force_n,true_distance_m,"
-    "true_force_n,command_rad_s,x_m,y_m,z_m,cloth_force_n,rim_progress_m";
+    "true_force_n,command_rad_s,x_m,y_m,z_m,cloth_force_n,rim_progress_m,nearest_part";
 
 /// Appends a subtask's trace as CSV rows (NaN readings as empty fields).
 /// Allocation: the stream's. Complexity: O(ticks).
@@ -182,7 +194,7 @@ inline void write_trace_csv(std::ostream& out, const Subtask& subtask, const std
     number(r.cloth_force_n);
     out << ',';
     number(r.rim_progress_m);
-    out << '\n';
+    out << ',' << r.nearest << '\n';
   }
 }
 
