@@ -571,8 +571,14 @@ class DressingExecutor {
         replan_ws_);
     if (path.depth == 0) return 0;
     first = node(0, replan_ws_.path()[0]);
-    for (int l = 0; l < path.depth; ++l)
-      planned_roll_[static_cast<std::size_t>(goal_ + l)] = node(l, replan_ws_.path()[static_cast<std::size_t>(l)])[2];
+    double roll = first[2];
+    for (int l = 0; l < path.depth; ++l) {
+      roll = node(l, replan_ws_.path()[static_cast<std::size_t>(l)])[2];
+      planned_roll_[static_cast<std::size_t>(goal_ + l)] = roll;
+    }
+    // Started without planned joints: the goals past the path keep its last roll, not stale ones.
+    if (!has_plan_)
+      for (int g = goal_ + path.depth; g < goal_count_; ++g) planned_roll_[static_cast<std::size_t>(g)] = roll;
     has_plan_ = true;
     return path.depth;
   }

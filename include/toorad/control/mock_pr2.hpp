@@ -15,9 +15,10 @@
 /// distance is to the nearest of all these surfaces. The person is one body (a union of
 /// capsules: one contact spring on the deepest penetration of the tool's sphere, along that
 /// capsule's normal) and the wheelchair another (its own spring); the tool is a sphere of
-/// tool_radius_m around the electrode (the rest of the robot is the planner's to keep clear). The ground truth of every
-/// cycle is kept apart (truth(), and the GroundTruthSource interface a run reports from) so that tests and reports can
-/// judge what the controller could not see.
+/// tool_radius_m around the electrode (the rest of the robot is the planner's to keep clear).
+///
+/// The ground truth of every cycle is kept apart (truth(), and the GroundTruthSource interface a
+/// run reports from) so that tests and reports can judge what the controller could not see.
 ///
 /// Lifecycle (driven by a HardwareComponent, control/hardware_component.hpp): set_scenario() while
 /// not active, then on_configure() poses the person and prepares everything (the only step that
@@ -353,7 +354,8 @@ class MockPr2 final : public SystemInterface, public GroundTruthSource {
     const char* name = nullptr;
     for (int i = 0; i < count; ++i) {
       const NamedShape& s = shapes[static_cast<std::size_t>(i)];
-      if ((p - s.shape.bound.center).norm() - s.shape.bound.radius >= distance) continue;  // ≤ its distance
+      // Distance to the bounding sphere: a lower bound of the distance to the shape.
+      if ((p - s.shape.bound.center).norm() - s.shape.bound.radius >= distance) continue;
       Vec<double, 3> g;
       const double d = shape_signed_distance(s.shape, p, &g);
       if (d < distance) {
