@@ -39,6 +39,17 @@ TEST_CASE("viz: the execution plot is well-formed SVG with a line per series", "
   std::size_t polylines = 0;
   for (std::size_t at = svg.find("<polyline"); at != std::string::npos; at = svg.find("<polyline", at + 1)) ++polylines;
   CHECK(polylines == 5);  // true distance, the reading in two pieces, true and read force
+  CHECK(svg.find("ik_solution") == std::string::npos);
+  // A recovery is marked in both panels, with what recovered; an attempt that found nothing is not.
+  report.recoveries = {{0.8, 3, RecoveryKind::IkSolution, 0.6, 0}, {1.2, 5, RecoveryKind::None, 0, 0}};
+  const std::string marked = execution_plot_svg({{{Side::Left, SubtaskKind::Forearm}, &trace, report}});
+  CHECK(toorad_test::xml_well_formedness_error(marked).empty());
+  std::size_t labels = 0;
+  for (std::size_t at = marked.find(">ik_solution<"); at != std::string::npos;
+       at = marked.find(">ik_solution<", at + 1))
+    ++labels;
+  CHECK(labels == 2);
+  CHECK(marked.find(">none<") == std::string::npos);
   CHECK(invalid_argument_message([] {
           execution_plot_svg({{{Side::Left, SubtaskKind::Forearm}, nullptr, {}}});
         }).find("row 0 has no trace") != std::string::npos);

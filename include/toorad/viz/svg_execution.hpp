@@ -2,7 +2,8 @@
 /// @file
 /// An SVG plot of executed subtasks over time: per subtask, the capacitive distance (reading and
 /// ground truth, with the 5 cm target) and the force on the tool (reading and ground truth, with the
-/// force limit), the trigger and the end marked.
+/// force limit), the trigger, each recovery from an IK failure (with what recovered) and the end
+/// marked.
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +12,7 @@
 
 #include "toorad/body/subtask.hpp"
 #include "toorad/control/dressing_run.hpp"
+#include "toorad/control/executor.hpp"
 #include "toorad/core/check.hpp"
 #include "toorad/viz/svg.hpp"
 
@@ -76,6 +78,19 @@ inline void execution_panel(SvgWriter& w, double x0, double y0, double width, do
         .attr("stroke", "#2a7")
         .attr("stroke-dasharray", "2 2")
         .raw("/>\n");
+  for (const ExecutorRecovery& a : report.recoveries) {
+    if (a.by == RecoveryKind::None) continue;
+    w.raw("<line")
+        .attr("x1", X(a.t_s))
+        .attr("y1", y0)
+        .attr("x2", X(a.t_s))
+        .attr("y2", y0 + height)
+        .attr("stroke", "#e80")
+        .attr("stroke-dasharray", "3 2")
+        .raw("/>\n");
+    w.raw("<text").attr("x", X(a.t_s) + 2).attr("y", y0 + 10).attr("font-size", 8.0).attr("fill", "#b60").raw(">");
+    w.text(to_string(a.by)).raw("</text>\n");
+  }
   w.raw("<line")
       .attr("x1", X(report.duration_s))
       .attr("y1", y0)
@@ -128,7 +143,9 @@ inline std::string execution_plot_svg(const std::vector<ExecutionPlotRow>& rows,
       .attr("x", kLeft)
       .attr("y", 18.0)
       .attr("font-size", 13.0)
-      .raw(">Mock PR2 run. Blue: reading, grey: ground truth; dashed: target, limit; green: trigger, end</text>\n");
+      .raw(
+          ">Mock PR2 run. Blue: reading, grey: ground truth; dashed: target, limit; green: trigger, end; orange: "
+          "IK recovery</text>\n");
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const ExecutionPlotRow& row = rows[i];
     TOORAD_CHECK(row.trace != nullptr, "execution_plot_svg: row ", i, " has no trace");
