@@ -69,35 +69,21 @@ inline void execution_panel(SvgWriter& w, double x0, double y0, double width, do
       .attr("stroke", "#555")
       .attr("stroke-dasharray", "4 3")
       .raw("/>\n");
-  if (std::isfinite(report.trigger_s))
-    w.raw("<line")
-        .attr("x1", X(report.trigger_s))
-        .attr("y1", y0)
-        .attr("x2", X(report.trigger_s))
-        .attr("y2", y0 + height)
-        .attr("stroke", "#2a7")
-        .attr("stroke-dasharray", "2 2")
-        .raw("/>\n");
+  // A vertical line across the panel at time t (dashed if `dash` is given).
+  auto marker = [&](double t, const char* colour, const char* dash) {
+    SvgWriter& out = w.raw("<line").attr("x1", X(t)).attr("y1", y0).attr("x2", X(t)).attr("y2", y0 + height);
+    out.attr("stroke", colour);
+    if (dash != nullptr) out.attr("stroke-dasharray", dash);
+    out.raw("/>\n");
+  };
+  if (std::isfinite(report.trigger_s)) marker(report.trigger_s, "#2a7", "2 2");
   for (const ExecutorRecovery& a : report.recoveries) {
     if (a.by == RecoveryKind::None) continue;
-    w.raw("<line")
-        .attr("x1", X(a.t_s))
-        .attr("y1", y0)
-        .attr("x2", X(a.t_s))
-        .attr("y2", y0 + height)
-        .attr("stroke", "#e80")
-        .attr("stroke-dasharray", "3 2")
-        .raw("/>\n");
+    marker(a.t_s, "#e80", "3 2");
     w.raw("<text").attr("x", X(a.t_s) + 2).attr("y", y0 + 10).attr("font-size", 8.0).attr("fill", "#b60").raw(">");
     w.text(to_string(a.by)).raw("</text>\n");
   }
-  w.raw("<line")
-      .attr("x1", X(report.duration_s))
-      .attr("y1", y0)
-      .attr("x2", X(report.duration_s))
-      .attr("y2", y0 + height)
-      .attr("stroke", report.success ? "#2a7" : "#c33")
-      .raw("/>\n");
+  marker(report.duration_s, report.success ? "#2a7" : "#c33", nullptr);
   // Polylines, broken where a value is missing (an invalid reading).
   auto series = [&](double (*value)(const TickRecord&), const char* colour, double stroke_width) {
     bool open = false;
