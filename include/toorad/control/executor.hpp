@@ -509,15 +509,13 @@ class DressingExecutor {
       X.translation() += shift_B;
       solutions_.clear();
       pr2_arm_ik(robot_, X, q[0], options_.ik_free_step, solutions_);
-      double best = std::numeric_limits<double>::infinity();
-      for (int k = 0; k < solutions_.size(); ++k) {
-        const double step = joint_step(solutions_[k], q);
-        if (step <= options_.max_recovery_joint_step && step < best) {
-          best = step;
-          target = solutions_[k];
-        }
+      double best_step = std::numeric_limits<double>::infinity();
+      Vec<double, 7> nearest;
+      nearest_solution(q, best_step, nearest);
+      if (best_step <= options_.max_recovery_joint_step) {
+        target = nearest;
+        attempt.by = RecoveryKind::IkSolution;
       }
-      if (best <= options_.max_recovery_joint_step) attempt.by = RecoveryKind::IkSolution;
     }
     if (attempt.by == RecoveryKind::None && try_replan) {
       replan_goal_ = goal_;
@@ -717,6 +715,18 @@ class DressingExecutor {
     return margin;
   }
 
+  /// The solution in solutions_ nearest to q (largest joint change), if nearer than `best_step`:
+  /// updates `best_step` and `best` (ties: the first).
+  void nearest_solution(const Vec<double, 8>& q, double& best_step, Vec<double, 7>& best) const noexcept {
+    for (int k = 0; k < solutions_.size(); ++k) {
+      const double step = joint_step(solutions_[k], q);
+      if (step < best_step) {
+        best_step = step;
+        best = solutions_[k];
+      }
+    }
+  }
+
   /// The next arm joints for X_BT. Redundancy first: among the IK solutions at upper-arm rolls up
   /// to two speed-limited steps from the current roll (and at the roll steered toward the plan's,
   /// if given) that move no joint more than max_joint_step, the one farthest from the joint limits
@@ -753,15 +763,7 @@ class DressingExecutor {
     }
     if (best_score > -std::numeric_limits<double>::infinity()) return true;
     double best_step = std::numeric_limits<double>::infinity();
-    auto consider_nearest = [&]() {
-      for (int k = 0; k < solutions_.size(); ++k) {
-        const double step = joint_step(solutions_[k], q);
-        if (step < best_step) {
-          best_step = step;
-          best = solutions_[k];
-        }
-      }
-    };
+    auto consider_nearest = [&]() { nearest_solution(q, best_step, best); };
     for (int j = 1; j <= kRollSteps && !(best_step <= options_.max_joint_step); ++j) {
       solve_at(roll + j * kRollStep);
       consider_nearest();
