@@ -2,11 +2,15 @@
 // Shared helpers of the robot tests: random configurations and an independent reference FK.
 #include <array>
 #include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
 #include <toorad/core/random.hpp>
 #include <toorad/robot/pr2_model.hpp>
+#include <toorad/robot/robot_chain.hpp>
 
 namespace toorad::test {
 
@@ -59,6 +63,26 @@ inline Eigen::Matrix4d naive_pr2_tool_pose(const Vec<double, 8>& q) {
 /// Rotation angle of Ra·Rbᵀ [rad].
 inline double rotation_distance(const Mat<double, 3, 3>& Ra, const Mat<double, 3, 3>& Rb) {
   return Eigen::AngleAxisd(Ra * Rb.transpose()).angle();
+}
+
+/// The PR2's SerialChain as a RobotChain (names and limits from the model; the forearm and wrist
+/// rolls continuous, as in the URDF).
+inline RobotChain<double> pr2_robot_chain(const Pr2Model<double>& model) {
+  static const char* const names[8] = {"torso_lift_joint",     "r_shoulder_pan_joint",  "r_shoulder_lift_joint",
+                                       "r_upper_arm_roll_joint", "r_elbow_flex_joint",  "r_forearm_roll_joint",
+                                       "r_wrist_flex_joint",   "r_wrist_roll_joint"};
+  std::vector<ChainJoint<double>> joints(model.chain().joints().begin(), model.chain().joints().end());
+  std::vector<RobotJointDescription<double>> descriptions(8);
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 8; ++i) {
+    RobotJointDescription<double>& d = descriptions[static_cast<std::size_t>(i)];
+    d.name = names[i];
+    d.continuous = i == 5 || i == 7;
+    d.lower = d.soft_lower = d.continuous ? -inf : model.lower()[i];
+    d.upper = d.soft_upper = d.continuous ? inf : model.upper()[i];
+  }
+  return RobotChain<double>("pr2", "base_footprint", "r_gripper_tool_frame", joints, descriptions,
+                            model.chain().tip());
 }
 
 }  // namespace toorad::test

@@ -12,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <string>
 
 #include "toorad/core/check.hpp"
 #include "toorad/core/sincos.hpp"
@@ -32,6 +33,45 @@ struct ChainJoint {
   const char* name = "";
 };
 
+/// Per-joint facts used by the fast paths of forward kinematics.
+struct ChainJointInfo {
+  bool origin_rotated = false;
+  bool origin_translated = false;
+  int axis_index = -1;  ///< k if the axis is exactly e_k, else −1
+};
+
+namespace detail {
+/// Throws unless X is a finite rigid transform; `what` names it in the message.
+template <class Scalar>
+void check_rigid_transform(const Iso3<Scalar>& X, const std::string& what) {
+  const bool finite = X.matrix().allFinite();
+  const bool rigid =
+      finite && (X.linear().transpose() * X.linear()).isIdentity(Scalar(1e-9)) && X.linear().determinant() > 0;
+  TOORAD_CHECK(rigid, what, ": must be a finite rigid transform");
+}
+
+/// Validates a chain joint (named by `label` in messages), normalizes its axis and fills `info`.
+template <class Scalar>
+void prepare_chain_joint(const std::string& label, ChainJoint<Scalar>& j, ChainJointInfo& info) {
+  check_rigid_transform(j.origin, label + ".origin");
+  if (j.type != JointType::Fixed) {
+    TOORAD_CHECK(j.axis.allFinite() && j.axis.norm() > Scalar(1e-9), label, ".axis = (", j.axis.x(), ", ",
+                 j.axis.y(), ", ", j.axis.z(), "): must be finite and non-zero");
+    j.axis.normalize();
+  }
+  info.origin_rotated = !j.origin.linear().isIdentity(0);
+  info.origin_translated = !j.origin.translation().isZero(0);
+  info.axis_index = -1;
+  for (int k = 0; k < 3; ++k)
+    if (j.axis == Vec<Scalar, 3>::Unit(k)) info.axis_index = k;
+}
+
+template <class Scalar>
+void check_chain_tip(const std::string& chain, const Iso3<Scalar>& tip) {
+  check_rigid_transform(tip, chain + " tip");
+}
+}  // namespace detail
+
 /// Immutable chain model, validated at construction. Joint limits live with the robot models
 /// (a chain may be used with several limit sets).
 template <class Scalar, int N>
@@ -47,47 +87,23 @@ class SerialChain {
   SerialChain(const Joints& joints, const Iso3<Scalar>& tip) : joints_(joints), tip_(tip) {
     for (int i = 0; i < N; ++i) {
       ChainJoint<Scalar>& j = joints_[static_cast<std::size_t>(i)];
-      check_transform(j.origin, "joint ", i, j.name);
-      if (j.type != JointType::Fixed) {
-        TOORAD_CHECK(j.axis.allFinite() && j.axis.norm() > Scalar(1e-9), "SerialChain joint ", i, " (", j.name,
-                     ").axis = (", j.axis.x(), ", ", j.axis.y(), ", ", j.axis.z(), "): must be finite and non-zero");
-        j.axis.normalize();
-      }
-      Info& info = info_[static_cast<std::size_t>(i)];
-      info.origin_rotated = !j.origin.linear().isIdentity(0);
-      info.origin_translated = !j.origin.translation().isZero(0);
-      info.axis_index = -1;
-      for (int k = 0; k < 3; ++k)
-        if (j.axis == Vec<Scalar, 3>::Unit(k)) info.axis_index = k;
+      detail::prepare_chain_joint("SerialChain joint " + std::to_string(i) + " (" + j.name + ")", j,
+                                  info_[static_cast<std::size_t>(i)]);
     }
-    check_transform(tip_, "tip", -1, "");
+    detail::check_chain_tip("SerialChain", tip_);
   }
 
+  /// Number of joints, N.
+  static constexpr int size() noexcept { return N; }
   const Joints& joints() const noexcept { return joints_; }
   const ChainJoint<Scalar>& joint(int i) const noexcept { return joints_[static_cast<std::size_t>(i)]; }
   /// Tip (tool) frame in the last link's frame.
   const Iso3<Scalar>& tip() const noexcept { return tip_; }
 
-  /// Per-joint facts used by the fast paths (origin rotated, origin translated, axis = e_k).
-  struct Info {
-    bool origin_rotated = false;
-    bool origin_translated = false;
-    int axis_index = -1;  ///< k if the axis is exactly e_k, else −1
-  };
+  using Info = ChainJointInfo;
   const Info& info(int i) const noexcept { return info_[static_cast<std::size_t>(i)]; }
 
  private:
-  static void check_transform(const Iso3<Scalar>& X, const char* what, int i, const char* name) {
-    const bool finite = X.matrix().allFinite();
-    const bool rigid =
-        finite && (X.linear().transpose() * X.linear()).isIdentity(Scalar(1e-9)) && X.linear().determinant() > 0;
-    if (i >= 0) {
-      TOORAD_CHECK(rigid, "SerialChain ", what, i, " (", name, ").origin: must be a finite rigid transform");
-    } else {
-      TOORAD_CHECK(rigid, "SerialChain ", what, ": must be a finite rigid transform");
-    }
-  }
-
   Joints joints_;
   Iso3<Scalar> tip_;
   std::array<Info, static_cast<std::size_t>(N)> info_{};
@@ -142,16 +158,17 @@ void rotate_columns(Mat<Scalar, 3, 3>& R, int k, Scalar c, Scalar s) noexcept {
   }
 }
 
-/// The product of joint transforms; link frames are stored only when `links` is not null.
-template <class Scalar, int N>
-void chain_product(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N>& q, const Vec<Scalar, N>& cos_q,
-                   const Vec<Scalar, N>& sin_q, SerialChainData<Scalar, N>* links, Mat<Scalar, 3, 3>& R_BT,
-                   Vec<Scalar, 3>& p_BT) noexcept {
+/// The product of joint transforms; link frames are stored only when `links` is not null. Chain is
+/// a SerialChain or a RobotChain (size(), joint(i), info(i), tip()); Links has R_BL[i] and p_BL[i].
+template <class Scalar, class Chain, class Config, class Links>
+void chain_product(const Chain& chain, const Config& q, const Config& cos_q, const Config& sin_q, Links* links,
+                   Mat<Scalar, 3, 3>& R_BT, Vec<Scalar, 3>& p_BT) noexcept {
   Mat<Scalar, 3, 3> R = Mat<Scalar, 3, 3>::Identity();
   Vec<Scalar, 3> p = Vec<Scalar, 3>::Zero();
-  for (int i = 0; i < N; ++i) {
+  const int n = chain.size();
+  for (int i = 0; i < n; ++i) {
     const ChainJoint<Scalar>& j = chain.joint(i);
-    const auto& info = chain.info(i);
+    const ChainJointInfo& info = chain.info(i);
     if (info.origin_translated) p.noalias() += R * j.origin.translation();
     if (info.origin_rotated) R = R * j.origin.linear();
     switch (j.type) {
@@ -181,6 +198,25 @@ void chain_product(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N>& q,
   R_BT = R * chain.tip().linear();
 }
 
+/// Column i of the tip's geometric Jacobian from the link frames (see geometric_jacobian).
+template <class Scalar, class Links, class Column>
+TOORAD_ALWAYS_INLINE void jacobian_column(const ChainJoint<Scalar>& j, const Links& data, int i, Column&& column) noexcept {
+  const Vec<Scalar, 3> axis = data.R_BL[static_cast<std::size_t>(i)] * j.axis;
+  switch (j.type) {
+    case JointType::Revolute:
+      column.template head<3>() = axis.cross(data.p_BT - data.p_BL[static_cast<std::size_t>(i)]);
+      column.template tail<3>() = axis;
+      break;
+    case JointType::Prismatic:
+      column.template head<3>() = axis;
+      column.template tail<3>().setZero();
+      break;
+    case JointType::Fixed:
+      column.setZero();
+      break;
+  }
+}
+
 template <class Scalar, int N>
 void chain_sincos(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N>& q, Vec<Scalar, N>& c,
                   Vec<Scalar, N>& s) noexcept {
@@ -200,7 +236,7 @@ void chain_sincos(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N>& q, 
 template <class Scalar, int N>
 void forward_kinematics(const SerialChain<Scalar, N>& chain, SerialChainData<Scalar, N>& data, const Vec<Scalar, N>& q,
                         const Vec<Scalar, N>& cos_q, const Vec<Scalar, N>& sin_q) noexcept {
-  detail::chain_product(chain, q, cos_q, sin_q, &data, data.R_BT, data.p_BT);
+  detail::chain_product<Scalar>(chain, q, cos_q, sin_q, &data, data.R_BT, data.p_BT);
 }
 
 /// Forward kinematics: every link frame and the tip for joint values q (q_i ignored for fixed
@@ -211,7 +247,7 @@ void forward_kinematics(const SerialChain<Scalar, N>& chain, SerialChainData<Sca
                         const Vec<Scalar, N>& q) noexcept {
   Vec<Scalar, N> c, s;
   detail::chain_sincos(chain, q, c, s);
-  detail::chain_product(chain, q, c, s, &data, data.R_BT, data.p_BT);
+  detail::chain_product<Scalar>(chain, q, c, s, &data, data.R_BT, data.p_BT);
 }
 
 /// The tip pose X_BT only (no link frames stored: the cheapest forward kinematics).
@@ -222,7 +258,7 @@ Iso3<Scalar> tip_pose(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N>&
   detail::chain_sincos(chain, q, c, s);
   Mat<Scalar, 3, 3> R;
   Vec<Scalar, 3> p;
-  detail::chain_product(chain, q, c, s, static_cast<SerialChainData<Scalar, N>*>(nullptr), R, p);
+  detail::chain_product<Scalar>(chain, q, c, s, static_cast<SerialChainData<Scalar, N>*>(nullptr), R, p);
   Iso3<Scalar> X = Iso3<Scalar>::Identity();
   X.linear() = R;
   X.translation() = p;
@@ -236,23 +272,7 @@ Iso3<Scalar> tip_pose(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N>&
 template <class Scalar, int N>
 void geometric_jacobian(const SerialChain<Scalar, N>& chain, const SerialChainData<Scalar, N>& data,
                         Mat<Scalar, 6, N>& J) noexcept {
-  for (int i = 0; i < N; ++i) {
-    const ChainJoint<Scalar>& j = chain.joint(i);
-    const Vec<Scalar, 3> axis = data.R_BL[static_cast<std::size_t>(i)] * j.axis;
-    switch (j.type) {
-      case JointType::Revolute:
-        J.template block<3, 1>(0, i) = axis.cross(data.p_BT - data.p_BL[static_cast<std::size_t>(i)]);
-        J.template block<3, 1>(3, i) = axis;
-        break;
-      case JointType::Prismatic:
-        J.template block<3, 1>(0, i) = axis;
-        J.template block<3, 1>(3, i).setZero();
-        break;
-      case JointType::Fixed:
-        J.col(i).setZero();
-        break;
-    }
-  }
+  for (int i = 0; i < N; ++i) detail::jacobian_column(chain.joint(i), data, i, J.col(i));
 }
 
 }  // namespace toorad
