@@ -231,3 +231,47 @@ add_test(NAME "examples: toorad_execute exits 2 when the profile is not the plan
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_execute>
                  "-DARGS=--plan;${_toorad_fixture_plan};--profile;${CMAKE_CURRENT_SOURCE_DIR}/data/profiles/long-arms.json"
                  -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=the plan was made for profile '50th-percentile'" -P ${_toorad_check_exit})
+
+# robot_info reads URDF files: it needs toorad::urdf (liburdfdom).
+if(TARGET toorad::urdf)
+  toorad_add_example(robot_info)
+  target_link_libraries(robot_info PRIVATE toorad::urdf)
+  set(_toorad_robots ${CMAKE_CURRENT_SOURCE_DIR}/data/robots)
+  add_test(NAME "examples: robot_info prints the Panda's pose at a configuration"
+           COMMAND robot_info --urdf ${_toorad_robots}/panda/panda.urdf --base panda_link0 --tip panda_grasptarget
+                   --q 0,0,0,-1.5,0,1.5,0)
+  set_tests_properties("examples: robot_info prints the Panda's pose at a configuration" PROPERTIES
+                       PASS_REGULAR_EXPRESSION "joint panda_joint4 revolute -3.1415999999999999 0.*pose( [-0-9.e]+)+")
+  foreach(_arm "gen3/GEN3_URDF_V12.urdf|base_link|EndEffector_Link" "pr2/pr2.urdf|base_footprint|r_gripper_tool_frame")
+    string(REPLACE "|" ";" _fields "${_arm}")
+    list(GET _fields 0 _file)
+    list(GET _fields 1 _base)
+    list(GET _fields 2 _tip)
+    add_test(NAME "examples: robot_info round-trips ${_file} through FK and IK"
+             COMMAND robot_info --urdf ${_toorad_robots}/${_file} --base ${_base} --tip ${_tip} --ik-check 100 --seed 3)
+    set_tests_properties("examples: robot_info round-trips ${_file} through FK and IK" PROPERTIES
+                         PASS_REGULAR_EXPRESSION "ik_check solved 100 of 100 max_position_error_m")
+  endforeach()
+  # Every malformed file and chain request of the loader's case list: exit 2 with its message.
+  file(STRINGS ${PROJECT_SOURCE_DIR}/tests/data/urdf/cases.txt _toorad_urdf_cases REGEX "^[^#]")
+  foreach(_case IN LISTS _toorad_urdf_cases)
+    string(REPLACE "|" ";" _fields "${_case}")
+    list(GET _fields 0 _file)
+    list(GET _fields 1 _base)
+    list(GET _fields 2 _tip)
+    list(GET _fields 3 _message)
+    add_test(NAME "examples: robot_info exits 2 on ${_file} from ${_base} to ${_tip}"
+             COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:robot_info>
+                     "-DARGS=--urdf;${PROJECT_SOURCE_DIR}/tests/data/urdf/${_file};--base;${_base};--tip;${_tip}"
+                     -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=${_message}" -P ${_toorad_check_exit})
+  endforeach()
+  add_test(NAME "examples: robot_info exits 2 on a configuration outside the limits"
+           COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:robot_info>
+                   "-DARGS=--urdf;${_toorad_robots}/panda/panda.urdf;--base;panda_link0;--tip;panda_grasptarget;--q;0,0,0,1,0,1,0"
+                   -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=--q: value 4 (panda_joint4) = 1.000000 is outside its limits"
+                   -P ${_toorad_check_exit})
+  add_test(NAME "examples: robot_info exits 2 on a configuration of the wrong size"
+           COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:robot_info>
+                   "-DARGS=--urdf;${_toorad_robots}/panda/panda.urdf;--base;panda_link0;--tip;panda_grasptarget;--q;0,0"
+                   -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=--q: 2 values for 7 movable joints" -P ${_toorad_check_exit})
+endif()

@@ -66,6 +66,18 @@ if(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$" AND NOT CMAKE_CXX_FLAGS
   add_test(NAME "cloth: slow sleeve grid cases" COMMAND test_cloth "[slow]")
 endif()
 target_compile_definitions(test_io PRIVATE TOORAD_EXAMPLES_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
+# The URDF loader (toorad::urdf), checked against KDL's forward kinematics (liborocos-kdl-dev, a
+# test-only dependency) built from the same files.
+if(TARGET toorad::urdf)
+  find_package(orocos_kdl CONFIG QUIET)
+  if(NOT orocos_kdl_FOUND)
+    message(FATAL_ERROR "toorad: the urdf tests need KDL (Debian: apt-get install liborocos-kdl-dev)")
+  endif()
+  toorad_add_test_module(urdf)
+  target_link_libraries(test_urdf PRIVATE toorad::urdf ${orocos_kdl_LIBRARIES})
+  target_compile_definitions(test_urdf PRIVATE TOORAD_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                               TOORAD_EXAMPLES_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
+endif()
 
 # Every public header compiles on its own (and twice in one TU: include guards work). The check does
 # not depend on the build type: CI runs it once, in the sanitize preset (clang++, whose front end
@@ -78,6 +90,9 @@ if(TOORAD_HEADER_CHECK)
   file(GLOB_RECURSE public_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
     ${PROJECT_SOURCE_DIR}/include/toorad/*/*.hpp)
   list(APPEND public_headers toorad/toorad.hpp)
+  if(NOT TARGET toorad::urdf)
+    list(FILTER public_headers EXCLUDE REGEX "^toorad/urdf/")
+  endif()
   set(header_check_sources)
   foreach(header IN LISTS public_headers)
     string(MAKE_C_IDENTIFIER ${header} id)
@@ -87,6 +102,9 @@ if(TOORAD_HEADER_CHECK)
   endforeach()
   add_library(toorad_header_check OBJECT ${header_check_sources})
   target_link_libraries(toorad_header_check PRIVATE toorad::toorad toorad_warnings)
+  if(TARGET toorad::urdf)
+    target_link_libraries(toorad_header_check PRIVATE toorad::urdf)
+  endif()
 endif()
 
 # Checks of the source tree and the package, which do not depend on the build type; CI runs them in

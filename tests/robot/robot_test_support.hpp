@@ -68,9 +68,9 @@ inline double rotation_distance(const Mat<double, 3, 3>& Ra, const Mat<double, 3
 /// The PR2's SerialChain as a RobotChain (names and limits from the model; the forearm and wrist
 /// rolls continuous, as in the URDF).
 inline RobotChain<double> pr2_robot_chain(const Pr2Model<double>& model) {
-  static const char* const names[8] = {"torso_lift_joint",     "r_shoulder_pan_joint",  "r_shoulder_lift_joint",
-                                       "r_upper_arm_roll_joint", "r_elbow_flex_joint",  "r_forearm_roll_joint",
-                                       "r_wrist_flex_joint",   "r_wrist_roll_joint"};
+  static const char* const names[8] = {"torso_lift_joint",       "r_shoulder_pan_joint", "r_shoulder_lift_joint",
+                                       "r_upper_arm_roll_joint", "r_elbow_flex_joint",   "r_forearm_roll_joint",
+                                       "r_wrist_flex_joint",     "r_wrist_roll_joint"};
   std::vector<ChainJoint<double>> joints(model.chain().joints().begin(), model.chain().joints().end());
   std::vector<RobotJointDescription<double>> descriptions(8);
   const double inf = std::numeric_limits<double>::infinity();
@@ -81,8 +81,7 @@ inline RobotChain<double> pr2_robot_chain(const Pr2Model<double>& model) {
     d.lower = d.soft_lower = d.continuous ? -inf : model.lower()[i];
     d.upper = d.soft_upper = d.continuous ? inf : model.upper()[i];
   }
-  return RobotChain<double>("pr2", "base_footprint", "r_gripper_tool_frame", joints, descriptions,
-                            model.chain().tip());
+  return RobotChain<double>("pr2", "base_footprint", "r_gripper_tool_frame", joints, descriptions, model.chain().tip());
 }
 
 }  // namespace toorad::test

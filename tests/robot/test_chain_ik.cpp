@@ -21,13 +21,11 @@ namespace {
 
 double chain_ik_pose_error(const RobotChain<double>& chain, const ChainConfig<double>& q, const Iso3<double>& X) {
   const Iso3<double> Y = tip_pose(chain, q);
-  return std::max((Y.translation() - X.translation()).norm(),
-                  test::rotation_distance(Y.linear(), X.linear()));
+  return std::max((Y.translation() - X.translation()).norm(), test::rotation_distance(Y.linear(), X.linear()));
 }
 
 /// Largest joint difference, continuous joints modulo 2π.
-double chain_ik_joint_distance(const RobotChain<double>& chain, const ChainConfig<double>& a,
-                               const Vec<double, 8>& b) {
+double chain_ik_joint_distance(const RobotChain<double>& chain, const ChainConfig<double>& a, const Vec<double, 8>& b) {
   double largest = 0;
   for (int i = 0; i < chain.size(); ++i) {
     double d = a[i] - b[i];
@@ -80,8 +78,7 @@ TEST_CASE("robot: ChainIk finds the closed-form solutions of the PR2 and each is
         }
     }
   }
-  INFO("closed form " << closed_total << ", found by ChainIk " << found_total << ", ChainIk in all "
-                      << generic_total);
+  INFO("closed form " << closed_total << ", found by ChainIk " << found_total << ", ChainIk in all " << generic_total);
   // Random starts and continuation are not exhaustive by construction; on these poses they find
   // the closed form's solutions, every one, and no other.
   CHECK(found_total == closed_total);
@@ -99,7 +96,8 @@ TEST_CASE("robot: ChainIk near a start answers with one solution close to it", "
     const Iso3<double> X = pr2_tool_pose(model, q);
     // From a start 0.05 rad away in every arm joint, the answer is the nearby solution.
     ChainConfig<double> start = q;
-    for (int i = 1; i < 8; ++i) start[i] = std::clamp(q[i] + (i % 2 ? 0.05 : -0.05), model.lower()[i], model.upper()[i]);
+    for (int i = 1; i < 8; ++i)
+      start[i] = std::clamp(q[i] + (i % 2 ? 0.05 : -0.05), model.lower()[i], model.upper()[i]);
     REQUIRE(solve_chain_ik_near(ik, data, X, start) == 1);
     CHECK(chain_ik_pose_error(chain, data[0], X) < 1e-9);
     CHECK(chain_ik_joint_distance(chain, data[0], q) < 0.2);
@@ -141,13 +139,15 @@ TEST_CASE("robot: ChainIk is deterministic and refuses bad input", "[robot][chai
   CHECK_THROWS_WITH(ChainIk(chain, limits, options), Catch::Contains("leaves 8 joints to solve"));
   options = {};
   options.free_joint = 0;
-  CHECK_THROWS_WITH(ChainIk(chain, limits, options), Catch::Contains("free_joint = 0: must be one of the arm's joints 1..7"));
+  CHECK_THROWS_WITH(ChainIk(chain, limits, options),
+                    Catch::Contains("free_joint = 0: must be one of the arm's joints 1..7"));
   options = {};
   options.free_step_rad = 0;
   CHECK_THROWS_WITH(ChainIk(chain, limits, options), Catch::Contains("free_step_rad = 0: must be in [1e-4, pi]"));
   options = {};
   options.sweep_starts = 40;
-  CHECK_THROWS_WITH(ChainIk(chain, limits, options), Catch::Contains("sweep_starts = 40: must be in [0, random_starts = 32]"));
+  CHECK_THROWS_WITH(ChainIk(chain, limits, options),
+                    Catch::Contains("sweep_starts = 40: must be in [0, random_starts = 32]"));
 }
 
 TEST_CASE("robot: ChainIk allocates nothing", "[robot][chain_ik][alloc]") {

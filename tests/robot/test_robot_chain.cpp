@@ -33,7 +33,8 @@ TEST_CASE("robot: a RobotChain of the PR2's joints gives SerialChain's poses and
     forward_kinematics(model.chain(), reference, q);
     REQUIRE(data.R_BT == reference.R_BT);
     REQUIRE(data.p_BT == reference.p_BT);
-    for (int i = 0; i < 8; ++i) REQUIRE(data.p_BL[static_cast<std::size_t>(i)] == reference.p_BL[static_cast<std::size_t>(i)]);
+    for (int i = 0; i < 8; ++i)
+      REQUIRE(data.p_BL[static_cast<std::size_t>(i)] == reference.p_BL[static_cast<std::size_t>(i)]);
     REQUIRE(tip_pose(chain, q).matrix() == data.X_BT().matrix());
     geometric_jacobian(chain, data, J);
     geometric_jacobian(model.chain(), reference, J_reference);
@@ -92,9 +93,9 @@ TEST_CASE("robot: RobotChain refuses what is not a chain", "[robot][chain]") {
   CHECK_THROWS_WITH(
       build([](Joints& j, Descriptions&, Iso3<double>&) { j[1].origin.translation().x() = std::nan(""); }),
       Catch::Contains("joint 'r_shoulder_pan_joint'.origin: must be a finite rigid transform"));
-  CHECK_THROWS_WITH(build([](Joints&, Descriptions& d, Iso3<double>&) { std::swap(d[4].lower, d[4].upper); }),
-                    Catch::Contains("joint 'r_elbow_flex_joint': limits [") &&
-                        Catch::Contains("must be finite with lower <= upper"));
+  CHECK_THROWS_WITH(
+      build([](Joints&, Descriptions& d, Iso3<double>&) { std::swap(d[4].lower, d[4].upper); }),
+      Catch::Contains("joint 'r_elbow_flex_joint': limits [") && Catch::Contains("must be finite with lower <= upper"));
   CHECK_THROWS_WITH(build([](Joints&, Descriptions& d, Iso3<double>&) { d[4].soft_lower = -3; }),
                     Catch::Contains("soft limits [-3, ") && Catch::Contains("in order"));
   CHECK_THROWS_WITH(build([](Joints&, Descriptions& d, Iso3<double>&) { d[5].upper = 3; }),

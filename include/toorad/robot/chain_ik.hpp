@@ -104,21 +104,22 @@ class ChainIk {
       TOORAD_CHECK(free_ >= held_ && free_ < n, what, ": ChainIkOptions.free_joint = ", options_.free_joint,
                    ": must be one of the arm's joints ", held_, "..", n - 1);
     }
-    TOORAD_CHECK(std::isfinite(options_.free_step_rad) && options_.free_step_rad >= 1e-4 && options_.free_step_rad <= kPi,
-                 what, ": ChainIkOptions.free_step_rad = ", options_.free_step_rad, ": must be in [1e-4, pi]");
+    TOORAD_CHECK(
+        std::isfinite(options_.free_step_rad) && options_.free_step_rad >= 1e-4 && options_.free_step_rad <= kPi, what,
+        ": ChainIkOptions.free_step_rad = ", options_.free_step_rad, ": must be in [1e-4, pi]");
     TOORAD_CHECK(options_.random_starts >= 0 && options_.random_starts <= 1000, what,
                  ": ChainIkOptions.random_starts = ", options_.random_starts, ": must be in [0, 1000]");
     TOORAD_CHECK(options_.sweep_starts >= 0 && options_.sweep_starts <= options_.random_starts, what,
-                 ": ChainIkOptions.sweep_starts = ", options_.sweep_starts, ": must be in [0, random_starts = ",
-                 options_.random_starts, "]");
+                 ": ChainIkOptions.sweep_starts = ", options_.sweep_starts,
+                 ": must be in [0, random_starts = ", options_.random_starts, "]");
     TOORAD_CHECK(options_.max_iterations >= 1 && options_.max_iterations <= 10000, what,
                  ": ChainIkOptions.max_iterations = ", options_.max_iterations, ": must be in [1, 10000]");
     TOORAD_CHECK(std::isfinite(options_.tolerance) && options_.tolerance > 0 && options_.tolerance < 1e-3, what,
                  ": ChainIkOptions.tolerance = ", options_.tolerance, ": must be in (0, 1e-3)");
-    TOORAD_CHECK(std::isfinite(options_.distinct) && options_.distinct > 0, what, ": ChainIkOptions.distinct = ",
-                 options_.distinct, ": must be finite and > 0");
-    TOORAD_CHECK(options_.capacity >= 1 && options_.capacity <= 1 << 20, what, ": ChainIkOptions.capacity = ",
-                 options_.capacity, ": must be in [1, 1048576]");
+    TOORAD_CHECK(std::isfinite(options_.distinct) && options_.distinct > 0, what,
+                 ": ChainIkOptions.distinct = ", options_.distinct, ": must be finite and > 0");
+    TOORAD_CHECK(options_.capacity >= 1 && options_.capacity <= 1 << 20, what,
+                 ": ChainIkOptions.capacity = ", options_.capacity, ": must be in [1, 1048576]");
     for (int i = held_; i < n; ++i) {
       TOORAD_CHECK(limits_.lower[i] <= limits_.upper[i], what, ": joint '", chain_.description(i).name, "' limits [",
                    limits_.lower[i], ", ", limits_.upper[i], "] are not ordered");
@@ -188,7 +189,7 @@ struct ChainIkData {
     for (ChainConfig<double>& q : solutions) q.setZero(ik.chain().size());
   }
 
-  RobotChainData<double> frames;           ///< link frames of the last forward kinematics
+  RobotChainData<double> frames;               ///< link frames of the last forward kinematics
   std::vector<ChainConfig<double>> solutions;  ///< solutions [0, count) of the last call
   int count = 0;
   int iterations = 0;  ///< Newton iterations of the last call (a measure of its work)
@@ -224,7 +225,8 @@ bool chain_ik_newton(const ChainIk& ik, ChainIkData& data, const Iso3<double>& X
   Mat<double, 6, 6> A;
   Vec<double, 6> e, e_trial;
   double lambda = 1e-6;
-  for (int k = 0; k < M; ++k) q[columns[k]] = std::clamp(q[columns[k]], limits.lower[columns[k]], limits.upper[columns[k]]);
+  for (int k = 0; k < M; ++k)
+    q[columns[k]] = std::clamp(q[columns[k]], limits.lower[columns[k]], limits.upper[columns[k]]);
   forward_kinematics(chain, data.frames, q);
   double position_error = 0, rotation_error = 0;
   chain_pose_error(data.frames, X_BT, e, position_error, rotation_error);
@@ -301,8 +303,8 @@ inline void chain_ik_keep(const ChainIk& ik, ChainIkData& data, int first, Chain
 
 /// A rigid, finite pose and a finite reference of n entries whose held joints are within limits.
 inline bool chain_ik_input_ok(const ChainIk& ik, const Iso3<double>& X_BT, const ChainConfig<double>& q_ref) noexcept {
-  const bool rigid = X_BT.matrix().allFinite() &&
-                     (X_BT.linear().transpose() * X_BT.linear()).isIdentity(1e-9) && X_BT.linear().determinant() > 0;
+  const bool rigid = X_BT.matrix().allFinite() && (X_BT.linear().transpose() * X_BT.linear()).isIdentity(1e-9) &&
+                     X_BT.linear().determinant() > 0;
   bool ok = rigid && q_ref.size() == ik.chain().size() && q_ref.allFinite();
   for (int i = 0; ok && i < ik.held_joints(); ++i)
     ok = q_ref[i] >= ik.limits().lower[i] && q_ref[i] <= ik.limits().upper[i];
@@ -336,7 +338,8 @@ inline int solve_chain_ik(const ChainIk& ik, ChainIkData& data, const Iso3<doubl
   if (free >= 0) {
     const double v = chain.description(free).continuous ? detail::wrapped_pi(q_ref[free]) : q_ref[free];
     for (int k = 1; k < values; ++k)
-      if (std::fabs(sweep[static_cast<std::size_t>(k)] - v) < std::fabs(sweep[static_cast<std::size_t>(k0)] - v)) k0 = k;
+      if (std::fabs(sweep[static_cast<std::size_t>(k)] - v) < std::fabs(sweep[static_cast<std::size_t>(k0)] - v))
+        k0 = k;
   }
 
   // Solutions of sweep value k0 seed both directions; each later value is seeded by its neighbour's.
@@ -388,9 +391,8 @@ inline int solve_chain_ik_near(const ChainIk& ik, ChainIkData& data, const Iso3<
   }
   auto try_from = [&](ChainConfig<double> q) noexcept {
     for (int i = 0; i < ik.held_joints(); ++i) q[i] = q_start[i];
-    const bool converged = ik.arm_size() == 7
-                               ? detail::chain_ik_newton<7>(ik, data, X_BT, ik.arm_joints(), q)
-                               : detail::chain_ik_newton<6>(ik, data, X_BT, ik.arm_joints(), q);
+    const bool converged = ik.arm_size() == 7 ? detail::chain_ik_newton<7>(ik, data, X_BT, ik.arm_joints(), q)
+                                              : detail::chain_ik_newton<6>(ik, data, X_BT, ik.arm_joints(), q);
     if (converged) detail::chain_ik_keep(ik, data, 0, q);
     return converged;
   };

@@ -37,15 +37,15 @@ using ChainJacobian = Eigen::Matrix<Scalar, 6, Eigen::Dynamic, 0, 6, kMaxChainJo
 /// What a movable joint of a robot is, beyond its kinematics.
 template <class Scalar>
 struct RobotJointDescription {
-  std::string name;                 ///< the joint's name in the robot file
-  std::string child_link;           ///< the link the joint moves
-  bool continuous = false;          ///< revolute without limits (lower = −∞, upper = +∞)
-  Scalar lower = 0;                 ///< hard lower limit [rad or m]
-  Scalar upper = 0;                 ///< hard upper limit [rad or m]
-  Scalar soft_lower = 0;            ///< safety-controller lower limit (= lower when the file has none)
-  Scalar soft_upper = 0;            ///< safety-controller upper limit (= upper when the file has none)
-  Scalar max_velocity = 0;          ///< [rad/s or m/s]; 0 when the file gives none
-  Scalar max_effort = 0;            ///< [N·m or N]; 0 when the file gives none
+  std::string name;         ///< the joint's name in the robot file
+  std::string child_link;   ///< the link the joint moves
+  bool continuous = false;  ///< revolute without limits (lower = −∞, upper = +∞)
+  Scalar lower = 0;         ///< hard lower limit [rad or m]
+  Scalar upper = 0;         ///< hard upper limit [rad or m]
+  Scalar soft_lower = 0;    ///< safety-controller lower limit (= lower when the file has none)
+  Scalar soft_upper = 0;    ///< safety-controller upper limit (= upper when the file has none)
+  Scalar max_velocity = 0;  ///< [rad/s or m/s]; 0 when the file gives none
+  Scalar max_effort = 0;    ///< [N·m or N]; 0 when the file gives none
 };
 
 /// Which of a robot's joint limits to enforce.

@@ -55,8 +55,8 @@ template <class Scalar>
 void prepare_chain_joint(const std::string& label, ChainJoint<Scalar>& j, ChainJointInfo& info) {
   check_rigid_transform(j.origin, label + ".origin");
   if (j.type != JointType::Fixed) {
-    TOORAD_CHECK(j.axis.allFinite() && j.axis.norm() > Scalar(1e-9), label, ".axis = (", j.axis.x(), ", ",
-                 j.axis.y(), ", ", j.axis.z(), "): must be finite and non-zero");
+    TOORAD_CHECK(j.axis.allFinite() && j.axis.norm() > Scalar(1e-9), label, ".axis = (", j.axis.x(), ", ", j.axis.y(),
+                 ", ", j.axis.z(), "): must be finite and non-zero");
     j.axis.normalize();
   }
   info.origin_rotated = !j.origin.linear().isIdentity(0);
@@ -200,7 +200,8 @@ void chain_product(const Chain& chain, const Config& q, const Config& cos_q, con
 
 /// Column i of the tip's geometric Jacobian from the link frames (see geometric_jacobian).
 template <class Scalar, class Links, class Column>
-TOORAD_ALWAYS_INLINE void jacobian_column(const ChainJoint<Scalar>& j, const Links& data, int i, Column&& column) noexcept {
+TOORAD_ALWAYS_INLINE void jacobian_column(const ChainJoint<Scalar>& j, const Links& data, int i,
+                                          Column&& column) noexcept {
   const Vec<Scalar, 3> axis = data.R_BL[static_cast<std::size_t>(i)] * j.axis;
   switch (j.type) {
     case JointType::Revolute:
