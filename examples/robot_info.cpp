@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <limits>
 #include <set>
 #include <string>
 #include <vector>
@@ -110,7 +111,7 @@ void ik_check(const toorad::RobotChain<double>& chain, const toorad::ChainLimits
     const auto start = std::chrono::steady_clock::now();
     toorad::solve_chain_ik_near(ik, data, X, q_ref);
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    double best_position = INFINITY, best_rotation = INFINITY;
+    double best_position = std::numeric_limits<double>::infinity(), best_rotation = best_position;
     for (int s = 0; s < data.size(); ++s) {
       const toorad::Iso3<double> Y = toorad::tip_pose(chain, data[s]);
       const double p = (Y.translation() - X.translation()).norm(), r = rotation_error(X, Y);

@@ -22,6 +22,8 @@
 #include <toorad/robot/robot_chain.hpp>
 #include <toorad/urdf/urdf_chain.hpp>
 
+#include "support/kdl_from_urdf.hpp"
+
 using namespace toorad;
 
 namespace {
@@ -35,36 +37,6 @@ ChainConfig<double> random_chain_config(const RobotChain<double>& chain, JointLi
   for (int i = 0; i < chain.size(); ++i)
     q[i] = std::isfinite(limits.lower[i]) ? rng.uniform(limits.lower[i], limits.upper[i]) : rng.uniform(-10.0, 10.0);
   return q;
-}
-
-/// A KDL chain from base to tool built from urdfdom's model directly, as kdl_parser builds its
-/// trees (joint at the origin's position with the axis turned into the parent frame; segment tip
-/// at the origin): independent of toorad's folding of fixed joints.
-KDL::Chain kdl_chain(const std::string& path, const std::string& base, const std::string& tool) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
-  REQUIRE(model != nullptr);
-  std::vector<urdf::JointConstSharedPtr> joints;
-  for (urdf::LinkConstSharedPtr link = model->getLink(tool); link->name != base;
-       link = model->getLink(link->parent_joint->parent_link_name))
-    joints.insert(joints.begin(), link->parent_joint);
-  KDL::Chain chain;
-  for (const urdf::JointConstSharedPtr& j : joints) {
-    const urdf::Pose& o = j->parent_to_joint_origin_transform;
-    double x = 0, y = 0, z = 0, w = 1;
-    o.rotation.getQuaternion(x, y, z, w);
-    const KDL::Frame origin(KDL::Rotation::Quaternion(x, y, z, w),
-                            KDL::Vector(o.position.x, o.position.y, o.position.z));
-    const KDL::Vector axis = origin.M * KDL::Vector(j->axis.x, j->axis.y, j->axis.z);
-    KDL::Joint joint(j->name, KDL::Joint::None);
-    if (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS)
-      joint = KDL::Joint(j->name, origin.p, axis, KDL::Joint::RotAxis);
-    else if (j->type == urdf::Joint::PRISMATIC) joint = KDL::Joint(j->name, origin.p, axis, KDL::Joint::TransAxis);
-    chain.addSegment(KDL::Segment(j->child_link_name, joint, origin));
-  }
-  return chain;
 }
 
 struct UrdfArm {
@@ -120,7 +92,7 @@ TEST_CASE("urdf: the Panda and the Gen3 give KDL's forward kinematics to 1e-12 o
     INFO(arm.file);
     const RobotChain<double> chain = load_urdf_chain(kRobots + arm.file, arm.base, arm.tool);
     REQUIRE(chain.size() == 7);
-    const KDL::Chain kdl = kdl_chain(kRobots + arm.file, arm.base, arm.tool);
+    const KDL::Chain kdl = test::kdl_chain(kRobots + arm.file, arm.base, arm.tool);
     REQUIRE(kdl.getNrOfJoints() == 7);
     KDL::ChainFkSolverPos_recursive fk(kdl);
     KDL::JntArray q_kdl(7);

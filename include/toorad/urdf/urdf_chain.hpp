@@ -61,6 +61,27 @@ class UrdfMessageCapture : public console_bridge::OutputHandler {
   std::string messages_;
 };
 
+/// Clears every link's child lists when it goes out of scope: in a file where a link is the child
+/// of two joints, urdfdom's links own each other in a cycle of shared pointers, which would leak.
+class UrdfModelCycleBreaker {
+ public:
+  explicit UrdfModelCycleBreaker(const urdf::ModelInterfaceSharedPtr& model) : model_(model) {}
+  ~UrdfModelCycleBreaker() {
+    if (!model_) return;
+    std::vector<urdf::LinkSharedPtr> links;
+    model_->getLinks(links);
+    for (const urdf::LinkSharedPtr& link : links) {
+      link->child_links.clear();
+      link->child_joints.clear();
+    }
+  }
+  UrdfModelCycleBreaker(const UrdfModelCycleBreaker&) = delete;
+  UrdfModelCycleBreaker& operator=(const UrdfModelCycleBreaker&) = delete;
+
+ private:
+  const urdf::ModelInterfaceSharedPtr& model_;
+};
+
 inline Iso3<double> urdf_pose(const urdf::Pose& pose) {
   Iso3<double> X = Iso3<double>::Identity();
   double x = 0, y = 0, z = 0, w = 1;
@@ -114,6 +135,7 @@ inline RobotChain<double> parse_urdf_chain(const std::string& xml, const std::st
     TOORAD_CHECK(model != nullptr, source, ": not a valid URDF document",
                  capture.first_error().empty() ? std::string() : ": " + capture.first_error());
   }
+  const detail::UrdfModelCycleBreaker cycle_breaker(model);
   const std::string robot = model->getName();
   TOORAD_CHECK(model->getLink(base_link) != nullptr, source, ": base link '", base_link, "' is not in robot '", robot,
                "'");
