@@ -26,19 +26,20 @@ target_link_libraries(toorad INTERFACE Eigen3::Eigen fcl::fcl ccd nlohmann_json:
 # Never put -march=native (or any ISA flag) on the interface: Eigen types must have the same
 # alignment in every library that shares them.
 
-# toorad::urdf: robots read from URDF files (include/toorad/urdf/), the one part that links a
-# compiled library (liburdfdom). Only a user who loads URDFs links it; toorad::toorad stays free of it.
+# toorad::urdf: robots read from URDF files (include/toorad/urdf/), the one part that links compiled
+# libraries (liburdfdom, assimp). Only a user who loads URDFs links it; toorad::toorad stays free of it.
 option(TOORAD_WITH_URDF "Provide toorad::urdf (needs liburdfdom-dev)" ON)
 if(TOORAD_WITH_URDF)
   find_package(urdfdom CONFIG QUIET)
-  if(NOT urdfdom_FOUND)
-    message(FATAL_ERROR "toorad: liburdfdom not found (Debian: apt-get install liburdfdom-dev); "
-                        "or configure with -DTOORAD_WITH_URDF=OFF to build without toorad::urdf")
+  find_package(assimp CONFIG QUIET)  # collision meshes (OBJ, STL, ...)
+  if(NOT urdfdom_FOUND OR NOT assimp_FOUND)
+    message(FATAL_ERROR "toorad: liburdfdom or assimp not found (Debian: apt-get install liburdfdom-dev "
+                        "libassimp-dev); or configure with -DTOORAD_WITH_URDF=OFF to build without toorad::urdf")
   endif()
   add_library(toorad_urdf INTERFACE)
   add_library(toorad::urdf ALIAS toorad_urdf)
   set_target_properties(toorad_urdf PROPERTIES EXPORT_NAME urdf)
-  target_link_libraries(toorad_urdf INTERFACE toorad urdfdom::urdfdom_model)
+  target_link_libraries(toorad_urdf INTERFACE toorad urdfdom::urdfdom_model assimp::assimp)
 endif()
 
 if(TOORAD_INSTALL)

@@ -2,7 +2,9 @@
 // ChainIkSolverPos_LMA on the same poses (FK of random in-limit configurations) from the same
 // starts (the middle of the limits, then ChainIk's 32 random starts in turn until one meets the
 // pose within 1e-6 m and 1e-6 rad inside the limits; KDL ignores limits, so its answers are
-// checked). Also the forward kinematics of each chain, and the all-solutions sweep.
+// checked). Also the forward kinematics of each chain, the all-solutions sweep, and the cost of a
+// collision check of each shipped robot file's geometry (FCL) against the seated person and the
+// wheelchair.
 //
 //   taskset -c 1 build/release/bench/bench_urdf --benchmark_min_time=2
 //
@@ -18,10 +20,20 @@
 #include <kdl/chainiksolverpos_lma.hpp>
 #include <kdl/jntarray.hpp>
 
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision_object.h>
+
+#include <toorad/body/human_model.hpp>
+#include <toorad/body/wheelchair.hpp>
 #include <toorad/core/constants.hpp>
 #include <toorad/core/random.hpp>
 #include <toorad/robot/chain_ik.hpp>
 #include <toorad/robot/robot_chain.hpp>
+#include <toorad/robot/robot_collision.hpp>
+#include <toorad/urdf/robot_file.hpp>
 #include <toorad/urdf/urdf_chain.hpp>
 
 #include "support/kdl_from_urdf.hpp"
@@ -174,5 +186,90 @@ void BM_KdlToolPose(benchmark::State& state) {
   state.SetLabel(p.chain.name());
 }
 BENCHMARK(BM_KdlToolPose)->Arg(0)->Arg(1);
+
+/// The 50th-percentile person at rest and the wheelchair as FCL objects in W (each tapered
+/// capsule as a capsule of its larger radius).
+std::vector<fcl::CollisionObjectd> scene_obstacles() {
+  std::vector<fcl::CollisionObjectd> out;
+  const toorad::HumanModel<double> human;
+  for (int k = 0; k < toorad::kBodyPartCount; ++k) {
+    const auto& c = human.rest_capsule(static_cast<toorad::BodyPart>(k));
+    toorad::RobotShape s = toorad::capsule_shape("", c.p0, c.p1, std::max(c.r0, c.r1));
+    std::shared_ptr<fcl::CollisionGeometryd> g;
+    if (s.size.y() > 0) {
+      g = std::make_shared<fcl::Capsuled>(s.size.x(), s.size.y());
+    } else {
+      g = std::make_shared<fcl::Sphered>(s.size.x());
+    }
+    out.emplace_back(g, s.X_LS);
+  }
+  const toorad::WheelchairDimensions<double> d;
+  const toorad::Vec<double, 3> mirror(1, -1, 1);
+  auto box = [&](const toorad::Vec<double, 3>& centre, const toorad::Vec<double, 3>& size) {
+    toorad::Iso3<double> X = toorad::Iso3<double>::Identity();
+    X.translation() = centre;
+    out.emplace_back(std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z()), X);
+  };
+  box(d.seat_center_m, d.seat_size_m);
+  box(d.backrest_center_m, d.backrest_size_m);
+  box(d.armrest_center_m, d.armrest_size_m);
+  box(d.armrest_center_m.cwiseProduct(mirror), d.armrest_size_m);
+  box(d.caster_center_m, d.caster_size_m);
+  box(d.caster_center_m.cwiseProduct(mirror), d.caster_size_m);
+  for (const toorad::Vec<double, 3>& centre :
+       {d.wheel_center_m, toorad::Vec<double, 3>(d.wheel_center_m.cwiseProduct(mirror))}) {
+    toorad::Iso3<double> X = toorad::Iso3<double>::Identity();
+    X.translation() = centre;
+    X.linear() = Eigen::AngleAxisd(0.5 * toorad::kPi, toorad::Vec<double, 3>::UnitX()).toRotationMatrix();
+    out.emplace_back(std::make_shared<fcl::Cylinderd>(d.wheel_radius_m, d.wheel_width_m), X);
+  }
+  for (fcl::CollisionObjectd& o : out) o.computeAABB();
+  return out;
+}
+
+const char* const kRobotFiles[] = {"pr2.json", "panda-mobile.json", "gen3-wheelchair.json"};
+
+/// One collision check of a posed robot: forward kinematics, posing, every obstacle (to the first
+/// contact) and the self-collision pairs, at random in-limit configurations; the base beside the
+/// person's right arm (mobile robots) or on its mount.
+void BM_RobotFileCollision(benchmark::State& state) {
+  const toorad::RobotDescription robot = toorad::load_robot_file(kRobots + kRobotFiles[state.range(0)]);
+  const toorad::RobotCollisionModel model = toorad::robot_collision_model(robot);
+  toorad::RobotCollisionData data(model);
+  toorad::RobotChainData<double> frames(robot.chain);
+  const std::vector<fcl::CollisionObjectd> obstacles = scene_obstacles();
+  toorad::Iso3<double> X_WB = robot.X_WB;
+  if (robot.mount != toorad::RobotMount::Fixed) {
+    X_WB = toorad::Iso3<double>::Identity();
+    X_WB.translation() = toorad::Vec<double, 3>(1.0, -0.8, robot.height_m);
+    X_WB.rotate(Eigen::AngleAxisd(0.75 * toorad::kPi, toorad::Vec<double, 3>::UnitZ()));
+  }
+  const toorad::ChainLimits<double> limits = robot.chain.limits(robot.limit_set);
+  toorad::Rng rng(3);
+  std::vector<toorad::ChainConfig<double>> configs(512);
+  for (toorad::ChainConfig<double>& q : configs) {
+    q.resize(robot.chain.size());
+    for (int i = 0; i < robot.chain.size(); ++i)
+      q[i] = std::isfinite(limits.lower[i]) ? rng.uniform(limits.lower[i], limits.upper[i])
+                                            : rng.uniform(-toorad::kPi, toorad::kPi);
+  }
+  std::size_t i = 0;
+  long clear = 0, self_clear = 0, checks = 0;
+  for (auto _ : state) {
+    toorad::forward_kinematics(robot.chain, frames, configs[i]);
+    toorad::pose_robot_collision(model, data, frames, X_WB);
+    bool hit = toorad::robot_self_collision(model, data).first >= 0;
+    self_clear += !hit;
+    for (std::size_t k = 0; k < obstacles.size() && !hit; ++k) hit = toorad::robot_collides(model, data, obstacles[k]);
+    clear += !hit;
+    ++checks;
+    i = (i + 1) % configs.size();
+  }
+  state.counters["clear"] = static_cast<double>(clear) / static_cast<double>(checks);
+  state.counters["self_clear"] = static_cast<double>(self_clear) / static_cast<double>(checks);
+  state.counters["shapes"] = model.size();
+  state.SetLabel(robot.name);
+}
+BENCHMARK(BM_RobotFileCollision)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -76,7 +76,8 @@ if(TARGET toorad::urdf)
   toorad_add_test_module(urdf)
   target_link_libraries(test_urdf PRIVATE toorad::urdf ${orocos_kdl_LIBRARIES})
   target_compile_definitions(test_urdf PRIVATE TOORAD_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-                                               TOORAD_EXAMPLES_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
+                                               TOORAD_EXAMPLES_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data"
+                                               TOORAD_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 endif()
 
 # Every public header compiles on its own (and twice in one TU: include guards work). The check does

@@ -9,4 +9,5 @@
 #include "toorad/robot/pr2_model.hpp"
 #include "toorad/robot/robot_base_pose.hpp"
 #include "toorad/robot/robot_chain.hpp"
+#include "toorad/robot/robot_collision.hpp"
 #include "toorad/robot/serial_chain.hpp"

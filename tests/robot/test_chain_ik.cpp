@@ -85,6 +85,49 @@ TEST_CASE("robot: ChainIk finds the closed-form solutions of the PR2 and each is
   CHECK(generic_total == closed_total);
 }
 
+TEST_CASE("robot: ChainIk of a 6-joint arm finds the closed-form solutions at a fixed shoulder pan",
+          "[robot][chain_ik]") {
+  // The PR2 with its torso and shoulder pan held is a 6-joint arm; the closed form with the pan as
+  // its free joint, held at the same value, is the exhaustive answer.
+  const Pr2Model<double> model(Pr2LimitSet::Soft);
+  const RobotChain<double> chain = test::pr2_robot_chain(model);
+  ChainIkOptions options;
+  options.held_joints = 2;
+  const ChainIk ik(chain, chain.limits(JointLimitSet::Hard), options);
+  CHECK(ik.free_joint() == -1);
+  CHECK(ik.arm_size() == 6);
+  auto data = std::make_unique<ChainIkData>(ik);
+  auto closed = std::make_unique<Pr2IkSolutions<double>>();
+  Rng rng(13);
+  int closed_total = 0, found_total = 0, generic_total = 0;
+  for (int trial = 0; trial < 100; ++trial) {
+    const Vec<double, 8> q = test::random_pr2_config(model, rng);
+    const Iso3<double> X = pr2_tool_pose(model, q);
+    ChainConfig<double> q_ref = q;
+    q_ref.tail<6>().setZero();
+    const int n = solve_chain_ik(ik, *data, X, q_ref);
+    generic_total += n;
+    for (int s = 0; s < n; ++s) {
+      REQUIRE(chain_ik_pose_error(chain, (*data)[s], X) < 1e-9);
+      REQUIRE((*data)[s][1] == q[1]);  // the pan is held
+    }
+    pr2_arm_ik_at(model, X, q[0], q[1], *closed, Pr2FreeJoint::ShoulderPan);
+    for (int c = 0; c < closed->size(); ++c) {
+      const Vec<double, 8> qc = pr2_full_config(q[0], (*closed)[c]);
+      ++closed_total;
+      for (int s = 0; s < n; ++s)
+        if (chain_ik_joint_distance(chain, (*data)[s], qc) < 1e-6) {
+          ++found_total;
+          break;
+        }
+    }
+  }
+  INFO("closed form " << closed_total << ", found by ChainIk " << found_total << ", ChainIk in all " << generic_total);
+  CHECK(closed_total >= 100);
+  CHECK(found_total == closed_total);
+  CHECK(generic_total == closed_total);
+}
+
 TEST_CASE("robot: ChainIk near a start answers with one solution close to it", "[robot][chain_ik]") {
   const Pr2Model<double> model(Pr2LimitSet::Soft);
   const RobotChain<double> chain = test::pr2_robot_chain(model);

@@ -47,7 +47,7 @@ struct ChainIkOptions {
   /// Random starts drawn once: solve_chain_ik_near tries them in turn until one converges.
   int random_starts = 32;
   /// The first this many random starts are tried at every sweep value of solve_chain_ik (besides
-  /// the continuation seeds); ≤ random_starts.
+  /// the continuation seeds); ≤ random_starts. A 6-joint arm, which has no sweep, tries them all.
   int sweep_starts = 6;
   /// Newton iterations per start.
   int max_iterations = 30;
@@ -254,7 +254,11 @@ bool chain_ik_newton(const ChainIk& ik, ChainIkData& data, const Iso3<double>& X
       if (!blocked) break;
     }
     const double largest = dq.cwiseAbs().maxCoeff();
-    if (!(largest <= 0.5)) dq *= largest > 0 ? 0.5 / largest : 0.0;  // NaN steps become 0
+    if (!std::isfinite(largest)) {
+      dq.setZero();  // a singular solve: no step, so the damping grows
+    } else if (largest > 0.5) {
+      dq *= 0.5 / largest;  // at most 0.5 rad (or m) per joint and step
+    }
     ChainConfig<double> trial = q;
     for (int k = 0; k < M; ++k) {
       const int i = columns[k];
@@ -354,7 +358,9 @@ inline int solve_chain_ik(const ChainIk& ik, ChainIkData& data, const Iso3<doubl
     };
     for (int s = seed_first; s < seed_end; ++s) try_from(data[s]);
     if (k == k0) try_from(q_ref);
-    for (int r = 0; r < ik.options().sweep_starts; ++r) try_from(ik.starts()[static_cast<std::size_t>(r)]);
+    // A 6-joint arm has one "sweep value": it gets every random start.
+    const int starts = free >= 0 ? ik.options().sweep_starts : ik.options().random_starts;
+    for (int r = 0; r < starts; ++r) try_from(ik.starts()[static_cast<std::size_t>(r)]);
     return first;
   };
   k0_first = solve_at(k0, 0, 0);

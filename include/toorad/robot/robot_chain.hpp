@@ -48,6 +48,17 @@ struct RobotJointDescription {
   Scalar max_effort = 0;    ///< [N·m or N]; 0 when the file gives none
 };
 
+/// A link of the robot and the chain frame that carries it: frame −1 is the base link's, frame i
+/// the child link's of movable joint i. Links off the chain (a gripper's fingers, a second arm)
+/// are carried rigidly with their own joints at 0 (clamped into their limits).
+template <class Scalar>
+struct ChainLink {
+  std::string name;
+  std::string parent;  ///< the link it hangs from in the robot file ("" for the root)
+  int frame = -1;
+  Iso3<Scalar> X_FL = Iso3<Scalar>::Identity();  ///< the link's frame in the carrying frame
+};
+
 /// Which of a robot's joint limits to enforce.
 enum class JointLimitSet {
   Hard,  ///< the robot file's <limit> values
@@ -79,14 +90,16 @@ class RobotChain {
   ///         finite rigid transform, an axis is zero or not finite, or limits are not ordered
   ///         (lower ≤ soft_lower ≤ soft_upper ≤ upper, finite unless continuous).
   RobotChain(std::string name, std::string base_link, std::string tool_link, std::vector<ChainJoint<Scalar>> joints,
-             std::vector<RobotJointDescription<Scalar>> descriptions, const Iso3<Scalar>& tip)
+             std::vector<RobotJointDescription<Scalar>> descriptions, const Iso3<Scalar>& tip,
+             std::vector<ChainLink<Scalar>> links = {})
       : name_(std::move(name)),
         base_link_(std::move(base_link)),
         tool_link_(std::move(tool_link)),
         joints_(std::move(joints)),
         descriptions_(std::move(descriptions)),
         info_(joints_.size()),
-        tip_(tip) {
+        tip_(tip),
+        links_(std::move(links)) {
     const std::string chain = "robot '" + name_ + "' chain " + base_link_ + " -> " + tool_link_;
     TOORAD_CHECK(!joints_.empty(), chain, ": has no movable joint");
     TOORAD_CHECK(joints_.size() <= static_cast<std::size_t>(kMaxChainJoints), chain, ": has ", joints_.size(),
@@ -117,6 +130,15 @@ class RobotChain {
                    ": must be finite and >= 0");
     }
     detail::check_chain_tip(chain, tip_);
+    for (std::size_t k = 0; k < links_.size(); ++k) {
+      const ChainLink<Scalar>& link = links_[k];
+      const std::string what = chain + " link '" + link.name + "'";
+      TOORAD_CHECK(!link.name.empty(), chain, ": link ", k, " has no name");
+      TOORAD_CHECK(link.frame >= -1 && link.frame < size(), what, ": frame ", link.frame,
+                   " is not -1 (the base) or a joint");
+      detail::check_rigid_transform(link.X_FL, what + ".X_FL");
+      for (std::size_t m = 0; m < k; ++m) TOORAD_CHECK(links_[m].name != link.name, what, ": listed twice");
+    }
   }
 
   /// Number of movable joints n (1 ≤ n ≤ kMaxChainJoints).
@@ -132,6 +154,14 @@ class RobotChain {
   }
   /// Tool frame in the last movable joint's child frame.
   const Iso3<Scalar>& tip() const noexcept { return tip_; }
+  /// The robot's links with their carrying frames (empty for a chain built without them).
+  const std::vector<ChainLink<Scalar>>& links() const noexcept { return links_; }
+  /// Index into links() of the link named `link`, or −1.
+  int find_link(const std::string& link) const noexcept {
+    for (std::size_t k = 0; k < links_.size(); ++k)
+      if (links_[k].name == link) return static_cast<int>(k);
+    return -1;
+  }
 
   /// The limits of one set, one entry per joint.
   /// Allocation: none (inline storage). Complexity: O(n).
@@ -162,6 +192,7 @@ class RobotChain {
   std::vector<RobotJointDescription<Scalar>> descriptions_;
   std::vector<ChainJointInfo> info_;
   Iso3<Scalar> tip_;
+  std::vector<ChainLink<Scalar>> links_;
 };
 
 /// Workspace of a RobotChain's kinematics: every link frame and the tip, in the base frame B.

@@ -110,6 +110,64 @@ inline const char* urdf_joint_type_name(int type) {
   }
 }
 
+/// The motion of an off-chain joint at 0 (clamped into its limits): identity for fixed ones.
+inline Iso3<double> urdf_joint_at_rest(const urdf::Joint& joint) {
+  Iso3<double> X = urdf_pose(joint.parent_to_joint_origin_transform);
+  double q = 0;
+  if (joint.limits && joint.type != urdf::Joint::CONTINUOUS)
+    q = std::clamp(0.0, std::min(joint.limits->lower, joint.limits->upper), joint.limits->upper);
+  const Vec<double, 3> axis(joint.axis.x, joint.axis.y, joint.axis.z);
+  if (q != 0 && axis.allFinite() && axis.norm() > 1e-9) {
+    if (joint.type == urdf::Joint::PRISMATIC) X.translate(q * axis.normalized());
+    if (joint.type == urdf::Joint::REVOLUTE) X.rotate(Eigen::AngleAxisd(q, axis.normalized()));
+  }
+  return X;
+}
+
+/// Every link of the model with its carrying chain frame: a walk over the tree from the base link
+/// (down through child joints, up through parent joints), where a movable joint of the chain
+/// (`path`) starts its child's frame and every other joint is held at rest.
+inline std::vector<ChainLink<double>> urdf_chain_links(const urdf::ModelInterface& model, const std::string& base,
+                                                       const std::vector<urdf::JointConstSharedPtr>& path) {
+  auto chain_index = [&](const std::string& joint) {
+    int movable = static_cast<int>(std::count_if(
+        path.begin(), path.end(), [](const urdf::JointConstSharedPtr& j) { return j->type != urdf::Joint::FIXED; }));
+    for (const urdf::JointConstSharedPtr& j : path) {  // path runs tool → base
+      if (j->type != urdf::Joint::FIXED) --movable;
+      if (j->name == joint) return j->type == urdf::Joint::FIXED ? -2 : movable;
+    }
+    return -2;
+  };
+  std::vector<ChainLink<double>> links;
+  std::vector<std::string> seen{base};
+  auto visited = [&](const std::string& name) { return std::find(seen.begin(), seen.end(), name) != seen.end(); };
+  const urdf::LinkConstSharedPtr root_link = model.getLink(base);
+  links.push_back({base, root_link->parent_joint ? root_link->parent_joint->parent_link_name : std::string(), -1,
+                   Iso3<double>::Identity()});
+  for (std::size_t k = 0; k < links.size(); ++k) {
+    const ChainLink<double> here = links[k];
+    const urdf::LinkConstSharedPtr link = model.getLink(here.name);
+    for (const urdf::JointSharedPtr& joint : link->child_joints) {
+      if (visited(joint->child_link_name) || !model.getLink(joint->child_link_name)) continue;
+      seen.push_back(joint->child_link_name);
+      const int i = chain_index(joint->name);
+      if (i >= 0) {
+        links.push_back({joint->child_link_name, here.name, i, Iso3<double>::Identity()});
+      } else {
+        links.push_back({joint->child_link_name, here.name, here.frame, here.X_FL * urdf_joint_at_rest(*joint)});
+      }
+    }
+    const urdf::JointConstSharedPtr up = link->parent_joint;
+    if (up && !visited(up->parent_link_name) && model.getLink(up->parent_link_name)) {
+      seen.push_back(up->parent_link_name);
+      const urdf::LinkConstSharedPtr parent = model.getLink(up->parent_link_name);
+      links.push_back({up->parent_link_name, parent->parent_joint ? parent->parent_joint->parent_link_name : "",
+                       here.frame, here.X_FL * urdf_joint_at_rest(*up).inverse()});
+    }
+  }
+  return links;
+}
+
 }  // namespace detail
 
 /// The chain from `base_link` to `tool_link` of the URDF document `xml`; `source` names it in
@@ -226,7 +284,9 @@ inline RobotChain<double> parse_urdf_chain(const std::string& xml, const std::st
   TOORAD_CHECK(!joints.empty(), source, ": the chain '", base_link, "' -> '", tool_link, "' has no movable joint");
   TOORAD_CHECK(joints.size() <= static_cast<std::size_t>(kMaxChainJoints), source, ": the chain '", base_link, "' -> '",
                tool_link, "' has ", joints.size(), " movable joints, more than ", kMaxChainJoints);
-  return RobotChain<double>(robot, base_link, tool_link, std::move(joints), std::move(descriptions), X_folded);
+  std::vector<ChainLink<double>> links = detail::urdf_chain_links(*model, base_link, path);
+  return RobotChain<double>(robot, base_link, tool_link, std::move(joints), std::move(descriptions), X_folded,
+                            std::move(links));
 }
 
 /// The chain from `base_link` to `tool_link` of the URDF file at `path`.
