@@ -252,6 +252,15 @@ if(TARGET toorad::urdf)
     set_tests_properties("examples: robot_info round-trips ${_file} through FK and IK" PROPERTIES
                          PASS_REGULAR_EXPRESSION "ik_check solved 100 of 100 max_position_error_m")
   endforeach()
+  # Each shipped robot file: its chain, and its collision geometry drawn beside the person.
+  file(GLOB _toorad_robot_files CONFIGURE_DEPENDS ${_toorad_robots}/*.json)
+  foreach(_robot IN LISTS _toorad_robot_files)
+    get_filename_component(_name ${_robot} NAME_WE)
+    add_test(NAME "examples: robot_info draws the robot file ${_name}"
+             COMMAND robot_info --robot ${_robot} --ik-check 20 --svg ${CMAKE_CURRENT_BINARY_DIR}/robot-${_name}.svg)
+    set_tests_properties("examples: robot_info draws the robot file ${_name}" PROPERTIES
+                         PASS_REGULAR_EXPRESSION "ik_check solved 20 of 20.*wrote ")
+  endforeach()
   # Every malformed file and chain request of the loader's case list: exit 2 with its message.
   file(STRINGS ${PROJECT_SOURCE_DIR}/tests/data/urdf/cases.txt _toorad_urdf_cases REGEX "^[^#]")
   foreach(_case IN LISTS _toorad_urdf_cases)
@@ -265,13 +274,18 @@ if(TARGET toorad::urdf)
                      "-DARGS=--urdf;${PROJECT_SOURCE_DIR}/tests/data/urdf/${_file};--base;${_base};--tip;${_tip}"
                      -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=${_message}" -P ${_toorad_check_exit})
   endforeach()
-  add_test(NAME "examples: robot_info exits 2 on a configuration outside the limits"
-           COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:robot_info>
-                   "-DARGS=--urdf;${_toorad_robots}/panda/panda.urdf;--base;panda_link0;--tip;panda_grasptarget;--q;0,0,0,1,0,1,0"
-                   -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=--q: value 4 (panda_joint4) = 1.000000 is outside its limits"
-                   -P ${_toorad_check_exit})
-  add_test(NAME "examples: robot_info exits 2 on a configuration of the wrong size"
-           COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:robot_info>
-                   "-DARGS=--urdf;${_toorad_robots}/panda/panda.urdf;--base;panda_link0;--tip;panda_grasptarget;--q;0,0"
-                   -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=--q: 2 values for 7 movable joints" -P ${_toorad_check_exit})
+  # Bad arguments on the Panda's chain: what, the arguments after the chain (~ between them), the message.
+  set(_toorad_panda_chain "--urdf;${_toorad_robots}/panda/panda.urdf;--base;panda_link0;--tip;panda_grasptarget")
+  foreach(_case "a configuration outside the limits|--q~0,0,0,1,0,1,0|--q: value 4 (panda_joint4) = 1.000000 is outside its limits"
+                "a configuration of the wrong size|--q~0,0|--q: 2 values for 7 movable joints"
+                "a picture without a robot file|--svg~x.svg|--svg: draws a robot file's geometry; give --robot")
+    string(REPLACE "|" ";" _fields "${_case}")
+    list(GET _fields 0 _what)
+    list(GET _fields 1 _args)
+    list(GET _fields 2 _message)
+    string(REPLACE "~" ";" _args "${_args}")
+    add_test(NAME "examples: robot_info exits 2 on ${_what}"
+             COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:robot_info> "-DARGS=${_toorad_panda_chain};${_args}"
+                     -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=${_message}" -P ${_toorad_check_exit})
+  endforeach()
 endif()

@@ -3,6 +3,7 @@
 //
 //   robot_info --urdf FILE --base LINK --tip LINK [--limits hard|soft] [--q v1,v2,...]
 //              [--ik-check N [--seed S]]
+//   robot_info --robot ROBOT.json [--limits hard|soft] [--q ...] [--ik-check N [--seed S]] [--svg OUT]
 //
 // Prints one line per movable joint, "joint NAME TYPE LOWER UPPER" (revolute, continuous or
 // prismatic; radians or metres; a continuous joint's limits print as -inf inf); with --q a line
@@ -12,30 +13,41 @@
 // how many were solved (an IK solution whose FK meets the pose within 1e-6 m and 1e-6 rad), the
 // largest errors of the solved ones and the mean time of an IK call. Joints before the arm's last 7
 // (a lift) are held at the sampled values. docs/robots.md has the rules. Exit code 0, or 2 on a bad
-// argument or file (message on stderr).
+// argument or file (message on stderr). With --robot the chain, limit set and collision geometry
+// come from a robot file (docs/robots.md#robot-files), and --svg draws the robot's collision
+// geometry at --q (default: the middle of the limits) beside the built-in person in the wheelchair:
+// on its mount, or, for a mobile robot or a stand, at x 0.9 m, y -0.7 m facing the person.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <exception>
 #include <limits>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
+#include <toorad/body/human_model.hpp>
+#include <toorad/body/wheelchair.hpp>
 #include <toorad/core/check.hpp>
 #include <toorad/core/random.hpp>
 #include <toorad/robot/chain_ik.hpp>
 #include <toorad/robot/robot_chain.hpp>
+#include <toorad/urdf/robot_file.hpp>
 #include <toorad/urdf/urdf_chain.hpp>
+#include <toorad/viz/svg.hpp>
+#include <toorad/viz/svg_person.hpp>
+#include <toorad/viz/svg_robot.hpp>
 
 #include "cli.hpp"
 
 namespace {
 
 struct Arguments {
-  std::string urdf, base, tip;
+  std::string urdf, base, tip, robot, svg;
   toorad::JointLimitSet limits = toorad::JointLimitSet::Hard;
+  bool has_limits = false;
   std::vector<double> q;
   bool has_q = false;
   long long ik_check = 0;
@@ -59,6 +71,11 @@ Arguments parse(int argc, char** argv) {
       const std::string v = toorad_examples::option_value(argc, argv, i);
       if (v != "hard" && v != "soft") throw toorad::InvalidArgument("--limits '" + v + "': must be hard or soft");
       a.limits = v == "soft" ? toorad::JointLimitSet::Soft : toorad::JointLimitSet::Hard;
+      a.has_limits = true;
+    } else if (arg == "--robot") {
+      a.robot = toorad_examples::option_value(argc, argv, i);
+    } else if (arg == "--svg") {
+      a.svg = toorad_examples::option_value(argc, argv, i);
     } else if (arg == "--q") {
       a.q = toorad_examples::parse_number_list("--q", toorad_examples::option_value(argc, argv, i));
       a.has_q = true;
@@ -72,9 +89,16 @@ Arguments parse(int argc, char** argv) {
       throw toorad::InvalidArgument("unknown argument '" + arg + "' (see the comment at the top of robot_info.cpp)");
     }
   }
-  if (a.urdf.empty()) throw toorad::InvalidArgument("--urdf: missing");
-  if (a.base.empty()) throw toorad::InvalidArgument("--base: missing");
-  if (a.tip.empty()) throw toorad::InvalidArgument("--tip: missing");
+  if (!a.robot.empty()) {
+    if (!a.urdf.empty() || !a.base.empty() || !a.tip.empty())
+      throw toorad::InvalidArgument("--robot: not with --urdf, --base or --tip (the robot file names them)");
+  } else {
+    if (a.urdf.empty()) throw toorad::InvalidArgument("--urdf: missing (or give --robot)");
+    if (a.base.empty()) throw toorad::InvalidArgument("--base: missing");
+    if (a.tip.empty()) throw toorad::InvalidArgument("--tip: missing");
+    if (!a.svg.empty()) throw toorad::InvalidArgument("--svg: draws a robot file's geometry; give --robot");
+  }
+  if (!a.svg.empty()) toorad_examples::check_output_file("--svg", a.svg, {a.robot});
   if (a.has_seed && a.ik_check == 0) throw toorad::InvalidArgument("--seed: only with --ik-check");
   return a;
 }
@@ -127,21 +151,51 @@ void ik_check(const toorad::RobotChain<double>& chain, const toorad::ChainLimits
               solved, count, max_position, max_rotation, 1e6 * seconds / static_cast<double>(count));
 }
 
+/// The robot's collision geometry at q beside the built-in person in the wheelchair.
+void write_picture(const toorad::RobotDescription& robot, const toorad::ChainConfig<double>& q,
+                   const std::string& out) {
+  const toorad::RobotCollisionModel model = toorad::robot_collision_model(robot);
+  toorad::RobotCollisionData data(model);
+  toorad::RobotChainData<double> frames(robot.chain);
+  toorad::forward_kinematics(robot.chain, frames, q);
+  toorad::Iso3<double> X_WB = robot.X_WB;
+  if (robot.mount != toorad::RobotMount::Fixed) {
+    X_WB = toorad::Iso3<double>::Identity();
+    X_WB.translation() = toorad::Vec<double, 3>(0.9, -0.7, robot.height_m);
+    X_WB.rotate(Eigen::AngleAxisd(0.75 * toorad::kPi, toorad::Vec<double, 3>::UnitZ()));
+  }
+  toorad::pose_robot_collision(model, data, frames, X_WB);
+  toorad::SvgScene scene("toorad robot: " + robot.name + " (" + toorad::to_string(robot.mount) + ")");
+  scene.add_note(std::to_string(model.size()) + " collision shapes from " +
+                 (robot.urdf_collision ? "the URDF" : "the robot file") + "; " +
+                 (toorad::robot_self_collision(model, data).first >= 0 ? "in self-collision" : "no self-collision"));
+  toorad::add_wheelchair(scene, toorad::Wheelchair<double>());
+  const toorad::HumanModel<double> person;
+  toorad::add_person(scene, person, toorad::ArmAngles<double>(), toorad::ArmAngles<double>());
+  toorad::add_robot_shapes(scene, model, data, "robot_", robot.name);
+  toorad_examples::write_file(out, toorad::render_svg(scene));
+  std::printf("wrote %s\n", out.c_str());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
     const Arguments a = parse(argc, argv);
-    const toorad::RobotChain<double> chain = toorad::load_urdf_chain(a.urdf, a.base, a.tip);
-    const toorad::ChainLimits<double> limits = chain.limits(a.limits);
+    std::optional<toorad::RobotDescription> robot;
+    if (!a.robot.empty()) robot = toorad::load_robot_file(a.robot);
+    const toorad::RobotChain<double> chain = robot ? robot->chain : toorad::load_urdf_chain(a.urdf, a.base, a.tip);
+    const toorad::ChainLimits<double> limits = chain.limits(robot && !a.has_limits ? robot->limit_set : a.limits);
     for (int i = 0; i < chain.size(); ++i)
       std::printf("joint %s %s %.17g %.17g\n", chain.description(i).name.c_str(), joint_type(chain, i), limits.lower[i],
                   limits.upper[i]);
+    toorad::ChainConfig<double> q(chain.size());
+    for (int i = 0; i < chain.size(); ++i)
+      q[i] = std::isfinite(limits.lower[i]) ? 0.5 * (limits.lower[i] + limits.upper[i]) : 0.0;
     if (a.has_q) {
       if (static_cast<int>(a.q.size()) != chain.size())
         throw toorad::InvalidArgument("--q: " + std::to_string(a.q.size()) + " values for " +
                                       std::to_string(chain.size()) + " movable joints");
-      toorad::ChainConfig<double> q(chain.size());
       for (int i = 0; i < chain.size(); ++i) {
         q[i] = a.q[static_cast<std::size_t>(i)];
         if (!(q[i] >= limits.lower[i] && q[i] <= limits.upper[i]))
@@ -156,6 +210,7 @@ int main(int argc, char** argv) {
       std::printf("\n");
     }
     if (a.ik_check > 0) ik_check(chain, limits, a.ik_check, a.seed);
+    if (!a.svg.empty()) write_picture(*robot, q, a.svg);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "robot_info: %s\n", e.what());

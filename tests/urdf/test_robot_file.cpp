@@ -181,6 +181,31 @@ TEST_CASE("urdf: collision geometry from the robot files: meshes and primitives 
                     Catch::Contains("collision 0: mesh 'package://") && Catch::Contains("not found"));
 }
 
+TEST_CASE("urdf: a mesh that is not one is refused naming the link and the file", "[urdf][robot_file]") {
+  const std::string folder = std::string(TOORAD_TEST_BINARY_DIR) + "/bad-mesh";
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder);
+  std::ofstream(folder + "/garbage.obj") << "v 0 0 nonsense\nf 1 2 9\n\x01\x02";
+  std::ofstream(folder + "/empty.stl") << "";
+  const std::string xml = R"(<robot name="m"><link name="base"/>
+    <link name="l1"><collision><geometry><mesh filename="package://meshes/garbage.obj"/></geometry></collision></link>
+    <link name="l2"><collision><geometry><mesh filename="empty.stl"/></geometry></collision></link>
+    <joint name="j1" type="continuous"><parent link="base"/><child link="l1"/></joint>
+    <joint name="j2" type="continuous"><parent link="l1"/><child link="l2"/></joint></robot>)";
+  const std::string urdf = folder + "/m.urdf";
+  const RobotChain<double> chain = parse_urdf_chain(xml, urdf, "base", "l2");
+  // package://meshes/garbage.obj resolves to meshes/garbage.obj, else garbage.obj, beside the URDF.
+  CHECK_THROWS_WITH(parse_urdf_collision(xml, urdf, chain),
+                    Catch::Contains("link 'l1' collision 0: cannot read mesh") && Catch::Contains("garbage.obj"));
+  std::filesystem::remove(folder + "/garbage.obj");
+  CHECK_THROWS_WITH(parse_urdf_collision(xml, urdf, chain),
+                    Catch::Contains("link 'l1' collision 0: mesh 'package://meshes/garbage.obj' not found"));
+  std::filesystem::create_directories(folder + "/meshes");
+  std::ofstream(folder + "/meshes/garbage.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  CHECK_THROWS_WITH(parse_urdf_collision(xml, urdf, chain),
+                    Catch::Contains("link 'l2' collision 0: cannot read mesh") && Catch::Contains("empty.stl"));
+}
+
 TEST_CASE("urdf: malformed robot files are refused naming the field", "[urdf][robot_file]") {
   // The URDF by its absolute path (a robot file's folder joined with an absolute path is that path).
   const std::string good = R"({"toorad_robot": 1, "name": "g", "urdf": ")" + kRobotFiles + R"(gen3/GEN3_URDF_V12.urdf",

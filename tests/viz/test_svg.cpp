@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -12,6 +13,8 @@
 #include <toorad/body/wheelchair.hpp>
 #include <toorad/core/constants.hpp>
 #include <toorad/core/random.hpp>
+#include <toorad/robot/robot_chain.hpp>
+#include <toorad/robot/robot_collision.hpp>
 #include <toorad/viz/svg.hpp>
 #include <toorad/viz/svg_person.hpp>
 #include <toorad/viz/svg_robot.hpp>
@@ -234,4 +237,53 @@ TEST_CASE("viz: the PR2 is drawn with every collision primitive in every view", 
       CHECK(count_occurrences(view_text(svg, view), std::string("data-part=\"pr2_") + p.name + "\"") == 1);
   CHECK(count_occurrences(svg, ">PR2 gripper</text>") == 1);
   CHECK_THROWS_WITH(add_pr2(scene, pr2, RobotBasePose<double>(std::nan(""), 0, 0, 0), arm), Catch::Contains("add_pr2"));
+}
+
+TEST_CASE("viz: any robot's collision shapes are drawn posed in every view", "[viz]") {
+  // One revolute joint about z; the link carries one shape of each kind.
+  std::vector<ChainJoint<double>> joints(1);
+  std::vector<RobotJointDescription<double>> descriptions(1);
+  descriptions[0].name = "j";
+  descriptions[0].lower = descriptions[0].soft_lower = -1;
+  descriptions[0].upper = descriptions[0].soft_upper = 1;
+  const RobotChain<double> chain(
+      "arm", "base", "link", joints, descriptions, Iso3<double>::Identity(),
+      {{"base", "", -1, Iso3<double>::Identity()}, {"link", "base", 0, Iso3<double>::Identity()}});
+  auto tetrahedron = std::make_shared<TriangleMesh>();
+  tetrahedron->vertices = {Vec<double, 3>(0, 0, 0), Vec<double, 3>(0.1, 0, 0), Vec<double, 3>(0, 0.1, 0),
+                           Vec<double, 3>(0, 0, 0.1)};
+  tetrahedron->triangles = {{0, 1, 2}, {0, 1, 3}, {0, 2, 3}, {1, 2, 3}};
+  std::vector<RobotShape> shapes = {
+      box_shape("base", Vec<double, 3>(-0.2, -0.2, 0), Vec<double, 3>(0.2, 0.2, 0.3)),
+      capsule_shape("link", Vec<double, 3>(0, 0, 0.3), Vec<double, 3>(0.5, 0, 0.3), 0.05)};
+  RobotShape sphere, cylinder, mesh;
+  sphere.link = cylinder.link = mesh.link = "link";
+  sphere.kind = RobotShape::Kind::Sphere;
+  sphere.size = Vec<double, 3>(0.06, 0, 0);
+  sphere.X_LS.translation() = Vec<double, 3>(0.5, 0, 0.3);
+  cylinder.kind = RobotShape::Kind::Cylinder;
+  cylinder.size = Vec<double, 3>(0.04, 0.2, 0);
+  mesh.kind = RobotShape::Kind::Mesh;
+  mesh.mesh = tetrahedron;
+  mesh.X_LS.translation() = Vec<double, 3>(0.6, 0, 0.3);
+  shapes.insert(shapes.end(), {sphere, cylinder, mesh});
+  const RobotCollisionModel model(chain, shapes);
+  RobotCollisionData data(model);
+  RobotChainData<double> frames(chain);
+  forward_kinematics(chain, frames, ChainConfig<double>::Constant(1, 0.5));
+  Iso3<double> X_WB = Iso3<double>::Identity();
+  X_WB.translation() = Vec<double, 3>(1, -0.5, 0);
+  pose_robot_collision(model, data, frames, X_WB);
+  SvgScene scene("any robot");
+  add_robot_shapes(scene, model, data, "robot_", "the arm");
+  REQUIRE(scene.shapes().size() == 5);
+  // The mesh's outline is its posed vertices; the capsule's ends are posed by the joint.
+  CHECK(scene.shapes()[4].points.size() == 4);
+  CHECK(scene.shapes()[4].points[0].isApprox(X_WB * frames.X_BT() * Vec<double, 3>(0.6, 0, 0.3), 1e-12));
+  const std::string svg = render_svg(scene);
+  REQUIRE(xml_well_formedness_error(svg).empty());
+  for (SvgView view : {SvgView::Front, SvgView::Side, SvgView::Top})
+    for (const char* part : {"robot_base_0", "robot_link_1", "robot_link_2", "robot_link_3", "robot_link_4"})
+      CHECK(count_occurrences(view_text(svg, view), std::string("data-part=\"") + part + "\"") == 1);
+  CHECK(count_occurrences(svg, ">the arm</text>") == 1);
 }
