@@ -12,3 +12,9 @@ endif()
 add_executable(toorad_consumer main.cpp)
 target_compile_features(toorad_consumer PRIVATE cxx_std_17)
 target_link_libraries(toorad_consumer PRIVATE toorad::toorad)
+
+# The URDF part, when the package has it: linking toorad::urdf must bring liburdfdom and assimp.
+if(TARGET toorad::urdf)
+  target_link_libraries(toorad_consumer PRIVATE toorad::urdf)
+  target_compile_definitions(toorad_consumer PRIVATE TOORAD_CONSUMER_URDF)
+endif()
