@@ -4,7 +4,7 @@
 // pose within 1e-6 m and 1e-6 rad inside the limits; KDL ignores limits, so its answers are
 // checked). Also the forward kinematics of each chain, the all-solutions sweep, and the cost of a
 // collision check of each shipped robot file's geometry (FCL) against the seated person and the
-// wheelchair.
+// wheelchair, and the robot score (chain_reach_score) of each next to the PR2's built-in one.
 //
 //   taskset -c 1 build/release/bench/bench_urdf --benchmark_min_time=2
 //
@@ -20,17 +20,20 @@
 #include <kdl/chainiksolverpos_lma.hpp>
 #include <kdl/jntarray.hpp>
 
-#include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/capsule.h>
-#include <fcl/geometry/shape/cylinder.h>
-#include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision_object.h>
 
 #include <toorad/body/human_model.hpp>
 #include <toorad/body/wheelchair.hpp>
 #include <toorad/core/constants.hpp>
 #include <toorad/core/random.hpp>
+#include <toorad/dressing/chain_reach_score.hpp>
+#include <toorad/dressing/robot_reach_score.hpp>
+#include <toorad/geometry/fcl_shapes.hpp>
 #include <toorad/robot/chain_ik.hpp>
+#include <toorad/robot/chain_robot.hpp>
+#include <toorad/robot/pr2_ik.hpp>
+#include <toorad/robot/pr2_model.hpp>
+#include <toorad/robot/robot_base_pose.hpp>
 #include <toorad/robot/robot_chain.hpp>
 #include <toorad/robot/robot_collision.hpp>
 #include <toorad/urdf/robot_file.hpp>
@@ -187,44 +190,19 @@ void BM_KdlToolPose(benchmark::State& state) {
 }
 BENCHMARK(BM_KdlToolPose)->Arg(0)->Arg(1);
 
-/// The 50th-percentile person at rest and the wheelchair as FCL objects in W (each tapered
-/// capsule as a capsule of its larger radius).
-std::vector<fcl::CollisionObjectd> scene_obstacles() {
-  std::vector<fcl::CollisionObjectd> out;
+/// The 50th-percentile person at rest and the wheelchair, as toorad's collision world.
+toorad::CollisionWorld<double> bench_person_world() {
+  toorad::CollisionWorld<double> world;
   const toorad::HumanModel<double> human;
-  for (int k = 0; k < toorad::kBodyPartCount; ++k) {
-    const auto& c = human.rest_capsule(static_cast<toorad::BodyPart>(k));
-    toorad::RobotShape s = toorad::capsule_shape("", c.p0, c.p1, std::max(c.r0, c.r1));
-    std::shared_ptr<fcl::CollisionGeometryd> g;
-    if (s.size.y() > 0) {
-      g = std::make_shared<fcl::Capsuled>(s.size.x(), s.size.y());
-    } else {
-      g = std::make_shared<fcl::Sphered>(s.size.x());
-    }
-    out.emplace_back(g, s.X_LS);
-  }
-  const toorad::WheelchairDimensions<double> d;
-  const toorad::Vec<double, 3> mirror(1, -1, 1);
-  auto box = [&](const toorad::Vec<double, 3>& centre, const toorad::Vec<double, 3>& size) {
-    toorad::Iso3<double> X = toorad::Iso3<double>::Identity();
-    X.translation() = centre;
-    out.emplace_back(std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z()), X);
-  };
-  box(d.seat_center_m, d.seat_size_m);
-  box(d.backrest_center_m, d.backrest_size_m);
-  box(d.armrest_center_m, d.armrest_size_m);
-  box(d.armrest_center_m.cwiseProduct(mirror), d.armrest_size_m);
-  box(d.caster_center_m, d.caster_size_m);
-  box(d.caster_center_m.cwiseProduct(mirror), d.caster_size_m);
-  for (const toorad::Vec<double, 3>& centre :
-       {d.wheel_center_m, toorad::Vec<double, 3>(d.wheel_center_m.cwiseProduct(mirror))}) {
-    toorad::Iso3<double> X = toorad::Iso3<double>::Identity();
-    X.translation() = centre;
-    X.linear() = Eigen::AngleAxisd(0.5 * toorad::kPi, toorad::Vec<double, 3>::UnitX()).toRotationMatrix();
-    out.emplace_back(std::make_shared<fcl::Cylinderd>(d.wheel_radius_m, d.wheel_width_m), X);
-  }
-  for (fcl::CollisionObjectd& o : out) o.computeAABB();
-  return out;
+  for (int k = 0; k < toorad::kBodyPartCount; ++k)
+    world.add(toorad::CollisionShape<double>::of(human.rest_capsule(static_cast<toorad::BodyPart>(k))),
+              toorad::to_string(static_cast<toorad::BodyPart>(k)));
+  const toorad::Wheelchair<double> chair;
+  for (int i = 0; i < toorad::Wheelchair<double>::kBoxCount; ++i)
+    world.add(toorad::CollisionShape<double>::of(chair.box(i)), "wheelchair box " + std::to_string(i));
+  for (int i = 0; i < 2; ++i)
+    world.add(toorad::CollisionShape<double>::of(chair.wheel(i)), "wheelchair wheel " + std::to_string(i));
+  return world;
 }
 
 const char* const kRobotFiles[] = {"pr2.json", "panda-mobile.json", "gen3-wheelchair.json"};
@@ -237,7 +215,7 @@ void BM_RobotFileCollision(benchmark::State& state) {
   const toorad::RobotCollisionModel model = toorad::robot_collision_model(robot);
   toorad::RobotCollisionData data(model);
   toorad::RobotChainData<double> frames(robot.chain);
-  const std::vector<fcl::CollisionObjectd> obstacles = scene_obstacles();
+  const std::vector<fcl::CollisionObjectd> obstacles = toorad::fcl_objects(bench_person_world());
   toorad::Iso3<double> X_WB = robot.X_WB;
   if (robot.mount != toorad::RobotMount::Fixed) {
     X_WB = toorad::Iso3<double>::Identity();
@@ -271,5 +249,68 @@ void BM_RobotFileCollision(benchmark::State& state) {
   state.SetLabel(robot.name);
 }
 BENCHMARK(BM_RobotFileCollision)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+
+/// Eight goals along a smooth PR2 arm motion from a base pose (TOORAD's optimization samples 8),
+/// as the PR2 gripper's poses in W; `X_GT` turns them into another robot's tool link poses (the
+/// same sleeve-holding frame T).
+std::vector<toorad::RobotGoal<double>> score_goals(const toorad::Iso3<double>& X_GT_robot) {
+  const toorad::Pr2Model<double> pr2;
+  const toorad::RobotBasePose<double> c(0.9, -0.4, 2.6, 0.2);
+  toorad::Vec<double, 7> q;
+  q << -0.6, 0.3, -1.2, -1.1, 0.4, -0.9, 0.2;
+  std::vector<toorad::RobotGoal<double>> goals;
+  for (int g = 0; g < 8; ++g) {
+    toorad::Vec<double, 7> qg = q;
+    qg[0] += 0.05 * g;
+    qg[3] += 0.03 * g;
+    toorad::RobotGoal<double> goal;
+    goal.X_WG = toorad::base_footprint_pose(c) * toorad::pr2_tool_pose(pr2, toorad::pr2_full_config(c[3], qg)) *
+                toorad::pr2_grasp_right() * X_GT_robot.inverse();
+    goal.check_gown_box = g < 3;
+    goals.push_back(goal);
+  }
+  return goals;
+}
+
+/// The built-in PR2 score on the same goals, person and wheelchair (toorad's own geometry).
+void BM_Pr2BuiltinScore(benchmark::State& state) {
+  const toorad::Pr2Model<double> model;
+  const toorad::RobotBasePose<double> c(0.9, -0.4, 2.6, 0.2);
+  const std::vector<toorad::RobotGoal<double>> goals = score_goals(toorad::pr2_grasp_right());
+  const toorad::CollisionWorld<double> world = bench_person_world();
+  toorad::RobotEnvironment<double> env;
+  env.obstacles = &world;
+  auto ws = std::make_unique<toorad::RobotReachWorkspace<double>>(8);
+  double reach = 0;
+  for (auto _ : state) reach = toorad::robot_reach_score(model, goals, c, env, *ws).reach;
+  state.counters["reach"] = reach;
+}
+BENCHMARK(BM_Pr2BuiltinScore)->Unit(benchmark::kMicrosecond);
+
+/// chain_reach_score of each shipped robot file on those goals (the PR2 at the built-in's base
+/// pose; the Panda there at its height; the Gen3 on its mount), FCL geometry.
+void BM_ChainReachScore(benchmark::State& state) {
+  const toorad::RobotDescription d = toorad::load_robot_file(kRobots + kRobotFiles[state.range(0)]);
+  const toorad::ChainRobot robot(d.chain, d.chain.limits(d.limit_set), toorad::robot_collision_model(d), d.X_GT_right,
+                                 d.lift_joint);
+  const std::vector<toorad::RobotGoal<double>> goals = score_goals(d.X_GT_right);
+  const toorad::CollisionWorld<double> world = bench_person_world();
+  const std::vector<fcl::CollisionObjectd> obstacles = toorad::fcl_objects(world);
+  const toorad::RobotBasePose<double> c(0.9, -0.4, 2.6, 0.2);
+  toorad::Iso3<double> X_WB = d.X_WB;
+  if (d.mount != toorad::RobotMount::Fixed) {
+    X_WB = toorad::base_footprint_pose(c);
+    X_WB.translation().z() = d.height_m;
+  }
+  const double lift = d.lift_joint >= 0 ? c[3] : 0.0;
+  toorad::ChainReachWorkspace ws(robot, 8);
+  toorad::RobotReachScore<double> score;
+  for (auto _ : state)
+    score = toorad::chain_reach_score(robot, goals, X_WB, lift, toorad::ChainRobotEnvironment{&obstacles, &world}, ws);
+  state.counters["reach"] = score.reach;
+  state.counters["status"] = static_cast<double>(score.status);
+  state.SetLabel(d.name);
+}
+BENCHMARK(BM_ChainReachScore)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Module umbrella: segments, tapered capsules, boxes, cylinders and their distances.
+/// Module umbrella: segments, tapered capsules, boxes, cylinders and their distances; FCL objects of them.
 
 #include "toorad/geometry/box.hpp"
 #include "toorad/geometry/capsule.hpp"
@@ -9,5 +9,6 @@
 #include "toorad/geometry/convex_distance.hpp"
 #include "toorad/geometry/convex_line_search.hpp"
 #include "toorad/geometry/cylinder.hpp"
+#include "toorad/geometry/fcl_shapes.hpp"
 #include "toorad/geometry/segment_distance.hpp"
 #include "toorad/geometry/shape_set.hpp"

@@ -4,6 +4,7 @@
 /// Jacobian, closed-form IK, placement).
 
 #include "toorad/robot/chain_ik.hpp"
+#include "toorad/robot/chain_robot.hpp"
 #include "toorad/robot/pr2_collision.hpp"
 #include "toorad/robot/pr2_ik.hpp"
 #include "toorad/robot/pr2_model.hpp"

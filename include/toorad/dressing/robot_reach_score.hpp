@@ -167,6 +167,18 @@ OrientedBox<Scalar> gown_proxy_box(const Iso3<Scalar>& X_WG, const RobotReachOpt
   box.half_size = o.gown_box_size / 2;
   return box;
 }
+/// The score from the best path over `layers` evaluated goals of `goals`: the path's goals are
+/// OnPath, the first goal after it NoEdge (when evaluated), R_reach and R_manip per goal.
+template <class Scalar>
+void summarize_reach_path(const LayeredPathSummary& path, int layers, int goals, std::vector<GoalOutcome>& outcome,
+                          RobotReachScore<Scalar>& score) noexcept {
+  for (int g = 0; g < path.depth; ++g) outcome[static_cast<std::size_t>(g)] = GoalOutcome::OnPath;
+  if (path.depth < layers) outcome[static_cast<std::size_t>(path.depth)] = GoalOutcome::NoEdge;
+  score.depth = path.depth;
+  score.complete = path.depth == goals;
+  score.reach = static_cast<Scalar>(path.depth) / static_cast<Scalar>(goals);
+  score.manipulability = static_cast<Scalar>(path.total) / static_cast<Scalar>(goals);
+}
 }  // namespace detail
 
 /// Scores robot configuration `c` for `goals` (see the file comment).
@@ -352,12 +364,7 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
         return joint_step_within(a, b, continuous, static_cast<double>(options.max_joint_step));
       },
       ws.graph_);
-  for (int g = 0; g < path.depth; ++g) ws.outcome_[static_cast<std::size_t>(g)] = GoalOutcome::OnPath;
-  if (path.depth < layers) ws.outcome_[static_cast<std::size_t>(path.depth)] = GoalOutcome::NoEdge;
-  score.depth = path.depth;
-  score.complete = path.depth == n;
-  score.reach = static_cast<Scalar>(path.depth) / static_cast<Scalar>(n);
-  score.manipulability = static_cast<Scalar>(path.total) / static_cast<Scalar>(n);
+  detail::summarize_reach_path(path, layers, n, ws.outcome_, score);
   return score;
 }
 

@@ -1,0 +1,253 @@
+#pragma once
+/// @file
+/// TOORAD's robot score for any robot (ChainRobot): the same questions as robot_reach_score.hpp
+/// asks of the PR2 — along the gripper's goal poses, can the arm reach every goal without
+/// collision, moving smoothly between goals, and how dexterous is it there — answered with the
+/// generic IK (ChainIk) and FCL geometry (RobotCollisionModel).
+///
+/// Per configuration: the shapes carried by the base (and the lift) are tested against the
+/// obstacles once (BaseInCollision). Per goal, in order: X_BG = X_WB⁻¹·X_WG; every IK solution
+/// within the limits (the lift held at its value); a goal whose gown proxy box hits
+/// `gown_obstacles` loses all its solutions; each solution is kept when no shape of the robot
+/// touches an obstacle, the robot itself (robot_self_collision) or the gown box (except the shapes
+/// carried by the last joint, which holds the gown), and gets the JLWKI of the arm's Jacobian
+/// (lift excluded) as value. A goal left without solutions ends the evaluation; the layered graph of
+/// the kept solutions (edge iff every non-continuous arm joint moves less than max_joint_step)
+/// gives the best path: R_reach = N_p / N_total, R_manip = Σ JLWKI / N_total. The gown box's x is
+/// the horizontal projection of the tool's approach axis (ChainRobot::approach_G; the PR2's x).
+
+#include <array>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include <fcl/geometry/shape/box.h>
+#include <fcl/narrowphase/collision_object.h>
+
+#include "toorad/core/constants.hpp"
+#include "toorad/core/types.hpp"
+#include "toorad/dexterity/isotropy.hpp"
+#include "toorad/dressing/robot_goal.hpp"
+#include "toorad/dressing/robot_reach_score.hpp"
+#include "toorad/geometry/collision_world.hpp"
+#include "toorad/ik_graph/layered_graph.hpp"
+#include "toorad/robot/chain_ik.hpp"
+#include "toorad/robot/chain_robot.hpp"
+#include "toorad/robot/robot_chain.hpp"
+#include "toorad/robot/robot_collision.hpp"
+
+namespace toorad {
+
+/// Obstacles of a generic robot score, as FCL objects (geometry/fcl_shapes.hpp makes them from a
+/// CollisionWorld); either may be null.
+struct ChainRobotEnvironment {
+  const std::vector<fcl::CollisionObjectd>* obstacles = nullptr;  ///< every robot shape
+  const CollisionWorld<double>* gown_obstacles = nullptr;         ///< tested against the gown proxy box
+};
+
+/// Buffers of chain_reach_score for up to `max_goals` goals (the IK's solutions per goal, their
+/// collision verdicts and values, the graph), allocated once.
+class ChainReachWorkspace {
+ public:
+  ChainReachWorkspace(const ChainRobot& robot, int max_goals = 20)
+      : max_goals_(max_goals > 0 ? max_goals : 1),
+        capacity_(robot.ik().options().capacity),
+        frames_(robot.chain()),
+        posed_(robot.collision()) {
+    const auto n = static_cast<std::size_t>(max_goals_);
+    ik_.reserve(n);
+    for (std::size_t g = 0; g < n; ++g) ik_.push_back(std::make_unique<ChainIkData>(robot.ik()));
+    valid_.resize(n * static_cast<std::size_t>(capacity_));
+    value_.resize(n * static_cast<std::size_t>(capacity_));
+    valid_count_.resize(n);
+    outcome_.resize(n);
+    graph_.reserve(n, n * static_cast<std::size_t>(capacity_));
+  }
+  int max_goals() const noexcept { return max_goals_; }
+  GoalOutcome outcome(int g) const noexcept { return outcome_[static_cast<std::size_t>(g)]; }
+  /// IK solutions of goal g (before collision filtering).
+  const ChainIkData& ik_solutions(int g) const noexcept { return *ik_[static_cast<std::size_t>(g)]; }
+  int valid_solutions(int g) const noexcept { return valid_count_[static_cast<std::size_t>(g)]; }
+  /// Configuration (all n joints) of the path at goal g < depth.
+  const ChainConfig<double>& path_config(int g) const noexcept {
+    const auto node = static_cast<std::size_t>(graph_.path()[static_cast<std::size_t>(g)]);
+    return (*ik_[static_cast<std::size_t>(g)])[valid_[slot(g) + node]];
+  }
+  double path_value(int g) const noexcept {
+    return value_[slot(g) + static_cast<std::size_t>(graph_.path()[static_cast<std::size_t>(g)])];
+  }
+
+ private:
+  friend RobotReachScore<double> chain_reach_score(const ChainRobot&, const std::vector<RobotGoal<double>>&,
+                                                   const Iso3<double>&, double, const ChainRobotEnvironment&,
+                                                   ChainReachWorkspace&, const RobotReachOptions<double>&);
+  std::size_t slot(int g) const noexcept { return static_cast<std::size_t>(g) * static_cast<std::size_t>(capacity_); }
+
+  int max_goals_;
+  int capacity_;
+  std::vector<std::unique_ptr<ChainIkData>> ik_;
+  std::vector<int> valid_;
+  std::vector<double> value_;
+  std::vector<int> valid_count_;
+  std::vector<GoalOutcome> outcome_;
+  RobotChainData<double> frames_;
+  RobotCollisionData posed_;
+  LayeredGraphWorkspace<double> graph_;
+};
+
+namespace detail {
+/// JLWKI of the arm columns of J at q, for an arm of N joints starting at `first`.
+template <int N>
+double chain_arm_jlwki(const ChainRobot& robot, const ChainJacobian<double>& J, const ChainConfig<double>& q,
+                       double log_phi, double lambda) noexcept {
+  const int first = robot.first_arm_joint();
+  const Mat<double, 6, N> J_arm = J.middleCols<N>(first);
+  Vec<double, N> q_arm, lower, upper;
+  std::array<bool, static_cast<std::size_t>(N)> continuous{};
+  for (int i = 0; i < N; ++i) {
+    q_arm[i] = q[first + i];
+    lower[i] = robot.limits().lower[first + i];
+    upper[i] = robot.limits().upper[first + i];
+    continuous[static_cast<std::size_t>(i)] = robot.chain().description(first + i).continuous;
+  }
+  return jlwki_validated(J_arm, q_arm, lower, upper, continuous, log_phi, lambda);
+}
+}  // namespace detail
+
+/// Scores the robot with its base link at X_WB and its lift (if any) at `lift` [m] for `goals`
+/// (X_WG: the pose of the robot's tool link in W), see the file comment.
+/// @param ws made for this robot, sized for at least goals.size() goals (else InvalidInput, as for
+///        a non-finite pose or a lift outside its limits).
+/// Allocation: the gown box's FCL object once per call, and FCL's queries. Complexity: per goal one ChainIk sweep; per
+/// solution a forward kinematics, the posing of every shape and FCL tests pruned by bounding boxes, one JLWKI; then the
+/// layered-graph DP.
+inline RobotReachScore<double> chain_reach_score(const ChainRobot& robot, const std::vector<RobotGoal<double>>& goals,
+                                                 const Iso3<double>& X_WB, double lift,
+                                                 const ChainRobotEnvironment& env, ChainReachWorkspace& ws,
+                                                 const RobotReachOptions<double>& options = {}) {
+  RobotReachScore<double> score;
+  const int n = static_cast<int>(goals.size());
+  const RobotChain<double>& chain = robot.chain();
+  const int lift_joint = robot.lift_joint();
+  const bool lift_ok =
+      lift_joint < 0 || (lift >= robot.limits().lower[lift_joint] && lift <= robot.limits().upper[lift_joint]);
+  if (n > ws.max_goals_ || !X_WB.matrix().allFinite() || !std::isfinite(lift) || !lift_ok ||
+      !(options.phi > 0 && options.phi < 1) || !(options.lambda > 0)) {
+    score.status = RobotReachStatus::InvalidInput;
+    return score;
+  }
+  if (n == 0) return score;
+  const Iso3<double> X_BW = X_WB.inverse();
+  const RobotCollisionModel& collision = robot.collision();
+  const int last_frame = chain.size() - 1;
+
+  // The base's (and the lift's) shapes: once per configuration.
+  ChainConfig<double> q_ref(chain.size());
+  for (int i = 0; i < chain.size(); ++i)
+    q_ref[i] = std::isfinite(robot.limits().lower[i]) ? 0.5 * (robot.limits().lower[i] + robot.limits().upper[i]) : 0;
+  if (lift_joint >= 0) q_ref[lift_joint] = lift;
+  forward_kinematics(chain, ws.frames_, q_ref);
+  pose_robot_collision(collision, ws.posed_, ws.frames_, X_WB);
+  const int body_frame = lift_joint >= 0 ? lift_joint : -1;
+  auto touches_obstacle = [&](int k) {
+    if (!env.obstacles) return -1;
+    const fcl::CollisionObjectd& object = ws.posed_.objects[static_cast<std::size_t>(k)];
+    fcl::CollisionRequestd request;
+    for (std::size_t o = 0; o < env.obstacles->size(); ++o) {
+      const fcl::CollisionObjectd& obstacle = (*env.obstacles)[o];
+      if (!object.getAABB().overlap(obstacle.getAABB())) continue;
+      fcl::CollisionResultd result;
+      if (fcl::collide(&object, &obstacle, request, result) > 0) return static_cast<int>(o);
+    }
+    return -1;
+  };
+  for (int k = 0; k < collision.size(); ++k) {
+    if (collision.frame(k) > body_frame) continue;
+    const int hit = touches_obstacle(k);
+    if (hit >= 0) {
+      score.status = RobotReachStatus::BaseInCollision;
+      score.base_obstacle = hit;
+      return score;
+    }
+  }
+
+  const int arm = chain.size() - robot.first_arm_joint();
+  std::array<bool, 7> continuous{};
+  for (int i = 0; i < arm; ++i)
+    continuous[static_cast<std::size_t>(i)] = chain.description(robot.first_arm_joint() + i).continuous;
+  const double log_phi = std::log(options.phi);
+  const Vec<double, 3> approach_G = robot.approach_G();
+  ChainJacobian<double> J;
+  fcl::CollisionObjectd gown(
+      std::make_shared<fcl::Boxd>(options.gown_box_size.x(), options.gown_box_size.y(), options.gown_box_size.z()));
+  int layers = 0;
+  for (int g = 0; g < n; ++g) {
+    const auto gi = static_cast<std::size_t>(g);
+    GoalOutcome& outcome = ws.outcome_[gi];
+    int& kept = ws.valid_count_[gi];
+    kept = 0;
+    const RobotGoal<double>& goal = goals[gi];
+    ChainIkData& ik = *ws.ik_[gi];
+    if (solve_chain_ik(robot.ik(), ik, X_BW * goal.X_WG, q_ref) == 0) {
+      outcome = GoalOutcome::NoIkSolution;
+      break;
+    }
+    bool gown_box = false, gown_blocked = false;
+    if (goal.check_gown_box) {
+      // The gown box takes its x from the approach axis, as the PR2's takes the gripper's x.
+      Iso3<double> X_WA = goal.X_WG;  // gown_proxy_box reads the translation and the x column only
+      X_WA.linear().col(0) = goal.X_WG.linear() * approach_G;
+      const OrientedBox<double> box = detail::gown_proxy_box(X_WA, options);
+      gown_box = true;
+      gown_blocked = env.gown_obstacles &&
+                     first_collision(*env.gown_obstacles, CollisionShape<double>::of(box), options.margin) >= 0;
+      gown.setTransform(box.X_WB);
+      gown.computeAABB();
+    }
+    for (int s = 0; s < ik.size() && !gown_blocked; ++s) {
+      forward_kinematics(chain, ws.frames_, ik[s]);
+      pose_robot_collision(collision, ws.posed_, ws.frames_, X_WB);
+      bool hit = robot_self_collision(collision, ws.posed_).first >= 0;
+      for (int k = 0; k < collision.size() && !hit; ++k) {
+        if (collision.frame(k) <= body_frame) continue;  // tested with the configuration
+        hit = touches_obstacle(k) >= 0;
+        if (!hit && gown_box && collision.frame(k) != last_frame) {
+          const fcl::CollisionObjectd& object = ws.posed_.objects[static_cast<std::size_t>(k)];
+          fcl::CollisionRequestd request;
+          fcl::CollisionResultd result;
+          hit = object.getAABB().overlap(gown.getAABB()) && fcl::collide(&object, &gown, request, result) > 0;
+        }
+      }
+      if (hit) continue;
+      geometric_jacobian(chain, ws.frames_, J);
+      ws.valid_[ws.slot(g) + static_cast<std::size_t>(kept)] = s;
+      ws.value_[ws.slot(g) + static_cast<std::size_t>(kept)] =
+          arm == 7 ? detail::chain_arm_jlwki<7>(robot, J, ik[s], log_phi, options.lambda)
+                   : detail::chain_arm_jlwki<6>(robot, J, ik[s], log_phi, options.lambda);
+      ++kept;
+    }
+    if (kept == 0) {
+      outcome = GoalOutcome::InCollision;
+      break;
+    }
+    outcome = GoalOutcome::NotReached;
+    layers = g + 1;
+  }
+
+  const int first = robot.first_arm_joint();
+  const LayeredPathSummary path = best_layered_path(
+      layers, [&](int l) { return ws.valid_count_[static_cast<std::size_t>(l)]; },
+      [&](int l, int i) { return ws.value_[ws.slot(l) + static_cast<std::size_t>(i)]; },
+      [&](int l, int i, int j) {
+        const ChainConfig<double>& a =
+            (*ws.ik_[static_cast<std::size_t>(l)])[ws.valid_[ws.slot(l) + static_cast<std::size_t>(i)]];
+        const ChainConfig<double>& b =
+            (*ws.ik_[static_cast<std::size_t>(l) + 1])[ws.valid_[ws.slot(l + 1) + static_cast<std::size_t>(j)]];
+        return joint_step_within(a.segment(first, arm), b.segment(first, arm), continuous, options.max_joint_step);
+      },
+      ws.graph_);
+  detail::summarize_reach_path(path, layers, n, ws.outcome_, score);
+  return score;
+}
+
+}  // namespace toorad

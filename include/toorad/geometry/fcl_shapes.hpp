@@ -1,0 +1,70 @@
+#pragma once
+/// @file
+/// toorad's collision shapes as FCL objects, for tests against geometry that only FCL handles
+/// (a robot's meshes): a capsule, a box, a cylinder. FCL has no tapered capsule: a tapered one
+/// becomes the capsule of its larger radius, which encloses it (conservative: it may report a
+/// contact the exact shapes do not have, never miss one).
+
+#include <algorithm>
+#include <memory>
+#include <vector>
+
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision_object.h>
+#include <Eigen/Geometry>
+
+#include "toorad/core/types.hpp"
+#include "toorad/geometry/collision_world.hpp"
+
+namespace toorad {
+
+/// The FCL object of a shape (its AABB computed), in the shape's own frame of reference (W).
+/// Allocation: the FCL geometry. Complexity: O(1).
+inline fcl::CollisionObjectd fcl_object(const CollisionShape<double>& shape) {
+  Iso3<double> X = Iso3<double>::Identity();
+  std::shared_ptr<fcl::CollisionGeometryd> geometry;
+  switch (shape.kind) {
+    case CollisionShape<double>::Kind::Capsule: {
+      const TaperedCapsule<double>& c = shape.capsule;
+      const Vec<double, 3> axis = c.p1 - c.p0;
+      const double radius = std::max(c.r0, c.r1), length = axis.norm();
+      X.translation() = 0.5 * (c.p0 + c.p1);
+      if (length > 0) {
+        X.linear() = Eigen::Quaterniond::FromTwoVectors(Vec<double, 3>::UnitZ(), axis).toRotationMatrix();
+        geometry = std::make_shared<fcl::Capsuled>(radius, length);
+      } else {
+        geometry = std::make_shared<fcl::Sphered>(radius);
+      }
+      break;
+    }
+    case CollisionShape<double>::Kind::Box:
+      X = shape.box.X_WB;
+      geometry = std::make_shared<fcl::Boxd>(2 * shape.box.half_size.x(), 2 * shape.box.half_size.y(),
+                                             2 * shape.box.half_size.z());
+      break;
+    case CollisionShape<double>::Kind::Cylinder: {
+      const Cylinder<double>& c = shape.cylinder;
+      X.translation() = c.center;
+      X.linear() = Eigen::Quaterniond::FromTwoVectors(Vec<double, 3>::UnitZ(), c.axis).toRotationMatrix();
+      geometry = std::make_shared<fcl::Cylinderd>(c.radius, c.length);
+      break;
+    }
+  }
+  fcl::CollisionObjectd object(geometry, X);
+  object.computeAABB();
+  return object;
+}
+
+/// Every shape of a collision world as FCL objects, in the world's order.
+/// Allocation: the objects. Complexity: O(world size).
+inline std::vector<fcl::CollisionObjectd> fcl_objects(const CollisionWorld<double>& world) {
+  std::vector<fcl::CollisionObjectd> out;
+  out.reserve(static_cast<std::size_t>(world.size()));
+  for (int i = 0; i < world.size(); ++i) out.push_back(fcl_object(world.shape(i)));
+  return out;
+}
+
+}  // namespace toorad

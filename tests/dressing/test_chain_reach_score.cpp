@@ -1,0 +1,138 @@
+// chain_reach_score: the robot score of any robot, checked on the PR2 (as a ChainRobot with the
+// built-in model's primitives) against the built-in robot_reach_score on the same goals.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <toorad/core/constants.hpp>
+#include <toorad/core/types.hpp>
+#include <toorad/dressing/chain_reach_score.hpp>
+#include <toorad/dressing/robot_reach_score.hpp>
+#include <toorad/geometry/collision_world.hpp>
+#include <toorad/geometry/fcl_shapes.hpp>
+#include <toorad/robot/chain_robot.hpp>
+#include <toorad/robot/pr2_ik.hpp>
+#include <toorad/robot/pr2_model.hpp>
+#include <toorad/robot/robot_base_pose.hpp>
+#include <toorad/robot/robot_collision.hpp>
+
+#include "robot/robot_test_support.hpp"
+
+using namespace toorad;
+
+namespace {
+
+/// The PR2 as a generic robot: its chain with one link per frame (the URDF's names), the
+/// built-in model's primitives as shapes, the torso as lift, and the link pairs the built-in
+/// self-collision test does not look at (neighbours' conservative primitives overlap by design).
+ChainRobot pr2_as_chain_robot(const Pr2Model<double>& model) {
+  const RobotChain<double> bare = test::pr2_robot_chain(model);
+  const char* const names[9] = {"base_footprint",       "torso_lift_link",       "r_shoulder_pan_link",
+                                "r_shoulder_lift_link", "r_upper_arm_roll_link", "r_elbow_flex_link",
+                                "r_forearm_roll_link",  "r_wrist_flex_link",     "r_wrist_roll_link"};
+  std::vector<ChainLink<double>> links;
+  for (int f = -1; f < 8; ++f) links.push_back({names[f + 1], f < 0 ? "" : names[f], f, Iso3<double>::Identity()});
+  std::vector<ChainJoint<double>> joints;
+  std::vector<RobotJointDescription<double>> descriptions;
+  for (int i = 0; i < 8; ++i) {
+    joints.push_back(bare.joint(i));
+    descriptions.push_back(bare.description(i));
+  }
+  const RobotChain<double> chain("pr2", "base_footprint", "r_gripper_tool_frame", joints, descriptions, bare.tip(),
+                                 links);
+  std::vector<RobotShape> shapes;
+  for (const auto& p : model.primitives()) {
+    const std::string link = names[p.link + 1];
+    shapes.push_back(p.kind == Pr2CollisionPrimitive<double>::Kind::Box ? box_shape(link, p.p0, p.p1)
+                                                                        : capsule_shape(link, p.p0, p.p1, p.radius));
+  }
+  const std::vector<std::pair<std::string, std::string>> allowed = {
+      {"base_footprint", "r_shoulder_pan_link"},        {"base_footprint", "r_shoulder_lift_link"},
+      {"base_footprint", "r_upper_arm_roll_link"},      {"torso_lift_link", "r_shoulder_lift_link"},
+      {"torso_lift_link", "r_upper_arm_roll_link"},     {"r_shoulder_pan_link", "r_upper_arm_roll_link"},
+      {"r_upper_arm_roll_link", "r_forearm_roll_link"}, {"r_forearm_roll_link", "r_wrist_roll_link"}};
+  Iso3<double> grasp = Iso3<double>::Identity();
+  grasp.linear() = Eigen::AngleAxisd(0.5 * kPi, Vec<double, 3>::UnitZ()).toRotationMatrix();
+  return ChainRobot(chain, chain.limits(JointLimitSet::Hard), RobotCollisionModel(chain, shapes, allowed), grasp, 0);
+}
+
+/// Goals by forward kinematics of a smooth arm motion from a base pose (a complete path exists).
+std::vector<RobotGoal<double>> chain_score_goals(const Pr2Model<double>& model, const RobotBasePose<double>& c,
+                                                 int count) {
+  Vec<double, 7> q;
+  q << -0.6, 0.3, -1.2, -1.1, 0.4, -0.9, 0.2;
+  std::vector<RobotGoal<double>> goals;
+  for (int g = 0; g < count; ++g) {
+    Vec<double, 7> qg = q;
+    qg[0] += 0.05 * g;
+    qg[3] += 0.03 * g;
+    RobotGoal<double> goal;
+    goal.X_WG = base_footprint_pose(c) * pr2_tool_pose(model, pr2_full_config(c[3], qg));
+    goals.push_back(goal);
+  }
+  return goals;
+}
+
+}  // namespace
+
+TEST_CASE("dressing: the generic robot score of the PR2 equals the built-in one on free goals", "[dressing][chain]") {
+  const Pr2Model<double> model;
+  const ChainRobot robot = pr2_as_chain_robot(model);
+  const RobotBasePose<double> c(0.9, -0.4, 2.6, 0.2);
+  const std::vector<RobotGoal<double>> goals = chain_score_goals(model, c, 8);
+  auto builtin_ws = std::make_unique<RobotReachWorkspace<double>>(8);
+  const RobotReachScore<double> builtin = robot_reach_score(model, goals, c, {}, *builtin_ws);
+  ChainReachWorkspace ws(robot, 8);
+  const RobotReachScore<double> generic = chain_reach_score(robot, goals, base_footprint_pose(c), c[3], {}, ws);
+  REQUIRE(builtin.status == RobotReachStatus::Ok);
+  REQUIRE(generic.status == RobotReachStatus::Ok);
+  CHECK(generic.complete);
+  CHECK(generic.reach == builtin.reach);
+  CHECK(generic.manipulability == Approx(builtin.manipulability).epsilon(1e-9));
+  for (int g = 0; g < 8; ++g) {
+    INFO("goal " << g);
+    CHECK(ws.path_value(g) == Approx(builtin_ws->path_value(g)).epsilon(1e-9));
+    CHECK(ws.valid_solutions(g) <= ws.ik_solutions(g).size());
+    CHECK(ws.ik_solutions(g).size() == builtin_ws->ik_solutions(g).size());
+  }
+}
+
+TEST_CASE("dressing: the generic robot score stops where an obstacle blocks a goal", "[dressing][chain]") {
+  const Pr2Model<double> model;
+  const ChainRobot robot = pr2_as_chain_robot(model);
+  const RobotBasePose<double> c(0.9, -0.4, 2.6, 0.2);
+  const std::vector<RobotGoal<double>> goals = chain_score_goals(model, c, 8);
+  // A box around the last goal's tool point: that goal (and the ones the gripper then also meets)
+  // cannot be reached, in both scores alike.
+  CollisionWorld<double> world;
+  world.add(CollisionShape<double>::of(
+                make_axis_aligned_box(Vec<double, 3>(goals[7].X_WG.translation()), Vec<double, 3>(0.1, 0.1, 0.1))),
+            "block");
+  const std::vector<fcl::CollisionObjectd> obstacles = fcl_objects(world);
+  ChainReachWorkspace ws(robot, 8);
+  const RobotReachScore<double> s =
+      chain_reach_score(robot, goals, base_footprint_pose(c), c[3], ChainRobotEnvironment{&obstacles, nullptr}, ws);
+  auto builtin_ws = std::make_unique<RobotReachWorkspace<double>>(8);
+  RobotEnvironment<double> env;
+  env.obstacles = &world;
+  const RobotReachScore<double> builtin = robot_reach_score(model, goals, c, env, *builtin_ws);
+  INFO("generic depth " << s.depth << ", built-in depth " << builtin.depth);
+  CHECK(s.status == RobotReachStatus::Ok);
+  CHECK(s.depth < 8);
+  CHECK(s.depth > 0);
+  CHECK(s.depth == builtin.depth);
+  CHECK(ws.outcome(s.depth) == GoalOutcome::InCollision);
+  // The base on the box: nothing is evaluated.
+  const RobotReachScore<double> on_base = chain_reach_score(
+      robot, goals, Iso3<double>(Eigen::Translation3d(goals[7].X_WG.translation() - Vec<double, 3>(0, 0, 0.2))), c[3],
+      ChainRobotEnvironment{&obstacles, nullptr}, ws);
+  CHECK(on_base.status == RobotReachStatus::BaseInCollision);
+  // Bad input.
+  CHECK(chain_reach_score(robot, goals, base_footprint_pose(c), 1.0, {}, ws).status == RobotReachStatus::InvalidInput);
+  ChainReachWorkspace small(robot, 2);
+  CHECK(chain_reach_score(robot, goals, base_footprint_pose(c), c[3], {}, small).status ==
+        RobotReachStatus::InvalidInput);
+}
