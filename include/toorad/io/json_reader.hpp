@@ -56,6 +56,19 @@ inline std::string format_number(double v) {
   return buffer;
 }
 
+/// 64-bit FNV-1a of a byte string (the files' and profiles' hashes).
+inline std::uint64_t fnv1a(std::string_view bytes) noexcept {
+  std::uint64_t h = 14695981039346656037ULL;
+  for (char c : bytes) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
+  return h;
+}
+/// 16 lowercase hex digits.
+inline std::string hex64(std::uint64_t h) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
 /// The whole file at `path`, read in chunks and refused as soon as it passes `max_bytes` (so an
 /// endless stream such as /dev/zero ends in an error, not in exhausted memory).
 /// @throws InvalidArgument "<document>: cannot open '<path>'" if it cannot be read, or

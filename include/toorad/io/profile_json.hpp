@@ -286,21 +286,6 @@ inline nlohmann::ordered_json write_profile(const Profile& p) {
   return j;
 }
 
-namespace detail {
-/// 64-bit FNV-1a of a byte string.
-inline std::uint64_t fnv1a(std::string_view bytes) noexcept {
-  std::uint64_t h = 14695981039346656037ULL;
-  for (char c : bytes) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
-  return h;
-}
-/// 16 lowercase hex digits.
-inline std::string hex64(std::uint64_t h) {
-  char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
-  return text;
-}
-}  // namespace detail
-
 /// Hash of the whole canonical profile (write_profile), 16 hex digits: two profiles with the same
 /// hash plan the same.
 inline std::string profile_hash(const Profile& p) { return detail::hex64(detail::fnv1a(write_profile(p).dump())); }

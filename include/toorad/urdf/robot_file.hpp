@@ -30,7 +30,6 @@
 #include "toorad/core/constants.hpp"
 #include "toorad/core/types.hpp"
 #include "toorad/io/json_reader.hpp"
-#include "toorad/io/profile_json.hpp"
 #include "toorad/robot/robot_chain.hpp"
 #include "toorad/robot/robot_collision.hpp"
 #include "toorad/urdf/urdf_chain.hpp"
