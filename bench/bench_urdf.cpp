@@ -53,6 +53,9 @@ struct Arm {
 const Arm kArms[] = {{"panda/panda.urdf", "panda_link0", "panda_grasptarget"},
                      {"gen3/GEN3_URDF_V12.urdf", "base_link", "EndEffector_Link"}};
 
+/// KDL's chain of an arm, built from the same URDF.
+KDL::Chain kdl_of(const Arm& arm) { return toorad::test::kdl_chain(kRobots + arm.file, arm.base, arm.tool); }
+
 struct Problem {
   toorad::RobotChain<double> chain;
   toorad::ChainLimits<double> limits;
@@ -65,15 +68,10 @@ struct Problem {
       : chain(toorad::load_urdf_chain(kRobots + arm.file, arm.base, arm.tool)),
         limits(chain.limits(toorad::JointLimitSet::Hard)),
         ik(chain, limits),
-        middle(chain.size()) {
-    for (int i = 0; i < chain.size(); ++i)
-      middle[i] = std::isfinite(limits.lower[i]) ? 0.5 * (limits.lower[i] + limits.upper[i]) : 0.0;
+        middle(limits.middle()) {
     toorad::Rng rng(7);
     for (int n = 0; n < 1000; ++n) {
-      toorad::ChainConfig<double> q(chain.size());
-      for (int i = 0; i < chain.size(); ++i)
-        q[i] = std::isfinite(limits.lower[i]) ? rng.uniform(limits.lower[i], limits.upper[i])
-                                              : rng.uniform(-toorad::kPi, toorad::kPi);
+      const toorad::ChainConfig<double> q = limits.sample(rng);
       configs.push_back(q);
       poses.push_back(toorad::tip_pose(chain, q));
     }
@@ -112,8 +110,7 @@ BENCHMARK(BM_TooradIkNear)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_KdlLma(benchmark::State& state) {
   const Problem p(kArms[state.range(0)]);
-  const KDL::Chain kdl = toorad::test::kdl_chain(kRobots + kArms[state.range(0)].file, kArms[state.range(0)].base,
-                                                 kArms[state.range(0)].tool);
+  const KDL::Chain kdl = kdl_of(kArms[state.range(0)]);
   const unsigned n = kdl.getNrOfJoints();
   KDL::ChainIkSolverPos_LMA solver(kdl, 1e-11, 500, 1e-15);
   KDL::JntArray start(n), out(n);
@@ -174,8 +171,7 @@ BENCHMARK(BM_ChainToolPose)->Arg(0)->Arg(1);
 
 void BM_KdlToolPose(benchmark::State& state) {
   const Problem p(kArms[state.range(0)]);
-  const KDL::Chain kdl = toorad::test::kdl_chain(kRobots + kArms[state.range(0)].file, kArms[state.range(0)].base,
-                                                 kArms[state.range(0)].tool);
+  const KDL::Chain kdl = kdl_of(kArms[state.range(0)]);
   KDL::ChainFkSolverPos_recursive fk(kdl);
   KDL::JntArray q(kdl.getNrOfJoints());
   KDL::Frame X;
@@ -225,12 +221,7 @@ void BM_RobotFileCollision(benchmark::State& state) {
   const toorad::ChainLimits<double> limits = robot.chain.limits(robot.limit_set);
   toorad::Rng rng(3);
   std::vector<toorad::ChainConfig<double>> configs(512);
-  for (toorad::ChainConfig<double>& q : configs) {
-    q.resize(robot.chain.size());
-    for (int i = 0; i < robot.chain.size(); ++i)
-      q[i] = std::isfinite(limits.lower[i]) ? rng.uniform(limits.lower[i], limits.upper[i])
-                                            : rng.uniform(-toorad::kPi, toorad::kPi);
-  }
+  for (toorad::ChainConfig<double>& q : configs) q = limits.sample(rng);
   std::size_t i = 0;
   long clear = 0, self_clear = 0, checks = 0;
   for (auto _ : state) {

@@ -120,17 +120,11 @@ void ik_check(const toorad::RobotChain<double>& chain, const toorad::ChainLimits
   toorad::Rng rng(static_cast<std::uint64_t>(seed), 0x696b);  // "ik"
   long long solved = 0;
   double max_position = 0, max_rotation = 0, seconds = 0;
-  toorad::ChainConfig<double> q(chain.size()), q_ref(chain.size());
+  toorad::ChainConfig<double> q_ref = limits.middle();
   for (long long n = 0; n < count; ++n) {
-    for (int i = 0; i < chain.size(); ++i) {
-      const bool unlimited = !std::isfinite(limits.lower[i]);
-      q[i] = unlimited ? rng.uniform(-toorad::kPi, toorad::kPi) : rng.uniform(limits.lower[i], limits.upper[i]);
-    }
+    const toorad::ChainConfig<double> q = limits.sample(rng);
     // The reference holds the lift (if any) and starts the search at the middle of the limits.
-    for (int i = 0; i < chain.size(); ++i)
-      q_ref[i] = i < ik.held_joints()             ? q[i]
-                 : std::isfinite(limits.lower[i]) ? 0.5 * (limits.lower[i] + limits.upper[i])
-                                                  : 0.0;
+    for (int i = 0; i < ik.held_joints(); ++i) q_ref[i] = q[i];
     const toorad::Iso3<double> X = toorad::tip_pose(chain, q);
     const auto start = std::chrono::steady_clock::now();
     toorad::solve_chain_ik_near(ik, data, X, q_ref);
@@ -189,9 +183,7 @@ int main(int argc, char** argv) {
     for (int i = 0; i < chain.size(); ++i)
       std::printf("joint %s %s %.17g %.17g\n", chain.description(i).name.c_str(), joint_type(chain, i), limits.lower[i],
                   limits.upper[i]);
-    toorad::ChainConfig<double> q(chain.size());
-    for (int i = 0; i < chain.size(); ++i)
-      q[i] = std::isfinite(limits.lower[i]) ? 0.5 * (limits.lower[i] + limits.upper[i]) : 0.0;
+    toorad::ChainConfig<double> q = limits.middle();
     if (a.has_q) {
       if (static_cast<int>(a.q.size()) != chain.size())
         throw toorad::InvalidArgument("--q: " + std::to_string(a.q.size()) + " values for " +

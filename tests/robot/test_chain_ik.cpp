@@ -35,6 +35,21 @@ double chain_ik_joint_distance(const RobotChain<double>& chain, const ChainConfi
   return largest;
 }
 
+/// How many of the closed form's solutions (arm joints, the torso at `torso`) ChainIk's data holds.
+int chain_ik_found(const RobotChain<double>& chain, const ChainIkData& data, const Pr2IkSolutions<double>& closed,
+                   double torso) {
+  int found = 0;
+  for (int c = 0; c < closed.size(); ++c) {
+    const Vec<double, 8> qc = pr2_full_config(torso, closed[c]);
+    for (int s = 0; s < data.size(); ++s)
+      if (chain_ik_joint_distance(chain, data[s], qc) < 1e-6) {
+        ++found;
+        break;
+      }
+  }
+  return found;
+}
+
 }  // namespace
 
 TEST_CASE("robot: ChainIk finds the closed-form solutions of the PR2 and each is verified and within limits",
@@ -67,16 +82,8 @@ TEST_CASE("robot: ChainIk finds the closed-form solutions of the PR2 and each is
       for (int t = 0; t < s; ++t)
         REQUIRE(chain_ik_joint_distance(chain, (*data)[s], Vec<double, 8>((*data)[t])) >= ik.options().distinct);
     }
-    pr2_arm_ik(model, X, q[0], ik.options().free_step_rad, *closed);
-    for (int c = 0; c < closed->size(); ++c) {
-      const Vec<double, 8> qc = pr2_full_config(q[0], (*closed)[c]);
-      ++closed_total;
-      for (int s = 0; s < n; ++s)
-        if (chain_ik_joint_distance(chain, (*data)[s], qc) < 1e-6) {
-          ++found_total;
-          break;
-        }
-    }
+    closed_total += pr2_arm_ik(model, X, q[0], ik.options().free_step_rad, *closed);
+    found_total += chain_ik_found(chain, *data, *closed, q[0]);
   }
   INFO("closed form " << closed_total << ", found by ChainIk " << found_total << ", ChainIk in all " << generic_total);
   // Random starts and continuation are not exhaustive by construction; on these poses they find
@@ -111,16 +118,8 @@ TEST_CASE("robot: ChainIk of a 6-joint arm finds the closed-form solutions at a 
       REQUIRE(chain_ik_pose_error(chain, (*data)[s], X) < 1e-9);
       REQUIRE((*data)[s][1] == q[1]);  // the pan is held
     }
-    pr2_arm_ik_at(model, X, q[0], q[1], *closed, Pr2FreeJoint::ShoulderPan);
-    for (int c = 0; c < closed->size(); ++c) {
-      const Vec<double, 8> qc = pr2_full_config(q[0], (*closed)[c]);
-      ++closed_total;
-      for (int s = 0; s < n; ++s)
-        if (chain_ik_joint_distance(chain, (*data)[s], qc) < 1e-6) {
-          ++found_total;
-          break;
-        }
-    }
+    closed_total += pr2_arm_ik_at(model, X, q[0], q[1], *closed, Pr2FreeJoint::ShoulderPan);
+    found_total += chain_ik_found(chain, *data, *closed, q[0]);
   }
   INFO("closed form " << closed_total << ", found by ChainIk " << found_total << ", ChainIk in all " << generic_total);
   CHECK(closed_total >= 100);

@@ -133,12 +133,7 @@ TEST_CASE("urdf: collision geometry from the robot files: meshes and primitives 
   // self-collision verdict of every tested pair, and the distance to a sphere.
   auto posed = [&](const RobotPrimitive& p, const RobotChainData<double>& f) {
     const ChainLink<double>& link = gen3.chain.links()[static_cast<std::size_t>(gen3.chain.find_link(p.link))];
-    Iso3<double> X_BF = Iso3<double>::Identity();
-    if (link.frame >= 0) {
-      X_BF.linear() = f.R_BL[static_cast<std::size_t>(link.frame)];
-      X_BF.translation() = f.p_BL[static_cast<std::size_t>(link.frame)];
-    }
-    const Iso3<double> X_WL = gen3.X_WB * X_BF * link.X_FL;
+    const Iso3<double> X_WL = gen3.X_WB * f.X_BF(link.frame) * link.X_FL;
     return make_tapered_capsule(Vec<double, 3>(X_WL * p.p0), Vec<double, 3>(X_WL * p.p1), p.radius, p.radius);
   };
   Rng rng(31);
@@ -147,8 +142,7 @@ TEST_CASE("urdf: collision geometry from the robot files: meshes and primitives 
   double worst_distance_error = 0;
   const Vec<double, 3> p_probe = gen3.X_WB * Vec<double, 3>(0.3, 0.2, 0.5);
   for (int trial = 0; trial < 300; ++trial) {
-    for (int i = 0; i < 7; ++i)
-      q7[i] = std::isfinite(limits.lower[i]) ? rng.uniform(limits.lower[i], limits.upper[i]) : rng.uniform(-kPi, kPi);
+    q7 = limits.sample(rng);
     forward_kinematics(gen3.chain, gen3_frames, q7);
     pose_robot_collision(gen3_model, gen3_data, gen3_frames, gen3.X_WB);
     for (const auto& [a, b] : gen3_model.self_pairs()) {

@@ -142,9 +142,7 @@ inline RobotReachScore<double> chain_reach_score(const ChainRobot& robot, const 
   const int last_frame = chain.size() - 1;
 
   // The base's (and the lift's) shapes: once per configuration.
-  ChainConfig<double> q_ref(chain.size());
-  for (int i = 0; i < chain.size(); ++i)
-    q_ref[i] = std::isfinite(robot.limits().lower[i]) ? 0.5 * (robot.limits().lower[i] + robot.limits().upper[i]) : 0;
+  ChainConfig<double> q_ref = robot.limits().middle();
   if (lift_joint >= 0) q_ref[lift_joint] = lift;
   forward_kinematics(chain, ws.frames_, q_ref);
   pose_robot_collision(collision, ws.posed_, ws.frames_, X_WB);
@@ -152,13 +150,8 @@ inline RobotReachScore<double> chain_reach_score(const ChainRobot& robot, const 
   auto touches_obstacle = [&](int k) {
     if (!env.obstacles) return -1;
     const fcl::CollisionObjectd& object = ws.posed_.objects[static_cast<std::size_t>(k)];
-    fcl::CollisionRequestd request;
-    for (std::size_t o = 0; o < env.obstacles->size(); ++o) {
-      const fcl::CollisionObjectd& obstacle = (*env.obstacles)[o];
-      if (!object.getAABB().overlap(obstacle.getAABB())) continue;
-      fcl::CollisionResultd result;
-      if (fcl::collide(&object, &obstacle, request, result) > 0) return static_cast<int>(o);
-    }
+    for (std::size_t o = 0; o < env.obstacles->size(); ++o)
+      if (detail::objects_collide(object, (*env.obstacles)[o])) return static_cast<int>(o);
     return -1;
   };
   for (int k = 0; k < collision.size(); ++k) {
@@ -211,12 +204,8 @@ inline RobotReachScore<double> chain_reach_score(const ChainRobot& robot, const 
       for (int k = 0; k < collision.size() && !hit; ++k) {
         if (collision.frame(k) <= body_frame) continue;  // tested with the configuration
         hit = touches_obstacle(k) >= 0;
-        if (!hit && gown_box && collision.frame(k) != last_frame) {
-          const fcl::CollisionObjectd& object = ws.posed_.objects[static_cast<std::size_t>(k)];
-          fcl::CollisionRequestd request;
-          fcl::CollisionResultd result;
-          hit = object.getAABB().overlap(gown.getAABB()) && fcl::collide(&object, &gown, request, result) > 0;
-        }
+        if (!hit && gown_box && collision.frame(k) != last_frame)
+          hit = detail::objects_collide(ws.posed_.objects[static_cast<std::size_t>(k)], gown);
       }
       if (hit) continue;
       geometric_jacobian(chain, ws.frames_, J);

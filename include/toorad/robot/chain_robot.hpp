@@ -22,7 +22,7 @@ class ChainRobot {
   /// @throws InvalidArgument from ChainIk, or naming the lift joint or a non-rigid grasp.
   ChainRobot(const RobotChain<double>& chain, const ChainLimits<double>& limits, RobotCollisionModel collision,
              const Iso3<double>& X_GT_right, int lift_joint, const ChainIkOptions& ik_options = {})
-      : ik_(chain, limits, with_held(ik_options, lift_joint, chain)),
+      : ik_(chain, limits, with_held(ik_options, lift_joint)),
         collision_(std::move(collision)),
         X_GT_right_(X_GT_right),
         lift_joint_(lift_joint) {
@@ -44,7 +44,8 @@ class ChainRobot {
   int first_arm_joint() const noexcept { return ik_.held_joints(); }
 
  private:
-  static ChainIkOptions with_held(ChainIkOptions o, int lift_joint, const RobotChain<double>&) {
+  /// The IK holds the lift unless the options say otherwise.
+  static ChainIkOptions with_held(ChainIkOptions o, int lift_joint) {
     if (o.held_joints < 0) o.held_joints = lift_joint >= 0 ? 1 : 0;
     return o;
   }

@@ -16,6 +16,8 @@
 #include <vector>
 
 #include "toorad/core/check.hpp"
+#include "toorad/core/constants.hpp"
+#include "toorad/core/random.hpp"
 #include "toorad/core/sincos.hpp"
 #include "toorad/core/types.hpp"
 #include "toorad/robot/serial_chain.hpp"
@@ -76,6 +78,20 @@ struct ChainLimits {
     for (Eigen::Index i = 0; i < lower.size(); ++i)
       if (!(q[i] >= lower[i] && q[i] <= upper[i])) return false;
     return true;
+  }
+  /// The middle of each joint's range; 0 for a continuous joint.
+  ChainConfig<Scalar> middle() const noexcept {
+    ChainConfig<Scalar> q(lower.size());
+    for (Eigen::Index i = 0; i < lower.size(); ++i) q[i] = std::isfinite(lower[i]) ? (lower[i] + upper[i]) / 2 : 0;
+    return q;
+  }
+  /// A configuration uniform within the limits, drawn joint by joint in order (a continuous joint
+  /// in [−π, π]).
+  ChainConfig<Scalar> sample(Rng& rng) const noexcept {
+    ChainConfig<Scalar> q(lower.size());
+    for (Eigen::Index i = 0; i < lower.size(); ++i)
+      q[i] = static_cast<Scalar>(std::isfinite(lower[i]) ? rng.uniform(lower[i], upper[i]) : rng.uniform(-kPi, kPi));
+    return q;
   }
 };
 
@@ -208,13 +224,14 @@ struct RobotChainData {
   Mat<Scalar, 3, 3> R_BT = Mat<Scalar, 3, 3>::Identity();  ///< tip orientation
   Vec<Scalar, 3> p_BT = Vec<Scalar, 3>::Zero();            ///< tip origin [m]
 
-  /// Pose of the tip in B.
-  Iso3<Scalar> X_BT() const noexcept {
-    Iso3<Scalar> X = Iso3<Scalar>::Identity();
-    X.linear() = R_BT;
-    X.translation() = p_BT;
-    return X;
+  /// Pose of link i's frame in B.
+  Iso3<Scalar> X_BL(int i) const noexcept {
+    return detail::rigid_pose(R_BL[static_cast<std::size_t>(i)], p_BL[static_cast<std::size_t>(i)]);
   }
+  /// Pose of carrying frame f in B: the base's (identity) for f = −1, else link f's (ChainLink::frame).
+  Iso3<Scalar> X_BF(int f) const noexcept { return f < 0 ? Iso3<Scalar>::Identity() : X_BL(f); }
+  /// Pose of the tip in B.
+  Iso3<Scalar> X_BT() const noexcept { return detail::rigid_pose(R_BT, p_BT); }
 };
 
 namespace detail {
@@ -259,10 +276,7 @@ Iso3<Scalar> tip_pose(const RobotChain<Scalar>& chain, const Eigen::MatrixBase<D
   Mat<Scalar, 3, 3> R;
   Vec<Scalar, 3> p;
   detail::chain_product<Scalar>(chain, qc, c, s, static_cast<RobotChainData<Scalar>*>(nullptr), R, p);
-  Iso3<Scalar> X = Iso3<Scalar>::Identity();
-  X.linear() = R;
-  X.translation() = p;
-  return X;
+  return detail::rigid_pose(R, p);
 }
 
 /// Geometric Jacobian of the tip after forward_kinematics(chain, data, q): rows 0–2 the linear

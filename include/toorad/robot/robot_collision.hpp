@@ -217,16 +217,8 @@ struct RobotCollisionData {
 inline void pose_robot_collision(const RobotCollisionModel& model, RobotCollisionData& data,
                                  const RobotChainData<double>& frames, const Iso3<double>& X_WB) noexcept {
   for (int k = 0; k < model.size(); ++k) {
-    const int f = model.frame(k);
-    Iso3<double> X_WF = X_WB;
-    if (f >= 0) {
-      Iso3<double> X_BF = Iso3<double>::Identity();
-      X_BF.linear() = frames.R_BL[static_cast<std::size_t>(f)];
-      X_BF.translation() = frames.p_BL[static_cast<std::size_t>(f)];
-      X_WF = X_WB * X_BF;
-    }
     fcl::CollisionObjectd& object = data.objects[static_cast<std::size_t>(k)];
-    object.setTransform(X_WF * model.X_FS(k));
+    object.setTransform(X_WB * frames.X_BF(model.frame(k)) * model.X_FS(k));
     object.computeAABB();
   }
 }
@@ -246,18 +238,24 @@ inline double robot_obstacle_distance(const RobotCollisionModel& model, const Ro
   return best;
 }
 
+namespace detail {
+/// Whether two posed FCL objects touch: their AABBs (computed after their last move) first, then
+/// FCL's narrow phase.
+inline bool objects_collide(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
+  if (!a.getAABB().overlap(b.getAABB())) return false;
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  return fcl::collide(&a, &b, request, result) > 0;
+}
+}  // namespace detail
+
 /// Whether any shape of the posed robot touches `obstacle` (whose AABB must be computed: FCL's
 /// computeAABB after its last move). Shapes whose boxes do not overlap the obstacle's are skipped.
 /// Allocation: FCL's. Complexity: O(shapes) collision queries.
 inline bool robot_collides(const RobotCollisionModel& model, const RobotCollisionData& data,
                            const fcl::CollisionObjectd& obstacle) {
-  fcl::CollisionRequestd request;
-  for (int k = 0; k < model.size(); ++k) {
-    const fcl::CollisionObjectd& object = data.objects[static_cast<std::size_t>(k)];
-    if (!object.getAABB().overlap(obstacle.getAABB())) continue;  // boxes apart: the shapes are
-    fcl::CollisionResultd result;
-    if (fcl::collide(&object, &obstacle, request, result) > 0) return true;
-  }
+  for (int k = 0; k < model.size(); ++k)
+    if (detail::objects_collide(data.objects[static_cast<std::size_t>(k)], obstacle)) return true;
   return false;
 }
 
@@ -265,14 +263,9 @@ inline bool robot_collides(const RobotCollisionModel& model, const RobotCollisio
 /// pairs whose AABBs do not overlap are skipped.
 /// Allocation: FCL's. Complexity: O(self_pairs()) collision queries.
 inline std::pair<int, int> robot_self_collision(const RobotCollisionModel& model, const RobotCollisionData& data) {
-  fcl::CollisionRequestd request;
-  for (const auto& [a, b] : model.self_pairs()) {
-    const fcl::CollisionObjectd& first = data.objects[static_cast<std::size_t>(a)];
-    const fcl::CollisionObjectd& second = data.objects[static_cast<std::size_t>(b)];
-    if (!first.getAABB().overlap(second.getAABB())) continue;
-    fcl::CollisionResultd result;
-    if (fcl::collide(&first, &second, request, result) > 0) return {a, b};
-  }
+  for (const auto& [a, b] : model.self_pairs())
+    if (detail::objects_collide(data.objects[static_cast<std::size_t>(a)], data.objects[static_cast<std::size_t>(b)]))
+      return {a, b};
   return {-1, -1};
 }
 

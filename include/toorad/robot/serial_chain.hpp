@@ -41,6 +41,15 @@ struct ChainJointInfo {
 };
 
 namespace detail {
+/// The pose with rotation R and origin p.
+template <class Scalar>
+Iso3<Scalar> rigid_pose(const Mat<Scalar, 3, 3>& R, const Vec<Scalar, 3>& p) noexcept {
+  Iso3<Scalar> X = Iso3<Scalar>::Identity();
+  X.linear() = R;
+  X.translation() = p;
+  return X;
+}
+
 /// Throws unless X is a finite rigid transform; `what` names it in the message.
 template <class Scalar>
 void check_rigid_transform(const Iso3<Scalar>& X, const std::string& what) {
@@ -119,18 +128,10 @@ struct SerialChainData {
 
   /// Pose of link i in B.
   Iso3<Scalar> X_BL(int i) const noexcept {
-    Iso3<Scalar> X = Iso3<Scalar>::Identity();
-    X.linear() = R_BL[static_cast<std::size_t>(i)];
-    X.translation() = p_BL[static_cast<std::size_t>(i)];
-    return X;
+    return detail::rigid_pose(R_BL[static_cast<std::size_t>(i)], p_BL[static_cast<std::size_t>(i)]);
   }
   /// Pose of the tip in B.
-  Iso3<Scalar> X_BT() const noexcept {
-    Iso3<Scalar> X = Iso3<Scalar>::Identity();
-    X.linear() = R_BT;
-    X.translation() = p_BT;
-    return X;
-  }
+  Iso3<Scalar> X_BT() const noexcept { return detail::rigid_pose(R_BT, p_BT); }
 };
 
 namespace detail {
@@ -260,10 +261,7 @@ Iso3<Scalar> tip_pose(const SerialChain<Scalar, N>& chain, const Vec<Scalar, N>&
   Mat<Scalar, 3, 3> R;
   Vec<Scalar, 3> p;
   detail::chain_product<Scalar>(chain, q, c, s, static_cast<SerialChainData<Scalar, N>*>(nullptr), R, p);
-  Iso3<Scalar> X = Iso3<Scalar>::Identity();
-  X.linear() = R;
-  X.translation() = p;
-  return X;
+  return detail::rigid_pose(R, p);
 }
 
 /// Geometric Jacobian of the tip after forward_kinematics(chain, data, q): rows 0–2 the linear

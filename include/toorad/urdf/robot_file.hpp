@@ -76,6 +76,9 @@ struct RobotDescription {
   /// Link pairs never tested against each other (conservative shapes that overlap by design), on
   /// top of the links a joint joins (RobotCollisionModel).
   std::vector<std::pair<std::string, std::string>> allowed_collisions;
+  /// The URDF's text as read (and hashed): its collision elements are read from it, not from the
+  /// file again.
+  std::string urdf_text;
 };
 
 /// The PR2's grasp: TOORAD's tool frame in r_gripper_tool_frame for the right arm (the authors'
@@ -124,7 +127,8 @@ inline RobotDescription load_robot_file(const std::string& path) {
                      Iso3<double>::Identity(),
                      true,
                      {},
-                     {}};
+                     {},
+                     urdf_text};
   const std::string limits = root.at("limits").string();
   if (limits != "hard" && limits != "soft") root.at("limits").fail("'" + limits + "': must be hard or soft");
   d.limit_set = limits == "hard" ? JointLimitSet::Hard : JointLimitSet::Soft;
@@ -211,10 +215,7 @@ inline RobotDescription load_robot_file(const std::string& path) {
 /// @throws InvalidArgument as parse_urdf_collision (a mesh that is missing or unreadable, …).
 /// Allocation: the shapes. Complexity: O(URDF + meshes).
 inline std::vector<RobotShape> robot_collision_shapes(const RobotDescription& d, const UrdfMeshOptions& options = {}) {
-  if (d.urdf_collision) {
-    const std::string xml = detail::read_text_file(d.urdf_path, d.file + ": urdf", UrdfChainOptions{}.max_bytes);
-    return parse_urdf_collision(xml, d.urdf_path, d.chain, options);
-  }
+  if (d.urdf_collision) return parse_urdf_collision(d.urdf_text, d.urdf_path, d.chain, options);
   std::vector<RobotShape> shapes;
   for (const RobotPrimitive& p : d.primitives)
     shapes.push_back(p.kind == RobotPrimitive::Kind::Box ? box_shape(p.link, p.p0, p.p1)
