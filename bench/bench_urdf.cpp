@@ -212,12 +212,8 @@ void BM_RobotFileCollision(benchmark::State& state) {
   toorad::RobotCollisionData data(model);
   toorad::RobotChainData<double> frames(robot.chain);
   const std::vector<fcl::CollisionObjectd> obstacles = toorad::fcl_objects(bench_person_world());
-  toorad::Iso3<double> X_WB = robot.X_WB;
-  if (robot.mount != toorad::RobotMount::Fixed) {
-    X_WB = toorad::Iso3<double>::Identity();
-    X_WB.translation() = toorad::Vec<double, 3>(1.0, -0.8, robot.height_m);
-    X_WB.rotate(Eigen::AngleAxisd(0.75 * toorad::kPi, toorad::Vec<double, 3>::UnitZ()));
-  }
+  const toorad::Iso3<double> X_WB =
+      robot.mount.base_pose(toorad::RobotBasePose<double>(1.0, -0.8, 0.75 * toorad::kPi, 0));
   const toorad::ChainLimits<double> limits = robot.chain.limits(robot.limit_set);
   toorad::Rng rng(3);
   std::vector<toorad::ChainConfig<double>> configs(512);
@@ -282,17 +278,12 @@ BENCHMARK(BM_Pr2BuiltinScore)->Unit(benchmark::kMicrosecond);
 /// pose; the Panda there at its height; the Gen3 on its mount), FCL geometry.
 void BM_ChainReachScore(benchmark::State& state) {
   const toorad::RobotDescription d = toorad::load_robot_file(kRobots + kRobotFiles[state.range(0)]);
-  const toorad::ChainRobot robot(d.chain, d.chain.limits(d.limit_set), toorad::robot_collision_model(d), d.X_GT_right,
-                                 d.lift_joint);
+  const toorad::ChainRobot robot = toorad::chain_robot(d);
   const std::vector<toorad::RobotGoal<double>> goals = score_goals(d.X_GT_right);
   const toorad::CollisionWorld<double> world = bench_person_world();
   const std::vector<fcl::CollisionObjectd> obstacles = toorad::fcl_objects(world);
   const toorad::RobotBasePose<double> c(0.9, -0.4, 2.6, 0.2);
-  toorad::Iso3<double> X_WB = d.X_WB;
-  if (d.mount != toorad::RobotMount::Fixed) {
-    X_WB = toorad::base_footprint_pose(c);
-    X_WB.translation().z() = d.height_m;
-  }
+  const toorad::Iso3<double> X_WB = d.mount.base_pose(c);
   const double lift = d.lift_joint >= 0 ? c[3] : 0.0;
   toorad::ChainReachWorkspace ws(robot, 8);
   toorad::RobotReachScore<double> score;

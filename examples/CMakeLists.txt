@@ -85,6 +85,10 @@ endif()
 
 toorad_add_example(toorad_plan)
 target_compile_definitions(toorad_plan PRIVATE TOORAD_FEASIBILITY_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/feasibility")
+if(TARGET toorad::urdf)  # --robot FILE reads robot files and their URDFs
+  target_link_libraries(toorad_plan PRIVATE toorad::urdf)
+  target_compile_definitions(toorad_plan PRIVATE TOORAD_PLAN_WITH_URDF)
+endif()
 # Whole plans, then their execution: every shipped profile in optimized builds; in Debug builds (the
 # sanitize preset: asserts, sanitizers, -O1, about 20 times slower) the default profile only, the
 # same checks at a reduced size.
@@ -288,4 +292,36 @@ if(TARGET toorad::urdf)
              COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:robot_info> "-DARGS=${_toorad_panda_chain};${_args}"
                      -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=${_message}" -P ${_toorad_check_exit})
   endforeach()
+  # Plans for a robot file: the Gen3 on the wheelchair's right side dresses the near (right) arm;
+  # with both arms asked for it exits 3 naming the far arm's subtask. Optimized builds only (a plan
+  # with the generic IK takes ~10 s there; the planner's levels with a generic robot are tested in
+  # test_dressing under the sanitizers).
+  set(_toorad_gen3 ${_toorad_robots}/gen3-wheelchair.json)
+  if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
+    add_test(NAME "examples: toorad_plan plans the near arm for the Gen3 on the wheelchair"
+             COMMAND toorad_plan --robot ${_toorad_gen3} --dress right --out ${CMAKE_CURRENT_BINARY_DIR}/plan_gen3)
+    set_tests_properties("examples: toorad_plan plans the near arm for the Gen3 on the wheelchair" PROPERTIES
+                         PASS_REGULAR_EXPRESSION "plan: right_.*gen3-wheelchair on its mount; R_reach 1.00"
+                         FIXTURES_SETUP plan_gen3)
+    add_test(NAME "examples: toorad_execute refuses a plan made for another robot"
+             COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_execute>
+                     "-DARGS=--plan;${CMAKE_CURRENT_BINARY_DIR}/plan_gen3/plan.json" -DEXPECTED_CODE=2
+                     "-DEXPECTED_STDERR=robot.name: is 'gen3-wheelchair'" -P ${_toorad_check_exit})
+    set_tests_properties("examples: toorad_execute refuses a plan made for another robot" PROPERTIES
+                         FIXTURES_REQUIRED plan_gen3)
+    add_test(NAME "examples: toorad_plan exits 3 when the Gen3 on the wheelchair cannot reach the far arm"
+             COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan>
+                     "-DARGS=--robot;${_toorad_gen3};--out;${CMAKE_CURRENT_BINARY_DIR}/plan_gen3_both" -DEXPECTED_CODE=3
+                     "-DEXPECTED_STDERR=no feasible plan: [left_all: the refined robot configuration reaches"
+                     -P ${_toorad_check_exit})
+  endif()
+  add_test(NAME "examples: toorad_plan exits 2 on a bad robot file"
+           COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan>
+                   "-DARGS=--robot;${PROJECT_SOURCE_DIR}/tests/data/urdf/robot-missing.json;--out;${CMAKE_CURRENT_BINARY_DIR}/x"
+                   -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=robot file: cannot open" -P ${_toorad_check_exit})
 endif()
+add_test(NAME "examples: toorad_plan exits 2 on --dress of an arm the profile leaves to the person"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan>
+                 "-DARGS=--profile;${CMAKE_CURRENT_SOURCE_DIR}/data/profiles/one-arm-assist.json;--dress;right"
+                 -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=--dress right: the profile does not have the robot dress that arm"
+                 -P ${_toorad_check_exit})

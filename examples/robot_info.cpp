@@ -152,14 +152,10 @@ void write_picture(const toorad::RobotDescription& robot, const toorad::ChainCon
   toorad::RobotCollisionData data(model);
   toorad::RobotChainData<double> frames(robot.chain);
   toorad::forward_kinematics(robot.chain, frames, q);
-  toorad::Iso3<double> X_WB = robot.X_WB;
-  if (robot.mount != toorad::RobotMount::Fixed) {
-    X_WB = toorad::Iso3<double>::Identity();
-    X_WB.translation() = toorad::Vec<double, 3>(0.9, -0.7, robot.height_m);
-    X_WB.rotate(Eigen::AngleAxisd(0.75 * toorad::kPi, toorad::Vec<double, 3>::UnitZ()));
-  }
+  const toorad::Iso3<double> X_WB =
+      robot.mount.base_pose(toorad::RobotBasePose<double>(0.9, -0.7, 0.75 * toorad::kPi, 0));
   toorad::pose_robot_collision(model, data, frames, X_WB);
-  toorad::SvgScene scene("toorad robot: " + robot.name + " (" + toorad::to_string(robot.mount) + ")");
+  toorad::SvgScene scene("toorad robot: " + robot.name + " (" + toorad::to_string(robot.mount.type) + ")");
   scene.add_note(std::to_string(model.size()) + " collision shapes from " +
                  (robot.urdf_collision ? "the URDF" : "the robot file") + "; " +
                  (toorad::robot_self_collision(model, data).first >= 0 ? "in self-collision" : "no self-collision"));

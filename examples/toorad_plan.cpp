@@ -1,14 +1,18 @@
 // The main job: plans robot-assisted dressing for one person.
 //
-//   toorad_plan [--profile P.json] [--budget paper|fast] [--threads N] [--seed S] [--out DIR]
-//               [--maps DIR | --no-maps] [--views front,side,top]
+//   toorad_plan [--profile P.json] [--robot R.json] [--dress left|right] [--budget paper|fast]
+//               [--threads N] [--seed S] [--out DIR] [--maps DIR | --no-maps] [--views front,side,top]
 //
-// Without arguments: the built-in 50th-percentile profile, the `fast` budget, the shipped sleeve
-// maps (examples/data/feasibility/), output in the current directory: plan.json, plan.svg and
+// Without arguments: the built-in 50th-percentile profile, the built-in PR2, the `fast` budget, the
+// shipped sleeve maps (examples/data/feasibility/), output in the current directory: plan.json, plan.svg and
 // plan_<subtask>.svg per subtask of the chosen sequence, each with the views --views names (default
-// all three; pictures of an earlier plan in the folder are removed). Prints a short summary. Exit
+// all three; pictures of an earlier plan in the folder are removed). --robot plans for the robot of a
+// robot file (docs/robots.md; needs a build with toorad::urdf). --dress names the one arm the robot
+// dresses (the other's sleeve is on already): the profile's sequences keep that arm's subtasks.
+// Prints a short summary. Exit
 // codes: 0 a plan, 2 bad input (an --out that cannot be written is found before planning), 3 no
 // feasible plan (the reason is printed).
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -28,6 +32,9 @@
 #include <toorad/io/sleeve_maps.hpp>
 #include <toorad/viz/svg.hpp>
 #include <toorad/viz/svg_plan.hpp>
+#ifdef TOORAD_PLAN_WITH_URDF
+#include <toorad/urdf/robot_file.hpp>
+#endif
 
 #include "cli.hpp"
 
@@ -41,6 +48,8 @@ using toorad_examples::write_file;
 
 struct Arguments {
   std::string profile;
+  std::string robot;
+  std::string dress;  ///< "left", "right" or "" (the profile's arms)
   std::string budget = "fast";
   int threads = 0;
   std::uint64_t seed = 1234;
@@ -80,6 +89,12 @@ Arguments parse(int argc, char** argv) {
     auto integer = [&](long long lo, long long hi) { return toorad_examples::parse_integer(arg, next(), lo, hi); };
     if (arg == "--profile") {
       a.profile = next();
+    } else if (arg == "--robot") {
+      a.robot = next();
+    } else if (arg == "--dress") {
+      a.dress = next();
+      if (!toorad::parse_side(a.dress))
+        throw toorad::InvalidArgument("--dress '" + a.dress + "': must be left or right");
     } else if (arg == "--budget") {
       a.budget = next();
       if (a.budget != "paper" && a.budget != "fast")
@@ -98,8 +113,9 @@ Arguments parse(int argc, char** argv) {
       a.views = parse_views(next());
     } else if (arg == "--help" || arg == "-h") {
       std::printf(
-          "usage: toorad_plan [--profile P.json] [--budget paper|fast] [--threads N] [--seed S] [--out DIR]\n"
-          "                   [--maps DIR | --no-maps] [--views front,side,top]\n");
+          "usage: toorad_plan [--profile P.json] [--robot R.json] [--dress left|right] [--budget paper|fast]\n"
+          "                   [--threads N] [--seed S] [--out DIR] [--maps DIR | --no-maps] [--views "
+          "front,side,top]\n");
       std::exit(0);
     } else {
       throw toorad::InvalidArgument("unknown argument '" + arg + "' (see --help)");
@@ -109,23 +125,65 @@ Arguments parse(int argc, char** argv) {
   return a;
 }
 
+/// --dress SIDE: the robot dresses that arm only, in the subtasks the profile's sequences give it.
+void dress_one_arm(const std::string& dress, toorad::PlannerProblem& problem) {
+  if (dress.empty()) return;
+  const toorad::Side side = *toorad::parse_side(dress);
+  if (std::find(problem.dress.begin(), problem.dress.end(), side) == problem.dress.end())
+    throw toorad::InvalidArgument("--dress " + dress + ": the profile does not have the robot dress that arm");
+  std::vector<std::vector<toorad::Subtask>> sequences;
+  for (const std::vector<toorad::Subtask>& sequence : problem.sequences) {
+    std::vector<toorad::Subtask> kept;
+    for (const toorad::Subtask& t : sequence)
+      if (t.side == side) kept.push_back(t);
+    if (!kept.empty() && std::find(sequences.begin(), sequences.end(), kept) == sequences.end())
+      sequences.push_back(kept);
+  }
+  problem.dress = {side};
+  problem.sequences = sequences;
+}
+
+/// The robot of --robot (none: the built-in PR2), set into the problem; what plan.json records.
+toorad::PlanRobot load_robot(const std::string& path, toorad::PlannerProblem& problem) {
+  toorad::PlanRobot robot;
+  if (path.empty()) return robot;
+#ifdef TOORAD_PLAN_WITH_URDF
+  const toorad::RobotDescription d = toorad::load_robot_file(path);
+  problem.chain_robot = std::make_shared<const toorad::ChainRobot>(toorad::chain_robot(d));
+  robot.name = d.name;
+  robot.file_hash = d.file_hash;
+  robot.mount = d.mount;
+  robot.joints.clear();
+  for (int j = problem.chain_robot->first_arm_joint(); j < d.chain.size(); ++j)
+    robot.joints.push_back(d.chain.description(j).name);
+  return robot;
+#else
+  (void)problem;
+  throw toorad::InvalidArgument("--robot " + path + ": this build has no URDF support (toorad::urdf)");
+#endif
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   Arguments args;
   toorad::Profile profile;
   toorad::PlannerProblem problem;
+  toorad::PlanRobot robot;
   try {
     args = parse(argc, argv);
     profile = args.profile.empty() ? toorad::default_profile() : toorad::load_profile(args.profile);
     problem = toorad::planner_problem(profile);
+    robot = load_robot(args.robot, problem);
+    dress_one_arm(args.dress, problem);
     if (args.use_maps) {
       const toorad::SleeveMapsResult loaded = toorad::load_sleeve_maps(args.maps, profile);
       for (const std::string& note : loaded.notes) std::fprintf(stderr, "toorad_plan: note: %s\n", note.c_str());
       problem.sleeve_maps = loaded.maps;
     }
     // The folder takes the new files, overwrites no input, and keeps no picture of an old plan.
-    toorad_examples::prepare_output_dir("--out", args.out, {"plan.json", "plan.svg"}, "plan", ".svg", {args.profile});
+    toorad_examples::prepare_output_dir("--out", args.out, {"plan.json", "plan.svg"}, "plan", ".svg",
+                                        {args.profile, args.robot});
   } catch (const std::exception& e) {
     std::fprintf(stderr, "toorad_plan: %s\n", e.what());
     return 2;
@@ -135,9 +193,9 @@ int main(int argc, char** argv) {
   budget.arm_seed = args.seed;
 
   toorad::ThreadPool pool(args.threads);
-  std::fprintf(stderr, "toorad_plan: %s, budget %s, %zu candidate sequences, %d threads\n",
-               toorad::detail::printable(profile.name).c_str(), budget.name.c_str(), problem.sequences.size(),
-               pool.size());
+  std::fprintf(stderr, "toorad_plan: %s, robot %s, budget %s, %zu candidate sequences, %d threads\n",
+               toorad::detail::printable(profile.name).c_str(), toorad::detail::printable(robot.name).c_str(),
+               budget.name.c_str(), problem.sequences.size(), pool.size());
   toorad::Plan plan;
   try {
     plan = toorad::plan_dressing(problem, budget, &pool, toorad_examples::print_progress);
@@ -147,18 +205,16 @@ int main(int argc, char** argv) {
   }
 
   try {
-    const toorad::PlanFileInfo info{profile.name, toorad::profile_hash(profile)};
+    const toorad::PlanFileInfo info{profile.name, toorad::profile_hash(profile), robot};
     write_file(args.out + "/plan.json", toorad::write_plan(plan, info).dump(2) + "\n");
     if (plan.feasible()) {
       toorad::SvgOptions svg;
       svg.views = args.views;
-      write_file(args.out + "/plan.svg",
-                 toorad::render_svg(toorad::plan_scene(problem.human, problem.wheelchair, problem.robot, plan), svg));
+      write_file(args.out + "/plan.svg", toorad::render_svg(toorad::plan_scene(problem, plan), svg));
       for (int index : plan.sequences[static_cast<std::size_t>(plan.best)].plans) {
         const toorad::SubtaskPlan& s = plan.subtasks[static_cast<std::size_t>(index)];
-        write_file(
-            args.out + "/plan_" + toorad::to_string(s.subtask) + ".svg",
-            toorad::render_svg(toorad::subtask_plan_scene(problem.human, problem.wheelchair, problem.robot, s), svg));
+        write_file(args.out + "/plan_" + toorad::to_string(s.subtask) + ".svg",
+                   toorad::render_svg(toorad::subtask_plan_scene(problem, s), svg));
       }
     }
   } catch (const std::exception& e) {
@@ -186,13 +242,23 @@ int main(int argc, char** argv) {
   std::printf(" (score %.3f)\n", best.score);
   for (int index : best.plans) {
     const toorad::SubtaskPlan& s = plan.subtasks[static_cast<std::size_t>(index)];
+    const toorad::RobotBasePose<double>& c = s.refined.config;
+    char where[160];
+    if (!problem.chain_robot)
+      std::snprintf(where, sizeof where, "PR2 at (%.2f, %.2f) m, %.0f deg, spine %.3f m", c[0], c[1], c[2] * kDeg,
+                    c[3]);
+    else if (problem.chain_robot->mount().type == toorad::RobotMount::Fixed)
+      std::snprintf(where, sizeof where, "%s on its mount", robot.name.c_str());
+    else if (problem.chain_robot->lift_joint() >= 0)
+      std::snprintf(where, sizeof where, "%s at (%.2f, %.2f) m, %.0f deg, lift %.3f m", robot.name.c_str(), c[0], c[1],
+                    c[2] * kDeg, c[3]);
+    else
+      std::snprintf(where, sizeof where, "%s at (%.2f, %.2f) m, %.0f deg", robot.name.c_str(), c[0], c[1], c[2] * kDeg);
     std::printf(
-        "  %-15s arm (%.1f, %.1f, %.1f, %.1f) deg; PR2 at (%.2f, %.2f) m, %.0f deg, spine %.3f m; "
-        "R_reach %.2f, R_manip %.3f, F %.3f; %.1f + %.1f + %.1f s\n",
+        "  %-15s arm (%.1f, %.1f, %.1f, %.1f) deg; %s; R_reach %.2f, R_manip %.3f, F %.3f; %.1f + %.1f + %.1f s\n",
         toorad::to_string(s.subtask).c_str(), s.best.a[0] * kDeg, s.best.a[1] * kDeg, s.best.a[2] * kDeg,
-        s.best.a[3] * kDeg, s.refined.config[0], s.refined.config[1], s.refined.config[2] * kDeg, s.refined.config[3],
-        s.refined.score.reach, s.refined.score.manipulability, s.objective, s.seconds_grid, s.seconds_optimize,
-        s.seconds_refine);
+        s.best.a[3] * kDeg, where, s.refined.score.reach, s.refined.score.manipulability, s.objective, s.seconds_grid,
+        s.seconds_optimize, s.seconds_refine);
   }
   std::printf("planned in %.1f s; wrote %s/plan.json, plan.svg\n", plan.seconds, args.out.c_str());
   return 0;

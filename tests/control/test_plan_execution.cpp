@@ -101,7 +101,8 @@ TEST_CASE("control: the plan's subtasks become mock scenarios", "[control]") {
   // plan's first joint vector reaches the first of them.
   const std::vector<Iso3<double>> goals = gripper_goals_in_base(p);
   REQUIRE(goals.size() == p.gripper_W.size());
-  const Iso3<double> X_BG0 = pr2_tool_pose(control_problem().robot, pr2_full_config(p.robot[3], p.joint_path[0]));
+  const Iso3<double> X_BG0 =
+      pr2_tool_pose(control_problem().robot, pr2_full_config(p.robot[3], Vec<double, 7>(p.joint_path[0])));
   CHECK((X_BG0.translation() - goals[0].translation()).norm() < 1e-6);
   CHECK((base_footprint_pose(p.robot) * goals.back()).isApprox(p.gripper_W.back(), 1e-12));
   ExecutableSubtask empty = p;

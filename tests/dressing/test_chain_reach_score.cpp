@@ -25,40 +25,6 @@ using namespace toorad;
 
 namespace {
 
-/// The PR2 as a generic robot: its chain with one link per frame (the URDF's names), the
-/// built-in model's primitives as shapes, the torso as lift, and the link pairs the built-in
-/// self-collision test does not look at (neighbours' conservative primitives overlap by design).
-ChainRobot pr2_as_chain_robot(const Pr2Model<double>& model) {
-  const RobotChain<double> bare = test::pr2_robot_chain(model);
-  const char* const names[9] = {"base_footprint",       "torso_lift_link",       "r_shoulder_pan_link",
-                                "r_shoulder_lift_link", "r_upper_arm_roll_link", "r_elbow_flex_link",
-                                "r_forearm_roll_link",  "r_wrist_flex_link",     "r_wrist_roll_link"};
-  std::vector<ChainLink<double>> links;
-  for (int f = -1; f < 8; ++f) links.push_back({names[f + 1], f < 0 ? "" : names[f], f, Iso3<double>::Identity()});
-  std::vector<ChainJoint<double>> joints;
-  std::vector<RobotJointDescription<double>> descriptions;
-  for (int i = 0; i < 8; ++i) {
-    joints.push_back(bare.joint(i));
-    descriptions.push_back(bare.description(i));
-  }
-  const RobotChain<double> chain("pr2", "base_footprint", "r_gripper_tool_frame", joints, descriptions, bare.tip(),
-                                 links);
-  std::vector<RobotShape> shapes;
-  for (const auto& p : model.primitives()) {
-    const std::string link = names[p.link + 1];
-    shapes.push_back(p.kind == Pr2CollisionPrimitive<double>::Kind::Box ? box_shape(link, p.p0, p.p1)
-                                                                        : capsule_shape(link, p.p0, p.p1, p.radius));
-  }
-  const std::vector<std::pair<std::string, std::string>> allowed = {
-      {"base_footprint", "r_shoulder_pan_link"},        {"base_footprint", "r_shoulder_lift_link"},
-      {"base_footprint", "r_upper_arm_roll_link"},      {"torso_lift_link", "r_shoulder_lift_link"},
-      {"torso_lift_link", "r_upper_arm_roll_link"},     {"r_shoulder_pan_link", "r_upper_arm_roll_link"},
-      {"r_upper_arm_roll_link", "r_forearm_roll_link"}, {"r_forearm_roll_link", "r_wrist_roll_link"}};
-  Iso3<double> grasp = Iso3<double>::Identity();
-  grasp.linear() = Eigen::AngleAxisd(0.5 * kPi, Vec<double, 3>::UnitZ()).toRotationMatrix();
-  return ChainRobot(chain, chain.limits(JointLimitSet::Hard), RobotCollisionModel(chain, shapes, allowed), grasp, 0);
-}
-
 /// Goals by forward kinematics of a smooth arm motion from a base pose (a complete path exists).
 std::vector<RobotGoal<double>> chain_score_goals(const Pr2Model<double>& model, const RobotBasePose<double>& c,
                                                  int count) {
@@ -80,7 +46,7 @@ std::vector<RobotGoal<double>> chain_score_goals(const Pr2Model<double>& model, 
 
 TEST_CASE("dressing: the generic robot score of the PR2 equals the built-in one on free goals", "[dressing][chain]") {
   const Pr2Model<double> model;
-  const ChainRobot robot = pr2_as_chain_robot(model);
+  const ChainRobot robot = test::pr2_as_chain_robot(model);
   const RobotBasePose<double> c(0.9, -0.4, 2.6, 0.2);
   const std::vector<RobotGoal<double>> goals = chain_score_goals(model, c, 8);
   auto builtin_ws = std::make_unique<RobotReachWorkspace<double>>(8);
@@ -102,7 +68,7 @@ TEST_CASE("dressing: the generic robot score of the PR2 equals the built-in one 
 
 TEST_CASE("dressing: the generic robot score stops where an obstacle blocks a goal", "[dressing][chain]") {
   const Pr2Model<double> model;
-  const ChainRobot robot = pr2_as_chain_robot(model);
+  const ChainRobot robot = test::pr2_as_chain_robot(model);
   const RobotBasePose<double> c(0.9, -0.4, 2.6, 0.2);
   const std::vector<RobotGoal<double>> goals = chain_score_goals(model, c, 8);
   // A box around the last goal's tool point: that goal (and the ones the gripper then also meets)

@@ -38,7 +38,7 @@ TEST_CASE("io: plan.json reads back what was planned", "[io]") {
   const Plan& plan = small_plan();
   INFO(plan.sequences[0].reason);
   REQUIRE(plan.feasible());
-  const std::string text = write_plan(plan, {"50th-percentile", "0123456789abcdef"}).dump(2);
+  const std::string text = write_plan(plan, {"50th-percentile", "0123456789abcdef", {}}).dump(2);
   const ExecutablePlan f = parse_plan(text);
   CHECK(f.profile == "50th-percentile");
   CHECK(f.budget == "fast");
@@ -66,7 +66,7 @@ TEST_CASE("io: plan.json reads back what was planned", "[io]") {
 }
 
 TEST_CASE("io: plan.json validation names the field", "[io]") {
-  const nlohmann::ordered_json good = write_plan(small_plan(), {"p", "0123456789abcdef"});
+  const nlohmann::ordered_json good = write_plan(small_plan(), {"p", "0123456789abcdef", {}});
   auto message = [](const nlohmann::ordered_json& j) {
     return invalid_argument_message([&] { parse_plan(j.dump()); });
   };
@@ -114,4 +114,66 @@ TEST_CASE("io: plan.json validation names the field", "[io]") {
   j = good;
   j["subtasks"][0]["subtask"] = "forearm_and_more";
   CHECK(message(j).find("plan: subtasks[0].subtask: is 'forearm_and_more' but name is") != std::string::npos);
+}
+
+TEST_CASE("io: plan.json records the robot it was made for", "[io]") {
+  const nlohmann::ordered_json builtin = write_plan(small_plan(), {"p", "0123456789abcdef", {}});
+  CHECK(builtin["robot"]["name"] == "pr2");
+  CHECK(builtin["robot"]["file_hash"].is_null());
+  CHECK(builtin["robot"]["mount"]["type"] == "mobile");
+  CHECK(builtin["robot"]["joints"].size() == 7);
+  CHECK(builtin["robot"]["joints"][0] == "r_shoulder_pan_joint");
+  // base_W is base_footprint for the PR2.
+  const RobotBasePose<double> c = small_plan().subtasks[0].refined.config;
+  const std::vector<double> p_m = builtin["subtasks"][0]["base_W"]["p_m"];
+  CHECK(p_m[0] == c[0]);
+  CHECK(p_m[1] == c[1]);
+  CHECK(p_m[2] == 0);
+  const ExecutablePlan read = parse_plan(builtin.dump());
+  CHECK(read.robot.builtin_pr2());
+  CHECK(read.robot.joints == PlanRobot::builtin_pr2_joints());
+  // A plan written before plans named their robot is the built-in PR2's.
+  nlohmann::ordered_json old = builtin;
+  old.erase("robot");
+  for (auto& s : old["subtasks"]) s.erase("base_W");
+  CHECK(parse_plan(old.dump()).robot.builtin_pr2());
+
+  // Another robot: its name, hash, mount and joints; joint vectors of its joint count.
+  PlanRobot six;
+  six.name = "six-joint";
+  six.file_hash = "00000000000000ff";
+  six.mount.type = RobotMount::Fixed;
+  six.mount.X_WB.translation() = Vec<double, 3>(0.25, -0.34, 0.6);
+  six.joints = {"j1", "j2", "j3", "j4", "j5", "j6"};
+  nlohmann::ordered_json j = write_plan(small_plan(), {"p", "0123456789abcdef", six});
+  CHECK(j["robot"]["mount"]["pose"]["p_m"][2] == 0.6);
+  CHECK(j["subtasks"][0]["base_W"]["p_m"][0] == 0.25);  // a fixed robot's base is its mount
+  for (auto& s : j["subtasks"])
+    for (auto& q : s["joint_path"]) q.erase(q.size() - 1);
+  const ExecutablePlan other = parse_plan(j.dump());
+  CHECK_FALSE(other.robot.builtin_pr2());
+  CHECK(other.robot.name == "six-joint");
+  CHECK(other.robot.mount.type == RobotMount::Fixed);
+  CHECK(other.robot.mount.X_WB.translation().isApprox(Vec<double, 3>(0.25, -0.34, 0.6)));
+  REQUIRE_FALSE(other.subtasks.empty());
+  CHECK(other.subtasks[0].joint_path[0].size() == 6);
+
+  auto message = [](const nlohmann::ordered_json& bad) {
+    return invalid_argument_message([&] { parse_plan(bad.dump()); });
+  };
+  nlohmann::ordered_json bad = j;
+  bad["subtasks"][0]["joint_path"][0].push_back(0.0);
+  CHECK(message(bad).find("plan: subtasks[0].joint_path[0]: has 7 elements, expected 6 to 6") != std::string::npos);
+  bad = builtin;
+  bad["robot"]["joints"][6] = "r_gripper_joint";
+  CHECK(message(bad).find("plan: robot.joints: are not the built-in PR2's right-arm joints") != std::string::npos);
+  bad = j;
+  bad["robot"]["mount"]["type"] = "ceiling";
+  CHECK(message(bad).find("plan: robot.mount.type: 'ceiling': must be mobile, stand or fixed") != std::string::npos);
+  bad = j;
+  bad["robot"]["joints"] = {"a", "b"};
+  CHECK(message(bad).find("plan: robot.joints: has 2 elements") != std::string::npos);
+  bad = j;
+  bad["robot"]["file_hash"] = "";
+  CHECK(message(bad).find("plan: robot.file_hash: must not be empty") != std::string::npos);
 }

@@ -1,16 +1,21 @@
 #pragma once
-// Shared helpers of the robot tests: random configurations and an independent reference FK.
+// Shared helpers of the robot tests: random configurations, an independent reference FK, and the
+// PR2 as a generic robot.
 #include <array>
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
 
+#include <toorad/core/constants.hpp>
 #include <toorad/core/random.hpp>
+#include <toorad/robot/chain_robot.hpp>
 #include <toorad/robot/pr2_model.hpp>
 #include <toorad/robot/robot_chain.hpp>
+#include <toorad/robot/robot_collision.hpp>
 
 namespace toorad::test {
 
@@ -82,6 +87,42 @@ inline RobotChain<double> pr2_robot_chain(const Pr2Model<double>& model) {
     d.upper = d.soft_upper = d.continuous ? inf : model.upper()[i];
   }
   return RobotChain<double>("pr2", "base_footprint", "r_gripper_tool_frame", joints, descriptions, model.chain().tip());
+}
+
+/// The PR2 as a generic robot: its chain with one link per frame (the URDF's names), the
+/// built-in model's primitives as shapes, the torso as lift, and the link pairs the built-in
+/// self-collision test does not look at (neighbours' conservative primitives overlap by design).
+/// On a stand or a fixed mount the torso is not a lift: the IK holds it at its middle.
+inline ChainRobot pr2_as_chain_robot(const Pr2Model<double>& model, const RobotMounting& mount = {}) {
+  const RobotChain<double> bare = pr2_robot_chain(model);
+  const char* const names[9] = {"base_footprint",       "torso_lift_link",       "r_shoulder_pan_link",
+                                "r_shoulder_lift_link", "r_upper_arm_roll_link", "r_elbow_flex_link",
+                                "r_forearm_roll_link",  "r_wrist_flex_link",     "r_wrist_roll_link"};
+  std::vector<ChainLink<double>> links;
+  for (int f = -1; f < 8; ++f) links.push_back({names[f + 1], f < 0 ? "" : names[f], f, Iso3<double>::Identity()});
+  std::vector<ChainJoint<double>> joints;
+  std::vector<RobotJointDescription<double>> descriptions;
+  for (int i = 0; i < 8; ++i) {
+    joints.push_back(bare.joint(i));
+    descriptions.push_back(bare.description(i));
+  }
+  const RobotChain<double> chain("pr2", "base_footprint", "r_gripper_tool_frame", joints, descriptions, bare.tip(),
+                                 links);
+  std::vector<RobotShape> shapes;
+  for (const auto& p : model.primitives()) {
+    const std::string link = names[p.link + 1];
+    shapes.push_back(p.kind == Pr2CollisionPrimitive<double>::Kind::Box ? box_shape(link, p.p0, p.p1)
+                                                                        : capsule_shape(link, p.p0, p.p1, p.radius));
+  }
+  const std::vector<std::pair<std::string, std::string>> allowed = {
+      {"base_footprint", "r_shoulder_pan_link"},        {"base_footprint", "r_shoulder_lift_link"},
+      {"base_footprint", "r_upper_arm_roll_link"},      {"torso_lift_link", "r_shoulder_lift_link"},
+      {"torso_lift_link", "r_upper_arm_roll_link"},     {"r_shoulder_pan_link", "r_upper_arm_roll_link"},
+      {"r_upper_arm_roll_link", "r_forearm_roll_link"}, {"r_forearm_roll_link", "r_wrist_roll_link"}};
+  Iso3<double> grasp = Iso3<double>::Identity();
+  grasp.linear() = Eigen::AngleAxisd(0.5 * kPi, Vec<double, 3>::UnitZ()).toRotationMatrix();
+  return ChainRobot(chain, chain.limits(JointLimitSet::Hard), RobotCollisionModel(chain, shapes, allowed), grasp,
+                    mount.type == RobotMount::Mobile ? 0 : -1, mount);
 }
 
 }  // namespace toorad::test

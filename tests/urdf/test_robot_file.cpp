@@ -49,7 +49,7 @@ TEST_CASE("urdf: the shipped robot files load with their chains and mounts", "[u
   const RobotDescription pr2 = load_robot_file(kRobotFiles + "pr2.json");
   CHECK(pr2.name == "pr2");
   CHECK(pr2.chain.size() == 8);
-  CHECK(pr2.mount == RobotMount::Mobile);
+  CHECK(pr2.mount.type == RobotMount::Mobile);
   CHECK(pr2.lift_joint == 0);
   CHECK(pr2.limit_set == JointLimitSet::Soft);
   CHECK(pr2.X_GT_right.isApprox(pr2_grasp_right(), 0));
@@ -57,18 +57,18 @@ TEST_CASE("urdf: the shipped robot files load with their chains and mounts", "[u
   CHECK(load_robot_file(kRobotFiles + "pr2.json").file_hash == pr2.file_hash);
 
   const RobotDescription mobile = load_robot_file(kRobotFiles + "panda-mobile.json");
-  CHECK(mobile.mount == RobotMount::Mobile);
+  CHECK(mobile.mount.type == RobotMount::Mobile);
   CHECK(mobile.lift_joint == -1);
-  CHECK(mobile.height_m == 0.60);
+  CHECK(mobile.mount.height_m == 0.60);
   // The Panda's grasp is the PR2's in the Panda's tool frame (its z the approach, the PR2's x).
   CHECK((mobile.X_GT_right.linear() * Vec<double, 3>::UnitY()).isApprox(-Vec<double, 3>::UnitZ(), 1e-12));
   const RobotDescription stand = load_robot_file(kRobotFiles + "panda-stand.json");
-  CHECK(stand.mount == RobotMount::Stand);
+  CHECK(stand.mount.type == RobotMount::Stand);
   CHECK(stand.file_hash != mobile.file_hash);
 
   const RobotDescription gen3 = load_robot_file(kRobotFiles + "gen3-wheelchair.json");
-  CHECK(gen3.mount == RobotMount::Fixed);
-  CHECK(gen3.X_WB.translation().isApprox(Vec<double, 3>(0.25, -0.34, 0.60)));
+  CHECK(gen3.mount.type == RobotMount::Fixed);
+  CHECK(gen3.mount.X_WB.translation().isApprox(Vec<double, 3>(0.25, -0.34, 0.60)));
   CHECK(gen3.limit_set == JointLimitSet::Hard);
 }
 
@@ -123,28 +123,28 @@ TEST_CASE("urdf: collision geometry from the robot files: meshes and primitives 
   RobotChainData<double> gen3_frames(gen3.chain);
   ChainConfig<double> q7 = ChainConfig<double>::Zero(7);
   forward_kinematics(gen3.chain, gen3_frames, q7);
-  pose_robot_collision(gen3_model, gen3_data, gen3_frames, gen3.X_WB);
+  pose_robot_collision(gen3_model, gen3_data, gen3_frames, gen3.mount.X_WB);
   CHECK(robot_self_collision(gen3_model, gen3_data).first == -1);
   // Straight up: a sphere 0.3 m beside the base's axis at the base's height is 0.3 - 0.05 - 0.05 away.
-  const Vec<double, 3> p_beside = gen3.X_WB * Vec<double, 3>(0.3, 0, 0.08);
+  const Vec<double, 3> p_beside = gen3.mount.X_WB * Vec<double, 3>(0.3, 0, 0.08);
   CHECK(robot_obstacle_distance(gen3_model, gen3_data, robot_file_test_sphere(p_beside, 0.05)) ==
         Approx(0.2).margin(1e-6));
   // FCL's answers against toorad's own capsule distances, over random configurations: the
   // self-collision verdict of every tested pair, and the distance to a sphere.
   auto posed = [&](const RobotPrimitive& p, const RobotChainData<double>& f) {
     const ChainLink<double>& link = gen3.chain.links()[static_cast<std::size_t>(gen3.chain.find_link(p.link))];
-    const Iso3<double> X_WL = gen3.X_WB * f.X_BF(link.frame) * link.X_FL;
+    const Iso3<double> X_WL = gen3.mount.X_WB * f.X_BF(link.frame) * link.X_FL;
     return make_tapered_capsule(Vec<double, 3>(X_WL * p.p0), Vec<double, 3>(X_WL * p.p1), p.radius, p.radius);
   };
   Rng rng(31);
   const ChainLimits<double> limits = gen3.chain.limits(gen3.limit_set);
   int colliding = 0, pairs = 0;
   double worst_distance_error = 0;
-  const Vec<double, 3> p_probe = gen3.X_WB * Vec<double, 3>(0.3, 0.2, 0.5);
+  const Vec<double, 3> p_probe = gen3.mount.X_WB * Vec<double, 3>(0.3, 0.2, 0.5);
   for (int trial = 0; trial < 300; ++trial) {
     q7 = limits.sample(rng);
     forward_kinematics(gen3.chain, gen3_frames, q7);
-    pose_robot_collision(gen3_model, gen3_data, gen3_frames, gen3.X_WB);
+    pose_robot_collision(gen3_model, gen3_data, gen3_frames, gen3.mount.X_WB);
     for (const auto& [a, b] : gen3_model.self_pairs()) {
       const double d = capsule_capsule_distance(posed(gen3.primitives[static_cast<std::size_t>(a)], gen3_frames),
                                                 posed(gen3.primitives[static_cast<std::size_t>(b)], gen3_frames));

@@ -279,16 +279,19 @@ class DressingExecutor {
   /// Loads a subtask: its gripper goals X_BG (r_gripper_tool_frame in base_footprint), in order,
   /// and optionally the planned right-arm joints per goal (their upper-arm roll breaks ties when
   /// the executor resolves the arm's redundancy), and waits for the trigger.
+  /// `planned_joints`: a vector of 7-joint vectors (Vec<double, 7> or ChainConfig of size 7).
   /// @throws InvalidArgument unless 1 ≤ count ≤ kMaxGoals, every pose is finite and rigid, and
-  ///         the planned joints (if any) are finite, one vector per goal.
-  template <class Goals>
-  void start(const Goals& goals_B, const std::vector<Vec<double, 7>>& planned_joints = {}) {
+  ///         the planned joints (if any) are finite, 7 long, one vector per goal.
+  template <class Goals, class Joints = std::vector<Vec<double, 7>>>
+  void start(const Goals& goals_B, const Joints& planned_joints = {}) {
     const std::size_t n = goals_B.size();
     TOORAD_CHECK(n >= 1 && n <= static_cast<std::size_t>(kMaxGoals), "DressingExecutor::start: ", n,
                  " goals, expected 1 to ", kMaxGoals);
     TOORAD_CHECK(planned_joints.empty() || planned_joints.size() == n,
                  "DressingExecutor::start: ", planned_joints.size(), " planned joint vectors for ", n, " goals");
     for (std::size_t i = 0; i < planned_joints.size(); ++i) {
+      TOORAD_CHECK(planned_joints[i].size() == 7, "DressingExecutor::start: planned joints of goal ", i, ": ",
+                   planned_joints[i].size(), " joints, the PR2's arm has 7");
       TOORAD_CHECK(planned_joints[i].allFinite(), "DressingExecutor::start: planned joints of goal ", i,
                    " are not finite");
       planned_roll_[i] = planned_joints[i][2];

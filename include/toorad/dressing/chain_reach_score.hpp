@@ -6,15 +6,19 @@
 /// generic IK (ChainIk) and FCL geometry (RobotCollisionModel).
 ///
 /// Per configuration: the shapes carried by the base (and the lift) are tested against the
-/// obstacles once (BaseInCollision). Per goal, in order: X_BG = X_WB⁻¹·X_WG; every IK solution
-/// within the limits (the lift held at its value); a goal whose gown proxy box hits
+/// obstacles once (BaseInCollision). Per goal, in order: X_BG = X_WB⁻¹·X_WG; a goal farther from
+/// the first arm joint than the arm's reach bound (ChainRobot::arm_reach) skips IK (OutOfReach);
+/// every IK solution within the limits (the lift held at its value); a goal whose gown proxy box hits
 /// `gown_obstacles` loses all its solutions; each solution is kept when no shape of the robot
 /// touches an obstacle, the robot itself (robot_self_collision) or the gown box (except the shapes
 /// carried by the last joint, which holds the gown), and gets the JLWKI of the arm's Jacobian
 /// (lift excluded) as value. A goal left without solutions ends the evaluation; the layered graph of
 /// the kept solutions (edge iff every non-continuous arm joint moves less than max_joint_step)
 /// gives the best path: R_reach = N_p / N_total, R_manip = Σ JLWKI / N_total. The gown box's x is
-/// the horizontal projection of the tool's approach axis (ChainRobot::approach_G; the PR2's x).
+/// the horizontal projection of the tool's approach axis (ChainRobot::approach_G; the PR2's x), and
+/// it hangs from the tool point T (the sleeve's; for the PR2 4 cm from where its built-in score
+/// hangs it, the gripper tool frame: a tool link at the flange, as the Gen3's, would otherwise put
+/// the box around the wrist).
 
 #include <array>
 #include <cmath>
@@ -142,8 +146,7 @@ inline RobotReachScore<double> chain_reach_score(const ChainRobot& robot, const 
   const int last_frame = chain.size() - 1;
 
   // The base's (and the lift's) shapes: once per configuration.
-  ChainConfig<double> q_ref = robot.limits().middle();
-  if (lift_joint >= 0) q_ref[lift_joint] = lift;
+  const ChainConfig<double> q_ref = robot.reference_config(lift);
   forward_kinematics(chain, ws.frames_, q_ref);
   pose_robot_collision(collision, ws.posed_, ws.frames_, X_WB);
   const int body_frame = lift_joint >= 0 ? lift_joint : -1;
@@ -170,6 +173,8 @@ inline RobotReachScore<double> chain_reach_score(const ChainRobot& robot, const 
     continuous[static_cast<std::size_t>(i)] = chain.description(robot.first_arm_joint() + i).continuous;
   const double log_phi = std::log(options.phi);
   const Vec<double, 3> approach_G = robot.approach_G();
+  const Vec<double, 3> p_GT = robot.X_GT_right().translation();  // the same for either arm
+  const Vec<double, 3> p_BA = robot.arm_origin_B(q_ref);
   ChainJacobian<double> J;
   fcl::CollisionObjectd gown(
       std::make_shared<fcl::Boxd>(options.gown_box_size.x(), options.gown_box_size.y(), options.gown_box_size.z()));
@@ -181,14 +186,21 @@ inline RobotReachScore<double> chain_reach_score(const ChainRobot& robot, const 
     kept = 0;
     const RobotGoal<double>& goal = goals[gi];
     ChainIkData& ik = *ws.ik_[gi];
-    if (solve_chain_ik(robot.ik(), ik, X_BW * goal.X_WG, q_ref) == 0) {
+    const Iso3<double> X_BG = X_BW * goal.X_WG;
+    if ((X_BG.translation() - p_BA).norm() > robot.arm_reach() + 1e-9) {
+      outcome = GoalOutcome::OutOfReach;
+      break;
+    }
+    if (solve_chain_ik(robot.ik(), ik, X_BG, q_ref) == 0) {
       outcome = GoalOutcome::NoIkSolution;
       break;
     }
     bool gown_box = false, gown_blocked = false;
     if (goal.check_gown_box) {
-      // The gown box takes its x from the approach axis, as the PR2's takes the gripper's x.
+      // The gown box hangs from the sleeve's tool point and takes its x from the approach axis (the
+      // PR2's hangs from its gripper tool frame, 4 cm from the tool point, with the gripper's x).
       Iso3<double> X_WA = goal.X_WG;  // gown_proxy_box reads the translation and the x column only
+      X_WA.translation() = goal.X_WG * p_GT;
       X_WA.linear().col(0) = goal.X_WG.linear() * approach_G;
       const OrientedBox<double> box = detail::gown_proxy_box(X_WA, options);
       gown_box = true;

@@ -15,15 +15,21 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <type_traits>
 #include <vector>
+
+#include <fcl/narrowphase/collision_object.h>
 
 #include "toorad/body/arm_kinematics.hpp"
 #include "toorad/body/subtask.hpp"
 #include "toorad/core/check.hpp"
 #include "toorad/dressing/arm_feasibility.hpp"
+#include "toorad/dressing/chain_robot_search.hpp"
 #include "toorad/dressing/dressing_scene.hpp"
 #include "toorad/dressing/robot_search.hpp"
 #include "toorad/dressing/trajectory_policy.hpp"
+#include "toorad/geometry/fcl_shapes.hpp"
+#include "toorad/robot/chain_robot.hpp"
 #include "toorad/robot/pr2_model.hpp"
 
 namespace toorad {
@@ -59,7 +65,9 @@ Scalar human_check_penalty(ArmCheck failed, Scalar violation) noexcept {
 }
 
 /// A thread's buffers for evaluating the objective: its own copy of the scene (the dressed arm is
-/// posed into it), a robot-search workspace and the goal buffers. Allocated once.
+/// posed into it), a robot-search workspace and the goal buffers. Allocated once. The robot is
+/// the built-in PR2 (its closed-form IK and primitives) or any ChainRobot (generic IK, FCL
+/// geometry: the scene's obstacles mirrored as FCL objects that follow the posed arm; double only).
 template <class Scalar>
 class SubtaskEvaluator {
  public:
@@ -69,12 +77,25 @@ class SubtaskEvaluator {
                    const ObjectiveWeights<Scalar>& weights = ObjectiveWeights<Scalar>{})
       : robot_(&robot),
         scene_(scene),
-        search_(robot, search, max_goals(sampling)),
+        search_(std::in_place, robot, search, max_goals(sampling)),
         sampling_(sampling),
         weights_(weights) {
-    validate_goal_sampling(sampling);
-    tool_goals_.reserve(static_cast<std::size_t>(max_goals(sampling)));
-    robot_goals_.reserve(static_cast<std::size_t>(max_goals(sampling)));
+    reserve_goals();
+  }
+  /// For any robot: the goals are those of `robot`'s tool link (its grasp), the low level
+  /// chain_robot_search.
+  /// @throws InvalidArgument for invalid options or sampling.
+  SubtaskEvaluator(const ChainRobot& robot, const DressingScene<Scalar>& scene,
+                   const RobotSearchOptions<Scalar>& search, const GoalSampling& sampling,
+                   const ObjectiveWeights<Scalar>& weights = ObjectiveWeights<Scalar>{})
+      : chain_(&robot),
+        scene_(scene),
+        chain_search_(std::in_place, robot, search, max_goals(sampling)),
+        fcl_obstacles_(fcl_objects(scene.obstacles())),
+        sampling_(sampling),
+        weights_(weights) {
+    static_assert(std::is_same_v<Scalar, double>, "a ChainRobot's score is in double");
+    reserve_goals();
   }
 
   /// The largest goal count of any subtask under `sampling` (the whole arm's).
@@ -98,8 +119,17 @@ class SubtaskEvaluator {
     }
     scene_.pose_arm(pose);
     sample_goals(path, sampling_, tool_goals_);
-    gripper_goals(path, sampling_, tool_goals_, robot_goals_, checks.policy);
-    out.robot = robot_search(*robot_, robot_goals_, scene_.environment(), search_);
+    if constexpr (std::is_same_v<Scalar, double>) {
+      if (chain_) {
+        tool_link_goals(path, sampling_, tool_goals_, tool_link_in_tool(side, chain_->X_GT_right()), robot_goals_);
+        update_fcl_objects(scene_.obstacles(), fcl_obstacles_);
+        out.robot = chain_robot_search(*chain_, robot_goals_, chain_environment(), *chain_search_);
+      }
+    }
+    if (!chain_) {
+      gripper_goals(path, sampling_, tool_goals_, robot_goals_, checks.policy);
+      out.robot = robot_search(*robot_, robot_goals_, scene_.environment(), *search_);
+    }
     out.robot_searched = true;
     const Scalar person = weights_.zeta * out.human.torque_cost + weights_.eta * out.human.stretch_excess;
     out.objective = -person + weights_.gamma * out.robot.value;
@@ -111,12 +141,29 @@ class SubtaskEvaluator {
   const std::vector<Iso3<Scalar>>& tool_goals() const noexcept { return tool_goals_; }
   const std::vector<RobotGoal<Scalar>>& robot_goals() const noexcept { return robot_goals_; }
   DressingScene<Scalar>& scene() noexcept { return scene_; }
-  RobotSearchWorkspace<Scalar>& search() noexcept { return search_; }
+  /// The PR2's robot-search workspace (built-in robot only).
+  RobotSearchWorkspace<Scalar>& search() noexcept { return *search_; }
+  /// The generic robot-search workspace (ChainRobot only).
+  ChainRobotSearchWorkspace& chain_search() noexcept { return *chain_search_; }
+  /// The generic score's view of the scene as last posed (ChainRobot only).
+  ChainRobotEnvironment chain_environment() const noexcept {
+    return ChainRobotEnvironment{&fcl_obstacles_,
+                                 scene_.gown_obstacles().size() > 0 ? &scene_.gown_obstacles() : nullptr};
+  }
 
  private:
-  const Pr2Model<Scalar>* robot_;
+  void reserve_goals() {
+    validate_goal_sampling(sampling_);
+    tool_goals_.reserve(static_cast<std::size_t>(max_goals(sampling_)));
+    robot_goals_.reserve(static_cast<std::size_t>(max_goals(sampling_)));
+  }
+
+  const Pr2Model<Scalar>* robot_ = nullptr;
+  const ChainRobot* chain_ = nullptr;
   DressingScene<Scalar> scene_;
-  RobotSearchWorkspace<Scalar> search_;
+  std::optional<RobotSearchWorkspace<Scalar>> search_;
+  std::optional<ChainRobotSearchWorkspace> chain_search_;
+  std::vector<fcl::CollisionObjectd> fcl_obstacles_;
   GoalSampling sampling_;
   ObjectiveWeights<Scalar> weights_;
   std::vector<Iso3<Scalar>> tool_goals_;

@@ -5,6 +5,7 @@
 /// capacitive distance) are the last line of defence, not the first.
 ///
 /// validate_executable_plan() checks, for the profile the plan is executed for:
+///  - the plan is the built-in PR2's;
 ///  - the sequence dresses each arm of the profile exactly once (subtask_sequence_error);
 ///  - each subtask's arm angles lie within that arm's range of motion (check_range_of_motion,
 ///    every predicate of the profile);
@@ -80,6 +81,9 @@ inline void validate_executable_plan(const ExecutablePlan& plan, const Profile& 
   constexpr double kDegPerRad = 180 / kPi;
   validate_plan_check_options(options);
   if (!plan.feasible) plan_fail(document, "feasible", "is false: the plan holds nothing to execute");
+  if (!plan.robot.builtin_pr2())
+    plan_fail(document, "robot.name",
+              "is '" + plan.robot.name + "': a plan for a robot file's robot, checked here against the built-in PR2");
   const std::string order = subtask_sequence_error(plan.sequence, profile.dress);
   if (!order.empty()) plan_fail(document, "sequence", order + " (profile '" + profile.name + "')");
   TOORAD_CHECK(plan.subtasks.size() == plan.sequence.size(), document, ": subtasks: ", plan.subtasks.size(),
@@ -114,7 +118,10 @@ inline void validate_executable_plan(const ExecutablePlan& plan, const Profile& 
           document, at + ".joint_path",
           std::to_string(s.joint_path.size()) + " joint vectors for " + std::to_string(s.gripper_W.size()) + " goals");
     for (std::size_t k = 0; k < s.joint_path.size(); ++k) {
-      const Vec<double, 8> q = pr2_full_config(s.robot.spine(), s.joint_path[k]);
+      if (s.joint_path[k].size() != 7)
+        plan_fail(document, at + ".joint_path[" + std::to_string(k) + "]",
+                  "has " + std::to_string(s.joint_path[k].size()) + " joints, the PR2's arm 7");
+      const Vec<double, 8> q = pr2_full_config(s.robot.spine(), Vec<double, 7>(s.joint_path[k]));
       for (int j = 1; j < 8; ++j) {
         if (robot.continuous()[static_cast<std::size_t>(j)] && std::isfinite(q[j])) continue;
         if (!(q[j] >= lower[j] && q[j] <= upper[j]))
@@ -126,7 +133,8 @@ inline void validate_executable_plan(const ExecutablePlan& plan, const Profile& 
     // The joints reach the recorded goals from the recorded base.
     const Iso3<double> X_WB = base_footprint_pose(s.robot);
     for (std::size_t k = 0; k < s.joint_path.size(); ++k) {
-      const Iso3<double> X_WG = X_WB * pr2_tool_pose(robot, pr2_full_config(s.robot.spine(), s.joint_path[k]));
+      const Iso3<double> X_WG =
+          X_WB * pr2_tool_pose(robot, pr2_full_config(s.robot.spine(), Vec<double, 7>(s.joint_path[k])));
       const Iso3<double>& goal = s.gripper_W[k];
       const double dp = (X_WG.translation() - goal.translation()).norm();
       const double dr = Eigen::AngleAxisd(X_WG.linear().transpose() * goal.linear()).angle();

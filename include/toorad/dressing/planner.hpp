@@ -44,6 +44,7 @@
 #include "toorad/dressing/arm_feasibility.hpp"
 #include "toorad/dressing/arm_grid.hpp"
 #include "toorad/dressing/arm_seeds.hpp"
+#include "toorad/dressing/chain_robot_search.hpp"
 #include "toorad/dressing/dressing_scene.hpp"
 #include "toorad/dressing/objective.hpp"
 #include "toorad/dressing/robot_search.hpp"
@@ -52,7 +53,9 @@
 #include "toorad/neighbors/radius_classifier.hpp"
 #include "toorad/optim/cmaes.hpp"
 #include "toorad/optim/run_cmaes.hpp"
+#include "toorad/robot/chain_robot.hpp"
 #include "toorad/robot/pr2_model.hpp"
+#include "toorad/robot/robot_chain.hpp"
 
 namespace toorad {
 
@@ -130,7 +133,10 @@ struct PlannerProblem {
   std::vector<Side> dress = {Side::Left, Side::Right};  ///< arms the robot dresses
   std::vector<std::vector<Subtask>> sequences;          ///< candidate sequences
   SleeveMaps sleeve_maps;                               ///< per subtask kind; a kind without a map skips the map check
-  Pr2Model<double> robot;
+  Pr2Model<double> robot;                               ///< the built-in PR2, unless chain_robot is set
+  /// Any other robot (a robot file's, urdf/robot_file.hpp): the robot level then searches what
+  /// its mount leaves free with the generic score (chain_robot_search.hpp).
+  std::shared_ptr<const ChainRobot> chain_robot;
   ArmFeasibilityOptions<double> checks;
   ObjectiveWeights<double> weights;
   double psi = 0.1;  ///< per-subtask cost of a sequence
@@ -157,9 +163,11 @@ struct SubtaskPlan {
   RobotSearchResult<double> refined;
   double objective = -std::numeric_limits<double>::infinity();  ///< F with the refined R_r
   std::vector<Iso3<double>> tool_goals;                         ///< the refined goals of the sleeve's tool frame, in W
-  std::vector<RobotGoal<double>> gripper_goals;                 ///< …of the PR2's r_gripper_tool_frame, in W
-  std::vector<Vec<double, 7>> joint_path;                       ///< the arm's joints at each reached goal
-  std::vector<double> path_values;                              ///< JLWKI at each reached goal
+  std::vector<RobotGoal<double>> gripper_goals;  ///< …of the robot's tool link (the PR2's r_gripper_tool_frame), in W
+  /// The arm's joints [rad] at each reached goal (the PR2's 7 right-arm joints; a ChainRobot's
+  /// arm joints, after its lift).
+  std::vector<ChainConfig<double>> joint_path;
+  std::vector<double> path_values;  ///< JLWKI at each reached goal
   double seconds_grid = 0, seconds_optimize = 0, seconds_refine = 0;
 };
 
@@ -282,8 +290,10 @@ inline bool optimize_arm_configuration(const PlannerProblem& p, const ArmFeasibi
   const std::string name = to_string(plan.subtask);
   std::vector<std::unique_ptr<SubtaskEvaluator<double>>> evaluators;
   for (int k = 0; k < budget.arm_population; ++k)
-    evaluators.push_back(
-        std::make_unique<SubtaskEvaluator<double>>(p.robot, scene, budget.search, budget.sampling, p.weights));
+    evaluators.push_back(p.chain_robot ? std::make_unique<SubtaskEvaluator<double>>(
+                                             *p.chain_robot, scene, budget.search, budget.sampling, p.weights)
+                                       : std::make_unique<SubtaskEvaluator<double>>(p.robot, scene, budget.search,
+                                                                                    budget.sampling, p.weights));
   CmaesOptions<double> arm;
   arm.sigma0 = budget.arm_sigma;
   arm.lambda = budget.arm_population;
@@ -338,29 +348,53 @@ inline void refine_subtask_plan(const PlannerProblem& p, const ArmFeasibilityCon
   const auto t0 = std::chrono::steady_clock::now();
   RobotSearchOptions<double> refine = budget.refinement;
   refine.seeds = {plan.best.robot.config};
-  SubtaskEvaluator<double> fine(p.robot, scene, refine, budget.refinement_sampling, p.weights);
+  std::unique_ptr<SubtaskEvaluator<double>> fine =
+      p.chain_robot
+          ? std::make_unique<SubtaskEvaluator<double>>(*p.chain_robot, scene, refine, budget.refinement_sampling,
+                                                       p.weights)
+          : std::make_unique<SubtaskEvaluator<double>>(p.robot, scene, refine, budget.refinement_sampling, p.weights);
   const SubtaskEvaluation<double> final_eval =
-      fine.evaluate(ctx, plan.subtask.side, plan.subtask.kind, plan.best.a, p.checks);
+      fine->evaluate(ctx, plan.subtask.side, plan.subtask.kind, plan.best.a, p.checks);
   plan.refined = final_eval.robot;
   plan.objective = final_eval.objective;
-  plan.tool_goals = fine.tool_goals();
-  plan.gripper_goals = fine.robot_goals();
+  plan.tool_goals = fine->tool_goals();
+  plan.gripper_goals = fine->robot_goals();
   plan.robot_evaluations += final_eval.robot.evaluations;
   // The path at the refined configuration (the workspace holds the last evaluation's).
-  RobotReachWorkspace<double>& reach = fine.search().reach();
-  const RobotReachScore<double> again = robot_reach_score(p.robot, plan.gripper_goals, plan.refined.config,
-                                                          fine.scene().environment(), reach, refine.reach);
   plan.joint_path.clear();
   plan.path_values.clear();
-  for (int g = 0; g < again.depth; ++g) {
-    plan.joint_path.push_back(reach.path_config(g));
-    plan.path_values.push_back(reach.path_value(g));
+  RobotReachScore<double> again;
+  GoalOutcome stop = GoalOutcome::OnPath;  // of the first goal off the path
+  if (p.chain_robot) {
+    const ChainRobot& robot = *p.chain_robot;
+    ChainReachWorkspace& reach = fine->chain_search().reach();
+    again = chain_reach_score(robot, plan.gripper_goals, robot.mount().base_pose(plan.refined.config),
+                              robot.lift_joint() >= 0 ? plan.refined.config[3] : 0.0, fine->chain_environment(), reach,
+                              refine.reach);
+    for (int g = 0; g < again.depth; ++g) {
+      plan.joint_path.push_back(reach.path_config(g).segment(robot.first_arm_joint(), robot.arm_joints()));
+      plan.path_values.push_back(reach.path_value(g));
+    }
+    if (!again.complete && again.status == RobotReachStatus::Ok) stop = reach.outcome(again.depth);
+  } else {
+    RobotReachWorkspace<double>& reach = fine->search().reach();
+    again = robot_reach_score(p.robot, plan.gripper_goals, plan.refined.config, fine->scene().environment(), reach,
+                              refine.reach);
+    for (int g = 0; g < again.depth; ++g) {
+      plan.joint_path.push_back(reach.path_config(g));
+      plan.path_values.push_back(reach.path_value(g));
+    }
+    if (!again.complete && again.status == RobotReachStatus::Ok) stop = reach.outcome(again.depth);
   }
   plan.seconds_refine = detail::seconds_since(t0);
   plan.complete = again.complete;
-  if (!plan.complete)
+  if (!plan.complete) {
     plan.reason = "the refined robot configuration reaches " + std::to_string(again.depth) + " of " +
                   std::to_string(plan.gripper_goals.size()) + " goals";
+    if (again.status == RobotReachStatus::BaseInCollision) plan.reason += " (its base is in collision)";
+    else if (stop != GoalOutcome::OnPath)
+      plan.reason += " (goal " + std::to_string(again.depth + 1) + ": " + to_string(stop) + ")";
+  }
   report_progress(progress,
                   ProgressEvent{"refine", to_string(plan.subtask), 1, 1, plan.objective, plan.seconds_refine});
 }

@@ -104,17 +104,36 @@ struct RobotSearchResult {
 };
 
 namespace detail {
+/// The graded penalty of a robot configuration that reaches no goal (see the file comment): the
+/// base at X_WB, the first goal at p_WG, the arm's reach sphere of radius `reach` around p_BA.
 template <class Scalar>
-CmaesOptions<Scalar> robot_cmaes_options(const Pr2Model<Scalar>& model, const RobotSearchOptions<Scalar>& o) {
+Scalar unreached_penalty(RobotReachStatus status, const Vec<Scalar, 3>& p_WG, const Iso3<Scalar>& X_WB,
+                         const Vec<Scalar, 3>& p_BA, Scalar reach) noexcept {
+  if (status == RobotReachStatus::BaseInCollision) {
+    const Scalar d = std::hypot(p_WG.x() - X_WB.translation().x(), p_WG.y() - X_WB.translation().y());
+    return 3 + 1 / (1 + d);
+  }
+  const Scalar e = std::max(Scalar(0), (X_WB * p_BA - p_WG).norm() - reach);
+  return 1 + e / (1 + e);
+}
+
+/// The CMA-ES options of a robot search over the first n ∈ {3, 4} of (x, y, θ, z), z in
+/// [z_lower, z_upper].
+template <class Scalar>
+CmaesOptions<Scalar> robot_cmaes_options(int n, Scalar z_lower, Scalar z_upper, const RobotSearchOptions<Scalar>& o) {
   CmaesOptions<Scalar> c;
   c.sigma0 = 1;
-  c.stds = o.sigma;
+  c.stds = o.sigma.head(n);
   c.lambda = o.population;
   c.c_mean = o.c_mean;
-  c.lower = VecX<Scalar>(4);
-  c.upper = VecX<Scalar>(4);
-  c.lower << -o.xy_bound, -o.xy_bound, Scalar(-kPi), model.lower()[0];
-  c.upper << o.xy_bound, o.xy_bound, Scalar(kPi), model.upper()[0];
+  c.lower = VecX<Scalar>(n);
+  c.upper = VecX<Scalar>(n);
+  c.lower.head(3) << -o.xy_bound, -o.xy_bound, Scalar(-kPi);
+  c.upper.head(3) << o.xy_bound, o.xy_bound, Scalar(kPi);
+  if (n == 4) {
+    c.lower[3] = z_lower;
+    c.upper[3] = z_upper;
+  }
   c.periodic = {2};
   c.max_iterations = o.iterations;
   o.stopping.apply(c);
@@ -156,7 +175,8 @@ class RobotSearchWorkspace {
   RobotSearchWorkspace(const Pr2Model<Scalar>& model, const RobotSearchOptions<Scalar>& options, int max_goals = 20)
       : options_((validate_robot_search(options), options)),
         reach_(max_goals),
-        es_(clamp_seed(model, options.seeds.front()).coeffs(), detail::robot_cmaes_options(model, options)),
+        es_(clamp_seed(model, options.seeds.front()).coeffs(),
+            detail::robot_cmaes_options(4, model.lower()[0], model.upper()[0], options)),
         scores_(static_cast<std::size_t>(options.population)) {}
 
   const RobotSearchOptions<Scalar>& options() const noexcept { return options_; }
@@ -193,15 +213,9 @@ Scalar robot_search_penalty(const Pr2Model<Scalar>& model, const std::vector<Rob
   score = robot_reach_score(model, goals, c, env, ws, o.reach);
   if (score.depth > 0) return -(o.alpha * score.reach + o.beta * score.manipulability);
   if (goals.empty()) return 1;
-  const Vec<Scalar, 3> goal = goals.front().X_WG.translation();
-  const Iso3<Scalar> X_WB = base_footprint_pose(c);
-  if (score.status == RobotReachStatus::BaseInCollision) {
-    const Scalar d = std::hypot(goal.x() - c[0], goal.y() - c[1]);
-    return 3 + 1 / (1 + d);
-  }
   using Model = Pr2Model<Scalar>;
-  const Scalar e = std::max(Scalar(0), (X_WB * Model::pan_origin(c[3]) - goal).norm() - Model::kArmReach);
-  return 1 + e / (1 + e);
+  return detail::unreached_penalty<Scalar>(score.status, goals.front().X_WG.translation(), base_footprint_pose(c),
+                                           Model::pan_origin(c[3]), Model::kArmReach);
 }
 
 /// Runs the robot search for `goals` (see the file comment): one CMA-ES run per seed, each

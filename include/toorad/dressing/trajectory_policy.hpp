@@ -220,21 +220,41 @@ Iso3<Scalar> gripper_in_tool(Side side, const TrajectoryPolicy<Scalar>& policy =
   return X_GT.inverse();
 }
 
-/// The PR2's goals for the tool goals of `path` (as sample_goals wrote them): X_WG = X_WT · X_TG.
-/// The goals of a forearm or whole-arm path's first segment (where the gown hangs near the
-/// wheelchair) ask for the gown-box test, as the authors' first three goals did.
+/// The goals of the frame G that holds the sleeve for the tool goals of `path` (as sample_goals
+/// wrote them): X_WG = X_WT · X_TG. The goals of a forearm or whole-arm path's first segment (where
+/// the gown hangs near the wheelchair) ask for the gown-box test, as the authors' first three
+/// goals did.
 /// Allocation: none when out has the capacity. Complexity: O(goals).
 template <class Scalar>
-void gripper_goals(const SubtaskPath<Scalar>& path, const GoalSampling& sampling,
-                   const std::vector<Iso3<Scalar>>& tool_goals, std::vector<RobotGoal<Scalar>>& out,
-                   const TrajectoryPolicy<Scalar>& policy = TrajectoryPolicy<Scalar>{}) {
-  const Iso3<Scalar> X_TG = gripper_in_tool(path.side, policy);
+void tool_link_goals(const SubtaskPath<Scalar>& path, const GoalSampling& sampling,
+                     const std::vector<Iso3<Scalar>>& tool_goals, const Iso3<Scalar>& X_TG,
+                     std::vector<RobotGoal<Scalar>>& out) {
   const int gown_goals = path.kind == SubtaskKind::UpperArm ? 0 : 1 + segment_goal_count(path, 0, sampling);
   out.resize(tool_goals.size());
   for (std::size_t g = 0; g < tool_goals.size(); ++g) {
     out[g].X_WG = tool_goals[g] * X_TG;
     out[g].check_gown_box = static_cast<int>(g) < gown_goals;
   }
+}
+
+/// The PR2's goals (r_gripper_tool_frame) for the tool goals of `path`: tool_link_goals with
+/// gripper_in_tool.
+/// Allocation: none when out has the capacity. Complexity: O(goals).
+template <class Scalar>
+void gripper_goals(const SubtaskPath<Scalar>& path, const GoalSampling& sampling,
+                   const std::vector<Iso3<Scalar>>& tool_goals, std::vector<RobotGoal<Scalar>>& out,
+                   const TrajectoryPolicy<Scalar>& policy = TrajectoryPolicy<Scalar>{}) {
+  tool_link_goals(path, sampling, tool_goals, gripper_in_tool(path.side, policy), out);
+}
+
+/// X_TG of a robot whose grasp is X_GT_right (the tool frame in its tool link's frame G for the
+/// person's right arm; for the left arm turned half a turn about T's z, as the PR2's ±90°).
+/// Allocation: none. Complexity: O(1).
+template <class Scalar>
+Iso3<Scalar> tool_link_in_tool(Side side, const Iso3<Scalar>& X_GT_right) noexcept {
+  Iso3<Scalar> X_GT = X_GT_right;
+  if (side == Side::Left) X_GT.linear().leftCols(2) *= Scalar(-1);  // · Rz(180°)
+  return X_GT.inverse();
 }
 
 /// The smallest distance from the tool's straight path to the dressed arm's surface (upper arm,

@@ -4,12 +4,15 @@
 /// (JSON Schema: examples/data/schema/plan.schema.json):
 /// ```
 /// { "toorad_plan": 1, "toorad_version": "0.1.0", "profile": "50th-percentile", "profile_hash": "…",
-///   "budget": "fast", "seed": 1234, "feasible": true, "reason": "",
+///   "budget": "fast", "seed": 1234,
+///   "robot": {"name": "pr2", "file_hash": null | "…", "mount": {"type", "height_m" | "pose"},
+///             "joints": ["r_shoulder_pan_joint", …]},
+///   "feasible": true, "reason": "",
 ///   "sequence": ["left_all", "right_all"], "objective": 9.73,
 ///   "candidates": [{"sequence": [...], "feasible": true, "score": 9.73, "reason": ""}, ...],
 ///   "subtasks": [{ "name": "left_all", "arm": "left", "subtask": "all",
 ///                  "arm_angles_deg": [4], "arm_angles_rad": [4],
-///                  "robot": {"x_m", "y_m", "theta_rad", "spine_m"},
+///                  "robot": {"x_m", "y_m", "theta_rad", "spine_m"}, "base_W": {"p_m", "q_wxyz"},
 ///                  "goals": [{"tool_W": {"p_m": [3], "q_wxyz": [4]}, "gripper_W": {...}, "gripper_B": {...}}],
 ///                  "joint_path": [[7] per goal], "jlwki": [per goal],
 ///                  "r_reach", "r_manip", "objective",
@@ -20,9 +23,14 @@
 ///   "seconds": {"total": …} }
 /// ```
 /// `subtasks` lists the chosen sequence's subtasks in order (empty when no plan is feasible).
+/// `robot` names the robot: the built-in PR2 (file_hash null) or a robot file's (its name and
+/// hash), its mount and the joints of joint_path; a plan without it was made for the built-in
+/// PR2. Per subtask, `robot` is the robot level's configuration (x, y, θ, lift; 0 where the mount
+/// searches nothing) and base_W the base link's pose it gives (the PR2's base_footprint).
 /// Poses: positions in metres, unit quaternions (w, x, y, z); tool_W the sleeve's tool frame in W,
-/// gripper_W / gripper_B the PR2's r_gripper_tool_frame in W and in base_footprint. joint_path:
-/// the right arm's 7 joints [rad] (shoulder pan … wrist roll) at each goal, the torso at `spine_m`.
+/// gripper_W / gripper_B the robot's tool link (the PR2's r_gripper_tool_frame) in W and in the
+/// base link. joint_path: the arm's joints [rad] (robot.joints; the PR2's 7, shoulder pan … wrist
+/// roll) at each goal, the lift (the PR2's torso) at `spine_m`.
 
 #include <cmath>
 #include <string>
@@ -65,7 +73,17 @@ inline nlohmann::ordered_json sequence_json(const std::vector<Subtask>& s) {
 struct PlanFileInfo {
   std::string profile;       ///< profile name
   std::string profile_hash;  ///< profile_hash() of it
+  PlanRobot robot;           ///< the robot planned for (default: the built-in PR2)
 };
+
+namespace detail {
+inline nlohmann::ordered_json mount_json(const RobotMounting& m) {
+  nlohmann::ordered_json j{{"type", to_string(m.type)}};
+  if (m.type == RobotMount::Fixed) j["pose"] = pose_json(m.X_WB);
+  else j["height_m"] = m.height_m;
+  return j;
+}
+}  // namespace detail
 
 /// plan.json for `plan` (see the file comment).
 /// Allocation: the document. Complexity: O(goals).
@@ -79,6 +97,11 @@ inline nlohmann::ordered_json write_plan(const Plan& plan, const PlanFileInfo& i
   j["profile_hash"] = info.profile_hash;
   j["budget"] = plan.budget;
   j["seed"] = plan.seed;
+  j["robot"] =
+      ordered_json{{"name", info.robot.name},
+                   {"file_hash", info.robot.builtin_pr2() ? ordered_json(nullptr) : ordered_json(info.robot.file_hash)},
+                   {"mount", detail::mount_json(info.robot.mount)},
+                   {"joints", info.robot.joints}};
   j["feasible"] = plan.feasible();
   std::string reason;
   if (!plan.feasible()) {
@@ -107,7 +130,9 @@ inline nlohmann::ordered_json write_plan(const Plan& plan, const PlanFileInfo& i
       t["arm_angles_rad"] = detail::vector_json(s.best.a.coeffs());
       const RobotBasePose<double>& c = s.refined.config;
       t["robot"] = ordered_json{{"x_m", c[0]}, {"y_m", c[1]}, {"theta_rad", c[2]}, {"spine_m", c[3]}};
-      const Iso3<double> X_BW = base_footprint_pose(c).inverse();
+      const Iso3<double> X_WB = info.robot.mount.base_pose(c);
+      t["base_W"] = detail::pose_json(X_WB);
+      const Iso3<double> X_BW = X_WB.inverse();
       ordered_json goals = ordered_json::array();
       for (std::size_t g = 0; g < s.tool_goals.size(); ++g)
         goals.push_back(ordered_json{{"tool_W", detail::pose_json(s.tool_goals[g])},
@@ -115,7 +140,7 @@ inline nlohmann::ordered_json write_plan(const Plan& plan, const PlanFileInfo& i
                                      {"gripper_B", detail::pose_json(X_BW * s.gripper_goals[g].X_WG)}});
       t["goals"] = goals;
       ordered_json path = ordered_json::array();
-      for (const Vec<double, 7>& q : s.joint_path) path.push_back(detail::vector_json(q));
+      for (const ChainConfig<double>& q : s.joint_path) path.push_back(detail::vector_json(q));
       t["joint_path"] = path;
       t["jlwki"] = s.path_values;
       t["r_reach"] = s.refined.score.reach;
@@ -146,8 +171,39 @@ inline nlohmann::ordered_json write_plan(const Plan& plan, const PlanFileInfo& i
   return j;
 }
 
+namespace detail {
+/// plan.json's `robot` (see the file comment).
+inline PlanRobot read_plan_robot(const JsonReader& r) {
+  r.expect_object({"name", "file_hash", "mount", "joints"});
+  PlanRobot robot;
+  robot.name = r.at("name").string(256);
+  robot.file_hash = r.at("file_hash").node().is_null() ? std::string() : r.at("file_hash").string(64);
+  if (r.at("file_hash").node().is_string() && robot.file_hash.empty())
+    r.at("file_hash").fail("is empty (null for the built-in PR2)");
+  const JsonReader m = r.at("mount");
+  m.expect_object({"type", "height_m", "pose"});
+  const std::string type = m.at("type").string();
+  if (type == "fixed") {
+    robot.mount.type = RobotMount::Fixed;
+    robot.mount.X_WB = m.at("pose").pose();
+  } else if (type == "mobile" || type == "stand") {
+    robot.mount.type = type == "mobile" ? RobotMount::Mobile : RobotMount::Stand;
+    robot.mount.height_m = m.at("height_m").number({0, 3});
+  } else {
+    m.at("type").fail("'" + type + "': must be mobile, stand or fixed");
+  }
+  const JsonReader joints = r.at("joints");
+  robot.joints.clear();
+  for (std::size_t i = 0; i < joints.array(6, 7); ++i) robot.joints.push_back(joints.element(i).string(256));
+  if (robot.builtin_pr2() && robot.joints != PlanRobot::builtin_pr2_joints())
+    joints.fail("are not the built-in PR2's right-arm joints (a robot file's plan has its file_hash)");
+  return robot;
+}
+}  // namespace detail
+
 /// Reads and validates plan.json text: the format version, the types, sizes and finiteness of
-/// every field the executor uses, unit quaternions, one 7-vector per goal in a feasible plan,
+/// every field the executor uses, unit quaternions, one joint vector of the robot's joint count
+/// (7 for the built-in PR2) per goal in a feasible plan,
 /// that `subtasks` follows `sequence` (and each subtask's `arm` and `subtask` its `name`, and its
 /// `jlwki` has at most one value per joint vector), and no
 /// key the format does not have, at the root, in a subtask, its robot, goals and poses.
@@ -156,7 +212,7 @@ inline nlohmann::ordered_json write_plan(const Plan& plan, const PlanFileInfo& i
 inline ExecutablePlan parse_plan(const std::string& text, const std::string& document = "plan") {
   const nlohmann::json json = detail::parse_json_text(text, document);
   const detail::JsonReader root(json, document);
-  root.expect_object({"toorad_plan", "toorad_version", "profile", "profile_hash", "budget", "seed", "feasible",
+  root.expect_object({"toorad_plan", "toorad_version", "profile", "profile_hash", "budget", "seed", "robot", "feasible",
                       "reason", "sequence", "objective", "candidates", "subtasks", "seconds"});
   if (root.at("toorad_plan").number() != 1) root.at("toorad_plan").fail("only format 1 is known");
   ExecutablePlan f;
@@ -164,6 +220,7 @@ inline ExecutablePlan parse_plan(const std::string& text, const std::string& doc
   f.profile_hash = root.at("profile_hash").string();
   f.budget = root.at("budget").string();
   f.seed = root.at("seed").unsigned_integer();
+  if (root.has("robot")) f.robot = detail::read_plan_robot(root.at("robot"));
   f.feasible = root.at("feasible").boolean();
   const detail::JsonReader seq = root.at("sequence");
   const std::size_t n = seq.array(f.feasible ? 1 : 0, 16);
@@ -172,9 +229,9 @@ inline ExecutablePlan parse_plan(const std::string& text, const std::string& doc
   subs.array(n, n);
   for (std::size_t i = 0; i < n; ++i) {
     const detail::JsonReader s = subs.element(i);
-    s.expect_object({"name", "arm", "subtask", "arm_angles_deg", "arm_angles_rad", "robot", "goals", "joint_path",
-                     "jlwki", "r_reach", "r_manip", "objective", "breakdown", "grid", "seeds_deg", "evaluations",
-                     "seconds"});
+    s.expect_object({"name", "arm", "subtask", "arm_angles_deg", "arm_angles_rad", "robot", "base_W", "goals",
+                     "joint_path", "jlwki", "r_reach", "r_manip", "objective", "breakdown", "grid", "seeds_deg",
+                     "evaluations", "seconds"});
     ExecutableSubtask t;
     t.subtask = detail::read_subtask(s.at("name"));
     if (t.subtask != f.sequence[i])
@@ -198,7 +255,14 @@ inline ExecutablePlan parse_plan(const std::string& text, const std::string& doc
     }
     const detail::JsonReader path = s.at("joint_path");
     path.array(f.feasible ? g : 0, g);
-    for (std::size_t k = 0; k < path.array(0, g); ++k) t.joint_path.push_back(path.element(k).vec<7>());
+    for (std::size_t k = 0; k < path.array(0, g); ++k) {
+      const detail::JsonReader q = path.element(k);
+      const std::size_t joints = f.robot.joints.size();
+      q.array(joints, joints);
+      ChainConfig<double> v(static_cast<Eigen::Index>(joints));
+      for (std::size_t j = 0; j < joints; ++j) v[static_cast<Eigen::Index>(j)] = q.element(j).number();
+      t.joint_path.push_back(v);
+    }
     // Not read, but bounded like what it describes: one JLWKI value per joint vector.
     if (s.has("jlwki")) s.at("jlwki").array(0, t.joint_path.size());
     t.r_reach = s.at("r_reach").number();

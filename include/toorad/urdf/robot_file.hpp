@@ -30,20 +30,13 @@
 #include "toorad/core/constants.hpp"
 #include "toorad/core/types.hpp"
 #include "toorad/io/json_reader.hpp"
+#include "toorad/robot/chain_robot.hpp"
 #include "toorad/robot/robot_chain.hpp"
 #include "toorad/robot/robot_collision.hpp"
 #include "toorad/urdf/urdf_chain.hpp"
 #include "toorad/urdf/urdf_collision.hpp"
 
 namespace toorad {
-
-/// How a robot stands (see the file comment).
-enum class RobotMount { Mobile, Stand, Fixed };
-
-/// "mobile" / "stand" / "fixed".
-constexpr const char* to_string(RobotMount m) noexcept {
-  return m == RobotMount::Mobile ? "mobile" : m == RobotMount::Stand ? "stand" : "fixed";
-}
 
 /// A primitive of a robot's collision geometry in a link's frame [m]: a capsule (segment p0–p1,
 /// radius; a sphere when p0 = p1) or an axis-aligned box (corners p0 ≤ p1).
@@ -67,11 +60,9 @@ struct RobotDescription {
   /// The sleeve-holding tool frame T in the tool link's frame G for the person's right arm; the
   /// left arm's is this turned half a turn about T's z (the PR2's: +90° and −90° about G's z).
   Iso3<double> X_GT_right = Iso3<double>::Identity();
-  RobotMount mount = RobotMount::Mobile;
-  int lift_joint = -1;                           ///< mobile: the chain's prismatic lift joint (0), or −1
-  double height_m = 0;                           ///< mobile and stand: the base link's height above the floor
-  Iso3<double> X_WB = Iso3<double>::Identity();  ///< fixed: the base link's pose in W
-  bool urdf_collision = true;                    ///< the URDF's collision elements, else `primitives`
+  RobotMounting mount;         ///< how it stands: type, height (mobile, stand) or pose (fixed)
+  int lift_joint = -1;         ///< mobile: the chain's prismatic lift joint (0), or −1
+  bool urdf_collision = true;  ///< the URDF's collision elements, else `primitives`
   std::vector<RobotPrimitive> primitives;
   /// Link pairs never tested against each other (conservative shapes that overlap by design), on
   /// top of the links a joint joins (RobotCollisionModel).
@@ -121,10 +112,8 @@ inline RobotDescription load_robot_file(const std::string& path) {
                      parse_urdf_chain(urdf_text, urdf_path, base_link, tool_link),
                      JointLimitSet::Soft,
                      pr2_grasp_right(),
-                     RobotMount::Mobile,
+                     RobotMounting{},
                      -1,
-                     0,
-                     Iso3<double>::Identity(),
                      true,
                      {},
                      {},
@@ -139,19 +128,19 @@ inline RobotDescription load_robot_file(const std::string& path) {
   const std::string type = mount.at("type").string();
   const int n = d.chain.size();
   if (type == "mobile" || type == "stand") {
-    d.mount = type == "mobile" ? RobotMount::Mobile : RobotMount::Stand;
-    d.height_m = mount.at("height_m").number({0, 3});
+    d.mount.type = type == "mobile" ? RobotMount::Mobile : RobotMount::Stand;
+    d.mount.height_m = mount.at("height_m").number({0, 3});
     if (mount.has("pose")) mount.at("pose").fail("only a fixed mount has a pose");
     if (mount.has("lift_joint")) {
-      if (d.mount != RobotMount::Mobile) mount.at("lift_joint").fail("only a mobile mount has a lift joint");
+      if (d.mount.type != RobotMount::Mobile) mount.at("lift_joint").fail("only a mobile mount has a lift joint");
       const std::string lift = mount.at("lift_joint").string(256);
       d.lift_joint = d.chain.find_joint(lift);
       if (d.lift_joint != 0 || d.chain.joint(0).type != JointType::Prismatic)
         mount.at("lift_joint").fail("'" + lift + "' must be the chain's first joint, and prismatic");
     }
   } else if (type == "fixed") {
-    d.mount = RobotMount::Fixed;
-    d.X_WB = mount.at("pose").pose();
+    d.mount.type = RobotMount::Fixed;
+    d.mount.X_WB = mount.at("pose").pose();
     if (mount.has("height_m")) mount.at("height_m").fail("a fixed mount's height is in its pose");
     if (mount.has("lift_joint")) mount.at("lift_joint").fail("only a mobile mount has a lift joint");
   } else {
@@ -227,6 +216,23 @@ inline std::vector<RobotShape> robot_collision_shapes(const RobotDescription& d,
 /// @throws InvalidArgument as robot_collision_shapes and RobotCollisionModel.
 inline RobotCollisionModel robot_collision_model(const RobotDescription& d, const UrdfMeshOptions& options = {}) {
   return RobotCollisionModel(d.chain, robot_collision_shapes(d, options), d.allowed_collisions);
+}
+
+/// The robot of a robot file for the planner: its chain (named as the file names the robot) with
+/// the file's limit set, its collision model, grasp, lift and mount.
+/// @throws InvalidArgument as robot_collision_model and ChainRobot.
+/// Allocation: the model. Complexity: O(URDF + meshes).
+inline ChainRobot chain_robot(const RobotDescription& d, const UrdfMeshOptions& options = {}) {
+  std::vector<ChainJoint<double>> joints;
+  std::vector<RobotJointDescription<double>> descriptions;
+  for (int i = 0; i < d.chain.size(); ++i) {
+    joints.push_back(d.chain.joint(i));
+    descriptions.push_back(d.chain.description(i));
+  }
+  const RobotChain<double> chain(d.name, d.chain.base_link(), d.chain.tool_link(), std::move(joints),
+                                 std::move(descriptions), d.chain.tip(), d.chain.links());
+  return ChainRobot(chain, chain.limits(d.limit_set), robot_collision_model(d, options), d.X_GT_right, d.lift_joint,
+                    d.mount);
 }
 
 }  // namespace toorad
