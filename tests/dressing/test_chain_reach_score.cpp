@@ -19,36 +19,16 @@
 #include <toorad/robot/robot_base_pose.hpp>
 #include <toorad/robot/robot_collision.hpp>
 
+#include "dressing/dressing_test_support.hpp"
 #include "robot/robot_test_support.hpp"
 
 using namespace toorad;
-
-namespace {
-
-/// Goals by forward kinematics of a smooth arm motion from a base pose (a complete path exists).
-std::vector<RobotGoal<double>> chain_score_goals(const Pr2Model<double>& model, const RobotBasePose<double>& c,
-                                                 int count) {
-  Vec<double, 7> q;
-  q << -0.6, 0.3, -1.2, -1.1, 0.4, -0.9, 0.2;
-  std::vector<RobotGoal<double>> goals;
-  for (int g = 0; g < count; ++g) {
-    Vec<double, 7> qg = q;
-    qg[0] += 0.05 * g;
-    qg[3] += 0.03 * g;
-    RobotGoal<double> goal;
-    goal.X_WG = base_footprint_pose(c) * pr2_tool_pose(model, pr2_full_config(c[3], qg));
-    goals.push_back(goal);
-  }
-  return goals;
-}
-
-}  // namespace
 
 TEST_CASE("dressing: the generic robot score of the PR2 equals the built-in one on free goals", "[dressing][chain]") {
   const Pr2Model<double> model;
   const ChainRobot robot = test::pr2_as_chain_robot(model);
   const RobotBasePose<double> c(0.9, -0.4, 2.6, 0.2);
-  const std::vector<RobotGoal<double>> goals = chain_score_goals(model, c, 8);
+  const std::vector<RobotGoal<double>> goals = test::smooth_pr2_goals(model, c, 8);
   auto builtin_ws = std::make_unique<RobotReachWorkspace<double>>(8);
   const RobotReachScore<double> builtin = robot_reach_score(model, goals, c, {}, *builtin_ws);
   ChainReachWorkspace ws(robot, 8);
@@ -70,7 +50,7 @@ TEST_CASE("dressing: the generic robot score stops where an obstacle blocks a go
   const Pr2Model<double> model;
   const ChainRobot robot = test::pr2_as_chain_robot(model);
   const RobotBasePose<double> c(0.9, -0.4, 2.6, 0.2);
-  const std::vector<RobotGoal<double>> goals = chain_score_goals(model, c, 8);
+  const std::vector<RobotGoal<double>> goals = test::smooth_pr2_goals(model, c, 8);
   // A box around the last goal's tool point: that goal (and the ones the gripper then also meets)
   // cannot be reached, in both scores alike.
   CollisionWorld<double> world;

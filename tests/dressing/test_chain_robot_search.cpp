@@ -20,6 +20,7 @@
 #include <toorad/robot/pr2_model.hpp>
 #include <toorad/robot/robot_base_pose.hpp>
 
+#include "dressing/dressing_test_support.hpp"
 #include "robot/robot_test_support.hpp"
 
 using namespace toorad;
@@ -30,18 +31,7 @@ const RobotBasePose<double> kTruth(0.9, -0.4, 2.6, 0.2);
 
 /// Six goals made by FK of a smooth arm motion from kTruth: a configuration reaching them exists.
 std::vector<RobotGoal<double>> reachable_goals(const Pr2Model<double>& model) {
-  Vec<double, 7> q;
-  q << -0.6, 0.3, -1.2, -1.1, 0.4, -0.9, 0.2;
-  std::vector<RobotGoal<double>> goals;
-  for (int g = 0; g < 6; ++g) {
-    Vec<double, 7> qg = q;
-    qg[0] += 0.05 * g;
-    qg[3] += 0.03 * g;
-    RobotGoal<double> goal;
-    goal.X_WG = base_footprint_pose(kTruth) * pr2_tool_pose(model, pr2_full_config(kTruth[3], qg));
-    goals.push_back(goal);
-  }
-  return goals;
+  return test::smooth_pr2_goals(model, kTruth, 6);
 }
 
 RobotSearchOptions<double> small_search() {

@@ -12,6 +12,7 @@
 /// configuration that reaches no goal measures the first goal against the arm's reach bound
 /// (ChainRobot::arm_reach) around its first joint.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>

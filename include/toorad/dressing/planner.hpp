@@ -195,6 +195,15 @@ namespace detail {
 inline double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
+/// An objective evaluator for p's robot (the built-in PR2 or p.chain_robot).
+inline std::unique_ptr<SubtaskEvaluator<double>> subtask_evaluator(const PlannerProblem& p,
+                                                                   const DressingScene<double>& scene,
+                                                                   const RobotSearchOptions<double>& search,
+                                                                   const GoalSampling& sampling) {
+  if (p.chain_robot)
+    return std::make_unique<SubtaskEvaluator<double>>(*p.chain_robot, scene, search, sampling, p.weights);
+  return std::make_unique<SubtaskEvaluator<double>>(p.robot, scene, search, sampling, p.weights);
+}
 inline std::string degrees_text(double rad) {
   char text[32];
   std::snprintf(text, sizeof text, "%.4g", rad * 180 / kPi);
@@ -290,10 +299,7 @@ inline bool optimize_arm_configuration(const PlannerProblem& p, const ArmFeasibi
   const std::string name = to_string(plan.subtask);
   std::vector<std::unique_ptr<SubtaskEvaluator<double>>> evaluators;
   for (int k = 0; k < budget.arm_population; ++k)
-    evaluators.push_back(p.chain_robot ? std::make_unique<SubtaskEvaluator<double>>(
-                                             *p.chain_robot, scene, budget.search, budget.sampling, p.weights)
-                                       : std::make_unique<SubtaskEvaluator<double>>(p.robot, scene, budget.search,
-                                                                                    budget.sampling, p.weights));
+    evaluators.push_back(detail::subtask_evaluator(p, scene, budget.search, budget.sampling));
   CmaesOptions<double> arm;
   arm.sigma0 = budget.arm_sigma;
   arm.lambda = budget.arm_population;
@@ -348,11 +354,8 @@ inline void refine_subtask_plan(const PlannerProblem& p, const ArmFeasibilityCon
   const auto t0 = std::chrono::steady_clock::now();
   RobotSearchOptions<double> refine = budget.refinement;
   refine.seeds = {plan.best.robot.config};
-  std::unique_ptr<SubtaskEvaluator<double>> fine =
-      p.chain_robot
-          ? std::make_unique<SubtaskEvaluator<double>>(*p.chain_robot, scene, refine, budget.refinement_sampling,
-                                                       p.weights)
-          : std::make_unique<SubtaskEvaluator<double>>(p.robot, scene, refine, budget.refinement_sampling, p.weights);
+  const std::unique_ptr<SubtaskEvaluator<double>> fine =
+      detail::subtask_evaluator(p, scene, refine, budget.refinement_sampling);
   const SubtaskEvaluation<double> final_eval =
       fine->evaluate(ctx, plan.subtask.side, plan.subtask.kind, plan.best.a, p.checks);
   plan.refined = final_eval.robot;
