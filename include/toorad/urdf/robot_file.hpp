@@ -14,11 +14,12 @@
 /// base's x, y and heading for each subtask, and the lift joint's height if `lift_joint` names the
 /// chain's first joint), `stand` (x, y and heading chosen for each subtask as for a mobile base —
 /// the stand is moved between subtasks — at a fixed height, no lift) or `fixed` (`pose`: the base
-/// link's pose in the world frame W, e.g. on the wheelchair's side; only the arm moves). `height_m` is the base link's height above the floor for
-/// `mobile` and `stand`. `collision` is `"urdf"` (the URDF's own collision elements) or a list of
-/// primitives in the named links' frames: capsules `{ "link", "p0_m", "p1_m", "radius_m" }` and
-/// axis-aligned boxes `{ "link", "min_m", "max_m" }`. `allowed_collisions` (optional) lists link
-/// pairs the self-collision test skips, as a MoveIt SRDF's disable_collisions does.
+/// link's pose in the world frame W, e.g. on the wheelchair's side; only the arm moves). `height_m`
+/// is the base link's height above the floor for `mobile` and `stand`. `collision` is `"urdf"` (the
+/// URDF's own collision elements) or a list of primitives in the named links' frames: capsules
+/// `{ "link", "p0_m", "p1_m", "radius_m" }` and axis-aligned boxes `{ "link", "min_m", "max_m" }`.
+/// `allowed_collisions` (optional) lists link pairs the self-collision test skips, as a MoveIt
+/// SRDF's disable_collisions does.
 
 #include <cstdint>
 #include <filesystem>
