@@ -4,14 +4,13 @@
 //               [--threads N] [--seed S] [--out DIR] [--maps DIR | --no-maps] [--views front,side,top]
 //
 // Without arguments: the built-in 50th-percentile profile, the built-in PR2, the `fast` budget, the
-// shipped sleeve maps (examples/data/feasibility/), output in the current directory: plan.json, plan.svg and
-// plan_<subtask>.svg per subtask of the chosen sequence, each with the views --views names (default
-// all three; pictures of an earlier plan in the folder are removed). --robot plans for the robot of a
-// robot file (docs/robots.md; needs a build with toorad::urdf). --dress names the one arm the robot
-// dresses (the other's sleeve is on already): the profile's sequences keep that arm's subtasks.
-// Prints a short summary. Exit
-// codes: 0 a plan, 2 bad input (an --out that cannot be written is found before planning), 3 no
-// feasible plan (the reason is printed).
+// shipped sleeve maps (examples/data/feasibility/), output in the current directory: plan.json,
+// plan.svg and plan_<subtask>.svg per subtask of the chosen sequence, each with the views --views
+// names (default all three; pictures of an earlier plan in the folder are removed). --robot plans
+// for the robot of a robot file (docs/robots.md; needs a build with toorad::urdf). --dress names
+// the one arm the robot dresses (the other's sleeve is on already): the profile's sequences keep
+// that arm's subtasks. Prints a short summary. Exit codes: 0 a plan, 2 bad input (an --out that
+// cannot be written is found before planning), 3 no feasible plan (the reason is printed).
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -114,8 +113,8 @@ Arguments parse(int argc, char** argv) {
     } else if (arg == "--help" || arg == "-h") {
       std::printf(
           "usage: toorad_plan [--profile P.json] [--robot R.json] [--dress left|right] [--budget paper|fast]\n"
-          "                   [--threads N] [--seed S] [--out DIR] [--maps DIR | --no-maps] [--views "
-          "front,side,top]\n");
+          "                   [--threads N] [--seed S] [--out DIR] [--maps DIR | --no-maps]\n"
+          "                   [--views front,side,top]\n");
       std::exit(0);
     } else {
       throw toorad::InvalidArgument("unknown argument '" + arg + "' (see --help)");
@@ -243,17 +242,17 @@ int main(int argc, char** argv) {
   for (int index : best.plans) {
     const toorad::SubtaskPlan& s = plan.subtasks[static_cast<std::size_t>(index)];
     const toorad::RobotBasePose<double>& c = s.refined.config;
+    const std::string name = toorad::detail::printable(robot.name);
     char where[160];
     if (!problem.chain_robot)
       std::snprintf(where, sizeof where, "PR2 at (%.2f, %.2f) m, %.0f deg, spine %.3f m", c[0], c[1], c[2] * kDeg,
                     c[3]);
     else if (problem.chain_robot->mount().type == toorad::RobotMount::Fixed)
-      std::snprintf(where, sizeof where, "%s on its mount", robot.name.c_str());
+      std::snprintf(where, sizeof where, "%s on its mount", name.c_str());
     else if (problem.chain_robot->lift_joint() >= 0)
-      std::snprintf(where, sizeof where, "%s at (%.2f, %.2f) m, %.0f deg, lift %.3f m", robot.name.c_str(), c[0], c[1],
+      std::snprintf(where, sizeof where, "%s at (%.2f, %.2f) m, %.0f deg, lift %.3f m", name.c_str(), c[0], c[1],
                     c[2] * kDeg, c[3]);
-    else
-      std::snprintf(where, sizeof where, "%s at (%.2f, %.2f) m, %.0f deg", robot.name.c_str(), c[0], c[1], c[2] * kDeg);
+    else std::snprintf(where, sizeof where, "%s at (%.2f, %.2f) m, %.0f deg", name.c_str(), c[0], c[1], c[2] * kDeg);
     std::printf(
         "  %-15s arm (%.1f, %.1f, %.1f, %.1f) deg; %s; R_reach %.2f, R_manip %.3f, F %.3f; %.1f + %.1f + %.1f s\n",
         toorad::to_string(s.subtask).c_str(), s.best.a[0] * kDeg, s.best.a[1] * kDeg, s.best.a[2] * kDeg,

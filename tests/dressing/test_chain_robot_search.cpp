@@ -210,3 +210,19 @@ TEST_CASE("dressing: the planner's levels run with a generic robot", "[dressing]
   CHECK(again.objective == plan.objective);
   CHECK(again.refined.config == plan.refined.config);
 }
+
+TEST_CASE("dressing: a generic robot's mount is checked at construction", "[dressing][chain]") {
+  const Pr2Model<double> model;
+  const ChainRobot mobile = test::pr2_as_chain_robot(model);
+  auto build = [&](int lift, const RobotMounting& mount) {
+    return ChainRobot(mobile.chain(), mobile.limits(), mobile.collision(), mobile.X_GT_right(), lift, mount);
+  };
+  RobotMounting fixed;
+  fixed.type = RobotMount::Fixed;
+  CHECK_THROWS_WITH(build(0, fixed), Catch::Contains("ChainRobot of robot 'pr2': a fixed robot has no lift joint"));
+  RobotMounting high;
+  high.height_m = std::nan("");
+  CHECK_THROWS_WITH(build(0, high), Catch::Contains("mount height nan: must be finite"));
+  fixed.X_WB.linear() *= 2;
+  CHECK_THROWS_WITH(build(-1, fixed), Catch::Contains("mount X_WB"));
+}

@@ -178,8 +178,6 @@ inline PlanRobot read_plan_robot(const JsonReader& r) {
   PlanRobot robot;
   robot.name = r.at("name").string(256);
   robot.file_hash = r.at("file_hash").node().is_null() ? std::string() : r.at("file_hash").string(64);
-  if (r.at("file_hash").node().is_string() && robot.file_hash.empty())
-    r.at("file_hash").fail("is empty (null for the built-in PR2)");
   const JsonReader m = r.at("mount");
   m.expect_object({"type", "height_m", "pose"});
   const std::string type = m.at("type").string();
