@@ -6,6 +6,7 @@
 #include <toorad/body/arm_kinematics.hpp>
 #include <toorad/body/human_model.hpp>
 #include <toorad/body/subtask.hpp>
+#include <toorad/core/constants.hpp>
 #include <toorad/core/types.hpp>
 #include <toorad/dressing/robot_reach_score.hpp>
 #include <toorad/dressing/stretch.hpp>
@@ -196,4 +197,16 @@ TEST_CASE("dressing: stretch is graded over the soft band and infeasible beyond 
   CHECK(toorad::test::invalid_argument_message([&] {
           validate_stretch_limits(bad);
         }).find("StretchLimits.soft_band = -0.01") != std::string::npos);
+}
+
+TEST_CASE("dressing: a robot's grasp gives the PR2's gripper goals for the PR2's grasp", "[dressing]") {
+  // The PR2's grasp as a robot file states it: the tool frame 3.03 cm along G's x, −3.875 cm along
+  // its z, turned +90° about z for the right arm (and half a turn more for the left).
+  Iso3<double> X_GT_right = Iso3<double>::Identity();
+  X_GT_right.translation() = Vec<double, 3>(0.0303, 0, -0.03875);
+  X_GT_right.linear() = Eigen::AngleAxisd(0.5 * kPi, Vec<double, 3>::UnitZ()).toRotationMatrix();
+  for (Side side : {Side::Left, Side::Right}) {
+    INFO(to_string(side));
+    CHECK(tool_link_in_tool(side, X_GT_right).isApprox(gripper_in_tool<double>(side), 1e-15));
+  }
 }

@@ -60,8 +60,6 @@ inline MockScenario mock_scenario(const ExecutableSubtask& s, int index, const E
   scenario.robot = s.robot;
   TOORAD_CHECK(s.joint_path.front().size() == 7, "subtask ", to_string(s.subtask), ": a joint vector of ",
                s.joint_path.front().size(), " joints; the PR2's arm has 7");
-  TOORAD_CHECK(s.joint_path.front().size() == 7, "subtask ", to_string(s.subtask), ": a joint vector of ",
-               s.joint_path.front().size(), " joints; the PR2's arm has 7");
   scenario.arm = s.joint_path.front();
   scenario.side = s.subtask.side;
   scenario.a = s.a;
