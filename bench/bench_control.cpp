@@ -12,13 +12,12 @@
 #include <toorad/control/dressing_run.hpp>
 #include <toorad/control/executor.hpp>
 #include <toorad/control/hardware_interface.hpp>
-#include <toorad/control/mock_pr2.hpp>
+#include <toorad/control/mock_robot.hpp>
 #include <toorad/control/mock_sleeve.hpp>
 #include <toorad/control/person_motion.hpp>
 #include <toorad/control/plan_execution.hpp>
 #include <toorad/core/types.hpp>
 #include <toorad/dressing/executable_plan.hpp>
-#include <toorad/dressing/planner.hpp>
 #include <toorad/dressing/planner_problem.hpp>
 #include <toorad/dressing/sleeve_labeller.hpp>
 #include <toorad/io/plan_json.hpp>
@@ -30,8 +29,8 @@
 
 namespace {
 
-toorad::MockPr2Options mock_options(bool cloth) {
-  toorad::MockPr2Options options;
+toorad::MockRobotOptions mock_options(bool cloth) {
+  toorad::MockRobotOptions options;
   if (cloth) options.sleeve = toorad::MockSleeveOptions{};
   return options;
 }
@@ -40,7 +39,7 @@ struct Rig {
   explicit Rig(bool cloth = false) : mock(problem.robot, problem.human, problem.wheelchair, mock_options(cloth)) {}
   toorad::ExecutablePlan plan = toorad::load_plan(TOORAD_TEST_DATA_DIR "/plan-50th-percentile-fast.json");
   toorad::PlannerProblem problem = toorad::planner_problem(toorad::default_profile());
-  toorad::MockPr2 mock;
+  toorad::MockRobot mock;
   std::unique_ptr<toorad::DressingExecutor> executor = std::make_unique<toorad::DressingExecutor>(problem.robot);
 };
 
@@ -83,7 +82,7 @@ BENCHMARK(BM_SubtaskStillCloth)->Unit(benchmark::kMillisecond);
 void BM_ExecutorTick(benchmark::State& state) {
   Rig rig;
   const toorad::ExecutableSubtask& p = rig.plan.subtasks[0];
-  rig.executor->start(toorad::gripper_goals_in_base(p), p.joint_path);
+  rig.executor->start(toorad::gripper_goals_in_base(p, rig.executor->arm()), p.joint_path);
   toorad::State s;
   s.position[0] = p.robot[3];
   s.position.tail<7>() = p.joint_path[10];

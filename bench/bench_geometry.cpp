@@ -15,6 +15,7 @@
 
 #include <toorad/core/constants.hpp>
 #include <toorad/core/random.hpp>
+#include <toorad/geometry/axis_frame.hpp>
 #include <toorad/geometry/capsule.hpp>
 #include <toorad/geometry/convex_distance.hpp>
 
@@ -55,7 +56,7 @@ void BM_FclCapsuleDistance(benchmark::State& state) {
     const V3 axis = c.p1 - c.p0;
     fcl::Transform3d X = fcl::Transform3d::Identity();
     X.translation() = 0.5 * (c.p0 + c.p1);
-    X.linear() = Eigen::Quaterniond::FromTwoVectors(V3::UnitZ(), axis).toRotationMatrix();
+    X.linear() = toorad::rotation_z_to(axis);
     shapes.emplace_back(c.r0, axis.norm());
     poses.push_back(X);
   }

@@ -150,6 +150,10 @@ add_test(NAME "examples: toorad_plan exits 2 on a bad view list"
                  -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
 
 toorad_add_example(toorad_execute)
+if(TARGET toorad::urdf)  # --robot FILE: a plan made for a robot file's robot
+  target_link_libraries(toorad_execute PRIVATE toorad::urdf)
+  target_compile_definitions(toorad_execute PRIVATE TOORAD_EXECUTE_WITH_URDF)
+endif()
 set(_toorad_fixture_plan ${PROJECT_SOURCE_DIR}/tests/data/plan-50th-percentile-fast.json)
 set(_toorad_check_exit ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
 # Plan, then execute: each planned profile's fast plan runs on the mock with a trembling person.
@@ -211,7 +215,7 @@ add_test(NAME "examples: toorad_execute refuses a repeated flag"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_execute>
                  "-DARGS=--plan;${_toorad_fixture_plan};--seed;1;--seed;2" -DEXPECTED_CODE=2
                  "-DEXPECTED_STDERR=--seed: given twice" -P ${_toorad_check_exit})
-# A plan edited by hand is refused before the robot moves (dressing/plan_validation.hpp).
+# A plan edited by hand is refused before the robot moves (control/plan_validation.hpp).
 add_test(NAME "examples: write a plan with a joint far outside its limits"
          COMMAND ${CMAKE_COMMAND} -DIN=${_toorad_fixture_plan} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/plan-edited.json
                  "-DMEMBER=subtasks;1;joint_path;5;0" -DVALUE=1e300 -P ${PROJECT_SOURCE_DIR}/tests/support/edit_json.cmake)
@@ -303,11 +307,24 @@ if(TARGET toorad::urdf)
     set_tests_properties("examples: toorad_plan plans the near arm for the Gen3 on the wheelchair" PROPERTIES
                          PASS_REGULAR_EXPRESSION "plan: right_.*gen3-wheelchair on its mount; R_reach 1.00"
                          FIXTURES_SETUP plan_gen3)
-    add_test(NAME "examples: toorad_execute refuses a plan made for another robot"
+    # Plan, then execute with that robot on the mock (a trembling person); without its robot file,
+    # or with another one, the plan is refused.
+    add_test(NAME "examples: toorad_execute runs the Gen3's plan on the mock"
+             COMMAND toorad_execute --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_gen3/plan.json --robot ${_toorad_gen3}
+                     --motion tremor)
+    set_tests_properties("examples: toorad_execute runs the Gen3's plan on the mock" PROPERTIES
+                         PASS_REGULAR_EXPRESSION "all subtasks succeeded: completed" FIXTURES_REQUIRED plan_gen3)
+    add_test(NAME "examples: toorad_execute refuses a robot file's plan without its robot file"
              COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_execute>
                      "-DARGS=--plan;${CMAKE_CURRENT_BINARY_DIR}/plan_gen3/plan.json" -DEXPECTED_CODE=2
-                     "-DEXPECTED_STDERR=robot.name: is 'gen3-wheelchair'" -P ${_toorad_check_exit})
-    set_tests_properties("examples: toorad_execute refuses a plan made for another robot" PROPERTIES
+                     "-DEXPECTED_STDERR=robot 'gen3-wheelchair' (hash" -P ${_toorad_check_exit})
+    add_test(NAME "examples: toorad_execute refuses a plan made for another robot"
+             COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_execute>
+                     "-DARGS=--plan;${CMAKE_CURRENT_BINARY_DIR}/plan_gen3/plan.json;--robot;${_toorad_robots}/panda-mobile.json"
+                     -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=the plan was made for robot 'gen3-wheelchair'"
+                     -P ${_toorad_check_exit})
+    set_tests_properties("examples: toorad_execute refuses a robot file's plan without its robot file"
+                         "examples: toorad_execute refuses a plan made for another robot" PROPERTIES
                          FIXTURES_REQUIRED plan_gen3)
     add_test(NAME "examples: toorad_plan exits 3 when the Gen3 on the wheelchair cannot reach the far arm"
              COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan>

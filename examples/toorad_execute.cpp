@@ -1,12 +1,14 @@
-// Runs a plan on the mock PR2: every subtask of plan.json, with the person's arm moving as asked
+// Runs a plan on the mock robot: every subtask of plan.json, with the person's arm moving as asked
 // and the faults of a fault file, under the 20 Hz dressing executor and its safety supervisor.
 //
-//   toorad_execute --plan plan.json [--profile P.json] [--motion still|drift|tremor|jerks|step]
-//                  [--faults FILE] [--seed S] [--cloth [--sleeve-svg DIR]] [--report FILE]
-//                  [--trace FILE] [--plot FILE]
+//   toorad_execute --plan plan.json [--profile P.json] [--robot R.json]
+//                  [--motion still|drift|tremor|jerks|step] [--faults FILE] [--seed S]
+//                  [--cloth [--sleeve-svg DIR]] [--report FILE] [--trace FILE] [--plot FILE]
 //
 // The person is the plan's profile (the built-in 50th-percentile one unless --profile names the
-// profile the plan was made for; its hash must match the plan's). --cloth simulates the planner's
+// profile the plan was made for; its hash must match the plan's). The robot is the plan's: the
+// built-in PR2, or with --robot the robot file the plan was made with (its hash must match the
+// plan's; needs a build with toorad::urdf). --cloth simulates the planner's
 // sleeve in the loop (its force is what the F/T measures; each subtask ends with the sleeve's
 // verdict) and --sleeve-svg draws each subtask's sleeve at its end (DIR/sleeve-<n>-<subtask>.svg).
 // Prints one line per subtask; --report writes the report as JSON, --trace every tick as CSV,
@@ -21,15 +23,17 @@
 #include <utility>
 #include <vector>
 
+#include <toorad/control/chain_arm.hpp>
 #include <toorad/control/dressing_run.hpp>
 #include <toorad/control/executor.hpp>
-#include <toorad/control/mock_pr2.hpp>
+#include <toorad/control/mock_robot.hpp>
 #include <toorad/control/person_motion.hpp>
 #include <toorad/control/plan_execution.hpp>
+#include <toorad/control/plan_validation.hpp>
+#include <toorad/control/pr2_arm.hpp>
+#include <toorad/control/robot_arm.hpp>
 #include <toorad/core/check.hpp>
 #include <toorad/dressing/executable_plan.hpp>
-#include <toorad/dressing/plan_validation.hpp>
-#include <toorad/dressing/planner.hpp>
 #include <toorad/dressing/planner_problem.hpp>
 #include <toorad/dressing/trajectory_policy.hpp>
 #include <toorad/io/execution_json.hpp>
@@ -37,6 +41,10 @@
 #include <toorad/io/profile_json.hpp>
 #include <toorad/viz/svg_execution.hpp>
 #include <toorad/viz/svg_sleeve_state.hpp>
+
+#ifdef TOORAD_EXECUTE_WITH_URDF
+#include <toorad/urdf/robot_file.hpp>
+#endif
 
 #include "cli.hpp"
 
@@ -50,7 +58,7 @@ std::string sleeve_svg_name(const toorad::ExecutablePlan& plan, std::size_t i) {
 }
 
 struct Arguments {
-  std::string plan, profile, faults, report, trace, plot, sleeve_svg;
+  std::string plan, profile, robot, faults, report, trace, plot, sleeve_svg;
   std::string motion = "still";
   bool cloth = false;
   std::uint64_t seed = 1;
@@ -67,6 +75,8 @@ Arguments parse(int argc, char** argv) {
       a.plan = next();
     } else if (arg == "--profile") {
       a.profile = next();
+    } else if (arg == "--robot") {
+      a.robot = next();
     } else if (arg == "--motion") {
       a.motion = next();
       toorad::parse_person_motion_kind(a.motion);
@@ -86,9 +96,9 @@ Arguments parse(int argc, char** argv) {
       a.plot = next();
     } else if (arg == "--help" || arg == "-h") {
       std::printf(
-          "usage: toorad_execute --plan plan.json [--profile P.json] [--motion still|drift|tremor|jerks|step]\n"
-          "                      [--faults FILE] [--seed S] [--cloth [--sleeve-svg DIR]] [--report FILE]\n"
-          "                      [--trace FILE] [--plot FILE]\n");
+          "usage: toorad_execute --plan plan.json [--profile P.json] [--robot R.json]\n"
+          "                      [--motion still|drift|tremor|jerks|step] [--faults FILE] [--seed S]\n"
+          "                      [--cloth [--sleeve-svg DIR]] [--report FILE] [--trace FILE] [--plot FILE]\n");
       std::exit(0);
     } else {
       throw toorad::InvalidArgument("unknown argument '" + arg + "' (see --help)");
@@ -104,9 +114,35 @@ Arguments parse(int argc, char** argv) {
     std::vector<std::string> others;
     for (const auto& other : outputs)
       if (other.second != path) others.push_back(*other.second);
-    toorad_examples::check_output_file(option, *path, {a.plan, a.profile, a.faults}, others);
+    toorad_examples::check_output_file(option, *path, {a.plan, a.profile, a.robot, a.faults}, others);
   }
   return a;
+}
+
+/// The plan's robot: the built-in PR2 (no --robot), or the robot file of --robot, which must be the
+/// one the plan was made with.
+std::unique_ptr<toorad::RobotArm> plan_robot(const toorad::ExecutablePlan& plan, const std::string& path,
+                                             const toorad::Pr2Model<double>& pr2) {
+  if (path.empty()) {
+    if (!plan.robot.builtin_pr2())
+      throw toorad::InvalidArgument("the plan was made for the robot file of robot '" +
+                                    toorad::detail::printable(plan.robot.name) + "' (hash " + plan.robot.file_hash +
+                                    "): pass it with --robot");
+    return std::make_unique<toorad::Pr2Arm>(pr2);
+  }
+#ifdef TOORAD_EXECUTE_WITH_URDF
+  const toorad::RobotDescription d = toorad::load_robot_file(path);
+  if (d.file_hash != plan.robot.file_hash)
+    throw toorad::InvalidArgument("--robot " + path + ": the plan was made for " +
+                                  (plan.robot.builtin_pr2() ? std::string("the built-in PR2 (drop --robot)")
+                                                            : "robot '" + toorad::detail::printable(plan.robot.name) +
+                                                                  "' (hash " + plan.robot.file_hash + ")") +
+                                  ", not '" + toorad::detail::printable(d.name) + "' (hash " + d.file_hash + ")");
+  return std::make_unique<toorad::ChainArm>(toorad::chain_robot(d));
+#else
+  (void)pr2;
+  throw toorad::InvalidArgument("--robot " + path + ": this build has no URDF support (toorad::urdf)");
+#endif
 }
 
 }  // namespace
@@ -116,6 +152,7 @@ int main(int argc, char** argv) {
   toorad::ExecutablePlan plan;
   toorad::Profile profile;
   toorad::ExecutionOptions settings;
+  std::unique_ptr<toorad::RobotArm> robot;
   try {
     args = parse(argc, argv);
     plan = toorad::load_plan(args.plan);
@@ -126,15 +163,17 @@ int main(int argc, char** argv) {
                                     "), not '" + profile.name + "' (hash " + hash + "): pass it with --profile");
     if (!plan.feasible || plan.subtasks.empty())
       throw toorad::InvalidArgument("'" + args.plan + "' holds no feasible plan: nothing to execute");
-    toorad::validate_executable_plan(plan, profile, toorad::Pr2Model<double>{}, args.plan);
+    robot = plan_robot(plan, args.robot, toorad::Pr2Model<double>{});
+    toorad::validate_executable_plan(plan, profile, *robot, args.plan);
     settings.motion.kind = toorad::parse_person_motion_kind(args.motion);
     if (!args.faults.empty()) settings.faults = toorad::load_fault_plan(args.faults);
     settings.seed = args.seed;
     if (!args.sleeve_svg.empty()) {
       std::vector<std::string> names;
       for (std::size_t i = 0; i < plan.subtasks.size(); ++i) names.push_back(sleeve_svg_name(plan, i));
-      toorad_examples::prepare_output_dir("--sleeve-svg", args.sleeve_svg, names, "sleeve-", ".svg",
-                                          {args.plan, args.profile, args.faults, args.report, args.trace, args.plot});
+      toorad_examples::prepare_output_dir(
+          "--sleeve-svg", args.sleeve_svg, names, "sleeve-", ".svg",
+          {args.plan, args.profile, args.robot, args.faults, args.report, args.trace, args.plot});
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "toorad_execute: %s\n", e.what());
@@ -142,10 +181,10 @@ int main(int argc, char** argv) {
   }
 
   const toorad::PlannerProblem problem = toorad::planner_problem(profile);
-  toorad::MockPr2Options mock_options;
+  toorad::MockRobotOptions mock_options;
   if (args.cloth) mock_options.sleeve = toorad::MockSleeveOptions{};
-  toorad::MockPr2 mock(problem.robot, problem.human, problem.wheelchair, mock_options);
-  auto executor = std::make_unique<toorad::DressingExecutor>(problem.robot);
+  toorad::MockRobot mock(*robot, problem.human, problem.wheelchair, mock_options);
+  auto executor = std::make_unique<toorad::DressingExecutor>(*robot);
   std::vector<std::vector<toorad::TickRecord>> traces;
   const bool keep_traces = !args.trace.empty() || !args.plot.empty();
   std::printf("toorad_execute: %s (%s), motion %s, %d fault(s), seed %llu\n",

@@ -204,7 +204,7 @@ int main(int argc, char** argv) {
   }
 
   try {
-    const toorad::PlanFileInfo info{profile.name, toorad::profile_hash(profile), robot};
+    const toorad::PlanFileInfo info{profile.name, toorad::profile_hash(profile), robot, problem.dress};
     write_file(args.out + "/plan.json", toorad::write_plan(plan, info).dump(2) + "\n");
     if (plan.feasible()) {
       toorad::SvgOptions svg;

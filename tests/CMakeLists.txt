@@ -60,7 +60,8 @@ target_compile_definitions(test_dressing PRIVATE TOORAD_TEST_DATA_DIR="${CMAKE_C
 toorad_add_test_module(neighbors)
 toorad_add_test_module(cloth)
 toorad_add_test_module(control)
-target_compile_definitions(test_control PRIVATE TOORAD_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(test_control PRIVATE TOORAD_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                                TOORAD_EXAMPLES_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
 # Hidden slow cases ([.slow]: sleeve trials on a grid) run in optimized builds only.
 if(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$" AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
   add_test(NAME "cloth: slow sleeve grid cases" COMMAND test_cloth "[slow]")

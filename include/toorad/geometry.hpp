@@ -2,6 +2,7 @@
 /// @file
 /// Module umbrella: segments, tapered capsules, boxes, cylinders and their distances; FCL objects of them.
 
+#include "toorad/geometry/axis_frame.hpp"
 #include "toorad/geometry/box.hpp"
 #include "toorad/geometry/capsule.hpp"
 #include "toorad/geometry/capsule_convex_distance.hpp"

@@ -10,7 +10,7 @@
 #include <toorad/control/fault_plan.hpp>
 #include <toorad/control/hardware_component.hpp>
 #include <toorad/control/hardware_interface.hpp>
-#include <toorad/control/mock_pr2.hpp>
+#include <toorad/control/mock_robot.hpp>
 #include <toorad/control/person_motion.hpp>
 #include <toorad/control/plan_execution.hpp>
 #include <toorad/core/types.hpp>
@@ -29,7 +29,7 @@ using toorad::test::invalid_argument_message;
 namespace {
 
 struct Setup {
-  MockPr2 mock{control_problem().robot, control_problem().human, control_problem().wheelchair};
+  MockRobot mock{control_problem().robot, control_problem().human, control_problem().wheelchair};
   std::unique_ptr<DressingExecutor> executor = std::make_unique<DressingExecutor>(control_problem().robot);
   std::vector<TickRecord> trace;
 
@@ -189,7 +189,7 @@ TEST_CASE("control: a communication failure stops the run and sends the hardware
   settings.faults.add({FaultKind::CommunicationFailure, 5.0});
   const ExecutableSubtask& p = control_plan().subtasks[0];
   s.mock.set_scenario(mock_scenario(p, 0, settings));
-  s.executor->start(gripper_goals_in_base(p), p.joint_path);
+  s.executor->start(gripper_goals_in_base(p, s.executor->arm()), p.joint_path);
   HardwareComponent hardware(s.mock);
   const SubtaskResult r = run_subtask(hardware, *s.executor, settings.run, &s.trace, &s.mock);
   CHECK(r.status == ExecutorStatus::HardwareError);
@@ -246,7 +246,7 @@ TEST_CASE("control: a run allocates nothing after set-up", "[control][alloc]") {
   settings.faults.add({FaultKind::CapacitiveDropout, 3, 3.2}).add({FaultKind::MissedTicks, 5, 5.1});
   const ExecutableSubtask& p = control_plan().subtasks[0];
   s.mock.set_scenario(mock_scenario(p, 0, settings));
-  s.executor->start(gripper_goals_in_base(p), p.joint_path);
+  s.executor->start(gripper_goals_in_base(p, s.executor->arm()), p.joint_path);
   long allocations = -1;
   SubtaskResult r;
   {
@@ -268,7 +268,7 @@ TEST_CASE("control: a run allocates nothing after set-up", "[control][alloc]") {
   run.ticks_after_stop = 5;
   for (int pass = 0; pass < 2; ++pass) {
     s.mock.set_scenario(mock_scenario(p, 0, spike));
-    s.executor->start(gripper_goals_in_base(p), p.joint_path);
+    s.executor->start(gripper_goals_in_base(p, s.executor->arm()), p.joint_path);
     toorad::test::AllocScope scope;
     HardwareComponent hardware(s.mock);
     r = run_subtask(hardware, *s.executor, run, &trace, &s.mock);
@@ -287,7 +287,7 @@ TEST_CASE("control: the loop runs any hardware and without ground truth reports 
   const SubtaskResult with_truth = s.run(ExecutionOptions{});
   const ExecutableSubtask& p = control_plan().subtasks[0];
   s.mock.set_scenario(mock_scenario(p, 0, ExecutionOptions{}));
-  s.executor->start(gripper_goals_in_base(p), p.joint_path);
+  s.executor->start(gripper_goals_in_base(p, s.executor->arm()), p.joint_path);
   HardwareComponent hardware(s.mock);
   RunOptions run;
   run.seed = detail::subtask_stream_seed(ExecutionOptions{}.seed, 0, 101);  // execute_subtask's clock stream
@@ -324,7 +324,7 @@ TEST_CASE("control: after a reset the executor resumes from the measured pose an
   settings.faults.add({FaultKind::FtSpike, 4.0, 4.1, 40});
   const ExecutableSubtask& p = control_plan().subtasks[0];
   s.mock.set_scenario(mock_scenario(p, 0, settings));
-  s.executor->start(gripper_goals_in_base(p), p.joint_path);
+  s.executor->start(gripper_goals_in_base(p, s.executor->arm()), p.joint_path);
   HardwareComponent hardware(s.mock);
   REQUIRE(hardware.configure() == CallbackReturn::Success);
   REQUIRE(hardware.activate() == CallbackReturn::Success);

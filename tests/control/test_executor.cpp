@@ -52,7 +52,7 @@ struct Controller {
   explicit Controller(const ExecutorOptions& o = {})
       : executor(std::make_unique<DressingExecutor>(control_problem().robot, o)) {
     const ExecutableSubtask& p = control_plan().subtasks[0];
-    executor->start(gripper_goals_in_base(p), p.joint_path);
+    executor->start(gripper_goals_in_base(p, executor->arm()), p.joint_path);
   }
   ExecutorTick tick(const State& s) { return executor->update(s.stamp, Duration{kTick}, s, command); }
   bool moving() const { return !command.arm_velocity.isZero(0); }

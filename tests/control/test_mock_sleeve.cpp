@@ -9,7 +9,7 @@
 #include <toorad/control/executor.hpp>
 #include <toorad/control/fault_plan.hpp>
 #include <toorad/control/hardware_component.hpp>
-#include <toorad/control/mock_pr2.hpp>
+#include <toorad/control/mock_robot.hpp>
 #include <toorad/control/mock_sleeve.hpp>
 #include <toorad/control/plan_execution.hpp>
 #include <toorad/core/types.hpp>
@@ -26,8 +26,8 @@ using toorad::test::kTick;
 
 namespace {
 
-MockPr2Options with_sleeve() {
-  MockPr2Options options;
+MockRobotOptions with_sleeve() {
+  MockRobotOptions options;
   options.sleeve = MockSleeveOptions{};
   return options;
 }
@@ -36,7 +36,7 @@ MockPr2Options with_sleeve() {
 
 TEST_CASE("control: with the sleeve in the loop the plan dresses both arms and the F/T feels the cloth",
           "[control][cloth]") {
-  MockPr2 mock(control_problem().robot, control_problem().human, control_problem().wheelchair, with_sleeve());
+  MockRobot mock(control_problem().robot, control_problem().human, control_problem().wheelchair, with_sleeve());
   auto executor = std::make_unique<DressingExecutor>(control_problem().robot);
   std::vector<std::vector<TickRecord>> traces;
   const ExecutionResult r = execute_plan(control_plan(), mock, *executor, ExecutionOptions{}, &traces);
@@ -70,7 +70,7 @@ TEST_CASE("control: with the sleeve in the loop the plan dresses both arms and t
 }
 
 TEST_CASE("control: a subtask stopped early with the sleeve in the loop is not reported dressed", "[control][cloth]") {
-  MockPr2 mock(control_problem().robot, control_problem().human, control_problem().wheelchair, with_sleeve());
+  MockRobot mock(control_problem().robot, control_problem().human, control_problem().wheelchair, with_sleeve());
   auto executor = std::make_unique<DressingExecutor>(control_problem().robot);
   ExecutionOptions settings;
   settings.faults.add({FaultKind::FtSpike, 4.0, 4.1, 40});  // a force stop a few seconds into tracking
@@ -100,7 +100,7 @@ TEST_CASE("control: a subtask stopped early with the sleeve in the loop is not r
 }
 
 TEST_CASE("control: the mock's cycle with the sleeve in the loop allocates nothing", "[control][cloth][alloc]") {
-  MockPr2 mock(control_problem().robot, control_problem().human, control_problem().wheelchair, with_sleeve());
+  MockRobot mock(control_problem().robot, control_problem().human, control_problem().wheelchair, with_sleeve());
   ExecutionOptions settings;
   settings.motion.kind = PersonMotionKind::Tremor;
   mock.set_scenario(mock_scenario(control_plan().subtasks[0], 0, settings));
@@ -126,19 +126,19 @@ TEST_CASE("control: the mock's cycle with the sleeve in the loop allocates nothi
 }
 
 TEST_CASE("control: the sleeve in the loop refuses bad settings by name", "[control][cloth]") {
-  MockPr2Options options = with_sleeve();
+  MockRobotOptions options = with_sleeve();
   options.sleeve->trial.hold_time = -1;
   CHECK(invalid_argument_message([&] {
-          MockPr2 mock(control_problem().robot, control_problem().human, control_problem().wheelchair, options);
+          MockRobot mock(control_problem().robot, control_problem().human, control_problem().wheelchair, options);
         }).find("SleeveTrialOptions.hold_time") != std::string::npos);
   options = with_sleeve();
   options.sleeve->trial.settle_time = 1e9;  // would simulate for ever before the first tick
   CHECK(invalid_argument_message([&] {
-          MockPr2 mock(control_problem().robot, control_problem().human, control_problem().wheelchair, options);
+          MockRobot mock(control_problem().robot, control_problem().human, control_problem().wheelchair, options);
         }).find("MockSleeveOptions.trial.settle_time = 1e+09: must be <= 60 s") != std::string::npos);
   options = with_sleeve();
   options.sleeve->sleeve.around = 7;
   CHECK(invalid_argument_message([&] {
-          MockPr2 mock(control_problem().robot, control_problem().human, control_problem().wheelchair, options);
+          MockRobot mock(control_problem().robot, control_problem().human, control_problem().wheelchair, options);
         }).find("SleeveOptions.around") != std::string::npos);
 }

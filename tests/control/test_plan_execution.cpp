@@ -14,7 +14,7 @@
 #include <toorad/control/executor.hpp>
 #include <toorad/control/fault_plan.hpp>
 #include <toorad/control/hardware_component.hpp>
-#include <toorad/control/mock_pr2.hpp>
+#include <toorad/control/mock_robot.hpp>
 #include <toorad/control/mock_sleeve.hpp>
 #include <toorad/control/person_motion.hpp>
 #include <toorad/control/plan_execution.hpp>
@@ -99,7 +99,7 @@ TEST_CASE("control: the plan's subtasks become mock scenarios", "[control]") {
   CHECK(s.sensor_seed != s.motion_seed);
   // The goals in base_footprint are the plan's gripper goals seen from the parked base, and the
   // plan's first joint vector reaches the first of them.
-  const std::vector<Iso3<double>> goals = gripper_goals_in_base(p);
+  const std::vector<Iso3<double>> goals = gripper_goals_in_base(p, Pr2Arm(control_problem().robot));
   REQUIRE(goals.size() == p.gripper_W.size());
   const Iso3<double> X_BG0 =
       pr2_tool_pose(control_problem().robot, pr2_full_config(p.robot[3], Vec<double, 7>(p.joint_path[0])));
@@ -112,7 +112,7 @@ TEST_CASE("control: the plan's subtasks become mock scenarios", "[control]") {
 }
 
 TEST_CASE("control: a gently moving person is dressed along the whole plan", "[control]") {
-  MockPr2 mock(control_problem().robot, control_problem().human, control_problem().wheelchair);
+  MockRobot mock(control_problem().robot, control_problem().human, control_problem().wheelchair);
   auto executor = std::make_unique<DressingExecutor>(control_problem().robot);
   std::vector<TickRecord> trace;
   for (PersonMotionKind kind :
@@ -133,7 +133,7 @@ TEST_CASE("control: a gently moving person is dressed along the whole plan", "[c
 }
 
 TEST_CASE("control: executing a plan runs every subtask and sums them up", "[control]") {
-  MockPr2 mock(control_problem().robot, control_problem().human, control_problem().wheelchair);
+  MockRobot mock(control_problem().robot, control_problem().human, control_problem().wheelchair);
   auto executor = std::make_unique<DressingExecutor>(control_problem().robot);
   ExecutionOptions settings;
   settings.motion.kind = PersonMotionKind::Tremor;
@@ -235,14 +235,14 @@ MatrixRun matrix_setup(int c, std::uint64_t seed) {
 
 // Every case × seeds 1..seeds on mocks built with `mock_options`, on two threads (each with its
 // own mock and executor; every run is independent, so the results do not depend on the split).
-std::vector<MatrixRun> run_fault_matrix(const MockPr2Options& mock_options, std::uint64_t seeds) {
+std::vector<MatrixRun> run_fault_matrix(const MockRobotOptions& mock_options, std::uint64_t seeds) {
   std::vector<MatrixRun> runs;
   for (int c = 0; c < kMatrixCases; ++c)
     for (std::uint64_t seed = 1; seed <= seeds; ++seed) runs.push_back(matrix_setup(c, seed));
   constexpr std::size_t kThreads = 2;
   ThreadPool pool(static_cast<int>(kThreads));
   pool.run(kThreads, [&](std::size_t thread) {
-    MockPr2 mock(control_problem().robot, control_problem().human, control_problem().wheelchair, mock_options);
+    MockRobot mock(control_problem().robot, control_problem().human, control_problem().wheelchair, mock_options);
     auto executor = std::make_unique<DressingExecutor>(control_problem().robot);
     for (std::size_t i = thread; i < runs.size(); i += kThreads) {
       MatrixRun& run = runs[i];
@@ -360,7 +360,7 @@ TEST_CASE("control: a step that takes a goal out of reach is recovered and never
   // at goal 9 of 20 (an ik_failure stop without recovery).
   const MatrixRun setup = matrix_setup(kMatrixCases - 1, 11);
   const ExecutableSubtask& p = control_plan().subtasks[static_cast<std::size_t>(setup.subtask)];
-  MockPr2 mock(control_problem().robot, control_problem().human, control_problem().wheelchair);
+  MockRobot mock(control_problem().robot, control_problem().human, control_problem().wheelchair);
   struct Case {
     bool solutions, replan;
     RecoveryKind first;
@@ -400,7 +400,7 @@ TEST_CASE("control: a step that takes a goal out of reach is recovered and never
       if (t.phase != ExecutorPhase::Reconfiguring) continue;
       ++reconfiguring;
       CHECK(t.command_norm <= options.joint_speed_limit + 1e-12);
-      CHECK(t.true_distance_m > MockPr2Options{}.tool_radius_m);
+      CHECK(t.true_distance_m > MockRobotOptions{}.tool_radius_m);
     }
     CHECK(reconfiguring > 0);
   }
@@ -409,12 +409,12 @@ TEST_CASE("control: a step that takes a goal out of reach is recovered and never
 TEST_CASE("control: a recovery allocates nothing in the loop", "[control][alloc]") {
   const MatrixRun setup = matrix_setup(kMatrixCases - 1, 11);
   const ExecutableSubtask& p = control_plan().subtasks[static_cast<std::size_t>(setup.subtask)];
-  MockPr2 mock(control_problem().robot, control_problem().human, control_problem().wheelchair);
+  MockRobot mock(control_problem().robot, control_problem().human, control_problem().wheelchair);
   ExecutorOptions options;
   options.recover_with_ik_solutions = false;  // the re-plan: the layered graph's search included
   auto executor = std::make_unique<DressingExecutor>(control_problem().robot, options);
   mock.set_scenario(mock_scenario(p, setup.subtask, setup.settings));
-  executor->start(gripper_goals_in_base(p), p.joint_path);
+  executor->start(gripper_goals_in_base(p, executor->arm()), p.joint_path);
   RunOptions run = setup.settings.run;
   run.seed = detail::subtask_stream_seed(setup.settings.seed, setup.subtask, 101);  // execute_subtask's
   run.clock_faults = setup.settings.faults;
@@ -446,7 +446,7 @@ TEST_CASE("control: the fault matrix keeps every safety invariant", "[control][f
 #else
   const std::uint64_t seeds = matrix_seeds(8);  // unoptimized builds: a smaller matrix, the same checks
 #endif
-  check_fault_matrix(run_fault_matrix(MockPr2Options{}, seeds), seeds);
+  check_fault_matrix(run_fault_matrix(MockRobotOptions{}, seeds), seeds);
 }
 
 // Optimized builds only: under the sanitizers (-O1, ASan) its 13 runs of cloth take two minutes of a
@@ -457,7 +457,7 @@ TEST_CASE("control: the fault matrix with the sleeve in the loop keeps every saf
   // The cloth costs ~1.5 s of a core per run: 2 seeds per case here, the whole matrix measured
   // with TOORAD_FAULT_MATRIX_SEEDS=80 (docs/validation.md).
   const std::uint64_t seeds = matrix_seeds(2);
-  MockPr2Options cloth;
+  MockRobotOptions cloth;
   cloth.sleeve = MockSleeveOptions{};
   check_fault_matrix(run_fault_matrix(cloth, seeds), seeds);
 }

@@ -5,6 +5,7 @@
 
 #include <toorad/core/constants.hpp>
 #include <toorad/core/random.hpp>
+#include <toorad/geometry/axis_frame.hpp>
 #include <toorad/geometry/box.hpp>
 #include <toorad/geometry/capsule.hpp>
 #include <toorad/geometry/cylinder.hpp>
@@ -43,7 +44,7 @@ inline Cylinder<double> random_cylinder(Rng& rng, double spread, double r_min, d
 inline fcl::Transform3d fcl_axis_pose(const Vec<double, 3>& center, const Vec<double, 3>& axis) {
   fcl::Transform3d X = fcl::Transform3d::Identity();
   X.translation() = center;
-  X.linear() = Eigen::Quaterniond::FromTwoVectors(Vec<double, 3>::UnitZ(), axis).toRotationMatrix();
+  X.linear() = rotation_z_to(axis);
   return X;
 }
 inline fcl::Transform3d fcl_pose(const TaperedCapsule<double>& c) {

@@ -9,6 +9,7 @@
 
 #include <toorad/core/constants.hpp>
 #include <toorad/core/random.hpp>
+#include <toorad/geometry/axis_frame.hpp>
 #include <toorad/geometry/capsule.hpp>
 
 #include "geometry/geometry_test_support.hpp"
@@ -36,7 +37,7 @@ double fcl_distance(const TaperedCapsuleD& a, const TaperedCapsuleD& b) {
     const V3 axis = c.p1 - c.p0;
     X = fcl::Transform3d::Identity();
     X.translation() = 0.5 * (c.p0 + c.p1);
-    X.linear() = Eigen::Quaterniond::FromTwoVectors(V3::UnitZ(), axis).toRotationMatrix();
+    X.linear() = rotation_z_to(axis);
     return fcl::Capsuled(c.r0, axis.norm());
   };
   fcl::Transform3d Xa, Xb;

@@ -60,13 +60,15 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "toorad/control/hardware_interface.hpp"
+#include "toorad/control/pr2_arm.hpp"
+#include "toorad/control/robot_arm.hpp"
 #include "toorad/core/check.hpp"
 #include "toorad/core/constants.hpp"
 #include "toorad/ik_graph/layered_graph.hpp"
-#include "toorad/robot/pr2_ik.hpp"
 #include "toorad/robot/pr2_model.hpp"
 
 namespace toorad {
@@ -191,7 +193,6 @@ struct ExecutorOptions {
   double goal_tolerance_rad = 5 * kPi / 180;
   double joint_speed_limit = 20 * kPi / 180;  ///< per joint [rad/s] (the authors' ≤ 20°/s)
   double max_joint_step = 0.5;  ///< IK solutions farther than this from the current joints are refused [rad]
-  double ik_free_step = 0.1;    ///< the fallback IK sweep's upper-arm roll step [rad]
   /// Retreat after a force or capacitive stop (file comment); 0 disables it. 2 cm: beyond the
   /// capacitive servo's ±5 mm band and the gripper jaw's reach into the sleeve, small against the
   /// 5 cm stand-off so the sleeve stays on the arm [m].
@@ -215,7 +216,6 @@ inline void validate_executor_options(const ExecutorOptions& o) {
   check_positive(owner, "goal_tolerance_rad", o.goal_tolerance_rad);
   check_positive(owner, "joint_speed_limit", o.joint_speed_limit);
   check_positive(owner, "max_joint_step", o.max_joint_step);
-  check_positive(owner, "ik_free_step", o.ik_free_step);
   check_nonnegative(owner, "kp", o.kp);
   check_nonnegative(owner, "kd", o.kd);
   check_nonnegative(owner, "orientation_gain", o.orientation_gain);
@@ -263,22 +263,31 @@ class DressingExecutor {
   static constexpr int kReplanLayers = 32;
   static constexpr int kReplanNodes = 256;
 
+  /// The executor of `arm` (its own copy: clone()).
   /// @throws InvalidArgument from validate_executor_options.
-  /// Allocation: the re-plan's workspace (kReplanLayers × kReplanNodes joint vectors, ~460 KB).
-  explicit DressingExecutor(const Pr2Model<double>& robot, const ExecutorOptions& options = {})
-      : robot_(robot), options_(options) {
+  /// Allocation: the arm's copy and the re-plan's workspace (kReplanLayers × kReplanNodes joint
+  /// vectors, ~460 KB).
+  explicit DressingExecutor(const RobotArm& arm, const ExecutorOptions& options = {})
+      : arm_(arm.clone()), options_(options) {
     validate_executor_options(options);
     replan_nodes_.resize(static_cast<std::size_t>(kReplanLayers * kReplanNodes));
     replan_ws_.reserve(kReplanLayers, static_cast<std::size_t>(kReplanLayers * kReplanNodes));
     for (int i = 0; i < 7; ++i)
-      arm_continuous_[static_cast<std::size_t>(i)] = robot_.continuous()[static_cast<std::size_t>(i + 1)];
+      arm_continuous_[static_cast<std::size_t>(i)] = arm_->continuous()[static_cast<std::size_t>(i + 1)];
+    X_GC_.linear() = arm_->R_GC();
+    X_CG_ = X_GC_.inverse();
   }
+  /// The executor of the built-in PR2 (Pr2Arm).
+  explicit DressingExecutor(const Pr2Model<double>& robot, const ExecutorOptions& options = {})
+      : DressingExecutor(Pr2Arm(robot), options) {}
 
+  const RobotArm& arm() const noexcept { return *arm_; }
   const ExecutorOptions& options() const noexcept { return options_; }
 
-  /// Loads a subtask: its gripper goals X_BG (r_gripper_tool_frame in base_footprint), in order,
-  /// and optionally the planned right-arm joints per goal (their upper-arm roll breaks ties when
-  /// the executor resolves the arm's redundancy), and waits for the trigger.
+  /// Loads a subtask: its tool-link goals X_BG (the PR2's r_gripper_tool_frame in base_footprint),
+  /// in order, and optionally the planned arm joints per goal (their free joint, the PR2's
+  /// upper-arm roll, breaks ties when the executor resolves the arm's redundancy), and waits for
+  /// the trigger.
   /// `planned_joints`: a vector of 7-joint vectors (Vec<double, 7> or ChainConfig of size 7).
   /// @throws InvalidArgument unless 1 ≤ count ≤ kMaxGoals, every pose is finite and rigid, and
   ///         the planned joints (if any) are finite, 7 long, one vector per goal.
@@ -291,10 +300,10 @@ class DressingExecutor {
                  "DressingExecutor::start: ", planned_joints.size(), " planned joint vectors for ", n, " goals");
     for (std::size_t i = 0; i < planned_joints.size(); ++i) {
       TOORAD_CHECK(planned_joints[i].size() == 7, "DressingExecutor::start: planned joints of goal ", i, ": ",
-                   planned_joints[i].size(), " joints, the PR2's arm has 7");
+                   planned_joints[i].size(), " joints, the arm has 7");
       TOORAD_CHECK(planned_joints[i].allFinite(), "DressingExecutor::start: planned joints of goal ", i,
                    " are not finite");
-      planned_roll_[i] = planned_joints[i][2];
+      planned_roll_[i] = planned_joints[i][arm_->free_joint() - 1];
     }
     has_plan_ = !planned_joints.empty();
     for (std::size_t i = 0; i < n; ++i) {
@@ -302,7 +311,7 @@ class DressingExecutor {
       TOORAD_CHECK(X.matrix().allFinite(), "DressingExecutor::start: goal ", i, " is not finite");
       TOORAD_CHECK((X.linear().transpose() * X.linear() - Mat<double, 3, 3>::Identity()).norm() < 1e-6,
                    "DressingExecutor::start: goal ", i, " has no rotation matrix");
-      goals_[i] = X;
+      goals_[i] = X * X_GC_;  // the servo's frame (see control_pose)
     }
     goal_count_ = static_cast<int>(n);
     goal_ = 0;
@@ -424,7 +433,7 @@ class DressingExecutor {
     }
     capacitive_lost_ticks_ = 0;
     const Vec<double, 8>& q = state.position;
-    const Iso3<double> X_BG = pr2_tool_pose(robot_, q);
+    const Iso3<double> X_BG = control_pose(q);
     const Mat<double, 3, 3> R_BG = X_BG.linear();
     if (phase_ == ExecutorPhase::Reconfiguring) return reconfigure(state, X_BG, command, tick);
     Vec<double, 3> e;
@@ -510,8 +519,7 @@ class DressingExecutor {
       ik_solution_goal_ = goal_;
       Iso3<double> X = goal;
       X.translation() += shift_B;
-      solutions_.clear();
-      pr2_arm_ik(robot_, X, q[0], options_.ik_free_step, solutions_);
+      arm_->ik_all(X * X_CG_, q, solutions_);
       double best_step = std::numeric_limits<double>::infinity();
       Vec<double, 7> nearest;
       nearest_solution(q, best_step, nearest);
@@ -547,8 +555,7 @@ class DressingExecutor {
     for (int l = 0; l < layers; ++l) {
       Iso3<double> X = goals_[static_cast<std::size_t>(goal_ + l)];
       X.translation() += shift_B;
-      solutions_.clear();
-      pr2_arm_ik(robot_, X, q[0], options_.ik_free_step, solutions_);
+      arm_->ik_all(X * X_CG_, q, solutions_);
       const int n = solutions_.size();
       const int stride = (n + kReplanNodes - 1) / kReplanNodes;  // ≥ 1 when n > 0
       int kept = 0;
@@ -572,9 +579,10 @@ class DressingExecutor {
         replan_ws_);
     if (path.depth == 0) return 0;
     first = node(0, replan_ws_.path()[0]);
-    double roll = first[2];
+    const int free = arm_->free_joint() - 1;
+    double roll = first[free];
     for (int l = 0; l < path.depth; ++l) {
-      roll = node(l, replan_ws_.path()[static_cast<std::size_t>(l)])[2];
+      roll = node(l, replan_ws_.path()[static_cast<std::size_t>(l)])[free];
       planned_roll_[static_cast<std::size_t>(goal_ + l)] = roll;
     }
     // Started without planned joints: the goals past the path keep its last roll, not stale ones.
@@ -599,8 +607,9 @@ class DressingExecutor {
     }
     const Vec<double, 7> q_next = q.tail<7>() + dq;
     const double scale = command_joints(q_next, q, command);
-    const Vec<double, 8> q_step = pr2_full_config(q[0], Vec<double, 7>(q.tail<7>() + dq / scale));
-    tick.step_G = X_BG.linear().transpose() * (pr2_tool_pose(robot_, q_step).translation() - X_BG.translation());
+    Vec<double, 8> q_step;
+    q_step << q[0], Vec<double, 7>(q.tail<7>() + dq / scale);
+    tick.step_G = X_BG.linear().transpose() * (control_pose(q_step).translation() - X_BG.translation());
     last_step_G_ = tick.step_G;
     return finish(tick);
   }
@@ -631,7 +640,7 @@ class DressingExecutor {
     }
     retreat_force_min_ = std::min(retreat_force_min_, force);
     const Vec<double, 8>& q = state.position;
-    const Iso3<double> X_BG = pr2_tool_pose(robot_, q);
+    const Iso3<double> X_BG = control_pose(q);
     const double length = std::min(options_.retreat_speed_m_s / options_.rate_hz, retreat_left_m_);
     Iso3<double> X_target = X_BG;
     X_target.translation() += X_BG.linear() * (length * retreat_dir_G_);
@@ -673,10 +682,14 @@ class DressingExecutor {
     const Vec<double, 7> v = arm_change(q_next, q) * options_.rate_hz;
     double scale = 1;
     for (int i = 0; i < 7; ++i)
-      scale = std::max(scale, std::abs(v[i]) / std::min(options_.joint_speed_limit, robot_.velocity_limit()[i + 1]));
+      scale = std::max(scale, std::abs(v[i]) / std::min(options_.joint_speed_limit, arm_->velocity_limit()[i + 1]));
     command.arm_velocity = v / scale;
     return scale;
   }
+
+  /// The servo's frame C in B at q: the tool link G turned so that its z is the sleeve tool
+  /// frame's (RobotArm::R_GC; the PR2's G itself). Goals, steps and errors are C's.
+  Iso3<double> control_pose(const Vec<double, 8>& q) const noexcept { return arm_->tool_pose(q) * X_GC_; }
 
   void clear_counters() noexcept {
     e_prev_.setZero();
@@ -698,7 +711,7 @@ class DressingExecutor {
   Vec<double, 7> arm_change(const Vec<double, 7>& solution, const Vec<double, 8>& q) const noexcept {
     Vec<double, 7> dq = solution - q.tail<7>();
     for (int i = 0; i < 7; ++i)
-      if (robot_.continuous()[static_cast<std::size_t>(i + 1)]) dq[i] = std::remainder(dq[i], 2 * kPi);
+      if (arm_->continuous()[static_cast<std::size_t>(i + 1)]) dq[i] = std::remainder(dq[i], 2 * kPi);
     return dq;
   }
 
@@ -711,8 +724,8 @@ class DressingExecutor {
   double limit_margin(const Vec<double, 7>& solution) const noexcept {
     double margin = 1;
     for (int i = 0; i < 7; ++i) {
-      if (robot_.continuous()[static_cast<std::size_t>(i + 1)]) continue;
-      const double lo = robot_.lower()[i + 1], hi = robot_.upper()[i + 1];
+      if (arm_->continuous()[static_cast<std::size_t>(i + 1)]) continue;
+      const double lo = arm_->lower()[i + 1], hi = arm_->upper()[i + 1];
       margin = std::min(margin, std::min(solution[i] - lo, hi - solution[i]) / (hi - lo));
     }
     return margin;
@@ -736,20 +749,20 @@ class DressingExecutor {
   /// (ties to the plan's roll). Else the nearest solution with the roll moved up to ±0.2 rad, else
   /// the nearest over the whole roll sweep.
   bool choose_ik(const Iso3<double>& X_BT, const Vec<double, 8>& q, Vec<double, 7>& best) noexcept {
-    const double torso = q[0], roll = q[3];
-    const double roll_range = robot_.upper()[3] - robot_.lower()[3];
+    const int f = arm_->free_joint();
+    const double roll = q[f];
+    const double roll_range =
+        arm_->continuous()[static_cast<std::size_t>(f)] ? 2 * kPi : arm_->upper()[f] - arm_->lower()[f];
+    const Iso3<double> X_BT_G = X_BT * X_CG_;
     const double planned = has_plan_ ? planned_roll_[static_cast<std::size_t>(goal_)] : roll;
     const double turn = options_.joint_speed_limit / options_.rate_hz;
-    auto solve_at = [&](double r) {
-      solutions_.clear();
-      if (r >= robot_.lower()[3] && r <= robot_.upper()[3]) pr2_arm_ik_at(robot_, X_BT, torso, r, solutions_);
-    };
+    auto solve_at = [&](double r) { arm_->ik_at(X_BT_G, q, r, solutions_); };
     double best_score = -std::numeric_limits<double>::infinity();
     auto consider_best_margin = [&]() {
       for (int k = 0; k < solutions_.size(); ++k) {
         if (!(joint_step(solutions_[k], q) <= options_.max_joint_step)) continue;
         const double score = std::min(limit_margin(solutions_[k]), kComfortMargin) -
-                             kPlanRollWeight * std::abs(solutions_[k][2] - planned) / roll_range;
+                             kPlanRollWeight * std::abs(solutions_[k][f - 1] - planned) / roll_range;
         if (score > best_score) {
           best_score = score;
           best = solutions_[k];
@@ -774,8 +787,7 @@ class DressingExecutor {
       consider_nearest();
     }
     if (!(best_step <= options_.max_joint_step)) {
-      solutions_.clear();
-      pr2_arm_ik(robot_, X_BT, torso, options_.ik_free_step, solutions_);
+      arm_->ik_all(X_BT_G, q, solutions_);
       consider_nearest();
     }
     return best_step <= options_.max_joint_step;
@@ -788,7 +800,9 @@ class DressingExecutor {
   static constexpr double kPlanRollWeight = 1;      ///< per roll range of distance from the plan's roll
   static constexpr double kReconfiguredRad = 1e-3;  ///< a reconfiguration ends this close to its target [rad]
 
-  Pr2Model<double> robot_;
+  std::unique_ptr<RobotArm> arm_;
+  Iso3<double> X_GC_ = Iso3<double>::Identity();  ///< the servo's frame C in G (a rotation: RobotArm::R_GC)
+  Iso3<double> X_CG_ = Iso3<double>::Identity();
   ExecutorOptions options_;
   std::array<Iso3<double>, kMaxGoals> goals_{};
   std::array<double, kMaxGoals> planned_roll_{};
@@ -807,7 +821,7 @@ class DressingExecutor {
   int retreat_ticks_left_ = 0;
   std::uint64_t last_sequence_ = 0;
   Time last_ft_stamp_, last_capacitive_stamp_;
-  Pr2IkSolutions<double> solutions_;
+  ArmSolutions solutions_;
   std::array<bool, 7> arm_continuous_{};
   // Recovery (see the file comment).
   std::array<ExecutorRecovery, 2 * kMaxGoals> recoveries_{};

@@ -1,10 +1,10 @@
 #pragma once
 /// @file
-/// From a plan to runs on the mock PR2: the goals in base_footprint, the mock's scenario (the
-/// plan's base, spine, first joint vector and arm configuration, the person's motion and the
+/// From a plan to runs on the mock robot: the goals in the robot's base frame, the mock's scenario
+/// (the plan's base, lift, first joint vector and arm configuration, the person's motion and the
 /// faults), execute_subtask() that runs one subtask, and execute_plan() that runs them all and
 /// sums them up in an ExecutionResult — with the sleeve's verdict per subtask and the arms it
-/// dressed when the mock simulates the cloth in the loop (MockPr2Options::sleeve).
+/// dressed when the mock simulates the cloth in the loop (MockRobotOptions::sleeve).
 
 #include <algorithm>
 #include <cmath>
@@ -12,13 +12,14 @@
 #include <limits>
 #include <optional>
 #include <set>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "toorad/control/dressing_run.hpp"
 #include "toorad/control/executor.hpp"
 #include "toorad/control/hardware_component.hpp"
-#include "toorad/control/mock_pr2.hpp"
+#include "toorad/control/mock_robot.hpp"
 #include "toorad/core/check.hpp"
 #include "toorad/core/random.hpp"
 #include "toorad/dressing/executable_plan.hpp"
@@ -26,10 +27,11 @@
 
 namespace toorad {
 
-/// The subtask's gripper goals X_BG in base_footprint, for the base the plan parks.
+/// The subtask's tool-link goals X_BG in the base frame of `robot` (the PR2's base_footprint),
+/// for the base the plan parks.
 /// Allocation: the vector. Complexity: O(goals).
-inline std::vector<Iso3<double>> gripper_goals_in_base(const ExecutableSubtask& s) {
-  const Iso3<double> X_BW = base_footprint_pose(s.robot).inverse();
+inline std::vector<Iso3<double>> gripper_goals_in_base(const ExecutableSubtask& s, const RobotArm& robot) {
+  const Iso3<double> X_BW = robot.base_pose(s.robot).inverse();
   std::vector<Iso3<double>> goals;
   goals.reserve(s.gripper_W.size());
   for (const Iso3<double>& X_WG : s.gripper_W) goals.push_back(X_BW * X_WG);
@@ -52,14 +54,14 @@ inline std::uint64_t subtask_stream_seed(std::uint64_t seed, int index, std::uin
 }  // namespace detail
 
 /// The mock's scenario for subtask `index` of a plan.
-/// @throws InvalidArgument if the plan has no joint vector for the first goal, or it is not the PR2
-///         arm's 7.
+/// @throws InvalidArgument if the plan has no joint vector for the first goal, or it has not the
+///         arm's 7 joints.
 inline MockScenario mock_scenario(const ExecutableSubtask& s, int index, const ExecutionOptions& settings) {
   TOORAD_CHECK(!s.joint_path.empty(), "subtask ", to_string(s.subtask), ": the plan has no joint path to start from");
   MockScenario scenario;
   scenario.robot = s.robot;
   TOORAD_CHECK(s.joint_path.front().size() == 7, "subtask ", to_string(s.subtask), ": a joint vector of ",
-               s.joint_path.front().size(), " joints; the PR2's arm has 7");
+               s.joint_path.front().size(), " joints; the executor drives 7");
   scenario.arm = s.joint_path.front();
   scenario.side = s.subtask.side;
   scenario.a = s.a;
@@ -74,12 +76,12 @@ inline MockScenario mock_scenario(const ExecutableSubtask& s, int index, const E
 /// Runs subtask `index` of a plan on `mock` with `executor` (see run_subtask). With a sleeve in
 /// the loop the run watches at least the sleeve trials' hold time after the end (the tool still, the
 /// cloth settling) before the verdict, as a trial does.
-/// @throws InvalidArgument from mock_scenario, MockPr2::set_scenario, DressingExecutor::start or
+/// @throws InvalidArgument from mock_scenario, MockRobot::set_scenario, DressingExecutor::start or
 ///         run_subtask.
-inline SubtaskResult execute_subtask(MockPr2& mock, DressingExecutor& executor, const ExecutableSubtask& s, int index,
+inline SubtaskResult execute_subtask(MockRobot& mock, DressingExecutor& executor, const ExecutableSubtask& s, int index,
                                      const ExecutionOptions& settings, std::vector<TickRecord>* trace = nullptr) {
   mock.set_scenario(mock_scenario(s, index, settings));
-  executor.start(gripper_goals_in_base(s), s.joint_path);
+  executor.start(gripper_goals_in_base(s, mock.robot()), s.joint_path);
   RunOptions run = settings.run;
   run.seed = detail::subtask_stream_seed(settings.seed, index, 101);
   run.clock_faults = settings.faults;
@@ -149,13 +151,21 @@ inline ExecutionResult summarize_execution(std::vector<ExecutedSubtask> subtasks
 /// Executes every subtask of `plan` in order on `mock` with `executor` (execute_subtask with the
 /// subtask's index), each to its end whatever the previous one did, as the person would be
 /// dressed arm after arm. `traces`, if given, gets one trace per subtask.
-/// @throws InvalidArgument if the plan is not feasible or has no subtasks, or from
+/// @throws InvalidArgument if the plan is not feasible or has no subtasks, if it was made for
+///         another robot than the mock's or the executor's (name and arm joints), or from
 ///         execute_subtask.
-inline ExecutionResult execute_plan(const ExecutablePlan& plan, MockPr2& mock, DressingExecutor& executor,
+inline ExecutionResult execute_plan(const ExecutablePlan& plan, MockRobot& mock, DressingExecutor& executor,
                                     const ExecutionOptions& settings,
                                     std::vector<std::vector<TickRecord>>* traces = nullptr) {
   TOORAD_CHECK(plan.feasible && !plan.subtasks.empty(), "execute_plan: the plan (", plan.profile,
                ") holds no feasible plan: nothing to execute");
+  for (const RobotArm* arm : {&mock.robot(), &executor.arm()}) {
+    std::vector<std::string> joints;
+    for (int j = 1; j < RobotArm::kJoints; ++j) joints.push_back(arm->joint_name(j));
+    TOORAD_CHECK(plan.robot.name == arm->name() && plan.robot.joints == joints, "execute_plan: the plan (",
+                 plan.profile, ") is robot '", plan.robot.name, "''s, the ",
+                 arm == &mock.robot() ? "mock's" : "executor's", " robot is '", arm->name(), "'");
+  }
   if (traces) traces->assign(plan.subtasks.size(), {});
   std::vector<ExecutedSubtask> runs;
   for (std::size_t i = 0; i < plan.subtasks.size(); ++i) {

@@ -51,6 +51,9 @@ struct ExecutablePlan {
   std::string profile, profile_hash, budget;
   std::uint64_t seed = 0;
   PlanRobot robot;
+  /// The arms the robot was to dress (toorad_plan --dress); empty: the profile's (a plan without
+  /// the record).
+  std::vector<Side> dress;
   bool feasible = false;
   std::vector<Subtask> sequence;
   std::vector<ExecutableSubtask> subtasks;

@@ -27,34 +27,13 @@
 #include "toorad/dressing/chain_robot_search.hpp"
 #include "toorad/dressing/dressing_scene.hpp"
 #include "toorad/dressing/robot_search.hpp"
+#include "toorad/dressing/subtask_evaluation.hpp"
 #include "toorad/dressing/trajectory_policy.hpp"
 #include "toorad/geometry/fcl_shapes.hpp"
 #include "toorad/robot/chain_robot.hpp"
 #include "toorad/robot/pr2_model.hpp"
 
 namespace toorad {
-
-/// The objective's weights on the person's costs and the robot's score (defaults: the paper's).
-template <class Scalar>
-struct ObjectiveWeights {
-  Scalar zeta = Scalar(0.5);  ///< on C_t, the shoulder torque
-  Scalar eta = Scalar(5);     ///< on C_s, the stretch excess [1/m]
-  Scalar gamma = Scalar(1);   ///< on R_r
-};
-
-/// One evaluation of the objective, with everything that decided it.
-template <class Scalar>
-struct SubtaskEvaluation {
-  ArmAngles<Scalar> a = ArmAngles<Scalar>();
-  ArmFeasibility<Scalar> human;     ///< the person's checks and costs (C_t, C_s)
-  RobotSearchResult<Scalar> robot;  ///< the robot search (only when the person's checks passed)
-  bool robot_searched = false;
-  /// F (−∞ when the person's checks failed).
-  Scalar objective = -std::numeric_limits<Scalar>::infinity();
-  Scalar cost = std::numeric_limits<Scalar>::infinity();  ///< J, what the mid level minimizes
-  /// The person can hold a and the robot reaches every goal.
-  bool complete() const noexcept { return human.feasible && robot_searched && robot.score.complete; }
-};
 
 /// The penalty of a failed person's check (see the file comment).
 template <class Scalar>

@@ -47,6 +47,9 @@
 #include "toorad/dressing/chain_robot_search.hpp"
 #include "toorad/dressing/dressing_scene.hpp"
 #include "toorad/dressing/objective.hpp"
+#include "toorad/dressing/plan.hpp"
+#include "toorad/dressing/planner_options.hpp"
+#include "toorad/dressing/planner_problem.hpp"
 #include "toorad/dressing/robot_search.hpp"
 #include "toorad/dressing/sleeve_maps.hpp"
 #include "toorad/dressing/trajectory_policy.hpp"
@@ -58,138 +61,6 @@
 #include "toorad/robot/robot_chain.hpp"
 
 namespace toorad {
-
-/// Every number the planner's levels use. `paper()` is the paper's budget exactly; `fast()` a small
-/// one for tests and quick looks. Any field may be overridden.
-struct PlannerOptions {
-  std::string name = "paper";
-  double grid_step = 2.5 * kPi / 180;  ///< [rad]
-  /// The most grid points one arm's range-of-motion box may give: 10× the paper's 4.79 M of the
-  /// default box at 2.5° (~30 s of checks per subtask per core). A wider box (a profile's ±360°
-  /// ranges: 442 M points at 2.5°) is refused before any work, naming the box and the step.
-  std::int64_t max_grid_points = 50'000'000;
-  SeedOptions seeds;  ///< K = 3
-  int arm_population = 20;
-  int arm_iterations = 50;            ///< per seed
-  double arm_sigma = 10 * kPi / 180;  ///< per joint [rad]
-  double arm_c_mean = 0.5;
-  std::uint64_t arm_seed = 1234;
-  SearchStopping<double> arm_stopping;  ///< the arm level's CMA-ES stopping rules
-  RobotSearchOptions<double> search;    ///< the low level (8 goals)
-  GoalSampling sampling = GoalSampling::optimizing();
-  RobotSearchOptions<double> refinement = refinement_search();  ///< seeds replaced by the best c_r
-  GoalSampling refinement_sampling = GoalSampling::refinement();
-
-  static RobotSearchOptions<double> refinement_search() {
-    RobotSearchOptions<double> o;
-    o.iterations = 80;
-    o.sigma = Vec<double, 4>(0.05, 0.05, 5 * kPi / 180, 0.01);
-    return o;
-  }
-  /// The paper's numbers (docs/dressing.md).
-  static PlannerOptions paper() { return PlannerOptions{}; }
-  /// A quick budget: 5° grid, 6 × 5 arm candidates per seed, 8 × 6 robot candidates per seed, a
-  /// 20-iteration refinement.
-  static PlannerOptions fast() {
-    PlannerOptions b;
-    b.name = "fast";
-    b.grid_step = 5 * kPi / 180;
-    b.arm_population = 6;
-    b.arm_iterations = 5;
-    b.search.population = 8;
-    b.search.iterations = 6;
-    b.refinement.population = 10;
-    b.refinement.iterations = 20;
-    return b;
-  }
-};
-
-/// @throws InvalidArgument naming the field.
-inline void validate_planner_options(const PlannerOptions& b) {
-  TOORAD_CHECK(std::isfinite(b.grid_step) && b.grid_step >= 0.1 * kPi / 180, "PlannerOptions.grid_step = ", b.grid_step,
-               ": must be finite and >= 0.1 degrees");
-  TOORAD_CHECK(b.max_grid_points >= 1, "PlannerOptions.max_grid_points = ", b.max_grid_points, ": must be >= 1");
-  TOORAD_CHECK(b.seeds.k >= 1, "PlannerOptions.seeds.k = ", b.seeds.k, ": must be >= 1");
-  TOORAD_CHECK(b.arm_population >= 2 && b.arm_population <= 1000, "PlannerOptions.arm_population = ", b.arm_population,
-               ": must be in [2, 1000]");
-  TOORAD_CHECK(b.arm_iterations >= 1 && b.arm_iterations <= 100000,
-               "PlannerOptions.arm_iterations = ", b.arm_iterations, ": must be in [1, 100000]");
-  TOORAD_CHECK(std::isfinite(b.arm_sigma) && b.arm_sigma > 0, "PlannerOptions.arm_sigma = ", b.arm_sigma,
-               ": must be finite and > 0");
-  TOORAD_CHECK(std::isfinite(b.arm_c_mean) && b.arm_c_mean > 0 && b.arm_c_mean <= 1,
-               "PlannerOptions.arm_c_mean = ", b.arm_c_mean, ": must be in (0, 1]");
-  validate_search_stopping(b.arm_stopping, "PlannerOptions.arm_stopping");
-  validate_robot_search(b.search);
-  validate_robot_search(b.refinement);
-  validate_goal_sampling(b.sampling);
-  validate_goal_sampling(b.refinement_sampling);
-}
-
-/// The person and the world the planner plans for.
-struct PlannerProblem {
-  HumanModel<double> human;
-  RangeOfMotion<double> left_rom, right_rom;
-  std::optional<Wheelchair<double>> wheelchair;
-  std::vector<Side> dress = {Side::Left, Side::Right};  ///< arms the robot dresses
-  std::vector<std::vector<Subtask>> sequences;          ///< candidate sequences
-  SleeveMaps sleeve_maps;                               ///< per subtask kind; a kind without a map skips the map check
-  Pr2Model<double> robot;                               ///< the built-in PR2, unless chain_robot is set
-  /// Any other robot (a robot file's, urdf/robot_file.hpp): the robot level then searches what
-  /// its mount leaves free with the generic score (chain_robot_search.hpp).
-  std::shared_ptr<const ChainRobot> chain_robot;
-  ArmFeasibilityOptions<double> checks;
-  ObjectiveWeights<double> weights;
-  double psi = 0.1;  ///< per-subtask cost of a sequence
-
-  const RangeOfMotion<double>& rom(Side side) const noexcept { return side == Side::Left ? left_rom : right_rom; }
-};
-
-/// The plan of one subtask.
-struct SubtaskPlan {
-  Subtask subtask;
-  std::optional<Vec<double, 3>> stretch_anchor;  ///< the dressed shoulder's top, if any
-  bool complete = false;                         ///< feasible and every refined goal reached
-  std::string reason;                            ///< why not, when not complete
-  // Grid and seeds.
-  std::int64_t grid_points = 0;
-  int grid_feasible = 0;
-  std::array<std::int64_t, kArmCheckCount> grid_rejected{};
-  std::vector<ArmAngles<double>> seeds;
-  // Mid level: the best evaluation (8-goal objective).
-  SubtaskEvaluation<double> best;
-  std::int64_t arm_evaluations = 0;
-  std::int64_t robot_evaluations = 0;
-  // Refinement (20 goals) at best.a.
-  RobotSearchResult<double> refined;
-  double objective = -std::numeric_limits<double>::infinity();  ///< F with the refined R_r
-  std::vector<Iso3<double>> tool_goals;                         ///< the refined goals of the sleeve's tool frame, in W
-  std::vector<RobotGoal<double>> gripper_goals;  ///< …of the robot's tool link (the PR2's r_gripper_tool_frame), in W
-  /// The arm's joints [rad] at each reached goal (the PR2's 7 right-arm joints; a ChainRobot's
-  /// arm joints, after its lift).
-  std::vector<ChainConfig<double>> joint_path;
-  std::vector<double> path_values;  ///< JLWKI at each reached goal
-  double seconds_grid = 0, seconds_optimize = 0, seconds_refine = 0;
-};
-
-/// One candidate sequence and its score.
-struct SequencePlan {
-  std::vector<Subtask> subtasks;
-  std::vector<int> plans;  ///< index into Plan::subtasks, per subtask
-  bool feasible = false;
-  double score = -std::numeric_limits<double>::infinity();  ///< −ψ·N + mean F
-  std::string reason;
-};
-
-/// The planner's answer.
-struct Plan {
-  std::string budget;
-  std::uint64_t seed = 0;
-  std::vector<SubtaskPlan> subtasks;    ///< every distinct subtask planned
-  std::vector<SequencePlan> sequences;  ///< every candidate, in the problem's order
-  int best = -1;                        ///< the chosen sequence (−1: none feasible)
-  double seconds = 0;
-  bool feasible() const noexcept { return best >= 0; }
-};
 
 namespace detail {
 inline double seconds_since(std::chrono::steady_clock::time_point t0) {

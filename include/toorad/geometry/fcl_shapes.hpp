@@ -17,6 +17,7 @@
 #include <Eigen/Geometry>
 
 #include "toorad/core/types.hpp"
+#include "toorad/geometry/axis_frame.hpp"
 #include "toorad/geometry/collision_world.hpp"
 
 namespace toorad {
@@ -30,8 +31,7 @@ inline Iso3<double> fcl_shape_pose(const CollisionShape<double>& shape) noexcept
       const TaperedCapsule<double>& c = shape.capsule;
       const Vec<double, 3> axis = c.p1 - c.p0;
       X.translation() = 0.5 * (c.p0 + c.p1);
-      if (axis.norm() > 0)
-        X.linear() = Eigen::Quaterniond::FromTwoVectors(Vec<double, 3>::UnitZ(), axis).toRotationMatrix();
+      X.linear() = rotation_z_to(axis);
       break;
     }
     case CollisionShape<double>::Kind::Box:
@@ -39,7 +39,7 @@ inline Iso3<double> fcl_shape_pose(const CollisionShape<double>& shape) noexcept
       break;
     case CollisionShape<double>::Kind::Cylinder:
       X.translation() = shape.cylinder.center;
-      X.linear() = Eigen::Quaterniond::FromTwoVectors(Vec<double, 3>::UnitZ(), shape.cylinder.axis).toRotationMatrix();
+      X.linear() = rotation_z_to(shape.cylinder.axis);
       break;
   }
   return X;

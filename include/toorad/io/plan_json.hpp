@@ -4,7 +4,7 @@
 /// (JSON Schema: examples/data/schema/plan.schema.json):
 /// ```
 /// { "toorad_plan": 1, "toorad_version": "0.1.0", "profile": "50th-percentile", "profile_hash": "…",
-///   "budget": "fast", "seed": 1234,
+///   "budget": "fast", "seed": 1234, "dress": ["left", "right"],
 ///   "robot": {"name": "pr2", "file_hash": null | "…", "mount": {"type", "height_m" | "pose"},
 ///             "joints": ["r_shoulder_pan_joint", …]},
 ///   "feasible": true, "reason": "",
@@ -43,7 +43,7 @@
 #include "toorad/core/constants.hpp"
 #include "toorad/core/version.hpp"
 #include "toorad/dressing/executable_plan.hpp"
-#include "toorad/dressing/planner.hpp"
+#include "toorad/dressing/plan.hpp"
 #include "toorad/io/json_reader.hpp"
 #include "toorad/io/profile_json.hpp"
 #include "toorad/robot/robot_base_pose.hpp"
@@ -71,9 +71,10 @@ inline nlohmann::ordered_json sequence_json(const std::vector<Subtask>& s) {
 
 /// What plan.json records besides the plan itself.
 struct PlanFileInfo {
-  std::string profile;       ///< profile name
-  std::string profile_hash;  ///< profile_hash() of it
-  PlanRobot robot;           ///< the robot planned for (default: the built-in PR2)
+  std::string profile;                                  ///< profile name
+  std::string profile_hash;                             ///< profile_hash() of it
+  PlanRobot robot;                                      ///< the robot planned for (default: the built-in PR2)
+  std::vector<Side> dress = {Side::Left, Side::Right};  ///< the arms the robot was to dress (PlannerProblem::dress)
 };
 
 namespace detail {
@@ -97,6 +98,9 @@ inline nlohmann::ordered_json write_plan(const Plan& plan, const PlanFileInfo& i
   j["profile_hash"] = info.profile_hash;
   j["budget"] = plan.budget;
   j["seed"] = plan.seed;
+  ordered_json dress = ordered_json::array();
+  for (Side side : info.dress) dress.push_back(to_string(side));
+  j["dress"] = dress;
   j["robot"] =
       ordered_json{{"name", info.robot.name},
                    {"file_hash", info.robot.builtin_pr2() ? ordered_json(nullptr) : ordered_json(info.robot.file_hash)},
@@ -210,14 +214,15 @@ inline PlanRobot read_plan_robot(const JsonReader& r) {
 inline ExecutablePlan parse_plan(const std::string& text, const std::string& document = "plan") {
   const nlohmann::json json = detail::parse_json_text(text, document);
   const detail::JsonReader root(json, document);
-  root.expect_object({"toorad_plan", "toorad_version", "profile", "profile_hash", "budget", "seed", "robot", "feasible",
-                      "reason", "sequence", "objective", "candidates", "subtasks", "seconds"});
+  root.expect_object({"toorad_plan", "toorad_version", "profile", "profile_hash", "budget", "seed", "dress", "robot",
+                      "feasible", "reason", "sequence", "objective", "candidates", "subtasks", "seconds"});
   if (root.at("toorad_plan").number() != 1) root.at("toorad_plan").fail("only format 1 is known");
   ExecutablePlan f;
   f.profile = root.at("profile").string();
   f.profile_hash = root.at("profile_hash").string();
   f.budget = root.at("budget").string();
   f.seed = root.at("seed").unsigned_integer();
+  if (root.has("dress")) f.dress = detail::read_arms(root.at("dress"));
   if (root.has("robot")) f.robot = detail::read_plan_robot(root.at("robot"));
   f.feasible = root.at("feasible").boolean();
   const detail::JsonReader seq = root.at("sequence");

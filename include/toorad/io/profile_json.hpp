@@ -131,6 +131,19 @@ inline Side read_side(const JsonReader& r) {
   return *side;
 }
 
+/// A list of one or two distinct arms (["left", "right"]), for every file that names the arms to dress.
+inline std::vector<Side> read_arms(const JsonReader& r) {
+  const std::size_t n = r.array(1, 2);
+  std::vector<Side> arms;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Side side = read_side(r.element(k));
+    if (std::find(arms.begin(), arms.end(), side) != arms.end())
+      r.element(k).fail(std::string("lists the ") + to_string(side) + " arm twice");
+    arms.push_back(side);
+  }
+  return arms;
+}
+
 /// A subtask's name ("left_all", …), for every file that names one (profiles and plans).
 inline Subtask read_subtask(const JsonReader& r) {
   const std::string s = r.string(32);
@@ -168,17 +181,7 @@ inline Profile read_profile(const nlohmann::json& json, const std::string& docum
     if (arms.has("left")) detail::read_arm(arms.at("left"), p.body.left, p.left_rom);
     if (arms.has("right")) detail::read_arm(arms.at("right"), p.body.right, p.right_rom);
   }
-  if (root.has("dress")) {
-    const JsonReader dress = root.at("dress");
-    const std::size_t n = dress.array(1, 2);
-    p.dress.clear();
-    for (std::size_t k = 0; k < n; ++k) {
-      const Side side = detail::read_side(dress.element(k));
-      if (std::find(p.dress.begin(), p.dress.end(), side) != p.dress.end())
-        dress.element(k).fail(std::string("lists the ") + to_string(side) + " arm twice");
-      p.dress.push_back(side);
-    }
-  }
+  if (root.has("dress")) p.dress = detail::read_arms(root.at("dress"));
   if (root.has("subtask_sequences")) {
     const JsonReader list = root.at("subtask_sequences");
     const std::size_t n = list.array(1, 16);

@@ -380,6 +380,36 @@ inline int solve_chain_ik(const ChainIk& ik, ChainIkData& data, const Iso3<doubl
   return data.count;
 }
 
+/// The solution near q_start with a 7-joint arm's free joint held at `free_value` (a 6-joint arm:
+/// all six joints solved, free_value unused): damped Newton steps of the six other joints from
+/// q_start's values. For a controller that resolves the redundancy itself, value by value, and
+/// stays on the branch it is on; solve_chain_ik gives every branch.
+/// @return 1 with the solution in data[0], or 0 (also for a free value outside its limits, with
+///         data.status InvalidInput, as for a bad pose or reference).
+/// Allocation: none. Complexity: ≤ max_iterations Newton steps.
+inline int solve_chain_ik_at(const ChainIk& ik, ChainIkData& data, const Iso3<double>& X_BT,
+                             const ChainConfig<double>& q_start, double free_value) noexcept {
+  data.count = 0;
+  data.iterations = 0;
+  data.status = ChainIkStatus::Ok;
+  const int free = ik.free_joint();
+  if (!detail::chain_ik_input_ok(ik, X_BT, q_start) ||
+      (free >= 0 && !(free_value >= ik.limits().lower[free] && free_value <= ik.limits().upper[free]))) {
+    data.status = ChainIkStatus::InvalidInput;
+    return 0;
+  }
+  ChainConfig<double> q = q_start;
+  bool converged = false;
+  if (free >= 0) {
+    q[free] = ik.chain().description(free).continuous ? detail::wrapped_pi(free_value) : free_value;
+    converged = detail::chain_ik_newton<6>(ik, data, X_BT, ik.solved_joints(), q);
+  } else {
+    converged = detail::chain_ik_newton<6>(ik, data, X_BT, ik.arm_joints(), q);
+  }
+  if (converged) detail::chain_ik_keep(ik, data, 0, q);
+  return data.count;
+}
+
 /// One solution within the limits for X_BT, near q_start: damped Newton steps of the whole arm
 /// (minimum-norm for a 7-joint arm, so the redundancy stays close to q_start) from q_start, then
 /// from the random starts until one converges. q_start holds the held joints' values (n entries).

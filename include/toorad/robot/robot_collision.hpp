@@ -33,6 +33,7 @@
 
 #include "toorad/core/check.hpp"
 #include "toorad/core/types.hpp"
+#include "toorad/geometry/axis_frame.hpp"
 #include "toorad/robot/robot_chain.hpp"
 
 namespace toorad {
@@ -78,8 +79,7 @@ inline RobotShape capsule_shape(std::string link, const Vec<double, 3>& p0, cons
   s.kind = RobotShape::Kind::Capsule;
   const Vec<double, 3> axis = p1 - p0;
   s.X_LS.translation() = 0.5 * (p0 + p1);
-  if (axis.norm() > 0)
-    s.X_LS.linear() = Eigen::Quaterniond::FromTwoVectors(Vec<double, 3>::UnitZ(), axis).toRotationMatrix();
+  s.X_LS.linear() = rotation_z_to(axis);
   s.size = Vec<double, 3>(radius, axis.norm(), 0);
   return s;
 }

@@ -10,7 +10,7 @@
 #include <toorad/control/fault_plan.hpp>
 #include <toorad/control/hardware_component.hpp>
 #include <toorad/control/hardware_interface.hpp>
-#include <toorad/control/mock_pr2.hpp>
+#include <toorad/control/mock_robot.hpp>
 #include <toorad/control/person_motion.hpp>
 #include <toorad/control/plan_execution.hpp>
 #include <toorad/core/constants.hpp>
@@ -39,7 +39,7 @@ MockScenario plan_scenario() {
 }
 
 struct Rig {
-  MockPr2 mock{control_problem().robot, control_problem().human, control_problem().wheelchair};
+  MockRobot mock{control_problem().robot, control_problem().human, control_problem().wheelchair};
   HardwareComponent hardware{mock};
   State state;
   std::int64_t t = 0;
@@ -63,7 +63,7 @@ struct Rig {
 }  // namespace
 
 TEST_CASE("control: the mock follows the ros2_control lifecycle of its hardware component", "[control]") {
-  MockPr2 mock(control_problem().robot, control_problem().human, control_problem().wheelchair);
+  MockRobot mock(control_problem().robot, control_problem().human, control_problem().wheelchair);
   HardwareComponent hardware(mock);
   State s;
   CHECK(hardware.state() == LifecycleState::Unconfigured);
@@ -118,7 +118,7 @@ TEST_CASE("control: a failed callback keeps the state and a failed error handler
 }
 
 TEST_CASE("control: a bad scenario names its field", "[control]") {
-  MockPr2 mock(control_problem().robot, control_problem().human, control_problem().wheelchair);
+  MockRobot mock(control_problem().robot, control_problem().human, control_problem().wheelchair);
   MockScenario s = plan_scenario();
   s.arm[3] = 0.5;  // elbow flex above its upper limit 0
   CHECK(invalid_argument_message([&] {
@@ -130,11 +130,11 @@ TEST_CASE("control: a bad scenario names its field", "[control]") {
   s = plan_scenario();
   s.present_duration_s = -1;
   CHECK(invalid_argument_message([&] { mock.set_scenario(s); }).find("present_duration_s = -1") != std::string::npos);
-  MockPr2Options c;
+  MockRobotOptions c;
   c.contact_stiffness = 0;
   CHECK(invalid_argument_message([&] {
-          MockPr2(control_problem().robot, control_problem().human, control_problem().wheelchair, c);
-        }).find("MockPr2Options.contact_stiffness = 0") != std::string::npos);
+          MockRobot(control_problem().robot, control_problem().human, control_problem().wheelchair, c);
+        }).find("MockRobotOptions.contact_stiffness = 0") != std::string::npos);
 }
 
 TEST_CASE("control: the mock arm integrates joint velocities under the URDF limits", "[control]") {
@@ -198,7 +198,7 @@ TEST_CASE("control: the tool pressed into the arm feels the contact spring", "[c
   REQUIRE(rig.state.ft.valid);
   CHECK(rig.state.ft.force.norm() == Approx(truth.force_n).margin(0.3));
   // The torque is the lever of the electrode about the gripper frame.
-  CHECK((rig.state.ft.torque - MockPr2Options{}.p_GS.cross(rig.state.ft.force)).norm() < 1e-12);
+  CHECK((rig.state.ft.torque - rig.mock.p_GS().cross(rig.state.ft.force)).norm() < 1e-12);
 }
 
 namespace {
@@ -212,7 +212,7 @@ MockScenario electrode_at(const Vec<double, 3>& p_W) {
   MockScenario s = mock_scenario(control_plan().subtasks[1], 1, settings);
   s.present_duration_s = 0;
   s.present_distance_m = 1;
-  const Vec<double, 3> p_GS = MockPr2Options{}.p_GS;
+  const Vec<double, 3> p_GS = Pr2Arm(robot).X_GT_right().translation();  // the electrode
   const Iso3<double> X_WB = base_footprint_pose(s.robot);
   const Iso3<double> X_WG = X_WB * pr2_tool_pose(robot, pr2_full_config(s.robot[3], s.arm));
   const Vec<double, 3> shift = p_W - X_WG * p_GS;
@@ -287,13 +287,13 @@ TEST_CASE("control: the sensors see the whole person and the wheelchair", "[cont
       REQUIRE(rig.state.capacitive.valid);
       CHECK(rig.state.capacitive.distance_m == Approx(gap).margin(0.003));
       // The contact spring pushes the tool out along the surface's normal once within its radius.
-      const double expected = 800 * std::max(0.0, MockPr2Options{}.tool_radius_m - gap);
+      const double expected = 800 * std::max(0.0, MockRobotOptions{}.tool_radius_m - gap);
       CHECK(truth.contact_force_n == Approx(expected).margin(1e-6));
       if (expected > 0) CHECK((truth.force_W - expected * target.normal).norm() < 1e-6);
     }
   }
   // Without a wheelchair the armrest is not there.
-  MockPr2 no_chair(control_problem().robot, human, std::nullopt);
+  MockRobot no_chair(control_problem().robot, human, std::nullopt);
   no_chair.set_scenario(electrode_at(targets[3].point + 0.012 * targets[3].normal));
   HardwareComponent hardware(no_chair);
   REQUIRE(hardware.configure() == CallbackReturn::Success);
@@ -317,7 +317,7 @@ TEST_CASE("control: the sleeve drags against the tool's motion", "[control]") {
   const Vec<double, 3> f = rig.mock.truth().force_W;
   CHECK(f.dot(step) < 0);
   CHECK(f.normalized().dot(-step.normalized()) == Approx(1).margin(1e-9));
-  const MockPr2Options config;
+  const MockRobotOptions config;
   CHECK(f.norm() <= config.drag_base_n + config.drag_per_metre_n * rig.mock.truth().path_travelled_m + 1e-12);
 }
 

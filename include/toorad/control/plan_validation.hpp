@@ -4,17 +4,19 @@
 /// robot moves: a plan is text that anyone can edit, and the executor's runtime stops (force,
 /// capacitive distance) are the last line of defence, not the first.
 ///
-/// validate_executable_plan() checks, for the profile the plan is executed for:
-///  - the plan is the built-in PR2's;
-///  - the sequence dresses each arm of the profile exactly once (subtask_sequence_error);
+/// validate_executable_plan() checks, for the profile and the robot the plan is executed for:
+///  - the plan is that robot's (its name and arm joints);
+///  - the sequence dresses each arm the plan was to dress exactly once (subtask_sequence_error; the
+///    plan's `dress`, arms of the profile's, or the profile's without the record);
 ///  - each subtask's arm angles lie within that arm's range of motion (check_range_of_motion,
 ///    every predicate of the profile);
-///  - the spine height and every joint of every joint vector lie within the PR2's hard limits
-///    (the continuous joints excepted);
+///  - the lift (the PR2's spine) and every joint of every joint vector lie within the robot's hard
+///    limits (RobotArm::hard_lower, hard_upper; the continuous joints excepted);
 ///  - forward kinematics of each joint vector from the recorded base pose reaches the recorded
-///    gripper goal (within a tolerance);
+///    tool-link goal (within a tolerance);
 ///  - each goal's sleeve-tool position lies on the trajectory policy's path for the subtask's arm,
-///    part and arm angles (the first and the last goal at the path's ends): a goal list that
+///    part and arm angles, through the robot's grasp (the first and the last goal at the path's
+///    ends): a goal list that
 ///    belongs to the other arm, another arm pose or another base does not pass.
 
 #include <algorithm>
@@ -22,18 +24,18 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "toorad/body/arm_kinematics.hpp"
 #include "toorad/body/human_model.hpp"
 #include "toorad/body/profile.hpp"
 #include "toorad/body/range_of_motion.hpp"
+#include "toorad/control/robot_arm.hpp"
 #include "toorad/core/check.hpp"
 #include "toorad/core/constants.hpp"
 #include "toorad/dressing/executable_plan.hpp"
 #include "toorad/dressing/trajectory_policy.hpp"
 #include "toorad/geometry/segment_distance.hpp"
-#include "toorad/robot/pr2_ik.hpp"
-#include "toorad/robot/pr2_model.hpp"
 #include "toorad/robot/robot_base_pose.hpp"
 
 namespace toorad {
@@ -74,23 +76,32 @@ inline std::string plan_number(double v) {
 /// @throws InvalidArgument "<document>: <JSON path of the field>: <what is wrong>", for the first
 ///         problem found in file order; or for invalid `options` or profile measurements.
 /// Allocation: O(goals). Complexity: O(subtasks · goals).
-inline void validate_executable_plan(const ExecutablePlan& plan, const Profile& profile, const Pr2Model<double>& robot,
+inline void validate_executable_plan(const ExecutablePlan& plan, const Profile& profile, const RobotArm& robot,
                                      const std::string& document = "plan", const PlanCheckOptions& options = {}) {
   using detail::plan_fail;
   using detail::plan_number;
   constexpr double kDegPerRad = 180 / kPi;
   validate_plan_check_options(options);
   if (!plan.feasible) plan_fail(document, "feasible", "is false: the plan holds nothing to execute");
-  if (!plan.robot.builtin_pr2())
+  std::vector<std::string> joints;
+  for (int j = 1; j < RobotArm::kJoints; ++j) joints.push_back(robot.joint_name(j));
+  if (plan.robot.name != robot.name())
     plan_fail(document, "robot.name",
-              "is '" + plan.robot.name + "': a plan for a robot file's robot, checked here against the built-in PR2");
-  const std::string order = subtask_sequence_error(plan.sequence, profile.dress);
+              "is '" + plan.robot.name + "': a plan for another robot than '" + robot.name() + "'");
+  if (plan.robot.joints != joints)
+    plan_fail(document, "robot.joints", "are not the arm joints of '" + robot.name() + "', in its order");
+  for (std::size_t k = 0; k < plan.dress.size(); ++k)
+    if (std::find(profile.dress.begin(), profile.dress.end(), plan.dress[k]) == profile.dress.end())
+      plan_fail(document, "dress[" + std::to_string(k) + "]",
+                std::string("is the ") + to_string(plan.dress[k]) + " arm, which profile '" + profile.name +
+                    "' leaves to the person");
+  const std::string order = subtask_sequence_error(plan.sequence, plan.dress.empty() ? profile.dress : plan.dress);
   if (!order.empty()) plan_fail(document, "sequence", order + " (profile '" + profile.name + "')");
   TOORAD_CHECK(plan.subtasks.size() == plan.sequence.size(), document, ": subtasks: ", plan.subtasks.size(),
                " entries for a sequence of ", plan.sequence.size());
   const HumanModel<double> human(profile.body);
-  const auto& lower = robot.lower(Pr2LimitSet::Hard);
-  const auto& upper = robot.upper(Pr2LimitSet::Hard);
+  const RobotArm::Joints& lower = robot.hard_lower();
+  const RobotArm::Joints& upper = robot.hard_upper();
   for (std::size_t i = 0; i < plan.subtasks.size(); ++i) {
     const ExecutableSubtask& s = plan.subtasks[i];
     const std::string at = "subtasks[" + std::to_string(i) + "]";
@@ -108,11 +119,11 @@ inline void validate_executable_plan(const ExecutablePlan& plan, const Profile& 
                     plan_number(s.a[2] * kDegPerRad) + ", " + plan_number(s.a[3] * kDegPerRad) +
                     ") deg is outside the " + to_string(s.subtask.side) + " arm's range of motion (" +
                     to_string(rom.first_violated) + ", by " + plan_number(rom.violation * kDegPerRad) + " deg)");
-    // The robot: spine and joints within the hard limits.
-    if (!(s.robot.spine() >= lower[0] && s.robot.spine() <= upper[0]))
+    // The robot: the lift and the joints within the hard limits.
+    if (robot.has_lift() && !(s.robot.spine() >= lower[0] && s.robot.spine() <= upper[0]))
       plan_fail(document, at + ".robot.spine_m",
-                plan_number(s.robot.spine()) + " is outside the torso lift's range [" + plan_number(lower[0]) + ", " +
-                    plan_number(upper[0]) + "] m");
+                plan_number(s.robot.spine()) + " is outside " + robot.joint_name(0) + "'s range [" +
+                    plan_number(lower[0]) + ", " + plan_number(upper[0]) + "] m");
     if (s.joint_path.size() != s.gripper_W.size())
       plan_fail(
           document, at + ".joint_path",
@@ -120,33 +131,32 @@ inline void validate_executable_plan(const ExecutablePlan& plan, const Profile& 
     for (std::size_t k = 0; k < s.joint_path.size(); ++k) {
       if (s.joint_path[k].size() != 7)
         plan_fail(document, at + ".joint_path[" + std::to_string(k) + "]",
-                  "has " + std::to_string(s.joint_path[k].size()) + " joints, the PR2's arm 7");
-      const Vec<double, 8> q = pr2_full_config(s.robot.spine(), Vec<double, 7>(s.joint_path[k]));
+                  "has " + std::to_string(s.joint_path[k].size()) + " joints, the arm 7");
+      const RobotArm::Joints q = robot.full_config(s.robot, Vec<double, 7>(s.joint_path[k]));
       for (int j = 1; j < 8; ++j) {
         if (robot.continuous()[static_cast<std::size_t>(j)] && std::isfinite(q[j])) continue;
         if (!(q[j] >= lower[j] && q[j] <= upper[j]))
           plan_fail(document, at + ".joint_path[" + std::to_string(k) + "][" + std::to_string(j - 1) + "]",
-                    plan_number(q[j]) + " is outside " + robot.chain().joint(j).name + "'s limits [" +
-                        plan_number(lower[j]) + ", " + plan_number(upper[j]) + "] rad");
+                    plan_number(q[j]) + " is outside " + robot.joint_name(j) + "'s limits [" + plan_number(lower[j]) +
+                        ", " + plan_number(upper[j]) + "]");
       }
     }
     // The joints reach the recorded goals from the recorded base.
-    const Iso3<double> X_WB = base_footprint_pose(s.robot);
+    const Iso3<double> X_WB = robot.base_pose(s.robot);
     for (std::size_t k = 0; k < s.joint_path.size(); ++k) {
-      const Iso3<double> X_WG =
-          X_WB * pr2_tool_pose(robot, pr2_full_config(s.robot.spine(), Vec<double, 7>(s.joint_path[k])));
+      const Iso3<double> X_WG = X_WB * robot.tool_pose(robot.full_config(s.robot, Vec<double, 7>(s.joint_path[k])));
       const Iso3<double>& goal = s.gripper_W[k];
       const double dp = (X_WG.translation() - goal.translation()).norm();
       const double dr = Eigen::AngleAxisd(X_WG.linear().transpose() * goal.linear()).angle();
       if (!(dp <= options.position_tolerance_m && dr <= options.rotation_tolerance_rad))
         plan_fail(document, at + ".joint_path[" + std::to_string(k) + "]",
-                  "from the plan's base pose its gripper is " + plan_number(dp * 1000) + " mm and " +
+                  "from the plan's base pose its tool link is " + plan_number(dp * 1000) + " mm and " +
                       plan_number(dr * kDegPerRad) + " deg from goals[" + std::to_string(k) +
                       "].gripper_W: the joints, the base pose and the goal do not agree");
     }
     // The goals are this arm's path: the sleeve tool on the policy's waypoints, end to end.
     const SubtaskPath<double> path = subtask_path(pose, s.subtask.kind, options.policy);
-    const Iso3<double> X_GT = gripper_in_tool(s.subtask.side, options.policy).inverse();
+    const Iso3<double> X_GT = robot.X_GT(s.subtask.side);
     for (std::size_t k = 0; k < s.gripper_W.size(); ++k) {
       const Vec<double, 3> p = (s.gripper_W[k] * X_GT).translation();
       double off = std::numeric_limits<double>::infinity();

@@ -5,11 +5,11 @@
 #include <string>
 
 #include <toorad/body/profile.hpp>
-#include <toorad/dressing/plan_validation.hpp>
+#include <toorad/control/plan_validation.hpp>
+#include <toorad/control/pr2_arm.hpp>
 #include <toorad/io/json_reader.hpp>
 #include <toorad/io/plan_json.hpp>
 #include <toorad/io/profile_json.hpp>
-#include <toorad/robot/pr2_model.hpp>
 
 using namespace toorad;
 
@@ -28,7 +28,7 @@ Profile shipped_profile(const std::string& name) {
 std::string check(const nlohmann::json& j, const Profile& profile) {
   const ExecutablePlan plan = parse_plan(j.dump(), "edited.json");
   try {
-    validate_executable_plan(plan, profile, Pr2Model<double>{}, "edited.json");
+    validate_executable_plan(plan, profile, Pr2Arm(), "edited.json");
   } catch (const InvalidArgument& e) {
     return e.what();
   }
@@ -36,7 +36,7 @@ std::string check(const nlohmann::json& j, const Profile& profile) {
 }
 }  // namespace
 
-TEST_CASE("dressing: every shipped profile's plan passes its own checks", "[dressing]") {
+TEST_CASE("control: every shipped profile's plan passes its own checks", "[control]") {
   for (const char* name : kProfiles) {
     CAPTURE(name);
     const std::string message = check(golden_json(name), shipped_profile(name));
@@ -45,7 +45,7 @@ TEST_CASE("dressing: every shipped profile's plan passes its own checks", "[dres
   }
 }
 
-TEST_CASE("dressing: a hand-edited plan is refused before the robot moves", "[dressing]") {
+TEST_CASE("control: a hand-edited plan is refused before the robot moves", "[control]") {
   const Profile profile = shipped_profile("50th-percentile");
   const nlohmann::json good = golden_json("50th-percentile");
   auto refused = [&](const nlohmann::json& j, const std::string& expected) {
@@ -64,21 +64,34 @@ TEST_CASE("dressing: a hand-edited plan is refused before the robot moves", "[dr
     j["subtasks"][1]["joint_path"][0][1] = 1.45;  // r_shoulder_lift_joint: [-0.5236, 1.3963]
     refused(j, "subtasks[1].joint_path[0][1]: 1.45 is outside r_shoulder_lift_joint's limits");
   }
+  SECTION("the arms to dress edited: the sequence dresses another arm") {
+    nlohmann::json j = good;
+    j["dress"] = {"right"};
+    refused(j, "sequence: ");
+  }
+  SECTION("a plan without the arms to dress is the profile's, and must dress them both") {
+    nlohmann::json j = good;
+    j.erase("dress");
+    CHECK(check(j, profile).empty());
+    j["sequence"] = {"right_all"};
+    j["subtasks"].erase(0);
+    refused(j, "sequence: must dress the left arm exactly once");
+  }
   SECTION("the base turned: the joints no longer reach the goals") {
     nlohmann::json j = good;
     j["subtasks"][0]["robot"]["theta_rad"] = j["subtasks"][0]["robot"]["theta_rad"].get<double>() + 1;
-    refused(j, "subtasks[0].joint_path[0]: from the plan's base pose its gripper is");
+    refused(j, "subtasks[0].joint_path[0]: from the plan's base pose its tool link is");
   }
   SECTION("a goal moved by a millimetre") {
     nlohmann::json j = good;
     j["subtasks"][0]["goals"][3]["gripper_W"]["p_m"][2] =
         j["subtasks"][0]["goals"][3]["gripper_W"]["p_m"][2].get<double>() + 1e-3;
-    refused(j, "subtasks[0].joint_path[3]: from the plan's base pose its gripper is 1");
+    refused(j, "subtasks[0].joint_path[3]: from the plan's base pose its tool link is 1");
   }
   SECTION("the spine above its travel") {
     nlohmann::json j = good;
     j["subtasks"][0]["robot"]["spine_m"] = 0.5;
-    refused(j, "subtasks[0].robot.spine_m: 0.5 is outside the torso lift's range");
+    refused(j, "subtasks[0].robot.spine_m: 0.5 is outside torso_lift_joint's range");
   }
   SECTION("arm angles outside the range of motion") {
     nlohmann::json j = good;
@@ -109,18 +122,19 @@ TEST_CASE("dressing: a hand-edited plan is refused before the robot moves", "[dr
   }
   SECTION("a plan for two arms, executed for a person who needs one") {
     const std::string message = check(good, shipped_profile("one-arm-assist"));
-    CHECK(message.find("edited.json: sequence: dresses the right arm, which 'dress' does not list") == 0);
+    CHECK(message.find("edited.json: dress[1]: is the right arm, which profile 'one-arm-assist' leaves to the "
+                       "person") == 0);
   }
 }
 
-TEST_CASE("dressing: plan checks refuse bad tolerances", "[dressing]") {
+TEST_CASE("control: plan checks refuse bad tolerances", "[control]") {
   const ExecutablePlan plan = parse_plan(golden_json("50th-percentile").dump(), "plan.json");
   PlanCheckOptions o;
   o.position_tolerance_m = -1;
-  CHECK_THROWS_WITH(validate_executable_plan(plan, default_profile(), Pr2Model<double>{}, "plan.json", o),
+  CHECK_THROWS_WITH(validate_executable_plan(plan, default_profile(), Pr2Arm(), "plan.json", o),
                     Catch::Contains("PlanCheckOptions.position_tolerance_m = -1"));
   o = {};
   o.rotation_tolerance_rad = std::nan("");
-  CHECK_THROWS_WITH(validate_executable_plan(plan, default_profile(), Pr2Model<double>{}, "plan.json", o),
+  CHECK_THROWS_WITH(validate_executable_plan(plan, default_profile(), Pr2Arm(), "plan.json", o),
                     Catch::Contains("PlanCheckOptions.rotation_tolerance_rad = nan"));
 }

@@ -1,11 +1,12 @@
 #pragma once
 /// @file
-/// A mock PR2 for one dressing subtask, in the role of ros2_control's mock_components, but with
-/// sensor physics and faults: the base and spine where the plan parks them, the right arm integrating
-/// joint-velocity commands under the URDF's velocity and position limits, a capacitive proximity
-/// sensor on the gripper (the authors' raw-capacitance model of the distance to the nearest surface,
+/// A mock robot for one dressing subtask — the PR2 or any RobotArm (control/robot_arm.hpp) — in
+/// the role of ros2_control's mock_components, but with sensor physics and faults: the base and
+/// lift (the PR2's spine) where the plan parks them, the arm integrating joint-velocity commands
+/// under the robot's velocity and position limits, a capacitive proximity sensor at the grasp
+/// (RobotArm::X_GT_right's origin) (the authors' raw-capacitance model of the distance to the nearest surface,
 /// with noise), a 6-axis force-torque sensor (contact springs between the tool and the person and
-/// between the tool and the wheelchair, plus the sleeve: a drag profile, or with MockPr2Options::sleeve
+/// between the tool and the wheelchair, plus the sleeve: a drag profile, or with MockRobotOptions::sleeve
 /// the cloth itself simulated in the loop, control/mock_sleeve.hpp), the person's dressed arm moving
 /// per a PersonMotion, and a seeded FaultPlan applied to what read() reports.
 ///
@@ -31,6 +32,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <optional>
 
 #include "toorad/body/arm_kinematics.hpp"
@@ -41,24 +43,22 @@
 #include "toorad/control/hardware_interface.hpp"
 #include "toorad/control/mock_sleeve.hpp"
 #include "toorad/control/person_motion.hpp"
+#include "toorad/control/pr2_arm.hpp"
+#include "toorad/control/robot_arm.hpp"
 #include "toorad/core/check.hpp"
 #include "toorad/core/constants.hpp"
 #include "toorad/core/random.hpp"
 #include "toorad/dressing/trajectory_policy.hpp"
 #include "toorad/geometry/capsule.hpp"
 #include "toorad/geometry/collision_world.hpp"
-#include "toorad/robot/pr2_ik.hpp"
 #include "toorad/robot/pr2_model.hpp"
 #include "toorad/robot/robot_base_pose.hpp"
 
 namespace toorad {
 
 /// The mock's physical parameters (not the scenario).
-struct MockPr2Options {
+struct MockRobotOptions {
   CapacitiveModel capacitive;
-  /// The capacitive electrode and the point where the gown is held, in r_gripper_tool_frame G [m]
-  /// (the sleeve tool frame's origin, TrajectoryPolicy::p_GT).
-  Vec<double, 3> p_GS = Vec<double, 3>(0.0303, 0, -0.03875);
   double tool_radius_m = 0.02;     ///< the tool touches a surface when the electrode is this close [m]
   double contact_stiffness = 800;  ///< tool–person and tool–wheelchair contact springs [N/m]
   double drag_base_n = 0.8;        ///< the sleeve's drag when it starts moving [N]
@@ -72,10 +72,9 @@ struct MockPr2Options {
 };
 
 /// @throws InvalidArgument naming the field unless every value is finite and physically valid.
-inline void validate_mock_pr2_options(const MockPr2Options& o) {
+inline void validate_mock_robot_options(const MockRobotOptions& o) {
   validate_capacitive_model(o.capacitive);
-  TOORAD_CHECK(o.p_GS.allFinite(), "MockPr2Options.p_GS: must be finite");
-  const char* owner = "MockPr2Options";
+  const char* owner = "MockRobotOptions";
   check_positive(owner, "tool_radius_m", o.tool_radius_m);
   check_positive(owner, "contact_stiffness", o.contact_stiffness);
   check_positive(owner, "drag_full_speed", o.drag_full_speed);
@@ -125,14 +124,14 @@ struct MockTruth {
 };
 
 /// The mock robot (see the file comment).
-class MockPr2 final : public SystemInterface, public GroundTruthSource {
+class MockRobot final : public SystemInterface, public GroundTruthSource {
  public:
   /// The robot, the person and the wheelchair they sit in (none: a person without one).
-  /// @throws InvalidArgument from validate_mock_pr2_options or the sleeve's construction.
-  MockPr2(const Pr2Model<double>& robot, const HumanModel<double>& human,
-          const std::optional<Wheelchair<double>>& wheelchair, const MockPr2Options& config = {})
-      : robot_(robot), human_(human), config_(config) {
-    validate_mock_pr2_options(config);
+  /// @throws InvalidArgument from validate_mock_robot_options or the sleeve's construction.
+  MockRobot(const RobotArm& robot, const HumanModel<double>& human, const std::optional<Wheelchair<double>>& wheelchair,
+            const MockRobotOptions& config = {})
+      : robot_(robot.clone()), human_(human), config_(config), p_GS_(robot_->X_GT_right().translation()) {
+    validate_mock_robot_options(config);
     if (config.sleeve) sleeve_.emplace(*config.sleeve);
     if (wheelchair) {
       for (int i = 0; i < Wheelchair<double>::kBoxCount; ++i)
@@ -145,20 +144,24 @@ class MockPr2 final : public SystemInterface, public GroundTruthSource {
     }
   }
 
+  /// The mock of the built-in PR2 (Pr2Arm).
+  MockRobot(const Pr2Model<double>& robot, const HumanModel<double>& human,
+            const std::optional<Wheelchair<double>>& wheelchair, const MockRobotOptions& config = {})
+      : MockRobot(Pr2Arm(robot), human, wheelchair, config) {}
+
   /// Sets up the next subtask (unconfigured or inactive only).
   /// @throws InvalidArgument if the mock is active, or naming the field: a non-finite robot
   ///         configuration, a spine or joint outside the model's limits, a bad motion or present time.
   void set_scenario(const MockScenario& s) {
-    TOORAD_CHECK(!powered_, "MockPr2::set_scenario: deactivate first");
+    TOORAD_CHECK(!powered_, "MockRobot::set_scenario: deactivate first");
     TOORAD_CHECK(s.robot.allFinite(), "MockScenario.robot: must be finite");
-    const Vec<double, 8> q = pr2_full_config(s.robot[3], s.arm);
+    const Vec<double, 8> q = robot_->full_config(s.robot, s.arm);
     TOORAD_CHECK(q.allFinite(), "MockScenario.arm: must be finite");
     for (int i = 0; i < 8; ++i)
-      TOORAD_CHECK(
-          robot_.continuous()[static_cast<std::size_t>(i)] ||
-              (q[i] >= robot_.lower(Pr2LimitSet::Hard)[i] - 1e-9 && q[i] <= robot_.upper(Pr2LimitSet::Hard)[i] + 1e-9),
-          "MockScenario: joint ", i, " (", robot_.chain().joint(i).name, ") = ", q[i], " is outside [",
-          robot_.lower(Pr2LimitSet::Hard)[i], ", ", robot_.upper(Pr2LimitSet::Hard)[i], "]");
+      TOORAD_CHECK(robot_->continuous()[static_cast<std::size_t>(i)] ||
+                       (q[i] >= robot_->hard_lower()[i] - 1e-9 && q[i] <= robot_->hard_upper()[i] + 1e-9),
+                   "MockScenario: joint ", i, " (", robot_->joint_name(i), ") = ", q[i], " is outside [",
+                   robot_->hard_lower()[i], ", ", robot_->hard_upper()[i], "]");
     TOORAD_CHECK(s.a.allFinite(), "MockScenario.a: must be finite");
     validate_person_motion_options(s.motion);
     TOORAD_CHECK(std::isfinite(s.present_distance_m) && s.present_distance_m >= 0,
@@ -182,7 +185,9 @@ class MockPr2 final : public SystemInterface, public GroundTruthSource {
     }
     return g;
   }
-  const Pr2Model<double>& robot() const noexcept { return robot_; }
+  const RobotArm& robot() const noexcept { return *robot_; }
+  /// The capacitive electrode and the point where the gown is held, in the tool link's frame G [m].
+  const Vec<double, 3>& p_GS() const noexcept { return p_GS_; }
   /// The sleeve in the loop (nullptr without one).
   const MockSleeve* sleeve() const noexcept { return sleeve_ ? &*sleeve_ : nullptr; }
   /// The sleeve's verdict, particles and arm after the latest read() (nothing without a sleeve).
@@ -193,8 +198,8 @@ class MockPr2 final : public SystemInterface, public GroundTruthSource {
   }
 
   CallbackReturn on_configure() override {
-    X_WB_ = base_footprint_pose(scenario_.robot);
-    q_ = pr2_full_config(scenario_.robot[3], scenario_.arm);
+    X_WB_ = robot_->base_pose(scenario_.robot);
+    q_ = robot_->full_config(scenario_.robot, scenario_.arm);
     command_.setZero();
     velocity_.setZero();
     arm_forward_kinematics(human_, planned_pose_, scenario_.side, scenario_.a, ArmPoseContent::Collision);
@@ -208,10 +213,8 @@ class MockPr2 final : public SystemInterface, public GroundTruthSource {
     }
     compute_present_rotation();
     if (sleeve_) {
-      TrajectoryPolicy<double> grasp;
-      grasp.p_GT = config_.p_GS;
-      X_GT_ = gripper_in_tool(scenario_.side, grasp).inverse();
-      sleeve_->start(planned_pose_, scenario_.kind, X_WB_ * pr2_tool_pose(robot_, q_) * X_GT_);
+      X_GT_ = robot_->X_GT(scenario_.side);
+      sleeve_->start(planned_pose_, scenario_.kind, X_WB_ * robot_->tool_pose(q_) * X_GT_);
     }
     rng_capacitive_ = Rng(scenario_.sensor_seed, 1);
     rng_ft_ = Rng(scenario_.sensor_seed, 2);
@@ -371,7 +374,7 @@ class MockPr2 final : public SystemInterface, public GroundTruthSource {
   /// electrode at the start pose (Newton steps on the nearest point, to 0.1 mm).
   void compute_present_rotation() noexcept {
     present_rotation_.setZero();
-    const Vec<double, 3> p_WS = X_WB_ * (pr2_tool_pose(robot_, q_) * config_.p_GS);
+    const Vec<double, 3> p_WS = X_WB_ * (robot_->tool_pose(q_) * p_GS_);
     const Vec<double, 3>& o = planned_pose_.shoulder;
     for (int iteration = 0; iteration < 10; ++iteration) {
       TaperedCapsule<double> arm[3];
@@ -403,7 +406,7 @@ class MockPr2 final : public SystemInterface, public GroundTruthSource {
       Iso3<double> X_WA = Iso3<double>::Identity();  // the arm's rigid motion about the shoulder
       X_WA.linear() = R;
       X_WA.translation() = planned_pose_.shoulder - R * planned_pose_.shoulder;
-      sleeve_->advance(arm, X_WA, X_WB_ * pr2_tool_pose(robot_, q) * X_GT_);
+      sleeve_->advance(arm, X_WA, X_WB_ * robot_->tool_pose(q) * X_GT_);
     }
   }
 
@@ -412,12 +415,12 @@ class MockPr2 final : public SystemInterface, public GroundTruthSource {
     last_time_ = time;
     velocity_.setZero();
     if (!powered_ || dt <= 0) return;
-    const Vec<double, 8>& lo = robot_.lower(Pr2LimitSet::Hard);
-    const Vec<double, 8>& hi = robot_.upper(Pr2LimitSet::Hard);
+    const Vec<double, 8>& lo = robot_->hard_lower();
+    const Vec<double, 8>& hi = robot_->hard_upper();
     for (int i = 1; i < 8; ++i) {
-      const double v_max = robot_.velocity_limit()[i];
+      const double v_max = robot_->velocity_limit()[i];
       const double v = std::clamp(command_[i - 1], -v_max, v_max);
-      if (robot_.continuous()[static_cast<std::size_t>(i)]) {
+      if (robot_->continuous()[static_cast<std::size_t>(i)]) {
         q_[i] = std::remainder(q_[i] + v * dt, 2 * kPi);
         velocity_[i] = v;
       } else {
@@ -431,8 +434,8 @@ class MockPr2 final : public SystemInterface, public GroundTruthSource {
   void update_truth(Time time, Duration period) noexcept {
     truth_.time = time;
     truth_.q = q_;
-    truth_.X_WG = X_WB_ * pr2_tool_pose(robot_, q_);
-    truth_.p_WS = truth_.X_WG * config_.p_GS;
+    truth_.X_WG = X_WB_ * robot_->tool_pose(q_);
+    truth_.p_WS = truth_.X_WG * p_GS_;
     arm_at(time.seconds(), truth_.arm);
     // The person (the dressed arm as it moves, every other part at rest) and the wheelchair.
     Vec<double, 3> n_person = Vec<double, 3>::UnitZ(), n_chair = Vec<double, 3>::UnitZ();
@@ -518,13 +521,14 @@ class MockPr2 final : public SystemInterface, public GroundTruthSource {
       return;
     }
     out.force = f;
-    out.torque = config_.p_GS.cross(f);
+    out.torque = p_GS_.cross(f);
     out.valid = true;
   }
 
-  Pr2Model<double> robot_;
+  std::unique_ptr<RobotArm> robot_;
   HumanModel<double> human_;
-  MockPr2Options config_;
+  MockRobotOptions config_;
+  Vec<double, 3> p_GS_;  ///< see p_GS()
   MockScenario scenario_;
   std::optional<MockSleeve> sleeve_;
   Iso3<double> X_GT_ = Iso3<double>::Identity();  ///< the sleeve's tool frame in the gripper's

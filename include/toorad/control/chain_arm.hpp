@@ -1,0 +1,93 @@
+#pragma once
+/// @file
+/// A robot of a robot file as a RobotArm (robot/chain_robot.hpp): its lift (if any) and its 7-joint
+/// arm, forward kinematics of the chain and the generic IK (robot/chain_ik.hpp).
+
+#include <limits>
+#include <memory>
+#include <string>
+
+#include "toorad/control/robot_arm.hpp"
+#include "toorad/core/check.hpp"
+#include "toorad/dressing/trajectory_policy.hpp"
+#include "toorad/geometry/axis_frame.hpp"
+#include "toorad/robot/chain_ik.hpp"
+#include "toorad/robot/chain_robot.hpp"
+#include "toorad/robot/robot_chain.hpp"
+
+namespace toorad {
+
+/// A ChainRobot (see the file comment). The chain must be the lift (if the robot has one) and the
+/// arm: the 8 joints without a lift are (0, the chain's 7). The robot's one limit set serves the
+/// executor's IK and the mock alike.
+class ChainArm final : public RobotArm {
+ public:
+  /// `free_step`: the free joint's sweep step of ik_all [rad].
+  /// @throws InvalidArgument naming the robot unless its arm has 7 joints and nothing but a lift
+  ///         comes before it, or from ChainIk for the step.
+  explicit ChainArm(const ChainRobot& robot, double free_step = 0.1)
+      : chain_(robot.chain()),
+        mount_(robot.mount()),
+        ik_(robot.chain(), robot.limits(), with_step(robot.ik(), free_step)),
+        data_(ik_),
+        offset_(robot.lift_joint() >= 0 ? 0 : 1) {
+    const std::string what = "ChainArm of robot '" + robot.chain().name() + "'";
+    TOORAD_CHECK(robot.arm_joints() == 7 && chain_.size() == kJoints - offset_, what, ": ", robot.arm_joints(),
+                 "-joint arm after ", robot.first_arm_joint(),
+                 " leading joints; the executor drives a lift (or none) and a 7-joint arm");
+    name_ = robot.chain().name();
+    has_lift_ = offset_ == 0;
+    for (int i = 0; i < chain_.size(); ++i) {
+      const std::size_t k = static_cast<std::size_t>(i + offset_);
+      const RobotJointDescription<double>& d = chain_.description(i);
+      joint_names_[k] = d.name;
+      continuous_[k] = d.continuous;
+      lower_[i + offset_] = hard_lower_[i + offset_] = robot.limits().lower[i];
+      upper_[i + offset_] = hard_upper_[i + offset_] = robot.limits().upper[i];
+      velocity_limit_[i + offset_] = d.max_velocity > 0 ? d.max_velocity : std::numeric_limits<double>::infinity();
+    }
+    free_joint_ = ik_.free_joint() + offset_;
+    X_GT_right_ = robot.X_GT_right();
+    R_GC_ = rotation_z_to(Vec<double, 3>(X_GT_right_.linear().col(2)));
+  }
+
+  std::unique_ptr<RobotArm> clone() const override { return std::make_unique<ChainArm>(*this); }
+  Iso3<double> X_GT(Side side) const noexcept override { return tool_link_in_tool(side, X_GT_right_).inverse(); }
+  Iso3<double> base_pose(const RobotBasePose<double>& c) const noexcept override { return mount_.base_pose(c); }
+  Iso3<double> tool_pose(const Joints& q) const noexcept override { return tip_pose(chain_, chain_config(q)); }
+  void ik_at(const Iso3<double>& X_BG, const Joints& q, double free_value, ArmSolutions& out) noexcept override {
+    out.clear();
+    solve_chain_ik_at(ik_, data_, X_BG, chain_config(q), free_value);
+    copy_solutions(out);
+  }
+  void ik_all(const Iso3<double>& X_BG, const Joints& q, ArmSolutions& out) noexcept override {
+    out.clear();
+    solve_chain_ik(ik_, data_, X_BG, chain_config(q), ArmSolutions::kCapacity);
+    copy_solutions(out);
+  }
+
+ private:
+  static ChainIkOptions with_step(const ChainIk& ik, double free_step) {
+    ChainIkOptions o = ik.options();
+    o.held_joints = ik.held_joints();
+    o.free_step_rad = free_step;
+    return o;
+  }
+  /// The chain's joints of the 8 (the lift's entry dropped when the robot has none).
+  ChainConfig<double> chain_config(const Joints& q) const noexcept {
+    return ChainConfig<double>(q.segment(offset_, chain_.size()));
+  }
+  void copy_solutions(ArmSolutions& out) const noexcept {
+    const int held = kJoints - 7 - offset_;  // the lift's place in the chain (0 or 1 entries)
+    for (int k = 0; k < data_.count && out.count < ArmSolutions::kCapacity; ++k)
+      out.q[static_cast<std::size_t>(out.count++)] = data_[k].segment<7>(held);
+  }
+
+  RobotChain<double> chain_;
+  RobotMounting mount_;
+  ChainIk ik_;
+  ChainIkData data_;
+  int offset_;
+};
+
+}  // namespace toorad

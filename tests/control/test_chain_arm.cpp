@@ -1,0 +1,166 @@
+#include <catch2/catch.hpp>
+
+#include <memory>
+#include <vector>
+
+#include <toorad/body/profile.hpp>
+#include <toorad/control/chain_arm.hpp>
+#include <toorad/control/dressing_run.hpp>
+#include <toorad/control/executor.hpp>
+#include <toorad/control/hardware_component.hpp>
+#include <toorad/control/mock_robot.hpp>
+#include <toorad/control/person_motion.hpp>
+#include <toorad/control/plan_execution.hpp>
+#include <toorad/control/plan_validation.hpp>
+#include <toorad/control/pr2_arm.hpp>
+#include <toorad/core/constants.hpp>
+#include <toorad/core/random.hpp>
+#include <toorad/dressing/trajectory_policy.hpp>
+#include <toorad/robot/chain_robot.hpp>
+#include <toorad/robot/pr2_model.hpp>
+
+#include "control/control_test_support.hpp"
+#include "robot/robot_test_support.hpp"
+#include "support/alloc_guard.hpp"
+#include "support/invalid_argument.hpp"
+
+using namespace toorad;
+using toorad::test::control_plan;
+using toorad::test::control_problem;
+
+namespace {
+
+// The built-in PR2 as a robot file's robot would be: its chain, limits and primitives through the
+// generic path, with the PR2's grasp (TrajectoryPolicy's p_GT, Rz(90°)).
+ChainRobot pr2_chain_with_grasp(const RobotMounting& mount = {}) {
+  const ChainRobot bare = toorad::test::pr2_as_chain_robot(control_problem().robot, mount);
+  Iso3<double> grasp = bare.X_GT_right();
+  grasp.translation() = TrajectoryPolicy<double>().p_GT;
+  return ChainRobot(bare.chain(), bare.limits(), bare.collision(), grasp, bare.lift_joint(), mount);
+}
+
+double pose_gap(const Iso3<double>& a, const Iso3<double>& b) {
+  return (a.matrix() - b.matrix()).cwiseAbs().maxCoeff();
+}
+
+}  // namespace
+
+TEST_CASE("control: the PR2 through ChainArm is the PR2 of Pr2Arm", "[control]") {
+  const Pr2Arm pr2(control_problem().robot);
+  const ChainArm chain(pr2_chain_with_grasp());
+  CHECK(chain.name() == "pr2");
+  CHECK(chain.has_lift());
+  CHECK(chain.free_joint() == pr2.free_joint());
+  CHECK(chain.R_GC().isIdentity(1e-15));  // the PR2's gripper z is already the tool's
+  for (int i = 0; i < RobotArm::kJoints; ++i) {
+    CAPTURE(i);
+    CHECK(chain.joint_name(i) == pr2.joint_name(i));
+    CHECK(chain.continuous()[static_cast<std::size_t>(i)] == pr2.continuous()[static_cast<std::size_t>(i)]);
+    if (pr2.continuous()[static_cast<std::size_t>(i)]) continue;  // ±π there, ±∞ in a chain: unlimited both
+    CHECK(chain.hard_lower()[i] == pr2.hard_lower()[i]);
+    CHECK(chain.hard_upper()[i] == pr2.hard_upper()[i]);
+  }
+  for (Side side : {Side::Left, Side::Right}) CHECK(pose_gap(chain.X_GT(side), pr2.X_GT(side)) < 1e-15);
+  const RobotBasePose<double> c(0.4, -0.3, 1.2, 0.1);
+  CHECK(pose_gap(chain.base_pose(c), pr2.base_pose(c)) == 0);
+  Rng rng(5);
+  for (int k = 0; k < 200; ++k) {
+    RobotArm::Joints q;
+    for (int i = 0; i < RobotArm::kJoints; ++i)
+      q[i] = pr2.continuous()[static_cast<std::size_t>(i)] ? rng.uniform(-kPi, kPi)
+                                                           : rng.uniform(pr2.lower()[i], pr2.upper()[i]);
+    CHECK(pose_gap(chain.tool_pose(q), pr2.tool_pose(q)) < 1e-12);
+  }
+}
+
+TEST_CASE("control: ChainArm's IK at a free value stays on its branch and meets the pose", "[control]") {
+  ChainArm arm(pr2_chain_with_grasp());
+  Rng rng(9);
+  ArmSolutions solutions;
+  int solved = 0;
+  for (int k = 0; k < 100; ++k) {
+    RobotArm::Joints q;
+    for (int i = 0; i < RobotArm::kJoints; ++i)
+      q[i] = arm.continuous()[static_cast<std::size_t>(i)] ? rng.uniform(-kPi, kPi)
+                                                           : rng.uniform(arm.lower()[i], arm.upper()[i]);
+    const Iso3<double> X_BG = arm.tool_pose(q);
+    // From joints 0.05 rad off, at the pose's own free value: back to q.
+    RobotArm::Joints start = q;
+    for (int i = 1; i < RobotArm::kJoints; ++i) start[i] += i == arm.free_joint() ? 0 : 0.05;
+    arm.ik_at(X_BG, start, q[arm.free_joint()], solutions);
+    if (solutions.size() == 0) continue;  // a start past a limit may not converge: counted below
+    ++solved;
+    REQUIRE(solutions.size() == 1);
+    RobotArm::Joints found;
+    found << q[0], solutions[0];
+    CHECK(pose_gap(arm.tool_pose(found), X_BG) < 1e-9);
+    CHECK(std::abs(found[arm.free_joint()] - q[arm.free_joint()]) < 1e-12);
+    // Every solution over the sweep meets the pose too.
+    arm.ik_all(X_BG, q, solutions);
+    REQUIRE(solutions.size() >= 1);
+    for (int s = 0; s < solutions.size(); ++s) {
+      found << q[0], solutions[s];
+      CHECK(pose_gap(arm.tool_pose(found), X_BG) < 1e-9);
+    }
+  }
+  CHECK(solved >= 95);
+  // A free value outside its limits: no solution.
+  const RobotArm::Joints q = RobotArm::Joints::Zero();
+  arm.ik_at(arm.tool_pose(q), q, arm.upper()[arm.free_joint()] + 0.1, solutions);
+  CHECK(solutions.size() == 0);
+}
+
+TEST_CASE("control: ChainArm refuses an arm that is not a lift and 7 joints", "[control]") {
+  const ChainRobot pr2 = pr2_chain_with_grasp();
+  ChainIkOptions six;
+  six.held_joints = 2;  // torso and shoulder pan held: a 6-joint arm
+  const ChainRobot robot(pr2.chain(), pr2.limits(), pr2.collision(), pr2.X_GT_right(), 0, {}, six);
+  CHECK(toorad::test::invalid_argument_message([&] { ChainArm arm(robot); }) ==
+        "ChainArm of robot 'pr2': 6-joint arm after 2 leading joints; the executor drives a lift (or none) and a "
+        "7-joint arm");
+}
+
+TEST_CASE("control: a plan runs on the mock with the robot as a ChainArm", "[control]") {
+  const ChainArm arm(pr2_chain_with_grasp());
+  MockRobot mock(arm, control_problem().human, control_problem().wheelchair);
+  auto executor = std::make_unique<DressingExecutor>(arm);
+  ExecutablePlan plan = control_plan();
+  // The same robot and joints, as a robot file's.
+  validate_executable_plan(plan, default_profile(), arm, "plan");
+  ExecutionOptions settings;
+  settings.motion.kind = PersonMotionKind::Tremor;
+  const ExecutionResult report = execute_plan(plan, mock, *executor, settings);
+  CHECK(report.success);
+  for (const ExecutedSubtask& run : report.subtasks) {
+    CAPTURE(to_string(run.subtask));
+    CHECK(run.report.goals_reached == run.report.goal_count);
+  }
+  // Another robot's plan is refused, naming both.
+  plan.robot.name = "gen3-wheelchair";
+  CHECK(toorad::test::invalid_argument_message([&] {
+          execute_plan(plan, mock, *executor, settings);
+        }).find("is robot 'gen3-wheelchair''s, the mock's robot is 'pr2'") != std::string::npos);
+}
+
+TEST_CASE("control: tracking with a ChainArm allocates nothing in the loop", "[control][alloc]") {
+  const ChainArm arm(pr2_chain_with_grasp());
+  MockRobot mock(arm, control_problem().human, control_problem().wheelchair);
+  auto executor = std::make_unique<DressingExecutor>(arm);
+  const ExecutableSubtask& p = control_plan().subtasks.front();
+  ExecutionOptions settings;
+  settings.motion.kind = PersonMotionKind::Tremor;
+  mock.set_scenario(mock_scenario(p, 0, settings));
+  executor->start(gripper_goals_in_base(p, executor->arm()), p.joint_path);
+  RunOptions run = settings.run;
+  long allocations = -1;
+  SubtaskResult r;
+  {
+    toorad::test::AllocScope scope;
+    HardwareComponent hardware(mock);
+    r = run_subtask(hardware, *executor, run, nullptr, &mock);
+    allocations = scope.count();
+  }
+  CHECK(r.success);
+  CHECK(r.recoveries.empty());
+  CHECK(allocations == 0);
+}
