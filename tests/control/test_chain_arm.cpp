@@ -110,6 +110,62 @@ TEST_CASE("control: ChainArm's IK at a free value stays on its branch and meets 
   CHECK(solutions.size() == 0);
 }
 
+TEST_CASE("control: a ChainArm without a lift holds joint 0 at 0 and maps the arm's 7 joints", "[control]") {
+  // The PR2's arm with the torso fixed at 0.2 m: a 7-joint chain on a fixed mount, its base the
+  // PR2's base_footprint at the mount's pose.
+  const Pr2Model<double>& model = control_problem().robot;
+  const RobotChain<double> bare = toorad::test::pr2_robot_chain(model);
+  const double torso = 0.2;
+  std::vector<ChainJoint<double>> joints;
+  std::vector<RobotJointDescription<double>> descriptions;
+  for (int i = 1; i < 8; ++i) {
+    joints.push_back(bare.joint(i));
+    descriptions.push_back(bare.description(i));
+  }
+  Iso3<double> X_torso = bare.joint(0).origin;
+  X_torso.translate(torso * bare.joint(0).axis.normalized());
+  joints.front().origin = X_torso * joints.front().origin;
+  const char* const names[8] = {"base_footprint",        "r_shoulder_pan_link", "r_shoulder_lift_link",
+                                "r_upper_arm_roll_link", "r_elbow_flex_link",   "r_forearm_roll_link",
+                                "r_wrist_flex_link",     "r_wrist_roll_link"};
+  std::vector<ChainLink<double>> links;
+  for (int f = -1; f < 7; ++f) links.push_back({names[f + 1], f < 0 ? "" : names[f], f, Iso3<double>::Identity()});
+  const RobotChain<double> chain("pr2-arm", "base_footprint", "r_gripper_tool_frame", joints, descriptions, bare.tip(),
+                                 links);
+  RobotMounting mount;
+  mount.type = RobotMount::Fixed;
+  mount.X_WB.translation() = Vec<double, 3>(0.7, -0.2, 0);
+  Iso3<double> grasp = Iso3<double>::Identity();
+  grasp.linear() = Eigen::AngleAxisd(0.5 * kPi, Vec<double, 3>::UnitZ()).toRotationMatrix();
+  grasp.translation() = TrajectoryPolicy<double>().p_GT;
+  ChainArm arm(
+      ChainRobot(chain, chain.limits(JointLimitSet::Hard), RobotCollisionModel(chain, {}, {}), grasp, -1, mount));
+  const Pr2Arm pr2(model);
+  CHECK_FALSE(arm.has_lift());
+  CHECK(arm.joint_name(0).empty());
+  CHECK(arm.hard_lower()[0] == 0);
+  CHECK(arm.hard_upper()[0] == 0);
+  CHECK(arm.free_joint() == 3);
+  const RobotBasePose<double> c(0.1, 0.2, 0.3, 0.25);  // a fixed mount: the pose is the mount's, the lift 0
+  CHECK(pose_gap(arm.base_pose(c), mount.X_WB) == 0);
+  CHECK(arm.full_config(c, Vec<double, 7>::Constant(0.1))[0] == 0);
+  Rng rng(3);
+  ArmSolutions solutions;
+  for (int k = 0; k < 50; ++k) {
+    RobotArm::Joints q;
+    q[0] = 0;
+    for (int i = 1; i < RobotArm::kJoints; ++i)
+      q[i] = pr2.continuous()[static_cast<std::size_t>(i)] ? rng.uniform(-kPi, kPi)
+                                                           : rng.uniform(pr2.lower()[i], pr2.upper()[i]);
+    RobotArm::Joints q_pr2 = q;
+    q_pr2[0] = torso;
+    CHECK(pose_gap(arm.tool_pose(q), pr2.tool_pose(q_pr2)) < 1e-12);
+    arm.ik_at(arm.tool_pose(q), q, q[3], solutions);
+    REQUIRE(solutions.size() == 1);  // from the configuration itself
+    CHECK((solutions[0] - q.tail<7>()).cwiseAbs().maxCoeff() < 1e-9);
+  }
+}
+
 TEST_CASE("control: ChainArm refuses an arm that is not a lift and 7 joints", "[control]") {
   const ChainRobot pr2 = pr2_chain_with_grasp();
   ChainIkOptions six;

@@ -7,7 +7,8 @@
 
 #include <toorad/body/subtask.hpp>
 #include <toorad/core/constants.hpp>
-#include <toorad/dressing/planner.hpp>
+#include <toorad/dressing/plan.hpp>
+#include <toorad/dressing/planner_problem.hpp>
 #include <toorad/robot/chain_robot.hpp>
 #include <toorad/robot/robot_chain.hpp>
 #include <toorad/viz/svg.hpp>

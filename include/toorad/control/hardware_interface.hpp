@@ -91,8 +91,9 @@ struct Wrench {
   Time stamp;
 };
 
-/// What read() fills (the state interfaces). Joint order: torso lift, then the right arm's seven
-/// joints (shoulder pan … wrist roll), as robot/pr2_model.hpp.
+/// What read() fills (the state interfaces). Joint order: the lift, then the arm's seven joints,
+/// as RobotArm has them (control/robot_arm.hpp): the PR2's torso lift and right arm (shoulder pan …
+/// wrist roll, robot/pr2_model.hpp); a robot without a lift reports 0 there.
 struct State {
   Time stamp;                  ///< when the joint states were sampled
   std::uint64_t sequence = 0;  ///< increments with every fresh sample; unchanged when feedback froze
@@ -103,13 +104,14 @@ struct State {
   bool emergency_stop = false;  ///< the run-stop is pressed
 };
 
-/// What write() consumes (the command interfaces): the right arm's joint velocities [rad/s]; the
-/// torso holds its height during a subtask. Every entry must be finite (zero = hold).
+/// What write() consumes (the command interfaces): the arm's joint velocities [rad/s]; the lift
+/// holds its height during a subtask. Every entry must be finite (zero = hold).
 struct Command {
   Vec<double, 7> arm_velocity = Vec<double, 7>::Zero();
 };
 
-/// ros2_control interface names of State's fields, in the order of pack_state().
+/// ros2_control interface names of State's fields, in the order of pack_state(), for the built-in PR2
+/// (another robot's adapter names its own joints: RobotArm::joint_name).
 inline constexpr std::array<const char*, 31> kStateInterfaces = {"torso_lift_joint/position",
                                                                  "r_shoulder_pan_joint/position",
                                                                  "r_shoulder_lift_joint/position",
