@@ -195,7 +195,12 @@ TEST_CASE("control: a plan runs on the mock with the robot as a ChainArm", "[con
   plan.robot.name = "gen3-wheelchair";
   CHECK(toorad::test::invalid_argument_message([&] {
           execute_plan(plan, mock, *executor, settings);
-        }).find("is robot 'gen3-wheelchair''s, the mock's robot is 'pr2'") != std::string::npos);
+        }).find("was made for robot 'gen3-wheelchair', the mock's robot is 'pr2'") != std::string::npos);
+  plan.robot.name = "pr2";
+  plan.robot.joints.back() = "r_gripper_joint";
+  CHECK(toorad::test::invalid_argument_message([&] {
+          execute_plan(plan, mock, *executor, settings);
+        }).find("lists other arm joints than the mock's robot 'pr2'") != std::string::npos);
 }
 
 TEST_CASE("control: tracking with a ChainArm allocates nothing in the loop", "[control][alloc]") {

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <string>
+#include <vector>
 
 #include <toorad/body/human_model.hpp>
 #include <toorad/body/subtask.hpp>
@@ -114,6 +115,18 @@ TEST_CASE("io: plan.json validation names the field", "[io]") {
   j = good;
   j["subtasks"][0]["subtask"] = "forearm_and_more";
   CHECK(message(j).find("plan: subtasks[0].subtask: is 'forearm_and_more' but name is") != std::string::npos);
+  // The arms to dress: each once, each a side; without the record, none (the profile's).
+  j = good;
+  j["dress"] = {"left", "left"};
+  CHECK(message(j).find("plan: dress[1]: lists the left arm twice") != std::string::npos);
+  j = good;
+  j["dress"] = {"middle"};
+  CHECK(message(j).find("plan: dress[0]: 'middle' is not a side") != std::string::npos);
+  j = good;
+  j["dress"] = {"right"};
+  CHECK(parse_plan(j.dump()).dress == std::vector<Side>{Side::Right});
+  j.erase("dress");
+  CHECK(parse_plan(j.dump()).dress.empty());
 }
 
 TEST_CASE("io: plan.json records the robot it was made for", "[io]") {
