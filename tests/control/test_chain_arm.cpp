@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -70,6 +71,27 @@ TEST_CASE("control: the PR2 through ChainArm is the PR2 of Pr2Arm", "[control]")
       q[i] = pr2.continuous()[static_cast<std::size_t>(i)] ? rng.uniform(-kPi, kPi)
                                                            : rng.uniform(pr2.lower()[i], pr2.upper()[i]);
     CHECK(pose_gap(chain.tool_pose(q), pr2.tool_pose(q)) < 1e-12);
+  }
+}
+
+TEST_CASE("control: ChainArm executes within the hard limits of a robot planned with narrower ones", "[control]") {
+  const ChainRobot hard = pr2_chain_with_grasp();
+  const ChainLimits<double> limits = hard.chain().limits(JointLimitSet::Hard);
+  ChainLimits<double> planning = limits;  // as a robot file's soft limits would be: inside the hard ones
+  for (int i = 0; i < planning.lower.size(); ++i) {
+    if (!std::isfinite(planning.lower[i])) continue;
+    const double margin = 0.05 * (planning.upper[i] - planning.lower[i]);
+    planning.lower[i] += margin;
+    planning.upper[i] -= margin;
+  }
+  const ChainRobot robot(hard.chain(), planning, hard.collision(), hard.X_GT_right(), hard.lift_joint(), hard.mount());
+  const ChainArm arm(robot);
+  for (int i = 0; i < RobotArm::kJoints; ++i) {
+    CAPTURE(i);
+    CHECK(arm.lower()[i] == limits.lower[i]);
+    CHECK(arm.upper()[i] == limits.upper[i]);
+    CHECK(arm.hard_lower()[i] == limits.lower[i]);
+    CHECK(arm.hard_upper()[i] == limits.upper[i]);
   }
 }
 

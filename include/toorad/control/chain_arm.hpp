@@ -18,8 +18,11 @@
 namespace toorad {
 
 /// A ChainRobot (see the file comment). The chain must be the lift (if the robot has one) and the
-/// arm: the 8 joints without a lift are (0, the chain's 7). The robot's one limit set serves the
-/// executor's IK and the mock alike.
+/// arm: the 8 joints without a lift are (0, the chain's 7). The executor's IK and the mock keep
+/// within the robot's hard limits (its URDF's <limit>): the plan kept within the robot file's
+/// limits (soft ones where the file asks for them, as the PR2's safety controllers), and the servo
+/// corrects around the plan inside the margin between the two, as the built-in PR2's executor does
+/// within its hard limits.
 class ChainArm final : public RobotArm {
  public:
   /// `free_step`: the free joint's sweep step of ik_all [rad].
@@ -28,7 +31,7 @@ class ChainArm final : public RobotArm {
   explicit ChainArm(const ChainRobot& robot, double free_step = 0.1)
       : chain_(robot.chain()),
         mount_(robot.mount()),
-        ik_(robot.chain(), robot.limits(), with_step(robot.ik(), free_step)),
+        ik_(robot.chain(), robot.chain().limits(JointLimitSet::Hard), with_step(robot.ik(), free_step)),
         data_(ik_),
         offset_(robot.lift_joint() >= 0 ? 0 : 1) {
     const std::string what = "ChainArm of robot '" + robot.chain().name() + "'";
@@ -42,8 +45,8 @@ class ChainArm final : public RobotArm {
       const RobotJointDescription<double>& d = chain_.description(i);
       joint_names_[k] = d.name;
       continuous_[k] = d.continuous;
-      lower_[i + offset_] = hard_lower_[i + offset_] = robot.limits().lower[i];
-      upper_[i + offset_] = hard_upper_[i + offset_] = robot.limits().upper[i];
+      lower_[i + offset_] = hard_lower_[i + offset_] = ik_.limits().lower[i];
+      upper_[i + offset_] = hard_upper_[i + offset_] = ik_.limits().upper[i];
       velocity_limit_[i + offset_] = d.max_velocity > 0 ? d.max_velocity : std::numeric_limits<double>::infinity();
     }
     free_joint_ = ik_.free_joint() + offset_;

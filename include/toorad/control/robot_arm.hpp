@@ -37,11 +37,11 @@ class RobotArm {
   /// Joint i's name (0: the lift, "" when the robot has none).
   const std::string& joint_name(int i) const noexcept { return joint_names_[static_cast<std::size_t>(i)]; }
   bool has_lift() const noexcept { return has_lift_; }
-  /// The limits the executor's IK keeps within [rad or m] (the PR2: its soft limits; the lift of a
-  /// robot without one: [0, 0]; a continuous joint: ±∞).
+  /// The limits the executor's IK keeps within [rad or m] (Pr2Arm: its model's limit set; ChainArm:
+  /// the robot's hard limits; the lift of a robot without one: [0, 0]; a continuous joint: ±∞).
   const Joints& lower() const noexcept { return lower_; }
   const Joints& upper() const noexcept { return upper_; }
-  /// The limits the mock's joints stop at (the PR2: its hard limits; a robot file's: its limits).
+  /// The limits the mock's joints stop at: the robot's hard limits.
   const Joints& hard_lower() const noexcept { return hard_lower_; }
   const Joints& hard_upper() const noexcept { return hard_upper_; }
   /// Joint speed limits [m/s, rad/s] (+∞ where the robot file gives none).
