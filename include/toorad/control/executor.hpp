@@ -11,12 +11,14 @@
 ///     stale data (joint-state sequence, F/T stamp or capacitive stamp not advancing). While data is
 ///     stale (up to that limit) the arm holds.
 ///  2. Start trigger: no motion until a valid capacitive reading is within trigger_distance_m.
-///  3. Tracking: the gripper goal's position error in the current gripper frame G with its z zeroed,
+///  3. Tracking: the gripper goal's position error in the current gripper frame G (the tool link
+///     turned so that its z is the sleeve tool frame's: control_pose) with its z zeroed,
 ///     capped at max_step_m, drives Δp = Kp e + Kd (e − e_prev) in G's x/y; the capacitive reading
 ///     holds distance_target_m along G's z (the arm lies along −z) outside a dead band (an error
 ///     below −0.05 m is clamped; moving away is doubled, as the authors did); the orientation turns
-///     by Kp · orientation_gain × the error angle. The step's pose goes through the closed-form IK
-///     at upper-arm rolls near the current one (the arm's redundancy): of the solutions that move no
+///     by Kp · orientation_gain × the error angle. The step's pose goes through the robot's IK
+///     (RobotArm: the PR2's closed form, a robot file's generic IK) at values of the arm's free joint
+///     (the PR2's upper-arm roll) near the current one (the arm's redundancy): of the solutions that move no
 ///     joint far, the one farthest from the joint limits wins (see choose_ik); a step out of reach is
 ///     retried as its planar part alone, then its distance part alone. The joint velocities reach
 ///     the solution in one nominal period, scaled down together to the joint speed limit. A goal is reached at a planar
