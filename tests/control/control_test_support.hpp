@@ -4,9 +4,15 @@
 
 #include <cstdint>
 
+#include <toorad/control/dressing_run.hpp>
+#include <toorad/control/executor.hpp>
+#include <toorad/control/hardware_component.hpp>
+#include <toorad/control/mock_robot.hpp>
 #include <toorad/dressing/planner_problem.hpp>
 #include <toorad/io/plan_json.hpp>
 #include <toorad/io/profile_json.hpp>
+
+#include "support/alloc_guard.hpp"
 
 #ifndef TOORAD_TEST_DATA_DIR
 #error "TOORAD_TEST_DATA_DIR must name tests/data"
@@ -25,6 +31,17 @@ inline const PlannerProblem& control_problem() {
 inline const ExecutablePlan& control_plan() {
   static const ExecutablePlan plan = load_plan(TOORAD_TEST_DATA_DIR "/plan-50th-percentile-fast.json");
   return plan;
+}
+
+/// run_subtask of the started `executor` on `mock` (its scenario set), counting the allocations
+/// of the whole run into `allocations`.
+inline SubtaskResult run_counting_allocations(MockRobot& mock, DressingExecutor& executor, const RunOptions& run,
+                                              long& allocations) {
+  AllocScope scope;
+  HardwareComponent hardware(mock);
+  SubtaskResult r = run_subtask(hardware, executor, run, nullptr, &mock);
+  allocations = scope.count();
+  return r;
 }
 
 }  // namespace toorad::test

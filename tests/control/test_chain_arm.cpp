@@ -236,13 +236,7 @@ TEST_CASE("control: tracking with a ChainArm allocates nothing in the loop", "[c
   executor->start(gripper_goals_in_base(p, executor->arm()), p.joint_path);
   RunOptions run = settings.run;
   long allocations = -1;
-  SubtaskResult r;
-  {
-    toorad::test::AllocScope scope;
-    HardwareComponent hardware(mock);
-    r = run_subtask(hardware, *executor, run, nullptr, &mock);
-    allocations = scope.count();
-  }
+  const SubtaskResult r = toorad::test::run_counting_allocations(mock, *executor, run, allocations);
   CHECK(r.success);
   CHECK(r.recoveries.empty());
   CHECK(allocations == 0);

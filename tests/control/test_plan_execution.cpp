@@ -419,13 +419,7 @@ TEST_CASE("control: a recovery allocates nothing in the loop", "[control][alloc]
   run.seed = detail::subtask_stream_seed(setup.settings.seed, setup.subtask, 101);  // execute_subtask's
   run.clock_faults = setup.settings.faults;
   long allocations = -1;
-  SubtaskResult r;
-  {
-    toorad::test::AllocScope scope;
-    HardwareComponent hardware(mock);
-    r = run_subtask(hardware, *executor, run, nullptr, &mock);
-    allocations = scope.count();
-  }
+  const SubtaskResult r = toorad::test::run_counting_allocations(mock, *executor, run, allocations);
   // What one allocation of the report's list of recoveries (after the loop) counts in this build.
   long list = -1;
   {

@@ -160,12 +160,10 @@ inline ExecutionResult execute_plan(const ExecutablePlan& plan, MockRobot& mock,
   TOORAD_CHECK(plan.feasible && !plan.subtasks.empty(), "execute_plan: the plan (", plan.profile,
                ") holds no feasible plan: nothing to execute");
   for (const RobotArm* arm : {&mock.robot(), &executor.arm()}) {
-    std::vector<std::string> joints;
-    for (int j = 1; j < RobotArm::kJoints; ++j) joints.push_back(arm->joint_name(j));
     const char* whose = arm == &mock.robot() ? "mock's" : "executor's";
     TOORAD_CHECK(plan.robot.name == arm->name(), "execute_plan: the plan (", plan.profile, ") was made for robot '",
                  plan.robot.name, "', the ", whose, " robot is '", arm->name(), "'");
-    TOORAD_CHECK(plan.robot.joints == joints, "execute_plan: the plan (", plan.profile,
+    TOORAD_CHECK(plan.robot.joints == arm->arm_joint_names(), "execute_plan: the plan (", plan.profile,
                  ") lists other arm joints than ", "the ", whose, " robot '", arm->name(), "'");
   }
   if (traces) traces->assign(plan.subtasks.size(), {});

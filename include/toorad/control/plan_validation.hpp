@@ -83,12 +83,10 @@ inline void validate_executable_plan(const ExecutablePlan& plan, const Profile& 
   constexpr double kDegPerRad = 180 / kPi;
   validate_plan_check_options(options);
   if (!plan.feasible) plan_fail(document, "feasible", "is false: the plan holds nothing to execute");
-  std::vector<std::string> joints;
-  for (int j = 1; j < RobotArm::kJoints; ++j) joints.push_back(robot.joint_name(j));
   if (plan.robot.name != robot.name())
     plan_fail(document, "robot.name",
               "is '" + plan.robot.name + "': a plan for another robot than '" + robot.name() + "'");
-  if (plan.robot.joints != joints)
+  if (plan.robot.joints != robot.arm_joint_names())
     plan_fail(document, "robot.joints", "are not the arm joints of '" + robot.name() + "', in its order");
   for (std::size_t k = 0; k < plan.dress.size(); ++k)
     if (std::find(profile.dress.begin(), profile.dress.end(), plan.dress[k]) == profile.dress.end())

@@ -10,6 +10,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "toorad/body/subtask.hpp"
 #include "toorad/core/types.hpp"
@@ -36,6 +37,8 @@ class RobotArm {
   const std::string& name() const noexcept { return name_; }
   /// Joint i's name (0: the lift, "" when the robot has none).
   const std::string& joint_name(int i) const noexcept { return joint_names_[static_cast<std::size_t>(i)]; }
+  /// The 7 arm joints' names, in order: what a plan's `robot.joints` lists. Allocation: the vector.
+  std::vector<std::string> arm_joint_names() const { return {joint_names_.begin() + 1, joint_names_.end()}; }
   bool has_lift() const noexcept { return has_lift_; }
   /// The limits the executor's IK keeps within [rad or m] (Pr2Arm: its model's limit set; ChainArm:
   /// the robot's hard limits; the lift of a robot without one: [0, 0]; a continuous joint: ±∞).
