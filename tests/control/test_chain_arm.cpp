@@ -31,15 +31,6 @@ using toorad::test::control_problem;
 
 namespace {
 
-// The built-in PR2 as a robot file's robot would be: its chain, limits and primitives through the
-// generic path, with the PR2's grasp (TrajectoryPolicy's p_GT, Rz(90°)).
-ChainRobot pr2_chain_with_grasp(const RobotMounting& mount = {}) {
-  const ChainRobot bare = toorad::test::pr2_as_chain_robot(control_problem().robot, mount);
-  Iso3<double> grasp = bare.X_GT_right();
-  grasp.translation() = TrajectoryPolicy<double>().p_GT;
-  return ChainRobot(bare.chain(), bare.limits(), bare.collision(), grasp, bare.lift_joint(), mount);
-}
-
 double pose_gap(const Iso3<double>& a, const Iso3<double>& b) {
   return (a.matrix() - b.matrix()).cwiseAbs().maxCoeff();
 }
@@ -48,7 +39,7 @@ double pose_gap(const Iso3<double>& a, const Iso3<double>& b) {
 
 TEST_CASE("control: the PR2 through ChainArm is the PR2 of Pr2Arm", "[control]") {
   const Pr2Arm pr2(control_problem().robot);
-  const ChainArm chain(pr2_chain_with_grasp());
+  const ChainArm chain(toorad::test::pr2_chain_with_grasp());
   CHECK(chain.name() == "pr2");
   CHECK(chain.has_lift());
   CHECK(chain.free_joint() == pr2.free_joint());
@@ -75,7 +66,7 @@ TEST_CASE("control: the PR2 through ChainArm is the PR2 of Pr2Arm", "[control]")
 }
 
 TEST_CASE("control: ChainArm executes within the hard limits of a robot planned with narrower ones", "[control]") {
-  const ChainRobot hard = pr2_chain_with_grasp();
+  const ChainRobot hard = toorad::test::pr2_chain_with_grasp();
   const ChainLimits<double> limits = hard.chain().limits(JointLimitSet::Hard);
   ChainLimits<double> planning = limits;  // as a robot file's soft limits would be: inside the hard ones
   for (int i = 0; i < planning.lower.size(); ++i) {
@@ -96,7 +87,7 @@ TEST_CASE("control: ChainArm executes within the hard limits of a robot planned 
 }
 
 TEST_CASE("control: ChainArm's IK at a free value stays on its branch and meets the pose", "[control]") {
-  ChainArm arm(pr2_chain_with_grasp());
+  ChainArm arm(toorad::test::pr2_chain_with_grasp());
   Rng rng(9);
   ArmSolutions solutions;
   int solved = 0;
@@ -188,18 +179,101 @@ TEST_CASE("control: a ChainArm without a lift holds joint 0 at 0 and maps the ar
   }
 }
 
-TEST_CASE("control: ChainArm refuses an arm that is not a lift and 7 joints", "[control]") {
-  const ChainRobot pr2 = pr2_chain_with_grasp();
+TEST_CASE("control: ChainArm refuses an arm with held joints besides the lift", "[control]") {
+  const ChainRobot pr2 = toorad::test::pr2_chain_with_grasp();
   ChainIkOptions six;
-  six.held_joints = 2;  // torso and shoulder pan held: a 6-joint arm
+  six.held_joints = 2;  // torso and shoulder pan held: a 6-joint arm after a held joint the State has no slot for
   const ChainRobot robot(pr2.chain(), pr2.limits(), pr2.collision(), pr2.X_GT_right(), 0, {}, six);
   CHECK(toorad::test::invalid_argument_message([&] { ChainArm arm(robot); }) ==
-        "ChainArm of robot 'pr2': 6-joint arm after 2 leading joints; the executor drives a lift (or none) and a "
-        "7-joint arm");
+        "ChainArm of robot 'pr2': its 6-joint arm comes after 2 held joints; the executor drives a lift (or none) and "
+        "the arm");
+}
+
+TEST_CASE("control: a 6-joint arm executes a plan on the mock", "[control]") {
+  // The PR2 with its shoulder lift locked at the right arm's first planned value: a lift and a
+  // 6-joint arm, which reaches that subtask's goals without the redundancy the plan used (the
+  // left arm's goals swing the shoulder lift through 0.66 rad: that subtask is left out).
+  const ExecutablePlan& seven = control_plan();
+  REQUIRE(to_string(seven.subtasks[1].subtask) == std::string("right_all"));
+  const double lift = seven.subtasks[1].joint_path[0][1];
+  const ChainRobot pr2 = toorad::test::pr2_chain_with_grasp();
+  const ChainArm pr2_arm(pr2);
+  const ChainArm arm(toorad::test::robot_with_joint_locked(pr2, 2, lift, toorad::test::pr2_excluded_pairs()));
+  CHECK(arm.arm_size() == 6);
+  CHECK(arm.free_joint() == -1);
+  CHECK(arm.has_lift());
+  REQUIRE(arm.arm_joint_names().size() == 6);
+  CHECK(arm.arm_joint_names()[1] == "r_upper_arm_roll_joint");
+  CHECK(arm.joint_name(7).empty());
+  CHECK(arm.lower()[7] == 0);
+  CHECK(arm.upper()[7] == 0);
+  // Its tool pose is the 7-joint arm's with the shoulder lift at the locked value.
+  Rng rng(3);
+  for (int t = 0; t < 50; ++t) {
+    RobotArm::Joints q7 = RobotArm::Joints::Zero();
+    for (int i = 0; i < 8; ++i)
+      q7[i] = pr2_arm.continuous()[static_cast<std::size_t>(i)] ? rng.uniform(-kPi, kPi)
+                                                                : rng.uniform(pr2_arm.lower()[i], pr2_arm.upper()[i]);
+    q7[2] = lift;
+    RobotArm::Joints q6 = RobotArm::Joints::Zero();
+    q6 << q7.head<2>(), q7.tail<5>(), 0;
+    CHECK(pose_gap(arm.tool_pose(q6), pr2_arm.tool_pose(q7)) < 1e-12);
+  }
+  // A 7-joint plan is not this robot's.
+  CHECK(toorad::test::invalid_argument_message([&] {
+          validate_executable_plan(seven, default_profile(), arm, "plan");
+        }).find("robot.joints") != std::string::npos);
+  // The right arm's subtask re-solved for the 6-joint arm, as a plan made with `--dress right`:
+  // goal to goal back from the plan's last joints (the 6-joint arm's branch through the first
+  // goal ends at the roll's limit), each goal's solution nearest the next one's.
+  ExecutablePlan plan = seven;
+  plan.robot.joints = arm.arm_joint_names();
+  plan.dress = {Side::Right};
+  plan.sequence = {seven.sequence[1]};
+  plan.subtasks = {seven.subtasks[1]};
+  ExecutableSubtask& s = plan.subtasks[0];
+  const Iso3<double> X_BW = arm.base_pose(s.robot).inverse();
+  VecX<double> next(6);
+  next << s.joint_path.back()[0], s.joint_path.back().tail<5>();
+  std::unique_ptr<RobotArm> ik = arm.clone();
+  ArmSolutions solutions;
+  auto step = [&](const Vec<double, 7>& q) {  // largest joint change from `next`, continuous joints wrapped
+    double largest = 0;
+    for (int j = 0; j < 6; ++j) {
+      const double d = q[j] - next[j];
+      largest = std::max(largest,
+                         std::abs(arm.continuous()[static_cast<std::size_t>(j + 1)] ? std::remainder(d, 2 * kPi) : d));
+    }
+    return largest;
+  };
+  for (std::size_t k = s.gripper_W.size(); k-- > 0;) {
+    CAPTURE(k);
+    ik->ik_all(X_BW * s.gripper_W[k], arm.full_config(s.robot, next), solutions);
+    REQUIRE(solutions.size() > 0);
+    int best = 0;
+    for (int i = 1; i < solutions.size(); ++i)
+      if (step(solutions[i]) < step(solutions[best])) best = i;
+    CHECK(solutions[best][6] == 0);
+    if (k + 1 < s.gripper_W.size()) CHECK(step(solutions[best]) < 0.5);
+    next = solutions[best].head<6>();
+    s.joint_path[k] = next;
+  }
+  validate_executable_plan(plan, default_profile(), arm, "plan");
+  MockRobot mock(arm, control_problem().human, control_problem().wheelchair);
+  auto executor = std::make_unique<DressingExecutor>(arm);
+  ExecutionOptions settings;
+  settings.motion.kind = PersonMotionKind::Tremor;
+  const ExecutionResult report = execute_plan(plan, mock, *executor, settings);
+  REQUIRE(report.subtasks.size() == 1);
+  CAPTURE(to_string(report.subtasks[0].report.status), report.subtasks[0].report.recoveries.size(),
+          report.subtasks[0].report.peak_force_n, report.subtasks[0].report.min_distance_m);
+  CHECK(report.success);
+  CHECK(report.subtasks[0].report.goals_reached == report.subtasks[0].report.goal_count);
+  CHECK(mock.truth().q[7] == 0);  // the unused slot never moved
 }
 
 TEST_CASE("control: a plan runs on the mock with the robot as a ChainArm", "[control]") {
-  const ChainArm arm(pr2_chain_with_grasp());
+  const ChainArm arm(toorad::test::pr2_chain_with_grasp());
   MockRobot mock(arm, control_problem().human, control_problem().wheelchair);
   auto executor = std::make_unique<DressingExecutor>(arm);
   ExecutablePlan plan = control_plan();
@@ -226,7 +300,7 @@ TEST_CASE("control: a plan runs on the mock with the robot as a ChainArm", "[con
 }
 
 TEST_CASE("control: tracking with a ChainArm allocates nothing in the loop", "[control][alloc]") {
-  const ChainArm arm(pr2_chain_with_grasp());
+  const ChainArm arm(toorad::test::pr2_chain_with_grasp());
   MockRobot mock(arm, control_problem().human, control_problem().wheelchair);
   auto executor = std::make_unique<DressingExecutor>(arm);
   const ExecutableSubtask& p = control_plan().subtasks.front();

@@ -214,7 +214,7 @@ MockScenario electrode_at(const Vec<double, 3>& p_W) {
   s.present_distance_m = 1;
   const Vec<double, 3> p_GS = Pr2Arm(robot).X_GT_right().translation();  // the electrode
   const Iso3<double> X_WB = base_footprint_pose(s.robot);
-  const Iso3<double> X_WG = X_WB * pr2_tool_pose(robot, pr2_full_config(s.robot[3], s.arm));
+  const Iso3<double> X_WG = X_WB * pr2_tool_pose(robot, pr2_full_config(s.robot[3], Vec<double, 7>(s.arm)));
   const Vec<double, 3> shift = p_W - X_WG * p_GS;
   s.robot[0] += shift.x();
   s.robot[1] += shift.y();

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <toorad/cloth/sleeve_outcome.hpp>
+#include <toorad/control/chain_arm.hpp>
 #include <toorad/control/dressing_run.hpp>
 #include <toorad/control/executor.hpp>
 #include <toorad/control/fault_plan.hpp>
@@ -18,6 +19,7 @@
 #include <toorad/control/mock_sleeve.hpp>
 #include <toorad/control/person_motion.hpp>
 #include <toorad/control/plan_execution.hpp>
+#include <toorad/control/pr2_arm.hpp>
 #include <toorad/core/constants.hpp>
 #include <toorad/core/parallel.hpp>
 #include <toorad/core/random.hpp>
@@ -409,29 +411,36 @@ TEST_CASE("control: a step that takes a goal out of reach is recovered and never
 TEST_CASE("control: a recovery allocates nothing in the loop", "[control][alloc]") {
   const MatrixRun setup = matrix_setup(kMatrixCases - 1, 11);
   const ExecutableSubtask& p = control_plan().subtasks[static_cast<std::size_t>(setup.subtask)];
-  MockRobot mock(control_problem().robot, control_problem().human, control_problem().wheelchair);
-  ExecutorOptions options;
-  options.recover_with_ik_solutions = false;  // the re-plan: the layered graph's search included
-  auto executor = std::make_unique<DressingExecutor>(control_problem().robot, options);
-  mock.set_scenario(mock_scenario(p, setup.subtask, setup.settings));
-  executor->start(gripper_goals_in_base(p, executor->arm()), p.joint_path);
-  RunOptions run = setup.settings.run;
-  run.seed = detail::subtask_stream_seed(setup.settings.seed, setup.subtask, 101);  // execute_subtask's
-  run.clock_faults = setup.settings.faults;
-  long allocations = -1;
-  const SubtaskResult r = toorad::test::run_counting_allocations(mock, *executor, run, allocations);
-  // What one allocation of the report's list of recoveries (after the loop) counts in this build.
-  long list = -1;
-  {
-    toorad::test::AllocScope scope;
-    std::vector<ExecutorRecovery> recoveries;
-    recoveries.reserve(2);
-    list = scope.count();
+  // The built-in PR2 (closed-form IK) and the same robot through a robot file's path (ChainArm:
+  // the generic IK's Newton steps and its full sweep).
+  const Pr2Arm pr2(control_problem().robot);
+  const ChainArm chain(toorad::test::pr2_chain_with_grasp());
+  for (const RobotArm* arm : {static_cast<const RobotArm*>(&pr2), static_cast<const RobotArm*>(&chain)}) {
+    CAPTURE(arm == &pr2 ? "Pr2Arm" : "ChainArm");
+    MockRobot mock(*arm, control_problem().human, control_problem().wheelchair);
+    ExecutorOptions options;
+    options.recover_with_ik_solutions = false;  // the re-plan: the layered graph's search included
+    auto executor = std::make_unique<DressingExecutor>(*arm, options);
+    mock.set_scenario(mock_scenario(p, setup.subtask, setup.settings));
+    executor->start(gripper_goals_in_base(p, executor->arm()), p.joint_path);
+    RunOptions run = setup.settings.run;
+    run.seed = detail::subtask_stream_seed(setup.settings.seed, setup.subtask, 101);  // execute_subtask's
+    run.clock_faults = setup.settings.faults;
+    long allocations = -1;
+    const SubtaskResult r = toorad::test::run_counting_allocations(mock, *executor, run, allocations);
+    // What one allocation of the report's list of recoveries (after the loop) counts in this build.
+    long list = -1;
+    {
+      toorad::test::AllocScope scope;
+      std::vector<ExecutorRecovery> recoveries;
+      recoveries.reserve(2);
+      list = scope.count();
+    }
+    CHECK(r.success);
+    REQUIRE_FALSE(r.recoveries.empty());
+    CHECK(r.recoveries.front().by == RecoveryKind::Replan);
+    CHECK(allocations == list);
   }
-  CHECK(r.success);
-  REQUIRE_FALSE(r.recoveries.empty());
-  CHECK(r.recoveries.front().by == RecoveryKind::Replan);
-  CHECK(allocations == list);
 }
 
 TEST_CASE("control: the fault matrix keeps every safety invariant", "[control][faults]") {

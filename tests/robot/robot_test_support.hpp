@@ -89,6 +89,14 @@ inline RobotChain<double> pr2_robot_chain(const Pr2Model<double>& model) {
   return RobotChain<double>("pr2", "base_footprint", "r_gripper_tool_frame", joints, descriptions, model.chain().tip());
 }
 
+/// The link pairs of the PR2 (pr2_as_chain_robot) its self-collision test leaves out.
+inline std::vector<std::pair<std::string, std::string>> pr2_excluded_pairs() {
+  return {{"base_footprint", "r_shoulder_pan_link"},        {"base_footprint", "r_shoulder_lift_link"},
+          {"base_footprint", "r_upper_arm_roll_link"},      {"torso_lift_link", "r_shoulder_lift_link"},
+          {"torso_lift_link", "r_upper_arm_roll_link"},     {"r_shoulder_pan_link", "r_upper_arm_roll_link"},
+          {"r_upper_arm_roll_link", "r_forearm_roll_link"}, {"r_forearm_roll_link", "r_wrist_roll_link"}};
+}
+
 /// The PR2 as a generic robot: its chain with one link per frame (the URDF's names), the
 /// built-in model's primitives as shapes, the torso as lift, and the link pairs the built-in
 /// self-collision test does not look at (neighbours' conservative primitives overlap by design).
@@ -114,15 +122,49 @@ inline ChainRobot pr2_as_chain_robot(const Pr2Model<double>& model, const RobotM
     shapes.push_back(p.kind == Pr2CollisionPrimitive<double>::Kind::Box ? box_shape(link, p.p0, p.p1)
                                                                         : capsule_shape(link, p.p0, p.p1, p.radius));
   }
-  const std::vector<std::pair<std::string, std::string>> allowed = {
-      {"base_footprint", "r_shoulder_pan_link"},        {"base_footprint", "r_shoulder_lift_link"},
-      {"base_footprint", "r_upper_arm_roll_link"},      {"torso_lift_link", "r_shoulder_lift_link"},
-      {"torso_lift_link", "r_upper_arm_roll_link"},     {"r_shoulder_pan_link", "r_upper_arm_roll_link"},
-      {"r_upper_arm_roll_link", "r_forearm_roll_link"}, {"r_forearm_roll_link", "r_wrist_roll_link"}};
   Iso3<double> grasp = Iso3<double>::Identity();
   grasp.linear() = Eigen::AngleAxisd(0.5 * kPi, Vec<double, 3>::UnitZ()).toRotationMatrix();
-  return ChainRobot(chain, chain.limits(JointLimitSet::Hard), RobotCollisionModel(chain, shapes, allowed), grasp,
-                    mount.type == RobotMount::Mobile ? 0 : -1, mount);
+  return ChainRobot(chain, chain.limits(JointLimitSet::Hard), RobotCollisionModel(chain, shapes, pr2_excluded_pairs()),
+                    grasp, mount.type == RobotMount::Mobile ? 0 : -1, mount);
+}
+
+/// `robot` with movable joint `locked` held at `value` [rad or m]: the joint folded into the next
+/// joint's origin (or the tip), the links it carried carried by the joint before it. A 7-joint
+/// arm becomes a 6-joint one (the PR2 with its upper-arm roll locked).
+inline ChainRobot robot_with_joint_locked(const ChainRobot& robot, int locked, double value,
+                                          const std::vector<std::pair<std::string, std::string>>& excluded) {
+  const RobotChain<double>& c = robot.chain();
+  const ChainJoint<double>& j = c.joint(locked);
+  Iso3<double> X_PC = j.origin;  // the locked joint's child frame in its parent's
+  if (j.type == JointType::Prismatic) X_PC.translate(value * j.axis.normalized());
+  else X_PC.rotate(Eigen::AngleAxisd(value, j.axis.normalized()));
+  std::vector<ChainJoint<double>> joints;
+  std::vector<RobotJointDescription<double>> descriptions;
+  for (int i = 0; i < c.size(); ++i) {
+    if (i == locked) continue;
+    joints.push_back(c.joint(i));
+    if (i == locked + 1) joints.back().origin = X_PC * c.joint(i).origin;
+    descriptions.push_back(c.description(i));
+  }
+  const Iso3<double> tip = locked == c.size() - 1 ? X_PC * c.tip() : c.tip();
+  std::vector<ChainLink<double>> links = c.links();
+  for (ChainLink<double>& link : links) {
+    if (link.frame == locked) link.X_FL = X_PC * link.X_FL;
+    if (link.frame >= locked) --link.frame;
+  }
+  const RobotChain<double> chain(c.name(), c.base_link(), c.tool_link(), joints, descriptions, tip, links);
+  std::vector<RobotShape> shapes;
+  for (int k = 0; k < robot.collision().size(); ++k) shapes.push_back(robot.collision().shape(k));
+  ChainLimits<double> limits;
+  limits.lower.resize(chain.size());
+  limits.upper.resize(chain.size());
+  for (int i = 0, n = 0; i < c.size(); ++i) {
+    if (i == locked) continue;
+    limits.lower[n] = robot.limits().lower[i];
+    limits.upper[n++] = robot.limits().upper[i];
+  }
+  return ChainRobot(chain, limits, RobotCollisionModel(chain, shapes, excluded), robot.X_GT_right(), robot.lift_joint(),
+                    robot.mount());
 }
 
 }  // namespace toorad::test

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// A robot of a robot file as a RobotArm (robot/chain_robot.hpp): its lift (if any) and its 7-joint
-/// arm, forward kinematics of the chain and the generic IK (robot/chain_ik.hpp).
+/// A robot of a robot file as a RobotArm (robot/chain_robot.hpp): its lift (if any) and its arm of 6
+/// or 7 joints, forward kinematics of the chain and the generic IK (robot/chain_ik.hpp).
 
 #include <limits>
 #include <memory>
@@ -18,16 +18,17 @@
 namespace toorad {
 
 /// A ChainRobot (see the file comment). The chain must be the lift (if the robot has one) and the
-/// arm: the 8 joints without a lift are (0, the chain's 7). The executor's IK and the mock keep
+/// arm: the 8 joints without a lift are (0, the chain's joints), a 6-joint arm's then 0. The
+/// executor's IK and the mock keep
 /// within the robot's hard limits (its URDF's <limit>): the plan kept within the robot file's
 /// limits (soft ones where the file asks for them, as the PR2's safety controllers), and the servo
 /// corrects around the plan inside the margin between the two, as the built-in PR2's executor does
 /// within its hard limits.
 class ChainArm final : public RobotArm {
  public:
-  /// `free_step`: the free joint's sweep step of ik_all [rad].
-  /// @throws InvalidArgument naming the robot unless its arm has 7 joints and nothing but a lift
-  ///         comes before it, or from ChainIk for the step.
+  /// `free_step`: a 7-joint arm's free-joint sweep step of ik_all [rad].
+  /// @throws InvalidArgument naming the robot unless nothing but a lift comes before its arm, or
+  ///         from ChainIk for the step.
   explicit ChainArm(const ChainRobot& robot, double free_step = 0.1)
       : chain_(robot.chain()),
         mount_(robot.mount()),
@@ -35,11 +36,11 @@ class ChainArm final : public RobotArm {
         data_(ik_),
         offset_(robot.lift_joint() >= 0 ? 0 : 1) {
     const std::string what = "ChainArm of robot '" + robot.chain().name() + "'";
-    TOORAD_CHECK(robot.arm_joints() == 7 && chain_.size() == kJoints - offset_, what, ": ", robot.arm_joints(),
-                 "-joint arm after ", robot.first_arm_joint(),
-                 " leading joints; the executor drives a lift (or none) and a 7-joint arm");
+    TOORAD_CHECK(robot.first_arm_joint() == 1 - offset_, what, ": its ", robot.arm_joints(), "-joint arm comes after ",
+                 robot.first_arm_joint(), " held joints; the executor drives a lift (or none) and the arm");
     name_ = robot.chain().name();
     has_lift_ = offset_ == 0;
+    arm_size_ = robot.arm_joints();
     for (int i = 0; i < chain_.size(); ++i) {
       const std::size_t k = static_cast<std::size_t>(i + offset_);
       const RobotJointDescription<double>& d = chain_.description(i);
@@ -49,7 +50,7 @@ class ChainArm final : public RobotArm {
       upper_[i + offset_] = hard_upper_[i + offset_] = ik_.limits().upper[i];
       velocity_limit_[i + offset_] = d.max_velocity > 0 ? d.max_velocity : std::numeric_limits<double>::infinity();
     }
-    free_joint_ = ik_.free_joint() + offset_;
+    free_joint_ = ik_.free_joint() >= 0 ? ik_.free_joint() + offset_ : -1;
     X_GT_right_ = robot.X_GT_right();
     R_GC_ = rotation_z_to(Vec<double, 3>(X_GT_right_.linear().col(2)));
   }
@@ -81,9 +82,12 @@ class ChainArm final : public RobotArm {
     return ChainConfig<double>(q.segment(offset_, chain_.size()));
   }
   void copy_solutions(ArmSolutions& out) const noexcept {
-    const int held = kJoints - 7 - offset_;  // the lift's place in the chain (0 or 1 entries)
-    for (int k = 0; k < data_.count && out.count < ArmSolutions::kCapacity; ++k)
-      out.q[static_cast<std::size_t>(out.count++)] = data_[k].segment<7>(held);
+    const int held = 1 - offset_;  // the lift's place in the chain (0 or 1 entries)
+    for (int k = 0; k < data_.count && out.count < ArmSolutions::kCapacity; ++k) {
+      Vec<double, 7>& q = out.q[static_cast<std::size_t>(out.count++)];
+      q.setZero();
+      q.head(arm_size_) = data_[k].segment(held, arm_size_);
+    }
   }
 
   RobotChain<double> chain_;

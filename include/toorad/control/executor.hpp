@@ -17,9 +17,10 @@
 ///     holds distance_target_m along G's z (the arm lies along −z) outside a dead band (an error
 ///     below −0.05 m is clamped; moving away is doubled, as the authors did); the orientation turns
 ///     by Kp · orientation_gain × the error angle. The step's pose goes through the robot's IK
-///     (RobotArm: the PR2's closed form, a robot file's generic IK) at values of the arm's free joint
-///     (the PR2's upper-arm roll) near the current one (the arm's redundancy): of the solutions that move no
-///     joint far, the one farthest from the joint limits wins (see choose_ik); a step out of reach is
+///     (RobotArm: the PR2's closed form, a robot file's generic IK) at values of a 7-joint arm's free
+///     joint (the PR2's upper-arm roll) near the current one (the arm's redundancy; a 6-joint arm
+///     has none: the solution from the current joints): of the solutions that move no joint far,
+///     the one farthest from the joint limits wins (see choose_ik); a step out of reach is
 ///     retried as its planar part alone, then its distance part alone. The joint velocities reach
 ///     the solution in one nominal period, scaled down together to the joint speed limit. A goal is reached at a planar
 ///     error below 2 cm and 5°; the last goal ends the subtask with success.
@@ -31,14 +32,14 @@
 /// near the current joints), after ik_failures_before_recovery failed ticks the executor looks for
 /// another way to the goal — the goal at the servo's height (its planar position in G, the tool's
 /// current distance along G's z, its orientation):
-///  1. the goal's other IK solutions (the whole upper-arm roll sweep) within
+///  1. the goal's other IK solutions (the whole free-joint sweep) within
 ///     max_recovery_joint_step of the current joints: the nearest one;
 ///  2. else (or when that goal fails again) a local re-plan: the layered IK graph of the remaining
 ///     goals (up to kReplanLayers) at the servo's height from where the arm is — layer 0's nodes
 ///     within max_recovery_joint_step of the current joints, consecutive nodes within
 ///     replan_joint_step of each other (TOORAD's path rule), each node valued by its margin to the
-///     joint limits — whose best path gives the first goal's solution and the upper-arm rolls the
-///     tracking then steers to.
+///     joint limits — whose best path gives the first goal's solution and the free-joint values
+///     (upper-arm rolls) the tracking then steers to.
 /// Either way the arm moves to the chosen solution in joint space at the joint speed limit
 /// ("reconfiguring"), supervised as tracking is (force, stale data, run-stop; holding while the
 /// capacitive reading is invalid), and aborted if the reading falls below half the distance target
@@ -288,11 +289,12 @@ class DressingExecutor {
 
   /// Loads a subtask: its tool-link goals X_BG (the PR2's r_gripper_tool_frame in base_footprint),
   /// in order, and optionally the planned arm joints per goal (their free joint, the PR2's
-  /// upper-arm roll, breaks ties when the executor resolves the arm's redundancy), and waits for
-  /// the trigger.
-  /// `planned_joints`: a vector of 7-joint vectors (Vec<double, 7> or ChainConfig of size 7).
+  /// upper-arm roll, breaks ties when the executor resolves a 7-joint arm's redundancy), and waits
+  /// for the trigger.
+  /// `planned_joints`: a vector of arm joint vectors of the arm's RobotArm::arm_size() entries
+  /// (Vec<double, 7>, VecX or ChainConfig).
   /// @throws InvalidArgument unless 1 ≤ count ≤ kMaxGoals, every pose is finite and rigid, and
-  ///         the planned joints (if any) are finite, 7 long, one vector per goal.
+  ///         the planned joints (if any) are finite, arm_size() long, one vector per goal.
   template <class Goals, class Joints = std::vector<Vec<double, 7>>>
   void start(const Goals& goals_B, const Joints& planned_joints = {}) {
     const std::size_t n = goals_B.size();
@@ -301,11 +303,11 @@ class DressingExecutor {
     TOORAD_CHECK(planned_joints.empty() || planned_joints.size() == n,
                  "DressingExecutor::start: ", planned_joints.size(), " planned joint vectors for ", n, " goals");
     for (std::size_t i = 0; i < planned_joints.size(); ++i) {
-      TOORAD_CHECK(planned_joints[i].size() == 7, "DressingExecutor::start: planned joints of goal ", i, ": ",
-                   planned_joints[i].size(), " joints, the arm has 7");
+      TOORAD_CHECK(planned_joints[i].size() == arm_->arm_size(), "DressingExecutor::start: planned joints of goal ", i,
+                   ": ", planned_joints[i].size(), " joints, the arm has ", arm_->arm_size());
       TOORAD_CHECK(planned_joints[i].allFinite(), "DressingExecutor::start: planned joints of goal ", i,
                    " are not finite");
-      planned_roll_[i] = planned_joints[i][arm_->free_joint() - 1];
+      if (arm_->free_joint() >= 0) planned_roll_[i] = planned_joints[i][arm_->free_joint() - 1];
     }
     has_plan_ = !planned_joints.empty();
     for (std::size_t i = 0; i < n; ++i) {
@@ -550,8 +552,8 @@ class DressingExecutor {
 
   /// Recovery 2: the best path of the layered IK graph over the remaining goals (up to
   /// kReplanLayers) shifted by shift_B, from the current joints (see the file comment). Writes the
-  /// first goal's solution to `first` and steers the tracking to the path's upper-arm rolls;
-  /// returns the goals the path reaches (0: none within reach of the current joints).
+  /// first goal's solution to `first` and steers the tracking to the path's free-joint values (a
+  /// 7-joint arm's); returns the goals the path reaches (0: none within reach of the current joints).
   int replan(const Vec<double, 3>& shift_B, const Vec<double, 8>& q, Vec<double, 7>& first) noexcept {
     const int layers = std::min(kReplanLayers, goal_count_ - goal_);
     for (int l = 0; l < layers; ++l) {
@@ -582,6 +584,7 @@ class DressingExecutor {
     if (path.depth == 0) return 0;
     first = node(0, replan_ws_.path()[0]);
     const int free = arm_->free_joint() - 1;
+    if (free < 0) return path.depth;  // a 6-joint arm: nothing to steer
     double roll = first[free];
     for (int l = 0; l < path.depth; ++l) {
       roll = node(l, replan_ws_.path()[static_cast<std::size_t>(l)])[free];
@@ -683,7 +686,7 @@ class DressingExecutor {
   double command_joints(const Vec<double, 7>& q_next, const Vec<double, 8>& q, Command& command) const noexcept {
     const Vec<double, 7> v = arm_change(q_next, q) * options_.rate_hz;
     double scale = 1;
-    for (int i = 0; i < 7; ++i)
+    for (int i = 0; i < arm_->arm_size(); ++i)
       scale = std::max(scale, std::abs(v[i]) / std::min(options_.joint_speed_limit, arm_->velocity_limit()[i + 1]));
     command.arm_velocity = v / scale;
     return scale;
@@ -725,7 +728,7 @@ class DressingExecutor {
   /// Smallest distance of a solution's limited joints to their limits, over each joint's range.
   double limit_margin(const Vec<double, 7>& solution) const noexcept {
     double margin = 1;
-    for (int i = 0; i < 7; ++i) {
+    for (int i = 0; i < arm_->arm_size(); ++i) {
       if (arm_->continuous()[static_cast<std::size_t>(i + 1)]) continue;
       const double lo = arm_->lower()[i + 1], hi = arm_->upper()[i + 1];
       margin = std::min(margin, std::min(solution[i] - lo, hi - solution[i]) / (hi - lo));
@@ -745,16 +748,19 @@ class DressingExecutor {
     }
   }
 
-  /// The next arm joints for X_BT. Redundancy first: among the IK solutions at upper-arm rolls up
-  /// to two speed-limited steps from the current roll (and at the roll steered toward the plan's,
-  /// if given) that move no joint more than max_joint_step, the one farthest from the joint limits
-  /// (ties to the plan's roll). Else the nearest solution with the roll moved up to ±0.2 rad, else
-  /// the nearest over the whole roll sweep.
+  /// The next arm joints for X_BT. Redundancy first: among the IK solutions at free-joint values
+  /// (the PR2's upper-arm roll) up to two speed-limited steps from the current one (and at the
+  /// value steered toward the plan's, if given) that move no joint more than max_joint_step, the
+  /// one farthest from the joint limits (ties to the plan's value). Else the nearest solution with
+  /// the free joint moved up to ±0.2 rad, else the nearest over its whole sweep. A 6-joint arm has
+  /// no free joint: the solution from the current joints, else the nearest of all.
   bool choose_ik(const Iso3<double>& X_BT, const Vec<double, 8>& q, Vec<double, 7>& best) noexcept {
     const int f = arm_->free_joint();
-    const double roll = q[f];
-    const double roll_range =
-        arm_->continuous()[static_cast<std::size_t>(f)] ? 2 * kPi : arm_->upper()[f] - arm_->lower()[f];
+    const bool redundant = f >= 0;
+    const double roll = redundant ? q[f] : 0.0;
+    const double roll_range = !redundant                                        ? 1.0
+                              : arm_->continuous()[static_cast<std::size_t>(f)] ? 2 * kPi
+                                                                                : arm_->upper()[f] - arm_->lower()[f];
     const Iso3<double> X_BT_G = X_BT * X_CG_;
     const double planned = has_plan_ ? planned_roll_[static_cast<std::size_t>(goal_)] : roll;
     const double turn = options_.joint_speed_limit / options_.rate_hz;
@@ -763,26 +769,26 @@ class DressingExecutor {
     auto consider_best_margin = [&]() {
       for (int k = 0; k < solutions_.size(); ++k) {
         if (!(joint_step(solutions_[k], q) <= options_.max_joint_step)) continue;
-        const double score = std::min(limit_margin(solutions_[k]), kComfortMargin) -
-                             kPlanRollWeight * std::abs(solutions_[k][f - 1] - planned) / roll_range;
+        const double off_plan = redundant ? std::abs(solutions_[k][f - 1] - planned) / roll_range : 0.0;
+        const double score = std::min(limit_margin(solutions_[k]), kComfortMargin) - kPlanRollWeight * off_plan;
         if (score > best_score) {
           best_score = score;
           best = solutions_[k];
         }
       }
     };
-    for (int j = -2; j <= 2; ++j) {
+    for (int j = redundant ? -2 : 0; j <= (redundant ? 2 : 0); ++j) {
       solve_at(roll + j * turn);
       consider_best_margin();
     }
-    if (has_plan_) {
+    if (redundant && has_plan_) {
       solve_at(roll + std::clamp(planned - roll, -turn, turn));
       consider_best_margin();
     }
     if (best_score > -std::numeric_limits<double>::infinity()) return true;
     double best_step = std::numeric_limits<double>::infinity();
     auto consider_nearest = [&]() { nearest_solution(q, best_step, best); };
-    for (int j = 1; j <= kRollSteps && !(best_step <= options_.max_joint_step); ++j) {
+    for (int j = 1; redundant && j <= kRollSteps && !(best_step <= options_.max_joint_step); ++j) {
       solve_at(roll + j * kRollStep);
       consider_nearest();
       solve_at(roll - j * kRollStep);

@@ -53,6 +53,7 @@
 #include "toorad/geometry/collision_world.hpp"
 #include "toorad/robot/pr2_model.hpp"
 #include "toorad/robot/robot_base_pose.hpp"
+#include "toorad/robot/robot_chain.hpp"
 
 namespace toorad {
 
@@ -88,10 +89,11 @@ inline void validate_mock_robot_options(const MockRobotOptions& o) {
 /// the dressed arm, and what goes wrong.
 struct MockScenario {
   RobotBasePose<double> robot = RobotBasePose<double>(0, 0, 0, 0.1);  ///< (x, y, θ, spine) in W
-  Vec<double, 7> arm = Vec<double, 7>::Zero();                        ///< initial right-arm joints [rad]
-  Side side = Side::Left;                                             ///< the person's dressed arm
-  ArmAngles<double> a = ArmAngles<double>();                          ///< how the person holds it
-  SubtaskKind kind = SubtaskKind::WholeArm;                           ///< what the sleeve is pulled onto
+  /// Initial arm joints [rad or m]: RobotArm::arm_size() of them.
+  ChainConfig<double> arm = ChainConfig<double>::Zero(7);
+  Side side = Side::Left;                     ///< the person's dressed arm
+  ArmAngles<double> a = ArmAngles<double>();  ///< how the person holds it
+  SubtaskKind kind = SubtaskKind::WholeArm;   ///< what the sleeve is pulled onto
   PersonMotionOptions motion;
   std::uint64_t motion_seed = 1;
   std::uint64_t sensor_seed = 1;  ///< the capacitive and F/T noise streams
@@ -155,6 +157,8 @@ class MockRobot final : public SystemInterface, public GroundTruthSource {
   void set_scenario(const MockScenario& s) {
     TOORAD_CHECK(!powered_, "MockRobot::set_scenario: deactivate first");
     TOORAD_CHECK(s.robot.allFinite(), "MockScenario.robot: must be finite");
+    TOORAD_CHECK(s.arm.size() == robot_->arm_size(), "MockScenario.arm: ", s.arm.size(), " joints; robot '",
+                 robot_->name(), "' has an arm of ", robot_->arm_size());
     const Vec<double, 8> q = robot_->full_config(s.robot, s.arm);
     TOORAD_CHECK(q.allFinite(), "MockScenario.arm: must be finite");
     for (int i = 0; i < 8; ++i)

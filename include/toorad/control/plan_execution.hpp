@@ -54,14 +54,11 @@ inline std::uint64_t subtask_stream_seed(std::uint64_t seed, int index, std::uin
 }  // namespace detail
 
 /// The mock's scenario for subtask `index` of a plan.
-/// @throws InvalidArgument if the plan has no joint vector for the first goal, or it has not the
-///         arm's 7 joints.
+/// @throws InvalidArgument if the plan has no joint vector for the first goal.
 inline MockScenario mock_scenario(const ExecutableSubtask& s, int index, const ExecutionOptions& settings) {
   TOORAD_CHECK(!s.joint_path.empty(), "subtask ", to_string(s.subtask), ": the plan has no joint path to start from");
   MockScenario scenario;
   scenario.robot = s.robot;
-  TOORAD_CHECK(s.joint_path.front().size() == 7, "subtask ", to_string(s.subtask), ": a joint vector of ",
-               s.joint_path.front().size(), " joints; the executor drives 7");
   scenario.arm = s.joint_path.front();
   scenario.side = s.subtask.side;
   scenario.a = s.a;

@@ -127,11 +127,12 @@ inline void validate_executable_plan(const ExecutablePlan& plan, const Profile& 
           document, at + ".joint_path",
           std::to_string(s.joint_path.size()) + " joint vectors for " + std::to_string(s.gripper_W.size()) + " goals");
     for (std::size_t k = 0; k < s.joint_path.size(); ++k) {
-      if (s.joint_path[k].size() != 7)
-        plan_fail(document, at + ".joint_path[" + std::to_string(k) + "]",
-                  "has " + std::to_string(s.joint_path[k].size()) + " joints, the arm 7");
-      const RobotArm::Joints q = robot.full_config(s.robot, Vec<double, 7>(s.joint_path[k]));
-      for (int j = 1; j < 8; ++j) {
+      if (s.joint_path[k].size() != robot.arm_size())
+        plan_fail(
+            document, at + ".joint_path[" + std::to_string(k) + "]",
+            "has " + std::to_string(s.joint_path[k].size()) + " joints, the arm " + std::to_string(robot.arm_size()));
+      const RobotArm::Joints q = robot.full_config(s.robot, s.joint_path[k]);
+      for (int j = 1; j <= robot.arm_size(); ++j) {
         if (robot.continuous()[static_cast<std::size_t>(j)] && std::isfinite(q[j])) continue;
         if (!(q[j] >= lower[j] && q[j] <= upper[j]))
           plan_fail(document, at + ".joint_path[" + std::to_string(k) + "][" + std::to_string(j - 1) + "]",
@@ -142,7 +143,7 @@ inline void validate_executable_plan(const ExecutablePlan& plan, const Profile& 
     // The joints reach the recorded goals from the recorded base.
     const Iso3<double> X_WB = robot.base_pose(s.robot);
     for (std::size_t k = 0; k < s.joint_path.size(); ++k) {
-      const Iso3<double> X_WG = X_WB * robot.tool_pose(robot.full_config(s.robot, Vec<double, 7>(s.joint_path[k])));
+      const Iso3<double> X_WG = X_WB * robot.tool_pose(robot.full_config(s.robot, s.joint_path[k]));
       const Iso3<double>& goal = s.gripper_W[k];
       const double dp = (X_WG.translation() - goal.translation()).norm();
       const double dr = Eigen::AngleAxisd(X_WG.linear().transpose() * goal.linear()).angle();
