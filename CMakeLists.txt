@@ -42,6 +42,28 @@ if(TOORAD_WITH_URDF)
   target_link_libraries(toorad_urdf INTERFACE toorad urdfdom::urdfdom_model assimp::assimp)
 endif()
 
+# toorad::mpi: work spread over MPI ranks (include/toorad/mpi/; label_configurations under mpirun).
+# Off unless asked for; the release preset asks (docs/cluster.md).
+option(TOORAD_WITH_MPI "Provide toorad::mpi (needs an MPI library: Debian libopenmpi-dev)" OFF)
+if(TOORAD_WITH_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+  if(NOT MPI_CXX_FOUND)
+    message(FATAL_ERROR "toorad: no MPI found (Debian: apt-get install openmpi-bin libopenmpi-dev); or configure "
+                        "with -DTOORAD_WITH_MPI=OFF")
+  endif()
+  add_library(toorad_mpi INTERFACE)
+  add_library(toorad::mpi ALIAS toorad_mpi)
+  set_target_properties(toorad_mpi PROPERTIES EXPORT_NAME mpi)
+  target_link_libraries(toorad_mpi INTERFACE toorad MPI::MPI_CXX)
+  # How the tests start ranks: Open MPI needs --oversubscribe for more ranks than cores, and
+  # --allow-run-as-root where CI runs as root.
+  set(TOORAD_MPIEXEC ${MPIEXEC_EXECUTABLE} ${MPIEXEC_PREFLAGS})
+  execute_process(COMMAND ${MPIEXEC_EXECUTABLE} --version OUTPUT_VARIABLE _toorad_mpiexec_version ERROR_QUIET)
+  if(_toorad_mpiexec_version MATCHES "Open MPI|OpenRTE|open-mpi")
+    list(APPEND TOORAD_MPIEXEC --oversubscribe --allow-run-as-root)
+  endif()
+endif()
+
 if(TOORAD_INSTALL)
   include(CMakePackageConfigHelpers)
   set(TOORAD_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/toorad)
@@ -49,6 +71,9 @@ if(TOORAD_INSTALL)
   install(TARGETS toorad EXPORT tooradTargets)
   if(TOORAD_WITH_URDF)
     install(TARGETS toorad_urdf EXPORT tooradTargets)
+  endif()
+  if(TOORAD_WITH_MPI)
+    install(TARGETS toorad_mpi EXPORT tooradTargets)
   endif()
   install(EXPORT tooradTargets NAMESPACE toorad:: DESTINATION ${TOORAD_CMAKE_DIR})
   configure_package_config_file(cmake/tooradConfig.cmake.in

@@ -72,6 +72,27 @@ add_test(NAME "examples: label_configurations refuses a sample too large to buil
                  "-DARGS=--samples;100000000;--out;x.csv" -DEXPECTED_CODE=2
                  "-DEXPECTED_STDERR=--samples '100000000': must be an integer in [1, 1000000]"
                  -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
+# Under mpirun (a build with toorad::mpi): the same bytes for 1, 2, 3 and 7 ranks, resumed across
+# rank counts. Not in a sanitized build: there the example's tests keep LeakSanitizer on, which
+# Open MPI's own allocations would fail (test_mpi runs the mpi module under the sanitizers).
+set(_toorad_label_mpi OFF)
+if(TARGET toorad::mpi AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize=address")
+  set(_toorad_label_mpi ON)
+  target_link_libraries(label_configurations PRIVATE toorad::mpi)
+  target_compile_definitions(label_configurations PRIVATE TOORAD_LABEL_WITH_MPI)
+  add_test(NAME "examples: label_configurations under mpirun -np 2 3 and 7 writes the single run's bytes"
+           COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:label_configurations> "-DMPIEXEC=${TOORAD_MPIEXEC}"
+                   -DDIR=${CMAKE_CURRENT_BINARY_DIR}/labels-mpi -P ${PROJECT_SOURCE_DIR}/tests/support/check_label_mpi.cmake)
+endif()
+# The Slurm scripts (examples/cluster), with the variables Slurm would set.
+set(_toorad_cluster_mpiexec "")
+if(_toorad_label_mpi)
+  set(_toorad_cluster_mpiexec ${TOORAD_MPIEXEC})
+endif()
+add_test(NAME "examples: the Slurm array and MPI scripts write the single run's bytes"
+         COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE_DIR:label_configurations> -DSCRIPTS=${CMAKE_CURRENT_SOURCE_DIR}/cluster
+                 -DDIR=${CMAKE_CURRENT_BINARY_DIR}/cluster "-DMPIEXEC=${_toorad_cluster_mpiexec}"
+                 -P ${PROJECT_SOURCE_DIR}/tests/support/check_cluster_scripts.cmake)
 # A second run on one output while the first holds it (flock(1) holds the lock around the run).
 find_program(TOORAD_FLOCK flock)
 if(TOORAD_FLOCK)

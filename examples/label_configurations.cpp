@@ -11,6 +11,12 @@
 // --max-new stops after M new rows (to test resuming). Without --profile: the built-in profile.
 // N ≤ 1,000,000 (each shard builds the whole sample). A second run on one FILE is refused (a lock
 // on FILE.lock), never interleaved. Exit codes: 0 done, 2 bad arguments or a file that does not match.
+//
+// Built with toorad::mpi (TOORAD_WITH_MPI), it also runs under `mpirun -np K`: rank 0 owns FILE
+// (the lock, the resume, the writing), the indices to label go round the ranks (distributed_stream:
+// the i-th index to rank i mod K, each rank on its own --threads), and rank 0 appends each row as
+// soon as every earlier row has come, so the file is the same bytes for any K and any thread count,
+// and a stopped run resumes as a single process's does (docs/cluster.md).
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -35,6 +41,11 @@
 #include <toorad/io/feasibility_dataset.hpp>
 #include <toorad/io/profile_json.hpp>
 
+#ifdef TOORAD_LABEL_WITH_MPI
+#include <toorad/mpi/distributed_stream.hpp>
+#include <toorad/mpi/mpi_session.hpp>
+#endif
+
 #include "cli.hpp"
 
 namespace {
@@ -50,6 +61,7 @@ struct Arguments {
   long long max_new = -1;
   std::string out;
   std::vector<std::string> merge;
+  bool help = false;
 };
 
 using toorad_examples::parse_integer;
@@ -93,11 +105,8 @@ Arguments parse(int argc, char** argv) {
     } else if (merging && arg.rfind("--", 0) != 0) {
       a.merge.push_back(arg);
     } else if (arg == "--help" || arg == "-h") {
-      std::printf(
-          "usage: label_configurations [--profile P.json] [--side left|right] [--subtask all|forearm|upper_arm]\n"
-          "         [--samples N] [--seed S] [--threads T] [--shard K --num-shards S] [--max-new M] --out FILE\n"
-          "       label_configurations --merge SHARD... --out FILE\n");
-      std::exit(0);
+      a.help = true;
+      return a;
     } else {
       throw toorad::InvalidArgument("unknown argument '" + arg + "' (see --help)");
     }
@@ -122,33 +131,76 @@ int merge(const Arguments& args) {
   return 0;
 }
 
-int label(const Arguments& args) {
-  const toorad::Profile profile = args.profile.empty() ? toorad::default_profile() : toorad::load_profile(args.profile);
-  toorad::FeasibilityDatasetHeader header;
-  header.profile = profile.name;
-  header.model_hash = toorad::model_hash(profile);
-  header.side = args.side;
-  header.kind = args.kind;
-  header.samples = args.samples;
-  header.seed = args.seed;
-  header.toorad = toorad::kVersion;
+/// What every rank of a labelling run holds: the person, the sample and the labeller.
+struct Labelling {
+  explicit Labelling(const Arguments& args)
+      : profile(args.profile.empty() ? toorad::default_profile() : toorad::load_profile(args.profile)),
+        sample(toorad::latin_hypercube<double, 4>(profile.rom(args.side).lower.coeffs(),
+                                                  profile.rom(args.side).upper.coeffs(), args.samples, args.seed)),
+        labeller(toorad::HumanModel<double>(profile.body), profile.rom(args.side), wheelchair(profile), args.side,
+                 args.kind) {
+    header.profile = profile.name;
+    header.model_hash = toorad::model_hash(profile);
+    header.side = args.side;
+    header.kind = args.kind;
+    header.samples = args.samples;
+    header.seed = args.seed;
+    header.toorad = toorad::kVersion;
+  }
+  static std::optional<toorad::Wheelchair<double>> wheelchair(const toorad::Profile& p) {
+    std::optional<toorad::Wheelchair<double>> chair;
+    if (p.wheelchair) chair.emplace(*p.wheelchair);
+    return chair;
+  }
+  toorad::LabelledConfiguration<double> label(int index) const {
+    toorad::ClothData<double> data(labeller.cloth_model());
+    return labeller.label(toorad::ArmAngles<double>(sample.col(index)), data);
+  }
 
-  const toorad_examples::FileLock out_lock("--out", args.out);  // before reading: no second run interleaves rows
+  toorad::Profile profile;
+  Eigen::Matrix<double, 4, Eigen::Dynamic> sample;
+  toorad::SleeveLabeller<double> labeller;
+  toorad::FeasibilityDatasetHeader header;
+};
+
+/// The indices still to label in `args.out` (created with its header if new), this shard's, at
+/// most --max-new of them.
+std::vector<int> indices_to_label(const Arguments& args, const toorad::FeasibilityDatasetHeader& header) {
   const std::vector<bool> done = toorad::prepare_feasibility_dataset(args.out, header);  // resume
   std::vector<int> todo;
   for (int i = args.shard; i < args.samples; i += args.num_shards)
     if (!done[static_cast<std::size_t>(i)]) todo.push_back(i);
   if (args.max_new >= 0 && static_cast<long long>(todo.size()) > args.max_new)
     todo.resize(static_cast<std::size_t>(args.max_new));
+  return todo;
+}
 
-  const toorad::RangeOfMotion<double>& rom = profile.rom(args.side);
-  const auto sample =
-      toorad::latin_hypercube<double, 4>(rom.lower.coeffs(), rom.upper.coeffs(), args.samples, args.seed);
-  std::optional<toorad::Wheelchair<double>> chair;
-  if (profile.wheelchair) chair.emplace(*profile.wheelchair);
-  const toorad::SleeveLabeller<double> labeller(toorad::HumanModel<double>(profile.body), rom, chair, args.side,
-                                                args.kind);
+/// The rows written so far, their labels counted, and the progress line.
+struct Progress {
+  explicit Progress(std::size_t rows) : total(rows) {}
+  void written(std::size_t rows) const {
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr, "\r  %zu/%zu  %.0f s, about %.0f s left   ", rows, total, seconds,
+                 seconds / static_cast<double>(rows ? rows : 1) * static_cast<double>(total - rows));
+  }
+  int finish(const std::string& out) const {
+    std::fprintf(stderr, "\n");
+    std::printf("labelled %zu configurations ->", total);
+    for (int c = 0; c < toorad::kConfigurationLabelCount; ++c)
+      std::printf(" %s %d", toorad::to_string(static_cast<toorad::ConfigurationLabel>(c)),
+                  counts[static_cast<std::size_t>(c)]);
+    std::printf("\nwrote %s\n", out.c_str());
+    return 0;
+  }
+  std::size_t total;
+  std::array<int, toorad::kConfigurationLabelCount> counts{};
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+};
 
+int label(const Arguments& args) {
+  const Labelling run(args);
+  const toorad_examples::FileLock out_lock("--out", args.out);  // before reading: no second run interleaves rows
+  const std::vector<int> todo = indices_to_label(args, run.header);
   toorad::ThreadPool pool(args.threads);
   std::fprintf(stderr, "label_configurations: %s %s, %zu of %d samples to label (shard %d/%d) on %d threads\n",
                toorad::to_string(args.side), toorad::to_string(args.kind), todo.size(), args.samples, args.shard,
@@ -158,44 +210,121 @@ int label(const Arguments& args) {
   std::size_t written = 0;
   std::mutex mutex;
   std::ofstream out(args.out, std::ios::binary | std::ios::app);
-  const auto start = std::chrono::steady_clock::now();
-  std::array<int, toorad::kConfigurationLabelCount> counts{};
+  Progress progress(todo.size());
   toorad::parallel_for(&pool, todo.size(), [&](std::size_t k) {
-    toorad::ClothData<double> data(labeller.cloth_model());
-    results[k] = labeller.label(toorad::ArmAngles<double>(sample.col(todo[k])), data);
+    results[k] = run.label(todo[k]);
     std::lock_guard<std::mutex> lock(mutex);
     finished[k] = 1;
-    ++counts[static_cast<std::size_t>(results[k].label)];
+    ++progress.counts[static_cast<std::size_t>(results[k].label)];
     while (written < todo.size() && finished[written]) {  // the done prefix, in index order
       out << toorad::feasibility_dataset_row(todo[written], results[written]);
       ++written;
     }
     out.flush();
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::fprintf(stderr, "\r  %zu/%zu  %.0f s, about %.0f s left   ", written, todo.size(), seconds,
-                 seconds / static_cast<double>(written ? written : 1) * static_cast<double>(todo.size() - written));
+    progress.written(written);
   });
-  std::fprintf(stderr, "\n");
   if (!out.good()) throw std::runtime_error("cannot write '" + args.out + "'");
-  std::printf("labelled %zu configurations ->", todo.size());
-  for (int c = 0; c < toorad::kConfigurationLabelCount; ++c)
-    std::printf(" %s %d", toorad::to_string(static_cast<toorad::ConfigurationLabel>(c)),
-                counts[static_cast<std::size_t>(c)]);
-  std::printf("\nwrote %s\n", args.out.c_str());
-  return 0;
+  return progress.finish(args.out);
 }
+
+#ifdef TOORAD_LABEL_WITH_MPI
+/// A labelled configuration as the ranks send it (its angles are the sample's, which every rank has).
+struct LabelResult {
+  toorad::ConfigurationLabel label;
+  double peak_force, force_cost;
+};
+
+/// label() over the ranks of `mpi` (see the file comment). Collective.
+int label_over_ranks(const Arguments& args, const toorad::MpiSession& mpi) {
+  const Labelling run(args);
+  // Rank 0 owns the file: it takes the lock, resumes and lists the indices; a failure there ends
+  // every rank with its exit code (the message from rank 0).
+  std::optional<toorad_examples::FileLock> out_lock;
+  std::vector<int> todo;
+  int status = 0;
+  if (mpi.root()) {
+    try {
+      out_lock.emplace("--out", args.out);
+      todo = indices_to_label(args, run.header);
+    } catch (const toorad::InvalidArgument& e) {
+      std::fprintf(stderr, "label_configurations: %s\n", e.what());
+      status = 2;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "label_configurations: %s\n", e.what());
+      status = 1;
+    }
+  }
+  mpi.broadcast(status);
+  if (status != 0) return status;
+  mpi.broadcast(todo);
+  toorad::ThreadPool pool(args.threads);
+  std::optional<std::ofstream> out;
+  if (mpi.root()) {
+    std::fprintf(stderr,
+                 "label_configurations: %s %s, %zu of %d samples to label (shard %d/%d) on %d ranks of %d threads\n",
+                 toorad::to_string(args.side), toorad::to_string(args.kind), todo.size(), args.samples, args.shard,
+                 args.num_shards, mpi.size(), pool.size());
+    out.emplace(args.out, std::ios::binary | std::ios::app);
+  }
+  Progress progress(todo.size());
+  toorad::distributed_stream<LabelResult>(
+      mpi, &pool, todo.size(),
+      [&](std::size_t k) {
+        const toorad::LabelledConfiguration<double> c = run.label(todo[k]);
+        return LabelResult{c.label, c.peak_force, c.force_cost};
+      },
+      [&](std::size_t k, const LabelResult& r) {  // rank 0, in index order
+        toorad::LabelledConfiguration<double> c;
+        c.a = toorad::ArmAngles<double>(run.sample.col(todo[k]));
+        c.label = r.label;
+        c.peak_force = r.peak_force;
+        c.force_cost = r.force_cost;
+        ++progress.counts[static_cast<std::size_t>(c.label)];
+        *out << toorad::feasibility_dataset_row(todo[k], c);
+        out->flush();
+        progress.written(k + 1);
+      });
+  if (mpi.root() && !out->good()) throw std::runtime_error("cannot write '" + args.out + "'");
+  return mpi.root() ? progress.finish(args.out) : 0;
+}
+#endif
+
+constexpr const char* kUsage =
+    "usage: label_configurations [--profile P.json] [--side left|right] [--subtask all|forearm|upper_arm]\n"
+    "         [--samples N] [--seed S] [--threads T] [--shard K --num-shards S] [--max-new M] --out FILE\n"
+    "       label_configurations --merge SHARD... --out FILE\n";
 
 }  // namespace
 
 int main(int argc, char** argv) {
+#ifdef TOORAD_LABEL_WITH_MPI
+  std::optional<toorad::MpiSession> mpi;
   try {
-    const Arguments args = parse(argc, argv);
-    return args.merge.empty() ? label(args) : merge(args);
-  } catch (const toorad::InvalidArgument& e) {
-    std::fprintf(stderr, "label_configurations: %s\n", e.what());
-    return 2;
+    mpi.emplace(&argc, &argv);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "label_configurations: %s\n", e.what());
+    return 1;
+  }
+  const bool speaks = mpi->root();  // every rank parses the same arguments: one of them reports
+#else
+  const bool speaks = true;
+#endif
+  try {
+    const Arguments args = parse(argc, argv);
+    if (args.help) {
+      if (speaks) std::printf("%s", kUsage);
+      return 0;
+    }
+    if (!args.merge.empty()) return speaks ? merge(args) : 0;
+#ifdef TOORAD_LABEL_WITH_MPI
+    if (mpi->size() > 1) return label_over_ranks(args, *mpi);
+#endif
+    return label(args);
+  } catch (const toorad::InvalidArgument& e) {
+    if (speaks) std::fprintf(stderr, "label_configurations: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    if (speaks) std::fprintf(stderr, "label_configurations: %s\n", e.what());
     return 1;
   }
 }

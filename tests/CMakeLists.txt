@@ -33,7 +33,7 @@ endfunction()
 # slower (optim: its CMA-ES instantiations for many dimensions build faster on two cores in parallel).
 option(TOORAD_UNITY_TESTS "Compile each test module's files as one translation unit" ON)
 function(toorad_add_test_module module)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "SEPARATE_FILES" "" "")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "SEPARATE_FILES" "ENVIRONMENT" "")
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/test_*.cpp)
   toorad_check_test_names("${sources}")
   add_executable(test_${module} ${sources})
@@ -41,7 +41,11 @@ function(toorad_add_test_module module)
   if(TOORAD_UNITY_TESTS AND NOT arg_SEPARATE_FILES)
     set_target_properties(test_${module} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
   endif()
-  catch_discover_tests(test_${module} EXTRA_ARGS --rng-seed 20261213)
+  if(arg_ENVIRONMENT)
+    catch_discover_tests(test_${module} EXTRA_ARGS --rng-seed 20261213 PROPERTIES ENVIRONMENT "${arg_ENVIRONMENT}")
+  else()
+    catch_discover_tests(test_${module} EXTRA_ARGS --rng-seed 20261213)
+  endif()
 endfunction()
 
 toorad_add_test_module(core)
@@ -81,6 +85,21 @@ if(TARGET toorad::urdf)
                                                TOORAD_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 endif()
 
+# Work over MPI ranks (toorad::mpi): each case alone as one rank, and the whole module under
+# mpirun with 3 ranks, where the collectives meet. Under the sanitizers without leak detection:
+# Open MPI's components, unloaded at MPI_Finalize, leave ~3,300 allocations that LeakSanitizer
+# reports and cannot name (docs/development.md); every other check stays on.
+if(TARGET toorad::mpi)
+  set(mpi_test_environment "")
+  if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
+    set(mpi_test_environment "ASAN_OPTIONS=detect_leaks=0")
+  endif()
+  toorad_add_test_module(mpi ENVIRONMENT "${mpi_test_environment}")
+  target_link_libraries(test_mpi PRIVATE toorad::mpi)
+  add_test(NAME "mpi: every case under mpirun -np 3" COMMAND ${TOORAD_MPIEXEC} -np 3 $<TARGET_FILE:test_mpi>)
+  set_tests_properties("mpi: every case under mpirun -np 3" PROPERTIES ENVIRONMENT "${mpi_test_environment}")
+endif()
+
 # Every public header compiles on its own (and twice in one TU: include guards work). The check does
 # not depend on the build type: CI runs it once, in the sanitize preset (clang++, whose front end
 # takes about two thirds of g++'s time on these headers; g++ compiles every header too, through
@@ -95,6 +114,9 @@ if(TOORAD_HEADER_CHECK)
   if(NOT TARGET toorad::urdf)
     list(FILTER public_headers EXCLUDE REGEX "^toorad/urdf/")
   endif()
+  if(NOT TARGET toorad::mpi)
+    list(FILTER public_headers EXCLUDE REGEX "^toorad/mpi/")
+  endif()
   set(header_check_sources)
   foreach(header IN LISTS public_headers)
     string(MAKE_C_IDENTIFIER ${header} id)
@@ -106,6 +128,9 @@ if(TOORAD_HEADER_CHECK)
   target_link_libraries(toorad_header_check PRIVATE toorad::toorad toorad_warnings)
   if(TARGET toorad::urdf)
     target_link_libraries(toorad_header_check PRIVATE toorad::urdf)
+  endif()
+  if(TARGET toorad::mpi)
+    target_link_libraries(toorad_header_check PRIVATE toorad::mpi)
   endif()
 endif()
 

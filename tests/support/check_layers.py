@@ -18,7 +18,7 @@ LAYERS = (
     ("dressing",),
     ("control",),
     ("io", "viz"),
-    ("urdf",),
+    ("urdf", "mpi"),
 )
 LAYER = {module: level for level, modules in enumerate(LAYERS) for module in modules}
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]toorad/([A-Za-z0-9_]+)(/|\.hpp)', re.M)
