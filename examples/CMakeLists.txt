@@ -73,11 +73,12 @@ add_test(NAME "examples: label_configurations refuses a sample too large to buil
                  "-DEXPECTED_STDERR=--samples '100000000': must be an integer in [1, 1000000]"
                  -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
 # Under mpirun (a build with toorad::mpi): the same bytes for 1, 2, 3 and 7 ranks, resumed across
-# rank counts. Not in a sanitized build: there the example's tests keep LeakSanitizer on, which
-# Open MPI's own allocations would fail (test_mpi runs the mpi module under the sanitizers).
-set(_toorad_label_mpi OFF)
+# rank counts. label_configurations and toorad_plan link MPI except in a sanitized build: there
+# the examples' tests keep LeakSanitizer on, which Open MPI's own allocations would fail (test_mpi
+# runs the mpi module under the sanitizers).
+set(_toorad_examples_mpi OFF)
 if(TARGET toorad::mpi AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize=address")
-  set(_toorad_label_mpi ON)
+  set(_toorad_examples_mpi ON)
   target_link_libraries(label_configurations PRIVATE toorad::mpi)
   target_compile_definitions(label_configurations PRIVATE TOORAD_LABEL_WITH_MPI)
   add_test(NAME "examples: label_configurations under mpirun -np 2 3 and 7 writes the single run's bytes"
@@ -86,7 +87,7 @@ if(TARGET toorad::mpi AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize=address")
 endif()
 # The Slurm scripts (examples/cluster), with the variables Slurm would set.
 set(_toorad_cluster_mpiexec "")
-if(_toorad_label_mpi)
+if(_toorad_examples_mpi)
   set(_toorad_cluster_mpiexec ${TOORAD_MPIEXEC})
 endif()
 add_test(NAME "examples: the Slurm array and MPI scripts write the single run's bytes"
@@ -110,6 +111,10 @@ if(TARGET toorad::urdf)  # --robot FILE reads robot files and their URDFs
   target_link_libraries(toorad_plan PRIVATE toorad::urdf)
   target_compile_definitions(toorad_plan PRIVATE TOORAD_PLAN_WITH_URDF)
 endif()
+if(_toorad_examples_mpi)  # under mpirun: the mid level over the ranks
+  target_link_libraries(toorad_plan PRIVATE toorad::mpi)
+  target_compile_definitions(toorad_plan PRIVATE TOORAD_PLAN_WITH_MPI)
+endif()
 # Whole plans, then their execution: every shipped profile in optimized builds; in Debug builds (the
 # sanitize preset: asserts, sanitizers, -O1, about 20 times slower) the default profile only, the
 # same checks at a reduced size.
@@ -121,6 +126,14 @@ endif()
 list(GET _toorad_planned_profiles 0 _toorad_first_profile)
 get_filename_component(_toorad_first_name ${_toorad_first_profile} NAME_WE)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# The plan under mpirun equals the single process's: every value but the wall times, and the
+# pictures byte for byte.
+if(_toorad_examples_mpi)
+  add_test(NAME "examples: toorad_plan under mpirun -np 2 and 3 makes the single run's plan"
+           COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan> "-DMPIEXEC=${TOORAD_MPIEXEC}"
+                   -DPYTHON=${Python3_EXECUTABLE} -DSAME_PLAN=${PROJECT_SOURCE_DIR}/tests/support/check_same_plan.py
+                   -DDIR=${CMAKE_CURRENT_BINARY_DIR}/plan-mpi -P ${PROJECT_SOURCE_DIR}/tests/support/check_plan_mpi.cmake)
+endif()
 foreach(_profile IN LISTS _toorad_planned_profiles)
   get_filename_component(_name ${_profile} NAME_WE)
   add_test(NAME "examples: toorad_plan plans ${_name} with the fast budget"

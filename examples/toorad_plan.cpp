@@ -11,10 +11,16 @@
 // the one arm the robot dresses (the other's sleeve is on already): the profile's sequences keep
 // that arm's subtasks. Prints a short summary. Exit codes: 0 a plan, 2 bad input (an --out that
 // cannot be written is found before planning), 3 no feasible plan (the reason is printed).
+//
+// Built with toorad::mpi (TOORAD_WITH_MPI), it also runs under `mpirun -np K`: every rank plans,
+// the mid level's population slots split over the ranks (each on its --threads) and their
+// evaluations shared, so every rank has the same plan; rank 0 checks --out, prints and writes
+// (docs/cluster.md). The plan is the single process's, bit for bit, for any K.
 #include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <set>
 #include <string>
 #include <vector>
@@ -33,6 +39,12 @@
 #include <toorad/viz/svg_plan.hpp>
 #ifdef TOORAD_PLAN_WITH_URDF
 #include <toorad/urdf/robot_file.hpp>
+#endif
+#ifdef TOORAD_PLAN_WITH_MPI
+#include <optional>
+
+#include <toorad/mpi/mpi_process_group.hpp>
+#include <toorad/mpi/mpi_session.hpp>
 #endif
 
 #include "cli.hpp"
@@ -56,6 +68,7 @@ struct Arguments {
   std::string maps = TOORAD_FEASIBILITY_DATA_DIR;
   bool use_maps = true;
   std::array<bool, 3> views = {true, true, true};  ///< front, side, top
+  bool help = false;
 };
 
 /// "front,top" → {true, false, true}; each name once, at least one.
@@ -111,11 +124,8 @@ Arguments parse(int argc, char** argv) {
     } else if (arg == "--views") {
       a.views = parse_views(next());
     } else if (arg == "--help" || arg == "-h") {
-      std::printf(
-          "usage: toorad_plan [--profile P.json] [--robot R.json] [--dress left|right] [--budget paper|fast]\n"
-          "                   [--threads N] [--seed S] [--out DIR] [--maps DIR | --no-maps]\n"
-          "                   [--views front,side,top]\n");
-      std::exit(0);
+      a.help = true;
+      return a;
     } else {
       throw toorad::InvalidArgument("unknown argument '" + arg + "' (see --help)");
     }
@@ -162,46 +172,72 @@ toorad::PlanRobot load_robot(const std::string& path, toorad::PlannerProblem& pr
 #endif
 }
 
-}  // namespace
+/// The processes that plan together: this one alone, or the ranks of an MPI job.
+struct Ranks {
+  const toorad::ProcessGroup* group = nullptr;  ///< null: this process alone
+  bool root = true;                             ///< the one that checks --out, prints and writes
+  std::function<int(int)> agree;                ///< rank 0's value, on every rank
+};
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv, const Ranks& ranks) {
   Arguments args;
+  int status = 0;
   toorad::Profile profile;
   toorad::PlannerProblem problem;
   toorad::PlanRobot robot;
   try {
     args = parse(argc, argv);
+    if (args.help) {
+      if (ranks.root)
+        std::printf(
+            "usage: toorad_plan [--profile P.json] [--robot R.json] [--dress left|right] [--budget paper|fast]\n"
+            "                   [--threads N] [--seed S] [--out DIR] [--maps DIR | --no-maps]\n"
+            "                   [--views front,side,top]\n");
+      return 0;
+    }
     profile = args.profile.empty() ? toorad::default_profile() : toorad::load_profile(args.profile);
     problem = toorad::planner_problem(profile);
     robot = load_robot(args.robot, problem);
     dress_one_arm(args.dress, problem);
     if (args.use_maps) {
       const toorad::SleeveMapsResult loaded = toorad::load_sleeve_maps(args.maps, profile);
-      for (const std::string& note : loaded.notes) std::fprintf(stderr, "toorad_plan: note: %s\n", note.c_str());
+      if (ranks.root)
+        for (const std::string& note : loaded.notes) std::fprintf(stderr, "toorad_plan: note: %s\n", note.c_str());
       problem.sleeve_maps = loaded.maps;
     }
     // The folder takes the new files, overwrites no input, and keeps no picture of an old plan.
-    toorad_examples::prepare_output_dir("--out", args.out, {"plan.json", "plan.svg"}, "plan", ".svg",
-                                        {args.profile, args.robot});
+    if (ranks.root)
+      toorad_examples::prepare_output_dir("--out", args.out, {"plan.json", "plan.svg"}, "plan", ".svg",
+                                          {args.profile, args.robot});
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "toorad_plan: %s\n", e.what());
-    return 2;
+    if (ranks.root) std::fprintf(stderr, "toorad_plan: %s\n", e.what());
+    status = 2;
   }
+  // Every rank read the same input; only rank 0 prepared --out: its verdict is every rank's.
+  status = ranks.agree(status);
+  if (status != 0) return status;
   toorad::PlannerOptions budget =
       args.budget == "paper" ? toorad::PlannerOptions::paper() : toorad::PlannerOptions::fast();
   budget.arm_seed = args.seed;
 
   toorad::ThreadPool pool(args.threads);
-  std::fprintf(stderr, "toorad_plan: %s, robot %s, budget %s, %zu candidate sequences, %d threads\n",
-               toorad::detail::printable(profile.name).c_str(), toorad::detail::printable(robot.name).c_str(),
-               budget.name.c_str(), problem.sequences.size(), pool.size());
+  const int processes = ranks.group ? ranks.group->size() : 1;
+  if (ranks.root)
+    std::fprintf(stderr, "toorad_plan: %s, robot %s, budget %s, %zu candidate sequences, %d threads%s\n",
+                 toorad::detail::printable(profile.name).c_str(), toorad::detail::printable(robot.name).c_str(),
+                 budget.name.c_str(), problem.sequences.size(), pool.size(),
+                 processes > 1 ? (" on each of " + std::to_string(processes) + " ranks").c_str() : "");
   toorad::Plan plan;
   try {
-    plan = toorad::plan_dressing(problem, budget, &pool, toorad_examples::print_progress);
+    plan = toorad::plan_dressing(
+        problem, budget, &pool,
+        ranks.root ? toorad::ProgressCallback(toorad_examples::print_progress) : toorad::ProgressCallback(),
+        ranks.group);
   } catch (const toorad::InvalidArgument& e) {  // a problem the profile poses (a grid too large)
-    std::fprintf(stderr, "toorad_plan: %s\n", e.what());
+    if (ranks.root) std::fprintf(stderr, "toorad_plan: %s\n", e.what());
     return 2;
   }
+  if (!ranks.root) return plan.feasible() ? 0 : 3;
 
   try {
     const toorad::PlanFileInfo info{profile.name, toorad::profile_hash(profile), robot, problem.dress};
@@ -261,4 +297,26 @@ int main(int argc, char** argv) {
   }
   std::printf("planned in %.1f s; wrote %s/plan.json, plan.svg\n", plan.seconds, args.out.c_str());
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+#ifdef TOORAD_PLAN_WITH_MPI
+  std::optional<toorad::MpiSession> mpi;
+  try {
+    mpi.emplace(&argc, &argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "toorad_plan: %s\n", e.what());
+    return 1;
+  }
+  const toorad::MpiProcessGroup group(*mpi);
+  const Ranks ranks{&group, mpi->root(), [&](int value) {
+                      mpi->broadcast(value);
+                      return value;
+                    }};
+#else
+  const Ranks ranks{nullptr, true, [](int value) { return value; }};
+#endif
+  return run(argc, argv, ranks);
 }

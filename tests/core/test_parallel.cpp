@@ -88,3 +88,48 @@ TEST_CASE("core: ThreadPool::run allocates nothing", "[core][alloc]") {
   REQUIRE(count == 0);
   REQUIRE(out[63] == Approx(63.0 * 101));
 }
+
+TEST_CASE("core: process_share splits the indices round the processes", "[core]") {
+  for (int size : {1, 2, 3, 7}) {
+    for (std::size_t n : {0u, 1u, 2u, 6u, 7u, 8u, 100u}) {
+      CAPTURE(size, n);
+      std::size_t total = 0;
+      for (int r = 0; r < size; ++r) {
+        std::size_t owned = 0;
+        for (std::size_t i = 0; i < n; ++i) owned += i % static_cast<std::size_t>(size) == static_cast<std::size_t>(r);
+        CHECK(toorad::process_share(n, r, size) == owned);
+        total += owned;
+      }
+      CHECK(total == n);
+    }
+  }
+}
+
+TEST_CASE("core: parallel_map without a group is f of every index for any thread count", "[core]") {
+  auto f = [](std::size_t i) {
+    toorad::Rng rng(5, i);
+    return rng.uniform();
+  };
+  std::vector<double> serial;
+  toorad::parallel_map(nullptr, nullptr, 257, f, serial);
+  REQUIRE(serial.size() == 257);
+  for (std::size_t i = 0; i < serial.size(); ++i) CHECK(serial[i] == f(i));
+  for (int threads : {1, 2, 3}) {
+    toorad::ThreadPool pool(threads);
+    std::vector<double> out(3, -1.0);  // resized
+    toorad::parallel_map(&pool, nullptr, 257, f, out);
+    CHECK(out == serial);
+  }
+  std::vector<int> none(4, 1);
+  toorad::parallel_map(
+      nullptr, nullptr, 0, [](std::size_t) { return 0; }, none);
+  CHECK(none.empty());
+  CHECK_THROWS_WITH(toorad::parallel_map(
+                        nullptr, nullptr, 5,
+                        [](std::size_t i) -> int {
+                          if (i == 3) throw std::runtime_error("index 3 failed");
+                          return 0;
+                        },
+                        none),
+                    "index 3 failed");
+}

@@ -9,8 +9,8 @@
 #include <toorad/core/check.hpp>
 #include <toorad/core/parallel.hpp>
 #include <toorad/core/random.hpp>
-#include <toorad/mpi/distributed_map.hpp>
 #include <toorad/mpi/distributed_stream.hpp>
+#include <toorad/mpi/mpi_process_group.hpp>
 
 #include "mpi/mpi_test_support.hpp"
 #include "support/invalid_argument.hpp"
@@ -98,8 +98,9 @@ TEST_CASE("mpi: distributed_stream reports a failed rank and leaves the ranks in
   }
   // No message was left behind: the next collectives meet and see only their own results.
   std::vector<int> out;
-  distributed_map(
-      mpi, nullptr, 5, [](std::size_t i) { return static_cast<int>(3 * i); }, out);
+  const MpiProcessGroup group(mpi);
+  parallel_map(
+      nullptr, &group, 5, [](std::size_t i) { return static_cast<int>(3 * i); }, out);
   CHECK(out == std::vector<int>{0, 3, 6, 9, 12});
   std::vector<std::size_t> again;
   distributed_stream<int>(

@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// A small fixed-size thread pool and a deterministic parallel_for.
+/// A small fixed-size thread pool, a deterministic parallel_for, and parallel_map over the
+/// processes of a ProcessGroup as well.
 ///
 /// Determinism contract: parallel_for(pool, n, f) calls f(i) exactly once for every i in [0, n).
 /// Which thread runs which index is unspecified, so f(i) must write only to outputs owned by index
@@ -13,6 +14,7 @@
 #include <cstddef>
 #include <exception>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 #include <type_traits>
 #include <utility>
@@ -150,6 +152,75 @@ void parallel_for(ThreadPool* pool, std::size_t n, F&& f) {
   } else {
     pool->run(n, std::forward<F>(f));
   }
+}
+
+/// The processes that share one program's work: the ranks of an MPI job (toorad::mpi's
+/// MpiProcessGroup), or none (this process alone). parallel_map splits its indices over them, index
+/// i to process i mod size(), and shares the results, so that every process goes on with all of
+/// them: the same bytes as one process computing everything.
+class ProcessGroup {
+ public:
+  virtual ~ProcessGroup() = default;
+  /// This process's index in the group, in [0, size()).
+  virtual int rank() const noexcept = 0;
+  virtual int size() const noexcept = 0;
+  /// Whether `failed` holds on any process (the same answer on every process). Collective.
+  virtual bool any(bool failed) const = 0;
+  /// `items`: n items of `bytes` bytes each, of which this process has set its own (index mod
+  /// size() == rank()); on return every process holds every item. Collective.
+  virtual void share(void* items, std::size_t n, std::size_t bytes) const = 0;
+
+ protected:
+  ProcessGroup() = default;
+  ProcessGroup(const ProcessGroup&) = default;
+  ProcessGroup& operator=(const ProcessGroup&) = default;
+};
+
+/// The number of the n indices that process `rank` of `size` owns: those i < n with
+/// i mod size = rank.
+constexpr std::size_t process_share(std::size_t n, int rank, int size) noexcept {
+  const auto r = static_cast<std::size_t>(rank), k = static_cast<std::size_t>(size);
+  return n > r ? (n - r + k - 1) / k : 0;
+}
+
+/// Whether a T is its bytes (copying them is a copy), as sharing results between processes needs:
+/// the trivially copyable types, and types that say so by specializing this trait (structs of
+/// numbers, enums and fixed-size Eigen matrices, which Eigen does not declare trivially copyable).
+template <class T>
+struct is_bytewise_copyable : std::is_trivially_copyable<T> {};
+
+/// out[i] = f(i) for every i in [0, n) (out resized to n): on `pool`, and with a `group` of more
+/// than one process split over them, each computing its own indices and the group sharing the
+/// results, so that every process ends with all n. T: is_bytewise_copyable; f: callable as
+/// T(std::size_t), thread-safe as parallel_for requires. The same bytes for any thread count and
+/// any group size when f(i) depends on i alone.
+/// Collective over the group: every process calls it with the same n. If f throws on any process,
+/// every process throws (that one its own exception, the others std::runtime_error) instead of
+/// waiting for its results.
+/// Allocation: out, and what the group's share allocates. Complexity: n calls of f over the group.
+template <class T, class F>
+void parallel_map(ThreadPool* pool, const ProcessGroup* group, std::size_t n, F&& f, std::vector<T>& out) {
+  static_assert(is_bytewise_copyable<T>::value, "parallel_map shares its results as bytes");
+  out.resize(n);
+  if (group == nullptr || group->size() == 1) {
+    parallel_for(pool, n, [&](std::size_t i) { out[i] = f(i); });
+    return;
+  }
+  const auto rank = static_cast<std::size_t>(group->rank()), size = static_cast<std::size_t>(group->size());
+  std::exception_ptr error;
+  try {
+    parallel_for(pool, process_share(n, group->rank(), group->size()), [&](std::size_t j) {
+      const std::size_t i = rank + j * size;
+      out[i] = f(i);
+    });
+  } catch (...) {
+    error = std::current_exception();
+  }
+  if (group->any(error != nullptr)) {
+    if (error) std::rethrow_exception(error);
+    throw std::runtime_error("parallel_map: the work failed on another process");
+  }
+  group->share(out.data(), n, sizeof(T));
 }
 
 }  // namespace toorad

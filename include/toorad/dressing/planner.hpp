@@ -18,6 +18,12 @@
 ///
 /// Determinism: every CMA-ES draws from its own seeded stream and each candidate's score is a pure
 /// function of the candidate, so the plan is bit-identical for any thread count and any run.
+///
+/// With a ProcessGroup (the ranks of an MPI job: mpi/mpi_process_group.hpp), every process plans
+/// the whole problem, but the mid level's population slots are split over the processes and
+/// their evaluations shared (run_cmaes with a group), so each process goes on with every
+/// evaluation: the same plan, bit for bit, on every process and for any process count. The grid
+/// and the refinement run on every process.
 
 #include <algorithm>
 #include <array>
@@ -160,12 +166,12 @@ inline bool plan_grid_and_seeds(const PlannerProblem& p, const ArmFeasibilityCon
 /// scored by the objective with its own robot search; keeps the best evaluation of all runs in
 /// plan.best and counts the evaluations. Each population slot has its own evaluator, so a
 /// candidate's score is a pure function of the candidate and the result is the same for any
-/// thread count.
+/// thread count and any `group` (its processes score the slots between them; collective).
 /// @return false, with plan.reason, when no candidate passed the person's checks.
 inline bool optimize_arm_configuration(const PlannerProblem& p, const ArmFeasibilityContext<double>& ctx,
                                        const DressingScene<double>& scene, const PlannerOptions& budget,
                                        SubtaskPlan& plan, ThreadPool* pool = nullptr,
-                                       const ProgressCallback& progress = {}) {
+                                       const ProgressCallback& progress = {}, const ProcessGroup* group = nullptr) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::string name = to_string(plan.subtask);
   std::vector<std::unique_ptr<SubtaskEvaluator<double>>> evaluators;
@@ -188,13 +194,12 @@ inline bool optimize_arm_configuration(const PlannerProblem& p, const ArmFeasibi
     arm.seed = budget.arm_seed + s;
     Cmaes<double, 4> es(plan.seeds[s].coeffs(), arm);
     run_cmaes(
-        es, pool,
+        es, pool, group, results,
         [&](std::size_t k, const auto& a) {
-          results[k] =
-              evaluators[k]->evaluate(ctx, plan.subtask.side, plan.subtask.kind, ArmAngles<double>(a), p.checks);
-          return results[k].cost;
+          return evaluators[k]->evaluate(ctx, plan.subtask.side, plan.subtask.kind, ArmAngles<double>(a), p.checks);
         },
-        [&](const auto&, const VecX<double>&) {
+        [](const SubtaskEvaluation<double>& r) { return r.cost; },
+        [&](const auto&, const std::vector<SubtaskEvaluation<double>>&) {
           for (const SubtaskEvaluation<double>& r : results) {
             ++plan.arm_evaluations;
             plan.robot_evaluations += r.robot.evaluations;
@@ -274,11 +279,12 @@ inline void refine_subtask_plan(const PlannerProblem& p, const ArmFeasibilityCon
 }
 
 /// Plans one subtask: the levels above in order (steps 1–4 of the file comment), stopping at the
-/// first that finds nothing.
+/// first that finds nothing. `group`: see the file comment (collective).
 /// @throws InvalidArgument for an invalid budget or problem.
 inline SubtaskPlan plan_subtask(const PlannerProblem& p, const Subtask& subtask,
                                 const std::optional<Vec<double, 3>>& anchor, const PlannerOptions& budget,
-                                ThreadPool* pool = nullptr, const ProgressCallback& progress = {}) {
+                                ThreadPool* pool = nullptr, const ProgressCallback& progress = {},
+                                const ProcessGroup* group = nullptr) {
   validate_planner_options(budget);
   SubtaskPlan plan;
   plan.subtask = subtask;
@@ -286,17 +292,19 @@ inline SubtaskPlan plan_subtask(const PlannerProblem& p, const Subtask& subtask,
   const ArmFeasibilityContext<double> ctx = subtask_feasibility_context(p, subtask, anchor);
   if (!plan_grid_and_seeds(p, ctx, budget, plan, pool, progress)) return plan;
   const DressingScene<double> scene(p.human, p.wheelchair);
-  if (!optimize_arm_configuration(p, ctx, scene, budget, plan, pool, progress)) return plan;
+  if (!optimize_arm_configuration(p, ctx, scene, budget, plan, pool, progress, group)) return plan;
   refine_subtask_plan(p, ctx, scene, budget, plan, progress);
   return plan;
 }
 
 /// Plans every candidate sequence of `p` (see the file comment); each distinct subtask (side,
-/// part, anchor) is planned once and shared between the sequences that contain it.
+/// part, anchor) is planned once and shared between the sequences that contain it. `group`: the
+/// processes that share the mid level's work (see the file comment; collective), null for this
+/// process alone.
 /// @throws InvalidArgument for an invalid budget or problem (no sequences, a sequence dressing an
 ///         arm twice, …).
 inline Plan plan_dressing(const PlannerProblem& p, const PlannerOptions& budget, ThreadPool* pool = nullptr,
-                          const ProgressCallback& progress = {}) {
+                          const ProgressCallback& progress = {}, const ProcessGroup* group = nullptr) {
   validate_planner_options(budget);
   TOORAD_CHECK(!p.sequences.empty(), "PlannerProblem.sequences is empty");
   for (std::size_t s = 0; s < p.sequences.size(); ++s)
@@ -320,7 +328,7 @@ inline Plan plan_dressing(const PlannerProblem& p, const PlannerOptions& budget,
           std::make_tuple(static_cast<int>(sequence[k].side), static_cast<int>(sequence[k].kind), anchor.has_value());
       auto it = index.find(key);
       if (it == index.end()) {
-        plan.subtasks.push_back(plan_subtask(p, sequence[k], anchor, budget, pool, progress));
+        plan.subtasks.push_back(plan_subtask(p, sequence[k], anchor, budget, pool, progress, group));
         it = index.emplace(key, static_cast<int>(plan.subtasks.size()) - 1).first;
       }
       sp.plans.push_back(it->second);

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "toorad/body/arm_kinematics.hpp"
+#include "toorad/core/parallel.hpp"
 #include "toorad/dressing/arm_feasibility.hpp"
 #include "toorad/dressing/robot_search.hpp"
 
@@ -32,5 +33,11 @@ struct SubtaskEvaluation {
   /// The person can hold a and the robot reaches every goal.
   bool complete() const noexcept { return human.feasible && robot_searched && robot.score.complete; }
 };
+
+/// A SubtaskEvaluation is its bytes (numbers, enums, fixed-size Eigen vectors): the arm level
+/// shares evaluations between the processes of a ProcessGroup. Keep every member of it and of its
+/// members a fixed-size value.
+template <class Scalar>
+struct is_bytewise_copyable<SubtaskEvaluation<Scalar>> : std::true_type {};
 
 }  // namespace toorad

@@ -26,7 +26,6 @@
 
 #include "toorad/core/check.hpp"
 #include "toorad/core/parallel.hpp"
-#include "toorad/mpi/distributed_map.hpp"
 #include "toorad/mpi/mpi_session.hpp"
 
 namespace toorad {
@@ -47,7 +46,7 @@ inline constexpr int kStreamErrorTag = 2;
 /// message is left behind and the ranks stay in step), hands the sink every result up to the first
 /// missing one, then rethrows its own exception or throws std::runtime_error naming the first
 /// failed rank and its message.
-/// Communication: rank r ≠ 0 sends distributed_share(n, r, K) · sizeof(T) bytes in ⌈share/batch⌉
+/// Communication: rank r ≠ 0 sends process_share(n, r, K) · sizeof(T) bytes in ⌈share/batch⌉
 /// messages; rank 0 receives (n − its share) · sizeof(T).
 /// Allocation: on rank 0, n · sizeof(T) bytes of results waiting for their turn and one receive
 /// buffer; on every rank, one batch of results.
@@ -63,7 +62,7 @@ void distributed_stream(const MpiSession& mpi, ThreadPool* pool, std::size_t n, 
   if (batch == 0) batch = 4 * static_cast<std::size_t>(pool ? pool->size() : 1);
   TOORAD_CHECK(batch <= static_cast<std::size_t>(MpiSession::kMaxBytes) / sizeof(T), "distributed_stream: batch ",
                batch, " of ", sizeof(T), "-byte results exceeds one message's ", MpiSession::kMaxBytes, " bytes");
-  const std::size_t mine = distributed_share(n, rank, ranks);
+  const std::size_t mine = process_share(n, rank, ranks);
   std::vector<T> local(std::min(batch, mine));
   // A communicator of this call's own: a rank that has finished and gone on to the next call never
   // has its messages taken for this one's.
@@ -95,7 +94,7 @@ void distributed_stream(const MpiSession& mpi, ThreadPool* pool, std::size_t n, 
   std::vector<std::size_t> batches_in(K, 0), batches_due(K, 0);
   std::size_t pending = 0;  // ranks other than 0 that have not sent everything
   for (std::size_t s = 1; s < K; ++s) {
-    batches_due[s] = (distributed_share(n, static_cast<int>(s), ranks) + batch - 1) / batch;
+    batches_due[s] = (process_share(n, static_cast<int>(s), ranks) + batch - 1) / batch;
     pending += batches_due[s] > 0;
   }
   std::string failure;  // the first failed rank's
@@ -122,7 +121,7 @@ void distributed_stream(const MpiSession& mpi, ThreadPool* pool, std::size_t n, 
         continue;
       }
       // Messages from one rank arrive in the order it sent them: this is its next batch.
-      const std::size_t share = distributed_share(n, static_cast<int>(source), ranks);
+      const std::size_t share = process_share(n, static_cast<int>(source), ranks);
       const std::size_t first = batches_in[source] * batch;
       const std::size_t count = static_cast<std::size_t>(bytes) / sizeof(T);
       if (!(batches_in[source] < batches_due[source] && count == std::min(batch, share - first) &&

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -34,6 +35,31 @@ CmaesStatus run_cmaes(Cmaes<Scalar, N>& es, ThreadPool* pool, Evaluate&& evaluat
       fitness[slot] = evaluate(k, population.col(slot));
     });
     on_evaluated(population, std::as_const(fitness));
+    es.tell(fitness);
+  }
+  return es.status();
+}
+
+/// run_cmaes with each population's slots split over the processes of `group` (null: this process
+/// alone) as well as `pool`: `results[k] = evaluate(k, x_k)` by parallel_map (core/parallel.hpp;
+/// T is_bytewise_copyable), so every process holds every slot's result; the fitness of slot k is
+/// `cost(results[k])`; then `on_evaluated(population, results)` on every process. Every process
+/// runs the same CMA-ES, so they stay in step: the same run, bit for bit, as one process.
+/// Collective over the group.
+/// Allocation: what parallel_map's sharing allocates (none without a group), and what `evaluate`
+/// and `on_evaluated` allocate. Complexity: as run_cmaes.
+/// @return es.status() when the run stops.
+template <class Scalar, int N, class T, class Evaluate, class Cost, class OnEvaluated>
+CmaesStatus run_cmaes(Cmaes<Scalar, N>& es, ThreadPool* pool, const ProcessGroup* group, std::vector<T>& results,
+                      Evaluate&& evaluate, Cost&& cost, OnEvaluated&& on_evaluated) {
+  while (es.status() == CmaesStatus::Running) {
+    const auto& population = es.ask();
+    parallel_map(
+        pool, group, static_cast<std::size_t>(population.cols()),
+        [&](std::size_t k) { return evaluate(k, population.col(static_cast<Eigen::Index>(k))); }, results);
+    VecX<Scalar>& fitness = es.fitness();
+    for (Eigen::Index k = 0; k < population.cols(); ++k) fitness[k] = cost(results[static_cast<std::size_t>(k)]);
+    on_evaluated(population, std::as_const(results));
     es.tell(fitness);
   }
   return es.status();

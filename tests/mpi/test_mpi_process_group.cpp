@@ -9,7 +9,7 @@
 #include <toorad/core/check.hpp>
 #include <toorad/core/parallel.hpp>
 #include <toorad/core/random.hpp>
-#include <toorad/mpi/distributed_map.hpp>
+#include <toorad/mpi/mpi_process_group.hpp>
 
 #include "mpi/mpi_test_support.hpp"
 #include "support/invalid_argument.hpp"
@@ -27,31 +27,18 @@ struct Result {
 
 }  // namespace
 
-TEST_CASE("mpi: distributed_share splits the indices round the ranks", "[mpi]") {
-  for (int ranks : {1, 2, 3, 7}) {
-    for (std::size_t n : {0u, 1u, 2u, 6u, 7u, 8u, 100u}) {
-      CAPTURE(ranks, n);
-      std::size_t total = 0;
-      for (int r = 0; r < ranks; ++r) {
-        std::size_t owned = 0;
-        for (std::size_t i = 0; i < n; ++i) owned += i % static_cast<std::size_t>(ranks) == static_cast<std::size_t>(r);
-        CHECK(distributed_share(n, r, ranks) == owned);
-        total += owned;
-      }
-      CHECK(total == n);
-    }
-  }
-}
-
-TEST_CASE("mpi: distributed_map gives every rank f of every index in index order", "[mpi]") {
+TEST_CASE("mpi: parallel_map over the ranks gives every rank f of every index in index order", "[mpi]") {
   const MpiSession& mpi = mpi_session();
+  const MpiProcessGroup group(mpi);
+  CHECK(group.rank() == mpi.rank());
+  CHECK(group.size() == mpi.size());
   ThreadPool pool(2);
   for (ThreadPool* threads : {static_cast<ThreadPool*>(nullptr), &pool}) {
     for (std::size_t n : {0u, 1u, 2u, 5u, 101u}) {
       CAPTURE(n, threads != nullptr);
       std::vector<Result> out(3);
-      distributed_map(
-          mpi, threads, n,
+      parallel_map(
+          threads, &group, n,
           [&](std::size_t i) {
             Rng rng(20261224, i);  // a stream of its own per index: the same value on any rank
             return Result{i, rng.uniform(), mpi.rank()};
@@ -68,14 +55,15 @@ TEST_CASE("mpi: distributed_map gives every rank f of every index in index order
   }
 }
 
-TEST_CASE("mpi: distributed_map fails on every rank when f throws on one", "[mpi]") {
+TEST_CASE("mpi: parallel_map over the ranks fails on every rank when f throws on one", "[mpi]") {
   const MpiSession& mpi = mpi_session();
+  const MpiProcessGroup group(mpi);
   const std::size_t last_rank = static_cast<std::size_t>(mpi.size() - 1);
   const std::size_t bad = last_rank + static_cast<std::size_t>(mpi.size());  // the last rank's second index
   std::vector<int> out;
   auto run = [&] {
-    distributed_map(
-        mpi, nullptr, bad + 1,
+    parallel_map(
+        nullptr, &group, bad + 1,
         [&](std::size_t i) {
           TOORAD_CHECK(i != bad, "index ", i, " cannot be computed");
           return static_cast<int>(i);
@@ -87,13 +75,13 @@ TEST_CASE("mpi: distributed_map fails on every rank when f throws on one", "[mpi
   } else {
     try {
       run();
-      FAIL("distributed_map returned on a rank although another rank failed");
+      FAIL("parallel_map returned on a rank although another rank failed");
     } catch (const std::runtime_error& e) {
-      CHECK(std::string(e.what()) == "distributed_map: the work failed on another rank");
+      CHECK(std::string(e.what()) == "parallel_map: the work failed on another process");
     }
   }
   // The ranks are still in step: a collective after the failure meets.
-  distributed_map(
-      mpi, nullptr, 4, [](std::size_t i) { return static_cast<int>(2 * i); }, out);
+  parallel_map(
+      nullptr, &group, 4, [](std::size_t i) { return static_cast<int>(2 * i); }, out);
   CHECK(out == std::vector<int>{0, 2, 4, 6});
 }
