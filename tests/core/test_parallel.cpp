@@ -1,14 +1,83 @@
 #include <catch2/catch.hpp>
 
 #include <atomic>
+#include <condition_variable>
 #include <cstdint>
+#include <cstring>
+#include <mutex>
 #include <stdexcept>
+#include <string>
+#include <thread>
 #include <vector>
 
 #include <toorad/core/parallel.hpp>
 #include <toorad/core/random.hpp>
 
 #include "support/alloc_guard.hpp"
+
+namespace {
+
+// A ProcessGroup of threads in one process: what the processes of an MPI job do, with a barrier for
+// the collectives, so that parallel_map's split and sharing are tested without MPI.
+struct Board {
+  explicit Board(int processes) : size(processes) {}
+  std::mutex m;
+  std::condition_variable cv;
+  int size;
+  int arrived = 0;
+  std::uint64_t round = 0;
+  bool flag = false, result = false;
+  std::vector<unsigned char> items;
+};
+
+class ThreadGroup final : public toorad::ProcessGroup {
+ public:
+  ThreadGroup(Board& board, int rank) : board_(&board), rank_(rank) {}
+  int rank() const noexcept override { return rank_; }
+  int size() const noexcept override { return board_->size; }
+  bool any(bool failed) const override {
+    std::unique_lock<std::mutex> lock(board_->m);
+    board_->flag = board_->flag || failed;
+    wait(lock, [&] {
+      board_->result = board_->flag;
+      board_->flag = false;
+    });
+    return board_->result;
+  }
+  void share(void* items, std::size_t n, std::size_t bytes) const override {
+    auto* data = static_cast<unsigned char*>(items);
+    std::unique_lock<std::mutex> lock(board_->m);
+    board_->items.resize(n * bytes);
+    for (std::size_t i = static_cast<std::size_t>(rank_); i < n; i += static_cast<std::size_t>(board_->size))
+      std::memcpy(board_->items.data() + i * bytes, data + i * bytes, bytes);
+    wait(lock, [] {});
+    std::memcpy(data, board_->items.data(), n * bytes);
+    wait(lock, [] {});  // nobody writes the next round's items before everyone has read these
+  }
+
+ private:
+  template <class Last>
+  void wait(std::unique_lock<std::mutex>& lock, Last last) const {
+    const std::uint64_t round = board_->round;
+    if (++board_->arrived == board_->size) {
+      last();
+      board_->arrived = 0;
+      ++board_->round;
+      board_->cv.notify_all();
+    } else {
+      board_->cv.wait(lock, [&] { return board_->round != round; });
+    }
+  }
+  Board* board_;
+  int rank_;
+};
+
+struct Computed {
+  double value;
+  int by;
+};
+
+}  // namespace
 
 namespace {
 // Index-owned work: a seeded stream per index, as the determinism contract asks.
@@ -132,4 +201,52 @@ TEST_CASE("core: parallel_map without a group is f of every index for any thread
                         },
                         none),
                     "index 3 failed");
+}
+
+TEST_CASE("core: parallel_map over a group splits the indices and gives every process all results", "[core]") {
+  constexpr int kProcesses = 3;
+  constexpr std::size_t kCount = 50;
+  Board board(kProcesses);
+  std::vector<std::vector<Computed>> out(kProcesses);
+  std::vector<std::string> errors(kProcesses);
+  std::vector<std::thread> processes;
+  for (int r = 0; r < kProcesses; ++r)
+    processes.emplace_back([&, r] {
+      const ThreadGroup group(board, r);
+      toorad::ThreadPool pool(2);
+      toorad::parallel_map(
+          &pool, &group, kCount,
+          [&](std::size_t i) {
+            toorad::Rng rng(9, i);
+            return Computed{rng.uniform(), r};
+          },
+          out[static_cast<std::size_t>(r)]);
+      // One process fails: every process throws, none waits for the missing results.
+      std::vector<int> none;
+      try {
+        toorad::parallel_map(
+            nullptr, &group, kCount,
+            [&](std::size_t i) -> int {
+              if (i == 7) throw std::runtime_error("index 7 failed");  // process 7 mod 3 = 1's
+              return 0;
+            },
+            none);
+      } catch (const std::exception& e) {
+        errors[static_cast<std::size_t>(r)] = e.what();
+      }
+    });
+  for (std::thread& t : processes) t.join();
+  for (int r = 0; r < kProcesses; ++r) {
+    CAPTURE(r);
+    const std::vector<Computed>& o = out[static_cast<std::size_t>(r)];
+    REQUIRE(o.size() == kCount);
+    for (std::size_t i = 0; i < kCount; ++i) {
+      toorad::Rng rng(9, i);
+      CHECK(o[i].value == rng.uniform());
+      CHECK(o[i].by == static_cast<int>(i % kProcesses));  // computed once, by its owner
+    }
+  }
+  CHECK(errors[0] == "parallel_map: the work failed on another process");
+  CHECK(errors[1] == "index 7 failed");
+  CHECK(errors[2] == "parallel_map: the work failed on another process");
 }
