@@ -175,6 +175,14 @@ std::vector<int> indices_to_label(const Arguments& args, const toorad::Feasibili
   return todo;
 }
 
+/// The run's first line: what is labelled, on how many threads (of how many ranks).
+void announce(const Arguments& args, std::size_t todo, int threads, int ranks) {
+  const std::string on = ranks > 1 ? std::to_string(ranks) + " ranks of " : "";
+  std::fprintf(stderr, "label_configurations: %s %s, %zu of %d samples to label (shard %d/%d) on %s%d threads\n",
+               toorad::to_string(args.side), toorad::to_string(args.kind), todo, args.samples, args.shard,
+               args.num_shards, on.c_str(), threads);
+}
+
 /// The rows written so far, their labels counted, and the progress line.
 struct Progress {
   explicit Progress(std::size_t rows) : total(rows) {}
@@ -202,9 +210,7 @@ int label(const Arguments& args) {
   const toorad_examples::FileLock out_lock("--out", args.out);  // before reading: no second run interleaves rows
   const std::vector<int> todo = indices_to_label(args, run.header);
   toorad::ThreadPool pool(args.threads);
-  std::fprintf(stderr, "label_configurations: %s %s, %zu of %d samples to label (shard %d/%d) on %d threads\n",
-               toorad::to_string(args.side), toorad::to_string(args.kind), todo.size(), args.samples, args.shard,
-               args.num_shards, pool.size());
+  announce(args, todo.size(), pool.size(), 1);
   std::vector<toorad::LabelledConfiguration<double>> results(todo.size());
   std::vector<char> finished(todo.size(), 0);
   std::size_t written = 0;
@@ -260,10 +266,7 @@ int label_over_ranks(const Arguments& args, const toorad::MpiSession& mpi) {
   toorad::ThreadPool pool(args.threads);
   std::optional<std::ofstream> out;
   if (mpi.root()) {
-    std::fprintf(stderr,
-                 "label_configurations: %s %s, %zu of %d samples to label (shard %d/%d) on %d ranks of %d threads\n",
-                 toorad::to_string(args.side), toorad::to_string(args.kind), todo.size(), args.samples, args.shard,
-                 args.num_shards, mpi.size(), pool.size());
+    announce(args, todo.size(), pool.size(), mpi.size());
     out.emplace(args.out, std::ios::binary | std::ios::app);
   }
   Progress progress(todo.size());

@@ -189,7 +189,7 @@ TEST_CASE("control: ChainArm refuses an arm with held joints besides the lift", 
         "the arm");
 }
 
-TEST_CASE("control: a 6-joint arm executes a plan on the mock", "[control]") {
+TEST_CASE("control: a 6-joint arm executes a plan on the mock", "[control][alloc]") {
   // The PR2 with its shoulder lift locked at the right arm's first planned value: a lift and a
   // 6-joint arm, which reaches that subtask's goals without the redundancy the plan used (the
   // left arm's goals swing the shoulder lift through 0.66 rad: that subtask is left out).
@@ -270,6 +270,15 @@ TEST_CASE("control: a 6-joint arm executes a plan on the mock", "[control]") {
   CHECK(report.success);
   CHECK(report.subtasks[0].report.goals_reached == report.subtasks[0].report.goal_count);
   CHECK(mock.truth().q[7] == 0);  // the unused slot never moved
+  // Tracking with the 6-joint arm allocates nothing in the loop.
+  const ExecutableSubtask& right = plan.subtasks[0];
+  mock.set_scenario(mock_scenario(right, 0, settings));
+  executor->start(gripper_goals_in_base(right, executor->arm()), right.joint_path);
+  long allocations = -1;
+  const SubtaskResult r = toorad::test::run_counting_allocations(mock, *executor, settings.run, allocations);
+  CHECK(r.success);
+  CHECK(r.recoveries.empty());
+  CHECK(allocations == 0);
 }
 
 TEST_CASE("control: a plan runs on the mock with the robot as a ChainArm", "[control]") {

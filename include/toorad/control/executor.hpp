@@ -777,7 +777,8 @@ class DressingExecutor {
         }
       }
     };
-    for (int j = redundant ? -2 : 0; j <= (redundant ? 2 : 0); ++j) {
+    const int turns = redundant ? 2 : 0;  // a 6-joint arm: one solve, from the current joints
+    for (int j = -turns; j <= turns; ++j) {
       solve_at(roll + j * turn);
       consider_best_margin();
     }

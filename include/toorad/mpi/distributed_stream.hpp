@@ -72,13 +72,24 @@ void distributed_stream(const MpiSession& mpi, ThreadPool* pool, std::size_t n, 
     MPI_Comm& c;
     ~FreeComm() { MPI_Comm_free(&c); }
   } free_comm{comm};
+  // This rank's batch starting at its first-th index into `local`; returns its size.
+  auto compute_batch = [&](std::size_t first) {
+    const std::size_t count = std::min(batch, mine - first);
+    parallel_for(pool, count, [&](std::size_t j) { local[j] = f(r + (first + j) * K); });
+    return count;
+  };
   if (!mpi.root()) {
     for (std::size_t first = 0; first < mine; first += batch) {
-      const std::size_t count = std::min(batch, mine - first);
+      std::size_t count = 0;
       try {
-        parallel_for(pool, count, [&](std::size_t j) { local[j] = f(r + (first + j) * K); });
-      } catch (const std::exception& e) {
-        const std::string what = e.what();
+        count = compute_batch(first);
+      } catch (...) {  // rank 0 is told, whatever was thrown, so that it does not wait for this rank
+        std::string what = "an exception not derived from std::exception";
+        try {
+          throw;
+        } catch (const std::exception& e) {
+          what = e.what();
+        } catch (...) {}
         MPI_Send(what.data(), static_cast<int>(what.size()), MPI_BYTE, 0, detail::kStreamErrorTag, comm);
         throw;
       }
@@ -149,9 +160,9 @@ void distributed_stream(const MpiSession& mpi, ThreadPool* pool, std::size_t n, 
     }
   };
   for (std::size_t first = 0; first < mine && !own; first += batch) {
-    const std::size_t count = std::min(batch, mine - first);
+    std::size_t count = 0;
     try {
-      parallel_for(pool, count, [&](std::size_t j) { local[j] = f((first + j) * K); });
+      count = compute_batch(first);
     } catch (...) {
       own = std::current_exception();
       break;
