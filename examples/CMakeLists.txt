@@ -55,6 +55,7 @@ add_test(NAME "examples: sleeve_sweep refuses a sweep of more than 100000 trials
                  -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=the sweep has 2259009 trials, more than 100000"
                  -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
 
+toorad_add_example(sleeve_map_agreement)
 toorad_add_example(label_configurations)
 add_test(NAME "examples: label_configurations shards and resumes to the same file"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:label_configurations> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/labels

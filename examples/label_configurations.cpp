@@ -2,6 +2,8 @@
 //
 //   label_configurations [--profile P.json] [--side left|right] [--subtask all|forearm|upper_arm] [--samples N]
 //                        [--seed S] [--threads T] [--shard K --num-shards S] [--max-new M] --out FILE
+//   label_configurations [--profile …] [--side …] [--subtask …] [--samples N] [--seed S] [--threads T]
+//                        --near-failures [--stride K] [--radius-deg D] --out FILE
 //   label_configurations --merge SHARD... --out FILE
 //
 // The sample is latin_hypercube(the arm's range-of-motion box, N, S); shard K of S labels the
@@ -12,6 +14,12 @@
 // N ≤ 1,000,000 (each shard builds the whole sample). A second run on one FILE is refused (a lock
 // on FILE.lock), never interleaved. Exit codes: 0 done, 2 bad arguments or a file that does not match.
 //
+// --near-failures spends the trials near the failures instead (dressing/boundary_labelling.hpp):
+// every K-th sample that passes the person's checks (default 32), then, round after round, every
+// one within D degrees (default 15) of a failure found so far; the others are not_trialled.
+// Trials stop once their outcome is decided (the same labels). FILE is written whole at the end
+// and must not exist (there is no resume: the run is minutes).
+//
 // Built with toorad::mpi (TOORAD_WITH_MPI), it also runs under `mpirun -np K`: rank 0 owns FILE
 // (the lock, the resume, the writing), the indices to label go round the ranks (distributed_stream:
 // the i-th index to rank i mod K, each rank on its own --threads), and rank 0 appends each row as
@@ -21,6 +29,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <optional>
@@ -37,12 +46,15 @@
 #include <toorad/core/latin_hypercube.hpp>
 #include <toorad/core/parallel.hpp>
 #include <toorad/core/version.hpp>
+#include <toorad/dressing/boundary_labelling.hpp>
 #include <toorad/dressing/sleeve_labeller.hpp>
 #include <toorad/io/feasibility_dataset.hpp>
+#include <toorad/io/personal_sleeve_maps.hpp>
 #include <toorad/io/profile_json.hpp>
 
 #ifdef TOORAD_LABEL_WITH_MPI
 #include <toorad/mpi/distributed_stream.hpp>
+#include <toorad/mpi/mpi_process_group.hpp>
 #include <toorad/mpi/mpi_session.hpp>
 #endif
 
@@ -59,6 +71,8 @@ struct Arguments {
   int threads = 0;
   int shard = 0, num_shards = 1;
   long long max_new = -1;
+  bool near_failures = false;
+  toorad::BoundaryLabellingOptions near;
   std::string out;
   std::vector<std::string> merge;
   bool help = false;
@@ -98,6 +112,15 @@ Arguments parse(int argc, char** argv) {
       a.num_shards = static_cast<int>(parse_integer(arg, next(), 1, 1000000));
     } else if (arg == "--max-new") {
       a.max_new = parse_integer(arg, next(), 0, 100000000);
+    } else if (arg == "--near-failures") {
+      a.near_failures = true;
+    } else if (arg == "--stride") {
+      a.near.stride = static_cast<int>(parse_integer(arg, next(), 1, 1000000));
+    } else if (arg == "--radius-deg") {
+      const std::string text = next();
+      const double degrees = toorad_examples::parse_finite(arg, text);
+      if (!(degrees > 0 && degrees <= 180)) throw toorad::InvalidArgument(arg + " '" + text + "': must be in (0, 180]");
+      a.near.radius = degrees * toorad::kPi / 180;
     } else if (arg == "--out") {
       a.out = next();
     } else if (arg == "--merge") {
@@ -115,6 +138,13 @@ Arguments parse(int argc, char** argv) {
   if (merging && a.merge.empty()) throw toorad::InvalidArgument("--merge: no shard files given");
   for (const std::string& flag : seen)  // a flag --merge would ignore is a mistake, not a no-op
     if (merging && flag != "--merge" && flag != "--out") throw toorad::InvalidArgument(flag + ": not with --merge");
+  for (const char* flag : {"--stride", "--radius-deg"})
+    if (seen.count(flag) && !a.near_failures)
+      throw toorad::InvalidArgument(std::string(flag) + ": only with --near-failures");
+  for (const char* flag : {"--shard", "--num-shards", "--max-new"})
+    if (seen.count(flag) && a.near_failures)
+      throw toorad::InvalidArgument(std::string(flag) +
+                                    ": not with --near-failures (it labels the whole sample in one run)");
   if (a.shard >= a.num_shards)
     throw toorad::InvalidArgument("--shard " + std::to_string(a.shard) + ": must be below --num-shards " +
                                   std::to_string(a.num_shards));
@@ -135,22 +165,17 @@ int merge(const Arguments& args) {
 struct Labelling {
   explicit Labelling(const Arguments& args)
       : profile(args.profile.empty() ? toorad::default_profile() : toorad::load_profile(args.profile)),
-        sample(toorad::latin_hypercube<double, 4>(profile.rom(args.side).lower.coeffs(),
-                                                  profile.rom(args.side).upper.coeffs(), args.samples, args.seed)),
-        labeller(toorad::HumanModel<double>(profile.body), profile.rom(args.side), wheelchair(profile), args.side,
-                 args.kind) {
-    header.profile = profile.name;
-    header.model_hash = toorad::model_hash(profile);
-    header.side = args.side;
-    header.kind = args.kind;
-    header.samples = args.samples;
-    header.seed = args.seed;
-    header.toorad = toorad::kVersion;
-  }
-  static std::optional<toorad::Wheelchair<double>> wheelchair(const toorad::Profile& p) {
-    std::optional<toorad::Wheelchair<double>> chair;
-    if (p.wheelchair) chair.emplace(*p.wheelchair);
-    return chair;
+        sample(toorad::profile_sample(profile, args.side, args.samples, args.seed)),
+        labeller(toorad::profile_sleeve_labeller(profile, args.side, args.kind, trial_options(args))),
+        header(toorad::profile_dataset_header(
+            profile, args.side, args.kind, args.samples, args.seed,
+            args.near_failures ? toorad::boundary_labelling_sampler(args.near) : "latin_hypercube")) {}
+  /// Trials near the failures stop once decided (the same labels); a full labelling runs them to
+  /// the end, as the files it resumes were written.
+  static toorad::SleeveTrialOptions<double> trial_options(const Arguments& args) {
+    toorad::SleeveTrialOptions<double> o;
+    o.stop_when_decided = args.near_failures;
+    return o;
   }
   toorad::LabelledConfiguration<double> label(int index) const {
     toorad::ClothData<double> data(labeller.cloth_model());
@@ -233,6 +258,50 @@ int label(const Arguments& args) {
   return progress.finish(args.out);
 }
 
+/// --near-failures: the whole sample in rounds (on `group`'s ranks too), FILE written at the end
+/// by rank 0 (`root`).
+int label_near_failures(const Arguments& args, const toorad::ProcessGroup* group, bool root) {
+  const Labelling run(args);
+  std::optional<toorad_examples::FileLock> out_lock;
+  int status = 0;
+  if (root) {
+    try {
+      out_lock.emplace("--out", args.out);
+      if (std::filesystem::exists(args.out))
+        throw toorad::InvalidArgument("--out " + args.out +
+                                      ": exists; --near-failures writes a whole file (remove it, or choose another)");
+    } catch (const toorad::InvalidArgument& e) {
+      std::fprintf(stderr, "label_configurations: %s\n", e.what());
+      status = 2;
+    }
+  }
+  if (group && group->size() > 1) status = group->any(status != 0) ? 2 : 0;
+  if (status != 0) return status;
+  toorad::ThreadPool pool(args.threads);
+  if (root)
+    std::fprintf(stderr,
+                 "label_configurations: %s %s, %d samples near the failures (stride %d, %.4g deg) on %s%d threads\n",
+                 toorad::to_string(args.side), toorad::to_string(args.kind), args.samples, args.near.stride,
+                 args.near.radius * 180 / toorad::kPi,
+                 group && group->size() > 1 ? (std::to_string(group->size()) + " ranks of ").c_str() : "", pool.size());
+  const toorad::BoundaryLabelling<double> labelled = toorad::label_near_failures(
+      run.labeller, run.sample, args.near, &pool, group,
+      root ? toorad::ProgressCallback(toorad_examples::print_progress) : toorad::ProgressCallback());
+  if (!root) return 0;
+  toorad::FeasibilityDataset d;
+  d.header = run.header;
+  Progress progress(labelled.rows.size());
+  for (std::size_t i = 0; i < labelled.rows.size(); ++i) {
+    d.rows.emplace(static_cast<int>(i), labelled.rows[i]);
+    ++progress.counts[static_cast<std::size_t>(labelled.rows[i].label)];
+  }
+  toorad_examples::write_file(args.out, toorad::feasibility_dataset_text(d));
+  std::fprintf(stderr, "\n%d of %d samples passed the checks; %d trials in %zu rounds:", labelled.feasible,
+               args.samples, labelled.trials(), labelled.round_trials.size());
+  for (int t : labelled.round_trials) std::fprintf(stderr, " %d", t);
+  return progress.finish(args.out);
+}
+
 #ifdef TOORAD_LABEL_WITH_MPI
 /// A labelled configuration as the ranks send it (its angles are the sample's, which every rank has).
 struct LabelResult {
@@ -295,6 +364,8 @@ int label_over_ranks(const Arguments& args, const toorad::MpiSession& mpi) {
 constexpr const char* kUsage =
     "usage: label_configurations [--profile P.json] [--side left|right] [--subtask all|forearm|upper_arm]\n"
     "         [--samples N] [--seed S] [--threads T] [--shard K --num-shards S] [--max-new M] --out FILE\n"
+    "       label_configurations [--profile …] [--side …] [--subtask …] [--samples N] [--seed S] [--threads T]\n"
+    "         --near-failures [--stride K] [--radius-deg D] --out FILE\n"
     "       label_configurations --merge SHARD... --out FILE\n";
 
 }  // namespace
@@ -320,8 +391,13 @@ int main(int argc, char** argv) {
     }
     if (!args.merge.empty()) return speaks ? merge(args) : 0;
 #ifdef TOORAD_LABEL_WITH_MPI
+    if (args.near_failures) {
+      const toorad::MpiProcessGroup group(*mpi);
+      return label_near_failures(args, &group, mpi->root());
+    }
     if (mpi->size() > 1) return label_over_ranks(args, *mpi);
 #endif
+    if (args.near_failures) return label_near_failures(args, nullptr, true);
     return label(args);
   } catch (const toorad::InvalidArgument& e) {
     if (speaks) std::fprintf(stderr, "label_configurations: %s\n", e.what());

@@ -1,7 +1,8 @@
 // The main job: plans robot-assisted dressing for one person.
 //
 //   toorad_plan [--profile P.json] [--robot R.json] [--dress left|right] [--budget paper|fast]
-//               [--threads N] [--seed S] [--out DIR] [--maps DIR | --no-maps] [--views front,side,top]
+//               [--threads N] [--seed S] [--out DIR] [--maps DIR | --no-maps | --personalize]
+//               [--views front,side,top]
 //
 // Without arguments: the built-in 50th-percentile profile, the built-in PR2, the `fast` budget, the
 // shipped sleeve maps (examples/data/feasibility/), output in the current directory: plan.json,
@@ -9,8 +10,11 @@
 // names (default all three; pictures of an earlier plan in the folder are removed). --robot plans
 // for the robot of a robot file (docs/robots.md; needs a build with toorad::urdf). --dress names
 // the one arm the robot dresses (the other's sleeve is on already): the profile's sequences keep
-// that arm's subtasks. Prints a short summary. Exit codes: 0 a plan, 2 bad input (an --out that
-// cannot be written is found before planning), 3 no feasible plan (the reason is printed).
+// that arm's subtasks. --personalize first labels the profile's own three sleeve maps with cloth
+// trials near the failures into DIR/maps/ (a file already there for the same profile and sample is
+// reused; docs/dressing.md, "Sleeve maps in minutes") and plans with them. Prints a short summary. Exit codes: 0 a
+// plan, 2 bad input (an --out that cannot be written is found before planning), 3 no feasible plan (the reason is
+// printed).
 //
 // Built with toorad::mpi (TOORAD_WITH_MPI), it also runs under `mpirun -np K`: every rank plans,
 // the mid level's population slots split over the ranks (each on its --threads) and their
@@ -18,6 +22,7 @@
 // (docs/cluster.md). The plan is the single process's, bit for bit, for any K.
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -32,6 +37,7 @@
 #include <toorad/core/progress.hpp>
 #include <toorad/dressing/planner.hpp>
 #include <toorad/dressing/planner_problem.hpp>
+#include <toorad/io/personal_sleeve_maps.hpp>
 #include <toorad/io/plan_json.hpp>
 #include <toorad/io/profile_json.hpp>
 #include <toorad/io/sleeve_maps.hpp>
@@ -67,6 +73,7 @@ struct Arguments {
   std::string out = ".";
   std::string maps = TOORAD_FEASIBILITY_DATA_DIR;
   bool use_maps = true;
+  bool personalize = false;                        ///< label the profile's maps into out/maps first, and plan with them
   std::array<bool, 3> views = {true, true, true};  ///< front, side, top
   bool help = false;
 };
@@ -121,6 +128,8 @@ Arguments parse(int argc, char** argv) {
       a.maps = next();
     } else if (arg == "--no-maps") {
       a.use_maps = false;
+    } else if (arg == "--personalize") {
+      a.personalize = true;
     } else if (arg == "--views") {
       a.views = parse_views(next());
     } else if (arg == "--help" || arg == "-h") {
@@ -131,6 +140,9 @@ Arguments parse(int argc, char** argv) {
     }
   }
   if (seen.count("--maps") && !a.use_maps) throw toorad::InvalidArgument("--maps: not with --no-maps");
+  if (a.personalize && (seen.count("--maps") || !a.use_maps))
+    throw toorad::InvalidArgument(std::string(seen.count("--maps") ? "--maps" : "--no-maps") +
+                                  ": not with --personalize (it plans with the maps it labels)");
   return a;
 }
 
@@ -191,7 +203,7 @@ int run(int argc, char** argv, const Ranks& ranks) {
       if (ranks.root)
         std::printf(
             "usage: toorad_plan [--profile P.json] [--robot R.json] [--dress left|right] [--budget paper|fast]\n"
-            "                   [--threads N] [--seed S] [--out DIR] [--maps DIR | --no-maps]\n"
+            "                   [--threads N] [--seed S] [--out DIR] [--maps DIR | --no-maps | --personalize]\n"
             "                   [--views front,side,top]\n");
       return 0;
     }
@@ -199,7 +211,7 @@ int run(int argc, char** argv, const Ranks& ranks) {
     problem = toorad::planner_problem(profile);
     robot = load_robot(args.robot, problem);
     dress_one_arm(args.dress, problem);
-    if (args.use_maps) {
+    if (args.use_maps && !args.personalize) {
       const toorad::SleeveMapsResult loaded = toorad::load_sleeve_maps(args.maps, profile);
       if (ranks.root)
         for (const std::string& note : loaded.notes) std::fprintf(stderr, "toorad_plan: note: %s\n", note.c_str());
@@ -227,6 +239,30 @@ int run(int argc, char** argv, const Ranks& ranks) {
                  toorad::detail::printable(profile.name).c_str(), toorad::detail::printable(robot.name).c_str(),
                  budget.name.c_str(), problem.sequences.size(), pool.size(),
                  processes > 1 ? (" on each of " + std::to_string(processes) + " ranks").c_str() : "");
+  if (args.personalize) {
+    const auto personalize_start = std::chrono::steady_clock::now();
+    try {
+      const toorad::PersonalMapsResult personal = toorad::personalize_sleeve_maps(
+          profile, args.out + "/maps", toorad::PersonalMapOptions{}, &pool, ranks.group,
+          ranks.root ? toorad::ProgressCallback(toorad_examples::print_progress) : toorad::ProgressCallback());
+      problem.sleeve_maps = personal.maps.maps;
+      if (ranks.root) {
+        std::fprintf(stderr, "\n");
+        for (const std::string& file : personal.reused) std::fprintf(stderr, "toorad_plan: reused %s\n", file.c_str());
+        for (const std::string& file : personal.labelled)
+          std::fprintf(stderr, "toorad_plan: labelled %s\n", file.c_str());
+        std::fprintf(stderr, "toorad_plan: sleeve maps of %s: %d cloth trials, %.1f s\n",
+                     toorad::detail::printable(profile.name).c_str(), personal.trials,
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - personalize_start).count());
+      }
+    } catch (const toorad::InvalidArgument& e) {
+      if (ranks.root) std::fprintf(stderr, "toorad_plan: %s\n", e.what());
+      return 2;
+    } catch (const std::exception& e) {
+      if (ranks.root) std::fprintf(stderr, "toorad_plan: %s\n", e.what());
+      return 1;
+    }
+  }
   toorad::Plan plan;
   try {
     plan = toorad::plan_dressing(

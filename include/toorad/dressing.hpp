@@ -6,6 +6,7 @@
 #include "toorad/dressing/arm_feasibility.hpp"
 #include "toorad/dressing/arm_grid.hpp"
 #include "toorad/dressing/arm_seeds.hpp"
+#include "toorad/dressing/boundary_labelling.hpp"
 #include "toorad/dressing/chain_reach_score.hpp"
 #include "toorad/dressing/chain_robot_search.hpp"
 #include "toorad/dressing/dressing_scene.hpp"

@@ -38,10 +38,11 @@ struct Trial {
   SleeveOptions<double> parameters;
   SleeveMesh<double> sleeve = make_sleeve(parameters);
   ClothModel<double> model{sleeve.mesh, parameters.cloth};
-  SleeveTrialResult<double> run(double y, double z, double speed = 0.10) const {
+  SleeveTrialResult<double> run(double y, double z, double speed = 0.10, bool stop_when_decided = false) const {
     ClothData<double> data(model);
     SleeveTrialOptions<double> options;
     options.speed = speed;
+    options.stop_when_decided = stop_when_decided;
     const auto arm = t8_arm();
     return run_sleeve_trial(model, data, sleeve, arm, straight_pull_path(arm, y, z), options);
   }
@@ -244,6 +245,54 @@ TEST_CASE("sleeve: the outcome rule on constructed runs", "[cloth][sleeve]") {
   CHECK(to_string(SleeveOutcome::Caught) == std::string("caught"));
 }
 
+TEST_CASE("sleeve: an outcome the rule has decided stays decided", "[cloth][sleeve]") {
+  SleeveOutcomeRule<double> rule;
+  rule.pass_progress = 0.1;
+  rule.goal_progress = 0.35;
+  // The constructed runs above, read frame by frame: the frame at which decided() first holds (or
+  // -1), the outcome then, and the final outcome.
+  struct Read {
+    int decided_at = -1;
+    SleeveOutcome then = SleeveOutcome::Missed, last = SleeveOutcome::Missed;
+  };
+  auto read = [&](double lag, double stop_at, double encircled_from, double force) {
+    SleeveVerdictAccumulator<double> accumulator(rule);
+    Read r;
+    for (int f = 0; f <= 100; ++f) {
+      SleeveFrame<double> fr;
+      fr.tool_progress = -0.1 + 0.45 * f / 100;
+      fr.rim_progress = std::min(fr.tool_progress - lag, stop_at);
+      fr.encircled = fr.rim_progress >= encircled_from;
+      fr.tool_force = f > 50 ? force : 0.5;
+      fr.arm_force = fr.rim_progress > 0 ? 0.2 : 0;
+      accumulator.add(fr);
+      if (r.decided_at < 0 && accumulator.decided()) {
+        r.decided_at = f;
+        r.then = accumulator.verdict().outcome;
+      }
+    }
+    r.last = accumulator.verdict().outcome;
+    return r;
+  };
+  const Read success = read(0.01, 1, 0.05, 0.5);
+  CHECK(success.last == SleeveOutcome::Success);
+  CHECK(success.decided_at == -1);              // a success is only known at the end
+  const Read missed = read(0.01, 1, 0.5, 0.5);  // past the hand (frame 47) without going round it
+  CHECK(missed.decided_at == 47);
+  CHECK(missed.then == SleeveOutcome::Missed);
+  CHECK(missed.last == SleeveOutcome::Missed);
+  const Read pulled = read(0.01, 1, 0.05, 16);  // round the hand, then 16 N from frame 51
+  CHECK(pulled.decided_at == 51);
+  CHECK(pulled.then == SleeveOutcome::Caught);
+  CHECK(pulled.last == SleeveOutcome::Caught);
+  const Read stuck = read(0.01, 0.2, 0.05, 0.5);  // stalls by its lag: known only at the end
+  CHECK(stuck.decided_at == -1);
+  CHECK(stuck.last == SleeveOutcome::Caught);
+  const Read fist = read(0.01, 0.05, 0.0, 16);  // never past the hand: it may still pass
+  CHECK(fist.decided_at == -1);
+  CHECK(fist.last == SleeveOutcome::Caught);
+}
+
 TEST_CASE("sleeve: the paper's best offset succeeds (T8a)", "[cloth][sleeve][trial]") {
   const auto result = trial().run(0, 0.10);
   INFO("final rim progress " << result.verdict.final_rim_progress << ", extra lag " << result.verdict.final_extra_lag
@@ -272,6 +321,33 @@ TEST_CASE("sleeve: a far lateral offset misses (T8b)", "[cloth][sleeve][trial]")
   const double y = trial().parameters.armhole_perimeter / (2 * toorad::kPi) + 0.10;
   CHECK(trial().run(y, 0.10).outcome() == SleeveOutcome::Missed);
   CHECK(trial().run(-y, 0.10).outcome() == SleeveOutcome::Missed);
+}
+
+TEST_CASE("sleeve: a trial stopped once decided keeps its outcome and its frames so far", "[cloth][sleeve][trial]") {
+  const double miss_y = trial().parameters.armhole_perimeter / (2 * toorad::kPi) + 0.10;
+  for (const double y : {0.0, miss_y}) {
+    INFO("y = " << y);
+    const SleeveTrialResult<double> full = trial().run(y, 0.10);
+    const SleeveTrialResult<double> cut = trial().run(y, 0.10, 0.10, true);
+    CHECK(cut.outcome() == full.outcome());
+    REQUIRE(cut.frames.size() <= full.frames.size());
+    const std::size_t n = cut.frames.size();
+    int differing = 0;  // the frames it ran are the full trial's, bit for bit
+    for (std::size_t i = 0; i < n; ++i)
+      differing += !(cut.frames[i].rim_progress == full.frames[i].rim_progress &&
+                     cut.frames[i].tool_force == full.frames[i].tool_force &&
+                     cut.frames[i].encircled == full.frames[i].encircled);
+    CHECK(differing == 0);
+    if (full.outcome() == SleeveOutcome::Success) {
+      CHECK(n == full.frames.size());  // a success runs to the end: the same result
+      CHECK(cut.verdict.force_cost == full.verdict.force_cost);
+    } else {
+      CHECK(full.outcome() == SleeveOutcome::Missed);
+      CHECK(n < full.frames.size() * 3 / 4);  // it ends when the opening passes the hand
+      CHECK(classify_sleeve(cut.frames, arm_outcome_rule(t8_arm(), SleeveOutcomeRule<double>{})).outcome ==
+            SleeveOutcome::Missed);
+    }
+  }
 }
 
 TEST_CASE("sleeve: a tool at Z = 0.05 m collides with the arm (T8c)", "[cloth][sleeve][trial]") {

@@ -207,6 +207,13 @@ class SleeveVerdictAccumulator {
 
   /// Frames added so far.
   long frames() const noexcept { return frames_; }
+  /// Whether no later frame can change verdict().outcome: the opening came past the hand without
+  /// encircling the arm (Missed), or encircled it there and the tool force has passed
+  /// caught_force (Caught). A Success is never decided before the last frame (the opening may
+  /// still stall). Allocation: none. Complexity: O(1).
+  bool decided() const noexcept {
+    return v_.passed_hand && (!v_.encircled_at_hand || v_.peak_tool_force > rule_.caught_force);
+  }
   /// The last frame added (a default frame before the first).
   const SleeveFrame<Scalar>& last_frame() const noexcept { return last_; }
 

@@ -97,6 +97,10 @@ struct SleeveTrialOptions {
   Scalar tool_clearance = Scalar(0.015);  ///< tool–arm collision when the tool's origin comes
                                           ///< closer than this to the arm's surface (jaw size) [m]
   SleeveOutcomeRule<Scalar> rule;         ///< pass/goal progress are taken from the arm
+  /// End the pull at the first frame whose outcome no later frame can change
+  /// (SleeveVerdictAccumulator::decided): the same outcome, sooner; the frames, forces, strain
+  /// and tool distance then cover the pull up to that frame only.
+  bool stop_when_decided = false;
 };
 
 /// A trial's verdict, its frames and the tool–arm collision flag.
@@ -184,7 +188,8 @@ SleeveFrame<Scalar> read_sleeve_frame(const ArmAxis<Scalar>& axis, const SleeveM
 }
 
 /// Runs one trial: resets `data` with the sleeve under the tool at waypoints[0], settles for
-/// settle_time, pulls along the waypoints at `speed`, holds for hold_time, and classifies.
+/// settle_time, pulls along the waypoints at `speed`, holds for hold_time (or, with
+/// stop_when_decided, stops once the outcome is decided), and classifies.
 /// `model` must have been built from `sleeve.mesh`. Deterministic: the same inputs give the same
 /// result bit for bit; run trials in parallel with one ClothData each.
 /// @throws InvalidArgument for fewer than 2 waypoints, non-finite waypoints, speed ≤ 0, negative or
@@ -218,21 +223,23 @@ SleeveTrialResult<Scalar> run_sleeve_trial(const ClothModel<Scalar>& model, Clot
 
   SleeveTrialResult<Scalar> result;
   result.frames.reserve(static_cast<std::size_t>(pull_frames + hold_frames));
+  SleeveVerdictAccumulator<Scalar> verdict(arm_outcome_rule(arm, options.rule));  // classify_sleeve's rule, per frame
   reset(model, data, waypoints.front());
   for (long f = 0; f < settle_frames; ++f) step(model, data, waypoints.front());
-  for (long f = 1; f <= pull_frames + hold_frames; ++f) {
+  for (long f = 1; f <= pull_frames + hold_frames && !(options.stop_when_decided && verdict.decided()); ++f) {
     const Scalar travelled = std::min(path_length, Scalar(f) * dt * options.speed);
     const Iso3<Scalar> X_WT = tool_pose_along(waypoints, travelled);
     step(model, data, X_WT);
     const Vec<Scalar, 3> p_tool = X_WT.translation();
     const SleeveFrame<Scalar> frame = read_sleeve_frame(arm.axis, sleeve, data, p_tool, Scalar(f) * dt);
     result.frames.push_back(frame);
+    verdict.add(frame);
     for (const auto& c : data.capsules())
       result.min_tool_distance = std::min(result.min_tool_distance, c.signed_distance(p_tool));
     result.max_strain = std::max(result.max_strain, max_edge_strain(model, data));
   }
   result.tool_arm_collision = result.min_tool_distance < options.tool_clearance;
-  result.verdict = classify_sleeve(result.frames, arm_outcome_rule(arm, options.rule));
+  result.verdict = verdict.verdict();
   return result;
 }
 

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <optional>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 
 #include "toorad/body/arm_kinematics.hpp"
@@ -26,13 +27,15 @@
 #include "toorad/cloth/sleeve.hpp"
 #include "toorad/cloth/sleeve_trial.hpp"
 #include "toorad/cloth/xpbd_cloth.hpp"
+#include "toorad/core/parallel.hpp"
 #include "toorad/dressing/arm_feasibility.hpp"
 #include "toorad/dressing/trajectory_policy.hpp"
 
 namespace toorad {
 
 /// A configuration's label: a cloth-trial outcome (the first three, equal to SleeveOutcome's
-/// values) or the geometric check that ruled it out.
+/// values), the geometric check that ruled it out, or — for a configuration that passed every
+/// check — no trial (a labelling near the failures, boundary_labelling.hpp, left it out).
 enum class ConfigurationLabel : std::uint8_t {
   Success,
   Caught,
@@ -40,16 +43,17 @@ enum class ConfigurationLabel : std::uint8_t {
   RangeOfMotion,
   SelfCollision,
   Wheelchair,
-  ToolPath
+  ToolPath,
+  NotTrialled
 };
 
 /// Number of ConfigurationLabel values.
-inline constexpr int kConfigurationLabelCount = 7;
+inline constexpr int kConfigurationLabelCount = 8;
 
-/// Snake-case name ("success", …, "tool_path").
+/// Snake-case name ("success", …, "tool_path", "not_trialled").
 constexpr const char* to_string(ConfigurationLabel label) noexcept {
-  constexpr const char* kNames[] = {"success",        "caught",     "missed",   "range_of_motion",
-                                    "self_collision", "wheelchair", "tool_path"};
+  constexpr const char* kNames[] = {"success",        "caught",     "missed",    "range_of_motion",
+                                    "self_collision", "wheelchair", "tool_path", "not_trialled"};
   const int i = static_cast<int>(label);
   return i >= 0 && i < kConfigurationLabelCount ? kNames[i] : "unknown";
 }
@@ -84,6 +88,11 @@ struct LabelledConfiguration {
   Scalar force_cost = 0;  ///< TOORAD's force cost of the trial (0 without a trial)
 };
 
+/// A LabelledConfiguration is its bytes (numbers, an enum, a fixed-size vector): labelling shares
+/// rows between the processes of a ProcessGroup.
+template <class Scalar>
+struct is_bytewise_copyable<LabelledConfiguration<Scalar>> : std::true_type {};
+
 /// Everything a labelling run holds fixed: the person, the arm and subtask, the sleeve and its
 /// cloth model, the trial's and the checks' settings. Immutable; label() is thread-safe given one
 /// ClothData per thread.
@@ -115,6 +124,18 @@ class SleeveLabeller {
   Side side() const noexcept { return side_; }
   SubtaskKind kind() const noexcept { return kind_; }
 
+  /// The label of the geometric check that rules configuration a out without a trial, or nothing
+  /// when a passes every check (it needs a cloth trial). label() gives the same label to such an a.
+  /// @throws InvalidArgument for a non-finite a.
+  /// Allocation: none. Complexity: the person's checks (~1 µs).
+  std::optional<ConfigurationLabel> check(const ArmAngles<Scalar>& a) const {
+    TOORAD_CHECK(a.allFinite(), "SleeveLabeller.check: a = (", a[0], ", ", a[1], ", ", a[2], ", ", a[3],
+                 "): must be finite");
+    const ArmFeasibility<Scalar> f = check_arm_configuration(context(), side_, kind_, a, checks_);
+    if (f.feasible) return std::nullopt;
+    return check_label(f.failed);
+  }
+
   /// Labels configuration a (see the file comment), using `data` (built from cloth_model()).
   /// Deterministic: the same a gives the same label bit for bit.
   /// @throws InvalidArgument for a data/model mismatch or a non-finite a.
@@ -128,10 +149,7 @@ class SleeveLabeller {
     SubtaskPath<Scalar> path;
     const ArmFeasibility<Scalar> f = check_arm_configuration(context(), side_, kind_, a, checks_, &pose, &path);
     if (!f.feasible) {
-      out.label = f.failed == ArmCheck::RangeOfMotion   ? ConfigurationLabel::RangeOfMotion
-                  : f.failed == ArmCheck::SelfCollision ? ConfigurationLabel::SelfCollision
-                  : f.failed == ArmCheck::Wheelchair    ? ConfigurationLabel::Wheelchair
-                                                        : ConfigurationLabel::ToolPath;
+      out.label = check_label(f.failed);
       return out;
     }
     const SleeveTrialResult<Scalar> r =
@@ -143,6 +161,12 @@ class SleeveLabeller {
   }
 
  private:
+  static ConfigurationLabel check_label(ArmCheck failed) noexcept {
+    return failed == ArmCheck::RangeOfMotion   ? ConfigurationLabel::RangeOfMotion
+           : failed == ArmCheck::SelfCollision ? ConfigurationLabel::SelfCollision
+           : failed == ArmCheck::Wheelchair    ? ConfigurationLabel::Wheelchair
+                                               : ConfigurationLabel::ToolPath;
+  }
   ArmFeasibilityContext<Scalar> context() const noexcept {
     ArmFeasibilityContext<Scalar> ctx;
     ctx.human = &human_;

@@ -337,4 +337,37 @@ inline RadiusNeighborsClassifier<double, 4> make_sleeve_map(const FeasibilityDat
   return map;
 }
 
+/// How often a sleeve map's answer agrees with cloth trials: over the trialled rows of a held-out
+/// dataset, whether the map passes the configuration (RadiusNeighborsClassifier::passes_veto with
+/// the success label and `empty_ball`) against whether its trial succeeded.
+struct SleeveMapAgreement {
+  int rows = 0;            ///< trialled rows compared
+  int success_passed = 0;  ///< trial Success, map passes
+  int success_vetoed = 0;  ///< trial Success, map vetoes
+  int failure_passed = 0;  ///< trial Caught or Missed, map passes
+  int failure_vetoed = 0;  ///< trial Caught or Missed, map vetoes
+  /// Fraction of rows where the two agree (0 without rows).
+  double agreement() const noexcept {
+    return rows > 0 ? static_cast<double>(success_passed + failure_vetoed) / rows : 0.0;
+  }
+};
+
+/// Compares `map` with the first `max_rows` trialled rows (in index order; all if < 0) of
+/// `held_out` (see SleeveMapAgreement).
+/// Allocation: none. Complexity: one veto query per row.
+inline SleeveMapAgreement sleeve_map_agreement(const RadiusNeighborsClassifier<double, 4>& map,
+                                               const FeasibilityDataset& held_out, int max_rows = -1,
+                                               EmptyBall empty_ball = EmptyBall::Pass) {
+  SleeveMapAgreement a;
+  for (const auto& [index, row] : held_out.rows) {
+    if (!simulated(row.label)) continue;
+    if (max_rows >= 0 && a.rows >= max_rows) break;
+    ++a.rows;
+    const bool passes = map.passes_veto(row.a.coeffs(), static_cast<int>(ConfigurationLabel::Success), empty_ball);
+    const bool success = row.label == ConfigurationLabel::Success;
+    (success ? (passes ? a.success_passed : a.success_vetoed) : (passes ? a.failure_passed : a.failure_vetoed)) += 1;
+  }
+  return a;
+}
+
 }  // namespace toorad
