@@ -73,6 +73,15 @@ add_test(NAME "examples: label_configurations refuses a sample too large to buil
                  "-DARGS=--samples;100000000;--out;x.csv" -DEXPECTED_CODE=2
                  "-DEXPECTED_STDERR=--samples '100000000': must be an integer in [1, 1000000]"
                  -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
+add_test(NAME "examples: label_configurations refuses --stride without --near-failures"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:label_configurations>
+                 "-DARGS=--stride;4;--out;x.csv" -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=--stride: only with --near-failures"
+                 -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
+add_test(NAME "examples: label_configurations refuses --shard with --near-failures"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:label_configurations>
+                 "-DARGS=--near-failures;--shard;0;--num-shards;2;--out;x.csv" -DEXPECTED_CODE=2
+                 "-DEXPECTED_STDERR=--shard: not with --near-failures"
+                 -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
 # Under mpirun (a build with toorad::mpi): the same bytes for 1, 2, 3 and 7 ranks, resumed across
 # rank counts. label_configurations and toorad_plan link MPI except in a sanitized build: there
 # the examples' tests keep LeakSanitizer on, which Open MPI's own allocations would fail (test_mpi
@@ -86,14 +95,18 @@ if(TARGET toorad::mpi AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize=address")
            COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:label_configurations> "-DMPIEXEC=${TOORAD_MPIEXEC}"
                    -DDIR=${CMAKE_CURRENT_BINARY_DIR}/labels-mpi -P ${PROJECT_SOURCE_DIR}/tests/support/check_label_mpi.cmake)
 endif()
-# The Slurm scripts (examples/cluster), with the variables Slurm would set.
-set(_toorad_cluster_mpiexec "")
+# The check scripts' mpirun ("" without MPI: they then run the single-process cases only).
+set(_toorad_check_mpiexec "")
 if(_toorad_examples_mpi)
-  set(_toorad_cluster_mpiexec ${TOORAD_MPIEXEC})
+  set(_toorad_check_mpiexec ${TOORAD_MPIEXEC})
 endif()
+add_test(NAME "examples: label_configurations near the failures writes the same bytes on any thread and rank count"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:label_configurations> "-DMPIEXEC=${_toorad_check_mpiexec}"
+                 -DDIR=${CMAKE_CURRENT_BINARY_DIR}/labels-near -P ${PROJECT_SOURCE_DIR}/tests/support/check_label_near_failures.cmake)
+# The Slurm scripts (examples/cluster), with the variables Slurm would set.
 add_test(NAME "examples: the Slurm array and MPI scripts write the single run's bytes"
          COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE_DIR:label_configurations> -DSCRIPTS=${CMAKE_CURRENT_SOURCE_DIR}/cluster
-                 -DDIR=${CMAKE_CURRENT_BINARY_DIR}/cluster "-DMPIEXEC=${_toorad_cluster_mpiexec}"
+                 -DDIR=${CMAKE_CURRENT_BINARY_DIR}/cluster "-DMPIEXEC=${_toorad_check_mpiexec}"
                  -P ${PROJECT_SOURCE_DIR}/tests/support/check_cluster_scripts.cmake)
 # A second run on one output while the first holds it (flock(1) holds the lock around the run).
 find_program(TOORAD_FLOCK flock)
@@ -234,6 +247,9 @@ add_test(NAME "examples: toorad_plan exits 2 before planning a grid too large"
 add_test(NAME "examples: toorad_plan refuses maps it was told not to use"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan> "-DARGS=--maps;m;--no-maps"
                  -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=--maps: not with --no-maps" -P ${_toorad_check_exit})
+add_test(NAME "examples: toorad_plan refuses --personalize with --no-maps"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan> "-DARGS=--personalize;--no-maps"
+                 -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=--no-maps: not with --personalize" -P ${_toorad_check_exit})
 add_test(NAME "examples: toorad_plan leaves no picture of an earlier plan"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/replan
                  "-DARGS=--profile;${CMAKE_CURRENT_SOURCE_DIR}/data/profiles/one-arm-assist.json;--out;${CMAKE_CURRENT_BINARY_DIR}/replan"
