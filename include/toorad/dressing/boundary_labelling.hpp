@@ -45,7 +45,7 @@ namespace toorad {
 /// Settings of label_near_failures. The default radius is twice the sleeve map's 7.5°: the flood
 /// then crosses from one failure to any other whose veto ball touches its own.
 struct BoundaryLabellingOptions {
-  int stride = 16;                 ///< round 0 trials every stride-th sample that passes the checks
+  int stride = 32;                 ///< round 0 trials every stride-th sample that passes the checks
   double radius = 15 * kPi / 180;  ///< later rounds trial the samples this close to a failure [rad]
 };
 
@@ -114,9 +114,9 @@ BoundaryLabelling<Scalar> label_near_failures(const SleeveLabeller<Scalar>& labe
   std::vector<LabelledConfiguration<Scalar>> labelled;
   std::vector<int> failures;
   const auto t0 = std::chrono::steady_clock::now();
-  // Trials go out in chunks of a few per thread, so that progress is told between them from this
-  // thread; the chunks change nothing in the labels.
-  const std::size_t chunk = std::size_t(8) * static_cast<std::size_t>(pool ? pool->size() : 1) *
+  // Trials go out in chunks of 32 per thread, so that progress is told between them from this
+  // thread; the chunks change nothing in the labels, and each costs at most one trial's wait.
+  const std::size_t chunk = std::size_t(32) * static_cast<std::size_t>(pool ? pool->size() : 1) *
                             static_cast<std::size_t>(group ? group->size() : 1);
   while (!round.empty()) {
     const std::string detail = "round " + std::to_string(out.round_trials.size());
