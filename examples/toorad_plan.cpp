@@ -11,10 +11,10 @@
 // for the robot of a robot file (docs/robots.md; needs a build with toorad::urdf). --dress names
 // the one arm the robot dresses (the other's sleeve is on already): the profile's sequences keep
 // that arm's subtasks. --personalize first labels the profile's own three sleeve maps with cloth
-// trials near the failures into DIR/maps/ (a file already there for the same profile and sample is
-// reused; docs/dressing.md, "Sleeve maps in minutes") and plans with them. Prints a short summary. Exit codes: 0 a
-// plan, 2 bad input (an --out that cannot be written is found before planning), 3 no feasible plan (the reason is
-// printed).
+// trials near the failures into DIR/maps/ (a file already there for the same profile and sample
+// is reused; docs/dressing.md, "Sleeve maps in minutes") and plans with them. Prints a short
+// summary. Exit codes: 0 a plan, 2 bad input (an --out that cannot be written is found before
+// planning), 3 no feasible plan (the reason is printed).
 //
 // Built with toorad::mpi (TOORAD_WITH_MPI), it also runs under `mpirun -np K`: every rank plans,
 // the mid level's population slots split over the ranks (each on its --threads) and their
@@ -73,7 +73,8 @@ struct Arguments {
   std::string out = ".";
   std::string maps = TOORAD_FEASIBILITY_DATA_DIR;
   bool use_maps = true;
-  bool personalize = false;                        ///< label the profile's maps into out/maps first, and plan with them
+  /// Label the profile's maps into out/maps first, and plan with them.
+  bool personalize = false;
   std::array<bool, 3> views = {true, true, true};  ///< front, side, top
   bool help = false;
 };

@@ -72,7 +72,7 @@ struct BoundaryLabelling {
 };
 
 /// The sampler text a dataset labelled this way records in its header (what produced its rows),
-/// e.g. "latin_hypercube near_failures stride=8 radius=0.19634954084936207".
+/// e.g. "latin_hypercube near_failures stride=32 radius=0.26179938779914941" for the defaults.
 inline std::string boundary_labelling_sampler(const BoundaryLabellingOptions& o) {
   char text[96];
   std::snprintf(text, sizeof text, "latin_hypercube near_failures stride=%d radius=%.17g", o.stride, o.radius);
@@ -82,9 +82,9 @@ inline std::string boundary_labelling_sampler(const BoundaryLabellingOptions& o)
 /// Labels the columns of `sample` (arm configurations [rad], index order) as the file comment
 /// says, the trials of a round on `pool` and, with a `group` of processes, split over them (every
 /// process ends with every label). `progress` is told of each round's trials as they finish
-/// (stage "label", detail "round r", from the calling thread). The labeller's trial options apply (stop_when_decided
-/// ends a decided trial early: the same labels, fewer frames). Deterministic: the same rows for any pool size and any
-/// group size.
+/// (stage "label", detail "round r", from the calling thread). The labeller's trial options
+/// apply: with stop_when_decided a decided trial ends early (the same label, fewer frames).
+/// Deterministic: the same rows for any pool size and any group size.
 /// @throws InvalidArgument for invalid options or a non-finite sample.
 /// Allocation: the rows, a classifier of the failures per round, one ClothData per trial.
 /// Complexity: one geometric check per sample, then the trials (≈ 0.3–0.7 s each), over the pool.
