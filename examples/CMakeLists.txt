@@ -56,6 +56,16 @@ add_test(NAME "examples: sleeve_sweep refuses a sweep of more than 100000 trials
                  -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
 
 toorad_add_example(sleeve_map_agreement)
+set(_toorad_maps ${CMAKE_CURRENT_SOURCE_DIR}/data/feasibility/50th-percentile-left)
+add_test(NAME "examples: sleeve_map_agreement compares a map with trials"
+         COMMAND sleeve_map_agreement --held-out ${_toorad_maps}-all.csv --rows 0 ${_toorad_maps}-all.csv)
+set_tests_properties("examples: sleeve_map_agreement compares a map with trials" PROPERTIES
+                     PASS_REGULAR_EXPRESSION "\\(3605 trials\\): agreement 0\\.[0-9]+ on 3605 held-out trials")
+add_test(NAME "examples: sleeve_map_agreement refuses a map of another subtask"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sleeve_map_agreement>
+                 "-DARGS=--held-out;${_toorad_maps}-all.csv;${_toorad_maps}-forearm.csv" -DEXPECTED_CODE=2
+                 "-DEXPECTED_STDERR=holds the forearm subtask, the held-out set all"
+                 -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
 toorad_add_example(label_configurations)
 add_test(NAME "examples: label_configurations shards and resumes to the same file"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:label_configurations> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/labels
