@@ -103,9 +103,9 @@ struct PersonalMapsResult {
   int trials = 0;                     ///< cloth trials run for the labelled files
 };
 
-/// Labels the three sleeve maps of `profile` (a plain file name: no folder separator, no leading
-/// dot) into `dir` (created if missing) as `<profile>-left-<kind>.csv`, each written whole to
-/// `<file>.partial` and then renamed, so that a map file never holds part of a dataset; a file
+/// Labels the three sleeve maps of `profile` (whose name names_map_files) into `dir` (created if
+/// missing) as `<profile>-left-<kind>.csv`, each written whole to `<file>.partial` and then
+/// renamed, so that a map file never holds part of a dataset; a file
 /// already there with the header these options give is used as it is. Then loads them
 /// (load_sleeve_maps). With a group, rank 0 writes and every rank loads: `dir` must be one folder
 /// for all of them (one machine, or a shared file system).
@@ -116,9 +116,8 @@ inline PersonalMapsResult personalize_sleeve_maps(const Profile& profile, const 
                                                   const PersonalMapOptions& options, ThreadPool* pool = nullptr,
                                                   const ProcessGroup* group = nullptr,
                                                   const ProgressCallback& progress = {}) {
-  TOORAD_CHECK(
-      !profile.name.empty() && profile.name.find_first_of("/\\") == std::string::npos && profile.name[0] != '.',
-      "personalize_sleeve_maps: the profile name '", profile.name, "' cannot name a map file");
+  TOORAD_CHECK(names_map_files(profile.name), "personalize_sleeve_maps: the profile name '", profile.name,
+               "' cannot name a map file");
   validate_boundary_labelling(options.near_failures);
   PersonalMapsResult result;
   const bool writes = group == nullptr || group->rank() == 0;

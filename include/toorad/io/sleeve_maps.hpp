@@ -35,6 +35,12 @@ struct SleeveMapsResult {
 /// The name of the shipped maps' profile, used when a profile has no maps of its own.
 inline constexpr const char* kSharedSleeveMapProfile = "50th-percentile";
 
+/// Whether a profile's name can name its own map files: not empty, no folder separator, no leading
+/// dot (so never a hidden, parent or other folder's file).
+inline bool names_map_files(const std::string& profile) noexcept {
+  return !profile.empty() && profile.find_first_of("/\\") == std::string::npos && profile[0] != '.';
+}
+
 /// The file of `profile`'s map of `kind` in `dir` (see the file comment).
 inline std::string sleeve_map_file(const std::string& dir, const std::string& profile, SubtaskKind kind) {
   return dir + "/" + profile + "-left-" + to_string(kind) + ".csv";
@@ -49,10 +55,9 @@ inline SleeveMapsResult load_sleeve_maps(const std::string& dir, const Profile& 
   SleeveMapsResult result;
   const std::string hash = model_hash(profile);
   for (SubtaskKind kind : {SubtaskKind::WholeArm, SubtaskKind::Forearm, SubtaskKind::UpperArm}) {
-    // A profile's own map only under a plain file name (no folders, no hidden or parent names).
-    const bool plain_name =
-        !profile.name.empty() && profile.name.find_first_of("/\\") == std::string::npos && profile.name[0] != '.';
-    std::string path = sleeve_map_file(dir, plain_name ? profile.name : kSharedSleeveMapProfile, kind);
+    // A profile's own map only under a plain file name.
+    std::string path =
+        sleeve_map_file(dir, names_map_files(profile.name) ? profile.name : kSharedSleeveMapProfile, kind);
     if (!std::filesystem::exists(path)) path = sleeve_map_file(dir, kSharedSleeveMapProfile, kind);
     const FeasibilityDataset d = load_feasibility_dataset(path);
     TOORAD_CHECK(d.header.kind == kind, path, ": holds the ", to_string(d.header.kind), " subtask, expected ",
