@@ -1,8 +1,8 @@
 // Labels arm configurations with cloth trials for the sleeve map (the feasibility dataset):
 //
-//   label_configurations [--profile P.json] [--side left|right] [--subtask all|forearm|upper_arm] [--samples N]
-//                        [--seed S] [--threads T] [--shard K --num-shards S] [--max-new M] --out FILE
-//   label_configurations [--profile …] [--side …] [--subtask …] [--samples N] [--seed S] [--threads T]
+//   label_configurations [--profile P.json] [--garment G.json] [--side left|right] [--subtask all|forearm|upper_arm]
+//                        [--samples N] [--seed S] [--threads T] [--shard K --num-shards S] [--max-new M] --out FILE
+//   label_configurations [--profile …] [--garment …] [--side …] [--subtask …] [--samples N] [--seed S] [--threads T]
 //                        --near-failures [--stride K] [--radius-deg D] --out FILE
 //   label_configurations --merge SHARD... --out FILE
 //
@@ -10,7 +10,8 @@
 // indices i with i % S == K. FILE is append-only: if it exists, its header must match and the
 // indices it holds are skipped (resume); rows are written in index order as soon as every earlier
 // row of this run is done, so a run, a resumed run and merged shards give the same bytes.
-// --max-new stops after M new rows (to test resuming). Without --profile: the built-in profile.
+// --max-new stops after M new rows (to test resuming). Without --profile: the built-in profile;
+// without --garment: the hospital gown's sleeve (a garment file's is named in FILE's header).
 // N ≤ 1,000,000 (each shard builds the whole sample). A second run on one FILE is refused (a lock
 // on FILE.lock), never interleaved. Exit codes: 0 done, 2 bad arguments or a file that does not match.
 //
@@ -48,7 +49,9 @@
 #include <toorad/core/version.hpp>
 #include <toorad/dressing/boundary_labelling.hpp>
 #include <toorad/dressing/sleeve_labeller.hpp>
+#include <toorad/dressing/garment.hpp>
 #include <toorad/io/feasibility_dataset.hpp>
+#include <toorad/io/garment_json.hpp>
 #include <toorad/io/personal_sleeve_maps.hpp>
 #include <toorad/io/profile_json.hpp>
 
@@ -63,7 +66,7 @@
 namespace {
 
 struct Arguments {
-  std::string profile;
+  std::string profile, garment;
   toorad::Side side = toorad::Side::Left;
   toorad::SubtaskKind kind = toorad::SubtaskKind::WholeArm;
   int samples = 2000;
@@ -90,6 +93,8 @@ Arguments parse(int argc, char** argv) {
     auto next = [&] { return toorad_examples::option_value(argc, argv, i); };
     if (arg == "--profile") {
       a.profile = next();
+    } else if (arg == "--garment") {
+      a.garment = next();
     } else if (arg == "--side") {
       const std::string v = next();
       const std::optional<toorad::Side> side = toorad::parse_side(v);
@@ -165,11 +170,12 @@ int merge(const Arguments& args) {
 struct Labelling {
   explicit Labelling(const Arguments& args)
       : profile(args.profile.empty() ? toorad::default_profile() : toorad::load_profile(args.profile)),
+        garment(args.garment.empty() ? toorad::Garment{} : toorad::load_garment_file(args.garment).garment),
         sample(toorad::profile_sample(profile, args.side, args.samples, args.seed)),
-        labeller(toorad::profile_sleeve_labeller(profile, args.side, args.kind, trial_options(args))),
+        labeller(toorad::profile_sleeve_labeller(profile, args.side, args.kind, trial_options(args), garment)),
         header(toorad::profile_dataset_header(
             profile, args.side, args.kind, args.samples, args.seed,
-            args.near_failures ? toorad::boundary_labelling_sampler(args.near) : "latin_hypercube")) {}
+            args.near_failures ? toorad::boundary_labelling_sampler(args.near) : "latin_hypercube", garment)) {}
   /// Trials near the failures stop once decided (the same labels); a full labelling runs them to
   /// the end, as the files it resumes were written.
   static toorad::SleeveTrialOptions<double> trial_options(const Arguments& args) {
@@ -183,6 +189,7 @@ struct Labelling {
   }
 
   toorad::Profile profile;
+  toorad::Garment garment;
   Eigen::Matrix<double, 4, Eigen::Dynamic> sample;
   toorad::SleeveLabeller<double> labeller;
   toorad::FeasibilityDatasetHeader header;
@@ -362,10 +369,11 @@ int label_over_ranks(const Arguments& args, const toorad::MpiSession& mpi) {
 #endif
 
 constexpr const char* kUsage =
-    "usage: label_configurations [--profile P.json] [--side left|right] [--subtask all|forearm|upper_arm]\n"
-    "         [--samples N] [--seed S] [--threads T] [--shard K --num-shards S] [--max-new M] --out FILE\n"
-    "       label_configurations [--profile …] [--side …] [--subtask …] [--samples N] [--seed S] [--threads T]\n"
-    "         --near-failures [--stride K] [--radius-deg D] --out FILE\n"
+    "usage: label_configurations [--profile P.json] [--garment G.json] [--side left|right]\n"
+    "         [--subtask all|forearm|upper_arm] [--samples N] [--seed S] [--threads T] [--shard K --num-shards S]\n"
+    "         [--max-new M] --out FILE\n"
+    "       label_configurations [--profile …] [--garment …] [--side …] [--subtask …] [--samples N] [--seed S]\n"
+    "         [--threads T] --near-failures [--stride K] [--radius-deg D] --out FILE\n"
     "       label_configurations --merge SHARD... --out FILE\n";
 
 }  // namespace

@@ -2,11 +2,13 @@
 // model held at several angles from horizontal, from tool start offsets (Y, Z) on a grid, and maps
 // where it goes on (success), catches, or misses.
 //
-//   sleeve_sweep [--angles=-30,0,30] [--y=MIN:MAX:STEP] [--z=MIN:MAX:STEP] [--threads N] --out DIR
+//   sleeve_sweep [--angles=-30,0,30] [--y=MIN:MAX:STEP] [--z=MIN:MAX:STEP] [--garment G.json] [--threads N]
+//                --out DIR
 //
 // Y is the tool's lateral offset (horizontal, positive to the left of the direction of travel), Z its
 // height above the forearm's axis. Defaults: angles -40..40 every 10 degrees, Y -0.2..0.2 m and
-// Z 0..0.3 m every 0.025 m, all cores. Writes DIR/sweep.csv
+// Z 0..0.3 m every 0.025 m, the hospital gown's sleeve (--garment: a garment file's, docs/garments.md),
+// all cores. Writes DIR/sweep.csv
 // (angle_deg,y_m,z_m,outcome,tool_arm_collision,peak_force_n) and one
 // DIR/sweep_angle_<deg>.svg map per angle, and prints each angle's success count and centroid.
 // Options take "--name=value" or "--name value". Exit code 0 on success, 2 on a bad argument, 1 when
@@ -26,7 +28,9 @@
 #include <toorad/cloth/sleeve_outcome.hpp>
 #include <toorad/core/check.hpp>
 #include <toorad/core/parallel.hpp>
+#include <toorad/dressing/garment.hpp>
 #include <toorad/dressing/sleeve_sweep.hpp>
+#include <toorad/io/garment_json.hpp>
 #include <toorad/viz/svg_sleeve_map.hpp>
 
 #include "cli.hpp"
@@ -47,6 +51,7 @@ struct Arguments {
   Range y{0.025, toorad::symmetric_range(-0.2, 0.2, 0.025)};
   Range z{0.025, toorad::symmetric_range(0.0, 0.3, 0.025)};
   int threads = 0;
+  toorad::Garment garment;
   std::string out;
 };
 
@@ -100,12 +105,14 @@ Arguments parse(int argc, char** argv) {
       if (t < 0 || t > 1024 || t != std::floor(t))
         throw toorad::InvalidArgument("--threads: must be an integer in [0, 1024]");
       a.threads = static_cast<int>(t);
+    } else if (arg == "--garment") {
+      a.garment = toorad::load_garment_file(next()).garment;
     } else if (arg == "--out") {
       a.out = next();
     } else {
       throw toorad::InvalidArgument("unknown option '" + std::string(argv[i]) +
                                     "' (usage: sleeve_sweep [--angles=A,B] [--y=MIN:MAX:STEP] [--z=MIN:MAX:STEP] "
-                                    "[--threads N] --out DIR)");
+                                    "[--garment G.json] [--threads N] --out DIR)");
     }
   }
   if (a.out.empty()) throw toorad::InvalidArgument("--out DIR is required");
@@ -135,13 +142,13 @@ int main(int argc, char** argv) {
   const std::vector<double>& zs = args.z.values;
   const std::size_t total = args.angles_deg.size() * ys.size() * zs.size();
   toorad::ThreadPool pool(args.threads);
-  std::fprintf(stderr, "sleeve_sweep: %zu trials (%zu angles x %zu x %zu) on %d threads\n", total,
-               args.angles_deg.size(), ys.size(), zs.size(), pool.size());
+  std::fprintf(stderr, "sleeve_sweep: %zu trials (%zu angles x %zu x %zu) of the %s's sleeve on %d threads\n", total,
+               args.angles_deg.size(), ys.size(), zs.size(), args.garment.name.c_str(), pool.size());
   const auto start = std::chrono::steady_clock::now();
   const std::vector<toorad::SleeveSweepTrial> trials =
       toorad::run_sleeve_sweep(args.angles_deg, ys, zs, &pool, [total](std::size_t n) {
         if (n % 50 == 0 || n == total) std::fprintf(stderr, "\r  %zu/%zu", n, total);
-      });
+      }, args.garment.sleeve);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::fprintf(stderr, "\n");
 
@@ -178,8 +185,9 @@ int main(int argc, char** argv) {
     if (mirrored > 0) std::snprintf(symmetry, sizeof(symmetry), "%d/%d", agree, mirrored);
     char name[64];
     std::snprintf(name, sizeof(name), "/sweep_angle_%g.svg", angle);
-    char title[128];
-    std::snprintf(title, sizeof(title), "Sleeve pulled along the forearm at %g deg from horizontal", angle);
+    char title[320];
+    std::snprintf(title, sizeof(title), "Sleeve pulled along the forearm at %g deg from horizontal (%s)", angle,
+                  args.garment.name.c_str());
     std::ofstream svg(args.out + name);
     svg << toorad::sleeve_map_svg(cells, ys.size() > 1 ? args.y.step : 0.025, zs.size() > 1 ? args.z.step : 0.025,
                                   title);

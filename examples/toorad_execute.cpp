@@ -1,15 +1,16 @@
 // Runs a plan on the mock robot: every subtask of plan.json, with the person's arm moving as asked
 // and the faults of a fault file, under the 20 Hz dressing executor and its safety supervisor.
 //
-//   toorad_execute --plan plan.json [--profile P.json] [--robot R.json]
+//   toorad_execute --plan plan.json [--profile P.json] [--robot R.json] [--garment G.json]
 //                  [--motion still|drift|tremor|jerks|step] [--faults FILE] [--seed S]
 //                  [--cloth [--sleeve-svg DIR]] [--report FILE] [--trace FILE] [--plot FILE]
 //
 // The person is the plan's profile (the built-in 50th-percentile one unless --profile names the
 // profile the plan was made for; its hash must match the plan's). The robot is the plan's: the
 // built-in PR2, or with --robot the robot file the plan was made with (its hash must match the
-// plan's; needs a build with toorad::urdf). --cloth simulates the planner's
-// sleeve in the loop (its force is what the F/T measures; each subtask ends with the sleeve's
+// plan's; needs a build with toorad::urdf). The garment is the plan's too: the built-in hospital
+// gown, or with --garment the garment file the plan was made with (its hash must match the plan's).
+// --cloth simulates the garment's sleeve in the loop (its force is what the F/T measures; each subtask ends with the sleeve's
 // verdict) and --sleeve-svg draws each subtask's sleeve at its end (DIR/sleeve-<n>-<subtask>.svg).
 // Prints one line per subtask; --report writes the report as JSON, --trace every tick as CSV,
 // --plot distance and force over time as SVG.
@@ -37,6 +38,7 @@
 #include <toorad/dressing/planner_problem.hpp>
 #include <toorad/dressing/trajectory_policy.hpp>
 #include <toorad/io/execution_json.hpp>
+#include <toorad/io/garment_json.hpp>
 #include <toorad/io/plan_json.hpp>
 #include <toorad/io/profile_json.hpp>
 #include <toorad/viz/svg_execution.hpp>
@@ -58,7 +60,7 @@ std::string sleeve_svg_name(const toorad::ExecutablePlan& plan, std::size_t i) {
 }
 
 struct Arguments {
-  std::string plan, profile, robot, faults, report, trace, plot, sleeve_svg;
+  std::string plan, profile, robot, garment, faults, report, trace, plot, sleeve_svg;
   std::string motion = "still";
   bool cloth = false;
   std::uint64_t seed = 1;
@@ -77,6 +79,8 @@ Arguments parse(int argc, char** argv) {
       a.profile = next();
     } else if (arg == "--robot") {
       a.robot = next();
+    } else if (arg == "--garment") {
+      a.garment = next();
     } else if (arg == "--motion") {
       a.motion = next();
       toorad::parse_person_motion_kind(a.motion);
@@ -96,7 +100,7 @@ Arguments parse(int argc, char** argv) {
       a.plot = next();
     } else if (arg == "--help" || arg == "-h") {
       std::printf(
-          "usage: toorad_execute --plan plan.json [--profile P.json] [--robot R.json]\n"
+          "usage: toorad_execute --plan plan.json [--profile P.json] [--robot R.json] [--garment G.json]\n"
           "                      [--motion still|drift|tremor|jerks|step] [--faults FILE] [--seed S]\n"
           "                      [--cloth [--sleeve-svg DIR]] [--report FILE] [--trace FILE] [--plot FILE]\n");
       std::exit(0);
@@ -114,9 +118,27 @@ Arguments parse(int argc, char** argv) {
     std::vector<std::string> others;
     for (const auto& other : outputs)
       if (other.second != path) others.push_back(*other.second);
-    toorad_examples::check_output_file(option, *path, {a.plan, a.profile, a.robot, a.faults}, others);
+    toorad_examples::check_output_file(option, *path, {a.plan, a.profile, a.robot, a.garment, a.faults}, others);
   }
   return a;
+}
+
+/// The plan's garment: the built-in hospital gown (no --garment), or the garment file of --garment,
+/// which must be the one the plan was made with.
+toorad::Garment plan_garment(const toorad::ExecutablePlan& plan, const std::string& path) {
+  const std::string planned = plan.garment.builtin_gown()
+                                  ? std::string("the built-in hospital gown (drop --garment)")
+                                  : "garment '" + toorad::detail::printable(plan.garment.name) + "' (hash " +
+                                        plan.garment.file_hash + ")";
+  if (path.empty()) {
+    if (!plan.garment.builtin_gown()) throw toorad::InvalidArgument("the plan was made for " + planned + ": pass it with --garment");
+    return toorad::Garment{};
+  }
+  const toorad::GarmentFile file = toorad::load_garment_file(path);
+  if (file.file_hash != plan.garment.file_hash)
+    throw toorad::InvalidArgument("--garment " + path + ": the plan was made for " + planned + ", not '" +
+                                  toorad::detail::printable(file.garment.name) + "' (hash " + file.file_hash + ")");
+  return file.garment;
 }
 
 /// The plan's robot: the built-in PR2 (no --robot), or the robot file of --robot, which must be the
@@ -153,6 +175,7 @@ int main(int argc, char** argv) {
   toorad::Profile profile;
   toorad::ExecutionOptions settings;
   std::unique_ptr<toorad::RobotArm> robot;
+  toorad::Garment garment;
   try {
     args = parse(argc, argv);
     plan = toorad::load_plan(args.plan);
@@ -164,6 +187,7 @@ int main(int argc, char** argv) {
     if (!plan.feasible || plan.subtasks.empty())
       throw toorad::InvalidArgument("'" + args.plan + "' holds no feasible plan: nothing to execute");
     robot = plan_robot(plan, args.robot, toorad::Pr2Model<double>{});
+    garment = plan_garment(plan, args.garment);
     toorad::validate_executable_plan(plan, profile, *robot, args.plan);
     settings.motion.kind = toorad::parse_person_motion_kind(args.motion);
     if (!args.faults.empty()) settings.faults = toorad::load_fault_plan(args.faults);
@@ -173,7 +197,7 @@ int main(int argc, char** argv) {
       for (std::size_t i = 0; i < plan.subtasks.size(); ++i) names.push_back(sleeve_svg_name(plan, i));
       toorad_examples::prepare_output_dir(
           "--sleeve-svg", args.sleeve_svg, names, "sleeve-", ".svg",
-          {args.plan, args.profile, args.robot, args.faults, args.report, args.trace, args.plot});
+          {args.plan, args.profile, args.robot, args.garment, args.faults, args.report, args.trace, args.plot});
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "toorad_execute: %s\n", e.what());
@@ -182,7 +206,10 @@ int main(int argc, char** argv) {
 
   const toorad::PlannerProblem problem = toorad::planner_problem(profile);
   toorad::MockRobotOptions mock_options;
-  if (args.cloth) mock_options.sleeve = toorad::MockSleeveOptions{};
+  if (args.cloth) {
+    mock_options.sleeve = toorad::MockSleeveOptions{};
+    mock_options.sleeve->sleeve = garment.sleeve;
+  }
   toorad::MockRobot mock(*robot, problem.human, problem.wheelchair, mock_options);
   auto executor = std::make_unique<toorad::DressingExecutor>(*robot);
   std::vector<std::vector<toorad::TickRecord>> traces;

@@ -1,14 +1,17 @@
 // The main job: plans robot-assisted dressing for one person.
 //
-//   toorad_plan [--profile P.json] [--robot R.json] [--dress left|right] [--budget paper|fast]
-//               [--threads N] [--seed S] [--out DIR] [--maps DIR | --no-maps | --personalize]
-//               [--views front,side,top]
+//   toorad_plan [--profile P.json] [--robot R.json] [--garment G.json] [--dress left|right]
+//               [--budget paper|fast] [--threads N] [--seed S] [--out DIR]
+//               [--maps DIR | --no-maps | --personalize] [--views front,side,top]
 //
-// Without arguments: the built-in 50th-percentile profile, the built-in PR2, the `fast` budget, the
-// shipped sleeve maps (examples/data/feasibility/), output in the current directory: plan.json,
+// Without arguments: the built-in 50th-percentile profile, the built-in PR2, the hospital gown, the
+// `fast` budget, the shipped sleeve maps (examples/data/feasibility/), output in the current directory: plan.json,
 // plan.svg and plan_<subtask>.svg per subtask of the chosen sequence, each with the views --views
 // names (default all three; pictures of an earlier plan in the folder are removed). --robot plans
-// for the robot of a robot file (docs/robots.md; needs a build with toorad::urdf). --dress names
+// for the robot of a robot file (docs/robots.md; needs a build with toorad::urdf). --garment plans
+// for the garment of a garment file (docs/garments.md): its stretch limits, and the sleeve maps of
+// its `sleeve_maps` folder unless --maps, --no-maps or --personalize says otherwise (maps of
+// another garment are refused). --dress names
 // the one arm the robot dresses (the other's sleeve is on already): the profile's sequences keep
 // that arm's subtasks. --personalize first labels the profile's own three sleeve maps with cloth
 // trials near the failures into DIR/maps/ (a file already there for the same profile and sample
@@ -37,6 +40,7 @@
 #include <toorad/core/progress.hpp>
 #include <toorad/dressing/planner.hpp>
 #include <toorad/dressing/planner_problem.hpp>
+#include <toorad/io/garment_json.hpp>
 #include <toorad/io/personal_sleeve_maps.hpp>
 #include <toorad/io/plan_json.hpp>
 #include <toorad/io/profile_json.hpp>
@@ -66,12 +70,14 @@ using toorad_examples::write_file;
 struct Arguments {
   std::string profile;
   std::string robot;
+  std::string garment;
   std::string dress;  ///< "left", "right" or "" (the profile's arms)
   std::string budget = "fast";
   int threads = 0;
   std::uint64_t seed = 1234;
   std::string out = ".";
   std::string maps = TOORAD_FEASIBILITY_DATA_DIR;
+  bool maps_given = false;  ///< --maps was given
   bool use_maps = true;
   /// Label the profile's maps into out/maps first, and plan with them.
   bool personalize = false;
@@ -111,6 +117,8 @@ Arguments parse(int argc, char** argv) {
       a.profile = next();
     } else if (arg == "--robot") {
       a.robot = next();
+    } else if (arg == "--garment") {
+      a.garment = next();
     } else if (arg == "--dress") {
       a.dress = next();
       if (!toorad::parse_side(a.dress))
@@ -127,6 +135,7 @@ Arguments parse(int argc, char** argv) {
       a.out = next();
     } else if (arg == "--maps") {
       a.maps = next();
+      a.maps_given = true;
     } else if (arg == "--no-maps") {
       a.use_maps = false;
     } else if (arg == "--personalize") {
@@ -140,9 +149,9 @@ Arguments parse(int argc, char** argv) {
       throw toorad::InvalidArgument("unknown argument '" + arg + "' (see --help)");
     }
   }
-  if (seen.count("--maps") && !a.use_maps) throw toorad::InvalidArgument("--maps: not with --no-maps");
-  if (a.personalize && (seen.count("--maps") || !a.use_maps))
-    throw toorad::InvalidArgument(std::string(seen.count("--maps") ? "--maps" : "--no-maps") +
+  if (a.maps_given && !a.use_maps) throw toorad::InvalidArgument("--maps: not with --no-maps");
+  if (a.personalize && (a.maps_given || !a.use_maps))
+    throw toorad::InvalidArgument(std::string(a.maps_given ? "--maps" : "--no-maps") +
                                   ": not with --personalize (it plans with the maps it labels)");
   return a;
 }
@@ -185,6 +194,26 @@ toorad::PlanRobot load_robot(const std::string& path, toorad::PlannerProblem& pr
 #endif
 }
 
+/// The garment of --garment (none: the built-in gown), its checks (tool height and stretch limits,
+/// garment_checks) set into the problem and,
+/// unless --maps was given, its maps folder into args.maps; what plan.json records.
+toorad::PlanGarment load_garment(Arguments& args, toorad::PlannerProblem& problem, toorad::Garment& garment) {
+  toorad::PlanGarment recorded;
+  if (!args.garment.empty()) {
+    const toorad::GarmentFile file = toorad::load_garment_file(args.garment);
+    garment = file.garment;
+    recorded = {garment.name, file.file_hash};
+    if (!args.maps_given && args.use_maps && !args.personalize) {
+      if (file.sleeve_maps.empty())
+        throw toorad::InvalidArgument("--garment " + args.garment +
+                                      ": names no sleeve_maps folder; pass --maps DIR, --personalize or --no-maps");
+      args.maps = file.sleeve_maps;
+    }
+  }
+  problem.checks = toorad::garment_checks(garment, problem.checks);
+  return recorded;
+}
+
 /// The processes that plan together: this one alone, or the ranks of an MPI job.
 struct Ranks {
   const toorad::ProcessGroup* group = nullptr;  ///< null: this process alone
@@ -198,22 +227,25 @@ int run(int argc, char** argv, const Ranks& ranks) {
   toorad::Profile profile;
   toorad::PlannerProblem problem;
   toorad::PlanRobot robot;
+  toorad::Garment garment;
+  toorad::PlanGarment plan_garment;
   try {
     args = parse(argc, argv);
     if (args.help) {
       if (ranks.root)
         std::printf(
-            "usage: toorad_plan [--profile P.json] [--robot R.json] [--dress left|right] [--budget paper|fast]\n"
-            "                   [--threads N] [--seed S] [--out DIR] [--maps DIR | --no-maps | --personalize]\n"
-            "                   [--views front,side,top]\n");
+            "usage: toorad_plan [--profile P.json] [--robot R.json] [--garment G.json] [--dress left|right]\n"
+            "                   [--budget paper|fast] [--threads N] [--seed S] [--out DIR]\n"
+            "                   [--maps DIR | --no-maps | --personalize] [--views front,side,top]\n");
       return 0;
     }
     profile = args.profile.empty() ? toorad::default_profile() : toorad::load_profile(args.profile);
     problem = toorad::planner_problem(profile);
     robot = load_robot(args.robot, problem);
+    plan_garment = load_garment(args, problem, garment);
     dress_one_arm(args.dress, problem);
     if (args.use_maps && !args.personalize) {
-      const toorad::SleeveMapsResult loaded = toorad::load_sleeve_maps(args.maps, profile);
+      const toorad::SleeveMapsResult loaded = toorad::load_sleeve_maps(args.maps, profile, garment);
       if (ranks.root)
         for (const std::string& note : loaded.notes) std::fprintf(stderr, "toorad_plan: note: %s\n", note.c_str());
       problem.sleeve_maps = loaded.maps;
@@ -221,7 +253,7 @@ int run(int argc, char** argv, const Ranks& ranks) {
     // The folder takes the new files, overwrites no input, and keeps no picture of an old plan.
     if (ranks.root)
       toorad_examples::prepare_output_dir("--out", args.out, {"plan.json", "plan.svg"}, "plan", ".svg",
-                                          {args.profile, args.robot});
+                                          {args.profile, args.robot, args.garment});
   } catch (const std::exception& e) {
     if (ranks.root) std::fprintf(stderr, "toorad_plan: %s\n", e.what());
     status = 2;
@@ -236,15 +268,17 @@ int run(int argc, char** argv, const Ranks& ranks) {
   toorad::ThreadPool pool(args.threads);
   const int processes = ranks.group ? ranks.group->size() : 1;
   if (ranks.root)
-    std::fprintf(stderr, "toorad_plan: %s, robot %s, budget %s, %zu candidate sequences, %d threads%s\n",
+    std::fprintf(stderr, "toorad_plan: %s, robot %s, garment %s, budget %s, %zu candidate sequences, %d threads%s\n",
                  toorad::detail::printable(profile.name).c_str(), toorad::detail::printable(robot.name).c_str(),
-                 budget.name.c_str(), problem.sequences.size(), pool.size(),
+                 toorad::detail::printable(garment.name).c_str(), budget.name.c_str(), problem.sequences.size(), pool.size(),
                  processes > 1 ? (" on each of " + std::to_string(processes) + " ranks").c_str() : "");
   if (args.personalize) {
     const auto personalize_start = std::chrono::steady_clock::now();
     try {
+      toorad::PersonalMapOptions map_options;
+      map_options.garment = garment;
       const toorad::PersonalMapsResult personal = toorad::personalize_sleeve_maps(
-          profile, args.out + "/maps", toorad::PersonalMapOptions{}, &pool, ranks.group,
+          profile, args.out + "/maps", map_options, &pool, ranks.group,
           ranks.root ? toorad::ProgressCallback(toorad_examples::print_progress) : toorad::ProgressCallback());
       problem.sleeve_maps = personal.maps.maps;
       if (ranks.root) {
@@ -277,7 +311,7 @@ int run(int argc, char** argv, const Ranks& ranks) {
   if (!ranks.root) return plan.feasible() ? 0 : 3;
 
   try {
-    const toorad::PlanFileInfo info{profile.name, toorad::profile_hash(profile), robot, problem.dress};
+    const toorad::PlanFileInfo info{profile.name, toorad::profile_hash(profile), robot, plan_garment, problem.dress};
     write_file(args.out + "/plan.json", toorad::write_plan(plan, info).dump(2) + "\n");
     if (plan.feasible()) {
       toorad::SvgOptions svg;

@@ -5,6 +5,7 @@
 
 #include "toorad/io/execution_json.hpp"
 #include "toorad/io/feasibility_dataset.hpp"
+#include "toorad/io/garment_json.hpp"
 #include "toorad/io/json_reader.hpp"
 #include "toorad/io/personal_sleeve_maps.hpp"
 #include "toorad/io/plan_json.hpp"

@@ -91,6 +91,27 @@ TEST_CASE("io: a format-1 dataset still reads and a name with any character roun
   CHECK(back.header.profile == named.header.profile);
 }
 
+TEST_CASE("io: a dataset of another garment names it in its header and the gown's does not", "[io]") {
+  const FeasibilityDataset gown = small_dataset();
+  CHECK(gown.header.default_garment());
+  CHECK(feasibility_dataset_text(gown).find("garment") == std::string::npos);  // as every older file
+  FeasibilityDataset jacket = gown;
+  jacket.header.garment = "jacket";
+  jacket.header.sleeve_hash = "00000000000000aa";
+  const std::string text = feasibility_dataset_text(jacket);
+  CHECK(text.find(R"("garment":"jacket","sleeve_hash":"00000000000000aa")") != std::string::npos);
+  const FeasibilityDataset back = parse_feasibility_dataset(text);
+  CHECK(back.header == jacket.header);
+  CHECK_FALSE(back.header == gown.header);  // resuming one with the other's header is refused
+  CHECK(feasibility_dataset_text(back) == text);
+  // One of the pair without the other is a broken header.
+  const std::string pair_second = R"(,"sleeve_hash":"00000000000000aa")";
+  std::string half = text;
+  half.replace(half.find(pair_second), pair_second.size(), "");
+  CHECK(invalid_argument_message([&] { parse_feasibility_dataset(half, "half.csv"); }).find("sleeve_hash: missing") !=
+        std::string::npos);
+}
+
 TEST_CASE("io: malformed feasibility datasets name the line and the problem", "[io]") {
   const std::string text = feasibility_dataset_text(small_dataset());
   auto message = [](const std::string& t) {

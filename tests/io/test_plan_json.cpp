@@ -129,6 +129,25 @@ TEST_CASE("io: plan.json validation names the field", "[io]") {
   CHECK(parse_plan(j.dump()).dress.empty());
 }
 
+TEST_CASE("io: plan.json records the garment it was made for", "[io]") {
+  const nlohmann::ordered_json builtin = write_plan(small_plan(), {"p", "0123456789abcdef", {}});
+  CHECK(builtin["garment"]["name"] == "hospital-gown");
+  CHECK(builtin["garment"]["file_hash"].is_null());
+  CHECK(parse_plan(builtin.dump()).garment.builtin_gown());
+  nlohmann::ordered_json old = builtin;  // a plan from before garments were data: the gown's
+  old.erase("garment");
+  CHECK(parse_plan(old.dump()).garment.builtin_gown());
+  PlanFileInfo info{"p", "0123456789abcdef", {}};
+  info.garment = {"jacket", "00000000000000ab"};
+  const ExecutablePlan jacket = parse_plan(write_plan(small_plan(), info).dump());
+  CHECK(jacket.garment.name == "jacket");
+  CHECK(jacket.garment.file_hash == "00000000000000ab");
+  nlohmann::ordered_json bad = builtin;
+  bad["garment"]["colour"] = "red";
+  CHECK(invalid_argument_message([&] { parse_plan(bad.dump(), "plan.json"); }) ==
+        "plan.json: garment.colour: unknown key");
+}
+
 TEST_CASE("io: plan.json records the robot it was made for", "[io]") {
   const nlohmann::ordered_json builtin = write_plan(small_plan(), {"p", "0123456789abcdef", {}});
   CHECK(builtin["robot"]["name"] == "pr2");

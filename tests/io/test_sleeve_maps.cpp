@@ -7,8 +7,10 @@
 
 #include <toorad/body/profile.hpp>
 #include <toorad/body/subtask.hpp>
+#include <toorad/dressing/garment.hpp>
 #include <toorad/dressing/sleeve_maps.hpp>
 #include <toorad/io/feasibility_dataset.hpp>
+#include <toorad/io/garment_json.hpp>
 #include <toorad/io/sleeve_maps.hpp>
 
 #include "support/invalid_argument.hpp"
@@ -97,4 +99,19 @@ TEST_CASE("io: a profile's own map is preferred and a wrong one is named", "[io]
           load_sleeve_maps(dir.string(), p);
         }).find(forearm + ": holds labels of the right arm") != std::string::npos);
   std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("io: maps labelled with another garment's sleeve are refused naming both garments", "[io]") {
+  Garment jacket;
+  jacket.name = "jacket";
+  jacket.tool_height = 0.06;
+  const std::string message = invalid_argument_message([&] { load_sleeve_maps(kShippedMaps, default_profile(), jacket); });
+  CHECK(message.find(sleeve_map_file(kShippedMaps, "50th-percentile", SubtaskKind::WholeArm) +
+                     ": was labelled with the sleeve of garment 'hospital-gown'") != std::string::npos);
+  CHECK(message.find("not of 'jacket' (" + garment_sleeve_hash(jacket) + ")") != std::string::npos);
+  // Another name for the same sleeve (a garment that differs in its stretch limits only) shares them.
+  Garment renamed;
+  renamed.name = "gown-with-a-tight-back";
+  renamed.stretch.allowable = 0.4;
+  CHECK(load_sleeve_maps(kShippedMaps, default_profile(), renamed).files.size() == 3);
 }

@@ -35,6 +35,15 @@ struct PlanRobot {
   }
 };
 
+/// The garment a plan was made for: the built-in hospital gown (file_hash empty) or a garment
+/// file's (io/garment_json.hpp).
+struct PlanGarment {
+  std::string name = "hospital-gown";
+  std::string file_hash;  ///< the garment file's hash; empty for the built-in gown
+
+  bool builtin_gown() const noexcept { return file_hash.empty(); }
+};
+
 /// One subtask of a plan as the executor sees it.
 struct ExecutableSubtask {
   Subtask subtask;
@@ -51,6 +60,7 @@ struct ExecutablePlan {
   std::string profile, profile_hash, budget;
   std::uint64_t seed = 0;
   PlanRobot robot;
+  PlanGarment garment;
   /// The arms the robot was to dress (toorad_plan --dress); empty: the profile's (a plan without
   /// the record).
   std::vector<Side> dress;

@@ -63,18 +63,20 @@ struct SleeveSweepTrial {
   double peak_force_n = 0;
 };
 
-/// Runs one sleeve trial per (angle, y, z), angles outermost, in parallel on `pool` (null:
-/// serially); the result is in that order and the same for any thread count. `progress`, if set,
-/// is called with the number of finished trials (from any thread, in no particular order).
+/// Runs one sleeve trial of `parameters`' sleeve (default: the hospital gown) per (angle, y, z),
+/// angles outermost, in parallel on `pool` (null: serially); the result is in that order and the
+/// same for any thread count. `progress`, if set, is called with the number of finished trials
+/// (from any thread, in no particular order).
+/// @throws InvalidArgument for an angle outside (−90°, 90°) or an invalid sleeve.
 /// Allocation: the result and one cloth state per trial. Complexity: one sleeve trial per cell.
 inline std::vector<SleeveSweepTrial> run_sleeve_sweep(const std::vector<double>& angles_deg,
                                                       const std::vector<double>& ys_m, const std::vector<double>& zs_m,
                                                       ThreadPool* pool = nullptr,
-                                                      const std::function<void(std::size_t)>& progress = {}) {
+                                                      const std::function<void(std::size_t)>& progress = {},
+                                                      const SleeveOptions<double>& parameters = {}) {
   for (double angle : angles_deg)
     TOORAD_CHECK(std::isfinite(angle) && std::abs(angle) < 90, "run_sleeve_sweep: angle ", angle,
                  " deg: must be in (-90, 90)");
-  const SleeveOptions<double> parameters;
   const auto sleeve = make_sleeve(parameters);
   const ClothModel<double> model(sleeve.mesh, parameters.cloth);
   std::vector<SleeveSweepTrial> trials;

@@ -13,6 +13,9 @@
 /// ```
 /// The header is one JSON object, read by the project's JSON reader (errors name the line and the
 /// key; unknown and repeated keys are refused), so a profile's name may hold any character.
+/// Maps of another garment than the hospital gown (io/garment_json.hpp) add its name and
+/// garment_sleeve_hash: `"garment": "jacket", "sleeve_hash": "…"`; a header without them is the
+/// gown's (as every file labelled before garments were data is).
 /// Format 1 files — the same but for a `format=1 profile=… model_hash=… …` key=value header line,
 /// whose values cannot hold spaces — are still read (labelled data is hours of cloth trials); the
 /// writer writes format 2, and resuming or merging treats the two headers as equal when their
@@ -43,6 +46,7 @@
 #include "toorad/core/check.hpp"
 #include "toorad/core/constants.hpp"
 #include "toorad/dressing/sleeve_labeller.hpp"
+#include "toorad/io/garment_json.hpp"
 #include "toorad/io/json_reader.hpp"
 #include "toorad/neighbors/radius_classifier.hpp"
 
@@ -58,10 +62,15 @@ struct FeasibilityDatasetHeader {
   int samples = 0;         ///< size of the sample the indices refer to
   std::uint64_t seed = 0;  ///< its seed
   std::string sampler = "latin_hypercube";
-  std::string toorad;  ///< version that wrote it
+  std::string toorad;                                    ///< version that wrote it
+  std::string garment = Garment{}.name;                   ///< the garment whose sleeve was trialled
+  std::string sleeve_hash = hospital_gown_sleeve_hash();  ///< garment_sleeve_hash() of it
+  /// Whether the garment is the hospital gown (a header that does not name its garment).
+  bool default_garment() const { return garment == Garment{}.name && sleeve_hash == hospital_gown_sleeve_hash(); }
   bool operator==(const FeasibilityDatasetHeader& o) const {
     return profile == o.profile && model_hash == o.model_hash && side == o.side && kind == o.kind &&
-           samples == o.samples && seed == o.seed && sampler == o.sampler && toorad == o.toorad;
+           samples == o.samples && seed == o.seed && sampler == o.sampler && toorad == o.toorad &&
+           garment == o.garment && sleeve_hash == o.sleeve_hash;
   }
   bool operator!=(const FeasibilityDatasetHeader& o) const { return !(*this == o); }
 };
@@ -75,7 +84,7 @@ struct FeasibilityDataset {
 /// The header's JSON line (format 2), without the leading "# " and the newline. One line whatever
 /// the names hold: JSON escapes control characters.
 inline std::string feasibility_dataset_header_line(const FeasibilityDatasetHeader& h) {
-  const nlohmann::ordered_json j = {{"toorad_feasibility", 2},
+  nlohmann::ordered_json j = {{"toorad_feasibility", 2},
                                     {"profile", h.profile},
                                     {"model_hash", h.model_hash},
                                     {"side", to_string(h.side)},
@@ -84,6 +93,10 @@ inline std::string feasibility_dataset_header_line(const FeasibilityDatasetHeade
                                     {"seed", h.seed},
                                     {"sampler", h.sampler},
                                     {"toorad", h.toorad}};
+  if (!h.default_garment()) {
+    j["garment"] = h.garment;
+    j["sleeve_hash"] = h.sleeve_hash;
+  }
   return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
@@ -167,8 +180,8 @@ FeasibilityDatasetHeader parse_feasibility_header_v1(const std::string& text, co
 inline FeasibilityDatasetHeader parse_feasibility_header_json(const std::string& text, const std::string& document) {
   const nlohmann::json json = parse_json_text(text, document, 1 << 16);
   const JsonReader root(json, document);
-  root.expect_object(
-      {"toorad_feasibility", "profile", "model_hash", "side", "subtask", "samples", "seed", "sampler", "toorad"});
+  root.expect_object({"toorad_feasibility", "profile", "model_hash", "side", "subtask", "samples", "seed", "sampler",
+                      "toorad", "garment", "sleeve_hash"});
   if (root.at("toorad_feasibility").number() != 2) root.at("toorad_feasibility").fail("only format 2 is JSON");
   FeasibilityDatasetHeader h;
   h.format = 2;
@@ -188,6 +201,10 @@ inline FeasibilityDatasetHeader parse_feasibility_header_json(const std::string&
   h.seed = root.at("seed").unsigned_integer();
   h.sampler = root.at("sampler").string();
   h.toorad = root.at("toorad").string();
+  if (root.has("garment") || root.has("sleeve_hash")) {
+    h.garment = root.at("garment").string(200);
+    h.sleeve_hash = root.at("sleeve_hash").string(64);
+  }
   return h;
 }
 }  // namespace detail

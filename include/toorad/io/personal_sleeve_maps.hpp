@@ -36,17 +36,19 @@ struct PersonalMapOptions {
   int samples = 16000;
   std::uint64_t seed = 1;
   BoundaryLabellingOptions near_failures;
+  Garment garment;  ///< whose sleeve the trials pull (default: the hospital gown)
 };
 
 /// The labeller of `profile`'s `side` for `kind` (its body, range of motion and wheelchair), with
-/// the default sleeve and `trial`.
+/// `garment`'s sleeve and checks (garment_checks) and `trial`.
 /// @throws InvalidArgument from SleeveLabeller.
 inline SleeveLabeller<double> profile_sleeve_labeller(const Profile& profile, Side side, SubtaskKind kind,
-                                                      const SleeveTrialOptions<double>& trial = {}) {
+                                                      const SleeveTrialOptions<double>& trial = {},
+                                                      const Garment& garment = {}) {
   std::optional<Wheelchair<double>> chair;
   if (profile.wheelchair) chair.emplace(*profile.wheelchair);
   return SleeveLabeller<double>(HumanModel<double>(profile.body), profile.rom(side), std::move(chair), side, kind,
-                                SleeveOptions<double>{}, trial);
+                                garment.sleeve, trial, garment_checks(garment));
 }
 
 /// The Latin-hypercube sample over `side`'s range-of-motion box that a dataset's indices refer to.
@@ -56,10 +58,11 @@ inline Eigen::Matrix<double, 4, Eigen::Dynamic> profile_sample(const Profile& pr
 }
 
 /// The header of `profile`'s dataset of `kind` on `side` for `samples` samples of `seed`, written
-/// with `sampler`.
+/// with `sampler`, of `garment`'s sleeve.
 inline FeasibilityDatasetHeader profile_dataset_header(const Profile& profile, Side side, SubtaskKind kind, int samples,
                                                        std::uint64_t seed,
-                                                       const std::string& sampler = "latin_hypercube") {
+                                                       const std::string& sampler = "latin_hypercube",
+                                                       const Garment& garment = {}) {
   FeasibilityDatasetHeader h;
   h.profile = profile.name;
   h.model_hash = model_hash(profile);
@@ -69,6 +72,8 @@ inline FeasibilityDatasetHeader profile_dataset_header(const Profile& profile, S
   h.seed = seed;
   h.sampler = sampler;
   h.toorad = kVersion;
+  h.garment = garment.name;
+  h.sleeve_hash = garment_sleeve_hash(garment);
   return h;
 }
 
@@ -83,14 +88,14 @@ inline FeasibilityDataset label_personal_dataset(const Profile& profile, Subtask
                                                  const ProgressCallback& progress = {}) {
   SleeveTrialOptions<double> trial;
   trial.stop_when_decided = true;
-  const SleeveLabeller<double> labeller = profile_sleeve_labeller(profile, Side::Left, kind, trial);
+  const SleeveLabeller<double> labeller = profile_sleeve_labeller(profile, Side::Left, kind, trial, options.garment);
   const Eigen::Matrix<double, 4, Eigen::Dynamic> sample =
       profile_sample(profile, Side::Left, options.samples, options.seed);
   const BoundaryLabelling<double> labelled =
       label_near_failures(labeller, sample, options.near_failures, pool, group, progress);
   FeasibilityDataset d;
   d.header = profile_dataset_header(profile, Side::Left, kind, options.samples, options.seed,
-                                    boundary_labelling_sampler(options.near_failures));
+                                    boundary_labelling_sampler(options.near_failures), options.garment);
   for (std::size_t i = 0; i < labelled.rows.size(); ++i) d.rows.emplace(static_cast<int>(i), labelled.rows[i]);
   return d;
 }
@@ -124,8 +129,9 @@ inline PersonalMapsResult personalize_sleeve_maps(const Profile& profile, const 
   if (writes) std::filesystem::create_directories(dir);
   for (SubtaskKind kind : {SubtaskKind::WholeArm, SubtaskKind::Forearm, SubtaskKind::UpperArm}) {
     const std::string path = sleeve_map_file(dir, profile.name, kind);
-    const FeasibilityDatasetHeader header = profile_dataset_header(
-        profile, Side::Left, kind, options.samples, options.seed, boundary_labelling_sampler(options.near_failures));
+    const FeasibilityDatasetHeader header =
+        profile_dataset_header(profile, Side::Left, kind, options.samples, options.seed,
+                               boundary_labelling_sampler(options.near_failures), options.garment);
     if (std::filesystem::exists(path)) {
       const FeasibilityDataset existing = load_feasibility_dataset(path);
       TOORAD_CHECK(existing.header == header, path, ": was written for '",
@@ -156,7 +162,7 @@ inline PersonalMapsResult personalize_sleeve_maps(const Profile& profile, const 
     result.labelled.push_back(path);
   }
   if (group && group->size() > 1) (void)group->any(false);  // every rank waits for rank 0's files
-  result.maps = load_sleeve_maps(dir, profile);
+  result.maps = load_sleeve_maps(dir, profile, options.garment);
   return result;
 }
 

@@ -7,6 +7,7 @@
 ///   "budget": "fast", "seed": 1234, "dress": ["left", "right"],
 ///   "robot": {"name": "pr2", "file_hash": null | "…", "mount": {"type", "height_m" | "pose"},
 ///             "joints": ["r_shoulder_pan_joint", …]},
+///   "garment": {"name": "hospital-gown", "file_hash": null | "…"},
 ///   "feasible": true, "reason": "",
 ///   "sequence": ["left_all", "right_all"], "objective": 9.73,
 ///   "candidates": [{"sequence": [...], "feasible": true, "score": 9.73, "reason": ""}, ...],
@@ -25,7 +26,8 @@
 /// `subtasks` lists the chosen sequence's subtasks in order (empty when no plan is feasible).
 /// `robot` names the robot: the built-in PR2 (file_hash null) or a robot file's (its name and
 /// hash), its mount and the joints of joint_path; a plan without it was made for the built-in
-/// PR2. Per subtask, `robot` is the robot level's configuration (x, y, θ, lift; 0 where the mount
+/// PR2. `garment` names the garment likewise: the built-in hospital gown (file_hash null) or a
+/// garment file's; a plan without it was made for the built-in gown. Per subtask, `robot` is the robot level's configuration (x, y, θ, lift; 0 where the mount
 /// searches nothing) and base_W the base link's pose it gives (the PR2's base_footprint).
 /// Poses: positions in metres, unit quaternions (w, x, y, z); tool_W the sleeve's tool frame in W,
 /// gripper_W / gripper_B the robot's tool link (the PR2's r_gripper_tool_frame) in W and in the
@@ -74,6 +76,7 @@ struct PlanFileInfo {
   std::string profile;                                  ///< profile name
   std::string profile_hash;                             ///< profile_hash() of it
   PlanRobot robot;                                      ///< the robot planned for (default: the built-in PR2)
+  PlanGarment garment = {};                             ///< the garment planned for (default: the built-in gown)
   std::vector<Side> dress = {Side::Left, Side::Right};  ///< the arms the robot was to dress (PlannerProblem::dress)
 };
 
@@ -106,6 +109,9 @@ inline nlohmann::ordered_json write_plan(const Plan& plan, const PlanFileInfo& i
                    {"file_hash", info.robot.builtin_pr2() ? ordered_json(nullptr) : ordered_json(info.robot.file_hash)},
                    {"mount", detail::mount_json(info.robot.mount)},
                    {"joints", info.robot.joints}};
+  j["garment"] = ordered_json{
+      {"name", info.garment.name},
+      {"file_hash", info.garment.builtin_gown() ? ordered_json(nullptr) : ordered_json(info.garment.file_hash)}};
   j["feasible"] = plan.feasible();
   std::string reason;
   if (!plan.feasible()) {
@@ -201,6 +207,15 @@ inline PlanRobot read_plan_robot(const JsonReader& r) {
     joints.fail("are not the built-in PR2's right-arm joints (a robot file's plan has its file_hash)");
   return robot;
 }
+
+/// plan.json's `garment` (see the file comment).
+inline PlanGarment read_plan_garment(const JsonReader& r) {
+  r.expect_object({"name", "file_hash"});
+  PlanGarment garment;
+  garment.name = r.at("name").string(200);
+  garment.file_hash = r.at("file_hash").node().is_null() ? std::string() : r.at("file_hash").string(64);
+  return garment;
+}
 }  // namespace detail
 
 /// Reads and validates plan.json text: the format version, the types, sizes and finiteness of
@@ -215,7 +230,7 @@ inline ExecutablePlan parse_plan(const std::string& text, const std::string& doc
   const nlohmann::json json = detail::parse_json_text(text, document);
   const detail::JsonReader root(json, document);
   root.expect_object({"toorad_plan", "toorad_version", "profile", "profile_hash", "budget", "seed", "dress", "robot",
-                      "feasible", "reason", "sequence", "objective", "candidates", "subtasks", "seconds"});
+                      "garment", "feasible", "reason", "sequence", "objective", "candidates", "subtasks", "seconds"});
   if (root.at("toorad_plan").number() != 1) root.at("toorad_plan").fail("only format 1 is known");
   ExecutablePlan f;
   f.profile = root.at("profile").string();
@@ -224,6 +239,7 @@ inline ExecutablePlan parse_plan(const std::string& text, const std::string& doc
   f.seed = root.at("seed").unsigned_integer();
   if (root.has("dress")) f.dress = detail::read_arms(root.at("dress"));
   if (root.has("robot")) f.robot = detail::read_plan_robot(root.at("robot"));
+  if (root.has("garment")) f.garment = detail::read_plan_garment(root.at("garment"));
   f.feasible = root.at("feasible").boolean();
   const detail::JsonReader seq = root.at("sequence");
   const std::size_t n = seq.array(f.feasible ? 1 : 0, 16);

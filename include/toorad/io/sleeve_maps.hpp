@@ -7,7 +7,9 @@
 /// on the left arm; arm angles are mirror-symmetric, so a map serves both arms of a symmetric
 /// model. When a profile has no map of its own in `dir`, the 50th-percentile profile's map (the
 /// one toorad ships, examples/data/feasibility/) is used, and the result says so. A profile name
-/// with a folder separator or a leading dot never names a file.
+/// with a folder separator or a leading dot never names a file. Every map must have been labelled
+/// with the garment planned for (its header's sleeve_hash): a garment changes every label, so a
+/// map of another garment is refused, never used.
 
 #include <filesystem>
 #include <memory>
@@ -18,7 +20,9 @@
 #include "toorad/body/subtask.hpp"
 #include "toorad/core/check.hpp"
 #include "toorad/dressing/sleeve_maps.hpp"
+#include "toorad/dressing/garment.hpp"
 #include "toorad/io/feasibility_dataset.hpp"
+#include "toorad/io/garment_json.hpp"
 #include "toorad/io/profile_json.hpp"
 
 namespace toorad {
@@ -46,14 +50,16 @@ inline std::string sleeve_map_file(const std::string& dir, const std::string& pr
   return dir + "/" + profile + "-left-" + to_string(kind) + ".csv";
 }
 
-/// Loads the three sleeve maps of `profile` from `dir` (see the file comment).
+/// Loads the three sleeve maps of `profile` for `garment` from `dir` (see the file comment).
 /// @throws InvalidArgument naming the file if one cannot be read, is malformed, holds another
 ///         subtask kind or the right arm's labels (the name says left), is not complete (fewer rows
 ///         than its sample: a file cut short — even at a line end — or one shard of several, which
-///         would silently change the plan's scores) or has no simulated row.
-inline SleeveMapsResult load_sleeve_maps(const std::string& dir, const Profile& profile) {
+///         would silently change the plan's scores), was labelled with another garment's sleeve
+///         (naming both garments) or has no simulated row.
+inline SleeveMapsResult load_sleeve_maps(const std::string& dir, const Profile& profile, const Garment& garment = {}) {
   SleeveMapsResult result;
   const std::string hash = model_hash(profile);
+  const std::string sleeve = garment_sleeve_hash(garment);
   for (SubtaskKind kind : {SubtaskKind::WholeArm, SubtaskKind::Forearm, SubtaskKind::UpperArm}) {
     // A profile's own map only under a plain file name.
     std::string path =
@@ -68,6 +74,9 @@ inline SleeveMapsResult load_sleeve_maps(const std::string& dir, const Profile& 
                  " of its sample's ", d.header.samples,
                  " rows: a cut or partial file (running label_configurations on it again, or --merge of every "
                  "shard, completes it)");
+    TOORAD_CHECK(d.header.sleeve_hash == sleeve, path, ": was labelled with the sleeve of garment '", detail::printable(d.header.garment),
+                 "' (sleeve hash ", d.header.sleeve_hash, "), not of '", detail::printable(garment.name), "' (", sleeve,
+                 "): a garment changes every label (label its maps, or pass the folder of its maps)");
     if (d.header.model_hash != hash)
       result.notes.push_back(path + " was labelled for model " + d.header.model_hash + ", this profile's model is " +
                              hash + " (label_configurations --profile makes a personalized map)");
