@@ -55,6 +55,17 @@ add_test(NAME "examples: sleeve_sweep refuses a sweep of more than 100000 trials
                  -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=the sweep has 2259009 trials, more than 100000"
                  -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
 
+add_test(NAME "examples: sleeve_sweep pulls the sleeve of a garment file"
+         COMMAND sleeve_sweep --angles=0 --y=0:0:0.1 --z=0.05:0.05:0.1 --threads 1
+                 --garment ${CMAKE_CURRENT_SOURCE_DIR}/data/garments/jacket.json --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_jacket)
+set_tests_properties("examples: sleeve_sweep pulls the sleeve of a garment file" PROPERTIES
+                     PASS_REGULAR_EXPRESSION "1 trials .* of the jacket's sleeve")
+add_test(NAME "examples: sleeve_sweep exits 2 on a bad garment file"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sleeve_sweep>
+                 "-DARGS=--garment;${PROJECT_SOURCE_DIR}/tests/data/bad-garment.json;--out;x" -DEXPECTED_CODE=2
+                 "-DEXPECTED_STDERR=bad-garment.json: Garment.sleeve.cloth.kinetic_friction = 0.4: must not exceed"
+                 -P ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
+
 toorad_add_example(sleeve_map_agreement)
 set(_toorad_maps ${CMAKE_CURRENT_SOURCE_DIR}/data/feasibility/50th-percentile-left)
 add_test(NAME "examples: sleeve_map_agreement compares a map with trials"
@@ -260,6 +271,34 @@ add_test(NAME "examples: toorad_plan refuses maps it was told not to use"
 add_test(NAME "examples: toorad_plan refuses --personalize with --no-maps"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan> "-DARGS=--personalize;--no-maps"
                  -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=--no-maps: not with --personalize" -P ${_toorad_check_exit})
+# A second garment: the jacket is planned with its shipped maps and stretch limits, and executed
+# with its own sleeve in the loop; the gown's maps are refused for it, and its plan without the
+# garment file.
+set(_toorad_jacket ${CMAKE_CURRENT_SOURCE_DIR}/data/garments/jacket.json)
+add_test(NAME "examples: toorad_plan plans for the jacket with its own maps"
+         COMMAND toorad_plan --garment ${_toorad_jacket} --out ${CMAKE_CURRENT_BINARY_DIR}/plan_jacket)
+set_tests_properties("examples: toorad_plan plans for the jacket with its own maps" PROPERTIES
+                     PASS_REGULAR_EXPRESSION "garment jacket.*planned in " FIXTURES_SETUP plan_jacket)
+add_test(NAME "examples: toorad_execute runs the jacket's plan with its sleeve in the loop"
+         COMMAND toorad_execute --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_jacket/plan.json --garment ${_toorad_jacket}
+                 --cloth)
+set_tests_properties("examples: toorad_execute runs the jacket's plan with its sleeve in the loop" PROPERTIES
+                     PASS_REGULAR_EXPRESSION "all subtasks succeeded" FIXTURES_REQUIRED plan_jacket)
+add_test(NAME "examples: toorad_execute refuses the jacket's plan without its garment file"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_execute>
+                 "-DARGS=--plan;${CMAKE_CURRENT_BINARY_DIR}/plan_jacket/plan.json" -DEXPECTED_CODE=2
+                 "-DEXPECTED_STDERR=the plan was made for garment 'jacket' (hash" -P ${_toorad_check_exit})
+set_tests_properties("examples: toorad_execute refuses the jacket's plan without its garment file" PROPERTIES
+                     FIXTURES_REQUIRED plan_jacket)
+add_test(NAME "examples: toorad_plan refuses the gown's maps for the jacket"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan>
+                 "-DARGS=--garment;${_toorad_jacket};--maps;${CMAKE_CURRENT_SOURCE_DIR}/data/feasibility;--out;${CMAKE_CURRENT_BINARY_DIR}/x"
+                 -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=was labelled with the sleeve of garment 'hospital-gown'"
+                 -P ${_toorad_check_exit})
+add_test(NAME "examples: toorad_plan exits 2 on a bad garment file"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan>
+                 "-DARGS=--garment;${PROJECT_SOURCE_DIR}/tests/data/bad-garment.json;--out;${CMAKE_CURRENT_BINARY_DIR}/x"
+                 -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=must not exceed static_friction" -P ${_toorad_check_exit})
 add_test(NAME "examples: toorad_plan leaves no picture of an earlier plan"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/replan
                  "-DARGS=--profile;${CMAKE_CURRENT_SOURCE_DIR}/data/profiles/one-arm-assist.json;--out;${CMAKE_CURRENT_BINARY_DIR}/replan"

@@ -48,8 +48,8 @@
 #include <toorad/core/parallel.hpp>
 #include <toorad/core/version.hpp>
 #include <toorad/dressing/boundary_labelling.hpp>
-#include <toorad/dressing/sleeve_labeller.hpp>
 #include <toorad/dressing/garment.hpp>
+#include <toorad/dressing/sleeve_labeller.hpp>
 #include <toorad/io/feasibility_dataset.hpp>
 #include <toorad/io/garment_json.hpp>
 #include <toorad/io/personal_sleeve_maps.hpp>

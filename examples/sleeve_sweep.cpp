@@ -145,10 +145,12 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "sleeve_sweep: %zu trials (%zu angles x %zu x %zu) of the %s's sleeve on %d threads\n", total,
                args.angles_deg.size(), ys.size(), zs.size(), args.garment.name.c_str(), pool.size());
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<toorad::SleeveSweepTrial> trials =
-      toorad::run_sleeve_sweep(args.angles_deg, ys, zs, &pool, [total](std::size_t n) {
+  const std::vector<toorad::SleeveSweepTrial> trials = toorad::run_sleeve_sweep(
+      args.angles_deg, ys, zs, &pool,
+      [total](std::size_t n) {
         if (n % 50 == 0 || n == total) std::fprintf(stderr, "\r  %zu/%zu", n, total);
-      }, args.garment.sleeve);
+      },
+      args.garment.sleeve);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::fprintf(stderr, "\n");
 

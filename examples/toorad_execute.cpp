@@ -10,9 +10,9 @@
 // built-in PR2, or with --robot the robot file the plan was made with (its hash must match the
 // plan's; needs a build with toorad::urdf). The garment is the plan's too: the built-in hospital
 // gown, or with --garment the garment file the plan was made with (its hash must match the plan's).
-// --cloth simulates the garment's sleeve in the loop (its force is what the F/T measures; each subtask ends with the sleeve's
-// verdict) and --sleeve-svg draws each subtask's sleeve at its end (DIR/sleeve-<n>-<subtask>.svg).
-// Prints one line per subtask; --report writes the report as JSON, --trace every tick as CSV,
+// --cloth simulates the garment's sleeve in the loop (its force is what the F/T measures; each subtask ends with the
+// sleeve's verdict) and --sleeve-svg draws each subtask's sleeve at its end (DIR/sleeve-<n>-<subtask>.svg). Prints one
+// line per subtask; --report writes the report as JSON, --trace every tick as CSV,
 // --plot distance and force over time as SVG.
 // Exit codes: 0 every subtask succeeded, 1 a subtask stopped safely, 2 bad input.
 #include <cmath>
@@ -126,12 +126,12 @@ Arguments parse(int argc, char** argv) {
 /// The plan's garment: the built-in hospital gown (no --garment), or the garment file of --garment,
 /// which must be the one the plan was made with.
 toorad::Garment plan_garment(const toorad::ExecutablePlan& plan, const std::string& path) {
-  const std::string planned = plan.garment.builtin_gown()
-                                  ? std::string("the built-in hospital gown (drop --garment)")
-                                  : "garment '" + toorad::detail::printable(plan.garment.name) + "' (hash " +
-                                        plan.garment.file_hash + ")";
+  const std::string planned = plan.garment.builtin_gown() ? std::string("the built-in hospital gown (drop --garment)")
+                                                          : "garment '" + toorad::detail::printable(plan.garment.name) +
+                                                                "' (hash " + plan.garment.file_hash + ")";
   if (path.empty()) {
-    if (!plan.garment.builtin_gown()) throw toorad::InvalidArgument("the plan was made for " + planned + ": pass it with --garment");
+    if (!plan.garment.builtin_gown())
+      throw toorad::InvalidArgument("the plan was made for " + planned + ": pass it with --garment");
     return toorad::Garment{};
   }
   const toorad::GarmentFile file = toorad::load_garment_file(path);

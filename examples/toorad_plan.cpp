@@ -1,6 +1,6 @@
 // The main job: plans robot-assisted dressing for one person.
 //
-//   toorad_plan [--profile P.json] [--robot R.json] [--garment G.json] [--dress left|right]
+//   toorad_plan [--profile P.json] [--robot R.json] [--garment G.json] [--dress left|right] [--alternate]
 //               [--budget paper|fast] [--threads N] [--seed S] [--out DIR]
 //               [--maps DIR | --no-maps | --personalize] [--views front,side,top]
 //
@@ -13,7 +13,9 @@
 // its `sleeve_maps` folder unless --maps, --no-maps or --personalize says otherwise (maps of
 // another garment are refused). --dress names
 // the one arm the robot dresses (the other's sleeve is on already): the profile's sequences keep
-// that arm's subtasks. --personalize first labels the profile's own three sleeve maps with cloth
+// that arm's subtasks. --alternate adds the sequences that alternate the arms (left forearm, right
+// forearm, then the upper arms; docs/dressing.md, "Alternating arms") to the profile's.
+// --personalize first labels the profile's own three sleeve maps with cloth
 // trials near the failures into DIR/maps/ (a file already there for the same profile and sample
 // is reused; docs/dressing.md, "Sleeve maps in minutes") and plans with them. Prints a short
 // summary. Exit codes: 0 a plan, 2 bad input (an --out that cannot be written is found before
@@ -71,7 +73,8 @@ struct Arguments {
   std::string profile;
   std::string robot;
   std::string garment;
-  std::string dress;  ///< "left", "right" or "" (the profile's arms)
+  std::string dress;       ///< "left", "right" or "" (the profile's arms)
+  bool alternate = false;  ///< add the sequences that alternate the arms
   std::string budget = "fast";
   int threads = 0;
   std::uint64_t seed = 1234;
@@ -123,6 +126,8 @@ Arguments parse(int argc, char** argv) {
       a.dress = next();
       if (!toorad::parse_side(a.dress))
         throw toorad::InvalidArgument("--dress '" + a.dress + "': must be left or right");
+    } else if (arg == "--alternate") {
+      a.alternate = true;
     } else if (arg == "--budget") {
       a.budget = next();
       if (a.budget != "paper" && a.budget != "fast")
@@ -172,6 +177,16 @@ void dress_one_arm(const std::string& dress, toorad::PlannerProblem& problem) {
   }
   problem.dress = {side};
   problem.sequences = sequences;
+}
+
+/// --alternate: the sequences that alternate the arms, after the profile's (those it lists already
+/// stay where they are).
+void add_alternating_sequences(toorad::PlannerProblem& problem) {
+  if (problem.dress.size() != 2)
+    throw toorad::InvalidArgument("--alternate: alternates two arms, and the robot dresses one here");
+  for (const std::vector<toorad::Subtask>& sequence : toorad::alternating_subtask_sequences(problem.dress))
+    if (std::find(problem.sequences.begin(), problem.sequences.end(), sequence) == problem.sequences.end())
+      problem.sequences.push_back(sequence);
 }
 
 /// The robot of --robot (none: the built-in PR2), set into the problem; what plan.json records.
@@ -234,7 +249,8 @@ int run(int argc, char** argv, const Ranks& ranks) {
     if (args.help) {
       if (ranks.root)
         std::printf(
-            "usage: toorad_plan [--profile P.json] [--robot R.json] [--garment G.json] [--dress left|right]\n"
+            "usage: toorad_plan [--profile P.json] [--robot R.json] [--garment G.json] [--dress left|right] "
+            "[--alternate]\n"
             "                   [--budget paper|fast] [--threads N] [--seed S] [--out DIR]\n"
             "                   [--maps DIR | --no-maps | --personalize] [--views front,side,top]\n");
       return 0;
@@ -244,6 +260,7 @@ int run(int argc, char** argv, const Ranks& ranks) {
     robot = load_robot(args.robot, problem);
     plan_garment = load_garment(args, problem, garment);
     dress_one_arm(args.dress, problem);
+    if (args.alternate) add_alternating_sequences(problem);
     if (args.use_maps && !args.personalize) {
       const toorad::SleeveMapsResult loaded = toorad::load_sleeve_maps(args.maps, profile, garment);
       if (ranks.root)
@@ -270,8 +287,8 @@ int run(int argc, char** argv, const Ranks& ranks) {
   if (ranks.root)
     std::fprintf(stderr, "toorad_plan: %s, robot %s, garment %s, budget %s, %zu candidate sequences, %d threads%s\n",
                  toorad::detail::printable(profile.name).c_str(), toorad::detail::printable(robot.name).c_str(),
-                 toorad::detail::printable(garment.name).c_str(), budget.name.c_str(), problem.sequences.size(), pool.size(),
-                 processes > 1 ? (" on each of " + std::to_string(processes) + " ranks").c_str() : "");
+                 toorad::detail::printable(garment.name).c_str(), budget.name.c_str(), problem.sequences.size(),
+                 pool.size(), processes > 1 ? (" on each of " + std::to_string(processes) + " ranks").c_str() : "");
   if (args.personalize) {
     const auto personalize_start = std::chrono::steady_clock::now();
     try {

@@ -171,23 +171,63 @@ TEST_CASE("dressing: graded penalties steer CMA-ES back to feasible arm configur
   CHECK(check_arm_configuration(ctx, Side::Left, SubtaskKind::WholeArm, A(result.x)).feasible);
 }
 
+namespace {
+/// stretch_anchor_for's anchor for subtask `index` of `sequence` with no earlier plans (it must be
+/// computable without them).
+std::optional<Vec<double, 3>> anchor_without_plans(const PlannerProblem& p, const std::vector<Subtask>& sequence,
+                                                   std::size_t index) {
+  std::optional<Vec<double, 3>> anchor;
+  REQUIRE(stretch_anchor_for(p, sequence, index, {}, anchor));
+  return anchor;
+}
+}  // namespace
+
 TEST_CASE("dressing: the stretch anchor follows the dressing order", "[dressing]") {
   PlannerProblem p = default_problem();
   const std::vector<Subtask> whole = {{Side::Left, SubtaskKind::WholeArm}, {Side::Right, SubtaskKind::WholeArm}};
-  CHECK_FALSE(stretch_anchor_for(p, whole, 0).has_value());
-  REQUIRE(stretch_anchor_for(p, whole, 1).has_value());
-  CHECK((*stretch_anchor_for(p, whole, 1) - shoulder_top(p.human, Side::Left)).norm() == 0);
+  CHECK_FALSE(anchor_without_plans(p, whole, 0).has_value());
+  REQUIRE(anchor_without_plans(p, whole, 1).has_value());
+  CHECK((*anchor_without_plans(p, whole, 1) - shoulder_top(p.human, Side::Left)).norm() == 0);
   const std::vector<Subtask> split = {{Side::Left, SubtaskKind::Forearm},
                                       {Side::Left, SubtaskKind::UpperArm},
                                       {Side::Right, SubtaskKind::Forearm},
                                       {Side::Right, SubtaskKind::UpperArm}};
-  CHECK_FALSE(stretch_anchor_for(p, split, 1).has_value());  // the left arm is not done yet
-  CHECK(stretch_anchor_for(p, split, 2).has_value());
+  CHECK_FALSE(anchor_without_plans(p, split, 1).has_value());  // the left arm is not done yet
+  CHECK(anchor_without_plans(p, split, 2).has_value());
+  CHECK((*anchor_without_plans(p, split, 3) - shoulder_top(p.human, Side::Left)).norm() == 0);
   // One arm only: the other sleeve is already on, so the anchor is on that shoulder from the start.
   p.dress = {Side::Left};
   const std::vector<Subtask> one = {{Side::Left, SubtaskKind::WholeArm}};
-  REQUIRE(stretch_anchor_for(p, one, 0).has_value());
-  CHECK((*stretch_anchor_for(p, one, 0) - shoulder_top(p.human, Side::Right)).norm() == 0);
+  REQUIRE(anchor_without_plans(p, one, 0).has_value());
+  CHECK((*anchor_without_plans(p, one, 0) - shoulder_top(p.human, Side::Right)).norm() == 0);
+}
+
+TEST_CASE("dressing: where the arms alternate the anchor is where the other forearm's plan left the armhole",
+          "[dressing]") {
+  const PlannerProblem p = default_problem();
+  const std::vector<Subtask> alternating = {{Side::Left, SubtaskKind::Forearm},
+                                            {Side::Right, SubtaskKind::Forearm},
+                                            {Side::Left, SubtaskKind::UpperArm},
+                                            {Side::Right, SubtaskKind::UpperArm}};
+  SubtaskPlan left_forearm, right_forearm, left_upper;
+  left_forearm.complete = right_forearm.complete = left_upper.complete = true;
+  Iso3<double> goal = Iso3<double>::Identity();
+  goal.translation() = Vec<double, 3>(0.4, 0.2, 0.8);
+  left_forearm.tool_goals = {Iso3<double>::Identity(), goal};
+  goal.translation() = Vec<double, 3>(0.4, -0.2, 0.7);
+  right_forearm.tool_goals = {goal};
+  std::optional<Vec<double, 3>> anchor;
+  REQUIRE(stretch_anchor_for(p, alternating, 1, {&left_forearm}, anchor));
+  REQUIRE(anchor.has_value());
+  CHECK(*anchor == Vec<double, 3>(0.4, 0.2, 0.8));  // the left forearm's last goal, not its shoulder
+  REQUIRE(stretch_anchor_for(p, alternating, 2, {&left_forearm, &right_forearm}, anchor));
+  CHECK(*anchor == Vec<double, 3>(0.4, -0.2, 0.7));  // the right sleeve is on its forearm only
+  REQUIRE(stretch_anchor_for(p, alternating, 3, {&left_forearm, &right_forearm, &left_upper}, anchor));
+  CHECK((*anchor - shoulder_top(p.human, Side::Left)).norm() == 0);  // the left sleeve is on
+  // Without the forearm's complete plan there is nothing to anchor to: the sequence stops.
+  left_forearm.complete = false;
+  CHECK_FALSE(stretch_anchor_for(p, alternating, 1, {&left_forearm}, anchor));
+  CHECK_FALSE(stretch_anchor_for(p, alternating, 1, {}, anchor));
 }
 
 TEST_CASE("dressing: plans are identical for any thread count and repeated runs", "[dressing]") {

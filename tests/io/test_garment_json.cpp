@@ -27,9 +27,8 @@ TEST_CASE("io: the shipped gown file is the built-in gown field for field", "[io
   const GarmentFile gown = load_garment_file(garment_path("hospital-gown"));
   CHECK(write_garment(gown.garment).dump() == write_garment(Garment{}).dump());
   CHECK(garment_sleeve_hash(gown.garment) == hospital_gown_sleeve_hash());
-  CHECK(gown.sleeve_maps == std::filesystem::path(std::string(TOORAD_EXAMPLES_DATA_DIR) + "/feasibility")
-                                .lexically_normal()
-                                .string());
+  CHECK(gown.sleeve_maps ==
+        std::filesystem::path(std::string(TOORAD_EXAMPLES_DATA_DIR) + "/feasibility").lexically_normal().string());
   CHECK(gown.file_hash.size() == 16);
 }
 
@@ -80,7 +79,8 @@ TEST_CASE("io: malformed garment files are refused naming the file and the field
        "g.json: sleeve.armhole_perimeter_m: 9 must be <= 3"},
       {R"({"toorad_garment": 1, "name": "x", "sleeve": {"particles_around": 45}})",
        "g.json: sleeve.particles_around: 45 must be even"},
-      {R"({"toorad_garment": 1, "name": "x", "sleeve": {"rings": 2.5}})", "g.json: sleeve.rings: 2.5 is not a whole number"},
+      {R"({"toorad_garment": 1, "name": "x", "sleeve": {"rings": 2.5}})",
+       "g.json: sleeve.rings: 2.5 is not a whole number"},
       {R"({"toorad_garment": 1, "name": "x", "sleeve": {"rings": 1}})", "g.json: sleeve.rings: 1 must be >= 2"},
       {R"({"toorad_garment": 1, "name": "x", "fabric": {"static_friction": 7}})",
        "g.json: fabric.static_friction: 7 must be <= 3"},

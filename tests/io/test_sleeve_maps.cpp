@@ -105,7 +105,8 @@ TEST_CASE("io: maps labelled with another garment's sleeve are refused naming bo
   Garment jacket;
   jacket.name = "jacket";
   jacket.tool_height = 0.06;
-  const std::string message = invalid_argument_message([&] { load_sleeve_maps(kShippedMaps, default_profile(), jacket); });
+  const std::string message =
+      invalid_argument_message([&] { load_sleeve_maps(kShippedMaps, default_profile(), jacket); });
   CHECK(message.find(sleeve_map_file(kShippedMaps, "50th-percentile", SubtaskKind::WholeArm) +
                      ": was labelled with the sleeve of garment 'hospital-gown'") != std::string::npos);
   CHECK(message.find("not of 'jacket' (" + garment_sleeve_hash(jacket) + ")") != std::string::npos);

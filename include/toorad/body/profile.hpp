@@ -43,6 +43,18 @@ inline std::vector<std::vector<Subtask>> default_subtask_sequences(const std::ve
   return {whole, split};
 }
 
+/// The sequences that alternate the arms (the paper's participants' suggestion, §6.2), for two arms
+/// in `dress` order a then b: a's forearm, b's forearm, then the upper arms in either order
+/// (a_forearm b_forearm a_upper_arm b_upper_arm, a_forearm b_forearm b_upper_arm a_upper_arm), and
+/// a's forearm, b whole, a's upper arm. None for one arm.
+inline std::vector<std::vector<Subtask>> alternating_subtask_sequences(const std::vector<Side>& dress) {
+  if (dress.size() != 2) return {};
+  const Subtask af{dress[0], SubtaskKind::Forearm}, au{dress[0], SubtaskKind::UpperArm};
+  const Subtask bf{dress[1], SubtaskKind::Forearm}, bu{dress[1], SubtaskKind::UpperArm};
+  const Subtask ball{dress[1], SubtaskKind::WholeArm};
+  return {{af, bf, au, bu}, {af, bf, bu, au}, {af, ball, au}};
+}
+
 /// Why `sequence` is not a valid subtask sequence for the arms in `dress`, or "" if it is: it must
 /// dress every arm in `dress` exactly once, whole or as its forearm then its upper arm, and no
 /// other arm.

@@ -59,7 +59,7 @@ struct ArmFeasibilityContext {
   const RangeOfMotion<Scalar>* rom = nullptr;  ///< required: the dressed arm's
   const Wheelchair<Scalar>* wheelchair = nullptr;
   const RadiusNeighborsClassifier<Scalar, 4>* sleeve_map = nullptr;  ///< labels: int(SleeveOutcome)
-  std::optional<Vec<Scalar, 3>> stretch_anchor;  ///< the dressed shoulder's top, if one arm is dressed
+  std::optional<Vec<Scalar, 3>> stretch_anchor;  ///< the other armhole's top, if the other arm is (partly) dressed
 };
 
 /// Settings of the checks.

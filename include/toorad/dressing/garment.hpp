@@ -70,9 +70,9 @@ void visit_garment_stretch_fields(S& s, Visitor&& visit) {
   visit("soft_band_m", s.soft_band, FieldBounds{0, 1});
 }
 
-/// Checks a garment as a whole: its name, the tool height (finite, > 0), the sleeve it builds (make_sleeve's checks), the cloth
-/// model's material checks on that sleeve and the stretch limits; and that the kinetic friction
-/// does not exceed the static one (Coulomb's model: sliding never grips harder than sticking).
+/// Checks a garment as a whole: its name, the tool height (finite, > 0), the sleeve it builds (make_sleeve's checks),
+/// the cloth model's material checks on that sleeve and the stretch limits; and that the kinetic friction does not
+/// exceed the static one (Coulomb's model: sliding never grips harder than sticking).
 /// @throws InvalidArgument naming the field and the value.
 /// Allocation: one sleeve mesh and cloth model. Complexity: O(particles).
 inline void validate_garment(const Garment& g) {

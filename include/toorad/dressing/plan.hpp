@@ -24,7 +24,7 @@ namespace toorad {
 /// The plan of one subtask.
 struct SubtaskPlan {
   Subtask subtask;
-  std::optional<Vec<double, 3>> stretch_anchor;  ///< the dressed shoulder's top, if any
+  std::optional<Vec<double, 3>> stretch_anchor;  ///< the other armhole's top, if that arm is (partly) dressed
   bool complete = false;                         ///< feasible and every refined goal reached
   std::string reason;                            ///< why not, when not complete
   // Grid and seeds.
@@ -51,7 +51,7 @@ struct SubtaskPlan {
 /// One candidate sequence and its score.
 struct SequencePlan {
   std::vector<Subtask> subtasks;
-  std::vector<int> plans;  ///< index into Plan::subtasks, per subtask
+  std::vector<int> plans;  ///< index into Plan::subtasks, per subtask (up to one that could not be planned)
   bool feasible = false;
   double score = -std::numeric_limits<double>::infinity();  ///< −ψ·N + mean F
   std::string reason;

@@ -88,17 +88,39 @@ inline std::string degrees_text(double rad) {
 }
 }  // namespace detail
 
-/// The stretch anchor of subtask `index` of `sequence`: the other arm's shoulder top if that arm
-/// was dressed earlier in the sequence or is not dressed by the robot at all (its sleeve is
-/// already on); otherwise none.
-inline std::optional<Vec<double, 3>> stretch_anchor_for(const PlannerProblem& p, const std::vector<Subtask>& sequence,
-                                                        std::size_t index) {
+/// Where the garment is held on the other arm when subtask `index` of `sequence` starts — the
+/// top of the other sleeve's armhole, which the stretch constraint measures from (docs/dressing.md,
+/// "Alternating arms"):
+///  - the other arm is not dressed by the robot (its sleeve is on already), or its last subtask
+///    before `index` was its whole arm or its upper arm: that shoulder's top (TOORAD's anchor);
+///  - its last subtask before `index` was its forearm alone: where that subtask's refined path left
+///    the armhole (its last tool goal: just past the elbow, above the forearm), the person holding
+///    that arm as planned; `earlier[k]` is the plan of sequence[k] for k < index, and such an
+///    anchor needs that plan complete;
+///  - the other arm has not been started: none.
+/// @return none in `anchor` when there is none; false if the anchor is a forearm subtask's whose
+///         plan is missing or incomplete (the sequence cannot go on).
+inline bool stretch_anchor_for(const PlannerProblem& p, const std::vector<Subtask>& sequence, std::size_t index,
+                               const std::vector<const SubtaskPlan*>& earlier, std::optional<Vec<double, 3>>& anchor) {
   const Side side = sequence[index].side;
   const Side other = side == Side::Left ? Side::Right : Side::Left;
-  bool other_done = std::find(p.dress.begin(), p.dress.end(), other) == p.dress.end();
-  for (std::size_t k = 0; k < index; ++k) other_done = other_done || sequence[k].side == other;
-  if (!other_done) return std::nullopt;
-  return shoulder_top(p.human, other, p.checks.policy);
+  anchor.reset();
+  if (std::find(p.dress.begin(), p.dress.end(), other) == p.dress.end()) {
+    anchor = shoulder_top(p.human, other, p.checks.policy);
+    return true;
+  }
+  for (std::size_t k = index; k-- > 0;) {
+    if (sequence[k].side != other) continue;
+    if (sequence[k].kind != SubtaskKind::Forearm) {
+      anchor = shoulder_top(p.human, other, p.checks.policy);
+      return true;
+    }
+    const SubtaskPlan* forearm = k < earlier.size() ? earlier[k] : nullptr;
+    if (forearm == nullptr || !forearm->complete || forearm->tool_goals.empty()) return false;
+    anchor = forearm->tool_goals.back().translation();
+    return true;
+  }
+  return true;
 }
 
 /// The person's checks for `subtask` of `p` with the stretch anchor `anchor`: the context every
@@ -316,16 +338,30 @@ inline Plan plan_dressing(const PlannerProblem& p, const PlannerOptions& budget,
   Plan plan;
   plan.budget = budget.name;
   plan.seed = budget.arm_seed;
-  std::map<std::tuple<int, int, bool>, int> index;  // (side, kind, anchored) → plan
+  // (side, kind, anchored, anchor) → plan: a shoulder's anchor is the same in every sequence, a
+  // forearm's the same wherever that forearm's plan is.
+  std::map<std::tuple<int, int, bool, double, double, double>, int> index;
   for (const std::vector<Subtask>& sequence : p.sequences) {
     SequencePlan sp;
     sp.subtasks = sequence;
     double sum = 0;
     sp.feasible = true;
     for (std::size_t k = 0; k < sequence.size(); ++k) {
-      const std::optional<Vec<double, 3>> anchor = stretch_anchor_for(p, sequence, k);
-      const auto key =
-          std::make_tuple(static_cast<int>(sequence[k].side), static_cast<int>(sequence[k].kind), anchor.has_value());
+      std::vector<const SubtaskPlan*> earlier;  // sequence[0..k)'s plans (plan.subtasks may have grown)
+      for (int i : sp.plans) earlier.push_back(&plan.subtasks[static_cast<std::size_t>(i)]);
+      std::optional<Vec<double, 3>> anchor;
+      if (!stretch_anchor_for(p, sequence, k, earlier, anchor)) {  // only where the arms alternate
+        if (sp.feasible) {
+          sp.feasible = false;
+          sp.reason = to_string(sequence[k]) +
+                      ": not planned: the other arm's forearm has no complete plan to "
+                      "hold the garment";
+        }
+        break;
+      }
+      const Vec<double, 3> at = anchor.value_or(Vec<double, 3>::Zero());
+      const auto key = std::make_tuple(static_cast<int>(sequence[k].side), static_cast<int>(sequence[k].kind),
+                                       anchor.has_value(), at.x(), at.y(), at.z());
       auto it = index.find(key);
       if (it == index.end()) {
         plan.subtasks.push_back(plan_subtask(p, sequence[k], anchor, budget, pool, progress, group));

@@ -41,8 +41,9 @@ struct Stretch {
   bool feasible = true;     ///< excess ≤ soft_band
 };
 
-/// The stretch of `n` tool poses in W against `anchor` (p_W of the dressed shoulder's top: the last
-/// waypoint of that arm's whole-arm path). Inputs finite, `limits` valid.
+/// The stretch of `n` tool poses in W against `anchor` (p_W of the other armhole's top: the dressed
+/// shoulder's top, the last waypoint of that arm's whole-arm path, or where a forearm-only subtask
+/// left it: stretch_anchor_for in planner.hpp). Inputs finite, `limits` valid.
 /// Allocation: none. Complexity: O(n).
 template <class Scalar>
 Stretch<Scalar> stretch(const Vec<Scalar, 3>& anchor, const Iso3<Scalar>* tool_poses, int n,

@@ -62,7 +62,7 @@ struct FeasibilityDatasetHeader {
   int samples = 0;         ///< size of the sample the indices refer to
   std::uint64_t seed = 0;  ///< its seed
   std::string sampler = "latin_hypercube";
-  std::string toorad;                                    ///< version that wrote it
+  std::string toorad;                                     ///< version that wrote it
   std::string garment = Garment{}.name;                   ///< the garment whose sleeve was trialled
   std::string sleeve_hash = hospital_gown_sleeve_hash();  ///< garment_sleeve_hash() of it
   /// Whether the garment is the hospital gown (a header that does not name its garment).
@@ -85,14 +85,14 @@ struct FeasibilityDataset {
 /// the names hold: JSON escapes control characters.
 inline std::string feasibility_dataset_header_line(const FeasibilityDatasetHeader& h) {
   nlohmann::ordered_json j = {{"toorad_feasibility", 2},
-                                    {"profile", h.profile},
-                                    {"model_hash", h.model_hash},
-                                    {"side", to_string(h.side)},
-                                    {"subtask", to_string(h.kind)},
-                                    {"samples", h.samples},
-                                    {"seed", h.seed},
-                                    {"sampler", h.sampler},
-                                    {"toorad", h.toorad}};
+                              {"profile", h.profile},
+                              {"model_hash", h.model_hash},
+                              {"side", to_string(h.side)},
+                              {"subtask", to_string(h.kind)},
+                              {"samples", h.samples},
+                              {"seed", h.seed},
+                              {"sampler", h.sampler},
+                              {"toorad", h.toorad}};
   if (!h.default_garment()) {
     j["garment"] = h.garment;
     j["sleeve_hash"] = h.sleeve_hash;

@@ -9,7 +9,7 @@
 /// { "toorad_garment": 1, "name": "cardigan",
 ///   "sleeve": {"armhole_perimeter_m": 0.46, "cuff_perimeter_m": 0.24, "length_m": 0.6, "mass_kg": 0.06,
 ///              "particles_around": 46, "rings": 25},
-///   "grip": {"jaw_width_m": 0.12, "jaw_depth_m": 0.015, "tool_height_m": 0.06},
+///   "grip": {"jaw_width_m": 0.12, "jaw_depth_m": 0.015, "tool_height_m": 0.075},
 ///   "fabric": {"stretch_compliance_m_per_n": 0, "bending_compliance_per_n_m": 1e4, "tether_slack": 1.03,
 ///              "damping_per_s": 1, "static_friction": 0.3, "kinetic_friction": 0.25, "thickness_m": 0.004},
 ///   "stretch": {"allowable_m": 0.42, "soft_band_m": 0.03},
@@ -37,7 +37,9 @@ namespace detail {
 inline constexpr auto kVisitGarmentSleeveFields = [](auto& s, auto&& visit) { visit_garment_sleeve_fields(s, visit); };
 inline constexpr auto kVisitGarmentGripFields = [](auto& s, auto&& visit) { visit_garment_grip_fields(s, visit); };
 inline constexpr auto kVisitGarmentFabricFields = [](auto& c, auto&& visit) { visit_garment_fabric_fields(c, visit); };
-inline constexpr auto kVisitGarmentStretchFields = [](auto& s, auto&& visit) { visit_garment_stretch_fields(s, visit); };
+inline constexpr auto kVisitGarmentStretchFields = [](auto& s, auto&& visit) {
+  visit_garment_stretch_fields(s, visit);
+};
 
 /// A whole number in [lo, hi].
 inline int read_count(const JsonReader& r, int lo, int hi) {
@@ -144,8 +146,9 @@ inline GarmentFile load_garment_file(const std::string& path) {
   f.path = path;
   f.file_hash = detail::hex64(detail::fnv1a(text));
   if (json.contains("sleeve_maps"))
-    f.sleeve_maps =
-        (std::filesystem::path(path).parent_path() / json["sleeve_maps"].get<std::string>()).lexically_normal().string();
+    f.sleeve_maps = (std::filesystem::path(path).parent_path() / json["sleeve_maps"].get<std::string>())
+                        .lexically_normal()
+                        .string();
   return f;
 }
 

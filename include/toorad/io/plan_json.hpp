@@ -27,12 +27,12 @@
 /// `robot` names the robot: the built-in PR2 (file_hash null) or a robot file's (its name and
 /// hash), its mount and the joints of joint_path; a plan without it was made for the built-in
 /// PR2. `garment` names the garment likewise: the built-in hospital gown (file_hash null) or a
-/// garment file's; a plan without it was made for the built-in gown. Per subtask, `robot` is the robot level's configuration (x, y, θ, lift; 0 where the mount
-/// searches nothing) and base_W the base link's pose it gives (the PR2's base_footprint).
-/// Poses: positions in metres, unit quaternions (w, x, y, z); tool_W the sleeve's tool frame in W,
-/// gripper_W / gripper_B the robot's tool link (the PR2's r_gripper_tool_frame) in W and in the
-/// base link. joint_path: the arm's joints [rad] (robot.joints; the PR2's 7, shoulder pan … wrist
-/// roll) at each goal, the lift (the PR2's torso) at `spine_m`.
+/// garment file's; a plan without it was made for the built-in gown. Per subtask, `robot` is the robot level's
+/// configuration (x, y, θ, lift; 0 where the mount searches nothing) and base_W the base link's pose it gives (the
+/// PR2's base_footprint). Poses: positions in metres, unit quaternions (w, x, y, z); tool_W the sleeve's tool frame in
+/// W, gripper_W / gripper_B the robot's tool link (the PR2's r_gripper_tool_frame) in W and in the base link.
+/// joint_path: the arm's joints [rad] (robot.joints; the PR2's 7, shoulder pan … wrist roll) at each goal, the lift
+/// (the PR2's torso) at `spine_m`.
 
 #include <cmath>
 #include <string>

@@ -19,8 +19,8 @@
 #include "toorad/body/profile.hpp"
 #include "toorad/body/subtask.hpp"
 #include "toorad/core/check.hpp"
-#include "toorad/dressing/sleeve_maps.hpp"
 #include "toorad/dressing/garment.hpp"
+#include "toorad/dressing/sleeve_maps.hpp"
 #include "toorad/io/feasibility_dataset.hpp"
 #include "toorad/io/garment_json.hpp"
 #include "toorad/io/profile_json.hpp"
@@ -74,8 +74,9 @@ inline SleeveMapsResult load_sleeve_maps(const std::string& dir, const Profile& 
                  " of its sample's ", d.header.samples,
                  " rows: a cut or partial file (running label_configurations on it again, or --merge of every "
                  "shard, completes it)");
-    TOORAD_CHECK(d.header.sleeve_hash == sleeve, path, ": was labelled with the sleeve of garment '", detail::printable(d.header.garment),
-                 "' (sleeve hash ", d.header.sleeve_hash, "), not of '", detail::printable(garment.name), "' (", sleeve,
+    TOORAD_CHECK(d.header.sleeve_hash == sleeve, path, ": was labelled with the sleeve of garment '",
+                 detail::printable(d.header.garment), "' (sleeve hash ", d.header.sleeve_hash, "), not of '",
+                 detail::printable(garment.name), "' (", sleeve,
                  "): a garment changes every label (label its maps, or pass the folder of its maps)");
     if (d.header.model_hash != hash)
       result.notes.push_back(path + " was labelled for model " + d.header.model_hash + ", this profile's model is " +
