@@ -299,6 +299,15 @@ add_test(NAME "examples: toorad_plan exits 2 on a bad garment file"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan>
                  "-DARGS=--garment;${PROJECT_SOURCE_DIR}/tests/data/bad-garment.json;--out;${CMAKE_CURRENT_BINARY_DIR}/x"
                  -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=must not exceed static_friction" -P ${_toorad_check_exit})
+# Alternating arms: the three alternating sequences join the profile's; refused for one arm.
+add_test(NAME "examples: toorad_plan --alternate plans the sequences that alternate the arms"
+         COMMAND toorad_plan --profile ${CMAKE_CURRENT_SOURCE_DIR}/data/profiles/short-arms.json --alternate
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/plan_alternate)
+set_tests_properties("examples: toorad_plan --alternate plans the sequences that alternate the arms" PROPERTIES
+                     PASS_REGULAR_EXPRESSION "candidate left_forearm right_forearm left_upper_arm right_upper_arm: score")
+add_test(NAME "examples: toorad_plan refuses --alternate for one arm"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan> "-DARGS=--dress;left;--alternate"
+                 -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=--alternate: alternates two arms" -P ${_toorad_check_exit})
 add_test(NAME "examples: toorad_plan leaves no picture of an earlier plan"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/replan
                  "-DARGS=--profile;${CMAKE_CURRENT_SOURCE_DIR}/data/profiles/one-arm-assist.json;--out;${CMAKE_CURRENT_BINARY_DIR}/replan"

@@ -10,10 +10,11 @@
 // built-in PR2, or with --robot the robot file the plan was made with (its hash must match the
 // plan's; needs a build with toorad::urdf). The garment is the plan's too: the built-in hospital
 // gown, or with --garment the garment file the plan was made with (its hash must match the plan's).
-// --cloth simulates the garment's sleeve in the loop (its force is what the F/T measures; each subtask ends with the
-// sleeve's verdict) and --sleeve-svg draws each subtask's sleeve at its end (DIR/sleeve-<n>-<subtask>.svg). Prints one
-// line per subtask; --report writes the report as JSON, --trace every tick as CSV,
-// --plot distance and force over time as SVG.
+// The plan is checked against that garment's path (its tool height). --cloth simulates the
+// garment's sleeve in the loop (its force is what the F/T measures; each subtask ends with the
+// sleeve's verdict) and --sleeve-svg draws each subtask's sleeve at its end
+// (DIR/sleeve-<n>-<subtask>.svg). Prints one line per subtask; --report writes the report as JSON,
+// --trace every tick as CSV, --plot distance and force over time as SVG.
 // Exit codes: 0 every subtask succeeded, 1 a subtask stopped safely, 2 bad input.
 #include <cmath>
 #include <cstdio>
@@ -35,6 +36,7 @@
 #include <toorad/control/robot_arm.hpp>
 #include <toorad/core/check.hpp>
 #include <toorad/dressing/executable_plan.hpp>
+#include <toorad/dressing/garment.hpp>
 #include <toorad/dressing/planner_problem.hpp>
 #include <toorad/dressing/trajectory_policy.hpp>
 #include <toorad/io/execution_json.hpp>
@@ -188,7 +190,9 @@ int main(int argc, char** argv) {
       throw toorad::InvalidArgument("'" + args.plan + "' holds no feasible plan: nothing to execute");
     robot = plan_robot(plan, args.robot, toorad::Pr2Model<double>{});
     garment = plan_garment(plan, args.garment);
-    toorad::validate_executable_plan(plan, profile, *robot, args.plan);
+    toorad::PlanCheckOptions checks;
+    checks.policy = toorad::garment_checks(garment).policy;  // the garment's tool height
+    toorad::validate_executable_plan(plan, profile, *robot, args.plan, checks);
     settings.motion.kind = toorad::parse_person_motion_kind(args.motion);
     if (!args.faults.empty()) settings.faults = toorad::load_fault_plan(args.faults);
     settings.seed = args.seed;

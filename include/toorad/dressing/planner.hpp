@@ -2,8 +2,8 @@
 /// @file
 /// The TOORAD planner: the three levels of the method (docs/dressing.md) over a person's profile.
 ///
-/// Per distinct subtask (a side, a part, and whether the other arm is already in its sleeve, which
-/// puts the stretch anchor on that shoulder's top):
+/// Per distinct subtask (a side, a part, and where the other sleeve's armhole is: none, that
+/// shoulder's top, or where that arm's forearm subtask left it — stretch_anchor_for):
 ///  1. grid: every arm configuration at `grid_step` over the range-of-motion box through the
 ///     person's checks (arm_feasibility.hpp, with the subtask's sleeve map) → the feasible set;
 ///  2. seeds: K-means (K = 3) centres of the feasible set, snapped to feasible members;
