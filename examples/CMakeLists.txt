@@ -273,23 +273,32 @@ add_test(NAME "examples: toorad_plan refuses --personalize with --no-maps"
                  -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=--no-maps: not with --personalize" -P ${_toorad_check_exit})
 # A second garment: the jacket is planned with its shipped maps and stretch limits, and executed
 # with its own sleeve in the loop; the gown's maps are refused for it, and its plan without the
-# garment file.
+# garment file. The plans of this block run in optimized builds only (45 and 100 s under the
+# sanitizers; the pieces they join are tested there in test_io, test_dressing and test_body).
 set(_toorad_jacket ${CMAKE_CURRENT_SOURCE_DIR}/data/garments/jacket.json)
-add_test(NAME "examples: toorad_plan plans for the jacket with its own maps"
-         COMMAND toorad_plan --garment ${_toorad_jacket} --out ${CMAKE_CURRENT_BINARY_DIR}/plan_jacket)
-set_tests_properties("examples: toorad_plan plans for the jacket with its own maps" PROPERTIES
-                     PASS_REGULAR_EXPRESSION "garment jacket.*planned in " FIXTURES_SETUP plan_jacket)
-add_test(NAME "examples: toorad_execute runs the jacket's plan with its sleeve in the loop"
-         COMMAND toorad_execute --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_jacket/plan.json --garment ${_toorad_jacket}
-                 --cloth)
-set_tests_properties("examples: toorad_execute runs the jacket's plan with its sleeve in the loop" PROPERTIES
-                     PASS_REGULAR_EXPRESSION "all subtasks succeeded" FIXTURES_REQUIRED plan_jacket)
-add_test(NAME "examples: toorad_execute refuses the jacket's plan without its garment file"
-         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_execute>
-                 "-DARGS=--plan;${CMAKE_CURRENT_BINARY_DIR}/plan_jacket/plan.json" -DEXPECTED_CODE=2
-                 "-DEXPECTED_STDERR=the plan was made for garment 'jacket' (hash" -P ${_toorad_check_exit})
-set_tests_properties("examples: toorad_execute refuses the jacket's plan without its garment file" PROPERTIES
-                     FIXTURES_REQUIRED plan_jacket)
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
+  add_test(NAME "examples: toorad_plan plans for the jacket with its own maps"
+           COMMAND toorad_plan --garment ${_toorad_jacket} --out ${CMAKE_CURRENT_BINARY_DIR}/plan_jacket)
+  set_tests_properties("examples: toorad_plan plans for the jacket with its own maps" PROPERTIES
+                       PASS_REGULAR_EXPRESSION "garment jacket.*planned in " FIXTURES_SETUP plan_jacket)
+  add_test(NAME "examples: toorad_execute runs the jacket's plan with its sleeve in the loop"
+           COMMAND toorad_execute --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_jacket/plan.json --garment ${_toorad_jacket}
+                   --cloth)
+  set_tests_properties("examples: toorad_execute runs the jacket's plan with its sleeve in the loop" PROPERTIES
+                       PASS_REGULAR_EXPRESSION "all subtasks succeeded" FIXTURES_REQUIRED plan_jacket)
+  add_test(NAME "examples: toorad_execute refuses the jacket's plan without its garment file"
+           COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_execute>
+                   "-DARGS=--plan;${CMAKE_CURRENT_BINARY_DIR}/plan_jacket/plan.json" -DEXPECTED_CODE=2
+                   "-DEXPECTED_STDERR=the plan was made for garment 'jacket' (hash" -P ${_toorad_check_exit})
+  set_tests_properties("examples: toorad_execute refuses the jacket's plan without its garment file" PROPERTIES
+                       FIXTURES_REQUIRED plan_jacket)
+  # Alternating arms: the three alternating sequences join the profile's.
+  add_test(NAME "examples: toorad_plan --alternate plans the sequences that alternate the arms"
+           COMMAND toorad_plan --profile ${CMAKE_CURRENT_SOURCE_DIR}/data/profiles/short-arms.json --alternate
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/plan_alternate)
+  set_tests_properties("examples: toorad_plan --alternate plans the sequences that alternate the arms" PROPERTIES
+                       PASS_REGULAR_EXPRESSION "candidate left_forearm right_forearm left_upper_arm right_upper_arm: score")
+endif()
 add_test(NAME "examples: toorad_plan refuses the gown's maps for the jacket"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan>
                  "-DARGS=--garment;${_toorad_jacket};--maps;${CMAKE_CURRENT_SOURCE_DIR}/data/feasibility;--out;${CMAKE_CURRENT_BINARY_DIR}/x"
@@ -299,12 +308,7 @@ add_test(NAME "examples: toorad_plan exits 2 on a bad garment file"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan>
                  "-DARGS=--garment;${PROJECT_SOURCE_DIR}/tests/data/bad-garment.json;--out;${CMAKE_CURRENT_BINARY_DIR}/x"
                  -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=must not exceed static_friction" -P ${_toorad_check_exit})
-# Alternating arms: the three alternating sequences join the profile's; refused for one arm.
-add_test(NAME "examples: toorad_plan --alternate plans the sequences that alternate the arms"
-         COMMAND toorad_plan --profile ${CMAKE_CURRENT_SOURCE_DIR}/data/profiles/short-arms.json --alternate
-                 --out ${CMAKE_CURRENT_BINARY_DIR}/plan_alternate)
-set_tests_properties("examples: toorad_plan --alternate plans the sequences that alternate the arms" PROPERTIES
-                     PASS_REGULAR_EXPRESSION "candidate left_forearm right_forearm left_upper_arm right_upper_arm: score")
+# Alternating arms: refused for one arm (the alternating plans are tested above, in optimized builds).
 add_test(NAME "examples: toorad_plan refuses --alternate for one arm"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan> "-DARGS=--dress;left;--alternate"
                  -DEXPECTED_CODE=2 "-DEXPECTED_STDERR=--alternate: alternates two arms" -P ${_toorad_check_exit})

@@ -230,6 +230,34 @@ TEST_CASE("dressing: where the arms alternate the anchor is where the other fore
   CHECK_FALSE(stretch_anchor_for(p, alternating, 1, {}, anchor));
 }
 
+TEST_CASE("dressing: alternating sequences plan the second forearm for where the first left the garment",
+          "[dressing]") {
+  PlannerProblem p = default_problem();
+  const Subtask lf{Side::Left, SubtaskKind::Forearm}, lu{Side::Left, SubtaskKind::UpperArm};
+  const Subtask rf{Side::Right, SubtaskKind::Forearm}, ru{Side::Right, SubtaskKind::UpperArm};
+  p.sequences = {{lf, rf, lu, ru}, {lf, rf, ru, lu}};
+  PlannerOptions budget = PlannerOptions::fast();  // enough to complete the left forearm
+  budget.grid_step = deg(10);
+  const Plan plan = plan_dressing(p, budget);
+  REQUIRE(plan.sequences.size() == 2);
+  const SubtaskPlan& first = plan.subtasks[static_cast<std::size_t>(plan.sequences[0].plans[0])];
+  CHECK(plan.sequences[1].plans[0] == plan.sequences[0].plans[0]);  // one left forearm for both
+  INFO(first.reason);
+  REQUIRE(first.complete);
+  REQUIRE(plan.sequences[0].plans.size() >= 2);
+  const SubtaskPlan& second = plan.subtasks[static_cast<std::size_t>(plan.sequences[0].plans[1])];
+  REQUIRE(second.stretch_anchor.has_value());
+  CHECK(*second.stretch_anchor == first.tool_goals.back().translation());  // not the left shoulder's top
+  CHECK(plan.sequences[1].plans[1] == plan.sequences[0].plans[1]);         // and one right forearm
+  // A first forearm that cannot be planned stops the sequence before the other arm.
+  p.left_rom.lower = p.left_rom.upper = A(deg(10), deg(10), deg(10), deg(10));
+  const Plan stopped = plan_dressing(p, budget);
+  CHECK_FALSE(stopped.feasible());
+  CHECK(stopped.subtasks.size() == 1);
+  CHECK(stopped.sequences[0].plans.size() == 1);
+  CHECK(stopped.sequences[0].reason.find("left_forearm: ") == 0);
+}
+
 TEST_CASE("dressing: plans are identical for any thread count and repeated runs", "[dressing]") {
   PlannerProblem p = default_problem();
   p.sequences = {{{Side::Left, SubtaskKind::WholeArm}, {Side::Right, SubtaskKind::WholeArm}}};
