@@ -298,6 +298,25 @@ if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
                    --out ${CMAKE_CURRENT_BINARY_DIR}/plan_alternate)
   set_tests_properties("examples: toorad_plan --alternate plans the sequences that alternate the arms" PROPERTIES
                        PASS_REGULAR_EXPRESSION "candidate left_forearm right_forearm left_upper_arm right_upper_arm: score")
+  # A constructed case that needs alternation: long arms in a jacket with a 0.40 m back have no plan
+  # with the profile's sequences and one with the arms alternating, which then runs on the mock.
+  set(_toorad_tight ${PROJECT_SOURCE_DIR}/tests/data/tight-jacket.json)
+  set(_toorad_long ${CMAKE_CURRENT_SOURCE_DIR}/data/profiles/long-arms.json)
+  add_test(NAME "examples: toorad_plan finds no plan for long arms in a tight jacket without alternating"
+           COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan>
+                   "-DARGS=--profile;${_toorad_long};--garment;${_toorad_tight};--out;${CMAKE_CURRENT_BINARY_DIR}/plan_tight_no"
+                   -DEXPECTED_CODE=3 "-DEXPECTED_STDERR=no feasible plan" -P ${_toorad_check_exit})
+  add_test(NAME "examples: toorad_plan plans long arms in a tight jacket by alternating the arms"
+           COMMAND toorad_plan --profile ${_toorad_long} --garment ${_toorad_tight} --alternate
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/plan_tight)
+  set_tests_properties("examples: toorad_plan plans long arms in a tight jacket by alternating the arms" PROPERTIES
+                       PASS_REGULAR_EXPRESSION "plan: left_forearm right_forearm left_upper_arm right_upper_arm"
+                       FIXTURES_SETUP plan_tight)
+  add_test(NAME "examples: toorad_execute runs the alternating plan with the jacket's sleeve in the loop"
+           COMMAND toorad_execute --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_tight/plan.json --profile ${_toorad_long}
+                   --garment ${_toorad_tight} --cloth --motion tremor)
+  set_tests_properties("examples: toorad_execute runs the alternating plan with the jacket's sleeve in the loop"
+                       PROPERTIES PASS_REGULAR_EXPRESSION "all subtasks succeeded" FIXTURES_REQUIRED plan_tight)
 endif()
 add_test(NAME "examples: toorad_plan refuses the gown's maps for the jacket"
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:toorad_plan>

@@ -5,19 +5,19 @@
 //               [--maps DIR | --no-maps | --personalize] [--views front,side,top]
 //
 // Without arguments: the built-in 50th-percentile profile, the built-in PR2, the hospital gown, the
-// `fast` budget, the shipped sleeve maps (examples/data/feasibility/), output in the current directory: plan.json,
-// plan.svg and plan_<subtask>.svg per subtask of the chosen sequence, each with the views --views
-// names (default all three; pictures of an earlier plan in the folder are removed). --robot plans
-// for the robot of a robot file (docs/robots.md; needs a build with toorad::urdf). --garment plans
-// for the garment of a garment file (docs/garments.md): its stretch limits, and the sleeve maps of
-// its `sleeve_maps` folder unless --maps, --no-maps or --personalize says otherwise (maps of
-// another garment are refused). --dress names
+// `fast` budget, the shipped sleeve maps (examples/data/feasibility/), output in the current
+// directory: plan.json, plan.svg and plan_<subtask>.svg per subtask of the chosen sequence, each
+// with the views --views names (default all three; pictures of an earlier plan in the folder are
+// removed). --robot plans for the robot of a robot file (docs/robots.md; needs a build with
+// toorad::urdf). --garment plans for the garment of a garment file (docs/garments.md): its tool
+// height and stretch limits, and the sleeve maps of its `sleeve_maps` folder unless --maps,
+// --no-maps or --personalize says otherwise (maps of another garment are refused). --dress names
 // the one arm the robot dresses (the other's sleeve is on already): the profile's sequences keep
 // that arm's subtasks. --alternate adds the sequences that alternate the arms (left forearm, right
 // forearm, then the upper arms; docs/dressing.md, "Alternating arms") to the profile's.
-// --personalize first labels the profile's own three sleeve maps with cloth
-// trials near the failures into DIR/maps/ (a file already there for the same profile and sample
-// is reused; docs/dressing.md, "Sleeve maps in minutes") and plans with them. Prints a short
+// --personalize first labels the profile's own three sleeve maps with cloth trials near the
+// failures into DIR/maps/ (a file already there for the same profile, sample and garment is
+// reused; docs/dressing.md, "Sleeve maps in minutes") and plans with them. Prints a short
 // summary. Exit codes: 0 a plan, 2 bad input (an --out that cannot be written is found before
 // planning), 3 no feasible plan (the reason is printed).
 //

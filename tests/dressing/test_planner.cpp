@@ -249,6 +249,15 @@ TEST_CASE("dressing: alternating sequences plan the second forearm for where the
   REQUIRE(second.stretch_anchor.has_value());
   CHECK(*second.stretch_anchor == first.tool_goals.back().translation());  // not the left shoulder's top
   CHECK(plan.sequences[1].plans[1] == plan.sequences[0].plans[1]);         // and one right forearm
+  // The same plan on two threads, anchors and scores bit for bit.
+  ThreadPool pool(2);
+  const Plan parallel = plan_dressing(p, budget, &pool);
+  REQUIRE(parallel.subtasks.size() == plan.subtasks.size());
+  for (std::size_t k = 0; k < plan.subtasks.size(); ++k) {
+    CHECK(parallel.subtasks[k].stretch_anchor == plan.subtasks[k].stretch_anchor);
+    CHECK(parallel.subtasks[k].objective == plan.subtasks[k].objective);
+  }
+  CHECK(parallel.best == plan.best);
   // A first forearm that cannot be planned stops the sequence before the other arm.
   p.left_rom.lower = p.left_rom.upper = A(deg(10), deg(10), deg(10), deg(10));
   const Plan stopped = plan_dressing(p, budget);

@@ -7,8 +7,10 @@
 #include <fstream>
 #include <string>
 
+#include <toorad/dressing/garment.hpp>
 #include <toorad/dressing/sleeve_labeller.hpp>
 #include <toorad/io/feasibility_dataset.hpp>
+#include <toorad/io/garment_json.hpp>
 #include <toorad/io/personal_sleeve_maps.hpp>
 #include <toorad/io/profile_json.hpp>
 
@@ -98,6 +100,16 @@ TEST_CASE("io: a person's maps are labelled once and then reused", "[io][labelli
   CHECK(message.find(whole + ": was written for") != std::string::npos);
   CHECK(message.find("stride=4") != std::string::npos);
   CHECK(message.find("stride=5") != std::string::npos);
+  // Maps of the gown are not another garment's: named, not reused, before any trial.
+  options.near_failures.stride = 4;
+  options.garment.name = "jacket";
+  options.garment.tool_height = 0.075;
+  const std::string other_garment =
+      toorad::test::invalid_argument_message([&] { (void)personalize_sleeve_maps(profile, dir.string(), options); });
+  CHECK(other_garment.find(whole + ": was written for") != std::string::npos);
+  CHECK(other_garment.find("\"garment\":\"jacket\",\"sleeve_hash\":\"" + garment_sleeve_hash(options.garment)) !=
+        std::string::npos);
+  options.garment = Garment{};
   Profile odd = profile;
   odd.name = "../elsewhere";
   CHECK(toorad::test::invalid_argument_message([&] {

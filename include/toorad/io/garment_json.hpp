@@ -3,17 +3,17 @@
 /// Garment files (dressing/garment.hpp; docs/garments.md): strict JSON, read by the project's one
 /// reader, so that unknown keys, wrong types, missing required fields and out-of-range numbers are
 /// refused with one InvalidArgument naming the file, the JSON path and the value
-/// (`cardigan.json: fabric.static_friction: 7 must be <= 3`). Format (version 1; every field but
+/// (`jacket.json: fabric.static_friction: 7 must be <= 3`). Format (version 1; every field but
 /// `toorad_garment` and `name` is optional and defaults to the hospital gown's value):
 /// ```
-/// { "toorad_garment": 1, "name": "cardigan",
-///   "sleeve": {"armhole_perimeter_m": 0.46, "cuff_perimeter_m": 0.24, "length_m": 0.6, "mass_kg": 0.06,
+/// { "toorad_garment": 1, "name": "jacket",
+///   "sleeve": {"armhole_perimeter_m": 0.52, "cuff_perimeter_m": 0.3, "length_m": 0.6, "mass_kg": 0.07,
 ///              "particles_around": 46, "rings": 25},
 ///   "grip": {"jaw_width_m": 0.12, "jaw_depth_m": 0.015, "tool_height_m": 0.075},
-///   "fabric": {"stretch_compliance_m_per_n": 0, "bending_compliance_per_n_m": 1e4, "tether_slack": 1.03,
-///              "damping_per_s": 1, "static_friction": 0.3, "kinetic_friction": 0.25, "thickness_m": 0.004},
-///   "stretch": {"allowable_m": 0.42, "soft_band_m": 0.03},
-///   "sleeve_maps": "../feasibility/cardigan" }
+///   "fabric": {"stretch_compliance_m_per_n": 0, "bending_compliance_per_n_m": 3e4, "tether_slack": 1,
+///              "damping_per_s": 1, "static_friction": 0.2, "kinetic_friction": 0.15, "thickness_m": 0.004},
+///   "stretch": {"allowable_m": 0.42, "soft_band_m": 0.04},
+///   "sleeve_maps": "../feasibility/jacket" }
 /// ```
 /// `sleeve_maps` is the folder of the garment's shipped sleeve maps, relative to the file.
 
@@ -54,6 +54,7 @@ inline int read_count(const JsonReader& r, int lo, int hi) {
 /// @throws InvalidArgument "<document>: <JSON path>: <what is wrong>" for the first problem, and
 ///         "<document>: <what is wrong>" for a garment that is invalid as a whole
 ///         (validate_garment: an odd ring, a friction pair, …).
+/// Allocation: the garment and one sleeve mesh to validate it. Complexity: O(file + particles).
 inline Garment read_garment(const nlohmann::json& json, const std::string& document = "garment") {
   using detail::JsonReader;
   const JsonReader root(json, document);
@@ -85,6 +86,7 @@ inline Garment read_garment(const nlohmann::json& json, const std::string& docum
 
 /// The canonical JSON of a garment: every field of the format but `sleeve_maps`, in a fixed order,
 /// so that read_garment(write_garment(g)) == g.
+/// Allocation: the document. Complexity: O(1).
 inline nlohmann::ordered_json write_garment(const Garment& g) {
   using nlohmann::ordered_json;
   ordered_json j;
@@ -136,8 +138,9 @@ inline Garment parse_garment(std::string_view text, const std::string& document 
   return read_garment(detail::parse_json_text(text, document, kMaxGarmentFileBytes), document);
 }
 
-/// Reads a garment file; messages name the file.
+/// Reads a garment file (at most kMaxGarmentFileBytes); messages name the file.
 /// @throws InvalidArgument if the file cannot be read or is not a valid garment.
+/// Allocation: the file's text and the garment. Complexity: O(file + particles).
 inline GarmentFile load_garment_file(const std::string& path) {
   const std::string text = detail::read_text_file(path, "garment file", kMaxGarmentFileBytes);
   const nlohmann::json json = detail::parse_json_text(text, path, kMaxGarmentFileBytes);
