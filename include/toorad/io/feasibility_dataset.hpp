@@ -195,9 +195,7 @@ inline FeasibilityDatasetHeader parse_feasibility_header_json(const std::string&
   const std::optional<SubtaskKind> kind = parse_subtask_kind(subtask.string());
   if (!kind) subtask.fail("must be all, forearm or upper_arm");
   h.kind = *kind;
-  const double samples = root.at("samples").number({1, 1e8});
-  if (samples != std::floor(samples)) root.at("samples").fail("must be an integer");
-  h.samples = static_cast<int>(samples);
+  h.samples = root.at("samples").integer(1, 100000000);
   h.seed = root.at("seed").unsigned_integer();
   h.sampler = root.at("sampler").string();
   h.toorad = root.at("toorad").string();

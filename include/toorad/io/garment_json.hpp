@@ -17,7 +17,6 @@
 /// ```
 /// `sleeve_maps` is the folder of the garment's shipped sleeve maps, relative to the file.
 
-#include <cmath>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -40,13 +39,6 @@ inline constexpr auto kVisitGarmentFabricFields = [](auto& c, auto&& visit) { vi
 inline constexpr auto kVisitGarmentStretchFields = [](auto& s, auto&& visit) {
   visit_garment_stretch_fields(s, visit);
 };
-
-/// A whole number in [lo, hi].
-inline int read_count(const JsonReader& r, int lo, int hi) {
-  const double v = r.number({double(lo), double(hi)});
-  if (v != std::floor(v)) r.fail(format_number(v) + " is not a whole number");
-  return static_cast<int>(v);
-}
 }  // namespace detail
 
 /// Reads and validates a garment from a parsed document (`sleeve_maps` is read by
@@ -67,10 +59,10 @@ inline Garment read_garment(const nlohmann::json& json, const std::string& docum
     const JsonReader s = root.at("sleeve");
     s.read_fields(g.sleeve, detail::kVisitGarmentSleeveFields, {"particles_around", "rings"});
     if (s.has("particles_around")) {
-      g.sleeve.around = detail::read_count(s.at("particles_around"), 8, 512);
+      g.sleeve.around = s.at("particles_around").integer(8, 512);
       if (g.sleeve.around % 2 != 0) s.at("particles_around").fail(std::to_string(g.sleeve.around) + " must be even");
     }
-    if (s.has("rings")) g.sleeve.rings = detail::read_count(s.at("rings"), 2, 512);
+    if (s.has("rings")) g.sleeve.rings = s.at("rings").integer(2, 512);
   }
   if (root.has("grip")) root.at("grip").read_fields(g, detail::kVisitGarmentGripFields);
   if (root.has("fabric")) root.at("fabric").read_fields(g.sleeve.cloth, detail::kVisitGarmentFabricFields);

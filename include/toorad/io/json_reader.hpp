@@ -233,6 +233,12 @@ class JsonReader {
     if (v != std::floor(v)) fail(format_number(v) + " is not a whole number");
     return static_cast<std::uint64_t>(v);
   }
+  /// A whole number in [lo, hi] (an int: counts, sizes).
+  int integer(int lo, int hi) const {
+    const double v = number({double(lo), double(hi)});
+    if (v != std::floor(v)) fail(format_number(v) + " is not a whole number");
+    return static_cast<int>(v);
+  }
   /// A non-empty string of at most `max_length` bytes.
   std::string string(std::size_t max_length = 4096) const {
     if (!node_.is_string()) fail("expected a string, got " + type_name());
