@@ -4,6 +4,7 @@
 // validation and the allocation guard.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -399,6 +400,81 @@ TEST_CASE("cloth: a strip over a capsule stays with friction and slides off with
   CHECK(slipped.z() < -0.25);  // fell off (it started at the top of the capsule)
 }
 
+TEST_CASE("cloth: a moving capsule carries a strip by friction, a capsule placed anew each frame does not (T7)",
+          "[cloth][oracle]") {
+  // The strip of the test above, draped with μ = 0.6; then the capsule moves 0.1 m along +x in
+  // 1 s. Moved through the frames (move_capsules), friction acts on the slide relative to its
+  // surface and the strip rides along; placed anew each frame (set_colliders), friction holds the
+  // strip where it lies in the world and only the capsule's jumps push it, so it lags and slides.
+  auto carry = [](bool moving) {
+    auto mesh = make_grid_mesh<double>({-0.2, -0.02, 0.056}, {0.4, 0, 0}, {0, 0.04, 0}, 41, 3, 0.01);
+    ClothOptions<double> parameters;
+    parameters.substeps = 10;
+    parameters.static_friction = parameters.kinetic_friction = 0.6;
+    parameters.bending_compliance = 1e5;
+    parameters.damping = 0.5;
+    ClothModel<double> model(mesh, parameters);
+    ClothData<double> data(model);
+    auto capsule_at = [](double x) {
+      return std::vector<TaperedCapsule<double>>{make_tapered_capsule<double>({x, -0.2, 0}, {x, 0.2, 0}, 0.05, 0.05)};
+    };
+    set_colliders(model, data, capsule_at(0));
+    for (int f = 0; f < 120; ++f) step(model, data, data.X_WT);
+    for (int f = 1; f <= 60; ++f) {
+      if (moving) {
+        move_capsules(model, data, capsule_at(0.1 * f / 60));
+      } else {
+        set_colliders(model, data, capsule_at(0.1 * f / 60));
+      }
+      step(model, data, data.X_WT);
+    }
+    Vec<double, 3> centre = Vec<double, 3>::Zero();
+    for (int i = 0; i < model.particle_count(); ++i) centre += data.position(i) / model.particle_count();
+    CHECK(data.capsules()[0].capsule.p0.x() == 0.1);  // the capsule rests where it was moved to
+    return centre;
+  };
+  const Vec<double, 3> carried = carry(true), placed = carry(false);
+  INFO("strip centre after the capsule moved 0.1 m: moving " << carried.transpose() << ", placed each frame "
+                                                             << placed.transpose());
+  CHECK(std::abs(carried.x() - 0.1) < 0.01);
+  CHECK(carried.z() > -0.1);               // still on top
+  CHECK(placed.x() < carried.x() - 0.02);  // pushed along by the jumps only, lagging
+  CHECK(placed.z() < carried.z() - 0.01);  // and sliding down the far side
+}
+
+TEST_CASE("cloth: capsules moved to where they are step exactly as static ones", "[cloth][determinism]") {
+  auto mesh = make_grid_mesh<double>({-0.2, -0.2, 0.1}, {0.4, 0, 0}, {0, 0.4, 0}, 16, 16, 0.05);
+  for (int i = 0; i < 16; ++i) mesh.gripped.push_back(i);
+  ClothModel<double> model(mesh, ClothOptions<double>{});
+  const std::vector<TaperedCapsule<double>> capsules{
+      make_tapered_capsule<double>({0, -0.3, 0}, {0.05, 0.3, 0.02}, 0.05, 0.04)};
+  ClothData<double> still(model), moved(model);
+  set_colliders(model, still, capsules);
+  set_colliders(model, moved, capsules);
+  Iso3<double> X_WT = Iso3<double>::Identity();
+  for (int f = 0; f < 40; ++f) {
+    X_WT.translation().x() += 0.003;
+    move_capsules(model, moved, capsules);
+    step(model, still, X_WT);
+    step(model, moved, X_WT);
+  }
+  CHECK(std::memcmp(still.x.data(), moved.x.data(), still.x.size() * sizeof(double)) == 0);
+  CHECK(std::memcmp(still.z.data(), moved.z.data(), still.z.size() * sizeof(double)) == 0);
+  CHECK(still.contact_forces[0] == moved.contact_forces[0]);
+}
+
+TEST_CASE("cloth: move_capsules names bad input", "[cloth][validation]") {
+  auto mesh = make_grid_mesh<double>({0, 0, 0}, {0.1, 0, 0}, {0, 0.1, 0}, 4, 4, 0.01);
+  ClothModel<double> model(mesh, ClothOptions<double>{});
+  ClothData<double> data(model);
+  const std::vector<TaperedCapsule<double>> one{make_tapered_capsule<double>({0, 0, 0}, {0, 1, 0}, 0.1, 0.1)};
+  CHECK_THROWS_WITH(move_capsules(model, data, one), Catch::Contains("1 capsules for the data's 0"));
+  set_colliders(model, data, one);
+  std::vector<TaperedCapsule<double>> bad = one;
+  bad[0].r0 = -1;
+  CHECK_THROWS_WITH(move_capsules(model, data, bad), Catch::Contains("move_capsules: capsule"));
+}
+
 TEST_CASE("cloth: the tool carries the weight of the hanging cloth", "[cloth][physics]") {
   auto mesh = make_grid_mesh<double>({-0.2, 0, 0}, {0.4, 0, 0}, {0, 0, -0.3}, 12, 10, 0.06);
   for (int i = 0; i < 12; ++i) mesh.gripped.push_back(i);
@@ -542,6 +618,10 @@ TEST_CASE("cloth: a step allocates nothing", "[cloth][alloc]") {
     test::AllocScope scope;
     for (int f = 0; f < 20; ++f) {
       X_WT.translation().x() += 0.002f;
+      if (f % 2 == 1)
+        move_capsules(model, data,
+                      std::array<TaperedCapsule<float>, 1>{make_tapered_capsule<float>(
+                          {0.001f * static_cast<float>(f), -0.3f, 0}, {0, 0.3f, 0}, 0.05f, 0.05f)});
       step(model, data, X_WT);
     }
     reset(model, data, X_WT);

@@ -18,7 +18,9 @@
 ///      each type stored sorted by graph colour (no two consecutive constraints of one colour
 ///      share a particle, which breaks the store-to-load dependency chain);
 ///   4. collisions and friction against every collider, last, so that no particle ends a substep
-///      inside a collider (closer than `thickness`);
+///      inside a collider (closer than `thickness`); capsules that move over the frame
+///      (move_capsules) are first placed where they are at the substep's end, and friction acts on
+///      a particle's slide relative to the moving surface, so a moving limb carries cloth along;
 ///   5. v = (x − x_prev)/h, scaled by max(0, 1 − damping · h).
 ///
 /// Bending: the quadratic isometric energy E = ½ k xᵀQx of the stencil of an interior edge, with
@@ -203,14 +205,42 @@ class ClothData {
   friend class detail::ClothSubstep<Scalar>;
   template <class S, class C, class P>
   friend void set_colliders(const ClothModel<S>&, ClothData<S>&, const C&, const P&);
+  template <class S, class C>
+  friend void move_capsules(const ClothModel<S>&, ClothData<S>&, const C&);
 
   int max_colliders_ = 0;
+  Scalar margin_ = 0;                 // the model's thickness, which the boxes are inflated by
   std::vector<Scalar> px_, py_, pz_;  // positions at the start of the substep
   std::vector<Scalar> lambda_distance_, lambda_bending_;
   std::vector<PreparedCapsule<Scalar>> capsules_;
   std::vector<std::array<Scalar, 6>> capsule_boxes_;  // inflated AABB: min xyz, max xyz
   std::vector<ClothPlane<Scalar>> planes_;
+  // move_capsules: the capsules at the frame's start and end; empty while they are static.
+  std::vector<TaperedCapsule<Scalar>> capsules_from_, capsules_to_;
 };
+
+namespace detail {
+/// The capsule's bounding box inflated by `margin`: min xyz, max xyz.
+template <class Scalar>
+std::array<Scalar, 6> capsule_box(const TaperedCapsule<Scalar>& c, Scalar margin) noexcept {
+  std::array<Scalar, 6> box{};
+  for (int a = 0; a < 3; ++a) {
+    box[static_cast<std::size_t>(a)] = std::min(c.p0[a] - c.r0, c.p1[a] - c.r1) - margin;
+    box[static_cast<std::size_t>(a + 3)] = std::max(c.p0[a] + c.r0, c.p1[a] + c.r1) + margin;
+  }
+  return box;
+}
+
+/// The capsule a fraction t ∈ [0, 1] of the way from `from` to `to` (end points and radii linearly;
+/// exactly `to` at t = 1, exactly `from` all the way when the two are equal).
+template <class Scalar>
+TaperedCapsule<Scalar> capsule_between(const TaperedCapsule<Scalar>& from, const TaperedCapsule<Scalar>& to,
+                                       Scalar t) noexcept {
+  if (t == 1) return to;
+  return {from.p0 + t * (to.p0 - from.p0), from.p1 + t * (to.p1 - from.p1), from.r0 + t * (to.r0 - from.r0),
+          from.r1 + t * (to.r1 - from.r1)};
+}
+}  // namespace detail
 
 /// Puts the cloth at rest, rigidly moved with the tool to X_WT (particle i at X_WT · X_WT_rest⁻¹ ·
 /// rest_i), velocities and time zero. Colliders are kept.
@@ -232,7 +262,8 @@ void reset(const ClothModel<Scalar>& model, ClothData<Scalar>& data, const Iso3<
   for (auto& f : data.contact_forces) f.setZero();
 }
 
-/// Replaces the colliders (static during steps; call again when they move between frames).
+/// Replaces the colliders (static during steps; call again when they move between frames, or let
+/// the capsules move through a frame with move_capsules).
 /// `capsules` and `planes` are ranges of TaperedCapsule<Scalar> and ClothPlane<Scalar>.
 /// @throws InvalidArgument if there are more than data.max_colliders() in all, a capsule is not
 ///         valid (make_tapered_capsule's rules) or a plane's normal is not a finite unit vector.
@@ -252,20 +283,40 @@ void set_colliders(const ClothModel<Scalar>& model, ClothData<Scalar>& data, con
                  "set_colliders: plane normal = (", p.normal.x(), ", ", p.normal.y(), ", ", p.normal.z(),
                  "), offset = ", p.offset, ": must be a finite unit vector and a finite offset");
   }
-  const Scalar margin = model.parameters().thickness;
+  data.margin_ = model.parameters().thickness;
   data.capsules_.clear();
   data.capsule_boxes_.clear();
+  data.capsules_from_.clear();
+  data.capsules_to_.clear();
   for (const auto& c : capsules) {
     data.capsules_.emplace_back(c);
-    std::array<Scalar, 6> box{};
-    for (int a = 0; a < 3; ++a) {
-      box[static_cast<std::size_t>(a)] = std::min(c.p0[a] - c.r0, c.p1[a] - c.r1) - margin;
-      box[static_cast<std::size_t>(a + 3)] = std::max(c.p0[a] + c.r0, c.p1[a] + c.r1) + margin;
-    }
-    data.capsule_boxes_.push_back(box);
+    data.capsule_boxes_.push_back(detail::capsule_box(c, data.margin_));
   }
   data.planes_.assign(std::begin(planes), std::end(planes));
   data.contact_forces.assign(static_cast<std::size_t>(capsule_total + plane_total), Vec<Scalar, 3>::Zero());
+}
+
+/// Lets the capsule colliders move over the next step(): from where they are (the last
+/// set_colliders, or the end of the last move) to `capsules_end`, each capsule's end points and
+/// radii linearly in time across the frame's substeps; friction then acts on each particle's slide
+/// relative to the surface under it (the motion of the capsule's axis point nearest to the
+/// particle: a limb that moves carries the cloth touching it, as skin does). After that step the
+/// capsules rest at `capsules_end` until the next call. The planes stay where they are.
+/// @throws InvalidArgument if `capsules_end` has another number of capsules than the data holds,
+///         or a capsule is not valid (make_tapered_capsule's rules).
+/// Allocation: none (capacity reserved by ClothData). Complexity: O(capsules).
+template <class Scalar, class Capsules>
+void move_capsules(const ClothModel<Scalar>& model, ClothData<Scalar>& data, const Capsules& capsules_end) {
+  TOORAD_CHECK(data.x.size() == static_cast<std::size_t>(model.particle_count()), "move_capsules: the data has ",
+               data.x.size(), " particles, the model ", model.particle_count(), " (data of another model)");
+  const auto count = static_cast<std::size_t>(std::distance(std::begin(capsules_end), std::end(capsules_end)));
+  TOORAD_CHECK(count == data.capsules_.size(), "move_capsules: ", count, " capsules for the data's ",
+               data.capsules_.size(), " (set them with set_colliders first)");
+  for (const auto& c : capsules_end) make_tapered_capsule(c.p0, c.p1, c.r0, c.r1, "move_capsules: capsule");
+  data.capsules_from_.clear();
+  data.capsules_to_.clear();
+  for (const auto& c : data.capsules_) data.capsules_from_.push_back(c.capsule);
+  for (const auto& c : capsules_end) data.capsules_to_.push_back(c);
 }
 
 /// Capsule colliders only (no planes).
@@ -608,6 +659,8 @@ ClothData<Scalar>::ClothData(const ClothModel<Scalar>& model, int max_colliders)
   lambda_bending_.assign(static_cast<std::size_t>(model.bending_count()), 0);
   capsules_.reserve(static_cast<std::size_t>(max_colliders));
   capsule_boxes_.reserve(static_cast<std::size_t>(max_colliders));
+  capsules_from_.reserve(static_cast<std::size_t>(max_colliders));
+  capsules_to_.reserve(static_cast<std::size_t>(max_colliders));
   planes_.reserve(static_cast<std::size_t>(max_colliders));
   contact_forces.reserve(static_cast<std::size_t>(max_colliders));
   reset(model, *this, model.tool_pose_at_rest());
@@ -647,7 +700,8 @@ class ClothSubstep {
         bending_index_(model.bending_index_.data()),
         bending_kappa_(model.bending_kappa_.data()),
         bending_wk2_(model.bending_wk2_.data()),
-        lambda_bending_(data.lambda_bending_.data()) {}
+        lambda_bending_(data.lambda_bending_.data()),
+        moving_(!data.capsules_to_.empty()) {}
 
   Scalar h() const noexcept { return h_; }
 
@@ -723,7 +777,12 @@ class ClothSubstep {
         }
         V3 normal;
         const Scalar phi = d_.capsules_[c].signed_distance(p, &normal);
-        if (phi < delta) respond(p, start, mass_[i], delta - phi, normal, c);
+        if (!(phi < delta)) continue;
+        if (moving_) {
+          respond(p, start + surface_motion(c, p), mass_[i], delta - phi, normal, c);
+        } else {
+          respond(p, start, mass_[i], delta - phi, normal, c);
+        }
       }
       for (std::size_t c = 0; c < d_.planes_.size(); ++c) {
         const ClothPlane<Scalar>& plane = d_.planes_[c];
@@ -736,6 +795,19 @@ class ClothSubstep {
         z_[i] = p.z();
       }
     }
+  }
+
+  /// Places moving capsules (move_capsules) where they are at fraction t of the frame, and keeps
+  /// t_prev → t for surface_motion(). No-op for static capsules.
+  TOORAD_ALWAYS_INLINE void place_capsules(Scalar t_prev, Scalar t) noexcept {
+    if (!moving_) return;
+    for (std::size_t c = 0; c < d_.capsules_.size(); ++c) {
+      const TaperedCapsule<Scalar> now = capsule_between(d_.capsules_from_[c], d_.capsules_to_[c], t);
+      d_.capsules_[c] = PreparedCapsule<Scalar>(now);
+      d_.capsule_boxes_[c] = capsule_box(now, d_.margin_);
+    }
+    t_prev_ = t_prev;
+    t_ = t;
   }
 
   /// 5. v = (x − x_prev)/h, damped for the free particles.
@@ -818,6 +890,20 @@ class ClothSubstep {
     }
   }
 
+  // How far the surface of moving capsule c under p moved over this substep: the motion of the
+  // capsule's axis point nearest to p (its end points' motions blended by the point's place on the
+  // axis). Rotation about the capsule's own axis is not modelled (a limb's roll).
+  TOORAD_ALWAYS_INLINE V3 surface_motion(std::size_t c, const V3& p) const noexcept {
+    const TaperedCapsule<Scalar>& from = d_.capsules_from_[c];
+    const TaperedCapsule<Scalar>& to = d_.capsules_to_[c];
+    const PreparedCapsule<Scalar>& now = d_.capsules_[c];
+    const Scalar u = now.is_ball
+                         ? Scalar(0.5)
+                         : std::clamp((p - now.capsule.p0).dot(now.axis_unit) / now.length, Scalar(0), Scalar(1));
+    const Scalar dt = t_ - t_prev_;
+    return dt * ((1 - u) * (to.p0 - from.p0) + u * (to.p1 - from.p1));
+  }
+
   // Pushes p (of mass `mass`, at `start` when the substep began) out of a collider by `depth`
   // along `normal`, then applies Coulomb friction to its slide; records the force on `collider`.
   TOORAD_ALWAYS_INLINE void respond(V3& p, const V3& start, Scalar mass, Scalar depth, const V3& normal,
@@ -846,6 +932,8 @@ class ClothSubstep {
   const int* bending_index_;
   const Scalar *bending_kappa_, *bending_wk2_;
   Scalar* lambda_bending_;
+  const bool moving_;
+  Scalar t_prev_ = 0, t_ = 0;
 };
 
 }  // namespace detail
@@ -878,12 +966,15 @@ void step(const ClothModel<Scalar>& model, ClothData<Scalar>& data, const Iso3<S
     pass.move_gripped(X_WT);
     pass.integrate();
     tool_force += pass.solve_constraints();
+    pass.place_capsules(Scalar(sub - 1) / Scalar(substeps), t);
     if (collider_total != 0) pass.collide();
     pass.update_velocities();
   }
   const Scalar to_force = 1 / (pass.h() * pass.h() * Scalar(substeps));
   data.tool_force = tool_force * to_force;
   for (std::size_t c = 0; c < collider_total; ++c) data.contact_forces[c] *= to_force;
+  data.capsules_from_.clear();  // moved capsules now rest at their end
+  data.capsules_to_.clear();
   data.X_WT = X_WT_end;
   data.time += model.parameters_.frame_dt;
 }
