@@ -400,7 +400,7 @@ TEST_CASE("cloth: a strip over a capsule stays with friction and slides off with
   CHECK(slipped.z() < -0.25);  // fell off (it started at the top of the capsule)
 }
 
-TEST_CASE("cloth: a moving capsule carries a strip by friction, a capsule placed anew each frame does not (T7)",
+TEST_CASE("cloth: a moving capsule carries a strip by friction but one placed anew each frame does not (T7)",
           "[cloth][oracle]") {
   // The strip of the test above, draped with μ = 0.6; then the capsule moves 0.1 m along +x in
   // 1 s. Moved through the frames (move_capsules), friction acts on the slide relative to its
