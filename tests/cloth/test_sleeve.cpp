@@ -18,6 +18,7 @@
 #include <toorad/core/types.hpp>
 #include <toorad/geometry/capsule.hpp>
 
+#include "support/alloc_guard.hpp"
 #include "support/invalid_argument.hpp"
 
 using namespace toorad;
@@ -321,6 +322,84 @@ TEST_CASE("sleeve: a far lateral offset misses (T8b)", "[cloth][sleeve][trial]")
   const double y = trial().parameters.armhole_perimeter / (2 * toorad::kPi) + 0.10;
   CHECK(trial().run(y, 0.10).outcome() == SleeveOutcome::Missed);
   CHECK(trial().run(-y, 0.10).outcome() == SleeveOutcome::Missed);
+}
+
+namespace {
+/// The held counterpart of Trial::run: the tool holds the sleeve where the straight pull ends, and
+/// the T8 arm starts as far back along its axis as the pull is long and moves forward along it at
+/// `speed`, so the tool's path relative to the arm is the pull's.
+SleeveTrialResult<double> held_run(double y, double z, double speed = 0.10) {
+  const SleeveArm<double> arm = t8_arm();
+  const auto path = straight_pull_path(arm, y, z);
+  const V3 shift = path[1].translation() - path[0].translation();  // along the travel
+  const double length = shift.norm();
+  auto arm_at = [&](double t, SleeveArm<double>& moving) {
+    const V3 offset = shift * (1 - std::min(1.0, speed * t / length));
+    TaperedCapsule<double> limbs[2] = {arm.capsules[0], arm.capsules[1]};
+    for (auto& c : limbs) {
+      c.p0 += offset;
+      c.p1 += offset;
+    }
+    repose_sleeve_arm(moving, limbs);
+  };
+  SleeveArm<double> start = arm;
+  arm_at(0, start);
+  ClothData<double> data(trial().model);
+  SleeveTrialOptions<double> options;
+  return run_held_sleeve_trial(trial().model, data, trial().sleeve, start, path[1], length / speed, arm_at, options);
+}
+}  // namespace
+
+TEST_CASE("sleeve: an arm moving into a held sleeve gets the outcome of the equivalent pull",
+          "[cloth][sleeve][trial]") {
+  const auto held = held_run(0, 0.10);
+  INFO("held: final rim progress " << held.verdict.final_rim_progress << ", extra lag " << held.verdict.final_extra_lag
+                                   << ", peak force " << held.verdict.peak_tool_force);
+  CHECK(held.outcome() == SleeveOutcome::Success);
+  CHECK(held.frames.back().tool_progress == Approx(t8_arm().goal_progress).margin(1e-9));  // the tool ends at the goal
+  const double y = trial().parameters.armhole_perimeter / (2 * toorad::kPi) + 0.10;
+  CHECK(held_run(y, 0.10).outcome() == SleeveOutcome::Missed);
+  CHECK(trial().run(y, 0.10).outcome() == SleeveOutcome::Missed);
+  const auto again = held_run(0, 0.10);  // deterministic
+  REQUIRE(again.frames.size() == held.frames.size());
+  CHECK(again.verdict.final_rim_progress == held.verdict.final_rim_progress);
+  CHECK(again.verdict.peak_tool_force == held.verdict.peak_tool_force);
+}
+
+TEST_CASE("sleeve: re-posing the arm follows its limbs without allocating", "[cloth][sleeve][alloc]") {
+  SleeveArm<double> arm = t8_arm();
+  const SleeveArm<double> bent =
+      make_sleeve_arm<double>({make_tapered_capsule<double>(V3::Zero(), V3(0.2, 0.1372, 0), 0.0552, 0.0528),
+                               make_tapered_capsule<double>(V3(0.2, 0.1372, 0), V3(0.25, 0.17, 0), 0.0528, 0.05)});
+  long allocations = 0;
+  {
+    test::AllocScope scope;
+    repose_sleeve_arm(arm, bent.capsules.data());
+    allocations = scope.count();
+  }
+  CHECK(allocations == 0);
+  REQUIRE(arm.axis.points().size() == bent.axis.points().size());
+  for (std::size_t i = 0; i < arm.axis.points().size(); ++i) {
+    CHECK((arm.axis.points()[i] - bent.axis.points()[i]).norm() < 1e-15);
+    CHECK(arm.axis.arc_length(i) == Approx(bent.axis.arc_length(i)).margin(1e-15));
+  }
+  CHECK(arm.pass_progress == t8_arm().pass_progress);
+}
+
+TEST_CASE("sleeve: a held trial names bad input", "[cloth][sleeve][validation]") {
+  using test::invalid_argument_message;
+  auto contains = [](const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; };
+  const SleeveArm<double> arm = t8_arm();
+  ClothData<double> data(trial().model);
+  auto still = [](double, SleeveArm<double>&) {};
+  Iso3<double> X = Iso3<double>::Identity();
+  CHECK(contains(
+      invalid_argument_message([&] { run_held_sleeve_trial(trial().model, data, trial().sleeve, arm, X, 0.0, still); }),
+      "duration = 0"));
+  X.translation().x() = NAN;
+  CHECK(contains(
+      invalid_argument_message([&] { run_held_sleeve_trial(trial().model, data, trial().sleeve, arm, X, 1.0, still); }),
+      "the tool pose is not finite"));
 }
 
 TEST_CASE("sleeve: a trial stopped once decided keeps its outcome and its frames so far", "[cloth][sleeve][trial]") {

@@ -57,6 +57,19 @@ class ArmAxis {
     arc_ = rest.arc_;
     for (std::size_t i = 0; i < points_.size(); ++i) points_[i] = X * rest.points_[i];
   }
+  /// Makes this axis the polyline through points[0..count) in order, with their arc lengths: for
+  /// an arm that changes shape as it moves. The points must be finite and consecutive ones
+  /// distinct (the constructor's rules, not checked here).
+  /// Allocation: none when the axis already has `count` points. Complexity: O(count).
+  void assign(const Vec<Scalar, 3>* points, std::size_t count) {
+    points_.resize(count);
+    arc_.resize(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      points_[i] = points[i];
+      arc_[i] = i == 0 ? Scalar(0) : arc_[i - 1] + (points_[i] - points_[i - 1]).norm();
+    }
+  }
+
   /// Arc length of point i [m].
   Scalar arc_length(std::size_t i) const noexcept { return arc_[i]; }
   Scalar length() const noexcept { return arc_.back(); }

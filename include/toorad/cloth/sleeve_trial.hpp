@@ -3,7 +3,8 @@
 /// One sleeve trial: the gripped sleeve settles under the tool, the tool pulls it along a path of
 /// straight segments at a constant speed past a static arm of tapered capsules, every frame is
 /// read (sleeve_outcome.hpp), and the run is classified Success, Caught or Missed, with the
-/// tool–arm collision flag reported separately.
+/// tool–arm collision flag reported separately. The held trial is the other way round: the tool
+/// holds the sleeve still and the arm moves into it.
 
 #include <algorithm>
 #include <cmath>
@@ -19,6 +20,9 @@
 
 namespace toorad {
 
+/// The most limbs a sleeve's arm may have.
+inline constexpr std::size_t kMaxSleeveArmLimbs = 8;
+
 /// The arm a sleeve is pulled onto: its capsules (the colliders) and its axis from the fist's tip.
 template <class Scalar>
 struct SleeveArm {
@@ -28,17 +32,31 @@ struct SleeveArm {
   Scalar goal_progress = 0;  ///< arc length of the most proximal joint [m]
 };
 
+namespace detail {
+/// The axis of limbs[0..n) (see make_sleeve_arm) into points[0..n + 2): the fist's tip, then the
+/// limbs' distal joints from the hand back, then the first limb's proximal joint.
+template <class Scalar>
+void sleeve_axis_points(const TaperedCapsule<Scalar>* limbs, std::size_t n, Vec<Scalar, 3>* points) noexcept {
+  const TaperedCapsule<Scalar>& hand = limbs[n - 1];
+  points[0] = hand.p1 + hand.r1 * (hand.p1 - hand.p0).normalized();
+  for (std::size_t k = 0; k < n; ++k) points[k + 1] = limbs[n - 1 - k].p1;
+  points[n + 1] = limbs[0].p0;
+}
+}  // namespace detail
+
 /// The arm from its limbs in order from the most proximal (upper arm or forearm) to the hand, each
 /// capsule running from its proximal joint (p0) to its distal one (p1), consecutive limbs joined
 /// (limb[i].p1 = limb[i + 1].p0), as body/ poses them. The axis starts at the fist's tip (the last
 /// capsule's p1 pushed out by its radius r1) and runs back through the joints; the hand is passed
 /// at the last limb's p0 (the wrist), the goal is the first limb's p0 (elbow or shoulder).
-/// @throws InvalidArgument if there are no limbs, a capsule is invalid or consecutive limbs are
+/// @throws InvalidArgument if there are no limbs or more than kMaxSleeveArmLimbs, a capsule is invalid or consecutive
+/// limbs are
 ///         more than 1 mm apart at their joint.
 /// Allocation: the arm. Complexity: O(limbs).
 template <class Scalar>
 SleeveArm<Scalar> make_sleeve_arm(const std::vector<TaperedCapsule<Scalar>>& limbs) {
-  TOORAD_CHECK(!limbs.empty(), "make_sleeve_arm: no limbs");
+  TOORAD_CHECK(!limbs.empty() && limbs.size() <= kMaxSleeveArmLimbs, "make_sleeve_arm: ", limbs.size(),
+               " limbs: needs 1 to ", kMaxSleeveArmLimbs);
   for (std::size_t i = 0; i < limbs.size(); ++i) {
     make_tapered_capsule(limbs[i].p0, limbs[i].p1, limbs[i].r0, limbs[i].r1, "make_sleeve_arm: limb");
     TOORAD_CHECK((limbs[i].p1 - limbs[i].p0).norm() > 0, "make_sleeve_arm: limb ", i, " has zero length");
@@ -47,17 +65,28 @@ SleeveArm<Scalar> make_sleeve_arm(const std::vector<TaperedCapsule<Scalar>>& lim
                    " are not joined");
     }
   }
-  const TaperedCapsule<Scalar>& hand = limbs.back();
-  std::vector<Vec<Scalar, 3>> points;
-  points.push_back(hand.p1 + hand.r1 * (hand.p1 - hand.p0).normalized());
-  for (auto it = limbs.rbegin(); it != limbs.rend(); ++it) points.push_back(it->p1);
-  points.push_back(limbs.front().p0);
+  std::vector<Vec<Scalar, 3>> points(limbs.size() + 2);
+  detail::sleeve_axis_points(limbs.data(), limbs.size(), points.data());
   SleeveArm<Scalar> arm;
   arm.capsules = limbs;
   arm.axis = ArmAxis<Scalar>(std::move(points));
   arm.pass_progress = arm.axis.arc_length(2);
   arm.goal_progress = arm.axis.length();
   return arm;
+}
+
+/// Puts `arm` (from make_sleeve_arm) on `limbs` — as many as it has, posed as make_sleeve_arm
+/// requires, e.g. the same arm in another configuration: its capsules and axis follow; pass and
+/// goal progress stay (they are arc lengths, which the limbs' lengths fix). For an arm that moves
+/// during a trial. Unchecked: give valid, joined limbs (body/ poses them so).
+/// Allocation: none. Complexity: O(limbs).
+template <class Scalar>
+void repose_sleeve_arm(SleeveArm<Scalar>& arm, const TaperedCapsule<Scalar>* limbs) {
+  const std::size_t n = arm.capsules.size();
+  Vec<Scalar, 3> points[kMaxSleeveArmLimbs + 2];
+  for (std::size_t i = 0; i < n; ++i) arm.capsules[i] = limbs[i];
+  detail::sleeve_axis_points(limbs, n, points);
+  arm.axis.assign(points, n + 2);
 }
 
 /// The straight pull of the paper's Fig. 3: the tool starts `lead` beyond the fist's tip on the
@@ -231,6 +260,63 @@ SleeveTrialResult<Scalar> run_sleeve_trial(const ClothModel<Scalar>& model, Clot
     const Iso3<Scalar> X_WT = tool_pose_along(waypoints, travelled);
     step(model, data, X_WT);
     const Vec<Scalar, 3> p_tool = X_WT.translation();
+    const SleeveFrame<Scalar> frame = read_sleeve_frame(arm.axis, sleeve, data, p_tool, Scalar(f) * dt);
+    result.frames.push_back(frame);
+    verdict.add(frame);
+    for (const auto& c : data.capsules())
+      result.min_tool_distance = std::min(result.min_tool_distance, c.signed_distance(p_tool));
+    result.max_strain = std::max(result.max_strain, max_edge_strain(model, data));
+  }
+  result.tool_arm_collision = result.min_tool_distance < options.tool_clearance;
+  result.verdict = verdict.verdict();
+  return result;
+}
+
+/// Runs a trial in which the tool holds the sleeve still at X_WT and the arm moves into it (the
+/// person's reach; dressing/held_sleeve.hpp): resets `data` with the sleeve under the tool and
+/// settles it for settle_time around `arm` in its starting pose; then for `duration` seconds, each
+/// frame, `arm_at(t, arm)` re-poses the arm for time t (repose_sleeve_arm) and the capsules move
+/// there through the frame (move_capsules: the moving arm carries the cloth it touches by
+/// friction); then holds for hold_time (or stops once the outcome is decided). Every frame is read
+/// on the arm's axis where it is (read_sleeve_frame with the still tool) and judged by the rule of
+/// a pull, whose signals are relative — the tool's progress along the arm and the opening's — so
+/// the same outcome classes mean the same things. `options.speed` is not used (the motion sets the
+/// pace).
+/// `arm` must come from make_sleeve_arm; its pass and goal progress are the rule's. Deterministic.
+/// @throws InvalidArgument for a non-finite tool pose, a duration that is not finite and > 0 or
+///         above an hour, the options' and set_colliders' rules, a model not built from `sleeve`.
+/// Allocation: the frames (O(frames)) and a copy of the arm; none per frame given an allocation-free
+/// `arm_at`. Complexity: O(frames · step).
+template <class Scalar, class ArmAt>
+SleeveTrialResult<Scalar> run_held_sleeve_trial(const ClothModel<Scalar>& model, ClothData<Scalar>& data,
+                                                const SleeveMesh<Scalar>& sleeve, SleeveArm<Scalar> arm,
+                                                const Iso3<Scalar>& X_WT, Scalar duration, ArmAt&& arm_at,
+                                                const SleeveTrialOptions<Scalar>& options = {}) {
+  TOORAD_CHECK(X_WT.matrix().allFinite(), "run_held_sleeve_trial: the tool pose is not finite");
+  TOORAD_CHECK(std::isfinite(duration) && duration > 0 && duration <= 3600,
+               "run_held_sleeve_trial: duration = ", duration, ": must be finite, > 0 and <= 3600 s");
+  validate_sleeve_trial_options(options);
+  TOORAD_CHECK(model.particle_count() == sleeve.mesh.positions.cols(), "run_held_sleeve_trial: the model has ",
+               model.particle_count(), " particles, the sleeve ", sleeve.mesh.positions.cols());
+  TOORAD_CHECK(arm.axis.points().size() == arm.capsules.size() + 2 && !arm.capsules.empty(),
+               "run_held_sleeve_trial: the arm has no axis or no capsules (build it with make_sleeve_arm)");
+  set_colliders(model, data, arm.capsules);
+  const Scalar dt = model.parameters().frame_dt;
+  const auto settle_frames = static_cast<long>(std::ceil(options.settle_time / dt));
+  const auto motion_frames = static_cast<long>(std::ceil(duration / dt));
+  const auto hold_frames = static_cast<long>(std::ceil(options.hold_time / dt));
+
+  SleeveTrialResult<Scalar> result;
+  result.frames.reserve(static_cast<std::size_t>(motion_frames + hold_frames));
+  SleeveVerdictAccumulator<Scalar> verdict(arm_outcome_rule(arm, options.rule));
+  reset(model, data, X_WT);
+  for (long f = 0; f < settle_frames; ++f) step(model, data, X_WT);
+  const Vec<Scalar, 3> p_tool = X_WT.translation();
+  for (long f = 1; f <= motion_frames + hold_frames && !(options.stop_when_decided && verdict.decided()); ++f) {
+    const Scalar t = std::min(duration, Scalar(f) * dt);
+    arm_at(t, arm);
+    move_capsules(model, data, arm.capsules);
+    step(model, data, X_WT);
     const SleeveFrame<Scalar> frame = read_sleeve_frame(arm.axis, sleeve, data, p_tool, Scalar(f) * dt);
     result.frames.push_back(frame);
     verdict.add(frame);
