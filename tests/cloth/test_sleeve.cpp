@@ -141,7 +141,7 @@ TEST_CASE("sleeve: bad parameters are named", "[cloth][sleeve][validation]") {
   CHECK(contains(message([](auto& p) { p.cuff_perimeter = std::numeric_limits<double>::quiet_NaN(); }),
                  "SleeveOptions.cuff_perimeter = nan"));
   CHECK(contains(message([](auto& p) { p.jaw_width = 0; }), "SleeveOptions.jaw_width = 0"));
-  CHECK(contains(invalid_argument_message([] { make_sleeve_arm<double>({}); }), "no limbs"));
+  CHECK(contains(invalid_argument_message([] { make_sleeve_arm<double>({}); }), "0 limbs: needs 1 to 8"));
   CHECK(contains(invalid_argument_message([] {
                    make_sleeve_arm<double>({make_tapered_capsule<double>(V3::Zero(), V3(0.2, 0, 0), 0.05, 0.05),
                                             make_tapered_capsule<double>(V3(0.3, 0, 0), V3(0.4, 0, 0), 0.05, 0.05)});
