@@ -1,7 +1,8 @@
 // Labels arm configurations with cloth trials for the sleeve map (the feasibility dataset):
 //
 //   label_configurations [--profile P.json] [--garment G.json] [--side left|right] [--subtask all|forearm|upper_arm]
-//                        [--samples N] [--seed S] [--threads T] [--shard K --num-shards S] [--max-new M] --out FILE
+//                        [--assistance pull|hold_out] [--samples N] [--seed S] [--threads T]
+//                        [--shard K --num-shards S] [--max-new M] --out FILE
 //   label_configurations [--profile …] [--garment …] [--side …] [--subtask …] [--samples N] [--seed S] [--threads T]
 //                        --near-failures [--stride K] [--radius-deg D] --out FILE
 //   label_configurations --merge SHARD... --out FILE
@@ -12,6 +13,8 @@
 // row of this run is done, so a run, a resumed run and merged shards give the same bytes.
 // --max-new stops after M new rows (to test resuming). Without --profile: the built-in profile;
 // without --garment: the hospital gown's sleeve (a garment file's is named in FILE's header).
+// --assistance hold_out (with --subtask forearm) labels the held sleeve's trials instead of the
+// pull's: the person reaches into a sleeve the robot holds still (dressing/held_sleeve.hpp).
 // N ≤ 1,000,000 (each shard builds the whole sample). A second run on one FILE is refused (a lock
 // on FILE.lock), never interleaved. Exit codes: 0 done, 2 bad arguments or a file that does not match.
 //
@@ -69,6 +72,7 @@ struct Arguments {
   std::string profile, garment;
   toorad::Side side = toorad::Side::Left;
   toorad::SubtaskKind kind = toorad::SubtaskKind::WholeArm;
+  toorad::Assistance assistance = toorad::Assistance::Pull;
   int samples = 2000;
   std::uint64_t seed = 1;
   int threads = 0;
@@ -105,6 +109,11 @@ Arguments parse(int argc, char** argv) {
       const std::optional<toorad::SubtaskKind> kind = toorad::parse_subtask_kind(v);
       if (!kind) throw toorad::InvalidArgument("--subtask '" + v + "': must be all, forearm or upper_arm");
       a.kind = *kind;
+    } else if (arg == "--assistance") {
+      const std::string v = next();
+      const std::optional<toorad::Assistance> assistance = toorad::parse_assistance(v);
+      if (!assistance) throw toorad::InvalidArgument("--assistance '" + v + "': must be pull or hold_out");
+      a.assistance = *assistance;
     } else if (arg == "--samples") {
       a.samples = static_cast<int>(parse_integer(arg, next(), 1, 1000000));
     } else if (arg == "--seed") {
@@ -140,6 +149,10 @@ Arguments parse(int argc, char** argv) {
     }
   }
   if (a.out.empty()) throw toorad::InvalidArgument("--out FILE is required");
+  if (a.assistance == toorad::Assistance::HoldOut && a.kind != toorad::SubtaskKind::Forearm)
+    throw toorad::InvalidArgument(
+        "--assistance hold_out: only with --subtask forearm (the held sleeve dresses the "
+        "forearm)");
   if (merging && a.merge.empty()) throw toorad::InvalidArgument("--merge: no shard files given");
   for (const std::string& flag : seen)  // a flag --merge would ignore is a mistake, not a no-op
     if (merging && flag != "--merge" && flag != "--out") throw toorad::InvalidArgument(flag + ": not with --merge");
@@ -172,10 +185,12 @@ struct Labelling {
       : profile(args.profile.empty() ? toorad::default_profile() : toorad::load_profile(args.profile)),
         garment(args.garment.empty() ? toorad::Garment{} : toorad::load_garment_file(args.garment).garment),
         sample(toorad::profile_sample(profile, args.side, args.samples, args.seed)),
-        labeller(toorad::profile_sleeve_labeller(profile, args.side, args.kind, trial_options(args), garment)),
+        labeller(toorad::profile_sleeve_labeller(profile, args.side, args.kind, trial_options(args), garment,
+                                                 args.assistance)),
         header(toorad::profile_dataset_header(
             profile, args.side, args.kind, args.samples, args.seed,
-            args.near_failures ? toorad::boundary_labelling_sampler(args.near) : "latin_hypercube", garment)) {}
+            args.near_failures ? toorad::boundary_labelling_sampler(args.near) : "latin_hypercube", garment,
+            args.assistance)) {}
   /// Trials near the failures stop once decided (the same labels); a full labelling runs them to
   /// the end, as the files it resumes were written.
   static toorad::SleeveTrialOptions<double> trial_options(const Arguments& args) {
@@ -370,8 +385,8 @@ int label_over_ranks(const Arguments& args, const toorad::MpiSession& mpi) {
 
 constexpr const char* kUsage =
     "usage: label_configurations [--profile P.json] [--garment G.json] [--side left|right]\n"
-    "         [--subtask all|forearm|upper_arm] [--samples N] [--seed S] [--threads T] [--shard K --num-shards S]\n"
-    "         [--max-new M] --out FILE\n"
+    "         [--subtask all|forearm|upper_arm] [--assistance pull|hold_out] [--samples N] [--seed S] [--threads T]\n"
+    "         [--shard K --num-shards S] [--max-new M] --out FILE\n"
     "       label_configurations [--profile …] [--garment …] [--side …] [--subtask …] [--samples N] [--seed S]\n"
     "         [--threads T] --near-failures [--stride K] [--radius-deg D] --out FILE\n"
     "       label_configurations --merge SHARD... --out FILE\n";

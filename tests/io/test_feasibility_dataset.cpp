@@ -112,6 +112,28 @@ TEST_CASE("io: a dataset of another garment names it in its header and the gown'
         std::string::npos);
 }
 
+TEST_CASE("io: a dataset of the held sleeve says so in its header and a pull's does not", "[io]") {
+  FeasibilityDataset pull = small_dataset();
+  pull.header.kind = SubtaskKind::Forearm;
+  CHECK(feasibility_dataset_text(pull).find("assistance") == std::string::npos);  // as every older file
+  FeasibilityDataset held = pull;
+  held.header.assistance = Assistance::HoldOut;
+  const std::string text = feasibility_dataset_text(held);
+  CHECK(text.find(R"("assistance":"hold_out")") != std::string::npos);
+  const FeasibilityDataset back = parse_feasibility_dataset(text);
+  CHECK(back.header == held.header);
+  CHECK_FALSE(back.header == pull.header);  // resuming one with the other's header is refused
+  auto message = [&](const std::string& from, const std::string& to) {
+    std::string t = text;
+    t.replace(t.find(from), from.size(), to);
+    return invalid_argument_message([&] { parse_feasibility_dataset(t, "h.csv"); });
+  };
+  CHECK(message(R"("hold_out")", R"("pull")").find("h.csv:2: assistance: must be hold_out") != std::string::npos);
+  CHECK(message(R"("hold_out")", R"("push")").find("h.csv:2: assistance: must be hold_out") != std::string::npos);
+  CHECK(message(R"("subtask":"forearm")", R"("subtask":"all")")
+            .find("h.csv:2: assistance: hold_out is for the forearm subtask only") != std::string::npos);
+}
+
 TEST_CASE("io: malformed feasibility datasets name the line and the problem", "[io]") {
   const std::string text = feasibility_dataset_text(small_dataset());
   auto message = [](const std::string& t) {

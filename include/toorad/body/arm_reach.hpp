@@ -98,10 +98,10 @@ struct ArmReach {
   /// The target arm's flexion direction: the unit vector, normal to the target upper arm in the
   /// arm's plane, that the forearm turns towards as the elbow flexes (upper_arm_rotation · x).
   Vec<Scalar, 3> flexion = Vec<Scalar, 3>::UnitX();
-  Scalar travel = 0;                                     ///< [m]
-  Scalar duration = 0;                                   ///< [s]
-  Scalar upper_arm_length = 0;                           ///< shoulder → elbow [m]
-  Scalar lower_arm_length = 0;                           ///< elbow → fist centre [m]
+  Scalar travel = 0;            ///< [m]
+  Scalar duration = 0;          ///< [s]
+  Scalar upper_arm_length = 0;  ///< shoulder → elbow [m]
+  Scalar lower_arm_length = 0;  ///< elbow → fist centre [m]
 
   /// The fist centre at time t ∈ [0, duration] (clamped), W [m].
   Vec<Scalar, 3> fist_at(Scalar t) const noexcept {

@@ -25,6 +25,21 @@ constexpr std::optional<SubtaskKind> parse_subtask_kind(std::string_view name) n
   return std::nullopt;
 }
 
+/// How a subtask's sleeve goes on: the robot pulls it along the still arm (TOORAD's way), or the
+/// robot holds it still and the person puts the arm through it (dressing/held_sleeve.hpp; the
+/// forearm only).
+enum class Assistance { Pull, HoldOut };
+
+/// "pull" or "hold_out" (the files' spelling).
+constexpr const char* to_string(Assistance a) noexcept { return a == Assistance::Pull ? "pull" : "hold_out"; }
+
+/// The assistance named "pull" or "hold_out"; nullopt for any other text.
+constexpr std::optional<Assistance> parse_assistance(std::string_view name) noexcept {
+  for (Assistance a : {Assistance::Pull, Assistance::HoldOut})
+    if (name == to_string(a)) return a;
+  return std::nullopt;
+}
+
 /// One dressing subtask: a side and a part ("left_all", "right_forearm", "left_upper_arm").
 struct Subtask {
   Side side = Side::Left;

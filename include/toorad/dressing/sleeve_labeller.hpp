@@ -12,6 +12,10 @@
 /// starts at the forearm end, where the sleeve hangs from the tool around the elbow as a dressed
 /// forearm leaves it (an approximation: the trial starts with the settled, hanging sleeve, not one
 /// pulled along the forearm).
+///
+/// With Assistance::HoldOut (the forearm only) a configuration is the target of the person's reach
+/// into the held sleeve (dressing/held_sleeve.hpp): after the target's own checks, the reach is
+/// checked along its way (its failures get the same labels), and the trial is the held one.
 
 #include <cstdint>
 #include <optional>
@@ -29,6 +33,7 @@
 #include "toorad/cloth/xpbd_cloth.hpp"
 #include "toorad/core/parallel.hpp"
 #include "toorad/dressing/arm_feasibility.hpp"
+#include "toorad/dressing/held_sleeve.hpp"
 #include "toorad/dressing/trajectory_policy.hpp"
 
 namespace toorad {
@@ -100,12 +105,15 @@ template <class Scalar>
 class SleeveLabeller {
  public:
   /// @throws InvalidArgument for invalid settings (the sleeve, cloth, range of motion, trial
-  ///         options, policy) naming the field.
+  ///         options, policy, hold-out options) naming the field, or HoldOut for another subtask
+  ///         than the forearm.
   SleeveLabeller(const HumanModel<Scalar>& human, const RangeOfMotion<Scalar>& rom,
                  std::optional<Wheelchair<Scalar>> wheelchair, Side side, SubtaskKind kind,
                  const SleeveOptions<Scalar>& sleeve = SleeveOptions<Scalar>{},
                  const SleeveTrialOptions<Scalar>& trial = SleeveTrialOptions<Scalar>{},
-                 const ArmFeasibilityOptions<Scalar>& checks = ArmFeasibilityOptions<Scalar>{})
+                 const ArmFeasibilityOptions<Scalar>& checks = ArmFeasibilityOptions<Scalar>{},
+                 Assistance assistance = Assistance::Pull,
+                 const HoldOutOptions<Scalar>& hold_out = HoldOutOptions<Scalar>{})
       : human_(human),
         rom_(rom),
         wheelchair_(std::move(wheelchair)),
@@ -114,26 +122,38 @@ class SleeveLabeller {
         sleeve_(make_sleeve(sleeve)),
         cloth_(sleeve_.mesh, sleeve.cloth),
         trial_(trial),
-        checks_(checks) {
+        checks_(checks),
+        assistance_(assistance),
+        hold_out_(hold_out) {
     checks_.tool_clearance = trial.tool_clearance;
     validate_arm_feasibility(context(), checks_);
+    validate_hold_out_options(hold_out);
+    TOORAD_CHECK(assistance == Assistance::Pull || kind == SubtaskKind::Forearm,
+                 "SleeveLabeller: hold_out is for the forearm subtask, not ", to_string(kind));
   }
 
   /// The cloth model (build each thread's ClothData from it).
   const ClothModel<Scalar>& cloth_model() const noexcept { return cloth_; }
   Side side() const noexcept { return side_; }
   SubtaskKind kind() const noexcept { return kind_; }
+  Assistance assistance() const noexcept { return assistance_; }
 
   /// The label of the geometric check that rules configuration a out without a trial, or nothing
   /// when a passes every check (it needs a cloth trial). label() gives the same label to such an a.
   /// @throws InvalidArgument for a non-finite a.
-  /// Allocation: none. Complexity: the person's checks (~1 µs).
+  /// Allocation: none. Complexity: the person's checks (~1 µs; HoldOut: along the reach too, ~25 µs).
   std::optional<ConfigurationLabel> check(const ArmAngles<Scalar>& a) const {
     TOORAD_CHECK(a.allFinite(), "SleeveLabeller.check: a = (", a[0], ", ", a[1], ", ", a[2], ", ", a[3],
                  "): must be finite");
-    const ArmFeasibility<Scalar> f = check_arm_configuration(context(), side_, kind_, a, checks_);
-    if (f.feasible) return std::nullopt;
-    return check_label(f.failed);
+    ArmPose<Scalar> pose;
+    const ArmFeasibility<Scalar> f = check_arm_configuration(context(), side_, kind_, a, checks_, &pose);
+    if (!f.feasible) return check_label(f.failed);
+    if (assistance_ == Assistance::Pull) return std::nullopt;
+    const Iso3<Scalar> X_WT = held_sleeve_pose(pose, checks_.policy, hold_out_);
+    const HeldReachCheck<Scalar> r =
+        check_held_reach(context(), held_sleeve_reach(human_, side_, a, X_WT, hold_out_), X_WT, hold_out_, checks_);
+    if (!r.feasible) return check_label(r.failed);
+    return std::nullopt;
   }
 
   /// Labels configuration a (see the file comment), using `data` (built from cloth_model()).
@@ -152,8 +172,19 @@ class SleeveLabeller {
       out.label = check_label(f.failed);
       return out;
     }
-    const SleeveTrialResult<Scalar> r =
-        run_sleeve_trial(cloth_, data, sleeve_, subtask_sleeve_arm(pose, kind_), path.to_vector(), trial_);
+    SleeveTrialResult<Scalar> r;
+    if (assistance_ == Assistance::HoldOut) {
+      const Iso3<Scalar> X_WT = held_sleeve_pose(pose, checks_.policy, hold_out_);
+      const ArmReach<Scalar> reach = held_sleeve_reach(human_, side_, a, X_WT, hold_out_);
+      const HeldReachCheck<Scalar> along = check_held_reach(context(), reach, X_WT, hold_out_, checks_);
+      if (!along.feasible) {
+        out.label = check_label(along.failed);
+        return out;
+      }
+      r = run_held_reach_trial(cloth_, data, sleeve_, human_, reach, X_WT, trial_);
+    } else {
+      r = run_sleeve_trial(cloth_, data, sleeve_, subtask_sleeve_arm(pose, kind_), path.to_vector(), trial_);
+    }
     out.label = static_cast<ConfigurationLabel>(r.outcome());
     out.peak_force = r.verdict.peak_tool_force;
     out.force_cost = r.verdict.force_cost;
@@ -184,6 +215,8 @@ class SleeveLabeller {
   ClothModel<Scalar> cloth_;
   SleeveTrialOptions<Scalar> trial_;
   ArmFeasibilityOptions<Scalar> checks_;
+  Assistance assistance_;
+  HoldOutOptions<Scalar> hold_out_;
 };
 
 }  // namespace toorad

@@ -15,7 +15,8 @@
 /// key; unknown and repeated keys are refused), so a profile's name may hold any character.
 /// Maps of another garment than the hospital gown (io/garment_json.hpp) add its name and
 /// garment_sleeve_hash: `"garment": "jacket", "sleeve_hash": "…"`; a header without them is the
-/// gown's (as every file labelled before garments were data is).
+/// gown's (as every file labelled before garments were data is). Maps of the held sleeve
+/// (dressing/held_sleeve.hpp) add `"assistance": "hold_out"`; without it the trials pulled.
 /// Format 1 files — the same but for a `format=1 profile=… model_hash=… …` key=value header line,
 /// whose values cannot hold spaces — are still read (labelled data is hours of cloth trials); the
 /// writer writes format 2, and resuming or merging treats the two headers as equal when their
@@ -65,12 +66,14 @@ struct FeasibilityDatasetHeader {
   std::string toorad;                                     ///< version that wrote it
   std::string garment = Garment{}.name;                   ///< the garment whose sleeve was trialled
   std::string sleeve_hash = hospital_gown_sleeve_hash();  ///< garment_sleeve_hash() of it
+  /// How the trials put the sleeve on (written only for HoldOut: `"assistance": "hold_out"`).
+  Assistance assistance = Assistance::Pull;
   /// Whether the garment is the hospital gown (a header that does not name its garment).
   bool default_garment() const { return garment == Garment{}.name && sleeve_hash == hospital_gown_sleeve_hash(); }
   bool operator==(const FeasibilityDatasetHeader& o) const {
     return profile == o.profile && model_hash == o.model_hash && side == o.side && kind == o.kind &&
            samples == o.samples && seed == o.seed && sampler == o.sampler && toorad == o.toorad &&
-           garment == o.garment && sleeve_hash == o.sleeve_hash;
+           garment == o.garment && sleeve_hash == o.sleeve_hash && assistance == o.assistance;
   }
   bool operator!=(const FeasibilityDatasetHeader& o) const { return !(*this == o); }
 };
@@ -97,6 +100,7 @@ inline std::string feasibility_dataset_header_line(const FeasibilityDatasetHeade
     j["garment"] = h.garment;
     j["sleeve_hash"] = h.sleeve_hash;
   }
+  if (h.assistance != Assistance::Pull) j["assistance"] = to_string(h.assistance);
   return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
@@ -181,7 +185,7 @@ inline FeasibilityDatasetHeader parse_feasibility_header_json(const std::string&
   const nlohmann::json json = parse_json_text(text, document, 1 << 16);
   const JsonReader root(json, document);
   root.expect_object({"toorad_feasibility", "profile", "model_hash", "side", "subtask", "samples", "seed", "sampler",
-                      "toorad", "garment", "sleeve_hash"});
+                      "toorad", "garment", "sleeve_hash", "assistance"});
   if (root.at("toorad_feasibility").number() != 2) root.at("toorad_feasibility").fail("only format 2 is JSON");
   FeasibilityDatasetHeader h;
   h.format = 2;
@@ -202,6 +206,13 @@ inline FeasibilityDatasetHeader parse_feasibility_header_json(const std::string&
   if (root.has("garment") || root.has("sleeve_hash")) {
     h.garment = root.at("garment").string(200);
     h.sleeve_hash = root.at("sleeve_hash").string(64);
+  }
+  if (root.has("assistance")) {
+    const JsonReader assistance = root.at("assistance");
+    const std::optional<Assistance> parsed = parse_assistance(assistance.string());
+    if (!parsed || *parsed == Assistance::Pull) assistance.fail("must be hold_out (a pull's header does not name it)");
+    if (h.kind != SubtaskKind::Forearm) assistance.fail("hold_out is for the forearm subtask only");
+    h.assistance = *parsed;
   }
   return h;
 }

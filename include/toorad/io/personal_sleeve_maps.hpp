@@ -40,15 +40,17 @@ struct PersonalMapOptions {
 };
 
 /// The labeller of `profile`'s `side` for `kind` (its body, range of motion and wheelchair), with
-/// `garment`'s sleeve and checks (garment_checks) and `trial`.
+/// `garment`'s sleeve and checks (garment_checks), `trial` and `assistance` (the hold-out
+/// options' defaults).
 /// @throws InvalidArgument from SleeveLabeller.
 inline SleeveLabeller<double> profile_sleeve_labeller(const Profile& profile, Side side, SubtaskKind kind,
                                                       const SleeveTrialOptions<double>& trial = {},
-                                                      const Garment& garment = {}) {
+                                                      const Garment& garment = {},
+                                                      Assistance assistance = Assistance::Pull) {
   std::optional<Wheelchair<double>> chair;
   if (profile.wheelchair) chair.emplace(*profile.wheelchair);
   return SleeveLabeller<double>(HumanModel<double>(profile.body), profile.rom(side), std::move(chair), side, kind,
-                                garment.sleeve, trial, garment_checks(garment));
+                                garment.sleeve, trial, garment_checks(garment), assistance);
 }
 
 /// The Latin-hypercube sample over `side`'s range-of-motion box that a dataset's indices refer to.
@@ -58,11 +60,12 @@ inline Eigen::Matrix<double, 4, Eigen::Dynamic> profile_sample(const Profile& pr
 }
 
 /// The header of `profile`'s dataset of `kind` on `side` for `samples` samples of `seed`, written
-/// with `sampler`, of `garment`'s sleeve.
+/// with `sampler`, of `garment`'s sleeve put on with `assistance`.
 inline FeasibilityDatasetHeader profile_dataset_header(const Profile& profile, Side side, SubtaskKind kind, int samples,
                                                        std::uint64_t seed,
                                                        const std::string& sampler = "latin_hypercube",
-                                                       const Garment& garment = {}) {
+                                                       const Garment& garment = {},
+                                                       Assistance assistance = Assistance::Pull) {
   FeasibilityDatasetHeader h;
   h.profile = profile.name;
   h.model_hash = model_hash(profile);
@@ -74,6 +77,7 @@ inline FeasibilityDatasetHeader profile_dataset_header(const Profile& profile, S
   h.toorad = kVersion;
   h.garment = garment.name;
   h.sleeve_hash = garment_sleeve_hash(garment);
+  h.assistance = assistance;
   return h;
 }
 
