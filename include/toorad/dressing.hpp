@@ -12,6 +12,7 @@
 #include "toorad/dressing/dressing_scene.hpp"
 #include "toorad/dressing/executable_plan.hpp"
 #include "toorad/dressing/garment.hpp"
+#include "toorad/dressing/held_reach.hpp"
 #include "toorad/dressing/held_sleeve.hpp"
 #include "toorad/dressing/objective.hpp"
 #include "toorad/dressing/plan.hpp"

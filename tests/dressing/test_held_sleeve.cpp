@@ -141,6 +141,39 @@ TEST_CASE("dressing: a reach is checked all along its way", "[dressing][held]") 
         }).find("HoldOutOptions.samples = 1") != std::string::npos);
 }
 
+TEST_CASE("dressing: a held sleeve's configuration is checked with its reach and costs its effort",
+          "[dressing][held]") {
+  const held_sleeve_test::HeldScene scene;
+  ArmFeasibilityContext<double> ctx = scene.context();
+  const ArmFeasibilityOptions<double> options;
+  ArmPose<double> pose;
+  SubtaskPath<double> path;
+  const ArmFeasibility<double> pulled =
+      check_arm_configuration(ctx, Side::Left, SubtaskKind::Forearm, kSwingsBack, options, &pose, &path);
+  CHECK(pulled.feasible);  // a pull of that forearm is fine
+  CHECK(path.count == 2);
+  ctx.assistance = Assistance::HoldOut;
+  const ArmFeasibility<double> held_back =
+      check_arm_configuration(ctx, Side::Left, SubtaskKind::Forearm, kSwingsBack, options, &pose, &path);
+  CHECK(held_back.failed == ArmCheck::RangeOfMotion);  // the reach into a held one is not
+  const ArmFeasibility<double> held =
+      check_arm_configuration(ctx, Side::Left, SubtaskKind::Forearm, kReachable, options, &pose, &path);
+  REQUIRE(held.feasible);
+  REQUIRE(path.count == 1);  // the held pose alone
+  CHECK((path.waypoints[0].matrix() - held_sleeve_pose(pose, options.policy, options.hold_out).matrix()).norm() == 0);
+  const Iso3<double> X_WT = path.waypoints[0];
+  const HeldReachCheck<double> reach = check_held_reach(
+      ctx, held_sleeve_reach(scene.human, Side::Left, kReachable, X_WT, options.hold_out), X_WT, options.hold_out);
+  CHECK(held.torque_cost == reach.effort);
+  CHECK(held.torque_cost < torque_cost(scene.human, pose));
+  // The stretch is measured at the held pose: an anchor far from it is refused.
+  ctx.stretch_anchor = X_WT.translation() + Vec<double, 3>(0, 0.6, 0);
+  CHECK(check_arm_configuration(ctx, Side::Left, SubtaskKind::Forearm, kReachable, options).failed ==
+        ArmCheck::Stretch);
+  ctx.stretch_anchor = X_WT.translation() + Vec<double, 3>(0, 0.3, 0);
+  CHECK(check_arm_configuration(ctx, Side::Left, SubtaskKind::Forearm, kReachable, options).stretch_excess == 0);
+}
+
 TEST_CASE("dressing: the held sleeve goes on a bent arm reaching in and catches on a straight one",
           "[dressing][held]") {
   const held_sleeve_test::HeldScene scene;

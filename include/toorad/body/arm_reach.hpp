@@ -110,18 +110,11 @@ struct ArmReach {
   }
 };
 
-/// The reach of the arm of `side` of `model` into configuration `target`: the fist travels
-/// `travel` [m] along the target forearm's direction, in `duration` [s].
-/// @throws InvalidArgument unless target is finite, travel ≥ 0 and duration > 0, both finite.
-/// Allocation: none. Complexity: O(1).
+namespace detail {
+/// make_arm_reach without its checks (valid inputs).
 template <class Scalar>
-ArmReach<Scalar> make_arm_reach(const HumanModel<Scalar>& model, Side side, const ArmAngles<Scalar>& target,
-                                Scalar travel, Scalar duration) {
-  TOORAD_CHECK(target.allFinite(), "make_arm_reach: target (", target[0], ", ", target[1], ", ", target[2], ", ",
-               target[3], "): must be finite");
-  TOORAD_CHECK(std::isfinite(travel) && travel >= 0, "make_arm_reach: travel = ", travel, ": must be finite and >= 0");
-  TOORAD_CHECK(std::isfinite(duration) && duration > 0, "make_arm_reach: duration = ", duration,
-               ": must be finite and > 0");
+ArmReach<Scalar> arm_reach(const HumanModel<Scalar>& model, Side side, const ArmAngles<Scalar>& target, Scalar travel,
+                           Scalar duration) noexcept {
   ArmPose<Scalar> pose;
   arm_forward_kinematics(model, pose, side, target, ArmPoseContent::Collision);
   ArmReach<Scalar> r;
@@ -138,7 +131,22 @@ ArmReach<Scalar> make_arm_reach(const HumanModel<Scalar>& model, Side side, cons
   r.lower_arm_length = (pose.fist - pose.elbow).norm();
   return r;
 }
+}  // namespace detail
 
+/// The reach of the arm of `side` of `model` into configuration `target`: the fist travels
+/// `travel` [m] along the target forearm's direction, in `duration` [s].
+/// @throws InvalidArgument unless target is finite, travel ≥ 0 and duration > 0, both finite.
+/// Allocation: none. Complexity: O(1).
+template <class Scalar>
+ArmReach<Scalar> make_arm_reach(const HumanModel<Scalar>& model, Side side, const ArmAngles<Scalar>& target,
+                                Scalar travel, Scalar duration) {
+  TOORAD_CHECK(target.allFinite(), "make_arm_reach: target (", target[0], ", ", target[1], ", ", target[2], ", ",
+               target[3], "): must be finite");
+  TOORAD_CHECK(std::isfinite(travel) && travel >= 0, "make_arm_reach: travel = ", travel, ": must be finite and >= 0");
+  TOORAD_CHECK(std::isfinite(duration) && duration > 0, "make_arm_reach: duration = ", duration,
+               ": must be finite and > 0");
+  return detail::arm_reach(model, side, target, travel, duration);
+}
 /// The arm of `reach` at time t [s] (clamped to [0, duration]): its pose (ArmPoseContent::Full)
 /// and angles. False — pose and angles unset — when the fist is out of the arm's reach there
 /// (farther from the shoulder than the arm is long, or nearer than the folded arm allows) or the

@@ -105,15 +105,14 @@ template <class Scalar>
 class SleeveLabeller {
  public:
   /// @throws InvalidArgument for invalid settings (the sleeve, cloth, range of motion, trial
-  ///         options, policy, hold-out options) naming the field, or HoldOut for another subtask
+  ///         options, policy, checks.hold_out) naming the field, or HoldOut for another subtask
   ///         than the forearm.
   SleeveLabeller(const HumanModel<Scalar>& human, const RangeOfMotion<Scalar>& rom,
                  std::optional<Wheelchair<Scalar>> wheelchair, Side side, SubtaskKind kind,
                  const SleeveOptions<Scalar>& sleeve = SleeveOptions<Scalar>{},
                  const SleeveTrialOptions<Scalar>& trial = SleeveTrialOptions<Scalar>{},
                  const ArmFeasibilityOptions<Scalar>& checks = ArmFeasibilityOptions<Scalar>{},
-                 Assistance assistance = Assistance::Pull,
-                 const HoldOutOptions<Scalar>& hold_out = HoldOutOptions<Scalar>{})
+                 Assistance assistance = Assistance::Pull)
       : human_(human),
         rom_(rom),
         wheelchair_(std::move(wheelchair)),
@@ -123,11 +122,9 @@ class SleeveLabeller {
         cloth_(sleeve_.mesh, sleeve.cloth),
         trial_(trial),
         checks_(checks),
-        assistance_(assistance),
-        hold_out_(hold_out) {
+        assistance_(assistance) {
     checks_.tool_clearance = trial.tool_clearance;
     validate_arm_feasibility(context(), checks_);
-    validate_hold_out_options(hold_out);
     TOORAD_CHECK(assistance == Assistance::Pull || kind == SubtaskKind::Forearm,
                  "SleeveLabeller: hold_out is for the forearm subtask, not ", to_string(kind));
   }
@@ -145,15 +142,9 @@ class SleeveLabeller {
   std::optional<ConfigurationLabel> check(const ArmAngles<Scalar>& a) const {
     TOORAD_CHECK(a.allFinite(), "SleeveLabeller.check: a = (", a[0], ", ", a[1], ", ", a[2], ", ", a[3],
                  "): must be finite");
-    ArmPose<Scalar> pose;
-    const ArmFeasibility<Scalar> f = check_arm_configuration(context(), side_, kind_, a, checks_, &pose);
-    if (!f.feasible) return check_label(f.failed);
-    if (assistance_ == Assistance::Pull) return std::nullopt;
-    const Iso3<Scalar> X_WT = held_sleeve_pose(pose, checks_.policy, hold_out_);
-    const HeldReachCheck<Scalar> r =
-        check_held_reach(context(), held_sleeve_reach(human_, side_, a, X_WT, hold_out_), X_WT, hold_out_, checks_);
-    if (!r.feasible) return check_label(r.failed);
-    return std::nullopt;
+    const ArmFeasibility<Scalar> f = check_arm_configuration(context(), side_, kind_, a, checks_);
+    if (f.feasible) return std::nullopt;
+    return check_label(f.failed);
   }
 
   /// Labels configuration a (see the file comment), using `data` (built from cloth_model()).
@@ -173,15 +164,10 @@ class SleeveLabeller {
       return out;
     }
     SleeveTrialResult<Scalar> r;
-    if (assistance_ == Assistance::HoldOut) {
-      const Iso3<Scalar> X_WT = held_sleeve_pose(pose, checks_.policy, hold_out_);
-      const ArmReach<Scalar> reach = held_sleeve_reach(human_, side_, a, X_WT, hold_out_);
-      const HeldReachCheck<Scalar> along = check_held_reach(context(), reach, X_WT, hold_out_, checks_);
-      if (!along.feasible) {
-        out.label = check_label(along.failed);
-        return out;
-      }
-      r = run_held_reach_trial(cloth_, data, sleeve_, human_, reach, X_WT, trial_);
+    if (assistance_ == Assistance::HoldOut) {  // the path is the held pose; the reach passed its checks
+      const Iso3<Scalar>& X_WT = path.waypoints[0];
+      r = run_held_reach_trial(cloth_, data, sleeve_, human_,
+                               held_sleeve_reach(human_, side_, a, X_WT, checks_.hold_out), X_WT, trial_);
     } else {
       r = run_sleeve_trial(cloth_, data, sleeve_, subtask_sleeve_arm(pose, kind_), path.to_vector(), trial_);
     }
@@ -203,6 +189,7 @@ class SleeveLabeller {
     ctx.human = &human_;
     ctx.rom = &rom_;
     ctx.wheelchair = wheelchair_ ? &*wheelchair_ : nullptr;
+    ctx.assistance = assistance_;
     return ctx;
   }
 
@@ -216,7 +203,6 @@ class SleeveLabeller {
   SleeveTrialOptions<Scalar> trial_;
   ArmFeasibilityOptions<Scalar> checks_;
   Assistance assistance_;
-  HoldOutOptions<Scalar> hold_out_;
 };
 
 }  // namespace toorad
