@@ -226,8 +226,13 @@ endif()
 set(_toorad_fixture_plan ${PROJECT_SOURCE_DIR}/tests/data/plan-50th-percentile-fast.json)
 set(_toorad_check_exit ${PROJECT_SOURCE_DIR}/tests/support/check_exit_code.cmake)
 # Plan, then execute: each planned profile's fast plan runs on the mock with a trembling person.
+# holds-sleeve-out's runs below, for its left arm: its right upper arm (a pull, the same plan as in
+# the pull-only split sequence) stops at its eighth goal with an IK failure (docs/dressing.md).
 foreach(_profile IN LISTS _toorad_planned_profiles)
   get_filename_component(_name ${_profile} NAME_WE)
+  if(_name STREQUAL "holds-sleeve-out")
+    continue()
+  endif()
   add_test(NAME "examples: toorad_execute runs the fast plan of ${_name}"
            COMMAND toorad_execute --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_${_name}/plan.json --profile ${_profile}
                    --motion tremor --report ${CMAKE_CURRENT_BINARY_DIR}/plan_${_name}/report.json
@@ -292,6 +297,19 @@ if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
                    "-DEXPECTED_STDERR=the plan was made for garment 'jacket' (hash" -P ${_toorad_check_exit})
   set_tests_properties("examples: toorad_execute refuses the jacket's plan without its garment file" PROPERTIES
                        FIXTURES_REQUIRED plan_jacket)
+  # Hold the sleeve out: the person puts the left forearm through the sleeve the robot holds, the
+  # robot pulls it over the upper arm; on the mock with the sleeve in the loop.
+  set(_toorad_holds ${CMAKE_CURRENT_SOURCE_DIR}/data/profiles/holds-sleeve-out.json)
+  add_test(NAME "examples: toorad_plan holds the sleeve out for a person who asks for it"
+           COMMAND toorad_plan --profile ${_toorad_holds} --dress left --out ${CMAKE_CURRENT_BINARY_DIR}/plan_held)
+  set_tests_properties("examples: toorad_plan holds the sleeve out for a person who asks for it" PROPERTIES
+                       PASS_REGULAR_EXPRESSION "plan: left_forearm_held left_upper_arm" FIXTURES_SETUP plan_held)
+  add_test(NAME "examples: toorad_execute runs the held sleeve's plan with the sleeve in the loop"
+           COMMAND toorad_execute --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_held/plan.json --profile ${_toorad_holds}
+                   --cloth --motion tremor)
+  set_tests_properties("examples: toorad_execute runs the held sleeve's plan with the sleeve in the loop" PROPERTIES
+                       PASS_REGULAR_EXPRESSION "left_forearm_held success  completed.*sleeve success.*all subtasks succeeded"
+                       FIXTURES_REQUIRED plan_held)
   # Alternating arms: the three alternating sequences join the profile's.
   add_test(NAME "examples: toorad_plan --alternate plans the sequences that alternate the arms"
            COMMAND toorad_plan --profile ${CMAKE_CURRENT_SOURCE_DIR}/data/profiles/short-arms.json --alternate

@@ -14,7 +14,10 @@
 // --no-maps or --personalize says otherwise (maps of another garment are refused). --dress names
 // the one arm the robot dresses (the other's sleeve is on already): the profile's sequences keep
 // that arm's subtasks. --alternate adds the sequences that alternate the arms (left forearm, right
-// forearm, then the upper arms; docs/dressing.md, "Alternating arms") to the profile's.
+// forearm, then the upper arms; docs/dressing.md, "Alternating arms") to the profile's. A profile
+// whose `assistance` is hold_out or either also gets the sequences in which the person puts a
+// forearm through a sleeve the robot holds out (docs/dressing.md, "Hold the sleeve out"); the
+// held sleeve's map is then loaded (or labelled) with the others.
 // --personalize first labels the profile's own three sleeve maps with cloth trials near the
 // failures into DIR/maps/ (a file already there for the same profile, sample and garment is
 // reused; docs/dressing.md, "Sleeve maps in minutes") and plans with them. Prints a short
@@ -180,11 +183,12 @@ void dress_one_arm(const std::string& dress, toorad::PlannerProblem& problem) {
 }
 
 /// --alternate: the sequences that alternate the arms, after the profile's (those it lists already
-/// stay where they are).
-void add_alternating_sequences(toorad::PlannerProblem& problem) {
+/// stay where they are), for the profile's assistance (held forearms too, when it holds out).
+void add_alternating_sequences(toorad::PlannerProblem& problem, toorad::AssistanceChoice assistance) {
   if (problem.dress.size() != 2)
     throw toorad::InvalidArgument("--alternate: alternates two arms, and the robot dresses one here");
-  for (const std::vector<toorad::Subtask>& sequence : toorad::alternating_subtask_sequences(problem.dress))
+  for (const std::vector<toorad::Subtask>& sequence :
+       toorad::assisted_sequences(toorad::alternating_subtask_sequences(problem.dress), assistance))
     if (std::find(problem.sequences.begin(), problem.sequences.end(), sequence) == problem.sequences.end())
       problem.sequences.push_back(sequence);
 }
@@ -260,7 +264,7 @@ int run(int argc, char** argv, const Ranks& ranks) {
     robot = load_robot(args.robot, problem);
     plan_garment = load_garment(args, problem, garment);
     dress_one_arm(args.dress, problem);
-    if (args.alternate) add_alternating_sequences(problem);
+    if (args.alternate) add_alternating_sequences(problem, profile.assistance);
     if (args.use_maps && !args.personalize) {
       const toorad::SleeveMapsResult loaded = toorad::load_sleeve_maps(args.maps, profile, garment);
       if (ranks.root)
@@ -328,7 +332,8 @@ int run(int argc, char** argv, const Ranks& ranks) {
   if (!ranks.root) return plan.feasible() ? 0 : 3;
 
   try {
-    const toorad::PlanFileInfo info{profile.name, toorad::profile_hash(profile), robot, plan_garment, problem.dress};
+    const toorad::PlanFileInfo info{
+        profile.name, toorad::profile_hash(profile), robot, plan_garment, problem.dress, profile.assistance};
     write_file(args.out + "/plan.json", toorad::write_plan(plan, info).dump(2) + "\n");
     if (plan.feasible()) {
       toorad::SvgOptions svg;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "toorad/body/measurements.hpp"
@@ -18,6 +19,23 @@
 
 namespace toorad {
 
+/// Which ways of putting a sleeve on suit the person (TOORAD §6.2): the robot pulls it (the
+/// default), the person puts each forearm through a sleeve the robot holds out (the robot pulls the
+/// rest: dressing/held_sleeve.hpp), or either, whichever plans better.
+enum class AssistanceChoice { Pull, HoldOut, Either };
+
+/// "pull", "hold_out" or "either" (the profile's spelling).
+constexpr const char* to_string(AssistanceChoice c) noexcept {
+  return c == AssistanceChoice::Pull ? "pull" : c == AssistanceChoice::HoldOut ? "hold_out" : "either";
+}
+
+/// The choice named "pull", "hold_out" or "either"; nullopt for any other text.
+constexpr std::optional<AssistanceChoice> parse_assistance_choice(std::string_view name) noexcept {
+  for (AssistanceChoice c : {AssistanceChoice::Pull, AssistanceChoice::HoldOut, AssistanceChoice::Either})
+    if (name == to_string(c)) return c;
+  return std::nullopt;
+}
+
 /// A person's profile (validated when read from a file: io/profile_json.hpp).
 struct Profile {
   std::string name;
@@ -27,6 +45,7 @@ struct Profile {
   std::vector<Side> dress = {Side::Left, Side::Right};  ///< arms the robot dresses, in order
   std::vector<std::vector<Subtask>> subtask_sequences;  ///< candidates for the planner's top level
   std::optional<WheelchairDimensions<double>> wheelchair = WheelchairDimensions<double>{};
+  AssistanceChoice assistance = AssistanceChoice::Pull;  ///< which sequences the planner gets (assisted_sequences)
 
   const RangeOfMotion<double>& rom(Side side) const noexcept { return side == Side::Left ? left_rom : right_rom; }
 };
@@ -53,6 +72,38 @@ inline std::vector<std::vector<Subtask>> alternating_subtask_sequences(const std
   const Subtask bf{dress[1], SubtaskKind::Forearm}, bu{dress[1], SubtaskKind::UpperArm};
   const Subtask ball{dress[1], SubtaskKind::WholeArm};
   return {{af, bf, au, bu}, {af, bf, bu, au}, {af, ball, au}};
+}
+
+/// The candidate sequences for `choice` from `sequences` (the profile's, as listed):
+///  - Pull: `sequences` as they are;
+///  - HoldOut: each sequence that has a pulled forearm subtask with every forearm held
+///    (left_forearm → left_forearm_held); sequences without one are left out, since the person
+///    asked to put the forearms through a held sleeve;
+///  - Either: `sequences`, then for each sequence with pulled forearm subtasks every way of holding
+///    one or more of them (1 or 3 more per sequence for one or two forearms).
+/// A sequence already listed is not added again; the order is that of `sequences`.
+inline std::vector<std::vector<Subtask>> assisted_sequences(const std::vector<std::vector<Subtask>>& sequences,
+                                                            AssistanceChoice choice) {
+  if (choice == AssistanceChoice::Pull) return sequences;
+  std::vector<std::vector<Subtask>> out;
+  auto add = [&](const std::vector<Subtask>& s) {
+    if (std::find(out.begin(), out.end(), s) == out.end()) out.push_back(s);
+  };
+  if (choice == AssistanceChoice::Either)
+    for (const std::vector<Subtask>& s : sequences) add(s);
+  for (const std::vector<Subtask>& s : sequences) {
+    std::vector<std::size_t> forearms;
+    for (std::size_t k = 0; k < s.size(); ++k)
+      if (s[k].kind == SubtaskKind::Forearm && s[k].assistance == Assistance::Pull) forearms.push_back(k);
+    const unsigned all = (1u << forearms.size()) - 1;
+    for (unsigned held = choice == AssistanceChoice::HoldOut ? all : 1u; held <= all && !forearms.empty(); ++held) {
+      std::vector<Subtask> variant = s;
+      for (std::size_t f = 0; f < forearms.size(); ++f)
+        if (held & (1u << f)) variant[forearms[f]].assistance = Assistance::HoldOut;
+      add(variant);
+    }
+  }
+  return out;
 }
 
 /// Why `sequence` is not a valid subtask sequence for the arms in `dress`, or "" if it is: it must

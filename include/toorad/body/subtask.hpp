@@ -40,25 +40,42 @@ constexpr std::optional<Assistance> parse_assistance(std::string_view name) noex
   return std::nullopt;
 }
 
-/// One dressing subtask: a side and a part ("left_all", "right_forearm", "left_upper_arm").
+/// One dressing subtask: a side, a part and how its sleeve goes on ("left_all", "right_forearm",
+/// "left_upper_arm", "left_forearm_held" — the forearm through a sleeve the robot holds).
 struct Subtask {
   Side side = Side::Left;
   SubtaskKind kind = SubtaskKind::WholeArm;
-  bool operator==(const Subtask& o) const noexcept { return side == o.side && kind == o.kind; }
+  Assistance assistance = Assistance::Pull;  ///< HoldOut only with the forearm
+  bool operator==(const Subtask& o) const noexcept {
+    return side == o.side && kind == o.kind && assistance == o.assistance;
+  }
   bool operator!=(const Subtask& o) const noexcept { return !(*this == o); }
 };
 
-/// "left_all", "right_forearm", … (the profile's spelling).
-inline std::string to_string(const Subtask& s) { return std::string(to_string(s.side)) + "_" + to_string(s.kind); }
+/// The suffix of a held subtask's name.
+inline constexpr std::string_view kHeldSuffix = "_held";
 
-/// The subtask named "<left|right>_<all|forearm|upper_arm>"; nullopt for any other text.
+/// "left_all", "right_forearm", "left_forearm_held", … (the profile's spelling).
+inline std::string to_string(const Subtask& s) {
+  return std::string(to_string(s.side)) + "_" + to_string(s.kind) +
+         (s.assistance == Assistance::HoldOut ? std::string(kHeldSuffix) : std::string());
+}
+
+/// The subtask named "<left|right>_<all|forearm|upper_arm>" or "<left|right>_forearm_held";
+/// nullopt for any other text.
 constexpr std::optional<Subtask> parse_subtask(std::string_view name) noexcept {
+  Assistance assistance = Assistance::Pull;
+  if (name.size() > kHeldSuffix.size() && name.substr(name.size() - kHeldSuffix.size()) == kHeldSuffix) {
+    assistance = Assistance::HoldOut;
+    name = name.substr(0, name.size() - kHeldSuffix.size());
+  }
   const std::size_t underscore = name.find('_');
   if (underscore == std::string_view::npos) return std::nullopt;
   const std::optional<Side> side = parse_side(name.substr(0, underscore));
   const std::optional<SubtaskKind> kind = parse_subtask_kind(name.substr(underscore + 1));
   if (!side || !kind) return std::nullopt;
-  return Subtask{*side, *kind};
+  if (assistance == Assistance::HoldOut && *kind != SubtaskKind::Forearm) return std::nullopt;
+  return Subtask{*side, *kind, assistance};
 }
 
 }  // namespace toorad

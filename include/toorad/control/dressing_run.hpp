@@ -97,7 +97,8 @@ struct SubtaskResult {
 inline SubtaskResult run_subtask(HardwareComponent& hardware, DressingExecutor& executor, const RunOptions& options,
                                  std::vector<TickRecord>* trace = nullptr, const GroundTruthSource* truth = nullptr) {
   validate_run_options(options);
-  TOORAD_CHECK(executor.phase() == ExecutorPhase::WaitingForTrigger, "run_subtask: start() the executor first");
+  TOORAD_CHECK(executor.phase() == ExecutorPhase::WaitingForTrigger || executor.phase() == ExecutorPhase::Holding,
+               "run_subtask: start() the executor first");
   TOORAD_CHECK(hardware.configure() == CallbackReturn::Success, "run_subtask: the hardware did not configure (",
                to_string(hardware.state()), ")");
   TOORAD_CHECK(hardware.activate() == CallbackReturn::Success, "run_subtask: the hardware did not activate");
@@ -133,9 +134,9 @@ inline SubtaskResult run_subtask(HardwareComponent& hardware, DressingExecutor& 
     record.read_ok = read == ReturnType::Ok;
     ExecutorTick tick;
     if (read != ReturnType::Ok) {
-      const bool was_running = executor.phase() == ExecutorPhase::WaitingForTrigger ||
-                               executor.phase() == ExecutorPhase::Tracking ||
-                               executor.phase() == ExecutorPhase::Reconfiguring;
+      const bool was_running =
+          executor.phase() == ExecutorPhase::WaitingForTrigger || executor.phase() == ExecutorPhase::Tracking ||
+          executor.phase() == ExecutorPhase::Reconfiguring || executor.phase() == ExecutorPhase::Holding;
       executor.stop(ExecutorStatus::HardwareError);
       command.arm_velocity.setZero();
       tick.phase = executor.phase();
@@ -146,8 +147,9 @@ inline SubtaskResult run_subtask(HardwareComponent& hardware, DressingExecutor& 
       const ExecutorPhase before = executor.phase();
       tick = executor.update(now, period, state, command);
       const bool moved_on = tick.phase == ExecutorPhase::Tracking || tick.phase == ExecutorPhase::Done;
-      if (before == ExecutorPhase::WaitingForTrigger && moved_on && std::isnan(report.trigger_s))
-        report.trigger_s = record.t_s;
+      if (((before == ExecutorPhase::WaitingForTrigger && moved_on) || before == ExecutorPhase::Holding) &&
+          std::isnan(report.trigger_s))
+        report.trigger_s = record.t_s;  // tracking began (a held sleeve: the hold began)
     }
     if (k == max_ticks && executor.phase() != ExecutorPhase::Done && executor.phase() != ExecutorPhase::Stopped) {
       executor.stop(ExecutorStatus::Timeout);

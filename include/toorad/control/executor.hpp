@@ -88,6 +88,7 @@ enum class ExecutorStatus {
   IkFailure,           ///< no IK solution for max_ik_failures consecutive ticks
   HardwareError,       ///< read() or write() returned Error (communication failure)
   Timeout,             ///< the subtask's time budget ran out (the runner's)
+  TooClose,            ///< holding a sleeve out, the capacitive reading fell below hold_min_distance_m
 };
 
 constexpr const char* to_string(ExecutorStatus r) noexcept {
@@ -112,12 +113,14 @@ constexpr const char* to_string(ExecutorStatus r) noexcept {
       return "hardware_error";
     case ExecutorStatus::Timeout:
       return "timeout";
+    case ExecutorStatus::TooClose:
+      return "too_close";
   }
   return "?";
 }
 
 /// Where the executor is.
-enum class ExecutorPhase { Idle, WaitingForTrigger, Tracking, Reconfiguring, Stopped, Done };
+enum class ExecutorPhase { Idle, WaitingForTrigger, Tracking, Reconfiguring, Holding, Stopped, Done };
 
 constexpr const char* to_string(ExecutorPhase p) noexcept {
   switch (p) {
@@ -129,6 +132,8 @@ constexpr const char* to_string(ExecutorPhase p) noexcept {
       return "tracking";
     case ExecutorPhase::Reconfiguring:
       return "reconfiguring";
+    case ExecutorPhase::Holding:
+      return "holding";
     case ExecutorPhase::Stopped:
       return "stopped";
     case ExecutorPhase::Done:
@@ -205,6 +210,9 @@ struct ExecutorOptions {
   /// A rise of |F| above its smallest value since the stop that ends the retreat [N]: ten times
   /// the mock's F/T noise (~0.1 N), so a rise this large is the force's, not the noise's.
   double retreat_force_rise_n = 1;
+  /// Holding a sleeve out (start with hold_s > 0), a valid capacitive reading below this stops
+  /// the hold (TooClose) and retreats: the person's arm is about to touch the gripper [m].
+  double hold_min_distance_m = 0.02;
 };
 
 /// @throws InvalidArgument naming the field unless every value is finite and in range.
@@ -227,6 +235,7 @@ inline void validate_executor_options(const ExecutorOptions& o) {
   check_nonnegative(owner, "retreat_distance_m", o.retreat_distance_m);
   check_positive(owner, "retreat_speed_m_s", o.retreat_speed_m_s);
   check_positive(owner, "retreat_force_rise_n", o.retreat_force_rise_n);
+  check_nonnegative(owner, "hold_min_distance_m", o.hold_min_distance_m);
   TOORAD_CHECK(o.retreat_distance_m <= 0.2, "ExecutorOptions.retreat_distance_m = ", o.retreat_distance_m,
                ": must be <= 0.2");
   TOORAD_CHECK(std::isfinite(o.min_distance_error_m) && o.min_distance_error_m < 0,
@@ -293,11 +302,20 @@ class DressingExecutor {
   /// for the trigger.
   /// `planned_joints`: a vector of arm joint vectors of the arm's RobotArm::arm_size() entries
   /// (Vec<double, 7>, VecX or ChainConfig).
+  /// With hold_s > 0 the subtask is a sleeve held out (dressing/held_sleeve.hpp): the arm is at
+  /// its one goal already (as every subtask starts at its first goal's joints) and holds still
+  /// for hold_s while the person reaches in — no trigger, no tracking; the supervisor watches as
+  /// in tracking (run-stop, F/T validity and the force limit, stale data), and a valid capacitive
+  /// reading below hold_min_distance_m stops it (TooClose) with the retreat; then Completed.
   /// @throws InvalidArgument unless 1 ≤ count ≤ kMaxGoals, every pose is finite and rigid, and
-  ///         the planned joints (if any) are finite, arm_size() long, one vector per goal.
+  ///         the planned joints (if any) are finite, arm_size() long, one vector per goal; and
+  ///         unless 0 ≤ hold_s ≤ 600 (finite) with one goal when > 0.
   template <class Goals, class Joints = std::vector<Vec<double, 7>>>
-  void start(const Goals& goals_B, const Joints& planned_joints = {}) {
+  void start(const Goals& goals_B, const Joints& planned_joints = {}, double hold_s = 0) {
     const std::size_t n = goals_B.size();
+    TOORAD_CHECK(std::isfinite(hold_s) && hold_s >= 0 && hold_s <= 600, "DressingExecutor::start: hold_s = ", hold_s,
+                 ": must be in [0, 600] s");
+    TOORAD_CHECK(hold_s == 0 || n == 1, "DressingExecutor::start: a held sleeve has one goal, not ", n);
     TOORAD_CHECK(n >= 1 && n <= static_cast<std::size_t>(kMaxGoals), "DressingExecutor::start: ", n,
                  " goals, expected 1 to ", kMaxGoals);
     TOORAD_CHECK(planned_joints.empty() || planned_joints.size() == n,
@@ -320,7 +338,8 @@ class DressingExecutor {
     goal_count_ = static_cast<int>(n);
     goal_ = 0;
     status_ = ExecutorStatus::None;
-    phase_ = ExecutorPhase::WaitingForTrigger;
+    phase_ = hold_s > 0 ? ExecutorPhase::Holding : ExecutorPhase::WaitingForTrigger;
+    hold_ticks_left_ = hold_s > 0 ? static_cast<int>(std::ceil(hold_s * options_.rate_hz - 1e-9)) : 0;
     clear_counters();
     have_sample_ = false;
     resuming_ = false;
@@ -412,10 +431,23 @@ class DressingExecutor {
       return finish(tick);
     }
     if (tick.stale) return finish(tick);
-
-    // 2. Trigger.
     const CapacitiveReading& cap = state.capacitive;
     const bool cap_ok = cap.valid && std::isfinite(cap.distance_m);
+
+    // A sleeve held out: still, watched (see start()).
+    if (phase_ == ExecutorPhase::Holding) {
+      if (cap_ok && cap.distance_m < options_.hold_min_distance_m) {
+        stop(ExecutorStatus::TooClose);
+        begin_retreat(state);
+        tick.stopped_this_tick = true;
+      } else if (--hold_ticks_left_ <= 0) {
+        status_ = ExecutorStatus::Completed;
+        phase_ = ExecutorPhase::Done;
+      }
+      return finish(tick);
+    }
+
+    // 2. Trigger.
     if (phase_ == ExecutorPhase::WaitingForTrigger) {
       const double trigger =
           resuming_ ? std::max(options_.trigger_distance_m, options_.distance_target_m + options_.distance_dead_band_m)
@@ -818,6 +850,7 @@ class DressingExecutor {
   bool has_plan_ = false;
   int goal_count_ = 0;
   int goal_ = 0;
+  int hold_ticks_left_ = 0;  // ticks still to hold a sleeve out
   ExecutorPhase phase_ = ExecutorPhase::Idle;
   ExecutorStatus status_ = ExecutorStatus::None;
   Vec<double, 3> e_prev_ = Vec<double, 3>::Zero();

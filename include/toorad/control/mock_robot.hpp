@@ -36,6 +36,7 @@
 #include <optional>
 
 #include "toorad/body/arm_kinematics.hpp"
+#include "toorad/body/arm_reach.hpp"
 #include "toorad/body/human_model.hpp"
 #include "toorad/body/wheelchair.hpp"
 #include "toorad/control/capacitive_sensor.hpp"
@@ -48,6 +49,7 @@
 #include "toorad/core/check.hpp"
 #include "toorad/core/constants.hpp"
 #include "toorad/core/random.hpp"
+#include "toorad/dressing/held_reach.hpp"
 #include "toorad/dressing/trajectory_policy.hpp"
 #include "toorad/geometry/capsule.hpp"
 #include "toorad/geometry/collision_world.hpp"
@@ -104,6 +106,12 @@ struct MockScenario {
   double present_start_s = 0.5;
   double present_duration_s = 1.5;
   FaultPlan faults;
+  /// A sleeve held out (dressing/held_sleeve.hpp): the person's arm starts folded and reaches
+  /// into the sleeve held where the robot starts (its tool frame), ending in `a`, with these
+  /// options; the motion above is added on top, no presenting. With a sleeve in the loop its
+  /// cloth is carried by the moving arm.
+  bool hold_out = false;
+  HoldOutOptions<double> hold_out_options;
 };
 
 /// What the mock knows and read() may hide (the latest read()).
@@ -153,7 +161,8 @@ class MockRobot final : public SystemInterface, public GroundTruthSource {
 
   /// Sets up the next subtask (unconfigured or inactive only).
   /// @throws InvalidArgument if the mock is active, or naming the field: a non-finite robot
-  ///         configuration, a spine or joint outside the model's limits, a bad motion or present time.
+  ///         configuration, a spine or joint outside the model's limits, a bad motion or present time,
+  ///         bad hold-out options or a held sleeve for another subtask than the forearm.
   void set_scenario(const MockScenario& s) {
     TOORAD_CHECK(!powered_, "MockRobot::set_scenario: deactivate first");
     TOORAD_CHECK(s.robot.allFinite(), "MockScenario.robot: must be finite");
@@ -174,8 +183,18 @@ class MockRobot final : public SystemInterface, public GroundTruthSource {
                  "MockScenario.present_start_s = ", s.present_start_s, ": must be finite and >= 0");
     TOORAD_CHECK(std::isfinite(s.present_duration_s) && s.present_duration_s >= 0,
                  "MockScenario.present_duration_s = ", s.present_duration_s, ": must be finite and >= 0");
+    if (s.hold_out) {
+      validate_hold_out_options(s.hold_out_options);
+      TOORAD_CHECK(s.kind == SubtaskKind::Forearm, "MockScenario.hold_out: a held sleeve dresses the forearm, not ",
+                   to_string(s.kind));
+    }
     scenario_ = s;
     motion_ = PersonMotion(s.motion, s.motion_seed);
+    reach_.reset();
+    if (s.hold_out) {  // the sleeve is held where the robot starts
+      const Iso3<double> X_WT = robot_->base_pose(s.robot) * robot_->tool_pose(q) * robot_->X_GT(s.side);
+      reach_ = detail::held_sleeve_reach(human_, s.side, s.a, X_WT, s.hold_out_options);
+    }
   }
 
   const MockScenario& scenario() const noexcept { return scenario_; }
@@ -218,7 +237,10 @@ class MockRobot final : public SystemInterface, public GroundTruthSource {
     compute_present_rotation();
     if (sleeve_) {
       X_GT_ = robot_->X_GT(scenario_.side);
-      sleeve_->start(planned_pose_, scenario_.kind, X_WB_ * robot_->tool_pose(q_) * X_GT_);
+      ArmPose<double> start = planned_pose_;
+      ArmAngles<double> angles;
+      if (reach_ && !arm_reach_pose(human_, *reach_, 0.0, start, angles)) start = planned_pose_;
+      sleeve_->start(start, scenario_.kind, X_WB_ * robot_->tool_pose(q_) * X_GT_);
     }
     rng_capacitive_ = Rng(scenario_.sensor_seed, 1);
     rng_ft_ = Rng(scenario_.sensor_seed, 2);
@@ -302,8 +324,11 @@ class MockRobot final : public SystemInterface, public GroundTruthSource {
   /// The person's dressed arm (upper arm, forearm, hand) at time t [s].
   /// Allocation: none. Complexity: O(jerks).
   void arm_at(double t, TaperedCapsule<double> (&arm)[3]) const noexcept {
-    arm_rotated(arm_rotation(present_rotation_vector(t) + motion_.rotation(t)), arm);
+    arm_rotated(arm_rotation(present_rotation_vector(t) + motion_.rotation(t)), arm, t);
   }
+
+  /// The person's reach into the held sleeve (MockScenario::hold_out), or nothing.
+  const std::optional<ArmReach<double>>& reach() const noexcept { return reach_; }
 
  private:
   /// The rotation of rotation vector w [rad].
@@ -312,10 +337,15 @@ class MockRobot final : public SystemInterface, public GroundTruthSource {
     return angle > 1e-15 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix() : Mat<double, 3, 3>::Identity();
   }
 
-  /// The planned arm turned about the shoulder by R.
-  void arm_rotated(const Mat<double, 3, 3>& R, TaperedCapsule<double> (&arm)[3]) const noexcept {
+  /// The arm at time t — the planned pose, or where the reach into a held sleeve has it — turned
+  /// about the shoulder by R.
+  void arm_rotated(const Mat<double, 3, 3>& R, TaperedCapsule<double> (&arm)[3], double t) const noexcept {
     const Vec<double, 3>& o = planned_pose_.shoulder;
-    const TaperedCapsule<double>* parts[3] = {&planned_pose_.upper_arm, &planned_pose_.forearm, &planned_pose_.hand};
+    ArmPose<double> reaching;
+    const ArmPose<double>* pose = &planned_pose_;
+    ArmAngles<double> angles;
+    if (reach_ && arm_reach_pose(human_, *reach_, std::max(0.0, t), reaching, angles)) pose = &reaching;
+    const TaperedCapsule<double>* parts[3] = {&pose->upper_arm, &pose->forearm, &pose->hand};
     for (int k = 0; k < 3; ++k) {
       arm[k] = *parts[k];
       arm[k].p0 = o + R * (parts[k]->p0 - o);
@@ -378,11 +408,12 @@ class MockRobot final : public SystemInterface, public GroundTruthSource {
   /// electrode at the start pose (Newton steps on the nearest point, to 0.1 mm).
   void compute_present_rotation() noexcept {
     present_rotation_.setZero();
+    if (reach_) return;  // the person reaches in instead
     const Vec<double, 3> p_WS = X_WB_ * (robot_->tool_pose(q_) * p_GS_);
     const Vec<double, 3>& o = planned_pose_.shoulder;
     for (int iteration = 0; iteration < 10; ++iteration) {
       TaperedCapsule<double> arm[3];
-      arm_rotated(arm_rotation(present_rotation_), arm);
+      arm_rotated(arm_rotation(present_rotation_), arm, 0);
       Vec<double, 3> n = Vec<double, 3>::UnitZ();
       const double d = arm_distance(arm, p_WS, n);
       const double gap = d - scenario_.present_distance_m;
@@ -406,7 +437,11 @@ class MockRobot final : public SystemInterface, public GroundTruthSource {
       const Vec<double, 8> q = q_before + velocity_ * std::max(0.0, t - t0);
       const Mat<double, 3, 3> R = arm_rotation(present_rotation_vector(t) + motion_.rotation(t));
       TaperedCapsule<double> arm[3];
-      arm_rotated(R, arm);
+      arm_rotated(R, arm, t);
+      if (reach_) {  // an arm that changes shape: the cloth follows its capsules
+        sleeve_->advance_reshaped(arm, X_WB_ * robot_->tool_pose(q) * X_GT_);
+        continue;
+      }
       Iso3<double> X_WA = Iso3<double>::Identity();  // the arm's rigid motion about the shoulder
       X_WA.linear() = R;
       X_WA.translation() = planned_pose_.shoulder - R * planned_pose_.shoulder;
@@ -547,6 +582,7 @@ class MockRobot final : public SystemInterface, public GroundTruthSource {
   Vec<double, 7> command_ = Vec<double, 7>::Zero();
   Vec<double, 8> velocity_ = Vec<double, 8>::Zero();  ///< over the last integration step
   ArmPose<double> planned_pose_;
+  std::optional<ArmReach<double>> reach_;  ///< MockScenario::hold_out's
   Vec<double, 3> present_rotation_ = Vec<double, 3>::Zero();
   Vec<double, 3> previous_p_WS_ = Vec<double, 3>::Zero();
   Rng rng_capacitive_, rng_ft_;

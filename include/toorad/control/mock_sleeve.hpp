@@ -14,7 +14,9 @@
 /// across its substeps) and reads the frame on the arm's moved axis.
 ///
 /// What is modelled and what is not: the arm is a collider placed anew every frame and static
-/// within it (its own speed does not carry the cloth by friction); each subtask starts with a fresh,
+/// within it (its own speed does not carry the cloth by friction) — except for a person reaching
+/// into a sleeve held out (advance_reshaped), whose arm moves through each frame and carries the
+/// cloth, as the held trials' does; each subtask starts with a fresh,
 /// settled sleeve at its path's start — for the upper-arm subtask hanging at the forearm end, as the
 /// sleeve trials start it, not the sleeve the forearm subtask left behind.
 
@@ -88,6 +90,21 @@ class MockSleeve {
     set_colliders(model_, data_, arm_);
     step(model_, data_, X_WT);
     axis_.assign_moved(planned_axis_, X_WA);
+    const double t = static_cast<double>(frames() + 1) * frame_dt();
+    accumulator_.add(read_sleeve_frame(axis_, sleeve_, data_, Vec<double, 3>(X_WT.translation()), t));
+  }
+
+  /// One cloth frame for an arm that changes shape as it moves (a person reaching into a sleeve
+  /// held out): its capsules at the frame's end, reached through the frame (move_capsules: the arm
+  /// carries the cloth it touches), the axis on them, the tool's pose X_WT there.
+  /// Allocation: none. Complexity: one cloth step.
+  void advance_reshaped(const TaperedCapsule<double> (&arm)[3], const Iso3<double>& X_WT) noexcept {
+    for (std::size_t k = 0; k < 3; ++k) arm_[k] = arm[k];
+    move_capsules(model_, data_, arm_);
+    step(model_, data_, X_WT);
+    Vec<double, 3> points[5];
+    detail::sleeve_axis_points(arm, 3, points);
+    axis_.assign(points, 5);
     const double t = static_cast<double>(frames() + 1) * frame_dt();
     accumulator_.add(read_sleeve_frame(axis_, sleeve_, data_, Vec<double, 3>(X_WT.translation()), t));
   }

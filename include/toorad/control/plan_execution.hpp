@@ -44,6 +44,10 @@ struct ExecutionOptions {
   FaultPlan faults;            ///< what goes wrong
   std::uint64_t seed = 1;      ///< the motion's, the sensors' and the clock's streams derive from it
   RunOptions run;
+  /// A sleeve held out: the person's reach (the planner's options), and how long the robot keeps
+  /// holding after the reach's planned end [s].
+  HoldOutOptions<double> hold_out;
+  double hold_after_reach_s = 0.5;
 };
 
 namespace detail {
@@ -67,10 +71,14 @@ inline MockScenario mock_scenario(const ExecutableSubtask& s, int index, const E
   scenario.motion_seed = detail::subtask_stream_seed(settings.seed, index, 1);
   scenario.sensor_seed = detail::subtask_stream_seed(settings.seed, index, 51);
   scenario.faults = settings.faults;
+  scenario.hold_out = s.subtask.assistance == Assistance::HoldOut;
+  scenario.hold_out_options = settings.hold_out;
   return scenario;
 }
 
-/// Runs subtask `index` of a plan on `mock` with `executor` (see run_subtask). With a sleeve in
+/// Runs subtask `index` of a plan on `mock` with `executor` (see run_subtask); a held sleeve's
+/// subtask (<arm>_forearm_held) holds its one goal while the mock's person reaches in
+/// (DressingExecutor::start with the reach's time and hold_after_reach_s). With a sleeve in
 /// the loop the run watches at least the sleeve trials' hold time after the end (the tool still, the
 /// cloth settling) before the verdict, as a trial does.
 /// @throws InvalidArgument from mock_scenario, MockRobot::set_scenario, DressingExecutor::start or
@@ -78,7 +86,9 @@ inline MockScenario mock_scenario(const ExecutableSubtask& s, int index, const E
 inline SubtaskResult execute_subtask(MockRobot& mock, DressingExecutor& executor, const ExecutableSubtask& s, int index,
                                      const ExecutionOptions& settings, std::vector<TickRecord>* trace = nullptr) {
   mock.set_scenario(mock_scenario(s, index, settings));
-  executor.start(gripper_goals_in_base(s, mock.robot()), s.joint_path);
+  // A sleeve held out: the robot holds still through the person's reach and a little after.
+  const double hold_s = mock.reach() ? mock.reach()->duration + settings.hold_after_reach_s : 0.0;
+  executor.start(gripper_goals_in_base(s, mock.robot()), s.joint_path, hold_s);
   RunOptions run = settings.run;
   run.seed = detail::subtask_stream_seed(settings.seed, index, 101);
   run.clock_faults = settings.faults;

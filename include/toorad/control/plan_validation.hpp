@@ -34,6 +34,7 @@
 #include "toorad/core/check.hpp"
 #include "toorad/core/constants.hpp"
 #include "toorad/dressing/executable_plan.hpp"
+#include "toorad/dressing/held_reach.hpp"
 #include "toorad/dressing/trajectory_policy.hpp"
 #include "toorad/geometry/segment_distance.hpp"
 #include "toorad/robot/robot_base_pose.hpp"
@@ -47,6 +48,7 @@ struct PlanCheckOptions {
   double position_tolerance_m = 1e-4;    ///< FK vs goal, and goal vs the policy's path
   double rotation_tolerance_rad = 1e-3;  ///< FK vs goal (angle of the relative rotation)
   TrajectoryPolicy<double> policy;       ///< the policy the plan was made with (the planner's default)
+  HoldOutOptions<double> hold_out;       ///< the held sleeve's, likewise (its pose and the person's reach)
 };
 
 /// @throws InvalidArgument naming the field for a non-finite or negative tolerance, or an invalid
@@ -57,6 +59,7 @@ inline void validate_plan_check_options(const PlanCheckOptions& o) {
   TOORAD_CHECK(std::isfinite(o.rotation_tolerance_rad) && o.rotation_tolerance_rad > 0,
                "PlanCheckOptions.rotation_tolerance_rad = ", o.rotation_tolerance_rad, ": must be finite and > 0");
   validate_trajectory_policy(o.policy);
+  validate_hold_out_options(o.hold_out);
 }
 
 namespace detail {
@@ -153,8 +156,22 @@ inline void validate_executable_plan(const ExecutablePlan& plan, const Profile& 
                       plan_number(dr * kDegPerRad) + " deg from goals[" + std::to_string(k) +
                       "].gripper_W: the joints, the base pose and the goal do not agree");
     }
-    // The goals are this arm's path: the sleeve tool on the policy's waypoints, end to end.
-    const SubtaskPath<double> path = subtask_path(pose, s.subtask.kind, options.policy);
+    // The goals are this arm's path: the sleeve tool on the policy's waypoints, end to end (a
+    // held sleeve: its held pose alone, and the person's reach into it as recorded).
+    SubtaskPath<double> path = subtask_path(pose, s.subtask.kind, options.policy);
+    if (s.subtask.assistance == Assistance::HoldOut) {
+      path.waypoints[0] = held_sleeve_pose(pose, options.policy, options.hold_out);
+      path.count = 1;
+      if (s.gripper_W.size() != 1)
+        plan_fail(document, at + ".goals",
+                  "a held sleeve has one goal, the plan " + std::to_string(s.gripper_W.size()));
+      if (!s.reach) plan_fail(document, at + ".reach", "missing: a held sleeve's subtask records the person's reach");
+      const ArmReach<double> reach = held_sleeve_reach(human, s.subtask.side, s.a, path.waypoints[0], options.hold_out);
+      if (!(std::abs(reach.travel - s.reach->travel_m) <= options.position_tolerance_m))
+        plan_fail(document, at + ".reach.travel_m",
+                  "is " + plan_number(s.reach->travel_m) + " m; the reach into the held pose travels " +
+                      plan_number(reach.travel) + " m");
+    }
     const Iso3<double> X_GT = robot.X_GT(s.subtask.side);
     for (std::size_t k = 0; k < s.gripper_W.size(); ++k) {
       const Vec<double, 3> p = (s.gripper_W[k] * X_GT).translation();

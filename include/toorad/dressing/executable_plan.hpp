@@ -5,12 +5,14 @@
 /// io/plan_json.hpp reads it back from plan.json.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "toorad/body/arm_kinematics.hpp"
 #include "toorad/body/subtask.hpp"
 #include "toorad/core/types.hpp"
+#include "toorad/dressing/held_reach.hpp"
 #include "toorad/robot/chain_robot.hpp"
 #include "toorad/robot/pr2_model.hpp"
 #include "toorad/robot/robot_base_pose.hpp"
@@ -52,6 +54,7 @@ struct ExecutableSubtask {
   std::vector<Iso3<double>> gripper_W;                    ///< tool-link goals in W (the PR2's r_gripper_tool_frame)
   std::vector<ChainConfig<double>> joint_path;            ///< arm joints per goal [rad] (PlanRobot::joints)
   double r_reach = 0, r_manip = 0, objective = 0;
+  std::optional<PlannedReach> reach;  ///< a held sleeve's: the person's reach into it
 };
 
 /// A plan as the executor sees it: its identity (profile, profile hash, budget, seed, robot) and

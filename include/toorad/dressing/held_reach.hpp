@@ -78,4 +78,12 @@ ArmReach<Scalar> held_sleeve_reach(const HumanModel<Scalar>& human, Side side, c
   return detail::held_sleeve_reach(human, side, target, X_WT, options);
 }
 
+/// The person's reach into a held sleeve (dressing/held_sleeve.hpp), as planned.
+struct PlannedReach {
+  ArmAngles<double> start = ArmAngles<double>();  ///< the arm where the reach starts [rad]
+  double travel_m = 0;                            ///< the fist's straight travel
+  double duration_s = 0;
+  double effort = 0;  ///< the time-mean torque cost along it (the objective's C_t)
+};
+
 }  // namespace toorad

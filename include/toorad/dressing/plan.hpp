@@ -14,6 +14,7 @@
 #include "toorad/body/subtask.hpp"
 #include "toorad/core/types.hpp"
 #include "toorad/dressing/arm_feasibility.hpp"
+#include "toorad/dressing/held_reach.hpp"
 #include "toorad/dressing/robot_goal.hpp"
 #include "toorad/dressing/robot_search.hpp"
 #include "toorad/dressing/subtask_evaluation.hpp"
@@ -44,7 +45,8 @@ struct SubtaskPlan {
   /// The arm's joints [rad] at each reached goal (the PR2's 7 right-arm joints; a ChainRobot's
   /// arm joints, after its lift).
   std::vector<ChainConfig<double>> joint_path;
-  std::vector<double> path_values;  ///< JLWKI at each reached goal
+  std::vector<double> path_values;    ///< JLWKI at each reached goal
+  std::optional<PlannedReach> reach;  ///< a held sleeve's (subtask.assistance HoldOut) reach, once planned
   double seconds_grid = 0, seconds_optimize = 0, seconds_refine = 0;
 };
 

@@ -2,7 +2,8 @@
 /// @file
 /// The TOORAD planner: the three levels of the method (docs/dressing.md) over a person's profile.
 ///
-/// Per distinct subtask (a side, a part, and where the other sleeve's armhole is: none, that
+/// Per distinct subtask (a side, a part, how its sleeve goes on — pulled, or held out for the
+/// forearm, dressing/held_sleeve.hpp —, and where the other sleeve's armhole is: none, that
 /// shoulder's top, or where that arm's forearm subtask left it — stretch_anchor_for):
 ///  1. grid: every arm configuration at `grid_step` over the range-of-motion box through the
 ///     person's checks (arm_feasibility.hpp, with the subtask's sleeve map) → the feasible set;
@@ -132,8 +133,11 @@ inline ArmFeasibilityContext<double> subtask_feasibility_context(const PlannerPr
   ctx.human = &p.human;
   ctx.rom = &p.rom(subtask.side);
   ctx.wheelchair = p.wheelchair ? &*p.wheelchair : nullptr;
-  ctx.sleeve_map = p.sleeve_maps.get(subtask.kind);
+  ctx.sleeve_map = p.sleeve_maps.get(subtask.kind, subtask.assistance);
   ctx.stretch_anchor = anchor;
+  ctx.assistance = subtask.assistance;
+  TOORAD_CHECK(subtask.assistance == Assistance::Pull || subtask.kind == SubtaskKind::Forearm, to_string(subtask),
+               ": only the forearm's sleeve can be held out");
   validate_arm_feasibility(ctx, p.checks);
   return ctx;
 }
@@ -300,6 +304,24 @@ inline void refine_subtask_plan(const PlannerProblem& p, const ArmFeasibilityCon
                   ProgressEvent{"refine", to_string(plan.subtask), 1, 1, plan.objective, plan.seconds_refine});
 }
 
+/// The person's reach into the sleeve held at X_WT for the arm of `side` ending in `target` (a
+/// configuration that passed the held sleeve's checks).
+inline PlannedReach planned_reach(const PlannerProblem& p, Side side, const ArmAngles<double>& target,
+                                  const Iso3<double>& X_WT) {
+  const ArmReach<double> reach = held_sleeve_reach(p.human, side, target, X_WT, p.checks.hold_out);
+  PlannedReach out;
+  ArmPose<double> pose;
+  if (!arm_reach_pose(p.human, reach, 0.0, pose, out.start)) out.start = target;  // checked: never
+  out.travel_m = reach.travel;
+  out.duration_s = reach.duration;
+  ArmFeasibilityContext<double> ctx;
+  ctx.human = &p.human;
+  ctx.rom = &p.rom(side);
+  ctx.wheelchair = p.wheelchair ? &*p.wheelchair : nullptr;
+  out.effort = check_held_reach(ctx, reach, X_WT, p.checks.hold_out, p.checks).effort;
+  return out;
+}
+
 /// Plans one subtask: the levels above in order (steps 1–4 of the file comment), stopping at the
 /// first that finds nothing. `group`: see the file comment (collective).
 /// @throws InvalidArgument for an invalid budget or problem.
@@ -316,6 +338,8 @@ inline SubtaskPlan plan_subtask(const PlannerProblem& p, const Subtask& subtask,
   const DressingScene<double> scene(p.human, p.wheelchair);
   if (!optimize_arm_configuration(p, ctx, scene, budget, plan, pool, progress, group)) return plan;
   refine_subtask_plan(p, ctx, scene, budget, plan, progress);
+  if (subtask.assistance == Assistance::HoldOut && !plan.tool_goals.empty())
+    plan.reach = planned_reach(p, subtask.side, plan.best.a, plan.tool_goals.front());
   return plan;
 }
 
@@ -338,9 +362,9 @@ inline Plan plan_dressing(const PlannerProblem& p, const PlannerOptions& budget,
   Plan plan;
   plan.budget = budget.name;
   plan.seed = budget.arm_seed;
-  // (side, kind, anchored, anchor) → plan: a shoulder's anchor is the same in every sequence, a
-  // forearm's the same wherever that forearm's plan is.
-  std::map<std::tuple<int, int, bool, double, double, double>, int> index;
+  // (side, kind, assistance, anchored, anchor) → plan: a shoulder's anchor is the same in every
+  // sequence, a forearm's the same wherever that forearm's plan is.
+  std::map<std::tuple<int, int, int, bool, double, double, double>, int> index;
   for (const std::vector<Subtask>& sequence : p.sequences) {
     SequencePlan sp;
     sp.subtasks = sequence;
@@ -360,8 +384,9 @@ inline Plan plan_dressing(const PlannerProblem& p, const PlannerOptions& budget,
         break;
       }
       const Vec<double, 3> at = anchor.value_or(Vec<double, 3>::Zero());
-      const auto key = std::make_tuple(static_cast<int>(sequence[k].side), static_cast<int>(sequence[k].kind),
-                                       anchor.has_value(), at.x(), at.y(), at.z());
+      const auto key =
+          std::make_tuple(static_cast<int>(sequence[k].side), static_cast<int>(sequence[k].kind),
+                          static_cast<int>(sequence[k].assistance), anchor.has_value(), at.x(), at.y(), at.z());
       auto it = index.find(key);
       if (it == index.end()) {
         plan.subtasks.push_back(plan_subtask(p, sequence[k], anchor, budget, pool, progress, group));

@@ -28,8 +28,8 @@ struct PlannerProblem {
   std::optional<Wheelchair<double>> wheelchair;
   std::vector<Side> dress = {Side::Left, Side::Right};  ///< arms the robot dresses
   std::vector<std::vector<Subtask>> sequences;          ///< candidate sequences
-  SleeveMaps sleeve_maps;                               ///< per subtask kind; a kind without a map skips the map check
-  Pr2Model<double> robot;                               ///< the built-in PR2, unless chain_robot is set
+  SleeveMaps sleeve_maps;  ///< per subtask kind (and the held forearm's); none: the map check is skipped
+  Pr2Model<double> robot;  ///< the built-in PR2, unless chain_robot is set
   /// Any other robot (a robot file's, urdf/robot_file.hpp): the robot level then searches what
   /// its mount leaves free with the generic score (chain_robot_search.hpp).
   std::shared_ptr<const ChainRobot> chain_robot;
@@ -40,7 +40,8 @@ struct PlannerProblem {
   const RangeOfMotion<double>& rom(Side side) const noexcept { return side == Side::Left ? left_rom : right_rom; }
 };
 
-/// The PlannerProblem of a (validated) profile, with the default robot, checks and weights.
+/// The PlannerProblem of a (validated) profile, with the default robot, checks and weights; its
+/// sequences are the profile's for its assistance (assisted_sequences).
 /// @throws InvalidArgument if the profile's measurements are invalid (HumanModel's checks).
 inline PlannerProblem planner_problem(const Profile& profile) {
   PlannerProblem p;
@@ -49,7 +50,7 @@ inline PlannerProblem planner_problem(const Profile& profile) {
   p.right_rom = profile.right_rom;
   if (profile.wheelchair) p.wheelchair.emplace(*profile.wheelchair);
   p.dress = profile.dress;
-  p.sequences = profile.subtask_sequences;
+  p.sequences = assisted_sequences(profile.subtask_sequences, profile.assistance);
   return p;
 }
 

@@ -81,7 +81,7 @@ inline FeasibilityDatasetHeader profile_dataset_header(const Profile& profile, S
   return h;
 }
 
-/// Labels `profile`'s left-arm dataset of `kind` near the failures (trials cut short once
+/// Labels `profile`'s left-arm dataset of `kind` put on with `assistance` near the failures (trials cut short once
 /// decided: the same labels; their force columns cover the pull up to the decision), on `pool`
 /// and over `group`. Deterministic: the same dataset for any thread and process count.
 /// @throws InvalidArgument for invalid options.
@@ -89,17 +89,19 @@ inline FeasibilityDatasetHeader profile_dataset_header(const Profile& profile, S
 inline FeasibilityDataset label_personal_dataset(const Profile& profile, SubtaskKind kind,
                                                  const PersonalMapOptions& options, ThreadPool* pool = nullptr,
                                                  const ProcessGroup* group = nullptr,
-                                                 const ProgressCallback& progress = {}) {
+                                                 const ProgressCallback& progress = {},
+                                                 Assistance assistance = Assistance::Pull) {
   SleeveTrialOptions<double> trial;
   trial.stop_when_decided = true;
-  const SleeveLabeller<double> labeller = profile_sleeve_labeller(profile, Side::Left, kind, trial, options.garment);
+  const SleeveLabeller<double> labeller =
+      profile_sleeve_labeller(profile, Side::Left, kind, trial, options.garment, assistance);
   const Eigen::Matrix<double, 4, Eigen::Dynamic> sample =
       profile_sample(profile, Side::Left, options.samples, options.seed);
   const BoundaryLabelling<double> labelled =
       label_near_failures(labeller, sample, options.near_failures, pool, group, progress);
   FeasibilityDataset d;
   d.header = profile_dataset_header(profile, Side::Left, kind, options.samples, options.seed,
-                                    boundary_labelling_sampler(options.near_failures), options.garment);
+                                    boundary_labelling_sampler(options.near_failures), options.garment, assistance);
   for (std::size_t i = 0; i < labelled.rows.size(); ++i) d.rows.emplace(static_cast<int>(i), labelled.rows[i]);
   return d;
 }
@@ -112,8 +114,9 @@ struct PersonalMapsResult {
   int trials = 0;                     ///< cloth trials run for the labelled files
 };
 
-/// Labels the three sleeve maps of `profile` (whose name names_map_files) into `dir` (created if
-/// missing) as `<profile>-left-<kind>.csv`, each written whole to `<file>.partial` and then
+/// Labels the sleeve maps of `profile` (whose name names_map_files) into `dir` (created if
+/// missing) as `<profile>-left-<kind>.csv` (and the held sleeve's, `-left-forearm_held.csv`, when
+/// the profile holds a sleeve out: profile_sleeve_map_kinds), each written whole to `<file>.partial` and then
 /// renamed, so that a map file never holds part of a dataset; a file
 /// already there with the header these options give is used as it is. Then loads them
 /// (load_sleeve_maps). With a group, rank 0 writes and every rank loads: `dir` must be one folder
@@ -131,11 +134,11 @@ inline PersonalMapsResult personalize_sleeve_maps(const Profile& profile, const 
   PersonalMapsResult result;
   const bool writes = group == nullptr || group->rank() == 0;
   if (writes) std::filesystem::create_directories(dir);
-  for (SubtaskKind kind : {SubtaskKind::WholeArm, SubtaskKind::Forearm, SubtaskKind::UpperArm}) {
-    const std::string path = sleeve_map_file(dir, profile.name, kind);
+  for (const auto& [kind, assistance] : profile_sleeve_map_kinds(profile)) {
+    const std::string path = sleeve_map_file(dir, profile.name, kind, assistance);
     const FeasibilityDatasetHeader header =
         profile_dataset_header(profile, Side::Left, kind, options.samples, options.seed,
-                               boundary_labelling_sampler(options.near_failures), options.garment);
+                               boundary_labelling_sampler(options.near_failures), options.garment, assistance);
     if (std::filesystem::exists(path)) {
       const FeasibilityDataset existing = load_feasibility_dataset(path);
       TOORAD_CHECK(existing.header == header, path, ": was written for '",
@@ -144,7 +147,7 @@ inline PersonalMapsResult personalize_sleeve_maps(const Profile& profile, const 
       result.reused.push_back(path);
       continue;
     }
-    const std::string kind_name = to_string(kind);
+    const std::string kind_name = to_string(Subtask{Side::Left, kind, assistance}).substr(5);  // "forearm_held", …
     const ProgressCallback told = [&](const ProgressEvent& e) {  // the detail names the map
       ProgressEvent named = e;
       const std::string detail = kind_name + " " + std::string(e.detail);
@@ -152,7 +155,7 @@ inline PersonalMapsResult personalize_sleeve_maps(const Profile& profile, const 
       report_progress(progress, named);
     };
     const FeasibilityDataset d =
-        label_personal_dataset(profile, kind, options, pool, group, progress ? told : ProgressCallback());
+        label_personal_dataset(profile, kind, options, pool, group, progress ? told : ProgressCallback(), assistance);
     for (const auto& entry : d.rows) result.trials += simulated(entry.second.label) ? 1 : 0;
     if (writes) {
       const std::string temporary = path + ".partial";

@@ -11,12 +11,14 @@
 ///   "feasible": true, "reason": "",
 ///   "sequence": ["left_all", "right_all"], "objective": 9.73,
 ///   "candidates": [{"sequence": [...], "feasible": true, "score": 9.73, "reason": ""}, ...],
+///   "assistance": {"profile": "either", "chosen": "hold_out", "best_pull": 9.6, "best_hold_out": 9.7},
 ///   "subtasks": [{ "name": "left_all", "arm": "left", "subtask": "all",
 ///                  "arm_angles_deg": [4], "arm_angles_rad": [4],
 ///                  "robot": {"x_m", "y_m", "theta_rad", "spine_m"}, "base_W": {"p_m", "q_wxyz"},
 ///                  "goals": [{"tool_W": {"p_m": [3], "q_wxyz": [4]}, "gripper_W": {...}, "gripper_B": {...}}],
 ///                  "joint_path": [[7] per goal], "jlwki": [per goal],
 ///                  "r_reach", "r_manip", "objective",
+///                  "reach": {"start_arm_angles_deg": [4], "travel_m", "duration_s", "effort"} (held only),
 ///                  "breakdown": {"torque_cost", "stretch_excess_m", "stretch_anchor_m": [3] | null,
 ///                                "r_reach_optimizing", "r_manip_optimizing", "objective_optimizing"},
 ///                  "grid": {"points", "feasible", "rejected": {check: count}}, "seeds_deg": [[4]],
@@ -24,6 +26,11 @@
 ///   "seconds": {"total": …} }
 /// ```
 /// `subtasks` lists the chosen sequence's subtasks in order (empty when no plan is feasible).
+/// A held sleeve's subtask (`<arm>_forearm_held`, dressing/held_sleeve.hpp) has one goal, the held
+/// pose, and records the person's `reach` into it (where the arm starts, the fist's travel, the
+/// time, the effort). `assistance` is written when the profile's is not "pull": the profile's
+/// choice, which way the chosen sequence takes, and the best score of the sequences that only
+/// pull and of those that hold a sleeve out (null: none feasible).
 /// `robot` names the robot: the built-in PR2 (file_hash null) or a robot file's (its name and
 /// hash), its mount and the joints of joint_path; a plan without it was made for the built-in
 /// PR2. `garment` names the garment likewise: the built-in hospital gown (file_hash null) or a
@@ -73,11 +80,12 @@ inline nlohmann::ordered_json sequence_json(const std::vector<Subtask>& s) {
 
 /// What plan.json records besides the plan itself.
 struct PlanFileInfo {
-  std::string profile;                                  ///< profile name
-  std::string profile_hash;                             ///< profile_hash() of it
-  PlanRobot robot;                                      ///< the robot planned for (default: the built-in PR2)
-  PlanGarment garment = {};                             ///< the garment planned for (default: the built-in gown)
-  std::vector<Side> dress = {Side::Left, Side::Right};  ///< the arms the robot was to dress (PlannerProblem::dress)
+  std::string profile;                                   ///< profile name
+  std::string profile_hash;                              ///< profile_hash() of it
+  PlanRobot robot;                                       ///< the robot planned for (default: the built-in PR2)
+  PlanGarment garment = {};                              ///< the garment planned for (default: the built-in gown)
+  std::vector<Side> dress = {Side::Left, Side::Right};   ///< the arms the robot was to dress (PlannerProblem::dress)
+  AssistanceChoice assistance = AssistanceChoice::Pull;  ///< the profile's (written when not pull)
 };
 
 namespace detail {
@@ -128,6 +136,22 @@ inline nlohmann::ordered_json write_plan(const Plan& plan, const PlanFileInfo& i
                                       {"score", s.feasible ? ordered_json(s.score) : ordered_json(nullptr)},
                                       {"reason", s.reason}});
   j["candidates"] = candidates;
+  if (info.assistance != AssistanceChoice::Pull) {  // which way won, and each way's best score
+    auto holds = [](const SequencePlan& s) {
+      for (const Subtask& t : s.subtasks)
+        if (t.assistance == Assistance::HoldOut) return true;
+      return false;
+    };
+    ordered_json best_of[2] = {nullptr, nullptr};  // pull only, holding out
+    for (const SequencePlan& s : plan.sequences) {
+      ordered_json& b = best_of[holds(s) ? 1 : 0];
+      if (s.feasible && (b.is_null() || s.score > b.get<double>())) b = s.score;
+    }
+    j["assistance"] = ordered_json{{"profile", to_string(info.assistance)},
+                                   {"chosen", best ? ordered_json(holds(*best) ? "hold_out" : "pull") : nullptr},
+                                   {"best_pull", best_of[0]},
+                                   {"best_hold_out", best_of[1]}};
+  }
   ordered_json subtasks = ordered_json::array();
   if (best) {
     for (int index : best->plans) {
@@ -156,6 +180,13 @@ inline nlohmann::ordered_json write_plan(const Plan& plan, const PlanFileInfo& i
       t["r_reach"] = s.refined.score.reach;
       t["r_manip"] = s.refined.score.manipulability;
       t["objective"] = s.objective;
+      if (s.reach) {
+        t["reach"] =
+            ordered_json{{"start_arm_angles_deg", detail::vector_json((s.reach->start.coeffs() * kDeg).eval())},
+                         {"travel_m", s.reach->travel_m},
+                         {"duration_s", s.reach->duration_s},
+                         {"effort", s.reach->effort}};
+      }
       t["breakdown"] = ordered_json{
           {"torque_cost", s.best.human.torque_cost},
           {"stretch_excess_m", s.best.human.stretch_excess},
@@ -230,7 +261,8 @@ inline ExecutablePlan parse_plan(const std::string& text, const std::string& doc
   const nlohmann::json json = detail::parse_json_text(text, document);
   const detail::JsonReader root(json, document);
   root.expect_object({"toorad_plan", "toorad_version", "profile", "profile_hash", "budget", "seed", "dress", "robot",
-                      "garment", "feasible", "reason", "sequence", "objective", "candidates", "subtasks", "seconds"});
+                      "garment", "feasible", "reason", "sequence", "objective", "candidates", "assistance", "subtasks",
+                      "seconds"});
   if (root.at("toorad_plan").number() != 1) root.at("toorad_plan").fail("only format 1 is known");
   ExecutablePlan f;
   f.profile = root.at("profile").string();
@@ -240,6 +272,12 @@ inline ExecutablePlan parse_plan(const std::string& text, const std::string& doc
   if (root.has("dress")) f.dress = detail::read_arms(root.at("dress"));
   if (root.has("robot")) f.robot = detail::read_plan_robot(root.at("robot"));
   if (root.has("garment")) f.garment = detail::read_plan_garment(root.at("garment"));
+  if (root.has("assistance")) {  // a record for people; checked, not used
+    const detail::JsonReader a = root.at("assistance");
+    a.expect_object({"profile", "chosen", "best_pull", "best_hold_out"});
+    const std::string choice = a.at("profile").string(16);
+    if (!parse_assistance_choice(choice)) a.at("profile").fail("'" + choice + "': must be pull, hold_out or either");
+  }
   f.feasible = root.at("feasible").boolean();
   const detail::JsonReader seq = root.at("sequence");
   const std::size_t n = seq.array(f.feasible ? 1 : 0, 16);
@@ -249,8 +287,8 @@ inline ExecutablePlan parse_plan(const std::string& text, const std::string& doc
   for (std::size_t i = 0; i < n; ++i) {
     const detail::JsonReader s = subs.element(i);
     s.expect_object({"name", "arm", "subtask", "arm_angles_deg", "arm_angles_rad", "robot", "base_W", "goals",
-                     "joint_path", "jlwki", "r_reach", "r_manip", "objective", "breakdown", "grid", "seeds_deg",
-                     "evaluations", "seconds"});
+                     "joint_path", "jlwki", "r_reach", "r_manip", "objective", "reach", "breakdown", "grid",
+                     "seeds_deg", "evaluations", "seconds"});
     ExecutableSubtask t;
     t.subtask = detail::read_subtask(s.at("name"));
     if (t.subtask != f.sequence[i])
@@ -287,6 +325,20 @@ inline ExecutablePlan parse_plan(const std::string& text, const std::string& doc
     t.r_reach = s.at("r_reach").number();
     t.r_manip = s.at("r_manip").number();
     t.objective = s.at("objective").number();
+    const bool held = t.subtask.assistance == Assistance::HoldOut;
+    if (held != s.has("reach"))
+      s.fail(held ? "reach: missing (a held sleeve's subtask records the person's reach)"
+                  : "reach: only a held sleeve's subtask (<arm>_forearm_held) has one");
+    if (held) {
+      const detail::JsonReader reach = s.at("reach");
+      reach.expect_object({"start_arm_angles_deg", "travel_m", "duration_s", "effort"});
+      PlannedReach planned;
+      planned.start = ArmAngles<double>(reach.at("start_arm_angles_deg").vec<4>() * (kPi / 180));
+      planned.travel_m = reach.at("travel_m").number({0, 2});
+      planned.duration_s = reach.at("duration_s").number({1e-3, 600});
+      planned.effort = reach.at("effort").number({0, 1});
+      t.reach = planned;
+    }
     f.subtasks.push_back(std::move(t));
   }
   return f;

@@ -21,8 +21,12 @@
 ///             "right": { ... } },
 ///   "dress": ["left", "right"],
 ///   "subtask_sequences": [["left_all", "right_all"], ["left_forearm", "left_upper_arm", ...]],
+///   "assistance": "pull" | "hold_out" | "either",
 ///   "wheelchair": true | false | { "seat_center_m": [0.1, 0, 0.45], ... } }
 /// ```
+/// `assistance` (default "pull"): whether the robot pulls every sleeve, the person puts each
+/// forearm through a sleeve the robot holds out, or the planner compares both (assisted_sequences).
+/// A subtask sequence may also name a held forearm itself ("left_forearm_held").
 
 #include <algorithm>
 #include <cstdint>
@@ -170,7 +174,8 @@ inline void read_wheelchair(const JsonReader& r, std::optional<WheelchairDimensi
 inline Profile read_profile(const nlohmann::json& json, const std::string& document = "profile") {
   using detail::JsonReader;
   const JsonReader root(json, document);
-  root.expect_object({"toorad_profile", "name", "body", "arms", "dress", "subtask_sequences", "wheelchair"});
+  root.expect_object(
+      {"toorad_profile", "name", "body", "arms", "dress", "subtask_sequences", "assistance", "wheelchair"});
   static_cast<void>(root.at("toorad_profile").number({1, 1}));
   Profile p;
   p.name = root.at("name").string(200);
@@ -196,6 +201,18 @@ inline Profile read_profile(const nlohmann::json& json, const std::string& docum
     }
   } else {
     p.subtask_sequences = default_subtask_sequences(p.dress);
+  }
+  if (root.has("assistance")) {
+    const JsonReader assistance = root.at("assistance");
+    const std::string name = assistance.string(32);
+    const std::optional<AssistanceChoice> choice = parse_assistance_choice(name);
+    if (!choice) assistance.fail("'" + name + "': must be pull, hold_out or either");
+    p.assistance = *choice;
+    if (p.assistance != AssistanceChoice::Pull &&
+        assisted_sequences(p.subtask_sequences, AssistanceChoice::HoldOut).empty())
+      assistance.fail("'" + name +
+                      "': no subtask sequence has a forearm subtask to hold the sleeve out for (list a sequence "
+                      "with <arm>_forearm, <arm>_upper_arm)");
   }
   if (root.has("wheelchair")) detail::read_wheelchair(root.at("wheelchair"), p.wheelchair);
   // Cross-field checks of the models themselves (e.g. a radius larger than its segment).
@@ -231,8 +248,9 @@ inline Profile load_profile(const std::string& path) {
   return parse_profile(detail::read_text_file(path, "profile", std::size_t(1) << 20), path);
 }
 
-/// The canonical JSON of a profile: every field written (defaults included), in a fixed order;
-/// angles in degrees rounded to 12 significant digits, so write(read(write(p))) == write(p).
+/// The canonical JSON of a profile: every field written (defaults included; `assistance` only when
+/// it is not "pull", so that the hashes of profiles written before it existed stay), in a fixed
+/// order; angles in degrees rounded to 12 significant digits, so write(read(write(p))) == write(p).
 inline nlohmann::ordered_json write_profile(const Profile& p) {
   using detail::canonical_degrees;
   using nlohmann::ordered_json;
@@ -279,6 +297,7 @@ inline nlohmann::ordered_json write_profile(const Profile& p) {
     sequences.push_back(s);
   }
   j["subtask_sequences"] = sequences;
+  if (p.assistance != AssistanceChoice::Pull) j["assistance"] = to_string(p.assistance);  // "pull" unwritten
   if (!p.wheelchair) {
     j["wheelchair"] = false;
   } else {
