@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include <toorad/cloth/xpbd_cloth.hpp>
@@ -217,6 +218,46 @@ TEST_CASE("control: the distance step is the gain times the error and doubled wh
   CHECK(step_z(0.07) == Approx(-0.2 * 0.02).margin(1e-12));
   CHECK(step_z(0.03) == Approx(2 * 0.2 * 0.02).margin(1e-12));
   CHECK(step_z(-1.0) == Approx(2 * 0.2 * 0.05).margin(1e-12));  // the error is clamped at -0.05 m
+}
+
+TEST_CASE("control: a sleeve held out is held still for its time and then completes", "[control][held]") {
+  const ExecutableSubtask& p = control_plan().subtasks[0];
+  DressingExecutor executor(control_problem().robot, ExecutorOptions{});
+  const std::vector<Iso3<double>> goals = gripper_goals_in_base(p, executor.arm());
+  const std::vector<Iso3<double>> held(goals.begin(), goals.begin() + 1);
+  const std::vector<ChainConfig<double>> joints(p.joint_path.begin(), p.joint_path.begin() + 1);
+  executor.start(held, joints, 1.0);  // 20 ticks at 20 Hz
+  CHECK(executor.phase() == ExecutorPhase::Holding);
+  Feed f;
+  f.s.capacitive = {0.20, true, Time{}};  // no trigger needed: the person is not there yet
+  Command command;
+  for (int k = 1; k < 20; ++k) {
+    const State& s = f.next();
+    CHECK(executor.update(s.stamp, Duration{kTick}, s, command).phase == ExecutorPhase::Holding);
+    CHECK(command.arm_velocity.isZero(0));
+  }
+  const State& last = f.next();
+  CHECK(executor.update(last.stamp, Duration{kTick}, last, command).phase == ExecutorPhase::Done);
+  CHECK(executor.status() == ExecutorStatus::Completed);
+  CHECK(executor.goal() == 0);
+
+  // Still supervised: the force limit stops the hold, and so does an arm closer than
+  // hold_min_distance_m (with the retreat, straight up).
+  executor.start(held, joints, 1.0);
+  f.s.ft.force = Vec<double, 3>(0, 0, 16);
+  CHECK(executor.update(f.next().stamp, Duration{kTick}, f.s, command).status == ExecutorStatus::ForceLimit);
+  f.s.ft.force = Vec<double, 3>(0, 0, 1);
+  executor.start(held, joints, 1.0);
+  f.s.capacitive.distance_m = 0.015;
+  const ExecutorTick close = executor.update(f.next().stamp, Duration{kTick}, f.s, command);
+  CHECK(close.status == ExecutorStatus::TooClose);
+  CHECK(close.stopped_this_tick);
+  CHECK(executor.retreating());
+  CHECK(std::string(to_string(ExecutorStatus::TooClose)) == "too_close");
+  CHECK(std::string(to_string(ExecutorPhase::Holding)) == "holding");
+
+  CHECK_THROWS_WITH(executor.start(goals, p.joint_path, 1.0), Catch::Contains("a held sleeve has one goal"));
+  CHECK_THROWS_WITH(executor.start(held, joints, -1.0), Catch::Contains("hold_s = -1"));
 }
 
 TEST_CASE("control: a timeout from the runner latches like any stop", "[control]") {

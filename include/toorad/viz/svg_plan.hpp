@@ -89,6 +89,28 @@ inline void add_subtask_robot(SvgScene& scene, const PlanPictureRobot& robot, co
 }  // namespace detail
 
 namespace detail {
+/// A held sleeve's picture for the person: the arm where the reach starts (drawn light) and the
+/// fist's straight path from there into the planned pose, with a caption line.
+inline void add_reach(SvgScene& scene, const HumanModel<double>& human, const SubtaskPlan& s) {
+  ArmPose<double> start, end;
+  arm_forward_kinematics(human, start, s.subtask.side, s.reach->start, ArmPoseContent::Collision);
+  arm_forward_kinematics(human, end, s.subtask.side, s.best.a, ArmPoseContent::Collision);
+  const SvgStyle ghost{"#f6e3b4", "#b9770e", 1.0, 0.55};
+  const std::string arm = to_string(s.subtask.side);
+  scene.add_capsule(start.upper_arm, arm + "_upper_arm_start", "", ghost);
+  scene.add_capsule(start.forearm, arm + "_forearm_start", "", ghost);
+  scene.add_capsule(start.hand, arm + "_hand_start", "start here", ghost);
+  scene.add_polyline({start.fist, end.fist}, arm + "_fist_path", "fist path", SvgStyle{"none", "#b9770e", 2.5, 1.0});
+  constexpr double kDeg = 180 / kPi;
+  char line[200];
+  std::snprintf(line, sizeof line,
+                "%s: start with the arm at (%.0f, %.0f, %.0f, %.0f) deg (light), then push the fist %.2f m along "
+                "the line into the held sleeve in about %.1f s",
+                to_string(s.subtask).c_str(), s.reach->start[0] * kDeg, s.reach->start[1] * kDeg,
+                s.reach->start[2] * kDeg, s.reach->start[3] * kDeg, s.reach->travel_m, s.reach->duration_s);
+  scene.add_note(line);
+}
+
 inline SvgScene subtask_plan_scene(const HumanModel<double>& human, const std::optional<Wheelchair<double>>& chair,
                                    const PlanPictureRobot& robot, const SubtaskPlan& s) {
   SvgScene scene("toorad plan — " + to_string(s.subtask));
@@ -96,6 +118,7 @@ inline SvgScene subtask_plan_scene(const HumanModel<double>& human, const std::o
   const bool left = s.subtask.side == Side::Left;
   add_person(scene, human, left ? s.best.a : rest, left ? rest : s.best.a);
   if (chair) add_wheelchair(scene, *chair);
+  if (s.reach) add_reach(scene, human, s);
   add_subtask_robot(scene, robot, s);
   scene.add_note(plan_caption(s, robot));
   return scene;
