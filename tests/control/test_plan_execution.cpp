@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include <toorad/body/profile.hpp>
 #include <toorad/cloth/sleeve_outcome.hpp>
 #include <toorad/control/chain_arm.hpp>
 #include <toorad/control/dressing_run.hpp>
@@ -19,6 +20,7 @@
 #include <toorad/control/mock_sleeve.hpp>
 #include <toorad/control/person_motion.hpp>
 #include <toorad/control/plan_execution.hpp>
+#include <toorad/control/plan_validation.hpp>
 #include <toorad/control/pr2_arm.hpp>
 #include <toorad/core/constants.hpp>
 #include <toorad/core/parallel.hpp>
@@ -162,6 +164,52 @@ TEST_CASE("control: executing a plan runs every subtask and sums them up", "[con
   CHECK(toorad::test::invalid_argument_message([&] {
           execute_plan(infeasible, mock, *executor, settings);
         }).find("holds no feasible plan") != std::string::npos);
+}
+
+TEST_CASE("control: a sleeve held out is held still while the person reaches in and it goes on", "[control][held]") {
+  const ExecutablePlan plan = load_plan(TOORAD_TEST_DATA_DIR "/plan-holds-sleeve-out-left-fast.json");
+  validate_executable_plan(plan, default_profile(), Pr2Arm(control_problem().robot));
+  REQUIRE(plan.subtasks.size() == 2);
+  const ExecutableSubtask& held = plan.subtasks[0];
+  REQUIRE(held.subtask == Subtask{Side::Left, SubtaskKind::Forearm, Assistance::HoldOut});
+  REQUIRE(held.reach);
+  MockRobotOptions cloth;
+  cloth.sleeve = MockSleeveOptions{};
+  MockRobot mock(control_problem().robot, control_problem().human, control_problem().wheelchair, cloth);
+  DressingExecutor executor(control_problem().robot);
+  ExecutionOptions settings;
+  settings.motion.kind = PersonMotionKind::Tremor;
+  std::vector<TickRecord> trace;
+  const SubtaskResult r = execute_subtask(mock, executor, held, 0, settings, &trace);
+  REQUIRE(mock.reach());
+  CHECK(mock.reach()->travel == Approx(held.reach->travel_m).margin(1e-6));  // the planned reach
+  CHECK(r.success);
+  CHECK(r.status == ExecutorStatus::Completed);
+  CHECK(r.duration_s == Approx(held.reach->duration_s + settings.hold_after_reach_s).margin(0.06));
+  CHECK(r.path_m < 1e-6);  // the robot held still
+  int commanded = 0;
+  for (const TickRecord& t : trace) commanded += t.command_norm > 0;
+  CHECK(commanded == 0);
+  const std::optional<MockSleeveState> sleeve = mock.sleeve_state();
+  REQUIRE(sleeve);
+  CHECK(sleeve->verdict.outcome == SleeveOutcome::Success);  // the moving arm went into the sleeve
+  CHECK(sleeve->verdict.peak_tool_force < 5);
+
+  // Supervised while it holds: with a stand-off the reaching arm comes inside, the hold stops
+  // (too_close) and the gripper backs away.
+  ExecutorOptions careful;
+  careful.hold_min_distance_m = 0.06;
+  DressingExecutor wary(control_problem().robot, careful);
+  const SubtaskResult close = execute_subtask(mock, wary, held, 0, settings);
+  CHECK_FALSE(close.success);
+  CHECK(close.status == ExecutorStatus::TooClose);
+  CHECK(close.retreat_m > 0);
+
+  // The whole plan: the robot pulls the upper arm after the person put the forearm in.
+  const ExecutionResult whole = execute_plan(plan, mock, executor, settings);
+  CHECK(whole.success);
+  REQUIRE(whole.arms_dressed);
+  CHECK(*whole.arms_dressed == 1);
 }
 
 namespace {
