@@ -396,7 +396,7 @@ TEST_CASE("sleeve: a held trial names bad input", "[cloth][sleeve][validation]")
   CHECK(contains(
       invalid_argument_message([&] { run_held_sleeve_trial(trial().model, data, trial().sleeve, arm, X, 0.0, still); }),
       "duration = 0"));
-  X.translation().x() = NAN;
+  X.translation().x() = std::nan("");
   CHECK(contains(
       invalid_argument_message([&] { run_held_sleeve_trial(trial().model, data, trial().sleeve, arm, X, 1.0, still); }),
       "the tool pose is not finite"));
