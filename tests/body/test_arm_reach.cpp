@@ -99,7 +99,8 @@ TEST_CASE("body: a reach the arm cannot make is refused where it fails", "[body]
   A a;
   CHECK_FALSE(arm_reach_pose(model, reach, 0.0, pose, a));
   CHECK(arm_reach_pose(model, reach, 2.0, pose, a));
-  CHECK_THROWS_WITH(make_arm_reach(model, Side::Left, A(0, 0, 0, std::nan("")), 0.1, 1.0), Catch::Contains("must be finite"));
+  CHECK_THROWS_WITH(make_arm_reach(model, Side::Left, A(0, 0, 0, std::nan("")), 0.1, 1.0),
+                    Catch::Contains("must be finite"));
   CHECK_THROWS_WITH(make_arm_reach(model, Side::Left, A(), -0.1, 1.0), Catch::Contains("travel = -0.1"));
   CHECK_THROWS_WITH(make_arm_reach(model, Side::Left, A(), 0.1, 0.0), Catch::Contains("duration = 0"));
 }

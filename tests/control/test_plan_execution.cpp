@@ -166,7 +166,8 @@ TEST_CASE("control: executing a plan runs every subtask and sums them up", "[con
         }).find("holds no feasible plan") != std::string::npos);
 }
 
-TEST_CASE("control: a sleeve held out is held still while the person reaches in and it goes on", "[control][held]") {
+TEST_CASE("control: a sleeve held out is held still while the person reaches in and it goes on",
+          "[control][held][alloc]") {
   const ExecutablePlan plan = load_plan(TOORAD_TEST_DATA_DIR "/plan-holds-sleeve-out-left-fast.json");
   validate_executable_plan(plan, default_profile(), Pr2Arm(control_problem().robot));
   REQUIRE(plan.subtasks.size() == 2);
@@ -204,6 +205,24 @@ TEST_CASE("control: a sleeve held out is held still while the person reaches in 
   CHECK_FALSE(close.success);
   CHECK(close.status == ExecutorStatus::TooClose);
   CHECK(close.retreat_m > 0);
+
+  // The loop allocates nothing: the held run (the person reaching in, the cloth carried) makes as
+  // many allocations as a run of its first tick only — the sleeve's set-up at configure.
+  {
+    auto count = [&](double max_duration_s) {
+      mock.set_scenario(mock_scenario(held, 0, settings));
+      DressingExecutor quiet(control_problem().robot);
+      quiet.start(gripper_goals_in_base(held, quiet.arm()), held.joint_path,
+                  mock.reach()->duration + settings.hold_after_reach_s);
+      RunOptions run = settings.run;
+      run.max_duration_s = max_duration_s;
+      long allocations = -1;
+      (void)toorad::test::run_counting_allocations(mock, quiet, run, allocations);
+      return allocations;
+    };
+    const long whole = count(RunOptions{}.max_duration_s), first = count(0.05);  // 0.05 s: one tick
+    CHECK(whole == first);
+  }
 
   // The whole plan: the robot pulls the upper arm after the person put the forearm in.
   const ExecutionResult whole = execute_plan(plan, mock, executor, settings);

@@ -216,6 +216,21 @@ SleeveFrame<Scalar> read_sleeve_frame(const ArmAxis<Scalar>& axis, const SleeveM
   return frame;
 }
 
+namespace detail {
+/// One frame of a trial into `verdict` and `result`: the frame, the tool's distance to the arm's
+/// surface, the largest strain.
+template <class Scalar>
+void record_trial_frame(const ClothModel<Scalar>& model, const ClothData<Scalar>& data,
+                        const SleeveFrame<Scalar>& frame, const Vec<Scalar, 3>& p_tool,
+                        SleeveVerdictAccumulator<Scalar>& verdict, SleeveTrialResult<Scalar>& result) {
+  result.frames.push_back(frame);
+  verdict.add(frame);
+  for (const auto& c : data.capsules())
+    result.min_tool_distance = std::min(result.min_tool_distance, c.signed_distance(p_tool));
+  result.max_strain = std::max(result.max_strain, max_edge_strain(model, data));
+}
+}  // namespace detail
+
 /// Runs one trial: resets `data` with the sleeve under the tool at waypoints[0], settles for
 /// settle_time, pulls along the waypoints at `speed`, holds for hold_time (or, with
 /// stop_when_decided, stops once the outcome is decided), and classifies.
@@ -260,12 +275,8 @@ SleeveTrialResult<Scalar> run_sleeve_trial(const ClothModel<Scalar>& model, Clot
     const Iso3<Scalar> X_WT = tool_pose_along(waypoints, travelled);
     step(model, data, X_WT);
     const Vec<Scalar, 3> p_tool = X_WT.translation();
-    const SleeveFrame<Scalar> frame = read_sleeve_frame(arm.axis, sleeve, data, p_tool, Scalar(f) * dt);
-    result.frames.push_back(frame);
-    verdict.add(frame);
-    for (const auto& c : data.capsules())
-      result.min_tool_distance = std::min(result.min_tool_distance, c.signed_distance(p_tool));
-    result.max_strain = std::max(result.max_strain, max_edge_strain(model, data));
+    detail::record_trial_frame(model, data, read_sleeve_frame(arm.axis, sleeve, data, p_tool, Scalar(f) * dt), p_tool,
+                               verdict, result);
   }
   result.tool_arm_collision = result.min_tool_distance < options.tool_clearance;
   result.verdict = verdict.verdict();
@@ -317,12 +328,8 @@ SleeveTrialResult<Scalar> run_held_sleeve_trial(const ClothModel<Scalar>& model,
     arm_at(t, arm);
     move_capsules(model, data, arm.capsules);
     step(model, data, X_WT);
-    const SleeveFrame<Scalar> frame = read_sleeve_frame(arm.axis, sleeve, data, p_tool, Scalar(f) * dt);
-    result.frames.push_back(frame);
-    verdict.add(frame);
-    for (const auto& c : data.capsules())
-      result.min_tool_distance = std::min(result.min_tool_distance, c.signed_distance(p_tool));
-    result.max_strain = std::max(result.max_strain, max_edge_strain(model, data));
+    detail::record_trial_frame(model, data, read_sleeve_frame(arm.axis, sleeve, data, p_tool, Scalar(f) * dt), p_tool,
+                               verdict, result);
   }
   result.tool_arm_collision = result.min_tool_distance < options.tool_clearance;
   result.verdict = verdict.verdict();
