@@ -17,8 +17,8 @@ using namespace toorad;
 using nlohmann::json;
 
 namespace {
-const char* const kProfiles[] = {"50th-percentile",          "short-arms",    "long-arms", "limited-shoulder",
-                                 "right-forearm-amputation", "one-arm-assist"};
+const char* const kProfiles[] = {"50th-percentile",          "short-arms",     "long-arms",       "limited-shoulder",
+                                 "right-forearm-amputation", "one-arm-assist", "holds-sleeve-out"};
 std::string profile_path(const std::string& name) {
   return std::string(TOORAD_EXAMPLES_DATA_DIR) + "/profiles/" + name + ".json";
 }
@@ -75,6 +75,23 @@ TEST_CASE("io: writing is canonical and reading it back is exact", "[io]") {
   }
   const Profile coupled = read_profile(base());
   REQUIRE(write_profile(parse_profile(write_profile(coupled).dump())) == write_profile(coupled));
+}
+
+TEST_CASE("io: a profile's assistance is read and written only when it is not pull", "[io]") {
+  const Profile pull = load_profile(profile_path("50th-percentile"));
+  CHECK(pull.assistance == AssistanceChoice::Pull);
+  CHECK_FALSE(write_profile(pull).contains("assistance"));  // earlier profiles' hashes stay
+  const Profile held = load_profile(profile_path("holds-sleeve-out"));
+  CHECK(held.assistance == AssistanceChoice::HoldOut);
+  CHECK(write_profile(held)["assistance"] == "hold_out");
+  CHECK(model_hash(held) == model_hash(pull));  // the same body: the same maps
+  CHECK(profile_hash(held) != profile_hash(pull));
+  json j = base();
+  j["subtask_sequences"] = json::array({json::array({"left_forearm_held", "left_upper_arm", "right_all"})});
+  const Profile named = read_profile(j);
+  REQUIRE(named.subtask_sequences.size() == 1);
+  CHECK(named.subtask_sequences[0][0] == Subtask{Side::Left, SubtaskKind::Forearm, Assistance::HoldOut});
+  CHECK(write_profile(named)["subtask_sequences"][0][0] == "left_forearm_held");
 }
 
 TEST_CASE("io: malformed profiles are rejected with the JSON path in the message", "[io]") {
@@ -151,6 +168,17 @@ TEST_CASE("io: malformed profiles are rejected with the JSON path in the message
       {"dress[0]: 'middle' is not a side", [](json& j) { j["dress"] = {"middle"}; }},
       {"subtask_sequences[0]: must dress the right arm exactly once",
        [](json& j) { j["subtask_sequences"] = {{"left_all"}}; }},
+      {"assistance: 'hold': must be pull, hold_out or either", [](json& j) { j["assistance"] = "hold"; }},
+      {"assistance: expected a string, got boolean", [](json& j) { j["assistance"] = true; }},
+      {"assistance: 'either': no subtask sequence has a forearm subtask",
+       [](json& j) {
+         j["subtask_sequences"] = json::array({json::array({"left_all", "right_all"})});
+         j["assistance"] = "either";
+       }},
+      {"subtask_sequences[0][0]: 'left_all_held' is not a subtask",
+       [](json& j) {
+         j["subtask_sequences"] = json::array({json::array({"left_all_held", "right_all"})});
+       }},
       {"subtask_sequences[0]: left_upper_arm comes before left_forearm",
        [](json& j) {
          j["subtask_sequences"] = {{"left_upper_arm", "left_forearm", "right_all"}};
