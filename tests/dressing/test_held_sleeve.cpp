@@ -83,7 +83,9 @@ TEST_CASE("dressing: a reach is checked all along its way", "[dressing][held]") 
     ArmFeasibilityContext<double> ctx = scene.context();
     ctx.rom = &rom;
     const Iso3<double> X_WT = held_sleeve_pose(toorad::test::pose_of(Side::Left, a, scene.human), policy, options);
-    return check_held_reach(ctx, held_sleeve_reach(scene.human, Side::Left, a, X_WT, options), X_WT, options);
+    ArmFeasibilityOptions<double> checks;
+    checks.hold_out = options;
+    return check_held_reach(ctx, held_sleeve_reach(scene.human, Side::Left, a, X_WT, options), X_WT, checks);
   };
   const HeldReachCheck<double> good = check(kReachable, scene.rom);
   REQUIRE(good.feasible);
@@ -163,7 +165,7 @@ TEST_CASE("dressing: a held sleeve's configuration is checked with its reach and
   CHECK((path.waypoints[0].matrix() - held_sleeve_pose(pose, options.policy, options.hold_out).matrix()).norm() == 0);
   const Iso3<double> X_WT = path.waypoints[0];
   const HeldReachCheck<double> reach = check_held_reach(
-      ctx, held_sleeve_reach(scene.human, Side::Left, kReachable, X_WT, options.hold_out), X_WT, options.hold_out);
+      ctx, held_sleeve_reach(scene.human, Side::Left, kReachable, X_WT, options.hold_out), X_WT, options);
   CHECK(held.torque_cost == reach.effort);
   CHECK(held.torque_cost < torque_cost(scene.human, pose));
   // The stretch is measured at the held pose: an anchor far from it is refused.

@@ -127,13 +127,14 @@ struct HeldReachCheck {
 
 /// Checks `reach` into the sleeve held at X_WT (dressing/held_sleeve.hpp) against the person in
 /// `ctx` (human, rom, wheelchair; the map and the anchor are not used) with checks.tool_clearance,
-/// at options.samples poses in time order; the first failing pose decides. The range of motion's
+/// at checks.hold_out.samples poses in time order; the first failing pose decides. The range of motion's
 /// forearm-elevation window (the dressing pose's, not a joint limit) holds at the target only.
 /// Allocation: none. Complexity: options.samples × (forward kinematics + the person's checks).
 template <class Scalar>
 HeldReachCheck<Scalar> check_held_reach(const ArmFeasibilityContext<Scalar>& ctx, const ArmReach<Scalar>& reach,
-                                        const Iso3<Scalar>& X_WT, const HoldOutOptions<Scalar>& options,
+                                        const Iso3<Scalar>& X_WT,
                                         const ArmFeasibilityOptions<Scalar>& checks = {}) noexcept {
+  const HoldOutOptions<Scalar>& options = checks.hold_out;
   HeldReachCheck<Scalar> out;
   const Vec<Scalar, 3> p_tool = X_WT.translation();
   Scalar weighted = 0;
@@ -210,8 +211,8 @@ ArmFeasibility<Scalar> check_arm_configuration(const ArmFeasibilityContext<Scala
     path.side = side;
     path.waypoints[0] = X_WT;
     path.count = 1;
-    const HeldReachCheck<Scalar> reach = check_held_reach(
-        ctx, detail::held_sleeve_reach(*ctx.human, side, a, X_WT, options.hold_out), X_WT, options.hold_out, options);
+    const HeldReachCheck<Scalar> reach =
+        check_held_reach(ctx, detail::held_sleeve_reach(*ctx.human, side, a, X_WT, options.hold_out), X_WT, options);
     if (!reach.feasible) return fail(reach.failed, reach.violation);
     out.torque_cost = reach.effort;
   } else {

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Where the robot holds the sleeve out and how the person reaches into it (the model and its
-/// reasons: dressing/held_sleeve.hpp): the held pose past the elbow and the reach whose fist starts
+/// reasons: dressing/held_sleeve.hpp): the held pose by the elbow and the reach whose fist starts
 /// just short of the held opening.
 
 #include <algorithm>
@@ -28,11 +28,13 @@ struct HoldOutOptions {
   int samples = 25;                  ///< poses checked along the reach, both ends included
 };
 
-/// @throws InvalidArgument naming the field unless lead ≥ 0, 0 < mean_speed ≤ 2 m/s (all finite)
-///         and 2 ≤ samples ≤ 1000.
+/// @throws InvalidArgument naming the field unless lead ≥ 0, |held_offset| ≤ 0.5 m,
+///         0 < mean_speed ≤ 2 m/s (all finite) and 2 ≤ samples ≤ 1000.
 template <class Scalar>
 void validate_hold_out_options(const HoldOutOptions<Scalar>& o) {
   TOORAD_CHECK(std::isfinite(o.lead) && o.lead >= 0, "HoldOutOptions.lead = ", o.lead, ": must be finite and >= 0");
+  TOORAD_CHECK(std::isfinite(o.held_offset) && std::abs(o.held_offset) <= Scalar(0.5),
+               "HoldOutOptions.held_offset = ", o.held_offset, ": must be finite and within 0.5 m of the elbow");
   TOORAD_CHECK(std::isfinite(o.mean_speed) && o.mean_speed > 0 && o.mean_speed <= 2,
                "HoldOutOptions.mean_speed = ", o.mean_speed, ": must be in (0, 2] m/s");
   TOORAD_CHECK(o.samples >= 2 && o.samples <= 1000, "HoldOutOptions.samples = ", o.samples, ": must be in [2, 1000]");

@@ -5,10 +5,11 @@
 /// and the person reaches into it, the hand leading, to a planned arm configuration.
 ///
 /// What is modelled, and why:
-///  - It dresses the forearm. The held pose is where a pull of the forearm subtask would end (the
-///    trajectory policy's forearm-end waypoint: just past the elbow, the tool height above the
-///    forearm), so the opening ends where the forearm pull leaves it, and the robot then pulls
-///    the upper arm as TOORAD does. A held opening cannot reach the shoulder: the seated person's
+///  - It dresses the forearm. The held pose is the trajectory policy's forearm-end waypoint (the
+///    tool height above the forearm) moved to HoldOutOptions::held_offset, 3 cm from the elbow
+///    towards the hand — the fist can start behind it without the arm folding past its range, and
+///    the outcome rule's 6 cm goal margin still counts the opening at the elbow — and the robot
+///    then pulls the upper arm as TOORAD does. A held opening cannot reach the shoulder: the seated person's
 ///    shoulder joint does not move (trunk lean is not modelled), so the fist could only enter an
 ///    opening near the shoulder from a pose the arm cannot fold into.
 ///  - The person's motion is a reach (body/arm_reach.hpp): the fist moves on the target forearm's
@@ -31,7 +32,6 @@
 #include "toorad/cloth/xpbd_cloth.hpp"
 #include "toorad/core/check.hpp"
 #include "toorad/core/types.hpp"
-#include "toorad/dressing/arm_feasibility.hpp"
 #include "toorad/dressing/held_reach.hpp"
 
 namespace toorad {

@@ -318,7 +318,7 @@ inline PlannedReach planned_reach(const PlannerProblem& p, Side side, const ArmA
   ctx.human = &p.human;
   ctx.rom = &p.rom(side);
   ctx.wheelchair = p.wheelchair ? &*p.wheelchair : nullptr;
-  out.effort = check_held_reach(ctx, reach, X_WT, p.checks.hold_out, p.checks).effort;
+  out.effort = check_held_reach(ctx, reach, X_WT, p.checks).effort;
   return out;
 }
 
