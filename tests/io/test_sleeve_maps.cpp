@@ -116,3 +116,34 @@ TEST_CASE("io: maps labelled with another garment's sleeve are refused naming bo
   renamed.stretch.allowable = 0.4;
   CHECK(load_sleeve_maps(kShippedMaps, default_profile(), renamed).files.size() == 3);
 }
+
+TEST_CASE("io: a profile that holds a sleeve out loads the held map and refuses a pull's in its place", "[io]") {
+  Profile p = default_profile();
+  p.assistance = AssistanceChoice::Either;
+  CHECK(profile_holds_sleeve_out(p));
+  CHECK_FALSE(profile_holds_sleeve_out(default_profile()));
+  const SleeveMapsResult loaded = load_sleeve_maps(kShippedMaps, p);
+  REQUIRE(loaded.files.size() == 4);
+  CHECK(loaded.files[3] == kShippedMaps + "/50th-percentile-left-forearm_held.csv");
+  REQUIRE(loaded.maps.get(SubtaskKind::Forearm, Assistance::HoldOut) != nullptr);
+  CHECK(loaded.maps.get(SubtaskKind::Forearm, Assistance::HoldOut) != loaded.maps.get(SubtaskKind::Forearm));
+  CHECK(loaded.maps.get(SubtaskKind::UpperArm, Assistance::HoldOut) == nullptr);  // only the forearm is held
+
+  // A folder whose held file holds a pull's trials, and one without a held file.
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "toorad-test-held-maps";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  for (SubtaskKind kind : kKinds)
+    std::filesystem::copy_file(sleeve_map_file(kShippedMaps, "50th-percentile", kind),
+                               sleeve_map_file(dir.string(), "50th-percentile", kind));
+  CHECK(invalid_argument_message([&] {
+          load_sleeve_maps(dir.string(), p);
+        }).find("50th-percentile-left-forearm_held.csv: no map of the held sleeve") != std::string::npos);
+  std::filesystem::copy_file(
+      sleeve_map_file(kShippedMaps, "50th-percentile", SubtaskKind::Forearm),
+      sleeve_map_file(dir.string(), "50th-percentile", SubtaskKind::Forearm, Assistance::HoldOut));
+  CHECK(invalid_argument_message([&] {
+          load_sleeve_maps(dir.string(), p);
+        }).find("forearm_held.csv: holds pull trials, expected hold_out trials") != std::string::npos);
+  std::filesystem::remove_all(dir);
+}

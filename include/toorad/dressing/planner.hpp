@@ -95,9 +95,9 @@ inline std::string degrees_text(double rad) {
 ///  - the other arm is not dressed by the robot (its sleeve is on already), or its last subtask
 ///    before `index` was its whole arm or its upper arm: that shoulder's top (TOORAD's anchor);
 ///  - its last subtask before `index` was its forearm alone: where that subtask's refined path left
-///    the armhole (its last tool goal: just past the elbow, above the forearm), the person holding
-///    that arm as planned; `earlier[k]` is the plan of sequence[k] for k < index, and such an
-///    anchor needs that plan complete;
+///    the armhole (its last tool goal: just past the elbow, above the forearm; a held sleeve's
+///    held pose), the person holding that arm as planned; `earlier[k]` is the plan of sequence[k]
+///    for k < index, and such an anchor needs that plan complete;
 ///  - the other arm has not been started: none.
 /// @return none in `anchor` when there is none; false if the anchor is a forearm subtask's whose
 ///         plan is missing or incomplete (the sequence cannot go on).

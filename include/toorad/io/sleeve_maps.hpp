@@ -96,8 +96,8 @@ inline SleeveMapsResult load_sleeve_maps(const std::string& dir, const Profile& 
     const FeasibilityDataset d = load_feasibility_dataset(path);
     TOORAD_CHECK(d.header.kind == kind, path, ": holds the ", to_string(d.header.kind), " subtask, expected ",
                  to_string(kind));
-    TOORAD_CHECK(d.header.assistance == assistance, path, ": holds trials of the ", to_string(d.header.assistance),
-                 ", expected the ", to_string(assistance));
+    TOORAD_CHECK(d.header.assistance == assistance, path, ": holds ", to_string(d.header.assistance),
+                 " trials, expected ", to_string(assistance), " trials");
     TOORAD_CHECK(d.header.side == Side::Left, path, ": holds labels of the ", to_string(d.header.side),
                  " arm; sleeve maps are labelled on the left arm");
     TOORAD_CHECK(d.rows.size() == static_cast<std::size_t>(d.header.samples), path, ": holds ", d.rows.size(),
