@@ -14,8 +14,8 @@
 using namespace toorad;
 
 namespace {
-const char* const kProfiles[] = {"50th-percentile", "limited-shoulder",         "long-arms",
-                                 "one-arm-assist",  "right-forearm-amputation", "short-arms"};
+const char* const kProfiles[] = {"50th-percentile",          "limited-shoulder", "long-arms",       "one-arm-assist",
+                                 "right-forearm-amputation", "short-arms",       "holds-sleeve-out"};
 
 nlohmann::json golden_json(const std::string& profile) {
   const std::string path = std::string(TOORAD_TEST_DATA_DIR) + "/golden/plan-" + profile + "-fast.json";
