@@ -305,20 +305,17 @@ inline void refine_subtask_plan(const PlannerProblem& p, const ArmFeasibilityCon
 }
 
 /// The person's reach into the sleeve held at X_WT for the arm of `side` ending in `target` (a
-/// configuration that passed the held sleeve's checks).
+/// configuration that passed the held sleeve's checks, whose C_t — the reach's effort — is
+/// `effort`).
 inline PlannedReach planned_reach(const PlannerProblem& p, Side side, const ArmAngles<double>& target,
-                                  const Iso3<double>& X_WT) {
+                                  const Iso3<double>& X_WT, double effort) {
   const ArmReach<double> reach = held_sleeve_reach(p.human, side, target, X_WT, p.checks.hold_out);
   PlannedReach out;
   ArmPose<double> pose;
   if (!arm_reach_pose(p.human, reach, 0.0, pose, out.start)) out.start = target;  // checked: never
   out.travel_m = reach.travel;
   out.duration_s = reach.duration;
-  ArmFeasibilityContext<double> ctx;
-  ctx.human = &p.human;
-  ctx.rom = &p.rom(side);
-  ctx.wheelchair = p.wheelchair ? &*p.wheelchair : nullptr;
-  out.effort = check_held_reach(ctx, reach, X_WT, p.checks).effort;
+  out.effort = effort;
   return out;
 }
 
@@ -339,7 +336,7 @@ inline SubtaskPlan plan_subtask(const PlannerProblem& p, const Subtask& subtask,
   if (!optimize_arm_configuration(p, ctx, scene, budget, plan, pool, progress, group)) return plan;
   refine_subtask_plan(p, ctx, scene, budget, plan, progress);
   if (subtask.assistance == Assistance::HoldOut && !plan.tool_goals.empty())
-    plan.reach = planned_reach(p, subtask.side, plan.best.a, plan.tool_goals.front());
+    plan.reach = planned_reach(p, subtask.side, plan.best.a, plan.tool_goals.front(), plan.best.human.torque_cost);
   return plan;
 }
 
