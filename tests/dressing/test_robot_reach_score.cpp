@@ -125,8 +125,8 @@ TEST_CASE("dressing: goals out of reach or blocked end the path there", "[dressi
     const RobotReachScore<double> s = robot_reach_score(scene.model, scene.goals, scene.c, {}, ws, options);
     CHECK(s.depth == 1);
     CHECK(ws.outcome(0) == GoalOutcome::OnPath);
-    CHECK(ws.outcome(1) == GoalOutcome::NoEdge);
-    CHECK(ws.outcome(2) == GoalOutcome::NotReached);
+    CHECK(ws.outcome(1) == GoalOutcome::NoEdge);        // its solutions are free, but none links to goal 0's
+    CHECK(ws.outcome(2) == GoalOutcome::NotEvaluated);  // no path passes goal 1: the rest is not worked on
     CHECK(s.reach == Approx(1.0 / 8));
   }
   SECTION("the gown box hanging from the tool hits an obstacle below it") {
@@ -144,7 +144,7 @@ TEST_CASE("dressing: goals out of reach or blocked end the path there", "[dressi
   }
 }
 
-TEST_CASE("dressing: collision filtering equals a brute-force check of every solution next to a person", "[dressing]") {
+TEST_CASE("dressing: the graph nodes equal a brute-force check of every solution next to a person", "[dressing]") {
   const Pr2Model<double> model;
   const Wheelchair<double> chair;
   CollisionWorld<double> world = test::person_world();
@@ -155,7 +155,7 @@ TEST_CASE("dressing: collision filtering equals a brute-force check of every sol
   env.obstacles = &world;
   RobotReachWorkspace<double> ws(6);
   Rng rng(71);
-  int partial = 0, goals_checked = 0;
+  int partial = 0, goals_checked = 0, no_edge = 0;
   for (int trial = 0; trial < 600; ++trial) {
     // The robot 0.6–1.1 m from the person, facing them; goals around the person's left arm.
     const double angle = rng.uniform(-1.2, 1.2), dist = rng.uniform(0.6, 1.1);
@@ -173,11 +173,15 @@ TEST_CASE("dressing: collision filtering equals a brute-force check of every sol
     const RobotReachScore<double> s = robot_reach_score(model, goals, c, env, ws);
     if (s.status != RobotReachStatus::Ok) continue;
     const Iso3<double> X_WB = base_footprint_pose(c);
+    // By brute force: a node is a free solution with an edge from a node of the previous goal.
+    std::vector<Vec<double, 7>> previous_nodes;
+    const std::array<bool, 7> continuous = {false, false, false, false, true, false, true};
     for (int g = 0; g < 6; ++g) {
       const GoalOutcome o = ws.outcome(g);
-      if (o == GoalOutcome::NotEvaluated || o == GoalOutcome::OutOfReach || o == GoalOutcome::NoIkSolution) continue;
+      if (o == GoalOutcome::NotEvaluated || o == GoalOutcome::OutOfReach || o == GoalOutcome::NoIkSolution) break;
       const auto& ik = ws.ik_solutions(g);
-      int brute = 0;
+      int free_count = 0;
+      std::vector<Vec<double, 7>> nodes;
       for (int k = 0; k < ik.size(); ++k) {
         SerialChainData<double, 8> data;
         forward_kinematics(model.chain(), data, pr2_full_config(c[3], ik[k]));
@@ -188,16 +192,26 @@ TEST_CASE("dressing: collision filtering equals a brute-force check of every sol
           if (model.primitives()[static_cast<std::size_t>(i)].link >= 1 &&
               first_collision(world, posed.shapes[static_cast<std::size_t>(i)]) >= 0)
             free = false;
-        brute += free;
+        bool linked = g == 0;
+        for (const auto& p : previous_nodes) linked = linked || joint_step_within(p, ik[k], continuous);
+        free_count += free;
+        if (free && linked) nodes.push_back(ik[k]);
       }
       INFO("trial " << trial << " goal " << g);
-      CHECK(ws.valid_solutions(g) == brute);
+      CHECK(ws.valid_solutions(g) == static_cast<int>(nodes.size()));
+      if (nodes.empty()) {  // this goal ends the path: free solutions that none links to are NoEdge
+        CHECK(o == (free_count > 0 ? GoalOutcome::NoEdge : GoalOutcome::InCollision));
+        CHECK(s.depth == g);
+        no_edge += o == GoalOutcome::NoEdge;
+      }
       ++goals_checked;
-      partial += brute > 0 && brute < ik.size();
+      partial += free_count > 0 && free_count < ik.size();
+      previous_nodes = nodes;
     }
   }
   CHECK(goals_checked > 100);
   CHECK(partial > 10);  // goals where the person blocks some solutions but not all
+  CHECK(no_edge > 10);  // goals with free solutions that no path reaches
 }
 
 TEST_CASE("dressing: the base in collision and bad input", "[dressing]") {

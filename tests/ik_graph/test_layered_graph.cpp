@@ -108,6 +108,44 @@ TEST_CASE("ik_graph: best path equals brute-force enumeration on random layered 
   CHECK(empty > 50);
 }
 
+TEST_CASE("ik_graph: the incremental form that drops nodes equals the callable form without them", "[ik_graph]") {
+  // A caller that asks find_parent first and then rejects a node (a collision) must get the path of
+  // the graph in which that node is absent, and must never be asked about unreachable nodes twice.
+  Rng rng(47);
+  LayeredGraphWorkspace<double> incremental, callable;
+  int dropped_total = 0, unreachable_total = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    RandomGraph g = random_graph(rng);
+    std::vector<std::vector<double>> kept = g.values;
+    incremental.start();
+    for (int l = 0; l < static_cast<int>(g.values.size()); ++l) {
+      incremental.open_layer();
+      for (int j = 0; j < static_cast<int>(g.values[static_cast<std::size_t>(l)].size()); ++j) {
+        const bool reachable = incremental.find_parent([&](int i) { return g.edge(l - 1, i, j); });
+        const bool drop = rng.uniform() < 0.3;
+        if (!reachable || drop) {
+          kept[static_cast<std::size_t>(l)][static_cast<std::size_t>(j)] = std::nan("");
+          dropped_total += reachable;
+          unreachable_total += !reachable;
+          continue;
+        }
+        incremental.add_node(g.values[static_cast<std::size_t>(l)][static_cast<std::size_t>(j)], j);
+      }
+      if (incremental.layer_size(l) == 0) break;
+    }
+    const LayeredPathSummary a = incremental.finish();
+    const LayeredPath b = best_layered_path(
+        kept, [&](int l, int i, int j) { return g.edge(l, i, j); }, callable);
+    INFO("trial " << trial);
+    REQUIRE(a.depth == b.depth);
+    CHECK(a.total == b.total);
+    CHECK(incremental.path() == b.nodes);
+    CHECK(a.complete == (b.complete && b.depth == static_cast<int>(g.values.size())));
+  }
+  CHECK(dropped_total > 500);
+  CHECK(unreachable_total > 500);
+}
+
 TEST_CASE("ik_graph: a greedy or early-stopping search would be wrong here", "[ik_graph]") {
   // Layer 0: a high-value node with a poor continuation and a low one with a rich continuation.
   const std::vector<std::vector<double>> values = {{0.9, 0.1}, {0.0, 0.95}, {0.5}};

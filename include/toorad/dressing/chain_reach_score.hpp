@@ -12,9 +12,11 @@
 /// `gown_obstacles` loses all its solutions; each solution is kept when no shape of the robot
 /// touches an obstacle, the robot itself (robot_self_collision) or the gown box (except the shapes
 /// carried by the last joint, which holds the gown), and gets the JLWKI of the arm's Jacobian
-/// (lift excluded) as value. A goal left without solutions ends the evaluation; the layered graph of
-/// the kept solutions (edge iff every non-continuous arm joint moves less than max_joint_step)
-/// gives the best path: R_reach = N_p / N_total, R_manip = Σ JLWKI / N_total. The gown box's x is
+/// (lift excluded) as value. The graph of the kept solutions (edge iff every non-continuous arm
+/// joint moves less than max_joint_step) is built goal by goal as robot_reach_score builds it: a
+/// solution no path reaches is not tested, the first goal without nodes ends the evaluation (its
+/// outcome says why), and the best path gives R_reach = N_p / N_total, R_manip = Σ JLWKI / N_total.
+/// The gown box's x is
 /// the horizontal projection of the tool's approach axis (ChainRobot::approach_G; the PR2's x), and
 /// it hangs from the tool point T (the sleeve's; for the PR2 4 cm from where its built-in score
 /// hangs it, the gripper tool frame: a tool link at the flange, as the Gen3's, would otherwise put
@@ -61,7 +63,6 @@ class ChainReachWorkspace {
     const auto n = static_cast<std::size_t>(max_goals_);
     ik_.reserve(n);
     for (std::size_t g = 0; g < n; ++g) ik_.push_back(std::make_unique<ChainIkData>(robot.ik()));
-    valid_.resize(n * static_cast<std::size_t>(capacity_));
     value_.resize(n * static_cast<std::size_t>(capacity_));
     valid_count_.resize(n);
     outcome_.resize(n);
@@ -71,11 +72,11 @@ class ChainReachWorkspace {
   GoalOutcome outcome(int g) const noexcept { return outcome_[static_cast<std::size_t>(g)]; }
   /// IK solutions of goal g (before collision filtering).
   const ChainIkData& ik_solutions(int g) const noexcept { return *ik_[static_cast<std::size_t>(g)]; }
+  /// Collision-free solutions of goal g that a path from goal 0 reaches (see robot_reach_score).
   int valid_solutions(int g) const noexcept { return valid_count_[static_cast<std::size_t>(g)]; }
   /// Configuration (all n joints) of the path at goal g < depth.
   const ChainConfig<double>& path_config(int g) const noexcept {
-    const auto node = static_cast<std::size_t>(graph_.path()[static_cast<std::size_t>(g)]);
-    return (*ik_[static_cast<std::size_t>(g)])[valid_[slot(g) + node]];
+    return (*ik_[static_cast<std::size_t>(g)])[graph_.path()[static_cast<std::size_t>(g)]];
   }
   double path_value(int g) const noexcept {
     return value_[slot(g) + static_cast<std::size_t>(graph_.path()[static_cast<std::size_t>(g)])];
@@ -90,8 +91,7 @@ class ChainReachWorkspace {
   int max_goals_;
   int capacity_;
   std::vector<std::unique_ptr<ChainIkData>> ik_;
-  std::vector<int> valid_;
-  std::vector<double> value_;
+  std::vector<double> value_;  // per goal and IK solution, the JLWKI of the graph's nodes
   std::vector<int> valid_count_;
   std::vector<GoalOutcome> outcome_;
   RobotChainData<double> frames_;
@@ -122,9 +122,10 @@ double chain_arm_jlwki(const ChainRobot& robot, const ChainJacobian<double>& J, 
 /// (X_WG: the pose of the robot's tool link in W), see the file comment.
 /// @param ws made for this robot, sized for at least goals.size() goals (else InvalidInput, as for
 ///        a non-finite pose or a lift outside its limits).
-/// Allocation: the gown box's FCL object once per call, and FCL's queries. Complexity: per goal one ChainIk sweep; per
-/// solution a forward kinematics, the posing of every shape and FCL tests pruned by bounding boxes, one JLWKI; then the
-/// layered-graph DP.
+/// Allocation: the gown box's FCL object once per call, and FCL's queries. Complexity: per goal up
+/// to the first without nodes, one ChainIk sweep; per solution edge tests against the previous
+/// goal's nodes until one links, then a forward kinematics, the posing of every shape and FCL
+/// tests pruned by bounding boxes, one JLWKI.
 inline RobotReachScore<double> chain_reach_score(const ChainRobot& robot, const std::vector<RobotGoal<double>>& goals,
                                                  const Iso3<double>& X_WB, double lift,
                                                  const ChainRobotEnvironment& env, ChainReachWorkspace& ws,
@@ -178,7 +179,8 @@ inline RobotReachScore<double> chain_reach_score(const ChainRobot& robot, const 
   ChainJacobian<double> J;
   fcl::CollisionObjectd gown(
       std::make_shared<fcl::Boxd>(options.gown_box_size.x(), options.gown_box_size.y(), options.gown_box_size.z()));
-  int layers = 0;
+  const int first = robot.first_arm_joint();
+  ws.graph_.start();
   for (int g = 0; g < n; ++g) {
     const auto gi = static_cast<std::size_t>(g);
     GoalOutcome& outcome = ws.outcome_[gi];
@@ -209,7 +211,9 @@ inline RobotReachScore<double> chain_reach_score(const ChainRobot& robot, const 
       gown.setTransform(box.X_WB);
       gown.computeAABB();
     }
-    for (int s = 0; s < ik.size() && !gown_blocked; ++s) {
+    // A solution no path reaches is skipped before any test (`linked`: false only to tell NoEdge
+    // from InCollision once the goal has ended the path; then the first free solution settles it).
+    auto collides = [&](int s) {
       forward_kinematics(chain, ws.frames_, ik[s]);
       pose_robot_collision(collision, ws.posed_, ws.frames_, X_WB);
       bool hit = robot_self_collision(collision, ws.posed_).first >= 0;
@@ -219,35 +223,41 @@ inline RobotReachScore<double> chain_reach_score(const ChainRobot& robot, const 
         if (!hit && gown_box && collision.frame(k) != last_frame)
           hit = detail::objects_collide(ws.posed_.objects[static_cast<std::size_t>(k)], gown);
       }
-      if (hit) continue;
+      return hit;
+    };
+    const ChainIkData* previous = g > 0 ? ws.ik_[gi - 1].get() : nullptr;
+    auto linked = [&](int s) {
+      return !previous || ws.graph_.find_parent([&](int i) {
+        return joint_step_within((*previous)[i].segment(first, arm), ik[s].segment(first, arm), continuous,
+                                 options.max_joint_step);
+      });
+    };
+    ws.graph_.open_layer();
+    bool unlinked = false;
+    for (int s = 0; s < ik.size() && !gown_blocked; ++s) {
+      if (!linked(s)) {
+        unlinked = true;
+        continue;
+      }
+      if (collides(s)) continue;
       geometric_jacobian(chain, ws.frames_, J);
-      ws.valid_[ws.slot(g) + static_cast<std::size_t>(kept)] = s;
-      ws.value_[ws.slot(g) + static_cast<std::size_t>(kept)] =
-          arm == 7 ? detail::chain_arm_jlwki<7>(robot, J, ik[s], log_phi, options.lambda)
-                   : detail::chain_arm_jlwki<6>(robot, J, ik[s], log_phi, options.lambda);
-      ++kept;
+      const double value = arm == 7 ? detail::chain_arm_jlwki<7>(robot, J, ik[s], log_phi, options.lambda)
+                                    : detail::chain_arm_jlwki<6>(robot, J, ik[s], log_phi, options.lambda);
+      ws.value_[ws.slot(g) + static_cast<std::size_t>(s)] = value;
+      kept += ws.graph_.add_node(value, s);
     }
     if (kept == 0) {
-      outcome = GoalOutcome::InCollision;
+      bool unlinked_free = false;
+      for (int s = 0; unlinked && s < ik.size() && !gown_blocked && !unlinked_free; ++s)
+        unlinked_free = !linked(s) && !collides(s);
+      outcome = unlinked_free ? GoalOutcome::NoEdge : GoalOutcome::InCollision;
       break;
     }
     outcome = GoalOutcome::NotReached;
-    layers = g + 1;
   }
 
-  const int first = robot.first_arm_joint();
-  const LayeredPathSummary path = best_layered_path(
-      layers, [&](int l) { return ws.valid_count_[static_cast<std::size_t>(l)]; },
-      [&](int l, int i) { return ws.value_[ws.slot(l) + static_cast<std::size_t>(i)]; },
-      [&](int l, int i, int j) {
-        const ChainConfig<double>& a =
-            (*ws.ik_[static_cast<std::size_t>(l)])[ws.valid_[ws.slot(l) + static_cast<std::size_t>(i)]];
-        const ChainConfig<double>& b =
-            (*ws.ik_[static_cast<std::size_t>(l) + 1])[ws.valid_[ws.slot(l + 1) + static_cast<std::size_t>(j)]];
-        return joint_step_within(a.segment(first, arm), b.segment(first, arm), continuous, options.max_joint_step);
-      },
-      ws.graph_);
-  detail::summarize_reach_path(path, layers, n, ws.outcome_, score);
+  const LayeredPathSummary path = ws.graph_.finish();
+  detail::summarize_reach_path(path, n, ws.outcome_, score);
   return score;
 }
 

@@ -10,10 +10,17 @@
 /// RobotReachOptions) hits `gown_obstacles` loses all its solutions; each remaining solution is
 /// kept when none of the arm's primitives comes within `margin` of an obstacle, of the gown box
 /// (except the gripper, which holds the gown) or of the robot's own base and torso, and gets its
-/// JLWKI as value. A goal left without solutions ends the evaluation (no path can pass it). The
-/// layered graph of the kept solutions (edge iff every non-continuous joint moves less than
-/// max_joint_step) gives the best path: R_reach = N_p / N_total, R_manip = Σ JLWKI / N_total.
-/// Before all that, the base and torso are tested against the obstacles once.
+/// JLWKI as value. The kept solutions are the nodes of a layered graph (edge iff every
+/// non-continuous joint moves less than max_joint_step) whose best path gives R_reach = N_p /
+/// N_total and R_manip = Σ JLWKI / N_total. Before all that, the base and torso are tested against
+/// the obstacles once.
+///
+/// The graph is built goal by goal (LayeredGraphWorkspace's incremental form), so that no work is
+/// spent where no path can go: a solution without an edge from the previous goal's nodes is neither
+/// collision-tested nor valued, and the first goal left without nodes ends the evaluation — its
+/// outcome says why (NoIkSolution, InCollision, or NoEdge when some of its solutions are free but
+/// none links to the path so far); the goals after it are NotEvaluated. The best path, and so the
+/// score, is the one the whole graph of every collision-free solution has, bit for bit.
 ///
 /// Two shortcuts keep this exact and cheap: the parts rigid with the tool (gripper, wrist; see
 /// Pr2CollisionPrimitive::tool_rigid) are the same for every solution of a goal and are tested
@@ -108,7 +115,6 @@ class RobotReachWorkspace {
   explicit RobotReachWorkspace(int max_goals = 20) : max_goals_(max_goals > 0 ? max_goals : 1) {
     const auto n = static_cast<std::size_t>(max_goals_);
     ik_.resize(n);
-    valid_.resize(n * Pr2IkSolutions<Scalar>::kCapacity);
     value_.resize(n * Pr2IkSolutions<Scalar>::kCapacity);
     valid_count_.resize(n);
     outcome_.resize(n);
@@ -119,12 +125,12 @@ class RobotReachWorkspace {
   GoalOutcome outcome(int g) const noexcept { return outcome_[static_cast<std::size_t>(g)]; }
   /// IK solutions of goal g (before collision filtering).
   const Pr2IkSolutions<Scalar>& ik_solutions(int g) const noexcept { return ik_[static_cast<std::size_t>(g)]; }
-  /// Collision-free solutions of goal g.
+  /// Collision-free solutions of goal g that a path from goal 0 reaches (the nodes of its layer of
+  /// the graph). A solution with no edge from the previous goal's nodes is not tested at all.
   int valid_solutions(int g) const noexcept { return valid_count_[static_cast<std::size_t>(g)]; }
   /// Arm configuration (7 joints) of the path at goal g < depth.
   const ArmJoints& path_config(int g) const noexcept {
-    const std::size_t node = static_cast<std::size_t>(graph_.path()[static_cast<std::size_t>(g)]);
-    return ik_[static_cast<std::size_t>(g)][valid_[slot(g) + node]];
+    return ik_[static_cast<std::size_t>(g)][graph_.path()[static_cast<std::size_t>(g)]];
   }
   /// JLWKI of the path node at goal g < depth.
   Scalar path_value(int g) const noexcept {
@@ -140,8 +146,7 @@ class RobotReachWorkspace {
 
   int max_goals_;
   std::vector<Pr2IkSolutions<Scalar>> ik_;
-  std::vector<int> valid_;     ///< per goal, indices into ik_[g] of the collision-free solutions
-  std::vector<Scalar> value_;  ///< their JLWKI
+  std::vector<Scalar> value_;  ///< per goal and IK solution, the JLWKI of the graph's nodes
   std::vector<int> valid_count_;
   std::vector<GoalOutcome> outcome_;
   Pr2Shapes<Scalar> posed_;           ///< the robot's primitives in W (base and torso: this configuration's)
@@ -167,13 +172,12 @@ OrientedBox<Scalar> gown_proxy_box(const Iso3<Scalar>& X_WG, const RobotReachOpt
   box.half_size = o.gown_box_size / 2;
   return box;
 }
-/// The score from the best path over `layers` evaluated goals of `goals`: the path's goals are
-/// OnPath, the first goal after it NoEdge (when evaluated), R_reach and R_manip per goal.
+/// The score from the best path over `goals` goals: the path's goals are OnPath (the goal that
+/// ended it keeps the outcome the evaluation gave it), R_reach and R_manip per goal.
 template <class Scalar>
-void summarize_reach_path(const LayeredPathSummary& path, int layers, int goals, std::vector<GoalOutcome>& outcome,
+void summarize_reach_path(const LayeredPathSummary& path, int goals, std::vector<GoalOutcome>& outcome,
                           RobotReachScore<Scalar>& score) noexcept {
   for (int g = 0; g < path.depth; ++g) outcome[static_cast<std::size_t>(g)] = GoalOutcome::OnPath;
-  if (path.depth < layers) outcome[static_cast<std::size_t>(path.depth)] = GoalOutcome::NoEdge;
   score.depth = path.depth;
   score.complete = path.depth == goals;
   score.reach = static_cast<Scalar>(path.depth) / static_cast<Scalar>(goals);
@@ -186,10 +190,12 @@ void summarize_reach_path(const LayeredPathSummary& path, int layers, int goals,
 ///        Pr2IkSolutions::kCapacity (only with a very fine free_step) are ignored; the goal's
 ///        ws.ik_solutions(g).status then says Truncated.
 /// Allocation: none once ws has seen an obstacle world of this size.
-/// Complexity: per goal one IK sweep (~47 closed-form solves) and one test of the tool-rigid parts
-/// against every obstacle; per IK solution (on the link frames the IK verified it with) ~6 ×
-/// |obstacles near the arm| bounding-sphere tests, one Jacobian and one JLWKI; then the
-/// layered-graph DP over the kept solutions.
+/// Complexity: per goal up to the first without nodes, one IK sweep (~47 closed-form solves) and
+/// one test of the tool-rigid parts against every obstacle; per IK solution, edge tests against the
+/// previous goal's nodes until one links (all of them when none does), then (on the link frames
+/// the IK verified it with) ~6 × |obstacles near the arm| bounding-sphere tests, one Jacobian and
+/// one JLWKI; at the goal that ends the path, when its solutions are free but unlinked, one more
+/// sweep.
 template <class Scalar>
 RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const std::vector<RobotGoal<Scalar>>& goals,
                                           const RobotBasePose<Scalar>& c, const RobotEnvironment<Scalar>& env,
@@ -198,6 +204,7 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
   using Model = Pr2Model<Scalar>;
   RobotReachScore<Scalar> score;
   const int n = static_cast<int>(goals.size());
+  ws.graph_.start();
   for (int g = 0; g < std::min(n, ws.max_goals_); ++g) {
     ws.outcome_[static_cast<std::size_t>(g)] = GoalOutcome::NotEvaluated;
     ws.valid_count_[static_cast<std::size_t>(g)] = 0;
@@ -257,7 +264,6 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
   for (int i = 0; i < 7; ++i)
     continuous[static_cast<std::size_t>(i)] = model.continuous()[static_cast<std::size_t>(i) + 1];
   const Scalar log_phi = std::log(options.phi);  // options and the model's limits are validated
-  int layers = 0;
   for (int g = 0; g < n; ++g) {
     const auto gi = static_cast<std::size_t>(g);
     GoalOutcome& outcome = ws.outcome_[gi];
@@ -316,11 +322,17 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
     };
     // Each IK solution is tested as the IK stores it, on the link frames that verified it. Parts
     // rigid with the tool (gripper, wrist) are the same for every solution: tested on the first.
+    // A solution no path reaches is skipped before any test (`linked`: false only to tell NoEdge
+    // from InCollision once the goal has ended the path; then the first free solution settles it).
     Pr2IkSolutions<Scalar>& ik = ws.ik_[gi];
     int& kept = ws.valid_count_[gi];
     bool rigid_parts_clear = true;
+    bool linked = true;
+    int unlinked = 0;
+    bool unlinked_free = false;
+    const Pr2IkSolutions<Scalar>* previous = g > 0 ? &ws.ik_[gi - 1] : nullptr;
     auto test_solution = [&](int k, const SerialChainData<Scalar, 8>& frames) noexcept {
-      if (gown_blocked) return;
+      if (gown_blocked || unlinked_free) return;
       if (k == 0) {
         pose_pr2_primitives(model, X_WB, frames, posed, first_arm, Model::kPrimitives);
         for (int i = first_arm; rigid_parts_clear && i < Model::kPrimitives; ++i)
@@ -328,43 +340,49 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
             rigid_parts_clear = false;
       }
       if (!rigid_parts_clear) return;
+      if (linked && previous && !ws.graph_.find_parent([&](int i) {
+            return joint_step_within((*previous)[i], ik[k], continuous, static_cast<double>(options.max_joint_step));
+          })) {
+        ++unlinked;
+        return;
+      }
       for (int i = first_arm; i < Model::kPrimitives; ++i) {
         if (model.primitives()[static_cast<std::size_t>(i)].tool_rigid) continue;
         if (near_set(i).size() == 0 && !(gown_box && tests_gown(i))) continue;  // nothing it could hit
         pose_pr2_primitive(model, i, X_WB, frames, posed.shapes[static_cast<std::size_t>(i)]);
         if (primitive_collides(i)) return;
       }
+      if (!linked) {
+        unlinked_free = true;
+        return;
+      }
       Mat<Scalar, 6, 8> J;
       geometric_jacobian(model.chain(), frames, J);
       const Mat<Scalar, 6, 7> J_arm = J.template rightCols<7>();
-      ws.valid_[ws.slot(g) + static_cast<std::size_t>(kept)] = k;
-      ws.value_[ws.slot(g) + static_cast<std::size_t>(kept)] =
+      const Scalar value =
           detail::jlwki_validated(J_arm, Vec<Scalar, 7>(ik[k]), lower, upper, continuous, log_phi, options.lambda);
-      ++kept;
+      ws.value_[ws.slot(g) + static_cast<std::size_t>(k)] = value;
+      kept += ws.graph_.add_node(value, k);
     };
+    ws.graph_.open_layer();
     if (pr2_arm_ik(model, X_BG, z, options.free_step, ik, test_solution) == 0) {
       outcome = GoalOutcome::NoIkSolution;
       break;
     }
     if (kept == 0) {
-      outcome = GoalOutcome::InCollision;
+      if (unlinked > 0) {  // the same sweep again, testing the solutions no path reaches
+        linked = false;
+        rigid_parts_clear = true;
+        pr2_arm_ik(model, X_BG, z, options.free_step, ik, test_solution);
+      }
+      outcome = unlinked_free ? GoalOutcome::NoEdge : GoalOutcome::InCollision;
       break;
     }
     outcome = GoalOutcome::NotReached;
-    layers = g + 1;
   }
 
-  const LayeredPathSummary path = best_layered_path(
-      layers, [&](int l) { return ws.valid_count_[static_cast<std::size_t>(l)]; },
-      [&](int l, int i) { return ws.value_[ws.slot(l) + static_cast<std::size_t>(i)]; },
-      [&](int l, int i, int j) {
-        const auto& a = ws.ik_[static_cast<std::size_t>(l)][ws.valid_[ws.slot(l) + static_cast<std::size_t>(i)]];
-        const auto& b =
-            ws.ik_[static_cast<std::size_t>(l) + 1][ws.valid_[ws.slot(l + 1) + static_cast<std::size_t>(j)]];
-        return joint_step_within(a, b, continuous, static_cast<double>(options.max_joint_step));
-      },
-      ws.graph_);
-  detail::summarize_reach_path(path, layers, n, ws.outcome_, score);
+  const LayeredPathSummary path = ws.graph_.finish();
+  detail::summarize_reach_path(path, n, ws.outcome_, score);
   return score;
 }
 

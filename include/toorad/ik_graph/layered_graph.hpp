@@ -57,8 +57,21 @@ inline LayeredScores layered_scores(const LayeredPath& path, int layer_count) no
   return layered_scores(LayeredPathSummary{path.complete, path.depth, path.total}, layer_count);
 }
 
-/// Buffers of the search, reused across calls. After reserve(layers, nodes) a search over at most
-/// that many layers and nodes (all layers together) allocates nothing.
+/// Buffers of the search, reused across calls, and its incremental form: a caller that produces a
+/// layer's nodes one at a time asks, before it spends work on a candidate node (a collision test,
+/// a JLWKI), whether any path reaches it, and adds only the nodes it keeps:
+///
+///     ws.start();
+///     for each layer: ws.open_layer();
+///                     for each candidate: if (ws.find_parent(edge) && keep) ws.add_node(value, id);
+///                     if (ws.layer_size(l) == 0) break;  // no path passes this layer
+///     LayeredPathSummary s = ws.finish();
+///
+/// `edge(id)` says whether the previous layer's node with caller id `id` links to the candidate.
+/// The result (depth, total, path) is the one best_layered_path gives for the same graph, node for
+/// node and bit for bit: a node's best total is its best linked predecessor's plus its value, with
+/// the predecessors tried in order of total (highest first, lowest node first among equals).
+/// After reserve(layers, nodes) a graph of at most that many layers and nodes allocates nothing.
 template <class Scalar>
 class LayeredGraphWorkspace {
  public:
@@ -66,21 +79,110 @@ class LayeredGraphWorkspace {
     offsets_.reserve(layers + 1);
     best_.reserve(nodes);
     parent_.reserve(nodes);
+    id_.reserve(nodes);
     order_.reserve(nodes);
     path_.reserve(layers);
   }
-  /// Nodes of the last path found, one per layer 0 … depth−1.
+  /// Caller ids of the nodes of the last path found, one per layer 0 … depth−1.
   const std::vector<int>& path() const noexcept { return path_; }
 
-  template <class S, class SizeFn, class ValueFn, class EdgeFn>
-  friend LayeredPathSummary best_layered_path(int, SizeFn&&, ValueFn&&, EdgeFn&&, LayeredGraphWorkspace<S>&);
+  /// Begins a new graph (no layers).
+  void start() noexcept {
+    offsets_.clear();
+    best_.clear();
+    parent_.clear();
+    id_.clear();
+    order_.clear();
+    path_.clear();
+    offsets_.push_back(0);
+  }
+  /// Layers opened since start().
+  int layers() const noexcept { return static_cast<int>(offsets_.size()) - 1; }
+  /// Nodes added to layer l < layers().
+  int layer_size(int l) const noexcept {
+    return static_cast<int>(offsets_[static_cast<std::size_t>(l) + 1] - offsets_[static_cast<std::size_t>(l)]);
+  }
+  /// Opens the next layer: the previous one's nodes are put in predecessor order.
+  /// Complexity: O(n log n) for the previous layer's n nodes.
+  void open_layer() {
+    const int l = layers();
+    order_.clear();
+    if (l > 0) {
+      for (int i = 0; i < layer_size(l - 1); ++i) order_.push_back(i);
+      const std::size_t base = offsets_[static_cast<std::size_t>(l) - 1];
+      std::sort(order_.begin(), order_.end(), [&](int a, int b) {
+        const Scalar ba = best_[base + static_cast<std::size_t>(a)], bb = best_[base + static_cast<std::size_t>(b)];
+        return ba > bb || (ba == bb && a < b);
+      });
+    }
+    offsets_.push_back(offsets_.back());
+  }
+  /// Whether some path reaches a candidate node of the open layer: on layer 0 always; else whether
+  /// edge(id) holds for some node of the previous layer (by its caller id); the first such node in
+  /// predecessor order is remembered for add_node.
+  /// Complexity: edge tests until the first that holds (all of the previous layer's when none does).
+  template <class EdgeFn>
+  bool find_parent(EdgeFn&& edge) {
+    const int l = layers() - 1;
+    if (l == 0) {
+      pending_parent_ = -1;
+      return true;
+    }
+    const std::size_t base = offsets_[static_cast<std::size_t>(l) - 1];
+    for (int i : order_) {
+      if (edge(id_[base + static_cast<std::size_t>(i)])) {
+        pending_parent_ = i;
+        return true;
+      }
+    }
+    return false;
+  }
+  /// Adds a node of value `value` and caller id `id` to the open layer, linked to the predecessor
+  /// the last find_parent (which must have returned true) found. A NaN value adds nothing (false).
+  bool add_node(Scalar value, int id) {
+    if (!(value == value)) return false;
+    const int l = layers() - 1;
+    Scalar total = value;
+    if (l > 0) total += best_[offsets_[static_cast<std::size_t>(l) - 1] + static_cast<std::size_t>(pending_parent_)];
+    best_.push_back(total);
+    parent_.push_back(pending_parent_);
+    id_.push_back(id);
+    ++offsets_.back();
+    return true;
+  }
+  /// The best path over the layers opened: through every layer if they are all non-empty, else
+  /// through the layers before the first empty one. Its caller ids are left in path().
+  LayeredPathSummary finish() {
+    LayeredPathSummary out;
+    path_.clear();
+    int depth = 0;
+    while (depth < layers() && layer_size(depth) > 0) ++depth;
+    if (depth == 0) return out;
+    const int last = depth - 1;
+    const std::size_t base = offsets_[static_cast<std::size_t>(last)];
+    int node = 0;
+    for (int i = 1; i < layer_size(last); ++i)
+      if (best_[base + static_cast<std::size_t>(i)] > best_[base + static_cast<std::size_t>(node)]) node = i;
+    out.depth = depth;
+    out.complete = depth == layers();
+    out.total = static_cast<double>(best_[base + static_cast<std::size_t>(node)]);
+    path_.resize(static_cast<std::size_t>(depth));
+    for (int l = last; l >= 0; --l) {
+      const std::size_t at = offsets_[static_cast<std::size_t>(l)] + static_cast<std::size_t>(node);
+      path_[static_cast<std::size_t>(l)] = id_[at];
+      node = parent_[at];
+    }
+    return out;
+  }
 
  private:
-  std::vector<std::size_t> offsets_;
-  std::vector<Scalar> best_;
-  std::vector<int> parent_;
-  std::vector<int> order_;  // reached nodes of the current layer, best first
+  std::vector<std::size_t> offsets_;  // layer l's nodes: [offsets_[l], offsets_[l + 1])
+  std::vector<Scalar> best_;          // per node, the best total of a path from layer 0 ending there
+  std::vector<int> parent_;           // per node, its predecessor's index in the previous layer
+  std::vector<int> id_;               // per node, the caller's id
+  std::vector<int> order_;            // the previous layer's nodes, best first
   std::vector<int> path_;
+  int pending_parent_ = -1;
 };
 
 /// The allocation-free form: the graph is given by callables, so it can be read straight from IK
@@ -94,72 +196,16 @@ class LayeredGraphWorkspace {
 template <class Scalar, class SizeFn, class ValueFn, class EdgeFn>
 LayeredPathSummary best_layered_path(int layer_count, SizeFn&& layer_size, ValueFn&& value, EdgeFn&& edge,
                                      LayeredGraphWorkspace<Scalar>& ws) {
-  constexpr Scalar kUnreached = -std::numeric_limits<Scalar>::infinity();
-  ws.path_.clear();
-  ws.offsets_.clear();
-  ws.best_.clear();
-  ws.parent_.clear();
-  LayeredPathSummary out;
-  if (layer_count <= 0) return out;
-  std::size_t nodes = 0;
+  ws.start();
   for (int l = 0; l < layer_count; ++l) {
-    ws.offsets_.push_back(nodes);
-    nodes += static_cast<std::size_t>(std::max(0, static_cast<int>(layer_size(l))));
-  }
-  ws.offsets_.push_back(nodes);
-  ws.best_.resize(nodes, kUnreached);
-  ws.parent_.resize(nodes, -1);
-  auto count = [&](int l) {
-    return static_cast<int>(ws.offsets_[static_cast<std::size_t>(l) + 1] - ws.offsets_[static_cast<std::size_t>(l)]);
-  };
-  auto at = [&](int l, int i) { return ws.offsets_[static_cast<std::size_t>(l)] + static_cast<std::size_t>(i); };
-
-  int depth = 0;
-  for (int i = 0; i < count(0); ++i) {
-    const Scalar v = static_cast<Scalar>(value(0, i));
-    if (v == v) {
-      ws.best_[at(0, i)] = v;
-      depth = 1;
+    ws.open_layer();
+    for (int j = 0; j < static_cast<int>(layer_size(l)); ++j) {
+      const Scalar v = static_cast<Scalar>(value(l, j));
+      if (v == v && ws.find_parent([&](int i) { return edge(l - 1, i, j); })) ws.add_node(v, j);
     }
+    if (ws.layer_size(l) == 0) break;
   }
-  for (int l = 0; depth == l + 1 && l + 1 < layer_count; ++l) {
-    // Predecessors by best total, highest first (lowest index first among equals): the first one
-    // with an edge to j is j's best parent, and the same one a full scan in index order keeps.
-    ws.order_.clear();
-    for (int i = 0; i < count(l); ++i)
-      if (ws.best_[at(l, i)] != kUnreached) ws.order_.push_back(i);
-    std::sort(ws.order_.begin(), ws.order_.end(), [&](int a, int b) {
-      const Scalar ba = ws.best_[at(l, a)], bb = ws.best_[at(l, b)];
-      return ba > bb || (ba == bb && a < b);
-    });
-    for (int j = 0; j < count(l + 1); ++j) {
-      const Scalar v = static_cast<Scalar>(value(l + 1, j));
-      if (!(v == v)) continue;
-      for (int i : ws.order_) {
-        if (!edge(l, i, j)) continue;
-        ws.best_[at(l + 1, j)] = ws.best_[at(l, i)] + v;
-        ws.parent_[at(l + 1, j)] = i;
-        depth = l + 2;
-        break;
-      }
-    }
-  }
-  if (depth == 0) return out;
-  const int last = depth - 1;
-  int node = -1;
-  for (int i = 0; i < count(last); ++i) {
-    const Scalar b = ws.best_[at(last, i)];
-    if (b != kUnreached && (node < 0 || b > ws.best_[at(last, node)])) node = i;
-  }
-  out.depth = depth;
-  out.complete = depth == layer_count;
-  out.total = static_cast<double>(ws.best_[at(last, node)]);
-  ws.path_.resize(static_cast<std::size_t>(depth));
-  for (int l = last; l >= 0; --l) {
-    ws.path_[static_cast<std::size_t>(l)] = node;
-    node = ws.parent_[at(l, node)];
-  }
-  return out;
+  return ws.finish();
 }
 
 /// Best path of a graph given as node values per layer (values[l][i]) and an edge predicate
