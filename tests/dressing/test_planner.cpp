@@ -298,6 +298,64 @@ TEST_CASE("dressing: plans are identical for any thread count and repeated runs"
   if (serial.feasible()) CHECK(serial.sequences[0].score == parallel.sequences[0].score);
 }
 
+TEST_CASE("dressing: an incomplete refinement falls back to the next best arm configurations", "[dressing]") {
+  const PlannerProblem p = default_problem();
+  PlannerOptions one = tiny_budget();
+  one.refinement.population = 2;  // a weak refinement, so that some of the best's miss a goal
+  one.refinement.iterations = 1;
+  one.refinement_candidates = 1;
+  PlannerOptions five = one;
+  five.refinement_candidates = 5;
+  int fell_back = 0, complete_first = 0;
+  for (const Side side : {Side::Left, Side::Right}) {
+    for (const SubtaskKind kind : {SubtaskKind::WholeArm, SubtaskKind::Forearm, SubtaskKind::UpperArm}) {
+      const Subtask subtask{side, kind};
+      INFO(to_string(subtask));
+      const SubtaskPlan a = plan_subtask(p, subtask, std::nullopt, one);
+      const SubtaskPlan b = plan_subtask(p, subtask, std::nullopt, five);
+      REQUIRE_FALSE(b.ranked.empty());
+      // The ranked evaluations: best first, distinct, passed the person's checks, at most five; the
+      // first is the mid level's best (what a single refinement refines).
+      CHECK(b.ranked.size() <= 5);
+      CHECK(a.ranked.size() == 1);
+      CHECK(b.ranked.front().a == a.best.a);
+      for (std::size_t i = 0; i < b.ranked.size(); ++i) {
+        CHECK(b.ranked[i].human.feasible);
+        if (i > 0) CHECK(b.ranked[i - 1].cost <= b.ranked[i].cost);
+        for (std::size_t j = 0; j < i; ++j) CHECK_FALSE(b.ranked[i].a == b.ranked[j].a);
+      }
+      CHECK(a.refined_rank == 0);
+      if (a.complete) {  // a complete first refinement is the plan, as with one candidate
+        ++complete_first;
+        CHECK(b.refined_rank == 0);
+        CHECK(b.objective == a.objective);
+        CHECK(b.refined.config == a.refined.config);
+        continue;
+      }
+      if (b.complete) {
+        // The plan is the first complete refinement: the evaluation at its rank, refined alone.
+        ++fell_back;
+        REQUIRE(b.refined_rank >= 1);
+        CHECK(b.best.a == b.ranked[static_cast<std::size_t>(b.refined_rank)].a);
+        SubtaskPlan alone = b;
+        alone.ranked = {b.ranked[static_cast<std::size_t>(b.refined_rank)]};
+        refine_subtask_plan(p, subtask_feasibility_context(p, subtask, std::nullopt),
+                            DressingScene<double>(p.human, p.wheelchair), five, alone);
+        CHECK(alone.complete);
+        CHECK(alone.objective == b.objective);
+        CHECK(alone.refined.config == b.refined.config);
+        CHECK(b.robot_evaluations > a.robot_evaluations);
+      } else {
+        CHECK(b.refined_rank == 0);
+        CHECK(b.reason.find(a.reason) == 0);
+        CHECK(b.reason.find("refinements of the next " + std::to_string(b.ranked.size() - 1)) != std::string::npos);
+      }
+    }
+  }
+  CHECK(complete_first > 0);
+  CHECK(fell_back > 0);
+}
+
 TEST_CASE("dressing: the planner's levels run one at a time compose into plan_subtask", "[dressing]") {
   const PlannerProblem p = default_problem();
   const PlannerOptions budget = tiny_budget();

@@ -33,8 +33,12 @@ struct SubtaskPlan {
   int grid_feasible = 0;
   std::array<std::int64_t, kArmCheckCount> grid_rejected{};
   std::vector<ArmAngles<double>> seeds;
-  // Mid level: the best evaluation (8-goal objective).
+  // Mid level: the best evaluation (8-goal objective) — after the refinement, the one refined.
   SubtaskEvaluation<double> best;
+  /// The best evaluations that passed the person's checks, best first, distinct arm configurations
+  /// (at most PlannerOptions::refinement_candidates): what the refinement tries in order.
+  std::vector<SubtaskEvaluation<double>> ranked;
+  int refined_rank = 0;  ///< the refined evaluation's index in `ranked` (0: the mid level's best)
   std::int64_t arm_evaluations = 0;
   std::int64_t robot_evaluations = 0;
   // Refinement (20 goals) at best.a.

@@ -10,9 +10,12 @@
 ///  2. seeds: K-means (K = 3) centres of the feasible set, snapped to feasible members;
 ///  3. mid level: one CMA-ES run over a from each seed (bounded by the box), each candidate scored
 ///     by the objective (objective.hpp), whose low level is a robot search per candidate; the best
-///     evaluation of all runs is kept;
-///  4. refinement: that a fixed, one robot search from its robot configuration with the finer goal
-///     sampling and the refinement's budget; the plan's joint path is the best path there.
+///     evaluations of all runs are kept (PlannerOptions::refinement_candidates of them);
+///  4. refinement: the best of them with a fixed, one robot search from its robot configuration
+///     with the finer goal sampling and the refinement's budget; the plan's joint path is the best
+///     path there. When that path misses a goal the finer sampling added (a goal between the mid
+///     level's, in collision), the next best evaluation is refined, and so on: the first complete
+///     refinement is the plan (the paper refined only the best, TOORAD §4.3).
 /// Top level: every candidate sequence scores −ψ·N + mean F of its subtasks (ψ = 0.1), a sequence
 /// with a subtask that has no complete plan (R_reach < 1 after refinement, or no feasible
 /// configuration) is infeasible; the best feasible sequence wins.
@@ -188,11 +191,28 @@ inline bool plan_grid_and_seeds(const PlannerProblem& p, const ArmFeasibilityCon
   return true;
 }
 
+namespace detail {
+/// Puts `r` into `ranked` (best first by cost; an equal cost after those already there) if it passed
+/// the person's checks, its arm configuration is not there yet and it is among the best `keep`.
+inline void keep_ranked(std::vector<SubtaskEvaluation<double>>& ranked, const SubtaskEvaluation<double>& r, int keep) {
+  if (!r.human.feasible) return;
+  for (const SubtaskEvaluation<double>& e : ranked)
+    if (e.a.coeffs() == r.a.coeffs()) return;
+  auto at = std::upper_bound(ranked.begin(), ranked.end(), r.cost,
+                             [](double cost, const SubtaskEvaluation<double>& e) { return cost < e.cost; });
+  if (at - ranked.begin() >= keep) return;
+  ranked.insert(at, r);
+  if (static_cast<int>(ranked.size()) > keep) ranked.pop_back();
+}
+}  // namespace detail
+
 /// Step 3 of the file comment: one CMA-ES run over a from each of plan.seeds, every candidate
 /// scored by the objective with its own robot search; keeps the best evaluation of all runs in
-/// plan.best and counts the evaluations. Each population slot has its own evaluator, so a
-/// candidate's score is a pure function of the candidate and the result is the same for any
-/// thread count and any `group` (its processes score the slots between them; collective).
+/// plan.best, the best budget.refinement_candidates that passed the person's checks (distinct
+/// arm configurations, best first) in plan.ranked, and counts the evaluations. Each population
+/// slot has its own evaluator, so a candidate's score is a pure function of the candidate and the
+/// result is the same for any thread count and any `group` (its processes score the slots between
+/// them; collective).
 /// @return false, with plan.reason, when no candidate passed the person's checks.
 inline bool optimize_arm_configuration(const PlannerProblem& p, const ArmFeasibilityContext<double>& ctx,
                                        const DressingScene<double>& scene, const PlannerOptions& budget,
@@ -214,6 +234,7 @@ inline bool optimize_arm_configuration(const PlannerProblem& p, const ArmFeasibi
   std::vector<SubtaskEvaluation<double>> results(static_cast<std::size_t>(budget.arm_population));
   plan.best = SubtaskEvaluation<double>{};
   plan.best.cost = std::numeric_limits<double>::infinity();
+  plan.ranked.clear();
   const std::int64_t total_iterations = static_cast<std::int64_t>(plan.seeds.size()) * budget.arm_iterations;
   std::int64_t iterations_done = 0;
   for (std::size_t s = 0; s < plan.seeds.size(); ++s) {
@@ -230,6 +251,7 @@ inline bool optimize_arm_configuration(const PlannerProblem& p, const ArmFeasibi
             ++plan.arm_evaluations;
             plan.robot_evaluations += r.robot.evaluations;
             if (r.cost < plan.best.cost) plan.best = r;
+            detail::keep_ranked(plan.ranked, r, budget.refinement_candidates);
           }
           ++iterations_done;
           report_progress(progress, ProgressEvent{"optimize", name, iterations_done, total_iterations, -plan.best.cost,
@@ -246,13 +268,13 @@ inline bool optimize_arm_configuration(const PlannerProblem& p, const ArmFeasibi
   return true;
 }
 
-/// Step 4 of the file comment: at plan.best.a, the finer goal sampling and one robot search from
-/// plan.best's robot configuration with the refinement's budget; sets the refined score, the
-/// objective, the goals, the joint path and whether the plan is complete (with plan.reason when
-/// not).
-inline void refine_subtask_plan(const PlannerProblem& p, const ArmFeasibilityContext<double>& ctx,
-                                const DressingScene<double>& scene, const PlannerOptions& budget, SubtaskPlan& plan,
-                                const ProgressCallback& progress = {}) {
+namespace detail {
+/// One refinement (step 4 of the file comment) of the mid level's evaluation plan.best: at its a,
+/// the finer goal sampling and one robot search from its robot configuration with the
+/// refinement's budget; sets the refined score, the objective, the goals, the joint path and
+/// whether the plan is complete (with plan.reason when not); adds its robot scores and seconds.
+inline void refine_at(const PlannerProblem& p, const ArmFeasibilityContext<double>& ctx,
+                      const DressingScene<double>& scene, const PlannerOptions& budget, SubtaskPlan& plan) {
   const auto t0 = std::chrono::steady_clock::now();
   RobotSearchOptions<double> refine = budget.refinement;
   refine.seeds = {plan.best.robot.config};
@@ -291,8 +313,9 @@ inline void refine_subtask_plan(const PlannerProblem& p, const ArmFeasibilityCon
     }
     if (!again.complete && again.status == RobotReachStatus::Ok) stop = reach.outcome(again.depth);
   }
-  plan.seconds_refine = detail::seconds_since(t0);
+  plan.seconds_refine += detail::seconds_since(t0);
   plan.complete = again.complete;
+  plan.reason.clear();
   if (!plan.complete) {
     plan.reason = "the refined robot configuration reaches " + std::to_string(again.depth) + " of " +
                   std::to_string(plan.gripper_goals.size()) + " goals";
@@ -300,8 +323,39 @@ inline void refine_subtask_plan(const PlannerProblem& p, const ArmFeasibilityCon
     else if (stop != GoalOutcome::OnPath)
       plan.reason += " (goal " + std::to_string(again.depth + 1) + ": " + to_string(stop) + ")";
   }
-  report_progress(progress,
-                  ProgressEvent{"refine", to_string(plan.subtask), 1, 1, plan.objective, plan.seconds_refine});
+}
+}  // namespace detail
+
+/// Step 4 of the file comment: refines plan.ranked's evaluations in order (plan.best alone when
+/// plan.ranked is empty) until one is complete; that one becomes plan.best, its rank
+/// plan.refined_rank. When none is, the plan is the best one's refinement, and its reason says how
+/// many more were tried.
+inline void refine_subtask_plan(const PlannerProblem& p, const ArmFeasibilityContext<double>& ctx,
+                                const DressingScene<double>& scene, const PlannerOptions& budget, SubtaskPlan& plan,
+                                const ProgressCallback& progress = {}) {
+  const std::string name = to_string(plan.subtask);
+  const int count = std::max(1, static_cast<int>(plan.ranked.size()));
+  if (!plan.ranked.empty()) plan.best = plan.ranked.front();
+  plan.refined_rank = 0;
+  plan.seconds_refine = 0;
+  detail::refine_at(p, ctx, scene, budget, plan);
+  report_progress(progress, ProgressEvent{"refine", name, 1, count, plan.objective, plan.seconds_refine});
+  for (int rank = 1; rank < count && !plan.complete; ++rank) {
+    SubtaskPlan attempt = plan;
+    attempt.best = plan.ranked[static_cast<std::size_t>(rank)];
+    detail::refine_at(p, ctx, scene, budget, attempt);
+    report_progress(progress,
+                    ProgressEvent{"refine", name, rank + 1, count, attempt.objective, attempt.seconds_refine});
+    plan.robot_evaluations = attempt.robot_evaluations;
+    plan.seconds_refine = attempt.seconds_refine;
+    if (attempt.complete) {
+      attempt.refined_rank = rank;
+      plan = std::move(attempt);
+    } else if (rank == count - 1) {
+      plan.reason +=
+          "; the refinements of the next " + std::to_string(count - 1) + " best arm configurations miss goals too";
+    }
+  }
 }
 
 /// The person's reach into the sleeve held at X_WT for the arm of `side` ending in `target` (a

@@ -33,6 +33,9 @@ struct PlannerOptions {
   RobotSearchOptions<double> search;    ///< the low level (8 goals)
   GoalSampling sampling = GoalSampling::optimizing();
   RobotSearchOptions<double> refinement = refinement_search();  ///< seeds replaced by the best c_r
+  /// How many of the mid level's best evaluations the refinement may try, in order, until one is
+  /// complete (planner.hpp, step 4); 1 refines the best alone, as the paper did.
+  int refinement_candidates = 5;
   GoalSampling refinement_sampling = GoalSampling::refinement();
 
   static RobotSearchOptions<double> refinement_search() {
@@ -74,6 +77,8 @@ inline void validate_planner_options(const PlannerOptions& b) {
   TOORAD_CHECK(std::isfinite(b.arm_c_mean) && b.arm_c_mean > 0 && b.arm_c_mean <= 1,
                "PlannerOptions.arm_c_mean = ", b.arm_c_mean, ": must be in (0, 1]");
   validate_search_stopping(b.arm_stopping, "PlannerOptions.arm_stopping");
+  TOORAD_CHECK(b.refinement_candidates >= 1 && b.refinement_candidates <= 100,
+               "PlannerOptions.refinement_candidates = ", b.refinement_candidates, ": must be in [1, 100]");
   validate_robot_search(b.search);
   validate_robot_search(b.refinement);
   validate_goal_sampling(b.sampling);

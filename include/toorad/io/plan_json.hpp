@@ -193,7 +193,8 @@ inline nlohmann::ordered_json write_plan(const Plan& plan, const PlanFileInfo& i
           {"stretch_anchor_m", s.stretch_anchor ? detail::vector_json(*s.stretch_anchor) : ordered_json(nullptr)},
           {"r_reach_optimizing", s.best.robot.score.reach},
           {"r_manip_optimizing", s.best.robot.score.manipulability},
-          {"objective_optimizing", s.best.objective}};
+          {"objective_optimizing", s.best.objective},
+          {"refined_rank", s.refined_rank}};
       ordered_json rejected;
       for (int k = 1; k < kArmCheckCount; ++k)
         rejected[to_string(static_cast<ArmCheck>(k))] = s.grid_rejected[static_cast<std::size_t>(k)];
