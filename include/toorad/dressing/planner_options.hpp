@@ -14,8 +14,9 @@
 
 namespace toorad {
 
-/// Every number the planner's levels use. `paper()` is the paper's budget exactly; `fast()` a small
-/// one for tests and quick looks. Any field may be overridden.
+/// Every number the planner's levels use. `paper()` is the paper's budget exactly (but for
+/// refinement_candidates: the paper refined its best alone); `fast()` a small one for tests and
+/// quick looks. Any field may be overridden.
 struct PlannerOptions {
   std::string name = "paper";
   double grid_step = 2.5 * kPi / 180;  ///< [rad]
