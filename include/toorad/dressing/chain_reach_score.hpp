@@ -253,11 +253,11 @@ inline RobotReachScore<double> chain_reach_score(const ChainRobot& robot, const 
       outcome = unlinked_free ? GoalOutcome::NoEdge : GoalOutcome::InCollision;
       break;
     }
-    outcome = GoalOutcome::NotReached;
+    outcome = GoalOutcome::OnPath;  // every goal with nodes is on the best path (it passes them all)
   }
 
   const LayeredPathSummary path = ws.graph_.finish();
-  detail::summarize_reach_path(path, n, ws.outcome_, score);
+  detail::summarize_reach_path(path, n, score);
   return score;
 }
 

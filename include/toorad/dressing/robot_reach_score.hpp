@@ -56,16 +56,15 @@ enum class GoalOutcome : std::uint8_t {
   NoIkSolution,  ///< IK found no solution within the joint limits
   InCollision,   ///< every IK solution (or the gown box) collides
   NoEdge,        ///< collision-free solutions exist, but none is one joint step from the path so far
-  NotReached,    ///< collision-free solutions exist, but the path stopped at an earlier goal
-  NotEvaluated,  ///< after a goal without solutions: skipped
+  NotEvaluated,  ///< after the goal that ended the path: skipped
 };
 
 /// Snake-case name of a goal outcome.
 constexpr const char* to_string(GoalOutcome o) noexcept {
-  constexpr const char* kNames[] = {"on_path", "out_of_reach", "no_ik_solution", "in_collision",
-                                    "no_edge", "not_reached",  "not_evaluated"};
+  constexpr const char* kNames[] = {"on_path",      "out_of_reach", "no_ik_solution",
+                                    "in_collision", "no_edge",      "not_evaluated"};
   const int i = static_cast<int>(o);
-  return i >= 0 && i < 7 ? kNames[i] : "unknown";
+  return i >= 0 && i < 6 ? kNames[i] : "unknown";
 }
 
 /// Settings of the robot score (defaults: TOORAD's).
@@ -172,12 +171,9 @@ OrientedBox<Scalar> gown_proxy_box(const Iso3<Scalar>& X_WG, const RobotReachOpt
   box.half_size = o.gown_box_size / 2;
   return box;
 }
-/// The score from the best path over `goals` goals: the path's goals are OnPath (the goal that
-/// ended it keeps the outcome the evaluation gave it), R_reach and R_manip per goal.
+/// The score from the best path over `goals` goals: R_reach and R_manip per goal.
 template <class Scalar>
-void summarize_reach_path(const LayeredPathSummary& path, int goals, std::vector<GoalOutcome>& outcome,
-                          RobotReachScore<Scalar>& score) noexcept {
-  for (int g = 0; g < path.depth; ++g) outcome[static_cast<std::size_t>(g)] = GoalOutcome::OnPath;
+void summarize_reach_path(const LayeredPathSummary& path, int goals, RobotReachScore<Scalar>& score) noexcept {
   score.depth = path.depth;
   score.complete = path.depth == goals;
   score.reach = static_cast<Scalar>(path.depth) / static_cast<Scalar>(goals);
@@ -378,11 +374,11 @@ RobotReachScore<Scalar> robot_reach_score(const Pr2Model<Scalar>& model, const s
       outcome = unlinked_free ? GoalOutcome::NoEdge : GoalOutcome::InCollision;
       break;
     }
-    outcome = GoalOutcome::NotReached;
+    outcome = GoalOutcome::OnPath;  // every goal with nodes is on the best path (it passes them all)
   }
 
   const LayeredPathSummary path = ws.graph_.finish();
-  detail::summarize_reach_path(path, n, ws.outcome_, score);
+  detail::summarize_reach_path(path, n, score);
   return score;
 }
 
