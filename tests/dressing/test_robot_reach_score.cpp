@@ -254,12 +254,22 @@ TEST_CASE("dressing: the robot score allocates nothing once its workspace exists
       robot_reach_score(scene.model, scene.goals, scene.c, env, *ws).manipulability;  // sizes the obstacle index
   world.add(CollisionShape<double>::of(TaperedCapsule<double>{V3(9, 9, 9), V3(9, 9, 9), 0.1, 0.1}), "grown");
   sink += robot_reach_score(scene.model, scene.goals, scene.c, env, *ws).manipulability;  // the world grew: resize once
+  // Joint steps too small for the motion: every solution after goal 0 is unlinked, and the goal
+  // that ends the path is swept again to tell NoEdge from InCollision.
+  RobotReachOptions<double> tiny_steps;
+  tiny_steps.max_joint_step = 1e-3;
   long count = 0;
+  int depth = 0;
+  GoalOutcome stop = GoalOutcome::OnPath;
   {
     test::AllocScope scope;
     for (int i = 0; i < 3; ++i) sink += robot_reach_score(scene.model, scene.goals, scene.c, env, *ws).manipulability;
+    depth = robot_reach_score(scene.model, scene.goals, scene.c, env, *ws, tiny_steps).depth;
+    stop = ws->outcome(depth);
     count = scope.count();
   }
   REQUIRE(count == 0);
   CHECK(sink > 0);
+  CHECK(depth == 1);
+  CHECK(stop == GoalOutcome::NoEdge);
 }
