@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -298,6 +299,47 @@ TEST_CASE("dressing: plans are identical for any thread count and repeated runs"
   if (serial.feasible()) CHECK(serial.sequences[0].score == parallel.sequences[0].score);
 }
 
+TEST_CASE("dressing: the refinement's candidates are the best a spacing apart", "[dressing]") {
+  // (a, cost) in evaluation order; a's angles in degrees.
+  auto eval = [](double a0, double a1, double cost) {
+    SubtaskEvaluation<double> e;
+    e.a = ArmAngles<double>(deg(a0), deg(a1), 0, deg(90));
+    e.human.feasible = true;
+    e.cost = cost;
+    return e;
+  };
+  const std::vector<SubtaskEvaluation<double>> feasible = {
+      eval(60, 0, -9.0),   // 0
+      eval(61, 0, -9.5),   // 1: the best
+      eval(62, 1, -9.4),   // 2: within 5° of 1
+      eval(70, 0, -9.0),   // 3: ties 0, comes after it
+      eval(66, 0, -8.0),   // 4: 5° from 1, 4° from 3
+      eval(61, 0, -9.5),   // 5: the best again (a later, equal evaluation)
+      eval(40, -20, -7.0)  // 6
+  };
+  auto order = [&](int keep, double spacing) {
+    std::vector<int> out;
+    for (const SubtaskEvaluation<double>& r : detail::refinement_ranking(feasible, keep, spacing))
+      for (std::size_t i = 0; i < feasible.size(); ++i)
+        if (feasible[i].a == r.a && feasible[i].cost == r.cost) {
+          out.push_back(static_cast<int>(i));
+          break;
+        }
+    return out;
+  };
+  CHECK(order(5, deg(5)) == std::vector<int>{1, 3, 6});  // 2, 0, 5 within 5° of 1; 4 within 5° of 3
+  CHECK(order(2, deg(5)) == std::vector<int>{1, 3});
+  CHECK(order(1, deg(5)) == std::vector<int>{1});
+  CHECK(order(10, deg(3.5)) == std::vector<int>{1, 3, 4, 6});  // 4 is 4° from 3 and 5° from 1
+  CHECK(order(10, 0) == std::vector<int>{1, 2, 0, 3, 4, 6});   // distinct only: 5 repeats 1
+  CHECK(detail::refinement_ranking({}, 5, deg(5)).empty());
+  PlannerOptions bad = PlannerOptions::fast();
+  for (const double spacing : {-0.1, 4.0, std::numeric_limits<double>::infinity()}) {
+    bad.refinement_spacing = spacing;
+    CHECK_THROWS_WITH(validate_planner_options(bad), Catch::Contains("PlannerOptions.refinement_spacing = "));
+  }
+}
+
 TEST_CASE("dressing: an incomplete refinement falls back to the next best arm configurations", "[dressing]") {
   const PlannerProblem p = default_problem();
   PlannerOptions one = tiny_budget();
@@ -314,15 +356,16 @@ TEST_CASE("dressing: an incomplete refinement falls back to the next best arm co
       const SubtaskPlan a = plan_subtask(p, subtask, std::nullopt, one);
       const SubtaskPlan b = plan_subtask(p, subtask, std::nullopt, five);
       REQUIRE_FALSE(b.ranked.empty());
-      // The ranked evaluations: best first, distinct, passed the person's checks, at most five; the
-      // first is the mid level's best (what a single refinement refines).
+      // The ranked evaluations: best first, a spacing apart, passed the person's checks, at most five;
+      // the first is the mid level's best (what a single refinement refines).
       CHECK(b.ranked.size() <= 5);
       CHECK(a.ranked.size() == 1);
       CHECK(b.ranked.front().a == a.best.a);
       for (std::size_t i = 0; i < b.ranked.size(); ++i) {
         CHECK(b.ranked[i].human.feasible);
         if (i > 0) CHECK(b.ranked[i - 1].cost <= b.ranked[i].cost);
-        for (std::size_t j = 0; j < i; ++j) CHECK_FALSE(b.ranked[i].a == b.ranked[j].a);
+        for (std::size_t j = 0; j < i; ++j)
+          CHECK((b.ranked[i].a.coeffs() - b.ranked[j].a.coeffs()).cwiseAbs().maxCoeff() >= five.refinement_spacing);
       }
       CHECK(a.refined_rank == 0);
       if (a.complete) {  // a complete first refinement is the plan, as with one candidate

@@ -35,8 +35,9 @@ struct SubtaskPlan {
   std::vector<ArmAngles<double>> seeds;
   // Mid level: the best evaluation (8-goal objective) — after the refinement, the one refined.
   SubtaskEvaluation<double> best;
-  /// The best evaluations that passed the person's checks, best first, distinct arm configurations
-  /// (at most PlannerOptions::refinement_candidates): what the refinement tries in order.
+  /// The best evaluations that passed the person's checks, best first, PlannerOptions::
+  /// refinement_spacing apart (at most PlannerOptions::refinement_candidates): what the refinement
+  /// tries in order.
   std::vector<SubtaskEvaluation<double>> ranked;
   int refined_rank = 0;  ///< the refined evaluation's index in `ranked` (0: the mid level's best)
   std::int64_t arm_evaluations = 0;

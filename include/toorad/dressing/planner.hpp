@@ -14,8 +14,9 @@
 ///  4. refinement: the best of them with a fixed, one robot search from its robot configuration
 ///     with the finer goal sampling and the refinement's budget; the plan's joint path is the best
 ///     path there. When that path misses a goal the finer sampling added (a goal between the mid
-///     level's, in collision), the next best evaluation is refined, and so on: the first complete
-///     refinement is the plan (the paper refined only the best, TOORAD §4.3).
+///     level's, in collision), the next best evaluation at least PlannerOptions::refinement_spacing
+///     away is refined, and so on: the first complete refinement is the plan (the paper refined
+///     only the best, TOORAD §4.3).
 /// Top level: every candidate sequence scores −ψ·N + mean F of its subtasks (ψ = 0.1), a sequence
 /// with a subtask that has no complete plan (R_reach < 1 after refinement, or no feasible
 /// configuration) is infeasible; the best feasible sequence wins.
@@ -192,24 +193,35 @@ inline bool plan_grid_and_seeds(const PlannerProblem& p, const ArmFeasibilityCon
 }
 
 namespace detail {
-/// Puts `r` into `ranked` (best first by cost; an equal cost after those already there) if it passed
-/// the person's checks, its arm configuration is not there yet and it is among the best `keep`.
-inline void keep_ranked(std::vector<SubtaskEvaluation<double>>& ranked, const SubtaskEvaluation<double>& r, int keep) {
-  if (!r.human.feasible) return;
-  for (const SubtaskEvaluation<double>& e : ranked)
-    if (e.a.coeffs() == r.a.coeffs()) return;
-  auto at = std::upper_bound(ranked.begin(), ranked.end(), r.cost,
-                             [](double cost, const SubtaskEvaluation<double>& e) { return cost < e.cost; });
-  if (at - ranked.begin() >= keep) return;
-  ranked.insert(at, r);
-  if (static_cast<int>(ranked.size()) > keep) ranked.pop_back();
+/// The refinement's candidates (step 3 of the file comment) from `feasible`, the mid level's
+/// evaluations that passed the person's checks in the order they were made: sorted by cost (an
+/// equal cost keeps that order), then taken greedily, each at least `spacing` [rad] from every one
+/// taken before in the largest of its four angles' differences (a spacing of 0 takes distinct
+/// configurations), until `keep` are taken. The first is the mid level's best.
+/// Allocation: sorts a copy of `feasible`. Complexity: O(n log n + n · keep), n = feasible.size().
+inline std::vector<SubtaskEvaluation<double>> refinement_ranking(std::vector<SubtaskEvaluation<double>> feasible,
+                                                                 int keep, double spacing) {
+  std::stable_sort(
+      feasible.begin(), feasible.end(),
+      [](const SubtaskEvaluation<double>& x, const SubtaskEvaluation<double>& y) { return x.cost < y.cost; });
+  std::vector<SubtaskEvaluation<double>> ranked;
+  for (const SubtaskEvaluation<double>& e : feasible) {
+    if (static_cast<int>(ranked.size()) >= keep) break;
+    const bool apart = std::all_of(ranked.begin(), ranked.end(), [&](const SubtaskEvaluation<double>& r) {
+      const double d = (r.a.coeffs() - e.a.coeffs()).cwiseAbs().maxCoeff();
+      return spacing > 0 ? d >= spacing : d > 0;
+    });
+    if (apart) ranked.push_back(e);
+  }
+  return ranked;
 }
 }  // namespace detail
 
 /// Step 3 of the file comment: one CMA-ES run over a from each of plan.seeds, every candidate
 /// scored by the objective with its own robot search; keeps the best evaluation of all runs in
-/// plan.best, the best budget.refinement_candidates that passed the person's checks (distinct
-/// arm configurations, best first) in plan.ranked, and counts the evaluations. Each population
+/// plan.best, the best budget.refinement_candidates that passed the person's checks (best first,
+/// budget.refinement_spacing apart: detail::refinement_ranking) in plan.ranked, and counts the
+/// evaluations. Each population
 /// slot has its own evaluator, so a candidate's score is a pure function of the candidate and the
 /// result is the same for any thread count and any `group` (its processes score the slots between
 /// them; collective).
@@ -235,6 +247,7 @@ inline bool optimize_arm_configuration(const PlannerProblem& p, const ArmFeasibi
   plan.best = SubtaskEvaluation<double>{};
   plan.best.cost = std::numeric_limits<double>::infinity();
   plan.ranked.clear();
+  std::vector<SubtaskEvaluation<double>> feasible;  // every evaluation that passed the person's checks, in order
   const std::int64_t total_iterations = static_cast<std::int64_t>(plan.seeds.size()) * budget.arm_iterations;
   std::int64_t iterations_done = 0;
   for (std::size_t s = 0; s < plan.seeds.size(); ++s) {
@@ -251,7 +264,7 @@ inline bool optimize_arm_configuration(const PlannerProblem& p, const ArmFeasibi
             ++plan.arm_evaluations;
             plan.robot_evaluations += r.robot.evaluations;
             if (r.cost < plan.best.cost) plan.best = r;
-            detail::keep_ranked(plan.ranked, r, budget.refinement_candidates);
+            if (r.human.feasible) feasible.push_back(r);
           }
           ++iterations_done;
           report_progress(progress, ProgressEvent{"optimize", name, iterations_done, total_iterations, -plan.best.cost,
@@ -259,6 +272,8 @@ inline bool optimize_arm_configuration(const PlannerProblem& p, const ArmFeasibi
         });
     iterations_done = static_cast<std::int64_t>(s + 1) * budget.arm_iterations;
   }
+  plan.ranked =
+      detail::refinement_ranking(std::move(feasible), budget.refinement_candidates, budget.refinement_spacing);
   plan.seconds_optimize = detail::seconds_since(t0);
   if (!plan.best.human.feasible) {
     plan.reason = std::string("the arm search found no configuration passing the person's checks (best failed ") +

@@ -37,6 +37,10 @@ struct PlannerOptions {
   /// How many of the mid level's best evaluations the refinement may try, in order, until one is
   /// complete (planner.hpp, step 4); 1 refines the best alone, as the paper did.
   int refinement_candidates = 5;
+  /// How far apart those candidates lie [rad]: each differs from every better one by at least this
+  /// in one of its four angles (0: any distinct configuration). Near-identical configurations give
+  /// near-identical goals and refine alike; 5° is two of the paper's grid steps.
+  double refinement_spacing = 5 * kPi / 180;
   GoalSampling refinement_sampling = GoalSampling::refinement();
 
   static RobotSearchOptions<double> refinement_search() {
@@ -80,6 +84,8 @@ inline void validate_planner_options(const PlannerOptions& b) {
   validate_search_stopping(b.arm_stopping, "PlannerOptions.arm_stopping");
   TOORAD_CHECK(b.refinement_candidates >= 1 && b.refinement_candidates <= 100,
                "PlannerOptions.refinement_candidates = ", b.refinement_candidates, ": must be in [1, 100]");
+  TOORAD_CHECK(std::isfinite(b.refinement_spacing) && b.refinement_spacing >= 0 && b.refinement_spacing <= kPi,
+               "PlannerOptions.refinement_spacing = ", b.refinement_spacing, ": must be in [0, pi] rad");
   validate_robot_search(b.search);
   validate_robot_search(b.refinement);
   validate_goal_sampling(b.sampling);
