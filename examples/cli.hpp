@@ -58,13 +58,16 @@ inline std::vector<double> parse_number_list(const std::string& option, const st
   }
 }
 
-/// Prints a planner progress event on one line of stderr, overwriting the last one.
+/// Prints a planner progress event on one line of stderr, overwriting the last one ("best" only
+/// when the stage has one).
 inline void print_progress(const toorad::ProgressEvent& e) {
   const double eta =
       e.done > 0 ? e.elapsed_seconds / static_cast<double>(e.done) * static_cast<double>(e.total - e.done) : 0;
-  std::fprintf(stderr, "\r  %-16.*s %-14.*s %6lld/%-6lld best %8.3f  %5.1f s (about %.0f s left)   ",
+  char best[32] = "";
+  if (std::isfinite(e.best)) std::snprintf(best, sizeof best, "best %8.3f", e.best);
+  std::fprintf(stderr, "\r  %-16.*s %-14.*s %6lld/%-6lld %-13s  %5.1f s (about %.0f s left)   ",
                static_cast<int>(e.stage.size()), e.stage.data(), static_cast<int>(e.detail.size()), e.detail.data(),
-               static_cast<long long>(e.done), static_cast<long long>(e.total), e.best, e.elapsed_seconds, eta);
+               static_cast<long long>(e.done), static_cast<long long>(e.total), best, e.elapsed_seconds, eta);
   if (e.stage == "refine") std::fprintf(stderr, "\n");
 }
 

@@ -327,11 +327,13 @@ TEST_CASE("dressing: the refinement's candidates are the best a spacing apart", 
         }
     return out;
   };
-  CHECK(order(5, deg(5)) == std::vector<int>{1, 3, 6});  // 2, 0, 5 within 5° of 1; 4 within 5° of 3
-  CHECK(order(2, deg(5)) == std::vector<int>{1, 3});
+  // The best distinct ones first (5 repeats 1), then the best 5° apart not among them: 1, 3, 6 (2, 0
+  // and 5 lie within 5° of 1, 4 within 5° of 3).
+  CHECK(order(5, deg(5)) == std::vector<int>{1, 2, 0, 3, 4, 6});
+  CHECK(order(2, deg(5)) == std::vector<int>{1, 2, 3});
   CHECK(order(1, deg(5)) == std::vector<int>{1});
-  CHECK(order(10, deg(3.5)) == std::vector<int>{1, 3, 4, 6});  // 4 is 4° from 3 and 5° from 1
-  CHECK(order(10, 0) == std::vector<int>{1, 2, 0, 3, 4, 6});   // distinct only: 5 repeats 1
+  CHECK(order(3, deg(3.5)) == std::vector<int>{1, 2, 0, 3, 4});  // 4 is 4° from 3 and 5° from 1
+  CHECK(order(10, 0) == std::vector<int>{1, 2, 0, 3, 4, 6});     // no spacing: the distinct ones alone
   CHECK(detail::refinement_ranking({}, 5, deg(5)).empty());
   PlannerOptions bad = PlannerOptions::fast();
   for (const double spacing : {-0.1, 4.0, std::numeric_limits<double>::infinity()}) {
@@ -356,16 +358,24 @@ TEST_CASE("dressing: an incomplete refinement falls back to the next best arm co
       const SubtaskPlan a = plan_subtask(p, subtask, std::nullopt, one);
       const SubtaskPlan b = plan_subtask(p, subtask, std::nullopt, five);
       REQUIRE_FALSE(b.ranked.empty());
-      // The ranked evaluations: best first, a spacing apart, passed the person's checks, at most five;
-      // the first is the mid level's best (what a single refinement refines).
-      CHECK(b.ranked.size() <= 5);
+      // The ranked evaluations passed the person's checks; the first (up to five) are the best
+      // distinct ones, best first, the first the mid level's best (what a single refinement refines);
+      // those after them lie the spacing apart from one another and from the best.
+      CHECK(b.ranked.size() <= 9);
       CHECK(a.ranked.size() == 1);
       CHECK(b.ranked.front().a == a.best.a);
+      auto distance = [&](std::size_t i, std::size_t j) {
+        return (b.ranked[i].a.coeffs() - b.ranked[j].a.coeffs()).cwiseAbs().maxCoeff();
+      };
       for (std::size_t i = 0; i < b.ranked.size(); ++i) {
         CHECK(b.ranked[i].human.feasible);
-        if (i > 0) CHECK(b.ranked[i - 1].cost <= b.ranked[i].cost);
-        for (std::size_t j = 0; j < i; ++j)
-          CHECK((b.ranked[i].a.coeffs() - b.ranked[j].a.coeffs()).cwiseAbs().maxCoeff() >= five.refinement_spacing);
+        for (std::size_t j = 0; j < i; ++j) CHECK(distance(i, j) > 0);
+        if (i > 0 && i < 5) CHECK(b.ranked[i - 1].cost <= b.ranked[i].cost);
+        if (i >= 5) {
+          CHECK(b.ranked[i].cost >= b.ranked[0].cost);
+          CHECK(distance(i, 0) >= five.refinement_spacing);
+          for (std::size_t j = 5; j < i; ++j) CHECK(distance(i, j) >= five.refinement_spacing);
+        }
       }
       CHECK(a.refined_rank == 0);
       if (a.complete) {  // a complete first refinement is the plan, as with one candidate

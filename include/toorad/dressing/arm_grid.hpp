@@ -6,8 +6,10 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "toorad/body/subtask.hpp"
@@ -80,7 +82,7 @@ struct FeasibleSet {
 /// Every point of `grid` through check_arm_configuration, in parallel on `pool` (null: serial).
 /// Deterministic and identical for any thread count: the grid is cut into blocks by index, each
 /// block collects its feasible points, and the blocks are joined in order. Progress: one report per
-/// finished batch of blocks ("feasibility grid", done/total grid points).
+/// finished batch of blocks ("feasibility grid", done/total grid points, seconds since the call).
 /// @throws InvalidArgument from validate_arm_feasibility.
 /// Allocation: the result and one buffer per block. Complexity: grid.size() checks.
 template <class Scalar>
@@ -96,6 +98,7 @@ FeasibleSet<Scalar> feasible_grid(const ArmFeasibilityContext<Scalar>& ctx, Side
     std::vector<Scalar> cost;
     std::array<std::int64_t, kArmCheckCount> rejected{};
   };
+  const auto t0 = std::chrono::steady_clock::now();
   FeasibleSet<Scalar> set;
   std::vector<Block> results;
   std::int64_t feasible_count = 0;
@@ -125,7 +128,10 @@ FeasibleSet<Scalar> feasible_grid(const ArmFeasibilityContext<Scalar>& ctx, Side
       all_costs.push_back(std::move(block.cost));
     }
     const std::int64_t done = std::min(total, (first + n) * kBlock);
-    report_progress(progress, ProgressEvent{"feasibility grid", to_string(kind), done, total});
+    report_progress(
+        progress,
+        ProgressEvent{"feasibility grid", to_string(kind), done, total, std::numeric_limits<double>::quiet_NaN(),
+                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
   }
   set.evaluated = total;
   set.rejected[0] = 0;  // the feasible ones are not rejected

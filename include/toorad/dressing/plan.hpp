@@ -35,9 +35,9 @@ struct SubtaskPlan {
   std::vector<ArmAngles<double>> seeds;
   // Mid level: the best evaluation (8-goal objective) — after the refinement, the one refined.
   SubtaskEvaluation<double> best;
-  /// The best evaluations that passed the person's checks, best first, PlannerOptions::
-  /// refinement_spacing apart (at most PlannerOptions::refinement_candidates): what the refinement
-  /// tries in order.
+  /// The evaluations that passed the person's checks that the refinement tries in order: the best
+  /// PlannerOptions::refinement_candidates distinct ones, then more of the best that lie
+  /// PlannerOptions::refinement_spacing apart (detail::refinement_ranking).
   std::vector<SubtaskEvaluation<double>> ranked;
   int refined_rank = 0;  ///< the refined evaluation's index in `ranked` (0: the mid level's best)
   std::int64_t arm_evaluations = 0;

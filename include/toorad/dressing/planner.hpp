@@ -10,13 +10,13 @@
 ///  2. seeds: K-means (K = 3) centres of the feasible set, snapped to feasible members;
 ///  3. mid level: one CMA-ES run over a from each seed (bounded by the box), each candidate scored
 ///     by the objective (objective.hpp), whose low level is a robot search per candidate; the best
-///     evaluations of all runs are kept (PlannerOptions::refinement_candidates of them);
+///     evaluations of all runs are kept (those the refinement may try: detail::refinement_ranking);
 ///  4. refinement: the best of them with a fixed, one robot search from its robot configuration
 ///     with the finer goal sampling and the refinement's budget; the plan's joint path is the best
 ///     path there. When that path misses a goal the finer sampling added (a goal between the mid
-///     level's, in collision), the next best evaluation at least PlannerOptions::refinement_spacing
-///     away is refined, and so on: the first complete refinement is the plan (the paper refined
-///     only the best, TOORAD §4.3).
+///     level's, in collision), the next best evaluation is refined, and so on, then evaluations
+///     PlannerOptions::refinement_spacing apart: the first complete refinement is the plan (the
+///     paper refined only the best, TOORAD §4.3).
 /// Top level: every candidate sequence scores −ψ·N + mean F of its subtasks (ψ = 0.1), a sequence
 /// with a subtask that has no complete plan (R_reach < 1 after refinement, or no feasible
 /// configuration) is infeasible; the best feasible sequence wins.
@@ -194,34 +194,44 @@ inline bool plan_grid_and_seeds(const PlannerProblem& p, const ArmFeasibilityCon
 
 namespace detail {
 /// The refinement's candidates (step 3 of the file comment) from `feasible`, the mid level's
-/// evaluations that passed the person's checks in the order they were made: sorted by cost (an
-/// equal cost keeps that order), then taken greedily, each at least `spacing` [rad] from every one
-/// taken before in the largest of its four angles' differences (a spacing of 0 takes distinct
-/// configurations), until `keep` are taken. The first is the mid level's best.
+/// evaluations that passed the person's checks in the order they were made, sorted by cost (an
+/// equal cost keeps that order): first the best `keep` distinct arm configurations; then, for when
+/// those (often near one another) all refine alike, the best `keep` taken greedily `spacing` [rad]
+/// apart (each differing from every better one of them by at least that in one of its four angles)
+/// that are not among the first — at most 2·keep − 1 in all, the first the mid level's best. With
+/// the first `keep` what a ranking without spacing gives, the spaced ones can only add complete
+/// refinements.
 /// Allocation: sorts a copy of `feasible`. Complexity: O(n log n + n · keep), n = feasible.size().
 inline std::vector<SubtaskEvaluation<double>> refinement_ranking(std::vector<SubtaskEvaluation<double>> feasible,
                                                                  int keep, double spacing) {
-  std::stable_sort(
-      feasible.begin(), feasible.end(),
-      [](const SubtaskEvaluation<double>& x, const SubtaskEvaluation<double>& y) { return x.cost < y.cost; });
-  std::vector<SubtaskEvaluation<double>> ranked;
-  for (const SubtaskEvaluation<double>& e : feasible) {
-    if (static_cast<int>(ranked.size()) >= keep) break;
-    const bool apart = std::all_of(ranked.begin(), ranked.end(), [&](const SubtaskEvaluation<double>& r) {
+  using Evaluation = SubtaskEvaluation<double>;
+  std::stable_sort(feasible.begin(), feasible.end(),
+                   [](const Evaluation& x, const Evaluation& y) { return x.cost < y.cost; });
+  // e lies `apart` from every member of `set` (apart = 0: differs from each).
+  auto lies_apart = [](const Evaluation& e, const std::vector<Evaluation>& set, double apart) {
+    return std::all_of(set.begin(), set.end(), [&](const Evaluation& r) {
       const double d = (r.a.coeffs() - e.a.coeffs()).cwiseAbs().maxCoeff();
-      return spacing > 0 ? d >= spacing : d > 0;
+      return apart > 0 ? d >= apart : d > 0;
     });
-    if (apart) ranked.push_back(e);
+  };
+  const auto k = static_cast<std::size_t>(std::max(keep, 0));
+  std::vector<Evaluation> nearest, spaced;
+  for (const Evaluation& e : feasible) {
+    if (nearest.size() == k && spaced.size() == k) break;
+    if (nearest.size() < k && lies_apart(e, nearest, 0)) nearest.push_back(e);
+    if (spaced.size() < k && lies_apart(e, spaced, spacing)) spaced.push_back(e);
   }
+  std::vector<Evaluation> ranked = nearest;
+  for (const Evaluation& e : spaced)
+    if (lies_apart(e, nearest, 0)) ranked.push_back(e);
   return ranked;
 }
 }  // namespace detail
 
 /// Step 3 of the file comment: one CMA-ES run over a from each of plan.seeds, every candidate
 /// scored by the objective with its own robot search; keeps the best evaluation of all runs in
-/// plan.best, the best budget.refinement_candidates that passed the person's checks (best first,
-/// budget.refinement_spacing apart: detail::refinement_ranking) in plan.ranked, and counts the
-/// evaluations. Each population
+/// plan.best, the refinement's candidates among those that passed the person's checks (best
+/// first: detail::refinement_ranking) in plan.ranked, and counts the evaluations. Each population
 /// slot has its own evaluator, so a candidate's score is a pure function of the candidate and the
 /// result is the same for any thread count and any `group` (its processes score the slots between
 /// them; collective).

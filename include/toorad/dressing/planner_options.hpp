@@ -34,12 +34,13 @@ struct PlannerOptions {
   RobotSearchOptions<double> search;    ///< the low level (8 goals)
   GoalSampling sampling = GoalSampling::optimizing();
   RobotSearchOptions<double> refinement = refinement_search();  ///< seeds replaced by the best c_r
-  /// How many of the mid level's best evaluations the refinement may try, in order, until one is
-  /// complete (planner.hpp, step 4); 1 refines the best alone, as the paper did.
+  /// How many of the mid level's best evaluations (distinct arm configurations) the refinement may
+  /// try, in order, until one is complete (planner.hpp, step 4); 1 refines the best alone, as the
+  /// paper did. After them it tries up to as many more that lie refinement_spacing apart.
   int refinement_candidates = 5;
-  /// How far apart those candidates lie [rad]: each differs from every better one by at least this
-  /// in one of its four angles (0: any distinct configuration). Near-identical configurations give
-  /// near-identical goals and refine alike; 5° is two of the paper's grid steps.
+  /// How far apart those further candidates lie [rad]: each differs from every better one of them
+  /// by at least this in one of its four angles (0: none are added). The best few are often near
+  /// one another and refine alike; 5° is two of the paper's grid steps.
   double refinement_spacing = 5 * kPi / 180;
   GoalSampling refinement_sampling = GoalSampling::refinement();
 
