@@ -36,7 +36,8 @@ struct PlannerOptions {
   RobotSearchOptions<double> refinement = refinement_search();  ///< seeds replaced by the best c_r
   /// How many of the mid level's best evaluations (distinct arm configurations) the refinement may
   /// try, in order, until one is complete (planner.hpp, step 4); 1 refines the best alone, as the
-  /// paper did. After them it tries up to as many more that lie refinement_spacing apart.
+  /// paper did. After them it tries up to refinement_candidates − 1 more that lie
+  /// refinement_spacing apart.
   int refinement_candidates = 5;
   /// How far apart those further candidates lie [rad]: each differs from every better one of them
   /// by at least this in one of its four angles (0: none are added). The best few are often near
