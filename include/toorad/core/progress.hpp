@@ -3,6 +3,7 @@
 /// Progress reporting. Library code never prints: long-running functions take a ProgressCallback
 /// and call it at sensible points (e.g. once per optimizer iteration); programs decide what to draw.
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -30,5 +31,12 @@ using ProgressCallback = std::function<void(const ProgressEvent&)>;
 inline void report_progress(const ProgressCallback& callback, const ProgressEvent& event) {
   if (callback) callback(event);
 }
+
+namespace detail {
+/// Seconds on the steady clock since t0: the elapsed time of a progress report.
+inline double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace detail
 
 }  // namespace toorad

@@ -128,10 +128,8 @@ FeasibleSet<Scalar> feasible_grid(const ArmFeasibilityContext<Scalar>& ctx, Side
       all_costs.push_back(std::move(block.cost));
     }
     const std::int64_t done = std::min(total, (first + n) * kBlock);
-    report_progress(
-        progress,
-        ProgressEvent{"feasibility grid", to_string(kind), done, total, std::numeric_limits<double>::quiet_NaN(),
-                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
+    report_progress(progress, ProgressEvent{"feasibility grid", to_string(kind), done, total,
+                                            std::numeric_limits<double>::quiet_NaN(), detail::seconds_since(t0)});
   }
   set.evaluated = total;
   set.rejected[0] = 0;  // the feasible ones are not rejected

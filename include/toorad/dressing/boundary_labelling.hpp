@@ -132,9 +132,9 @@ BoundaryLabelling<Scalar> label_near_failures(const SleeveLabeller<Scalar>& labe
           },
           part);
       std::copy(part.begin(), part.end(), labelled.begin() + static_cast<std::ptrdiff_t>(begin));
-      report_progress(progress, {"label", detail, static_cast<std::int64_t>(begin + count),
-                                 static_cast<std::int64_t>(round.size()), std::numeric_limits<double>::quiet_NaN(),
-                                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
+      report_progress(
+          progress, {"label", detail, static_cast<std::int64_t>(begin + count), static_cast<std::int64_t>(round.size()),
+                     std::numeric_limits<double>::quiet_NaN(), toorad::detail::seconds_since(t0)});
     }
     for (std::size_t k = 0; k < round.size(); ++k) {
       out.rows[static_cast<std::size_t>(round[k])] = labelled[k];

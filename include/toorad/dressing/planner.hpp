@@ -74,9 +74,6 @@
 namespace toorad {
 
 namespace detail {
-inline double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 /// An objective evaluator for p's robot (the built-in PR2 or p.chain_robot).
 inline std::unique_ptr<SubtaskEvaluator<double>> subtask_evaluator(const PlannerProblem& p,
                                                                    const DressingScene<double>& scene,
